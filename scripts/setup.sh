@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs what bandlimit needs on Debian 12, only where it is missing:
+# the Debian packages (as root) and a virtual environment at .venv with the pinned dependencies.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+debs=(libegl1 libegl-mesa0 libgl1-mesa-dri glslang-tools python3-venv)
+missing=()
+for d in "${debs[@]}"; do
+  dpkg-query -W -f='${Status}' "$d" 2>/dev/null | grep -q "install ok installed" || missing+=("$d")
+done
+if ((${#missing[@]})); then
+  if [ "$(id -u)" = 0 ]; then
+    echo "setup: installing Debian packages: ${missing[*]}" >&2
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get update -qq >/dev/null
+    apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  else
+    echo "setup: missing Debian packages: ${missing[*]}" >&2
+    echo "setup: run as root, or: sudo apt-get install ${missing[*]}" >&2
+    exit 1
+  fi
+fi
+stamp=.venv/.bandlimit-installed
+if [ ! -f "$stamp" ] || [ pyproject.toml -nt "$stamp" ]; then
+  echo "setup: creating the virtual environment .venv" >&2
+  python3 -m venv .venv
+  .venv/bin/python -m pip install -q --upgrade pip==24.0
+  .venv/bin/python -m pip install -q -e ".[test]"
+  touch "$stamp"
+fi

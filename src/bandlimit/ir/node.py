@@ -1,0 +1,122 @@
+"""The hash-consed expression node.
+
+`Node(op, type, args, attr)` is immutable and interned: building the same (op, type, args, attr)
+twice returns the same object, so `is` is structural equality, nodes are cheap dictionary keys
+(identity hash) and equal sub-expressions are shared. Spans and names live in side tables
+(`Program.spans`, `Program.names`), never in the node.
+"""
+
+from __future__ import annotations
+
+import math
+import struct
+import weakref
+from collections.abc import Callable, Iterator
+from typing import Any
+
+from bandlimit.ir.types import Type
+
+_interned: weakref.WeakValueDictionary[tuple[Any, ...], Node] = weakref.WeakValueDictionary()
+
+
+def _attr_key(attr: Any) -> Any:
+    """A hashable key that tells apart values Python equates (0.0 and -0.0, 1 and 1.0, True and 1)."""
+    if isinstance(attr, tuple):
+        return tuple(_attr_key(a) for a in attr)
+    if isinstance(attr, bool):
+        return ("b", attr)
+    if isinstance(attr, float):
+        return ("f", struct.pack("<d", attr) if not math.isnan(attr) else b"nan")
+    if isinstance(attr, int):
+        return ("i", attr)
+    return attr
+
+
+class Node:
+    """One typed, immutable expression; see `bandlimit.ir` for the ops."""
+
+    __slots__ = ("op", "type", "args", "attr", "__weakref__")
+
+    op: str
+    type: Type
+    args: tuple[Node, ...]
+    attr: Any
+
+    def __new__(cls, op: str, type: Type, args: tuple[Node, ...] = (), attr: Any = None) -> Node:
+        key = (op, type, args, _attr_key(attr))
+        node = _interned.get(key)
+        if node is None:
+            node = object.__new__(cls)
+            object.__setattr__(node, "op", op)
+            object.__setattr__(node, "type", type)
+            object.__setattr__(node, "args", args)
+            object.__setattr__(node, "attr", attr)
+            _interned[key] = node
+        return node
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        raise AttributeError("IR nodes are immutable")
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        return (Node, (self.op, self.type, self.args, self.attr))
+
+    def __repr__(self) -> str:
+        extra = f" {self.attr!r}" if self.attr is not None else ""
+        return f"<{self.op}{extra} : {self.type} /{len(self.args)}>"
+
+    @property
+    def is_const(self) -> bool:
+        return self.op == "const"
+
+
+def topological(roots: Node | tuple[Node, ...] | list[Node]) -> list[Node]:
+    """Every node reachable from `roots`, arguments before users, in a deterministic order."""
+    if isinstance(roots, Node):
+        roots = (roots,)
+    order: list[Node] = []
+    seen: set[int] = set()
+    for root in roots:
+        stack: list[tuple[Node, int]] = [(root, 0)]
+        while stack:
+            node, i = stack.pop()
+            if i == 0 and id(node) in seen:
+                continue
+            if i < len(node.args):
+                stack.append((node, i + 1))
+                child = node.args[i]
+                if id(child) not in seen:
+                    stack.append((child, 0))
+            else:
+                seen.add(id(node))
+                order.append(node)
+    return order
+
+
+def use_counts(roots: Node | tuple[Node, ...] | list[Node]) -> dict[Node, int]:
+    """How many times each reachable node is used as an argument (roots count once)."""
+    counts: dict[Node, int] = {}
+    nodes = topological(roots)
+    for node in nodes:
+        counts.setdefault(node, 0)
+        for arg in node.args:
+            counts[arg] = counts.get(arg, 0) + 1
+    for root in (roots,) if isinstance(roots, Node) else roots:
+        counts[root] = counts.get(root, 0) + 1
+    return counts
+
+
+def rebuild(root: Node, fn: Callable[[Node, tuple[Node, ...]], Node | None]) -> Node:
+    """Bottom-up rewrite: `fn(old, new_args)` returns a replacement, or None to keep the node
+    (rebuilt over the new arguments). Each shared node is visited once."""
+    memo: dict[Node, Node] = {}
+    for node in topological(root):
+        new_args = tuple(memo[a] for a in node.args)
+        out = fn(node, new_args)
+        if out is None:
+            out = node if new_args == node.args else Node(node.op, node.type, new_args, node.attr)
+        memo[node] = out
+    return memo[root]
+
+
+def walk(root: Node) -> Iterator[Node]:
+    yield from topological(root)

@@ -1,0 +1,62 @@
+"""A lowered shader: its entry point, inputs, uniforms and output expression."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field, replace
+from typing import Literal
+
+from bandlimit.diagnostics import Span
+from bandlimit.ir.node import Node
+from bandlimit.ir.types import Type
+
+EntryKind = Literal["shade", "mainImage", "main"]
+
+
+@dataclass(frozen=True, slots=True)
+class Entry:
+    """How the shader is called. `kind` is one of:
+
+    - `shade`: `RET NAME(vec2 p)`, RET float/vec3/vec4; `param` is the user's name for `p`.
+    - `mainImage`: Shadertoy `void mainImage(out vec4 fragColor, in vec2 fragCoord)`;
+      `param` is the name of the coordinate, `out_name` that of the colour.
+    - `main`: a plain fragment shader reading `gl_FragCoord` and writing `gl_FragColor`
+      or a declared `out vec4` (`out_name`).
+    """
+
+    kind: EntryKind
+    name: str
+    param: str
+    result_type: Type
+    out_name: str | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class Uniform:
+    name: str
+    type: Type
+    declared: bool = True  # False for Shadertoy's implicit iTime, iResolution, ...
+
+
+@dataclass(frozen=True)
+class Program:
+    """The whole shader as one expression DAG.
+
+    `input` is the spatial input node (`p`, `fragCoord` as vec2; `gl_FragCoord` as vec4) and
+    `result` the value the entry point returns or writes. `spans` and `names` are side tables:
+    where a node came from, and the user's variable name for it (a hint for the back end).
+    """
+
+    entry: Entry
+    input: Node
+    result: Node
+    uniforms: tuple[Uniform, ...] = ()
+    functions: tuple[str, ...] = ()
+    version: str | None = None
+    dialect: Literal["glsl330", "es300"] = "glsl330"
+    spans: Mapping[Node, Span] = field(default_factory=dict)
+    names: Mapping[Node, str] = field(default_factory=dict)
+    output_decl: str | None = None  # the `out vec4 NAME;` declaration of a plain `main()` shader
+
+    def with_result(self, result: Node) -> Program:
+        return replace(self, result=result)
