@@ -1,0 +1,103 @@
+"""The `bandlimit` command: parse arguments, call one library function, print with rich.
+
+Every command turns a `BandlimitError` into its rendered diagnostics on stderr and exit code 2;
+no user error ends in a traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+from rich.console import Console
+
+from bandlimit import __version__
+from bandlimit.diagnostics import BandlimitError, Diagnostic
+
+Command = Callable[[argparse.Namespace, Console], int]
+
+
+def resolve_shader_path(name: str) -> Path:
+    """A file path, or the name of a built-in shader (`checker2`)."""
+    path = Path(name)
+    if path.exists() or "/" in name or name.endswith(".glsl"):
+        return path
+    from bandlimit.shaders import builtin_path
+
+    return builtin_path(name) or path
+
+
+def _cmd_check(args: argparse.Namespace, out: Console) -> int:
+    from bandlimit.analysis.candidates import candidate_sites
+    from bandlimit.front.glsl import load_shader
+    from bandlimit.ir import topological
+
+    path = resolve_shader_path(args.shader)
+    program = load_shader(path, entry=args.entry)
+    e = program.entry
+    out.print(f"[bold]{path}[/bold]: ok")
+    out.print(f"  entry point   {e.kind} {e.name} -> {e.result_type}")
+    out.print(f"  functions     {', '.join(program.functions) or '-'}")
+    out.print(f"  uniforms      {', '.join(u.name for u in program.uniforms) or '-'}")
+    out.print(f"  IR nodes      {len(topological(program.result))}")
+    out.print(f"  candidate sites {len(candidate_sites(program.result))}")
+    if args.emit:
+        from bandlimit.back.glsl import EmitOptions, emit_program
+        from bandlimit.files import write_atomic
+
+        text = emit_program(program, EmitOptions(target=args.target))
+        write_atomic(args.emit, text, inputs=[path])
+        out.print(f"  round trip    wrote {args.emit}")
+    return 0
+
+
+def _add_check(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    p = sub.add_parser("check", help="parse and type-check a shader; report its entry point and sites",
+                       description="Parse, validate and lower SHADER; print its entry point, "
+                       "functions, IR size and candidate sites, or the diagnostics (exit 2).")
+    p.add_argument("shader", help="a GLSL file, or the name of a built-in shader (e.g. checker2)")
+    p.add_argument("--entry", help="the entry-point function (default: shade, mainImage or main)")
+    p.add_argument("--emit", metavar="OUT", help="also write the shader re-emitted from the IR")
+    p.add_argument("--target", choices=["glsl330", "es300"], default="glsl330",
+                   help="GLSL dialect of --emit (default glsl330)")
+    p.set_defaults(func=_cmd_check)
+
+
+PARSERS: list[Callable[[argparse._SubParsersAction], None]] = [_add_check]  # type: ignore[type-arg]
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="bandlimit", description="Antialias procedural GLSL shaders by band-limiting them.")
+    parser.add_argument("--version", action="version", version=f"bandlimit {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for add in PARSERS:
+        add(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    out, err = Console(highlight=False), Console(stderr=True, highlight=False)
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return 2
+    try:
+        return int(args.func(args, out))
+    except BandlimitError as exc:
+        for diag in exc.diagnostics:
+            err.print(diag.render(), markup=False, highlight=False)
+        return 2
+    except KeyboardInterrupt:
+        err.print("interrupted")
+        return 130
+    except (OSError, MemoryError) as exc:
+        err.print(Diagnostic(str(exc), path=getattr(exc, "filename", None)).render(), markup=False)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
