@@ -30,7 +30,7 @@ def resolve_shader_path(name: str) -> Path:
 
 
 def _cmd_check(args: argparse.Namespace, out: Console) -> int:
-    from bandlimit.analysis.candidates import candidate_sites
+    from bandlimit.analysis.candidates import count_table1_sites
     from bandlimit.front.glsl import load_shader
     from bandlimit.ir import topological
 
@@ -42,7 +42,7 @@ def _cmd_check(args: argparse.Namespace, out: Console) -> int:
     out.print(f"  functions     {', '.join(program.functions) or '-'}")
     out.print(f"  uniforms      {', '.join(u.name for u in program.uniforms) or '-'}")
     out.print(f"  IR nodes      {len(topological(program.result))}")
-    out.print(f"  candidate sites {len(candidate_sites(program.result))}")
+    out.print(f"  candidate sites {count_table1_sites(program.result, program.input)}")
     if args.emit:
         from bandlimit.back.glsl import EmitOptions, emit_program
         from bandlimit.files import write_atomic

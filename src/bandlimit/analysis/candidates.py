@@ -1,0 +1,92 @@
+"""Candidate sites: the nodes the compiler may replace with a band-limited form.
+
+Three kinds (DESIGN §3, the paper's §4.1):
+- `call`: a call of a built-in that has a rule in the rule table, whose band-limited argument
+  varies over the image (a site on a constant has nothing to smooth);
+- `product`: `a * b` of two varying float factors, including squares `a * a` (the paper's
+  `x²` row); replacing it adds the covariance of the factors under the pixel kernel;
+- `select`: the φ-merge of an `if`/`?:` whose condition compares varying floats; replacing
+  it blends the branches by the band-limited step of the comparison.
+
+Sites are numbered in a deterministic (topological) order; that index is the genome bit.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Collection, Mapping
+from dataclasses import dataclass
+from typing import Literal
+
+from bandlimit.analysis.dependence import input_dependence
+from bandlimit.ir import Node
+from bandlimit.ir.node import topological
+
+SiteKind = Literal["call", "product", "select"]
+
+# The built-ins of the paper's Table 1 (`bandlimit check` counts these and squares).
+TABLE1_CALLS = frozenset({"fract", "abs", "floor", "ceil", "cos", "sin", "clamp", "step", "trunc"})
+
+COMPARISONS = frozenset({"lt", "le", "gt", "ge"})
+
+
+@dataclass(frozen=True)
+class Site:
+    index: int
+    node: Node
+    kind: SiteKind
+    rule: str  # the rule-table name for calls; "square", "product" or "select" otherwise
+
+    def describe(self, line: int | None = None) -> str:
+        where = f" (line {line})" if line else ""
+        return f"site {self.index}: {self.rule}{where}"
+
+
+def smooth_condition(cond: Node, varying: Mapping[Node, frozenset[int]]) -> bool:
+    """True when a bool condition is built from comparisons of floats (with && || !) and varies."""
+    if cond.op in COMPARISONS:
+        return cond.args[0].type.scalar == "float" and bool(varying[cond])
+    if cond.op in ("and", "or"):
+        return smooth_condition(cond.args[0], varying) and smooth_condition(cond.args[1], varying)
+    if cond.op == "not":
+        return smooth_condition(cond.args[0], varying)
+    return False
+
+
+def candidate_sites(root: Node, point: Node | None = None,
+                    call_rules: Mapping[str, int] | Collection[str] = TABLE1_CALLS,
+                    kinds: Collection[SiteKind] = ("call", "product")) -> list[Site]:
+    """The candidate sites under `root`, in topological order.
+
+    `call_rules` names the built-ins that have rules; as a mapping it gives each one's smooth
+    (band-limited) argument index, which must vary for the call to be a site. Without `point`
+    (the spatial input), every input node counts as varying.
+    """
+    nodes = topological(root)
+    if point is None:
+        inputs = [n for n in nodes if n.op == "input"]
+        point = inputs[0] if inputs else None
+    varying = input_dependence(root, point) if point is not None else {n: frozenset() for n in nodes}
+    smooth_arg = call_rules if isinstance(call_rules, Mapping) else {}
+    sites: list[Site] = []
+
+    def add(node: Node, kind: SiteKind, rule: str) -> None:
+        sites.append(Site(len(sites), node, kind, rule))
+
+    for n in nodes:
+        if n.op == "call" and "call" in kinds and n.attr in call_rules and n.type.scalar == "float":
+            arg = n.args[smooth_arg.get(n.attr, 0)] if n.args else n
+            if varying[arg] or (n.attr == "step" and varying[n]):
+                add(n, "call", n.attr)
+        elif (n.op == "mul" and "product" in kinds and n.type.scalar == "float"
+              and not n.type.is_matrix and all(not a.type.is_matrix for a in n.args)
+              and all(varying[a] for a in n.args)):
+            add(n, "product", "square" if n.args[0] is n.args[1] else "product")
+        elif (n.op == "select" and "select" in kinds and n.type.scalar == "float"
+              and smooth_condition(n.args[0], varying)):
+            add(n, "select", "select")
+    return sites
+
+
+def count_table1_sites(root: Node, point: Node | None = None) -> int:
+    """What `bandlimit check` reports: calls of Table 1 built-ins and squares."""
+    return sum(1 for s in candidate_sites(root, point) if s.kind == "call" or s.rule == "square")

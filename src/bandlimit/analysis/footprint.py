@@ -1,0 +1,157 @@
+"""Footprints: the Gaussian standard deviation `w` of any expression under the pixel kernel.
+
+The pixel kernel is a Gaussian of σ pixels in screen space. Mapped through the shader's input,
+an argument `a(p)` that is locally affine has standard deviation `σ·|∇a|`, with `∇a` its
+screen-space gradient (`∂a/∂x`, `∂a/∂y`). Two models (DESIGN §3):
+
+- `jacobian` (default): `w = σ·sqrt((∂a/∂x)² + (∂a/∂y)²)` from forward-mode derivatives
+  (`derivatives.py`) seeded with the explicit `dpdx`, `dpdy` of the input; no hardware
+  derivatives are needed.
+- `paper`: Dorn et al. §3.2 and §4.2: axis-aligned widths of the input components,
+  `w_s = |∂s/∂x| + |∂s/∂y|`, and a static dataflow estimate per node: sums for ±, |c|·w for
+  products/quotients with a constant, the product/quotient of spacings otherwise, and the average
+  of the non-zero input spacings for everything else.
+
+Both return IR nodes (componentwise for vectors), so the width is computed in the emitted shader.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Literal
+
+import bandlimit.ir as ir
+from bandlimit.analysis.derivatives import Derivatives
+from bandlimit.ir import Node
+from bandlimit.ir.node import topological
+
+FootprintModel = Literal["jacobian", "paper"]
+
+
+@dataclass(frozen=True)
+class ScreenInputs:
+    """The spatial input and its screen derivatives, as IR input nodes."""
+
+    point: Node
+    dpdx: Node
+    dpdy: Node
+
+    @staticmethod
+    def for_input(point: Node) -> ScreenInputs:
+        """`dpdx`, `dpdy` inputs of the spatial input's type (vec4 `gl_FragCoord` gets vec4)."""
+        return ScreenInputs(point, ir.input_("dpdx", ir.VEC2), ir.input_("dpdy", ir.VEC2))
+
+    def seed(self, axis: Node) -> Node:
+        """The derivative of the spatial input along one axis, in the input's own type."""
+        if self.point.type == axis.type:
+            return axis
+        zeros = [ir.fconst(0.0)] * (self.point.type.n - axis.type.n)
+        return ir.construct(self.point.type, [axis, *zeros])
+
+
+def _hypot(dx: Node | None, dy: Node | None, like: Node) -> Node:
+    terms = [ir.mul(d, d) for d in (dx, dy) if d is not None]
+    if not terms:
+        return ir.const(0.0, like.type)
+    total = terms[0] if len(terms) == 1 else ir.add(terms[0], terms[1])
+    return ir.call("sqrt", [total])
+
+
+@dataclass
+class JacobianFootprint:
+    screen: ScreenInputs
+    sigma: float = 1.0
+    dx: Derivatives = field(init=False)
+    dy: Derivatives = field(init=False)
+
+    def __post_init__(self) -> None:
+        self.dx = Derivatives({self.screen.point: self.screen.seed(self.screen.dpdx)})
+        self.dy = Derivatives({self.screen.point: self.screen.seed(self.screen.dpdy)})
+
+    def gradient(self, node: Node) -> tuple[Node | None, Node | None]:
+        return self.dx.of(node), self.dy.of(node)
+
+    def width(self, node: Node) -> Node:
+        """σ·|∇node|, componentwise."""
+        dx, dy = self.gradient(node)
+        w = _hypot(dx, dy, node)
+        return w if self.sigma == 1.0 else ir.mul(w, ir.fconst(self.sigma))
+
+
+@dataclass
+class PaperFootprint:
+    screen: ScreenInputs
+    sigma: float = 1.0
+    memo: dict[Node, Node | None] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        p = self.screen.point
+        d_x, d_y = self.screen.dpdx, self.screen.dpdy
+        widths = ir.add(ir.call("abs", [d_x]), ir.call("abs", [d_y]))  # (w_s, w_t)
+        self.memo[p] = self.screen.seed(widths) if p.type != widths.type else widths
+
+    def spacing(self, root: Node) -> Node | None:
+        for node in topological(root):
+            if node not in self.memo:
+                self.memo[node] = self._spacing(node)
+        return self.memo[root]
+
+    def width(self, node: Node) -> Node:
+        s = self.spacing(node)
+        if s is None:
+            return ir.const(0.0, node.type)
+        return s if self.sigma == 1.0 else ir.mul(s, ir.fconst(self.sigma))
+
+    def _spacing(self, n: Node) -> Node | None:
+        if n.type.scalar != "float" or n.op in ("const", "uniform", "input"):
+            return None
+        ss = [self.memo.get(a) if a.type.scalar == "float" else None for a in n.args]
+        if all(s is None for s in ss):
+            return None
+        if n.op in ("swizzle", "index"):
+            return ir.swizzle(ss[0], n.attr) if n.op == "swizzle" else ir.index(ss[0], n.args[1])
+        if n.op == "construct":
+            parts = [s if s is not None else ir.const(0.0, a.type.with_scalar("float"))
+                     for a, s in zip(n.args, ss)]
+            return ir.construct(n.type, parts)
+        if n.op == "neg":
+            return ss[0]
+        if n.op in ("add", "sub"):
+            present = [_widen(s, n.type) for s in ss if s is not None]
+            return present[0] if len(present) == 1 else ir.add(present[0], present[1])
+        if n.op in ("mul", "div") and not (n.args[0].type.is_matrix or n.args[1].type.is_matrix):
+            (a, b), (sa, sb) = n.args, ss
+            if sa is not None and sb is not None:
+                return _widen(ir.mul(sa, sb) if n.op == "mul" else ir.div(sa, sb), n.type)
+            if sb is None:  # a·c or a/c: scale by |c|
+                c = ir.call("abs", [b])
+                return _widen(ir.mul(sa, c) if n.op == "mul" else ir.div(sa, c), n.type)
+            if n.op == "mul":
+                return _widen(ir.mul(sb, ir.call("abs", [a])), n.type)
+        # Everything else: the average of the non-zero input spacings.
+        present = [_widen(s, n.type) for s in ss if s is not None and _fits(s, n.type)]
+        if not present:
+            return None
+        total = present[0]
+        for s in present[1:]:
+            total = ir.add(total, s)
+        return total if len(present) == 1 else ir.mul(total, ir.fconst(1.0 / len(present)))
+
+
+def _fits(s: Node, ty: ir.Type) -> bool:
+    return s.type == ty or s.type.is_scalar
+
+
+def _widen(s: Node, ty: ir.Type) -> Node:
+    return ir.construct(ty, [s]) if s.type != ty and s.type.is_scalar and ty.is_vector else s
+
+
+Footprint = JacobianFootprint | PaperFootprint
+
+
+def make_footprint(model: FootprintModel, screen: ScreenInputs, sigma: float = 1.0) -> Footprint:
+    if model == "jacobian":
+        return JacobianFootprint(screen, sigma)
+    if model == "paper":
+        return PaperFootprint(screen, sigma)
+    raise ValueError(f"unknown footprint model {model!r}")
