@@ -1,0 +1,135 @@
+"""Genetic search over replacement bit-vectors (the paper's §4.1).
+
+A genome has one bit per candidate site (1 = replace with the band-limited form). Fitness is
+an error to minimize, cached by genome, so a genome is never rendered twice. The all-replaced
+and none-replaced genomes are always evaluated; when 2^N genomes fit the evaluation budget the
+space is enumerated exhaustively instead. Deterministic for a given seed.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+Genome = tuple[bool, ...]
+
+
+@dataclass(frozen=True)
+class GeneticOptions:
+    population: int = 200
+    generations: int = 20
+    restarts: int = 10
+    tournament: int = 3
+    crossover_rate: float = 0.9
+    elite: int = 2
+    seed: int = 0
+    budget_s: float | None = None  # wall-clock limit for the whole search
+
+
+@dataclass
+class SearchLog:
+    """What happened: best error after every generation, evaluations, timing."""
+
+    generations: list[dict[str, float | int]] = field(default_factory=list)
+    evaluations: int = 0
+    exhaustive: bool = False
+    stopped_early: str | None = None
+    seconds: float = 0.0
+
+
+@dataclass(frozen=True)
+class GeneticResult:
+    best: Genome
+    error: float
+    cache: dict[Genome, float]
+    log: SearchLog
+
+
+class BudgetExceeded(Exception):
+    pass
+
+
+class CachedFitness:
+    """Memoizes fitness by genome and enforces the time budget between evaluations."""
+
+    def __init__(self, fitness: Callable[[Genome], float], deadline: float | None, log: SearchLog,
+                 always: frozenset[Genome] = frozenset()):
+        self.fitness, self.deadline, self.log, self.always = fitness, deadline, log, always
+        self.cache: dict[Genome, float] = {}
+
+    def __call__(self, genome: Genome) -> float:
+        if genome not in self.cache:
+            late = self.deadline is not None and time.monotonic() > self.deadline
+            if late and genome not in self.always:
+                raise BudgetExceeded
+            value = float(self.fitness(genome))
+            self.cache[genome] = value if np.isfinite(value) else float("inf")
+            self.log.evaluations += 1
+        return self.cache[genome]
+
+    def best(self) -> tuple[Genome, float]:
+        # Ties go to the genome with fewer replacements, then the lexicographically smaller one.
+        genome = min(self.cache, key=lambda g: (self.cache[g], sum(g), g))
+        return genome, self.cache[genome]
+
+
+def _tournament(rng: np.random.Generator, pop: list[Genome], errors: list[float], k: int) -> Genome:
+    picks = rng.integers(0, len(pop), size=k)
+    return pop[min(picks, key=lambda i: errors[i])]
+
+
+def _evolve(n: int, fit: CachedFitness, opts: GeneticOptions, rng: np.random.Generator,
+            log: SearchLog, restart: int) -> None:
+    pop: list[Genome] = [tuple(bool(b) for b in rng.integers(0, 2, size=n)) for _ in range(opts.population)]
+    if restart == 0:
+        pop[0], pop[-1] = (True,) * n, (False,) * n
+    mutation = 1.0 / n
+    for gen in range(opts.generations):
+        errors = [fit(g) for g in pop]
+        order = np.argsort(errors, kind="stable")
+        log.generations.append({"restart": restart, "generation": gen,
+                                "best": float(errors[order[0]]), "evaluations": log.evaluations})
+        children: list[Genome] = [pop[i] for i in order[: opts.elite]]
+        while len(children) < opts.population:
+            a = np.array(_tournament(rng, pop, errors, opts.tournament))
+            b = np.array(_tournament(rng, pop, errors, opts.tournament))
+            child = np.where(rng.random(n) < 0.5, a, b) if rng.random() < opts.crossover_rate else a
+            flips = rng.random(n) < mutation
+            children.append(tuple(bool(x) for x in np.logical_xor(child, flips)))
+        pop = children
+    for g in pop:
+        fit(g)
+
+
+def genetic_search(n_sites: int, fitness: Callable[[Genome], float],
+                   options: GeneticOptions = GeneticOptions(),
+                   max_exhaustive: int | None = None) -> GeneticResult:
+    """Minimize `fitness` over genomes of `n_sites` bits."""
+    start = time.monotonic()
+    log = SearchLog()
+    deadline = start + options.budget_s if options.budget_s is not None else None
+    baselines = ((False,) * n_sites, (True,) * n_sites)
+    fit = CachedFitness(fitness, deadline, log, frozenset(baselines))
+    budget_evals = options.population * options.generations * options.restarts
+    limit = budget_evals if max_exhaustive is None else max_exhaustive
+    try:
+        for genome in baselines:
+            fit(genome)
+        if n_sites <= 20 and 2**n_sites <= limit:
+            log.exhaustive = True
+            for code in range(2**n_sites):
+                fit(tuple(bool(code >> (n_sites - 1 - i) & 1) for i in range(n_sites)))
+        else:
+            for restart in range(options.restarts):
+                rng = np.random.default_rng([options.seed, restart])
+                _evolve(n_sites, fit, options, rng, log, restart)
+    except BudgetExceeded:
+        log.stopped_early = "budget"
+    except KeyboardInterrupt:
+        log.stopped_early = "interrupted"
+    log.seconds = time.monotonic() - start
+    best, error = fit.best()
+    return GeneticResult(best, error, dict(fit.cache), log)
