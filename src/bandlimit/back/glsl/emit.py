@@ -1,0 +1,106 @@
+"""IR → GLSL statements and functions.
+
+A DAG becomes a straight-line function body. A node gets its own local `TYPE name = expr;`
+when it is used more than once (so shared work is computed once), when the user named it
+(readability), when a note must be attached to it, or when its inlined text grows long;
+everything else is inlined into its single user. Leaves are never locals, except constant
+arrays, which become `const` locals so that dynamic indexing has something to index.
+Statements follow `topological` order, so the text is a deterministic function of the DAG.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+from bandlimit.back.glsl.expressions import Expr, expression, literal, name_expr
+from bandlimit.back.glsl.namer import Namer
+from bandlimit.ir.node import Node, topological, use_counts
+from bandlimit.ir.types import Type
+
+INLINE_LIMIT = 72  # characters of inlined text before a sub-expression gets its own line
+INDENT = "    "
+
+
+@dataclass(frozen=True)
+class Body:
+    """Statements (one per line, unindented; comments included) and each root's expression."""
+
+    statements: tuple[str, ...]
+    values: tuple[Expr, ...]
+
+
+def declaration(ty: Type, name: str) -> str:
+    """`float x`, `vec3 c`, `float table[4]` (the array size follows the name)."""
+    if ty.is_array:
+        return f"{ty.element.glsl} {name}[{ty.length}]"
+    return f"{ty.glsl} {name}"
+
+
+def _can_be_local(ty: Type) -> bool:
+    return ty.scalar not in ("sampler2D", "void")  # opaque types cannot be assigned
+
+
+def emit_body(roots: Sequence[Node], params: Mapping[Node, str],
+              names: Mapping[Node, str] | None = None,
+              notes: Mapping[Node, str] | None = None, namer: Namer | None = None) -> Body:
+    """Statements computing `roots`; `params` binds each `input` node to its GLSL text
+    (a parameter name, or an expression such as `gl_FragCoord.xy`). Uniforms read as their
+    names, which the caller has reserved in `namer` with every other visible global."""
+    names = names or {}
+    notes = notes or {}
+    namer = namer or Namer()
+    uses = use_counts(list(roots))
+    root_set = set(roots)
+    text: dict[Node, Expr] = {}
+    lines: list[str] = []
+
+    def bind(node: Node, expr: Expr, const: bool = False) -> Expr:
+        name = namer.fresh(names.get(node))
+        if node in notes:
+            lines.extend(f"// {line}" for line in notes[node].splitlines())
+        qualifier = "const " if const else ""
+        lines.append(f"{qualifier}{declaration(node.type, name)} = {expr.text};")
+        return Expr(name)
+
+    for node in topological(list(roots)):
+        if node in params:
+            text[node] = name_expr(params[node])
+        elif node.op == "input":
+            raise ValueError(f"input {node.attr!r} has no parameter to read it from")
+        elif node.op == "uniform":
+            text[node] = Expr(node.attr)
+        elif node.op == "const":
+            value = literal(node.attr, node.type)
+            text[node] = bind(node, value, const=True) if node.type.is_array else value
+        else:
+            expr = expression(node, [text[a] for a in node.args])
+            if node in root_set:
+                wanted = node in notes
+            else:
+                # `p.x` or `-a` is as cheap to repeat as to name; anything larger is shared.
+                cheap = node.op in ("swizzle", "neg", "index") and all(
+                    text[a].is_atom for a in node.args)
+                wanted = ((uses[node] > 1 and not cheap) or node in names or node in notes
+                          or node.type.is_array or len(expr.text) > INLINE_LIMIT)
+            text[node] = bind(node, expr) if wanted and _can_be_local(node.type) else expr
+    return Body(tuple(lines), tuple(text[r] for r in roots))
+
+
+def emit_function(signature: str, params: Mapping[Node, str], result: Node,
+                  names: Mapping[Node, str] | None = None,
+                  notes: Mapping[Node, str] | None = None, namer: Namer | None = None, *,
+                  assign_to: str | None = None, prologue: Sequence[str] = ()) -> str:
+    """A complete GLSL function `signature { ...; return result; }` (or `assign_to = result;`
+    for `void` entry points). `namer` must already hold every global the body can see
+    (uniforms, helper and function names); parameter names in `params` are reserved here.
+    `prologue` statements open the body (e.g. a local that `params` refers to).
+    `notes` become `// ...` comments above the statement that defines each noted node."""
+    namer = namer or Namer()
+    for bound in params.values():
+        if bound.isidentifier():
+            namer.reserve(bound)
+    body = emit_body([result], params, names, notes, namer)
+    final = f"{assign_to} = {body.values[0].text};" if assign_to else f"return {body.values[0].text};"
+    inner = "".join(f"{INDENT}{line}\n" for line in (*prologue, *body.statements, final))
+    return f"{signature} {{\n{inner}}}\n"
