@@ -13,7 +13,7 @@ Sites are numbered in a deterministic (topological) order; that index is the gen
 
 from __future__ import annotations
 
-from collections.abc import Collection, Mapping
+from collections.abc import Callable, Collection, Mapping
 from dataclasses import dataclass
 from typing import Literal
 
@@ -52,31 +52,39 @@ def smooth_condition(cond: Node, varying: Mapping[Node, frozenset[int]]) -> bool
     return False
 
 
-def candidate_sites(root: Node, point: Node | None = None,
-                    call_rules: Mapping[str, int] | Collection[str] = TABLE1_CALLS,
+Varies = Callable[[Node], bool]
+CallSite = Callable[[Node, Varies], "str | None"]
+
+
+def table1_call(node: Node, varies: Varies) -> str | None:
+    """A call of a Table 1 built-in on a varying argument (what `bandlimit check` counts)."""
+    if node.op != "call" or node.attr not in TABLE1_CALLS or node.type.scalar != "float":
+        return None
+    return node.attr if any(varies(a) for a in node.args) else None
+
+
+def candidate_sites(root: Node, point: Node | None = None, call_site: CallSite = table1_call,
                     kinds: Collection[SiteKind] = ("call", "product")) -> list[Site]:
     """The candidate sites under `root`, in topological order.
 
-    `call_rules` names the built-ins that have rules; as a mapping it gives each one's smooth
-    (band-limited) argument index, which must vary for the call to be a site. Without `point`
-    (the spatial input), every input node counts as varying.
+    `call_site(node, varies)` names the rule that band-limits a call node, or None; `varies`
+    tells whether a node depends on the spatial input `point` (default: the first input node).
     """
     nodes = topological(root)
     if point is None:
         inputs = [n for n in nodes if n.op == "input"]
         point = inputs[0] if inputs else None
     varying = input_dependence(root, point) if point is not None else {n: frozenset() for n in nodes}
-    smooth_arg = call_rules if isinstance(call_rules, Mapping) else {}
+    varies: Varies = lambda n: bool(varying[n])  # noqa: E731
     sites: list[Site] = []
 
     def add(node: Node, kind: SiteKind, rule: str) -> None:
         sites.append(Site(len(sites), node, kind, rule))
 
     for n in nodes:
-        if n.op == "call" and "call" in kinds and n.attr in call_rules and n.type.scalar == "float":
-            arg = n.args[smooth_arg.get(n.attr, 0)] if n.args else n
-            if varying[arg] or (n.attr == "step" and varying[n]):
-                add(n, "call", n.attr)
+        rule = call_site(n, varies) if n.op == "call" and "call" in kinds else None
+        if rule is not None:
+            add(n, "call", rule)
         elif (n.op == "mul" and "product" in kinds and n.type.scalar == "float"
               and not n.type.is_matrix and all(not a.type.is_matrix for a in n.args)
               and all(varying[a] for a in n.args)):

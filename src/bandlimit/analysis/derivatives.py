@@ -20,6 +20,7 @@ Rule = Callable[["Derivatives", Node, list["Node | None"]], "Node | None"]
 
 ENVELOPE_SLOPE_ONE = frozenset({"floor", "ceil", "round", "roundEven", "trunc", "fract", "mod"})
 AVERAGE_OF_INPUTS = frozenset({"step", "sign"})
+PIECEWISE_CONSTANT = frozenset({"floor", "ceil", "round", "roundEven", "trunc", "step", "sign"})
 NO_DERIVATIVE = frozenset({
     "dFdx", "dFdy", "fwidth", "texture", "textureLod", "textureGrad", "texelFetch", "textureSize",
     "floatBitsToInt", "floatBitsToUint", "intBitsToFloat", "uintBitsToFloat",
@@ -59,11 +60,23 @@ def _average(ds: list[Node | None], ty: ir.Type) -> Node | None:
     return total if len(present) == 1 else ir.mul(total, ir.fconst(1.0 / len(present)))
 
 
-class Derivatives:
-    """Memoized forward-mode differentiation along one screen axis."""
+HelperChain = Callable[[Node], "tuple[Node, Node] | None"]
 
-    def __init__(self, seed: Mapping[Node, Node]) -> None:
+
+class Derivatives:
+    """Memoized forward-mode differentiation along one screen axis.
+
+    `envelope=False` gives the derivative almost everywhere instead of the smooth envelope's
+    (floor-like built-ins and `step` have slope 0, `fract` and `mod` slope 1): the covariance
+    of band-limited factors needs the slope of the value itself. `helper_chain(node)` returns,
+    for a band-limited helper call, `(d helper / d u, u)` with `u` its smoothed argument.
+    """
+
+    def __init__(self, seed: Mapping[Node, Node], envelope: bool = True,
+                 helper_chain: HelperChain | None = None) -> None:
         self.memo: dict[Node, Node | None] = dict(seed)
+        self.envelope = envelope
+        self.helper_chain = helper_chain
 
     def of(self, root: Node) -> Node | None:
         for node in topological(root):
@@ -73,6 +86,15 @@ class Derivatives:
 
     def _differentiate(self, n: Node) -> Node | None:
         if n.type.scalar != "float" or n.op in ("const", "uniform", "input"):
+            return None
+        if n.op == "helper":
+            recipe = self.helper_chain(n) if self.helper_chain else None
+            if recipe is None:
+                return None
+            factor, inner = recipe
+            d_inner = self.of(inner)
+            return ir.mul(factor, d_inner) if d_inner is not None else None
+        if not self.envelope and n.op == "call" and n.attr in PIECEWISE_CONSTANT:
             return None
         ds = [self.memo.get(a) if a.type.scalar == "float" else None for a in n.args]
         if all(d is None for d in ds):

@@ -1,0 +1,259 @@
+"""The band-limiting rewrite: replace chosen candidate sites with their band-limited forms.
+
+Bottom-up over the DAG: every node is rebuilt over its rewritten arguments; at a chosen site the
+rebuilt node is replaced by its band-limited form, whose width `w` is the footprint of the
+*original* argument (the footprint analysis follows the source's dataflow, as the paper's does)
+times the site's coefficient. What each site does:
+
+- `call` sites: the rule's helper `bl_NAME(args..., w)`; before general composition, composite
+  patterns with exact forms of their own are matched (`patterns.py`), when their inner sites are
+  chosen too.
+- `product` sites (`a * b` of varying factors, squares included): `E[ab] = E[a]E[b] + Cov(a, b)`,
+  with the first-order covariance `σ²(∂a/∂x·∂b/∂x + ∂a/∂y·∂b/∂y)` from derivatives of the
+  *band-limited* factors (jacobian footprint). With the paper's footprint only squares are
+  sites, and `a·a → a² + w²` (Table 1).
+- `select` sites: both branches blended by the band-limited step of the condition (paper §6).
+
+`Switches` decide how a site's on/off bit and coefficient enter the IR: constants (the
+specialized output; selects on constant conditions fold away, so an unchosen site costs
+nothing) or uniform arrays (the search variant: one compile, every genome a uniform upload).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Literal
+
+import bandlimit.ir as ir
+from bandlimit.analysis.candidates import Site, candidate_sites
+from bandlimit.analysis.dependence import input_dependence
+from bandlimit.analysis.derivatives import Derivatives
+from bandlimit.analysis.footprint import FootprintModel, ScreenInputs, make_footprint
+from bandlimit.ir import Node
+from bandlimit.ir.node import topological
+from bandlimit.rewrite.call_rules import CallRule, match_call
+from bandlimit.rewrite.patterns import PatternContext, match_pattern
+from bandlimit.rewrite.table import helper_name
+
+FractVariant = Literal["fourier", "box", "tent"]
+SITE_ON = "bl_site_on"
+SITE_COEF = "bl_site_coef"
+
+
+@dataclass(frozen=True)
+class RewriteOptions:
+    footprint: FootprintModel = "jacobian"
+    fract: FractVariant | None = None  # None: the rule table's default variant
+    sigma: float = 1.0
+    covariance: bool = True  # product sites (jacobian footprint only)
+    patterns: bool = True  # composite patterns before general composition
+    selects: bool = True  # φ-merges of conditionals are sites
+    table1_only: bool = False  # only the paper's Table 1 rules (the `dorn2015` configuration)
+
+
+class Switches:
+    """Constant switches: the sites in `chosen` are on, with their coefficients."""
+
+    def __init__(self, chosen: Sequence[int], coefficients: Mapping[int, float] | None = None):
+        self.chosen = frozenset(chosen)
+        self.coefficients = dict(coefficients or {})
+
+    def on(self, site: Site) -> Node:
+        return ir.bconst(site.index in self.chosen)
+
+    def coefficient(self, site: Site) -> Node:
+        return ir.fconst(self.coefficients.get(site.index, 1.0))
+
+
+class UniformSwitches(Switches):
+    """Every site's bit and coefficient read from `uniform float bl_site_on[N], bl_site_coef[N]`."""
+
+    def __init__(self, count: int):
+        super().__init__(())
+        n = max(count, 1)
+        self.on_array = ir.uniform(SITE_ON, ir.FLOAT.array_of(n))
+        self.coef_array = ir.uniform(SITE_COEF, ir.FLOAT.array_of(n))
+
+    def on(self, site: Site) -> Node:
+        return ir.binary("gt", ir.index(self.on_array, ir.iconst(site.index)), ir.fconst(0.5))
+
+    def coefficient(self, site: Site) -> Node:
+        return ir.index(self.coef_array, ir.iconst(site.index))
+
+
+@dataclass
+class Rewritten:
+    """The band-limited result plus what the back end and the report need."""
+
+    result: Node
+    screen: ScreenInputs
+    sites: list[Site]
+    helpers: set[str] = field(default_factory=set)
+    notes: dict[Node, str] = field(default_factory=dict)
+    uniforms: list[Node] = field(default_factory=list)
+
+
+def find_sites(root: Node, point: Node, options: RewriteOptions) -> list[Site]:
+    """The candidate sites under the rewrite's options, in genome order."""
+    def call_site(node: Node, varies) -> str | None:  # type: ignore[no-untyped-def]
+        rule = match_call(node, varies, options.table1_only)
+        return rule.rule if rule else None
+
+    kinds = ["call"]
+    if options.footprint == "jacobian" and options.covariance:
+        kinds.append("product")
+    if options.selects:
+        kinds.append("select")
+    sites = candidate_sites(root, point, call_site, kinds)
+    if options.footprint == "paper":
+        # Table 1's x² row: squares are sites under the paper's model too.
+        squares = [s for s in candidate_sites(root, point, lambda n, v: None, ["product"])
+                   if s.rule == "square"]
+        merged = sorted(sites + squares, key=_order(root))
+        sites = [Site(i, s.node, s.kind, s.rule) for i, s in enumerate(merged)]
+    return sites
+
+
+def _order(root: Node):  # type: ignore[no-untyped-def]
+    position = {n: i for i, n in enumerate(topological(root))}
+    return lambda site: position[site.node]
+
+
+class BandLimiter:
+    """One rewrite of one DAG under one set of switches."""
+
+    def __init__(self, root: Node, point: Node, options: RewriteOptions, switches: Switches,
+                 lines: Mapping[Node, int] | None = None):
+        self.root, self.point, self.options, self.switches = root, point, options, switches
+        self.lines = lines or {}
+        self.screen = ScreenInputs.for_input(point)
+        self.footprint = make_footprint(options.footprint, self.screen, options.sigma)
+        self.sites = find_sites(root, point, options)
+        self.site_at = {s.node: s for s in self.sites}
+        deps = input_dependence(root, point)
+        self.varies = lambda n: bool(deps[n]) if n in deps else True  # noqa: E731
+        self.new: dict[Node, Node] = {}
+        self.notes: dict[Node, str] = {}
+        self.chain: dict[Node, tuple[Node, Node]] = {}  # helper call -> (d/du, u), for covariances
+        seed_x = {point: self.screen.seed(self.screen.dpdx)}
+        seed_y = {point: self.screen.seed(self.screen.dpdy)}
+        self.value_dx = Derivatives(seed_x, envelope=False, helper_chain=self.chain.get)
+        self.value_dy = Derivatives(seed_y, envelope=False, helper_chain=self.chain.get)
+
+    # -- building blocks used by site rules and patterns ------------------------------------
+    def width(self, original: Node, site: Site) -> Node:
+        """The footprint of an original sub-expression, times the site's coefficient."""
+        w = self.footprint.width(original)
+        coef = self.switches.coefficient(site)
+        return w if coef.op == "const" and coef.attr == (1.0,) else ir.mul(w, coef)
+
+    def helper(self, rule: str, ty: ir.Type, args: Sequence[Node], w: Node, smoothed: Node) -> Node:
+        """`bl_RULE(args..., w)`, recording its derivative for covariance terms."""
+        name = helper_name(rule, self.options.fract)
+        w = _match_width(w, smoothed.type)
+        call = ir.helper(name, ty, [*args, w])
+        if self.options.covariance and self.options.footprint == "jacobian":
+            self.chain[call] = (ir.helper(name + "_dx", ty, [*args, w]), smoothed)
+        return call
+
+    def rewritten(self, original: Node) -> Node:
+        return self.new[original]
+
+    # -- the pass ------------------------------------------------------------------------------
+    def run(self) -> Node:
+        for n in topological(self.root):
+            args = tuple(self.new[a] for a in n.args)
+            plain = n if args == n.args else Node(n.op, n.type, args, n.attr)
+            site = self.site_at.get(n)
+            if site is None:
+                self.new[n] = plain
+                continue
+            on = self.switches.on(site)
+            if on.op == "const" and not on.attr[0]:
+                self.new[n] = plain
+                continue
+            limited = self._site(site, n, args)
+            self.new[n] = ir.select(on, limited, plain)
+            line = self.lines.get(n)
+            self.notes[limited] = f"band-limited {site.rule}" + (f" (line {line})" if line else "") + f" [site {site.index}]"
+        return self.new[self.root]
+
+    def _site(self, site: Site, n: Node, args: tuple[Node, ...]) -> Node:
+        if site.kind == "call":
+            rule = match_call(n, self.varies, self.options.table1_only)
+            assert rule is not None
+            if self.options.patterns:
+                found = match_pattern(PatternContext(self, site), n)
+                if found is not None:
+                    return found
+            return self._call(site, rule, n, args)
+        if site.kind == "product":
+            return self._product(site, n, args)
+        return self._select(site, n, args)
+
+    def _call(self, site: Site, rule: CallRule, n: Node, args: tuple[Node, ...]) -> Node:
+        smoothed_orig = rule.smooth(n.args, self.varies)
+        smoothed_new = rule.smooth(args, self.varies)
+        helper_args = rule.helper_args(args, self.varies)
+        return self.helper(rule.rule, n.type, helper_args, self.width(smoothed_orig, site), smoothed_new)
+
+    def _product(self, site: Site, n: Node, args: tuple[Node, ...]) -> Node:
+        a, b = args
+        product = ir.mul(a, b)
+        if self.options.footprint == "paper":  # Table 1: a² + w²
+            w = self.width(n.args[0], site)
+            return ir.add(product, ir.mul(w, w))
+        cov = self._covariance(a, b)
+        if cov is None:
+            return product
+        sigma2 = self.options.sigma**2
+        return ir.add(product, cov if sigma2 == 1.0 else ir.mul(cov, ir.fconst(sigma2)))
+
+    def _covariance(self, a: Node, b: Node) -> Node | None:
+        ax, ay = self.value_dx.of(a), self.value_dy.of(a)
+        bx, by = self.value_dx.of(b), self.value_dy.of(b)
+        terms = [ir.mul(p, q) for p, q in ((ax, bx), (ay, by)) if p is not None and q is not None]
+        if not terms:
+            return None
+        return terms[0] if len(terms) == 1 else ir.add(terms[0], terms[1])
+
+    def _select(self, site: Site, n: Node, args: tuple[Node, ...]) -> Node:
+        cond = n.args[0]
+        weight = self._probability(site, cond)
+        _, a, b = args
+        return ir.add(b, ir.mul(ir.sub(a, b), weight))
+
+    def _probability(self, site: Site, cond: Node) -> Node:
+        """The band-limited probability that a condition of float comparisons holds."""
+        one = ir.fconst(1.0)
+        if cond.op in ("and", "or"):
+            p, q = (self._probability(site, c) for c in cond.args)
+            pq = ir.mul(p, q)
+            return pq if cond.op == "and" else ir.sub(ir.add(p, q), pq)
+        if cond.op == "not":
+            return ir.sub(one, self._probability(site, cond.args[0]))
+        lo, hi = cond.args if cond.op in ("lt", "le") else reversed(cond.args)
+        lo_new, hi_new = self.new[lo], self.new[hi]  # P(lo < hi) = step(lo, hi)
+        return self.helper("step", ir.FLOAT, [lo_new, hi_new], self.width(ir.sub(hi, lo), site),
+                           ir.sub(hi_new, lo_new))
+
+
+def _match_width(w: Node, ty: ir.Type) -> Node:
+    """Helpers take `w` of their smoothed argument's type (componentwise)."""
+    if w.type == ty:
+        return w
+    if w.type.is_scalar and ty.is_vector:
+        return ir.construct(ty, [w])
+    return w
+
+
+def band_limit(root: Node, point: Node, options: RewriteOptions, switches: Switches,
+               lines: Mapping[Node, int] | None = None) -> Rewritten:
+    """Rewrite the DAG under `root` (spatial input `point`) with the chosen sites replaced."""
+    limiter = BandLimiter(root, point, options, switches, lines)
+    result = limiter.run()
+    uniforms = [switches.on_array, switches.coef_array] if isinstance(switches, UniformSwitches) else []
+    used = {n.attr for n in topological(result) if n.op == "helper"}  # patterns drop inner helpers
+    live = {n: note for n, note in limiter.notes.items() if n in set(topological(result))}
+    return Rewritten(result, limiter.screen, limiter.sites, used, live, uniforms)

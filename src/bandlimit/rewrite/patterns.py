@@ -1,0 +1,110 @@
+"""Composite patterns with exact band-limited forms of their own (DESIGN §3, "Composition").
+
+Matched at a chosen `call` site before general composition, and used only when the inner site
+is chosen too (otherwise the general rule composes over whatever the inner site became):
+
+| pattern                         | meaning                              | form                  |
+|---------------------------------|--------------------------------------|-----------------------|
+| `step(fract(u), c)`             | 1 where `fract(u) <= c`: pulse train | `bl_pulsetrain(u, c, w)` |
+| `step(c, fract(u))`             | 1 where `fract(u) >= c`              | `1 − bl_pulsetrain(u, c, w)` |
+| `abs(fract(u) − 0.5)`           | triangle wave                        | `bl_triangle(u, w)`   |
+
+`c` must be uniform over the image and `w` is the footprint of `u`. Naively composing
+`bl_step(bl_fract(u))` blurs the pulse's edges by the *fract's* width, not u's, and
+mis-estimates the mean; the pattern forms are exact for affine `u`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import bandlimit.ir as ir
+from bandlimit.analysis.candidates import Site
+from bandlimit.ir import Node
+
+if TYPE_CHECKING:
+    from bandlimit.rewrite.bandlimit import BandLimiter
+
+
+@dataclass(frozen=True)
+class PatternContext:
+    limiter: BandLimiter
+    site: Site
+
+    def inner_site(self, node: Node) -> Site | None:
+        inner = self.limiter.site_at.get(node)
+        return inner if inner is not None and inner.rule == "fract" else None
+
+    def gated(self, inner: Site, pattern: Node, fallback: Callable[[], Node]) -> Node | None:
+        """The pattern where the inner site is on; the general composition elsewhere."""
+        on = self.limiter.switches.on(inner)
+        if on.op == "const":
+            return pattern if on.attr[0] else None
+        return ir.select(on, pattern, fallback())
+
+
+def _fract_arg(node: Node) -> Node | None:
+    return node.args[0] if node.op == "call" and node.attr == "fract" else None
+
+
+def _pulse(ctx: PatternContext, n: Node) -> Node | None:
+    """step(fract(u), c) and step(c, fract(u))."""
+    edge, x = n.args
+    lim = ctx.limiter
+    for fract_node, c, below in ((edge, x, True), (x, edge, False)):
+        u = _fract_arg(fract_node)
+        inner = ctx.inner_site(fract_node) if u is not None else None
+        if inner is None or lim.varies(c) or c.type != u.type:
+            continue
+        u_new, c_new = lim.rewritten(u), lim.rewritten(c)
+        train = lim.helper("pulsetrain", n.type, [u_new, c_new], lim.width(u, ctx.site), u_new)
+        value = train if below else ir.sub(ir.const(1.0, n.type), train)
+        return ctx.gated(inner, value, lambda: lim._call(ctx.site, _step_rule(), n, _args(lim, n)))
+    return None
+
+
+def _triangle(ctx: PatternContext, n: Node) -> Node | None:
+    """abs(fract(u) − 0.5)."""
+    (arg,) = n.args
+    if arg.op != "sub" or not (arg.args[1].op == "const" and all(v == 0.5 for v in arg.args[1].attr)):
+        return None
+    u = _fract_arg(arg.args[0])
+    inner = ctx.inner_site(arg.args[0]) if u is not None else None
+    if inner is None or u.type != n.type:
+        return None
+    lim = ctx.limiter
+    u_new = lim.rewritten(u)
+    wave = lim.helper("triangle", n.type, [u_new], lim.width(u, ctx.site), u_new)
+    return ctx.gated(inner, wave, lambda: lim._call(ctx.site, _abs_rule(), n, _args(lim, n)))
+
+
+def _args(lim: BandLimiter, n: Node) -> tuple[Node, ...]:
+    return tuple(lim.rewritten(a) for a in n.args)
+
+
+def _rule(call: str):  # type: ignore[no-untyped-def]
+    from bandlimit.rewrite.call_rules import CALL_RULES
+
+    return next(r for r in CALL_RULES if r.rule == call)
+
+
+def _step_rule():  # type: ignore[no-untyped-def]
+    return _rule("step")
+
+
+def _abs_rule():  # type: ignore[no-untyped-def]
+    return _rule("abs")
+
+
+PATTERNS: dict[str, Callable[[PatternContext, Node], Node | None]] = {
+    "step": _pulse,
+    "abs": _triangle,
+}
+
+
+def match_pattern(ctx: PatternContext, n: Node) -> Node | None:
+    """The composite form of a chosen call site, or None to compose generally."""
+    fn = PATTERNS.get(ctx.site.rule)
+    return fn(ctx, n) if fn is not None else None
