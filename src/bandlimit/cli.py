@@ -65,7 +65,53 @@ def _add_check(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-ar
     p.set_defaults(func=_cmd_check)
 
 
-PARSERS: list[Callable[[argparse._SubParsersAction], None]] = [_add_check]  # type: ignore[type-arg]
+def _parse_sites(text: str) -> str | tuple[int, ...]:
+    if text in ("all", "none"):
+        return text
+    try:
+        return tuple(int(part) for part in text.split(",") if part.strip())
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--sites takes all, none or indices like 0,2,5; got {text!r}")
+
+
+def _cmd_compile(args: argparse.Namespace, out: Console) -> int:
+    from bandlimit.compiler import CompileOptions, compile_program
+    from bandlimit.files import check_output_path, write_atomic
+    from bandlimit.front.glsl import load_shader
+    from bandlimit.rewrite.bandlimit import RewriteOptions
+
+    path = resolve_shader_path(args.shader)
+    check_output_path(args.output, inputs=[path])
+    program = load_shader(path, entry=args.entry)
+    options = CompileOptions(
+        rewrite=RewriteOptions(footprint=args.footprint, fract=args.fract, sigma=args.sigma),
+        sites=args.sites, target=args.target)
+    result = compile_program(program, options)
+    write_atomic(args.output, result.glsl, inputs=[path])
+    out.print(result.report, markup=False)
+    out.print(f"wrote {args.output}")
+    return 0
+
+
+def _add_compile(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    p = sub.add_parser("compile", help="band-limit a shader: replace candidate sites (no search)",
+                       description="Write the band-limited version of SHADER: `shade_bl(p, dpdx, dpdy)`, "
+                       "`shade_bl(p)` (or the Shadertoy / main() entry point of the input).")
+    p.add_argument("shader", help="a GLSL file, or the name of a built-in shader (e.g. checker2)")
+    p.add_argument("-o", "--output", required=True, help="the band-limited GLSL file to write")
+    p.add_argument("--entry", help="the entry-point function (default: shade, mainImage or main)")
+    p.add_argument("--footprint", choices=["jacobian", "paper"], default="jacobian",
+                   help="footprint model: forward-mode derivatives (default) or the paper's axis-aligned widths")
+    p.add_argument("--fract", choices=["fourier", "box", "tent"], default=None,
+                   help="fract variant (default: the rule table's default)")
+    p.add_argument("--sites", type=_parse_sites, default="all",
+                   help="which candidate sites to replace: all (default), none, or a list like 0,2,5")
+    p.add_argument("--sigma", type=float, default=1.0, help="pixel filter std. dev. in pixels (default 1)")
+    p.add_argument("--target", choices=["glsl330", "es300"], default="glsl330", help="GLSL dialect")
+    p.set_defaults(func=_cmd_compile)
+
+
+PARSERS: list[Callable[[argparse._SubParsersAction], None]] = [_add_check, _add_compile]  # type: ignore[type-arg]
 
 
 def build_parser() -> argparse.ArgumentParser:
