@@ -1,0 +1,447 @@
+"""Lowering GLSL expressions to IR values: literals, variables, operators, swizzles,
+indexing, constructors and assignments (lvalues are paths of field/index/swizzle steps).
+
+Every operator goes through the typed IR builders; the GLSL implicit conversions
+(int -> uint -> float) are made explicit `construct` nodes first, so the IR stays valid GLSL ES.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from bandlimit.front.glsl.scope import Frame, Var, is_false, is_true, land, lnot, lor
+from bandlimit.front.glsl.typenames import LowerContext, named_children, text
+from bandlimit.front.glsl.parse import TSNode
+from bandlimit.front.glsl.values import (
+    ArrayT, ArrayVal, FType, StructT, StructVal, Value, can_convert, common_scalar, converted,
+    equal_values, index_value, ir_type, select_value, type_of, zero,
+)
+from bandlimit.ir import BOOL, INT, IRTypeError, Node, Type, component, const, construct, swizzle
+from bandlimit.ir.build import binary, unary
+
+BINARY = {
+    "+": "add", "-": "sub", "*": "mul", "/": "div", "%": "rem",
+    "<": "lt", "<=": "le", ">": "gt", ">=": "ge", "==": "eq", "!=": "ne",
+    "^^": "xor", "&": "bitand", "|": "bitor", "^": "bitxor", "<<": "shl", ">>": "shr",
+}
+_SWIZZLE_SETS = ("xyzw", "rgba", "stpq")
+_FLOAT_LIT = re.compile(r"^(\d+\.\d*|\.\d+|\d+)([eE][+-]?\d+)?$")
+EXPR_HINT = ("expressions may use literals, variables, swizzles, indexing, constructors, the "
+             "GLSL operators and built-ins, and user functions")
+
+Step = tuple[str, object]  # ("field", i) | ("index", k) | ("swizzle", (i, ...))
+
+
+@dataclass(frozen=True, slots=True)
+class LValue:
+    name: str
+    steps: tuple[Step, ...]
+    node: TSNode
+
+
+def swizzle_indices(name: str, n: int) -> tuple[int, ...] | None:
+    for letters in _SWIZZLE_SETS:
+        if all(ch in letters for ch in name):
+            idx = tuple(letters.index(ch) for ch in name)
+            if 1 <= len(idx) <= 4 and all(i < n for i in idx):
+                return idx
+            return None
+    return None
+
+
+def _has_effects(node: TSNode) -> bool:
+    """Whether an expression may assign (so a `?:` must merge its branches' variables)."""
+    if node.type in ("assignment_expression", "update_expression", "function_call"):
+        return True
+    return any(_has_effects(c) for c in node.children)
+
+
+class ExprLowerer(LowerContext):
+    frame: Frame
+
+    # -- hooks the statement lowerer provides -------------------------------------------
+
+    def call(self, node: TSNode) -> Value | None:
+        raise NotImplementedError
+
+    def read_var(self, name: str, node: TSNode) -> Var:
+        raise NotImplementedError
+
+    def assign(self, name: str, value: Value) -> None:
+        raise NotImplementedError
+
+    # -- entry points -------------------------------------------------------------------
+
+    def expr(self, node: TSNode) -> Value:
+        method = getattr(self, "_x_" + node.type, None)
+        if method is None:
+            raise self.error(node, f"unsupported expression ({node.type.replace('_', ' ')})", EXPR_HINT)
+        value = method(node)
+        if value is None:
+            raise self.error(node, "a void function call has no value", EXPR_HINT)
+        if isinstance(value, Node) and value.op not in ("const", "input", "uniform"):
+            self.spans.setdefault(value, self.span(node))
+        return value
+
+    def plain(self, node: TSNode) -> Node:
+        """An expression whose value is a scalar, vector or matrix."""
+        value = self.expr(node)
+        if not isinstance(value, Node):
+            raise self.error(node, f"expected a scalar, vector or matrix, got {type_of(value)}", EXPR_HINT)
+        return value
+
+    def condition(self, node: TSNode) -> Node:
+        value = self.plain(node)
+        if value.type != BOOL:
+            raise self.error(node, f"a condition must be a bool, got {value.type}",
+                             "compare values to get a bool, e.g. x > 0.0")
+        return value
+
+    def const_int(self, node: TSNode) -> int:
+        value = self.expr(node)
+        if not (isinstance(value, Node) and value.op == "const" and value.type in (INT, Type("uint"))):
+            raise self.error(node, "expected a constant integer expression",
+                             "array sizes must be integer literals or const int variables")
+        return int(value.attr[0])
+
+    def convert(self, value: Value, target: FType, node: TSNode, what: str = "value") -> Value:
+        """`value` implicitly converted to `target` (or a diagnostic)."""
+        src = type_of(value)
+        if src == target:
+            return value
+        if isinstance(value, Node) and isinstance(target, Type) and can_convert(src, target):
+            return converted(value, target.scalar)
+        raise self.error(node, f"cannot use a {src} as a {what} of type {target}",
+                         "convert explicitly, e.g. float(i) or vec3(x)")
+
+    # -- leaves -------------------------------------------------------------------------
+
+    def _x_number_literal(self, node: TSNode) -> Value:
+        lit = text(node)
+        low = lit.lower()
+        if low.endswith(("lf",)):
+            raise self.error(node, "double-precision literals are not supported", "drop the 'lf' suffix")
+        if low.startswith("0x"):
+            unsigned = low.endswith("u")
+            digits = low[2:-1] if unsigned else low[2:]
+            return const(int(digits, 16), Type("uint") if unsigned else INT)
+        body = lit[:-1] if low.endswith(("f", "u")) else lit
+        if low.endswith("u"):
+            return const(int(body, 8) if body.startswith("0") and len(body) > 1 else int(body), Type("uint"))
+        if low.endswith("f") or "." in body or "e" in body.lower():
+            if not _FLOAT_LIT.match(body):
+                raise self.error(node, f"bad number '{lit}'", "write floats as 1.0, .5, 1e3 or 2.0f")
+            return const(float(body), Type("float"))
+        if not body.isdigit():
+            raise self.error(node, f"bad number '{lit}'", "write integers as 12, 0x1F or 12u")
+        return const(int(body, 8) if body.startswith("0") and len(body) > 1 else int(body), INT)
+
+    def _x_bool_literal(self, node: TSNode) -> Value:
+        return const(text(node) == "true", BOOL)
+
+    def _x_identifier(self, node: TSNode) -> Value:
+        var = self.read_var(text(node), node)
+        return zero(var.type) if var.value is None else var.value
+
+    def _x_parenthesized_expression(self, node: TSNode) -> Value:
+        return self.expr(named_children(node)[-1])
+
+    def _x_comma_expression(self, node: TSNode) -> Value:
+        left, right = node.child_by_field_name("left"), node.child_by_field_name("right")
+        assert left is not None and right is not None
+        self._effect(left)
+        return self.expr(right)
+
+    def _effect(self, node: TSNode) -> None:
+        """Lower an expression for its side effects (void calls allowed)."""
+        method = getattr(self, "_x_" + node.type, None)
+        if method is None:
+            raise self.error(node, f"unsupported expression ({node.type.replace('_', ' ')})", EXPR_HINT)
+        method(node)
+
+    # -- operators ----------------------------------------------------------------------
+
+    def binary_op(self, op_text: str, a: Value, b: Value, node: TSNode) -> Value:
+        if op_text in ("==", "!=") and not (isinstance(a, Node) and isinstance(b, Node)):
+            if type_of(a) != type_of(b):
+                raise self.error(node, f"'{op_text}' compares values of one type, got "
+                                 f"{type_of(a)} and {type_of(b)}", EXPR_HINT)
+            eq = equal_values(a, b)
+            return eq if op_text == "==" else lnot(eq)
+        if not (isinstance(a, Node) and isinstance(b, Node)):
+            raise self.error(node, f"operator '{op_text}' needs plain values, got {type_of(a)} and "
+                             f"{type_of(b)}", EXPR_HINT)
+        if op_text in ("&&", "||"):
+            for v in (a, b):
+                if v.type != BOOL:
+                    raise self.error(node, f"'{op_text}' needs two bools, got {a.type} and {b.type}", EXPR_HINT)
+            return land(a, b) if op_text == "&&" else lor(a, b)
+        op = BINARY.get(op_text)
+        if op is None:
+            raise self.error(node, f"unsupported operator '{op_text}'", EXPR_HINT)
+        if op not in ("shl", "shr") and a.type.scalar != b.type.scalar and a.type.scalar != "bool" \
+                and b.type.scalar != "bool":
+            target = common_scalar(a.type, b.type)
+            a, b = converted(a, target), converted(b, target)
+        try:
+            return binary(op, a, b)
+        except IRTypeError as exc:
+            raise self.error(node, str(exc), EXPR_HINT) from None
+
+    def _x_binary_expression(self, node: TSNode) -> Value:
+        left, right, op = (node.child_by_field_name(f) for f in ("left", "right", "operator"))
+        assert left is not None and right is not None and op is not None
+        a = self.expr(left)
+        op_text = text(op)
+        if op_text in ("&&", "||") and isinstance(a, Node) and a.op == "const" and a.type == BOOL:
+            # constant short circuit: the right side is not evaluated
+            if bool(a.attr[0]) == (op_text == "||"):
+                return a
+        return self.binary_op(op_text, a, self.expr(right), op)
+
+    def _x_unary_expression(self, node: TSNode) -> Value:
+        op = node.child_by_field_name("operator")
+        arg = node.child_by_field_name("argument")
+        assert op is not None and arg is not None
+        a = self.plain(arg)
+        op_text = text(op)
+        try:
+            if op_text == "+":
+                if not a.type.is_numeric:
+                    raise IRTypeError(f"unary '+' needs a number, got {a.type}")
+                return a
+            if op_text == "!" and a.type == BOOL:
+                return lnot(a)
+            return unary({"-": "neg", "!": "not", "~": "bitnot"}[op_text], a)
+        except IRTypeError as exc:
+            raise self.error(node, str(exc), EXPR_HINT) from None
+
+    def _x_conditional_expression(self, node: TSNode) -> Value:
+        c_node, a_node, b_node = (node.child_by_field_name(f) for f in ("condition", "consequence", "alternative"))
+        assert c_node is not None and a_node is not None and b_node is not None
+        cond = self.condition(c_node)
+        if is_true(cond):
+            return self.expr(a_node)
+        if is_false(cond):
+            return self.expr(b_node)
+        if _has_effects(a_node) or _has_effects(b_node):
+            snap = self.frame.snapshot()
+            a = self.expr(a_node)
+            then_state = self.frame.snapshot()
+            self.frame.restore(snap)
+            b = self.expr(b_node)
+            self.frame.merge(cond, then_state)
+        else:
+            a, b = self.expr(a_node), self.expr(b_node)
+        ta, tb = type_of(a), type_of(b)
+        if ta != tb:
+            if can_convert(ta, tb):
+                a = self.convert(a, tb, a_node)
+            elif can_convert(tb, ta):
+                b = self.convert(b, ta, b_node)
+            else:
+                raise self.error(node, f"both sides of '?:' must have one type, got {ta} and {tb}", EXPR_HINT)
+        return select_value(cond, a, b)
+
+    # -- access -------------------------------------------------------------------------
+
+    def field_of(self, value: Value, field: str, node: TSNode) -> tuple[Value, Step]:
+        if isinstance(value, StructVal):
+            i = value.type.field_index(field)
+            if i is None:
+                raise self.error(node, f"struct {value.type.name} has no field '{field}'",
+                                 f"its fields: {', '.join(n for n, _ in value.type.fields)}")
+            return value.fields[i], ("field", i)
+        if isinstance(value, Node) and value.type.cols == 1 and not value.type.is_array \
+                and value.type.scalar in ("float", "int", "uint", "bool"):
+            idx = swizzle_indices(field, value.type.n)
+            if idx is not None:
+                if value.type.is_scalar:  # GLSL 4.20 scalar swizzles, e.g. x.xxx
+                    return (value if len(idx) == 1 else construct(value.type.with_n(len(idx)), [value])), \
+                        ("swizzle", idx)
+                return swizzle(value, idx), ("swizzle", idx)
+        raise self.error(node, f"no field '{field}' on a {type_of(value)}",
+                         "vectors have swizzles .xyzw/.rgba/.stpq; structs have their fields")
+
+    def _x_field_expression(self, node: TSNode) -> Value:
+        arg, field = node.child_by_field_name("argument"), node.child_by_field_name("field")
+        assert arg is not None and field is not None
+        return self.field_of(self.expr(arg), text(field), field)[0]
+
+    def element(self, value: Value, idx: Node, node: TSNode) -> Value:
+        if idx.type.scalar not in ("int", "uint") or not idx.type.is_scalar:
+            raise self.error(node, f"an index must be an integer, got {idx.type}", EXPR_HINT)
+        t = type_of(value)
+        if isinstance(t, ArrayT):
+            count = t.length
+        elif isinstance(t, Type) and (t.is_matrix or t.is_vector or t.is_array):
+            count = t.length or (t.cols if t.is_matrix else t.n)
+        else:
+            raise self.error(node, f"cannot index a {t}", "arrays, vectors and matrices can be indexed")
+        if idx.op == "const" and not 0 <= int(idx.attr[0]) < count:
+            raise self.error(node, f"index {idx.attr[0]} is out of range for a {t}",
+                             f"indices run from 0 to {count - 1}")
+        return index_value(value, idx)
+
+    def _x_subscript_expression(self, node: TSNode) -> Value:
+        arg, idx = node.child_by_field_name("argument"), node.child_by_field_name("index")
+        assert arg is not None and idx is not None
+        return self.element(self.expr(arg), self.plain(idx), idx)
+
+    def _x_function_call(self, node: TSNode) -> Value | None:
+        return self.call(node)
+
+    # -- assignment ---------------------------------------------------------------------
+
+    def lvalue(self, node: TSNode) -> LValue:
+        if node.type == "identifier":
+            name = text(node)
+            var = self.read_var(name, node)
+            if var.kind != "var":
+                what = {"const": "a const variable", "uniform": "a uniform", "input": "a shader input",
+                        "readonly": "a const parameter"}[var.kind]
+                raise self.error(node, f"cannot assign to '{name}': it is {what}",
+                                 "assign to a local copy instead, e.g. float t = x; t += 1.0;")
+            return LValue(name, (), node)
+        if node.type == "parenthesized_expression":
+            return self.lvalue(named_children(node)[-1])
+        if node.type == "field_expression":
+            arg, field = node.child_by_field_name("argument"), node.child_by_field_name("field")
+            assert arg is not None and field is not None
+            base = self.lvalue(arg)
+            _, step = self.field_of(self.read(base), text(field), field)
+            if step[0] == "swizzle" and len(set(step[1])) != len(step[1]):  # type: ignore[arg-type]
+                raise self.error(field, f"cannot assign to swizzle .{text(field)} with repeated components",
+                                 "each component may appear once on the left of '='")
+            return LValue(base.name, base.steps + (step,), node)
+        if node.type == "subscript_expression":
+            arg, idx = node.child_by_field_name("argument"), node.child_by_field_name("index")
+            assert arg is not None and idx is not None
+            base = self.lvalue(arg)
+            i = self.plain(idx)
+            self.element(self.read(base), i, idx)
+            if i.op != "const":
+                raise self.error(idx, "assignment at a computed index is not supported",
+                                 "array and vector writes need an index that is constant after loop "
+                                 "unrolling (e.g. a loop counter); reads may use any index")
+            return LValue(base.name, base.steps + (("index", int(i.attr[0])),), node)
+        raise self.error(node, "this expression cannot be assigned to",
+                         "assign to a variable, a field, a swizzle or an element")
+
+    def read(self, lv: LValue) -> Value:
+        var = self.read_var(lv.name, lv.node)
+        value = zero(var.type) if var.value is None else var.value
+        for kind, arg in lv.steps:
+            value = self._step(value, kind, arg)
+        return value
+
+    @staticmethod
+    def _step(value: Value, kind: str, arg: object) -> Value:
+        if kind == "field":
+            assert isinstance(value, StructVal) and isinstance(arg, int)
+            return value.fields[arg]
+        if kind == "index":
+            assert isinstance(arg, int)
+            return index_value(value, const(arg, INT))
+        assert isinstance(value, Node) and isinstance(arg, tuple)
+        return value if value.type.is_scalar else swizzle(value, arg)
+
+    def _update(self, base: Value, steps: tuple[Step, ...], new: Value) -> Value:
+        if not steps:
+            return new
+        (kind, arg), rest = steps[0], steps[1:]
+        if kind == "field":
+            assert isinstance(base, StructVal) and isinstance(arg, int)
+            return base.with_field(arg, self._update(base.fields[arg], rest, new))
+        if kind == "index":
+            assert isinstance(arg, int)
+            if isinstance(base, ArrayVal):
+                return base.with_elem(arg, self._update(base.elems[arg], rest, new))
+            assert isinstance(base, Node)
+            if base.type.is_vector:
+                return self._update(base, (("swizzle", (arg,)),) + rest, new)
+            cols = [index_value(base, const(k, INT)) for k in range(base.type.cols)]
+            cols[arg] = self._update(cols[arg], rest, new)  # type: ignore[call-overload]
+            return construct(base.type, cols)  # type: ignore[arg-type]
+        assert isinstance(base, Node) and isinstance(arg, tuple)
+        if base.type.is_scalar:
+            return self._update(base, rest, new)
+        part = self._update(swizzle(base, arg), rest, new)
+        assert isinstance(part, Node)
+        comps = [component(base, k) for k in range(base.type.n)]
+        for j, k in enumerate(arg):
+            comps[k] = component(part, j)
+        return construct(base.type, comps)
+
+    def write(self, lv: LValue, value: Value, node: TSNode) -> Value:
+        """Store `value` (converted to the target's type) at `lv`; returns the stored value."""
+        target = self.read(lv)
+        value = self.convert(value, type_of(target), node, "assignment")
+        var = self.read_var(lv.name, lv.node)
+        whole = zero(var.type) if var.value is None else var.value
+        self.assign(lv.name, self._update(whole, lv.steps, value))
+        return value
+
+    def _x_assignment_expression(self, node: TSNode) -> Value:
+        left, right, op = (node.child_by_field_name(f) for f in ("left", "right", "operator"))
+        assert left is not None and right is not None and op is not None
+        lv = self.lvalue(left)
+        value = self.expr(right)
+        op_text = text(op)
+        if op_text != "=":
+            value = self.binary_op(op_text[:-1], self.read(lv), value, op)
+        return self.write(lv, value, node)
+
+    def _x_update_expression(self, node: TSNode) -> Value:
+        arg, op = node.child_by_field_name("argument"), node.child_by_field_name("operator")
+        assert arg is not None and op is not None
+        lv = self.lvalue(arg)
+        old = self.read(lv)
+        if not (isinstance(old, Node) and old.type.is_numeric):
+            raise self.error(node, f"'{text(op)}' needs a number, got {type_of(old)}", EXPR_HINT)
+        one = const(1, Type(old.type.scalar))
+        new = self.binary_op("+" if text(op) == "++" else "-", old, one, op)
+        self.write(lv, new, node)
+        prefix = node.children[0].type in ("++", "--")
+        return new if prefix else old
+
+    # -- constructors -------------------------------------------------------------------
+
+    def construct_value(self, t: FType, args: list[Value], arg_nodes: list[TSNode], node: TSNode) -> Value:
+        if isinstance(t, StructT):
+            if len(args) != len(t.fields):
+                raise self.error(node, f"struct {t.name} has {len(t.fields)} fields, got {len(args)} "
+                                 "values", f"pass one value per field: {t.name}("
+                                 f"{', '.join(n for n, _ in t.fields)})")
+            return StructVal(t, tuple(self.convert(a, ft, an, f"field '{fn}'")
+                                      for a, an, (fn, ft) in zip(args, arg_nodes, t.fields)))
+        if isinstance(t, ArrayT):
+            if len(args) != t.length:
+                raise self.error(node, f"{t} needs {t.length} elements, got {len(args)}", EXPR_HINT)
+            return ArrayVal(t, tuple(self.convert(a, t.elem, an, "element") for a, an in zip(args, arg_nodes)))
+        plain_args = []
+        for a, an in zip(args, arg_nodes):
+            if not isinstance(a, Node) or not (a.type.is_numeric or a.type.scalar == "bool") or a.type.is_array:
+                raise self.error(an, f"cannot build a {t} from a {type_of(a)}", EXPR_HINT)
+            plain_args.append(a)
+        if not plain_args:
+            raise self.error(node, f"{t}() needs arguments", EXPR_HINT)
+        have = sum(a.type.components for a in plain_args)
+        single = len(plain_args) == 1 and (plain_args[0].type.is_scalar or
+                                           (t.is_matrix and plain_args[0].type.is_matrix))
+        if not single:
+            if have < t.components:
+                raise self.error(node, f"{t} needs {t.components} components, got {have}", EXPR_HINT)
+            if have - plain_args[-1].type.components >= t.components:
+                raise self.error(node, f"too many arguments to {t}: {have} components for "
+                                 f"{t.components}", EXPR_HINT)
+        if t.is_matrix and any(a.type.is_matrix for a in plain_args) and not single:
+            raise self.error(node, f"a matrix argument must be the only argument of {t}()", EXPR_HINT)
+        return construct(t, plain_args)
+
+    def ir_type_of(self, t: FType, node: TSNode) -> Type:
+        ty = ir_type(t)
+        if ty is None:
+            raise self.error(node, f"{t} values are not supported here", EXPR_HINT)
+        return ty

@@ -1,0 +1,284 @@
+"""Lowering statements: declarations, `if/else` as merged branches, loops unrolled by
+constant folding, `return`/`break`/`continue` as flags, and user functions inlined.
+
+A loop runs its body once per iteration with the induction variables folded to constants;
+it ends when its condition folds to false or every path has left it. A data-dependent exit
+(`if (d < eps) break;`, or a condition with a dynamic part) only masks the later iterations.
+A loop whose constant state stops changing can never end, which is reported at once.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from bandlimit.front.glsl.calls import CallLowerer, FuncDef
+from bandlimit.front.glsl.parse import TSNode
+from bandlimit.front.glsl.scope import BRK, CONT, FALSE, RET, RETVAL, Frame, Scope, Var, is_false, \
+    is_true, land, lnot
+from bandlimit.front.glsl.typenames import named_children, text
+from bandlimit.front.glsl.values import FType, StructVal, Value, zero
+from bandlimit.ir import BOOL, Node
+
+MAX_ITERATIONS = 4096  # per loop
+MAX_TOTAL_ITERATIONS = 1 << 16  # over the whole shader (nested loops, inlined calls)
+MAX_CALL_DEPTH = 64
+LOOP_HINT = ("loops are unrolled: give each a compile-time bound of at most "
+             f"{MAX_ITERATIONS} iterations, e.g. for (int i = 0; i < 64; i++) {{ if (done) break; }}")
+STMT_HINT = ("supported statements: declarations, expressions, if/else, for/while/do loops with "
+             "constant bounds, break, continue, return")
+
+
+class StmtLowerer(CallLowerer):
+    def __init__(self, *args: object, **kwargs: object) -> None:
+        super().__init__(*args, **kwargs)  # type: ignore[arg-type]
+        self.call_stack: list[str] = []
+        self.total_iterations = 0
+        self.names: dict[Node, str] = {}
+
+    # -- variables ----------------------------------------------------------------------
+
+    def assign(self, name: str, value: Value) -> None:
+        self.frame.write(name, value)
+        found = self.frame.lookup(name)
+        assert found is not None
+        self.name_value(name, found[1].value)
+
+    def name_value(self, name: str, value: Value | None) -> None:
+        if isinstance(value, Node):
+            if value.op not in ("const", "input", "uniform"):
+                self.names.setdefault(value, name)
+        elif isinstance(value, StructVal):
+            for (fname, _), fv in zip(value.type.fields, value.fields):
+                self.name_value(f"{name}_{fname}", fv)
+
+    def declare(self, name: str, t: FType, value: Value | None, kind: str, node: TSNode) -> None:
+        scope = self.frame.scopes[-1]
+        if name in scope and not name.startswith("$"):
+            raise self.error(node, f"'{name}' is already declared in this scope",
+                             "use another name, or assign to the existing variable")
+        scope[name] = Var(name, t, value, kind)  # type: ignore[arg-type]
+        self.name_value(name, value)
+
+    # -- statements ---------------------------------------------------------------------
+
+    def block(self, node: TSNode, new_scope: bool = True) -> None:
+        if new_scope:
+            self.frame.scopes.append({})
+        try:
+            items = node.children
+            if node.type == "compound_statement":
+                lists = [c for c in node.children if c.type == "statement_list"]
+                items = lists[0].children if lists else []
+            for stmt in items:
+                if not stmt.is_named or stmt.type == "comment":
+                    continue
+                if is_false(self.frame.local_active()):
+                    break  # every path has returned or left the loop: the rest is dead code
+                self.statement(stmt)
+        finally:
+            if new_scope:
+                self.frame.scopes.pop()
+
+    def statement(self, node: TSNode) -> None:
+        kind = node.type
+        if kind == "compound_statement":
+            self.block(node)
+        elif kind == "expression_statement":
+            for child in named_children(node):
+                self._effect(child)
+        elif kind == "local_declaration":
+            self.local_declaration(node)
+        elif kind == "declaration":
+            self.local_declaration(node)
+        elif kind == "if_statement":
+            self.if_statement(node)
+        elif kind in ("for_statement", "while_statement", "do_statement"):
+            self.loop(node)
+        elif kind == "return_statement":
+            self.return_statement(node)
+        elif kind in ("break_statement", "continue_statement"):
+            flag = BRK if kind == "break_statement" else CONT
+            if self.frame.lookup(flag) is None:
+                raise self.error(node, f"'{text(node.children[0])}' outside a loop", STMT_HINT)
+            self.frame.raise_flag(flag)
+        elif kind in ("discard_statement", "terminate_invocation_statement", "demote_statement"):
+            raise self.error(node, f"'{text(node.children[0])}' is not supported",
+                             "a band-limited shader needs a value at every pixel: return a colour "
+                             "(e.g. vec4(0.0)) instead of discarding")
+        elif kind == "switch_statement":
+            raise self.error(node.children[0], "switch statements are not supported",
+                             "write the cases as an if / else if chain")
+        else:
+            raise self.error(node, f"unsupported statement ({kind.replace('_', ' ')})", STMT_HINT)
+
+    def local_declaration(self, node: TSNode) -> None:
+        dl = next((c for c in node.children if c.type == "declarator_list"), None)
+        if dl is None:
+            if any(c.type == "precision_qualifier" for c in node.children):
+                return  # `precision highp float;` has no effect on values
+            raise self.error(node, "unsupported declaration", STMT_HINT)
+        base: FType | None = None
+        quals: list[str] = []
+        for decl in named_children(dl):
+            type_node = decl.child_by_field_name("type") or next(
+                (c for c in decl.children if c.type == "type"), None)
+            if type_node is not None:
+                base = self.type_of_type_node(type_node)
+                quals = self.qualifiers(type_node)
+            assert base is not None
+            name_node = decl.child_by_field_name("name")
+            if name_node is None:
+                continue  # a bare struct definition
+            value_node = decl.child_by_field_name("value")
+            value = self.expr(value_node) if value_node is not None else None
+            specs = [c for c in decl.children if c.type == "array_specifier"]
+            sizes = [len(value.elems)] if value is not None and hasattr(value, "elems") else None
+            t = self.with_arrays(base, specs, sizes)
+            bad = [q for q in quals if q not in ("const",)]
+            if bad:
+                raise self.error(type_node or decl, f"'{bad[0]}' is not allowed on a local variable",
+                                 "locals may be const; uniforms and outputs are declared globally")
+            if value is not None:
+                value = self.convert(value, t, value_node, "initializer")  # type: ignore[arg-type]
+            elif "const" in quals:
+                raise self.error(name_node, f"const '{text(name_node)}' needs an initializer",
+                                 "write e.g. const float k = 2.0;")
+            self.declare(text(name_node), t, value, "const" if "const" in quals else "var", name_node)
+
+    def if_statement(self, node: TSNode) -> None:
+        cond_node = node.child_by_field_name("condition")
+        then_node = node.child_by_field_name("consequence")
+        else_clause = node.child_by_field_name("alternative")
+        assert cond_node is not None and then_node is not None
+        if cond_node.type == "condition":
+            cond_node = named_children(cond_node)[-1]
+        cond = self.condition(cond_node)
+        else_node = named_children(else_clause)[-1] if else_clause is not None else None
+        if is_true(cond) or is_false(cond):
+            chosen = then_node if is_true(cond) else else_node
+            if chosen is not None:
+                self.sub_statement(chosen)
+            return
+        snap = self.frame.snapshot()
+        self.sub_statement(then_node)
+        then_state = self.frame.snapshot()
+        self.frame.restore(snap)
+        if else_node is not None:
+            self.sub_statement(else_node)
+        self.frame.merge(cond, then_state)
+        for scope in self.frame.scopes:
+            for name, var in scope.items():
+                if not name.startswith("$"):
+                    self.name_value(name, var.value)
+
+    def sub_statement(self, node: TSNode) -> None:
+        """A branch or loop body: its own scope even without braces."""
+        self.frame.scopes.append({})
+        try:
+            self.statement(node)
+        finally:
+            self.frame.scopes.pop()
+
+    def return_statement(self, node: TSNode) -> None:
+        found = self.frame.lookup(RETVAL)
+        assert found is not None
+        ret_var = found[1]
+        values = named_children(node)
+        if ret_var.type is None and values:
+            raise self.error(values[0], f"'{self.frame.name}' returns void; it cannot return a value",
+                             "drop the value, or declare the function with a return type")
+        if ret_var.type is not None:
+            if not values:
+                raise self.error(node, f"'{self.frame.name}' must return a {ret_var.type}",
+                                 f"write return <{ret_var.type} value>;")
+            value = self.convert(self.expr(values[0]), ret_var.type, values[0], "return value")
+            self.frame.write(RETVAL, value)
+        self.frame.raise_flag(RET)
+
+    # -- loops --------------------------------------------------------------------------
+
+    def loop(self, node: TSNode) -> None:
+        frame = self.frame
+        loop_scope: Scope = {BRK: Var(BRK, BOOL, FALSE), CONT: Var(CONT, BOOL, FALSE)}
+        frame.scopes.append(loop_scope)
+        try:
+            init = node.child_by_field_name("initializer")
+            if init is not None:
+                self.statement(init)
+            cond_node = node.child_by_field_name("condition")
+            if cond_node is not None and cond_node.type == "condition":
+                cond_node = named_children(cond_node)[-1]
+            update = node.child_by_field_name("update")
+            body = node.child_by_field_name("body")
+            assert body is not None
+            count = 0
+            previous: dict[tuple[int, str], Node] | None = None
+            while True:
+                if count > 0 or node.type != "do_statement":
+                    if cond_node is not None:
+                        cond = self.condition(cond_node)
+                        if is_false(cond):
+                            break
+                        if not is_true(cond):  # a data-dependent exit masks the rest
+                            frame.raise_flag(BRK, lnot(cond))
+                    if is_false(frame.local_active()):
+                        break
+                state = frame.const_state()
+                if previous is not None and state == previous:
+                    raise self.error(cond_node or node.children[0],
+                                     "loop bound is not a compile-time constant", LOOP_HINT)
+                previous = state
+                count += 1
+                self.total_iterations += 1
+                if count > MAX_ITERATIONS:
+                    raise self.error(node.children[0], f"loop runs more than {MAX_ITERATIONS} iterations",
+                                     LOOP_HINT)
+                if self.total_iterations > MAX_TOTAL_ITERATIONS:
+                    raise self.error(node.children[0], f"the shader unrolls more than "
+                                     f"{MAX_TOTAL_ITERATIONS} loop iterations in total", LOOP_HINT)
+                self.sub_statement(body)
+                loop_scope[CONT] = replace(loop_scope[CONT], value=FALSE)
+                if update is not None and not is_false(frame.local_active()):
+                    frame.unmasked.append(loop_scope)
+                    try:
+                        self._effect(update)
+                    finally:
+                        frame.unmasked.pop()
+                if is_false(frame.local_active()):
+                    break
+        finally:
+            frame.scopes.pop()
+
+    # -- functions ----------------------------------------------------------------------
+
+    def inline(self, fn: FuncDef, args: list[Value | None], node: TSNode) -> tuple[Value | None, list[Value]]:
+        if fn.name in self.call_stack:
+            chain = " -> ".join(self.call_stack[self.call_stack.index(fn.name):] + [fn.name])
+            raise self.error(node, f"recursive call of '{fn.name}' ({chain})",
+                             "GLSL has no recursion; rewrite it as a loop with a constant bound")
+        if len(self.call_stack) >= MAX_CALL_DEPTH:
+            raise self.error(node, f"function calls nest deeper than {MAX_CALL_DEPTH}", STMT_HINT)
+        params: Scope = {}
+        for p, a in zip(fn.params, args):
+            params[p.name] = Var(p.name, p.type, a, "readonly" if p.const else "var")
+        params[RET] = Var(RET, BOOL, FALSE)
+        params[RETVAL] = Var(RETVAL, fn.ret, None)  # type: ignore[arg-type]
+        caller = self.frame
+        outer = land(caller.outer_active, caller.local_active()) if caller.scopes[1:] else caller.outer_active
+        self.frame = Frame(fn.name, [caller.scopes[0], params], outer)
+        self.call_stack.append(fn.name)
+        try:
+            for p, a in zip(fn.params, args):
+                self.name_value(p.name, a)
+            self.block(fn.body)
+        finally:
+            self.call_stack.pop()
+            self.frame = caller
+        result = params[RETVAL].value
+        if fn.ret is not None and result is None:
+            name = fn.node.child_by_field_name("declarator") or fn.node
+            raise self.error(name, f"function '{fn.name}' never returns a value",
+                             f"end it with return <{fn.ret} value>;")
+        finals = [params[p.name].value if params[p.name].value is not None else zero(p.type)
+                  for p in fn.params]
+        return result, finals  # type: ignore[return-value]

@@ -1,0 +1,395 @@
+"""The GLSL preprocessor, keeping every line where it was.
+
+Comments become spaces, directive lines and lines in false conditionals become empty lines,
+and macros are expanded in place, so the output has the source's lines; an offset map sends
+every output position back to a source position (an expansion maps to its macro's name), which
+is how tree-sitter positions in the expanded text become spans in the user's file.
+
+Supported: object-like and function-like `#define` (no `#`/`##` operators), `#undef`,
+`#if`/`#ifdef`/`#ifndef`/`#elif`/`#else`/`#endif` with integer expressions and `defined`,
+`#version`, and `#extension`/`#pragma`/`#line` (ignored). `GL_ES` is defined for ES input.
+"""
+
+from __future__ import annotations
+
+import bisect
+import re
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from bandlimit.diagnostics import BandlimitError, Diagnostic, SourceFile, Span
+from bandlimit.front.glsl.ppexpr import PPExprError, evaluate
+
+_TOKEN = re.compile(r"(?P<id>[A-Za-z_]\w*)|(?P<num>\.?\d(?:[eEpP][+-]|[\w.])*)|(?P<ws>\s+)|(?P<op>.)",
+                    re.S)
+_DIRECTIVE = re.compile(r"^[ \t]*#[ \t]*(\w*)(.*)$", re.S)
+_ES100_HINTS = re.compile(r"\b(?:gl_FragColor|gl_FragData|texture2D|varying)\b")
+ES_VERSIONS = ("100", "300 es", "310 es", "320 es")
+_HINT = ("supported directives: #define (object-like and simple function-like), #undef, "
+         "#if/#ifdef/#ifndef/#elif/#else/#endif, #version, #extension, #pragma")
+
+Emit = Callable[[str, int, bool], None]
+
+
+@dataclass(frozen=True, slots=True)
+class Macro:
+    name: str
+    body: str
+    params: tuple[str, ...] | None  # None: object-like
+
+
+@dataclass(frozen=True)
+class Preprocessed:
+    """Expanded ASCII text with the source's line structure, and its position map."""
+
+    source: SourceFile
+    text: str
+    version: str | None  # the `#version` text: "330", "300 es", "100"; None when absent
+    es: bool  # GLSL ES input (GL_ES defined)
+    out_starts: tuple[int, ...]
+    src_starts: tuple[int, ...]
+    literal: tuple[bool, ...]
+    line_starts: tuple[int, ...]
+
+    def src_offset(self, out: int) -> int:
+        i = max(0, bisect.bisect_right(self.out_starts, out) - 1)
+        return self.src_starts[i] + (out - self.out_starts[i] if self.literal[i] else 0)
+
+    def position(self, src: int) -> tuple[int, int]:
+        """One-based (line, column) of a source character offset."""
+        i = bisect.bisect_right(self.line_starts, src) - 1
+        return i + 1, src - self.line_starts[i] + 1
+
+    def span(self, out_start: int, out_end: int) -> Span:
+        """The source span of output characters [out_start, out_end)."""
+        sline, scol = self.position(self.src_offset(out_start))
+        i = bisect.bisect_right(self.out_starts, out_start) - 1
+        if i >= 0 and not self.literal[i]:
+            # an expansion: point at the macro name that produced it
+            j = bisect.bisect_right(self.out_starts, max(out_start, out_end - 1)) - 1
+            if j == i:
+                name = re.match(r"\w*", self.source.text[self.src_starts[i]:]).group(0)  # type: ignore[union-attr]
+                return Span(self.source, sline, scol, sline, scol + max(1, len(name)))
+        eline, ecol = self.position(self.src_offset(max(out_start, out_end - 1)))
+        return Span(self.source, sline, scol, eline, ecol + 1)
+
+
+def _line_starts(text: str) -> tuple[int, ...]:
+    starts = [0]
+    for m in re.finditer("\n", text):
+        starts.append(m.end())
+    return tuple(starts)
+
+
+def strip_comments(source: SourceFile, line_starts: tuple[int, ...], check_ascii: bool = True) -> str:
+    """Comments as spaces (newlines kept); non-ASCII outside comments is a diagnostic."""
+    text = source.text
+    out = []
+    i, n = 0, len(text)
+    while i < n:
+        j = min((k for k in (text.find("//", i), text.find("/*", i)) if k >= 0), default=n)
+        code = text[i:j]
+        if check_ascii and not code.isascii():
+            k = i + next(m for m, ch in enumerate(code) if not ch.isascii())
+            line = bisect.bisect_right(line_starts, k)
+            col = k - line_starts[line - 1] + 1
+            raise BandlimitError([Diagnostic(
+                f"non-ASCII character {text[k]!r} outside a comment", Span(source, line, col, line, col + 1),
+                hint="GLSL source uses ASCII characters; non-ASCII text is allowed in comments only")])
+        out.append(code)
+        if j >= n:
+            break
+        if text.startswith("//", j):
+            end = text.find("\n", j)
+            end = n if end < 0 else end
+        else:
+            end = text.find("*/", j + 2)
+            if end < 0:
+                line = bisect.bisect_right(line_starts, j)
+                col = j - line_starts[line - 1] + 1
+                raise BandlimitError([Diagnostic(
+                    "unterminated /* comment", Span(source, line, col, line, col + 2),
+                    hint="close the comment with */")])
+            end += 2
+        out.append("".join("\n" if ch == "\n" else " " for ch in text[j:end]))
+        i = end
+    return "".join(out)
+
+
+class _Expander:
+    """Macro table and expansion; positions are reported through `emit`."""
+
+    def __init__(self, macros: dict[str, Macro]) -> None:
+        self.macros = macros
+
+    def expand_text(self, text: str, hide: frozenset[str]) -> str:
+        parts: list[str] = []
+        self.expand(text, 0, hide, lambda s, _o, _l: parts.append(s), None)
+        return "".join(parts)
+
+    def expand(self, text: str, base: int, hide: frozenset[str], emit: Emit,
+               error: Callable[[str, int], BandlimitError] | None) -> None:
+        """Expand `text` (starting at source offset `base`), emitting literal text and
+        expansions; `error(message, offset)` builds a diagnostic."""
+        pos, n = 0, len(text)
+        lit_start = 0
+        while pos < n:
+            m = _TOKEN.match(text, pos)
+            assert m is not None
+            name = m.group("id")
+            macro = self.macros.get(name) if name else None
+            if macro is None or name in hide:
+                pos = m.end()
+                continue
+            end = m.end()
+            if macro.params is None:
+                body = self.expand_text(macro.body, hide | {name})
+            else:
+                call = self._call_args(text, end)
+                if call is None:
+                    if self._unterminated(text, end):
+                        if error is not None:
+                            raise error(f"unterminated call of macro {name}", base + m.start())
+                    pos = end
+                    continue
+                args, end = call
+                if len(args) != len(macro.params) and not (args == [""] and not macro.params):
+                    if error is not None:
+                        raise error(f"macro {name} takes {len(macro.params)} argument(s), "
+                                    f"got {len(args)}", base + m.start())
+                    pos = end
+                    continue
+                expanded = {p: self.expand_text(a, hide) for p, a in zip(macro.params, args)}
+                subst = "".join(
+                    expanded.get(t.group(0), t.group(0)) if t.group("id") else t.group(0)
+                    for t in _TOKEN.finditer(macro.body))
+                body = self.expand_text(subst, hide | {name})
+            if lit_start < m.start():
+                emit(text[lit_start:m.start()], base + lit_start, True)
+            emit(f" {body.replace(chr(10), ' ')} ", base + m.start(), False)
+            newlines = text.count("\n", m.start(), end)
+            for _ in range(newlines):  # keep the line count when a call spans lines
+                emit("\n", base + m.start(), False)
+            pos = lit_start = end
+        if lit_start < n:
+            emit(text[lit_start:], base + lit_start, True)
+
+    @staticmethod
+    def _call_args(text: str, pos: int) -> tuple[list[str], int] | None:
+        m = re.compile(r"\s*\(").match(text, pos)
+        if m is None:
+            return None
+        depth, i, start = 1, m.end(), m.end()
+        args: list[str] = []
+        while i < len(text):
+            ch = text[i]
+            if ch == "(":
+                depth += 1
+            elif ch == ")":
+                depth -= 1
+                if depth == 0:
+                    args.append(text[start:i].strip())
+                    return args, i + 1
+            elif ch == "," and depth == 1:
+                args.append(text[start:i].strip())
+                start = i + 1
+            i += 1
+        return None
+
+    @staticmethod
+    def _unterminated(text: str, pos: int) -> bool:
+        return re.compile(r"\s*\(").match(text, pos) is not None
+
+
+def _version_of(lines: list[str]) -> tuple[str | None, int]:
+    """The `#version` text and its zero-based line, or (None, -1)."""
+    for i, line in enumerate(lines):
+        if not line.strip():
+            continue
+        m = _DIRECTIVE.match(line)
+        if m and m.group(1) == "version":
+            return " ".join(m.group(2).split()), i
+        return None, -1
+    return None, -1
+
+
+def _dialect(stripped: str) -> tuple[str | None, int, bool]:
+    lines = stripped.split("\n")
+    version, version_line = _version_of(lines)
+    es = version in ES_VERSIONS if version else bool(_ES100_HINTS.search(stripped))
+    return version, version_line, es
+
+
+def detect_dialect(text: str) -> tuple[str | None, bool]:
+    """The `#version` text of a shader (None when absent) and whether it is GLSL ES. A file
+    without `#version` that uses gl_FragColor or texture2D is GLSL ES 1.00 (WebGL style)."""
+    src = SourceFile("<shader>", text)
+    version, _, es = _dialect(strip_comments(src, _line_starts(text), check_ascii=False))
+    return version, es
+
+
+def preprocess(source: SourceFile) -> Preprocessed:
+    line_starts = _line_starts(source.text)
+    stripped = strip_comments(source, line_starts)
+    lines = stripped.split("\n")
+    version, version_line, es = _dialect(stripped)
+    number = (version or ("100" if es else "330")).split()[0]
+    macros = {"__VERSION__": Macro("__VERSION__", number, None)}
+    if es:
+        macros["GL_ES"] = Macro("GL_ES", "1", None)
+        macros["GL_FRAGMENT_PRECISION_HIGH"] = Macro("GL_FRAGMENT_PRECISION_HIGH", "1", None)
+    expander = _Expander(macros)
+
+    outs: list[int] = []
+    srcs: list[int] = []
+    lits: list[bool] = []
+    chunks: list[str] = []
+    size = 0
+
+    def emit(text: str, src: int, literal: bool) -> None:
+        nonlocal size
+        if text:
+            outs.append(size)
+            srcs.append(src)
+            lits.append(literal)
+            chunks.append(text)
+            size += len(text)
+
+    def error(message: str, offset: int, hint: str = _HINT, width: int = 1) -> BandlimitError:
+        line = bisect.bisect_right(line_starts, offset)
+        col = offset - line_starts[line - 1] + 1
+        return BandlimitError([Diagnostic(message, Span(source, line, col, line, col + width), hint)])
+
+    # conditional stack: (parent active, this branch active, a branch was taken, #else seen)
+    stack: list[list[bool]] = []
+    active = True
+    run_start: int | None = None  # first line of the pending run of active code lines
+    i = 0
+
+    def flush(upto: int) -> None:
+        nonlocal run_start
+        if run_start is not None:
+            text = "\n".join(lines[run_start:upto])
+            expander.expand(text, line_starts[run_start], frozenset(), emit,
+                            lambda msg, off: error(msg, off))
+            if upto < len(lines):
+                emit("\n", line_starts[upto] - 1, True)
+            run_start = None
+
+    while i < len(lines):
+        line = lines[i]
+        m = _DIRECTIVE.match(line)
+        if m is None:
+            if active:
+                if run_start is None:
+                    run_start = i
+            else:
+                flush(i)
+                if i + 1 < len(lines):
+                    emit("\n", line_starts[i + 1] - 1, True)
+            i += 1
+            continue
+        flush(i)
+        first = i
+        body = m.group(2)
+        while body.rstrip().endswith("\\") and i + 1 < len(lines):  # line continuation
+            i += 1
+            body = body.rstrip()[:-1] + " " + lines[i]
+        name = m.group(1)
+        at = line_starts[first] + line.index("#")
+        _directive(name, body, at, first, version_line, active, stack, macros, expander, error)
+        active = all(frame[1] for frame in stack)
+        for k in range(first, i + 1):
+            if k + 1 < len(lines):
+                emit("\n", line_starts[k + 1] - 1, True)
+        i += 1
+    flush(len(lines))
+    if stack:
+        raise error("#if without #endif", line_starts[len(lines) - 1], "close every #if/#ifdef with #endif")
+    return Preprocessed(source, "".join(chunks), version, es, tuple(outs), tuple(srcs), tuple(lits),
+                        line_starts)
+
+
+def _directive(name: str, body: str, at: int, line: int, version_line: int, active: bool,
+               stack: list[list[bool]], macros: dict[str, Macro], expander: _Expander,
+               error: Callable[..., BandlimitError]) -> None:
+    """Apply one directive (`name` without '#') to the conditional stack and macro table."""
+    words = body.split()
+    if name in ("if", "ifdef", "ifndef"):
+        if not active:
+            stack.append([False, False, True, False])
+            return
+        if name == "if":
+            taken = _condition(body, at, expander, error)
+        else:
+            if not words:
+                raise error(f"#{name} needs a macro name", at)
+            taken = (words[0] in macros) == (name == "ifdef")
+        stack.append([True, taken, taken, False])
+    elif name in ("elif", "else"):
+        if not stack or stack[-1][3]:
+            raise error(f"#{name} without #if", at, "every #elif/#else follows an #if/#ifdef")
+        frame = stack[-1]
+        if name == "else":
+            frame[3] = True
+            frame[1] = frame[0] and not frame[2]
+        else:
+            frame[1] = frame[0] and not frame[2] and _condition(body, at, expander, error)
+        frame[2] = frame[2] or frame[1]
+    elif name == "endif":
+        if not stack:
+            raise error("#endif without #if", at, "every #endif closes an #if/#ifdef")
+        stack.pop()
+    elif not active:
+        return
+    elif name == "define":
+        _define(body, at, macros, error)
+    elif name == "undef":
+        if words:
+            macros.pop(words[0], None)
+    elif name == "version":
+        if line != version_line:
+            raise error("#version must be the first line of the shader", at,
+                        "move #version to the top, before any other code")
+    elif name == "error":
+        raise error(f"#error {body.strip()}", at, "the shader's own #error directive fired")
+    elif name in ("extension", "pragma", "line", ""):
+        return
+    else:
+        raise error(f"unsupported preprocessor directive #{name}", at, width=len(name) + 1)
+
+
+_DEFINE = re.compile(r"\s*([A-Za-z_]\w*)(\([^)]*\))?(.*)$", re.S)
+
+
+def _define(body: str, at: int, macros: dict[str, Macro], error: Callable[..., BandlimitError]) -> None:
+    m = _DEFINE.match(body)
+    if m is None:
+        raise error("#define needs a macro name", at)
+    name, params, value = m.group(1), m.group(2), m.group(3).strip()
+    if params is not None and body.lstrip().startswith(name + "("):
+        names = tuple(p.strip() for p in params[1:-1].split(",")) if params[1:-1].strip() else ()
+        if not all(re.fullmatch(r"[A-Za-z_]\w*", p) for p in names):
+            raise error(f"bad parameter list in #define {name}", at)
+        if "#" in value:
+            raise error(f"macro {name} uses the # or ## operator, which is not supported", at)
+        macros[name] = Macro(name, value, names)
+    else:
+        value = ((params or "") + m.group(3)).strip()
+        if "#" in value:
+            raise error(f"macro {name} uses the # or ## operator, which is not supported", at)
+        macros[name] = Macro(name, value, None)
+
+
+_DEFINED = re.compile(r"\bdefined\s*(?:\(\s*([A-Za-z_]\w*)\s*\)|([A-Za-z_]\w*))")
+
+
+def _condition(body: str, at: int, expander: _Expander, error: Callable[..., BandlimitError]) -> bool:
+    text = _DEFINED.sub(lambda m: "1" if (m.group(1) or m.group(2)) in expander.macros else "0", body)
+    text = expander.expand_text(text, frozenset())
+    text = re.sub(r"\b[A-Za-z_]\w*\b", "0", text)  # C: undefined names are 0
+    try:
+        return evaluate(text) != 0
+    except PPExprError as exc:
+        raise error(f"bad #if expression: {exc}", at, "#if takes an integer expression of "
+                    "literals, macros, defined(NAME) and C operators") from None

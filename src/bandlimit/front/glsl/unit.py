@@ -1,0 +1,210 @@
+"""Lowering a whole translation unit: global declarations in order (structs, uniforms,
+consts, initialised globals, function definitions), then the entry point inlined into one
+`Program`."""
+
+from __future__ import annotations
+
+from bandlimit.front.glsl.calls import FuncDef, Param
+from bandlimit.front.glsl.entry import input_type
+from bandlimit.front.glsl.lower_stmt import StmtLowerer
+from bandlimit.front.glsl.parse import TSNode
+from bandlimit.front.glsl.preprocess import Preprocessed
+from bandlimit.front.glsl.scope import Frame, Scope, Var
+from bandlimit.front.glsl.typenames import named_children, text
+from bandlimit.front.glsl.values import ArrayT, FType, StructT, as_node, zero
+from bandlimit.ir import SAMPLER2D, VEC4, Entry, Node, Program, Type, Uniform, input_, uniform
+
+SHADERTOY_UNIFORMS: dict[str, Type] = {
+    "iResolution": Type("float", 3), "iTime": Type("float"), "iTimeDelta": Type("float"),
+    "iFrame": Type("int"), "iMouse": VEC4, "iDate": VEC4,
+    "iChannel0": SAMPLER2D, "iChannel1": SAMPLER2D, "iChannel2": SAMPLER2D, "iChannel3": SAMPLER2D,
+}
+UNIFORM_HINT = ("uniforms may be float, int, uint, bool, vectors, matrices or sampler2D; "
+                "uniform arrays, structs and blocks are not supported")
+
+
+class ShaderLowerer(StmtLowerer):
+    def __init__(self, pp: Preprocessed, root: TSNode, entry: Entry) -> None:
+        super().__init__(pp)
+        self.root = root
+        self.entry = entry
+        self.functions: dict[str, list[FuncDef]] = {}
+        self.function_order: list[str] = []
+        self.globals: Scope = {}
+        self.frame = Frame("<global>", [self.globals])
+        self.uniforms: list[Uniform] = []
+        self.implicit: set[str] = set()
+        if entry.kind == "main":
+            self.globals["gl_FragCoord"] = Var("gl_FragCoord", VEC4, input_("gl_FragCoord", VEC4), "input")
+
+    # -- variables ----------------------------------------------------------------------
+
+    def read_var(self, name: str, node: TSNode) -> Var:
+        found = self.frame.lookup(name)
+        if found is not None:
+            return found[1]
+        if name in SHADERTOY_UNIFORMS:
+            t = SHADERTOY_UNIFORMS[name]
+            self.implicit.add(name)
+            var = Var(name, t, uniform(name, t), "uniform")
+            self.globals[name] = var
+            return var
+        if name == "gl_FragCoord":
+            raise self.error(node, "gl_FragCoord is only supported in a plain main() shader",
+                             f"use the entry point's coordinate parameter '{self.entry.param}'")
+        if name == "gl_FragColor":
+            raise self.error(node, "gl_FragColor is only written by a plain main() shader",
+                             "return the colour from the entry point instead")
+        if name.startswith("gl_"):
+            raise self.error(node, f"built-in variable '{name}' is not supported",
+                             "shaders may read gl_FragCoord (in main()) and write gl_FragColor")
+        if name in self.functions:
+            raise self.error(node, f"'{name}' is a function, not a variable", "call it: name(...)")
+        raise self.error(node, f"unknown identifier '{name}'", "declare variables before use")
+
+    # -- declarations -------------------------------------------------------------------
+
+    def declare_globals(self) -> None:
+        for item in self.root.children:
+            if item.type == "function_definition":
+                self._function(item)
+            elif item.type == "declaration":
+                self._global_declaration(item)
+        if self.entry.kind == "main" and self.entry.out_name == "gl_FragColor":
+            self.globals["gl_FragColor"] = Var("gl_FragColor", VEC4, None)
+
+    def _function(self, node: TSNode) -> None:
+        decl = next(c for c in node.children if c.type == "function_declarator")
+        name_node = decl.child_by_field_name("name")
+        assert name_node is not None
+        name = text(name_node)
+        ret_node = decl.child_by_field_name("return_type")
+        ret: FType | None = None
+        if ret_node is not None and _is_void(ret_node):
+            ret = None
+        elif ret_node is not None:
+            ret = self.type_of_type_node(ret_node)
+        params: list[Param] = []
+        params_node = decl.child_by_field_name("parameters")
+        for p in named_children(params_node) if params_node is not None else []:
+            if p.type != "parameter_declaration":
+                continue
+            type_node = p.child_by_field_name("type")
+            pname = p.child_by_field_name("name")
+            if type_node is not None and text(type_node) == "void" and pname is None:
+                continue
+            assert type_node is not None
+            quals = self.qualifiers(p)
+            t = self.with_arrays(self.base_type(type_node), [c for c in p.children if c.type == "array_specifier"])
+            qual = next((q for q in quals if q in ("in", "out", "inout")), "in")
+            params.append(Param(text(pname) if pname is not None else f"_arg{len(params)}", t, qual,
+                                "const" in quals))
+        body = node.child_by_field_name("body") or next(c for c in node.children if c.type == "compound_statement")
+        fn = FuncDef(name, tuple(params), ret, body, node)
+        overloads = self.functions.setdefault(name, [])
+        if any([p.type for p in f.params] == [p.type for p in params] for f in overloads):
+            raise self.error(name_node, f"function '{name}' is defined twice with one signature",
+                             "give the second definition another name or other parameter types")
+        overloads.append(fn)
+        if name not in self.function_order:
+            self.function_order.append(name)
+
+    def _global_declaration(self, node: TSNode) -> None:
+        if any(c.type == "field_declaration_list" for c in node.children):
+            raise self.error(node, "interface blocks (uniform or buffer blocks) are not supported", UNIFORM_HINT)
+        dl = next((c for c in node.children if c.type == "declarator_list"), None)
+        if dl is None:
+            return  # a precision statement or a function prototype
+        base: FType | None = None
+        quals: list[str] = []
+        for decl in named_children(dl):
+            type_node = next((c for c in decl.children if c.type == "type"), None)
+            if type_node is not None:
+                base = self.type_of_type_node(type_node)
+                quals = self.qualifiers(type_node)
+            assert base is not None
+            name_node = decl.child_by_field_name("name")
+            if name_node is None:
+                continue  # a struct definition
+            name = text(name_node)
+            value_node = decl.child_by_field_name("value")
+            specs = [c for c in decl.children if c.type == "array_specifier"]
+            storage = [q for q in quals if q in ("uniform", "in", "out", "varying", "attribute", "buffer",
+                                                 "shared", "inout")]
+            if storage and storage[0] == "uniform":
+                t = self.with_arrays(base, specs)
+                self._uniform(name, t, name_node)
+                continue
+            if storage and storage[0] == "out":
+                t = self.with_arrays(base, specs)
+                self.globals[name] = Var(name, t, None)
+                continue
+            if storage:
+                raise self.error(type_node or decl, f"'{storage[0]}' variables are not supported",
+                                 "the only per-pixel input is the entry's coordinate (or gl_FragCoord "
+                                 "in main()); use uniforms for other parameters")
+            value = self.expr(value_node) if value_node is not None else None
+            sizes = [len(value.elems)] if value is not None and hasattr(value, "elems") else None
+            t = self.with_arrays(base, specs, sizes)
+            if t == SAMPLER2D:
+                raise self.error(name_node, "samplers must be uniforms", UNIFORM_HINT)
+            if value is not None:
+                value = self.convert(value, t, value_node, "initializer")  # type: ignore[arg-type]
+            elif "const" in quals:
+                raise self.error(name_node, f"const '{name}' needs an initializer", "write e.g. const float k = 2.0;")
+            if name in self.globals:
+                raise self.error(name_node, f"'{name}' is already declared", "use another name")
+            self.globals[name] = Var(name, t, value, "const" if "const" in quals else "var")
+            self.name_value(name, value)
+
+    def _uniform(self, name: str, t: FType, node: TSNode) -> None:
+        if isinstance(t, (ArrayT, StructT)):
+            kind = "arrays" if isinstance(t, ArrayT) else "structs"
+            raise self.error(node, f"uniform {kind} are not supported ('{name}' is a {t})", UNIFORM_HINT)
+        self.globals[name] = Var(name, t, uniform(name, t), "uniform")
+        self.uniforms.append(Uniform(name, t, True))
+
+    # -- the program --------------------------------------------------------------------
+
+    def lower(self, version: str | None, dialect: str) -> Program:
+        self.declare_globals()
+        e = self.entry
+        fns = [f for f in self.functions[e.name] if _matches(f, e)]
+        assert fns, e
+        fn = fns[0]
+        inp = input_(e.param, input_type(e))
+        if e.kind == "shade":
+            result, _ = self.inline(fn, [inp], fn.node)
+        elif e.kind == "mainImage":
+            _, finals = self.inline(fn, [None, inp], fn.node)
+            result = finals[0]
+        else:
+            self.inline(fn, [], fn.node)
+            assert e.out_name is not None
+            out = self.globals[e.out_name]
+            result = out.value if out.value is not None else zero(VEC4)
+        assert result is not None
+        node = as_node(result)
+        uniforms = self.uniforms + [Uniform(n, t, False) for n, t in SHADERTOY_UNIFORMS.items()
+                                    if n in self.implicit]
+        return Program(
+            entry=e, input=inp, result=node, uniforms=tuple(uniforms),
+            functions=tuple(self.function_order), version=version,
+            dialect="es300" if dialect == "es300" else "glsl330",
+            spans=self.spans, names=self.names,
+            output_decl=e.out_name if e.kind == "main" and e.out_name != "gl_FragColor" else None)
+
+
+def _is_void(type_node: TSNode) -> bool:
+    spec = next((c for c in type_node.children if c.type == "type_specifier"), None)
+    return spec is not None and text(spec) == "void"
+
+
+def _matches(fn: FuncDef, e: Entry) -> bool:
+    types = [p.type for p in fn.params]
+    if e.kind == "shade":
+        return types == [Type("float", 2)] and fn.ret == e.result_type
+    if e.kind == "mainImage":
+        return types == [VEC4, Type("float", 2)] and fn.ret is None
+    return not types and fn.ret is None
+

@@ -1,0 +1,128 @@
+"""Wrapping user source into a complete fragment shader, and validating it with glslang.
+
+`wrap_user_source` adds what the user's file leaves implicit — `#version`, ES precision,
+Shadertoy's uniforms, a `main()` that evaluates the entry point at a coordinate — and puts
+`#line 1` before the user's text so glslang's line numbers are the user's. The same wrapper
+renders the original shader in tests (`target="glsl330"`, `coord_expr=...`).
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable
+
+from bandlimit.diagnostics import BandlimitError, Diagnostic, Span
+from bandlimit.front.glsl.preprocess import ES_VERSIONS, Preprocessed, detect_dialect
+from bandlimit.front.glsl.unit import SHADERTOY_UNIFORMS
+from bandlimit.glslang import GlslangMissing, GlslangMessage, validate
+from bandlimit.ir import Entry
+
+_TARGETS = {"glsl330": "330", "es300": "300 es"}
+_QUOTED = re.compile(r"^'(.*?)' :\s*(.*)$")
+_QUALIFIER_NOISE = re.compile(r"' ?(?:(?:temp|const|global|uniform|in|out|inout|highp|mediump|lowp|smooth|flat)\s+)+")
+
+
+def _result_to_vec4(entry: Entry, value: str) -> str:
+    t = entry.result_type.glsl
+    if t == "float":
+        return f"vec4(vec3({value}), 1.0)"
+    if t == "vec3":
+        return f"vec4({value}, 1.0)"
+    return value
+
+
+def wrap_user_source(text: str, entry: Entry, coord_expr: str | None = None,
+                     target: str | None = None, declared: Iterable[str] | None = None) -> str:
+    """A complete fragment shader that runs `text`'s entry point at every pixel.
+
+    `coord_expr` is the vec2 GLSL expression the entry is evaluated at (default
+    `gl_FragCoord.xy`; for a plain `main()` it replaces `gl_FragCoord.xy`). `target` is
+    `glsl330` or `es300` to compile for that dialect, or None to keep the source's own version
+    (validation). Shadertoy uniforms the text uses but does not declare are declared;
+    `declared` overrides the detection of the user's own uniform declarations.
+    """
+    version, es = detect_dialect(text)
+    src_version = version or ("100" if es else "330")
+    out_version = _TARGETS[target] if target else src_version
+    out_es = out_version in ES_VERSIONS
+    es100_source = src_version == "100"
+    lines = text.split("\n")
+    if version is not None:  # our #version goes first; keep the user's line numbers
+        for i, line in enumerate(lines):
+            if line.strip().startswith("#") and "version" in line:
+                lines[i] = ""
+                break
+    head = [f"#version {out_version}"]
+    if out_es:
+        head += ["precision highp float;", "precision highp int;"]
+    if es100_source and out_version != "100":
+        head += ["#define texture2D texture", "#define texture2DLod textureLod"]
+        if entry.kind == "main" and entry.out_name == "gl_FragColor":
+            head += ["out vec4 _bl_FragColor;", "#define gl_FragColor _bl_FragColor"]
+    code = " ".join(lines)
+    own = set(declared) if declared is not None else {
+        n for n in SHADERTOY_UNIFORMS if re.search(rf"\buniform\b[^;{{}}]*\b{n}\b", code)}
+    for name, t in SHADERTOY_UNIFORMS.items():
+        if name not in own and re.search(rf"\b{name}\b", code):
+            head.append(f"uniform {t.glsl} {name};")
+    out_var = "gl_FragColor" if out_version == "100" else "_bl_out"
+    adds_main = entry.kind != "main" or coord_expr is not None
+    if adds_main and entry.kind != "main" and out_var == "_bl_out":
+        head.append("out vec4 _bl_out;")
+    if adds_main:
+        head.append("#define main _bl_user_main")
+    if entry.kind == "main" and coord_expr is not None:
+        head += ["vec4 _bl_FragCoord;", "#define gl_FragCoord _bl_FragCoord"]
+    head.append("#line 1")
+    tail: list[str] = []
+    if adds_main:
+        tail += ["#line 1 1", "#undef main"]
+        coord = coord_expr or "gl_FragCoord.xy"
+        if entry.kind == "shade":
+            tail.append(f"void main() {{ {out_var} = {_result_to_vec4(entry, f'{entry.name}({coord})')}; }}")
+        elif entry.kind == "mainImage":
+            tail.append(f"void main() {{ vec4 _bl_c = vec4(0.0); {entry.name}(_bl_c, {coord}); "
+                        f"{out_var} = _bl_c; }}")
+        else:
+            call = "_bl_user_main" if entry.name == "main" else entry.name
+            tail += ["#undef gl_FragCoord",
+                     f"void main() {{ _bl_FragCoord = vec4({coord}, gl_FragCoord.zw); {call}(); }}"]
+    return "\n".join(head + lines + tail) + "\n"
+
+
+def _column(line_text: str, token: str) -> tuple[int, int]:
+    """The one-based column span of `token` on a source line (its first whole-word match)."""
+    if token:
+        pattern = rf"(?<!\w){re.escape(token)}(?!\w)" if re.match(r"\w", token) else re.escape(token)
+        m = re.search(pattern, line_text)
+        if m:
+            return m.start() + 1, m.end() + 1
+    col = len(line_text) - len(line_text.lstrip()) + 1
+    return col, col + 1
+
+
+def message_diagnostic(msg: GlslangMessage, pp: Preprocessed, entry_span: Span, version: str) -> Diagnostic:
+    """A glslang error as a diagnostic on the user's line and the token it quotes."""
+    m = _QUOTED.match(msg.text)
+    token, detail = (m.group(1), m.group(2)) if m else ("", msg.text)
+    detail = _QUALIFIER_NOISE.sub("'", detail).strip().rstrip(".")
+    message = f"'{token}': {detail}" if token else detail
+    hint = f"the shader must compile as GLSL {version} (checked with glslangValidator)"
+    lines = pp.source.text.split("\n")
+    if msg.source == 0 and 1 <= msg.line <= len(lines):
+        start, end = _column(lines[msg.line - 1].rstrip("\r"), token)
+        return Diagnostic(message, Span(pp.source, msg.line, start, msg.line, end), hint)
+    return Diagnostic(message, entry_span, hint)
+
+
+def validate_user_source(pp: Preprocessed, entry: Entry, entry_span: Span) -> None:
+    """Raise the glslang errors of the wrapped user source, mapped to the user's lines."""
+    version = pp.version or ("100" if pp.es else "330")
+    try:
+        msgs = validate(wrap_user_source(pp.source.text, entry))
+    except GlslangMissing:
+        return  # the lowering still type-checks everything it accepts
+    errors = [m for m in msgs if m.severity == "ERROR" and "compilation terminated" not in m.text
+              and not m.text.startswith("'' : compilation terminated")]
+    if errors:
+        raise BandlimitError([message_diagnostic(e, pp, entry_span, version) for e in errors[:3]])
