@@ -68,6 +68,13 @@ class CallLowerer(ExprLowerer):
         assert fn_node is not None
         if fn_node.type == "field_expression":
             return self._method(fn_node, arg_nodes, node)
+        if fn_node.type == "subscript_expression":  # `S[2](a, b)`: an array of structs
+            base, size = fn_node.child_by_field_name("argument"), fn_node.child_by_field_name("index")
+            if base is not None and size is not None and text(base) in self.structs:
+                args = [self.expr(a) for a in arg_nodes]
+                t = ArrayT(self.structs[text(base)], self.const_int(size))
+                return self.construct_value(t, args, arg_nodes, node)
+            raise self.error(fn_node, "this expression cannot be called", "call a function or a constructor")
         if fn_node.type == "type_specifier":
             args = [self.expr(a) for a in arg_nodes]
             sizes = [len(args)]
