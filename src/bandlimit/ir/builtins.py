@@ -115,6 +115,8 @@ def _match(pattern: str, arg_types: tuple[Type, ...]) -> Type | None:
         return bound[result]
     if result.startswith("B") and result[1:] in bound:
         return bound[result[1:]].with_scalar("bool")
+    if result in ("T", "I", "U") and bound:  # `T <- U` (uintBitsToFloat): the argument's size
+        return next(iter(bound.values())).with_scalar(_GEN[result][0])  # type: ignore[arg-type]
     if result == "Mt":
         m = bound["M"]
         return Type("float", m.cols, m.n)
