@@ -15,8 +15,11 @@ from bandlimit.ir.program import Program
 _OUT = "bl_validate_out"  # `bl_` is reserved, so no emitted name can clash
 
 
-def standalone(text: str, program: Program, options: EmitOptions = EmitOptions()) -> str:
-    """`text` (emitted from `program` with `options`) as a complete fragment shader."""
+def standalone(text: str, program: Program, options: EmitOptions = EmitOptions(),
+               coord: str = "gl_FragCoord.xy") -> str:
+    """`text` (emitted from `program` with `options`) as a complete fragment shader whose
+    entry point gets the GLSL expression `coord` (a vec2) as its spatial input; a `main`
+    text is complete already and is returned unchanged."""
     kind = options.as_kind or program.entry.kind
     if kind == "main":
         return text
@@ -28,10 +31,10 @@ def standalone(text: str, program: Program, options: EmitOptions = EmitOptions()
     implicit = "".join(f"uniform {declaration(u.type, u.name)};\n" for u in program.uniforms
                        if not u.declared and not declared_all)
     if kind == "mainImage":
-        call = f"mainImage({_OUT}, gl_FragCoord.xy);"
+        call = f"mainImage({_OUT}, {coord});"
     else:
         name = program.entry.name if options.as_kind is None else "shade"
-        value = f"{name}(gl_FragCoord.xy)"
+        value = f"{name}({coord})"
         ty = program.result.type.glsl if options.as_kind is None else _shade_type(program)
         color = {"float": f"vec4(vec3({value}), 1.0)", "vec3": f"vec4({value}, 1.0)"}.get(ty, value)
         call = f"{_OUT} = {color};"
