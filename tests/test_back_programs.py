@@ -187,3 +187,48 @@ def test_literals_reach_the_gpu_bit_for_bit() -> None:
     got = image[0, :, 0]
     want = np.array(values, dtype=np.float32)
     assert [struct.pack("<f", v) for v in got] == [struct.pack("<f", v) for v in want]
+
+
+def test_non_finite_constants_validate_and_render() -> None:
+    from bandlimit.render.quad import render_fragment
+
+    values = [1.0, float("inf"), float("-inf")]
+    g = ir.input_("gl_FragCoord", ir.VEC4)
+    i = ir.construct(ir.INT, [ir.component(g, 0)])
+    table = ir.const(values, Type("float", 1, 1, 3))  # an array with inf cannot be `const`
+    scale = ir.select(ir.binary("lt", ir.component(g, 1), ir.fconst(-1.0)),
+                      ir.fconst(float("inf")), ir.fconst(1.0))
+    out = ir.construct(ir.VEC4, [ir.mul(ir.index(table, i), scale), ir.fconst(0.0),
+                                 ir.fconst(0.0), ir.fconst(1.0)])
+    program = ir.Program(ir.Entry("main", "main", "gl_FragCoord", ir.VEC4, "o"), g, out)
+    for target in TARGETS:
+        text = emit_program(program, EmitOptions(target))  # type: ignore[arg-type]
+        assert emitted_errors(text, program) == [], text
+    text = emit_program(program)
+    assert "float _t0[3] = float[3](1.0, uintBitsToFloat(0x7f800000u), uintBitsToFloat(0xff800000u));" in text
+    assert list(render_fragment(text, 3, 1)[0, :, 0]) == values
+
+
+def test_band_limited_bodies_reuse_the_function_emitter() -> None:
+    """The band-limiting compiler's `shade_bl(vec2 p, vec2 dpdx, vec2 dpdy)`: three inputs,
+    `helper` calls and a note on each replaced site, in a file that glslang accepts."""
+    from bandlimit.back.glsl import Namer, emit_function
+    from bandlimit.glslang import errors
+
+    p, dx, dy = (ir.input_(n, ir.VEC2) for n in ("p", "dpdx", "dpdy"))
+    x = ir.component(p, 0)
+    w = ir.call("length", [ir.construct(ir.VEC2, [ir.component(dx, 0), ir.component(dy, 0)])])
+    fl = ir.helper("bl_floor", ir.FLOAT, [x, w])
+    fl2 = ir.helper("bl_floor", ir.FLOAT, [ir.add(x, ir.fconst(0.5)), w])
+    value = ir.construct(ir.VEC3, [ir.sub(fl2, fl)])
+    preamble = "float bl_floor(float x, float w) { return floor(x) + 0.0 * w; }\n"
+    namer = Namer(["bl_floor", "shade_bl"])
+    text = emit_function("vec3 shade_bl(vec2 p, vec2 dpdx, vec2 dpdy)", {p: "p", dx: "dpdx", dy: "dpdy"},
+                         value, {fl: "ss"}, {fl: "band-limited: floor (line 3)",
+                                             fl2: "band-limited: floor (line 3)"}, namer)
+    assert "    // band-limited: floor (line 3)\n    float ss = bl_floor(p.x, _t0);\n" in text
+    assert "float _t0 = length(vec2(dpdx.x, dpdy.x));" in text
+    assert text.count("// band-limited") == 2
+    source = ("#version 330\n" + preamble + text + "out vec4 o;\n"
+              "void main() { o = vec4(shade_bl(gl_FragCoord.xy, dFdx(gl_FragCoord.xy), dFdy(gl_FragCoord.xy)), 1.0); }\n")
+    assert errors(source) == [], source

@@ -10,6 +10,7 @@ Statements follow `topological` order, so the text is a deterministic function o
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
@@ -72,7 +73,11 @@ def emit_body(roots: Sequence[Node], params: Mapping[Node, str],
             text[node] = Expr(node.attr)
         elif node.op == "const":
             value = literal(node.attr, node.type)
-            text[node] = bind(node, value, const=True) if node.type.is_array else value
+            if node.type.is_array:
+                # `uintBitsToFloat` (how inf/NaN are spelled) is no constant expression.
+                finite = node.type.scalar != "float" or all(math.isfinite(v) for v in node.attr)
+                value = bind(node, value, const=finite)
+            text[node] = value
         else:
             expr = expression(node, [text[a] for a in node.args])
             if node in root_set:
