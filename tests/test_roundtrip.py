@@ -9,8 +9,10 @@ it to 1e-4 at every pixel of a 256×256 image.
 from __future__ import annotations
 
 import functools
+from collections.abc import Iterator
 from pathlib import Path
 
+import moderngl
 import numpy as np
 import pytest
 
@@ -89,7 +91,7 @@ def test_emitted_glsl_validates_in_both_dialects(path: Path) -> None:
 
 
 @pytest.fixture(scope="module")
-def bound_texture() -> object:
+def bound_texture() -> Iterator[moderngl.Texture]:
     """A deterministic 64×64 RGBA float texture on unit 0, where every sampler uniform points."""
     from bandlimit.render.context import gl_context
 
@@ -101,10 +103,10 @@ def bound_texture() -> object:
     tex.release()
 
 
-def _render(source: str, texture: object) -> np.ndarray:
+def _render(source: str, texture: moderngl.Texture) -> np.ndarray:
     from bandlimit.render.quad import render_fragment
 
-    texture.use(0)  # type: ignore[attr-defined]
+    texture.use(0)
     return render_fragment(source, SIZE, SIZE, UNIFORMS)
 
 
@@ -115,7 +117,7 @@ def _max_difference(a: np.ndarray, b: np.ndarray) -> float:
 
 
 @pytest.mark.parametrize("path", corpus_params())
-def test_emitted_glsl_renders_like_the_input(path: Path, bound_texture: object) -> None:
+def test_emitted_glsl_renders_like_the_input(path: Path, bound_texture: moderngl.Texture) -> None:
     text = path.read_text()
     program = parsed(path)
     for u in program.uniforms:
