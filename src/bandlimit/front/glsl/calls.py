@@ -49,6 +49,11 @@ class FuncDef:
     node: TSNode  # the function_definition
 
     @property
+    def name_node(self) -> TSNode:
+        decl = next(c for c in self.node.children if c.type == "function_declarator")
+        return decl.child_by_field_name("name") or decl
+
+    @property
     def signature(self) -> str:
         args = ", ".join(f"{'' if p.qual == 'in' else p.qual + ' '}{p.type}" for p in self.params)
         return f"{self.ret or 'void'} {self.name}({args})"

@@ -50,11 +50,11 @@ def swizzle_indices(name: str, n: int) -> tuple[int, ...] | None:
     return None
 
 
-def _has_effects(node: TSNode) -> bool:
+def has_effects(node: TSNode) -> bool:
     """Whether an expression may assign (so a `?:` must merge its branches' variables)."""
     if node.type in ("assignment_expression", "update_expression", "function_call"):
         return True
-    return any(_has_effects(c) for c in node.children)
+    return any(has_effects(c) for c in node.children)
 
 
 class ExprLowerer(LowerContext):
@@ -225,7 +225,7 @@ class ExprLowerer(LowerContext):
             return self.expr(a_node)
         if is_false(cond):
             return self.expr(b_node)
-        if _has_effects(a_node) or _has_effects(b_node):
+        if has_effects(a_node) or has_effects(b_node):
             snap = self.frame.snapshot()
             a = self.expr(a_node)
             then_state = self.frame.snapshot()

@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from bandlimit.front.glsl.calls import CallLowerer, FuncDef
+from bandlimit.front.glsl.lower_expr import has_effects
 from bandlimit.front.glsl.parse import TSNode
 from bandlimit.front.glsl.scope import BRK, CONT, FALSE, RET, RETVAL, Frame, Scope, Var, is_false, \
     is_true, land, lnot
@@ -212,6 +213,7 @@ class StmtLowerer(CallLowerer):
             body = node.child_by_field_name("body")
             assert body is not None
             count = 0
+            ever_const = cond_node is None
             previous: dict[tuple[int, str], Node] | None = None
             while True:
                 if count > 0 or node.type != "do_statement":
@@ -220,7 +222,12 @@ class StmtLowerer(CallLowerer):
                         if is_false(cond):
                             break
                         if not is_true(cond):  # a data-dependent exit masks the rest
+                            if count == 0 and not self._has_bound(cond_node, body):
+                                raise self.error(cond_node, "loop bound is not a compile-time constant",
+                                                 LOOP_HINT)
                             frame.raise_flag(BRK, lnot(cond))
+                        else:
+                            ever_const = True
                     if is_false(frame.local_active()):
                         break
                 state = frame.const_state()
@@ -231,6 +238,9 @@ class StmtLowerer(CallLowerer):
                 count += 1
                 self.total_iterations += 1
                 if count > MAX_ITERATIONS:
+                    if not ever_const:
+                        raise self.error(cond_node or node.children[0],
+                                         "loop bound is not a compile-time constant", LOOP_HINT)
                     raise self.error(node.children[0], f"loop runs more than {MAX_ITERATIONS} iterations",
                                      LOOP_HINT)
                 if self.total_iterations > MAX_TOTAL_ITERATIONS:
@@ -248,6 +258,13 @@ class StmtLowerer(CallLowerer):
                     break
         finally:
             frame.scopes.pop()
+
+    def _has_bound(self, cond_node: TSNode, body: TSNode) -> bool:
+        """Whether a loop whose condition is dynamic can still have a compile-time bound: a
+        constant conjunct (`i < 64 && d > eps`), or a break/return in the body."""
+        if _contains(body, ("break_statement", "return_statement")) or has_effects(cond_node):
+            return True
+        return any(self.condition(c).op == "const" for c in _conjuncts(cond_node))
 
     # -- functions ----------------------------------------------------------------------
 
@@ -276,9 +293,25 @@ class StmtLowerer(CallLowerer):
             self.frame = caller
         result = params[RETVAL].value
         if fn.ret is not None and result is None:
-            name = fn.node.child_by_field_name("declarator") or fn.node
+            name = fn.name_node
             raise self.error(name, f"function '{fn.name}' never returns a value",
                              f"end it with return <{fn.ret} value>;")
         finals = [params[p.name].value if params[p.name].value is not None else zero(p.type)
                   for p in fn.params]
         return result, finals  # type: ignore[return-value]
+
+
+def _conjuncts(node: TSNode) -> list[TSNode]:
+    """The operands of a chain of `&&` (through parentheses)."""
+    if node.type == "parenthesized_expression":
+        return _conjuncts(named_children(node)[-1])
+    op = node.child_by_field_name("operator")
+    if node.type == "binary_expression" and op is not None and text(op) == "&&":
+        left, right = node.child_by_field_name("left"), node.child_by_field_name("right")
+        assert left is not None and right is not None
+        return _conjuncts(left) + _conjuncts(right)
+    return [node]
+
+
+def _contains(node: TSNode, kinds: tuple[str, ...]) -> bool:
+    return node.type in kinds or any(_contains(c, kinds) for c in node.children)

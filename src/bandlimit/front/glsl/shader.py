@@ -10,7 +10,7 @@ from bandlimit.front.glsl.parse import parse_tree, span_of, syntax_errors
 from bandlimit.front.glsl.preprocess import preprocess
 from bandlimit.front.glsl.source import check_text, read_source
 from bandlimit.front.glsl.unit import ShaderLowerer
-from bandlimit.front.glsl.validate import validate_user_source
+from bandlimit.front.glsl.validate import refine_syntax_errors, validate_user_source
 from bandlimit.ir import Program
 
 
@@ -21,7 +21,7 @@ def parse_shader(text: str, path: str = "<input>", entry: str | None = None) -> 
     tree = parse_tree(pp)
     errors = syntax_errors(pp, tree)
     if errors:
-        raise BandlimitError(errors)
+        raise BandlimitError(refine_syntax_errors(pp, errors))
     ent, sig = find_entry(pp, tree.root_node, entry)
     validate_user_source(pp, ent, span_of(pp, sig.name_node))
     dialect = "es300" if pp.version is not None and pp.version.startswith("300") else "glsl330"

@@ -21,34 +21,44 @@ def _fail(message: str, path: str, hint: str) -> BandlimitError:
     return BandlimitError([Diagnostic(message, path=path, hint=hint)])
 
 
+def _at(path: str, text: str, offset: int, message: str, hint: str) -> BandlimitError:
+    """A diagnostic at character `offset` of `text` (shown with NULs made visible)."""
+    src = SourceFile(path, text.replace("\0", "\ufffd"))
+    line = text.count("\n", 0, offset) + 1
+    col = offset - (text.rfind("\n", 0, offset) + 1) + 1
+    return BandlimitError([Diagnostic(message, Span(src, line, col, line, col + 1), hint)])
+
+
+_BINARY = "the file contains NUL bytes; it looks binary, not GLSL source"
+
+
 def check_text(text: str, path: str) -> SourceFile:
     """The `SourceFile` of `text`, or a diagnostic when it holds no shader text."""
     if not text.strip():
-        raise _fail("the shader file is empty", path, f"expected {_SUPPORTED}")
+        src = SourceFile(path, text)
+        raise BandlimitError([Diagnostic("the shader file is empty", Span(src, 1, 1, 1, 2),
+                                         f"expected {_SUPPORTED}")])
     if len(text) > MAX_SOURCE_BYTES:
         raise _fail(f"the shader text is too large ({len(text) / 2**20:.1f} MiB)", path,
                     f"shader sources up to {MAX_SOURCE_BYTES // 2**20} MiB are supported")
     nul = text.find("\0")
     if nul >= 0:
-        src = SourceFile(path, text)
-        line = text.count("\n", 0, nul) + 1
-        col = nul - (text.rfind("\n", 0, nul) + 1) + 1
-        raise BandlimitError([Diagnostic(
-            "the file contains NUL bytes; it looks binary, not GLSL source",
-            Span(src, line, col, line, col + 1), hint=f"expected {_SUPPORTED}")])
+        raise _at(path, text, nul, _BINARY, f"expected {_SUPPORTED}")
     return SourceFile(path, text)
 
 
 def _decode(raw: bytes, path: str) -> str:
-    if b"\0" in raw:
-        raise _fail("the file contains NUL bytes; it looks binary, not GLSL source", path,
-                    f"expected {_SUPPORTED}")
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as exc:
-        line = raw.count(b"\n", 0, exc.start) + 1
-        raise _fail(f"the file is not valid UTF-8 (bad byte 0x{raw[exc.start]:02x} on line {line})",
-                    path, "save the shader as UTF-8 text") from None
+        good = raw[:exc.start].decode("utf-8")
+        shown = raw.decode("utf-8", "replace")
+        if b"\0" in raw:
+            nul = raw.index(b"\0")
+            raise _at(path, shown, len(raw[:nul].decode("utf-8", "replace")), _BINARY,
+                      f"expected {_SUPPORTED}") from None
+        raise _at(path, shown, len(good), f"the file is not valid UTF-8 (byte 0x{raw[exc.start]:02x})",
+                  "save the shader as UTF-8 text") from None
     return text[1:] if text.startswith("\ufeff") else text  # drop a byte-order mark
 
 

@@ -11,7 +11,7 @@ from bandlimit.front.glsl.parse import TSNode
 from bandlimit.front.glsl.preprocess import Preprocessed
 from bandlimit.front.glsl.scope import Frame, Scope, Var
 from bandlimit.front.glsl.typenames import named_children, text
-from bandlimit.front.glsl.values import ArrayT, FType, StructT, as_node, zero
+from bandlimit.front.glsl.values import ArrayT, FType, StructT, as_node
 from bandlimit.ir import SAMPLER2D, VEC4, Entry, Node, Program, Type, Uniform, input_, uniform
 
 SHADERTOY_UNIFORMS: dict[str, Type] = {
@@ -182,7 +182,11 @@ class ShaderLowerer(StmtLowerer):
             self.inline(fn, [], fn.node)
             assert e.out_name is not None
             out = self.globals[e.out_name]
-            result = out.value if out.value is not None else zero(VEC4)
+            if out.value is None:
+                raise self.error(fn.name_node,
+                                 f"main() never writes its output {e.out_name}",
+                                 f"assign the pixel colour: {e.out_name} = vec4(...);")
+            result = out.value
         assert result is not None
         node = as_node(result)
         uniforms = self.uniforms + [Uniform(n, t, False) for n, t in SHADERTOY_UNIFORMS.items()

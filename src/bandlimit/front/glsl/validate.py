@@ -12,7 +12,7 @@ import re
 from collections.abc import Iterable
 
 from bandlimit.diagnostics import BandlimitError, Diagnostic, Span
-from bandlimit.front.glsl.preprocess import ES_VERSIONS, Preprocessed, detect_dialect
+from bandlimit.front.glsl.preprocess import ES_VERSIONS, Preprocessed, detect_dialect, strip_comments
 from bandlimit.front.glsl.unit import SHADERTOY_UNIFORMS
 from bandlimit.glslang import GlslangMissing, GlslangMessage, validate
 from bandlimit.ir import Entry
@@ -31,6 +31,17 @@ def _result_to_vec4(entry: Entry, value: str) -> str:
     return value
 
 
+def _without_version(text: str, version: str | None) -> list[str]:
+    """The source lines with the `#version` line emptied (ours goes first; lines stay put)."""
+    lines = text.split("\n")
+    if version is not None:
+        for i, line in enumerate(lines):
+            if line.strip().startswith("#") and "version" in line:
+                lines[i] = ""
+                break
+    return lines
+
+
 def wrap_user_source(text: str, entry: Entry, coord_expr: str | None = None,
                      target: str | None = None, declared: Iterable[str] | None = None) -> str:
     """A complete fragment shader that runs `text`'s entry point at every pixel.
@@ -46,12 +57,7 @@ def wrap_user_source(text: str, entry: Entry, coord_expr: str | None = None,
     out_version = _TARGETS[target] if target else src_version
     out_es = out_version in ES_VERSIONS
     es100_source = src_version == "100"
-    lines = text.split("\n")
-    if version is not None:  # our #version goes first; keep the user's line numbers
-        for i, line in enumerate(lines):
-            if line.strip().startswith("#") and "version" in line:
-                lines[i] = ""
-                break
+    lines = _without_version(text, version)
     head = [f"#version {out_version}"]
     if out_es:
         head += ["precision highp float;", "precision highp int;"]
@@ -90,15 +96,13 @@ def wrap_user_source(text: str, entry: Entry, coord_expr: str | None = None,
     return "\n".join(head + lines + tail) + "\n"
 
 
-def _column(line_text: str, token: str) -> tuple[int, int]:
+def _find(line_text: str, token: str) -> tuple[int, int] | None:
     """The one-based column span of `token` on a source line (its first whole-word match)."""
-    if token:
-        pattern = rf"(?<!\w){re.escape(token)}(?!\w)" if re.match(r"\w", token) else re.escape(token)
-        m = re.search(pattern, line_text)
-        if m:
-            return m.start() + 1, m.end() + 1
-    col = len(line_text) - len(line_text.lstrip()) + 1
-    return col, col + 1
+    if not token:
+        return None
+    pattern = rf"(?<!\w){re.escape(token)}(?!\w)" if re.match(r"\w", token) else re.escape(token)
+    m = re.search(pattern, line_text)
+    return (m.start() + 1, m.end() + 1) if m else None
 
 
 def message_diagnostic(msg: GlslangMessage, pp: Preprocessed, entry_span: Span, version: str) -> Diagnostic:
@@ -106,13 +110,17 @@ def message_diagnostic(msg: GlslangMessage, pp: Preprocessed, entry_span: Span, 
     m = _QUOTED.match(msg.text)
     token, detail = (m.group(1), m.group(2)) if m else ("", msg.text)
     detail = _QUALIFIER_NOISE.sub("'", detail).strip().rstrip(".")
-    message = f"'{token}': {detail}" if token else detail
     hint = f"the shader must compile as GLSL {version} (checked with glslangValidator)"
     lines = pp.source.text.split("\n")
     if msg.source == 0 and 1 <= msg.line <= len(lines):
-        start, end = _column(lines[msg.line - 1].rstrip("\r"), token)
-        return Diagnostic(message, Span(pp.source, msg.line, start, msg.line, end), hint)
-    return Diagnostic(message, entry_span, hint)
+        line = lines[msg.line - 1].rstrip("\r")
+        found = _find(line, token)
+        if found is None:  # glslang names an internal operation ('assign'): point at the line
+            col = len(line) - len(line.lstrip()) + 1
+            found = (col, col + 1)
+        message = f"'{token}': {detail}" if token and _find(line, token) else detail
+        return Diagnostic(message, Span(pp.source, msg.line, found[0], msg.line, found[1]), hint)
+    return Diagnostic(f"'{token}': {detail}" if token else detail, entry_span, hint)
 
 
 def validate_user_source(pp: Preprocessed, entry: Entry, entry_span: Span) -> None:
@@ -124,5 +132,69 @@ def validate_user_source(pp: Preprocessed, entry: Entry, entry_span: Span) -> No
         return  # the lowering still type-checks everything it accepts
     errors = [m for m in msgs if m.severity == "ERROR" and "compilation terminated" not in m.text
               and not m.text.startswith("'' : compilation terminated")]
+    if any("Non-L-value" in e.text for e in errors):  # glslang's cascade before the real cause
+        errors = [e for e in errors if "l-value required" not in e.text]
     if errors:
         raise BandlimitError([message_diagnostic(e, pp, entry_span, version) for e in errors[:3]])
+
+
+# glslang's token names in "unexpected X, expecting Y" and the text they stand for
+_TOKEN_TEXT = {
+    "SEMICOLON": ";", "COMMA": ",", "LEFT_PAREN": "(", "RIGHT_PAREN": ")", "LEFT_BRACE": "{",
+    "RIGHT_BRACE": "}", "LEFT_BRACKET": "[", "RIGHT_BRACKET": "]", "DOT": ".", "EQUAL": "=",
+    "COLON": ":", "QUESTION": "?", "PLUS": "+", "DASH": "-", "STAR": "*", "SLASH": "/",
+    "PERCENT": "%", "LEFT_ANGLE": "<", "RIGHT_ANGLE": ">", "BANG": "!", "TILDE": "~",
+    "AMPERSAND": "&", "VERTICAL_BAR": "|", "CARET": "^", "INC_OP": "++", "DEC_OP": "--",
+    "AND_OP": "&&", "OR_OP": "||", "EQ_OP": "==", "NE_OP": "!=", "LE_OP": "<=", "GE_OP": ">=",
+}
+_SYNTAX = re.compile(r"syntax error, unexpected ([^,]+?)(?:, expecting (.+))?$")
+
+
+def _token_text(kind: str) -> str | None:
+    if kind in _TOKEN_TEXT:
+        return _TOKEN_TEXT[kind]
+    if re.fullmatch(r"[A-Z][A-Z0-9]*", kind) and not kind.endswith("CONSTANT") and kind != "IDENTIFIER":
+        return kind.lower()  # keywords: RETURN -> return, FLOAT -> float
+    return None
+
+
+def refine_syntax_errors(pp: Preprocessed, found: list[Diagnostic]) -> list[Diagnostic]:
+    """tree-sitter finds where the parse broke; glslang says what it expected. Combine them
+    into `expected ';' before 'return'` at the end of the previous token, when glslang agrees."""
+    version = pp.version or ("100" if pp.es else "330")
+    text = "\n".join([f"#version {version}", "#line 1"] + _without_version(pp.source.text, pp.version))
+    try:
+        msgs = validate(text)
+    except GlslangMissing:
+        return found
+    m = next((_SYNTAX.search(x.text) for x in msgs if x.severity == "ERROR" and _SYNTAX.search(x.text)
+              and x.source == 0), None)
+    line_no = next((x.line for x in msgs if x.severity == "ERROR" and _SYNTAX.search(x.text)), 0)
+    lines = pp.source.text.split("\n")
+    if m is None or not 1 <= line_no <= len(lines) or m.group(1) == "end of file":
+        return found
+    tok = _token_text(m.group(1).strip())
+    line = lines[line_no - 1].rstrip("\r")
+    ts = found[0].span if found else None
+    cols = [k.start() + 1 for k in re.finditer(re.escape(tok), line)] if tok else []
+    if ts is not None and ts.line == line_no and (not cols or ts.col in cols):
+        col = ts.col
+    elif cols:
+        col = min(cols, key=lambda c: abs(c - ts.col) if ts is not None and ts.line == line_no else c)
+    else:
+        return found
+    shown = tok if tok else m.group(1).strip().lower()
+    expected = [_token_text(e.strip()) for e in (m.group(2) or "").split(" or ") if e.strip()]
+    hint = found[0].hint if found else None
+    if expected and all(expected):
+        # clang style: the caret goes right after the token that should have been followed
+        offset = pp.line_starts[line_no - 1] + col - 1
+        code = strip_comments(pp.source, pp.line_starts, check_ascii=False)
+        prev = len(code[:offset].rstrip())
+        if prev > 0:
+            pl, pc = pp.position(prev - 1)
+            span = Span(pp.source, pl, pc + 1, pl, pc + 2)
+            wanted = " or ".join(f"'{e}'" for e in expected)
+            return [Diagnostic(f"syntax error: expected {wanted} before '{shown}'", span, hint)]
+    span = Span(pp.source, line_no, col, line_no, col + len(tok or "x"))
+    return [Diagnostic(f"syntax error: unexpected '{shown}'", span, hint)]

@@ -1,0 +1,5 @@
+#if FOO +
+#endif
+vec3 shade(vec2 p) {
+    return vec3(p.x);
+}

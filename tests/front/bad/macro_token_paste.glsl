@@ -1,0 +1,5 @@
+#define CAT(a, b) a##b
+
+vec3 shade(vec2 p) {
+    return vec3(p.x);
+}

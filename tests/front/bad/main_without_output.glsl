@@ -1,0 +1,3 @@
+void main() {
+    float x = gl_FragCoord.x;
+}

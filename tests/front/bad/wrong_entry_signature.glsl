@@ -1,0 +1,3 @@
+vec3 shade(float x) {
+    return vec3(fract(x));
+}
