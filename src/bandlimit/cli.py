@@ -111,7 +111,106 @@ def _add_compile(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-
     p.set_defaults(func=_cmd_compile)
 
 
-PARSERS: list[Callable[[argparse._SubParsersAction], None]] = [_add_check, _add_compile]  # type: ignore[type-arg]
+def _cmd_render(args: argparse.Namespace, out: Console) -> int:
+    from bandlimit.files import check_output_path
+    from bandlimit.render.evaluate import render_view
+    from bandlimit.render.images import write_png
+    from bandlimit.render.sampling import Sampling
+    from bandlimit.render.scene import SCENE
+    from bandlimit.render.source import render_source
+
+    path = resolve_shader_path(args.shader)
+    check_output_path(args.output, inputs=[path])
+    views = SCENE.views("all")
+    if not 0 <= args.view < len(views):
+        raise BandlimitError([Diagnostic(f"--view must be 0..{len(views) - 1} (0-4 train, 5-9 "
+                                         f"validation), not {args.view}", path="<arguments>")])
+    kind = "center" if args.spp == 1 else ("stratified" if args.stratified else "gaussian")
+    try:
+        sampling = Sampling(kind, args.spp, args.seed, args.sigma)
+    except ValueError as exc:
+        raise BandlimitError([Diagnostic(str(exc), path="<arguments>")]) from exc
+    image = render_view(render_source(path, args.entry), views[args.view], sampling,
+                        resolution=args.res)
+    write_png(args.output, image, inputs=[path])
+    out.print(f"wrote {args.output} ({args.res}x{args.res}, view {args.view}, {args.spp} spp)")
+    return 0
+
+
+def _add_render(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    p = sub.add_parser("render", help="render a shader on the evaluation plane (reference or baseline image)",
+                       description="Render SHADER (any entry point, or a compiled shade_bl file) on one "
+                       "view of the evaluation scene and write a PNG. Gaussian renders are cached.")
+    p.add_argument("shader", help="a GLSL file, or the name of a built-in shader (e.g. checker2)")
+    p.add_argument("-o", "--output", required=True, help="the PNG to write")
+    p.add_argument("--spp", type=int, default=1,
+                   help="samples per pixel: 1 = the pixel centre, N = N Gaussian samples (default 1)")
+    p.add_argument("--stratified", action="store_true",
+                   help="stratified Gaussian samples (a square --spp) instead of independent ones")
+    p.add_argument("--view", type=int, default=0, help="view 0-4 (training) or 5-9 (validation); default 0")
+    p.add_argument("--res", type=int, default=256, help="image width and height (default 256)")
+    p.add_argument("--seed", type=int, default=1, help="sample seed (default 1, the ground truth's)")
+    p.add_argument("--sigma", type=float, default=1.0, help="pixel filter std. dev. in pixels (default 1)")
+    p.add_argument("--entry", help="the entry-point function (default: shade, mainImage or main)")
+    p.set_defaults(func=_cmd_render)
+
+
+def _cmd_eval(args: argparse.Namespace, out: Console) -> int:
+    import json
+
+    from rich.table import Table
+
+    from bandlimit.render.evaluate import evaluate
+    from bandlimit.render.images import write_method_images
+    from bandlimit.render.source import compiled_source, shade_source
+
+    original = resolve_shader_path(args.original)
+    inputs = [original]
+    candidate = None
+    if args.candidate:
+        inputs.append(resolve_shader_path(args.candidate))
+        candidate = compiled_source(inputs[-1])
+    result = evaluate(shade_source(original, args.entry), candidate, views=args.views,
+                      resolution=args.res, gt_spp=args.gt_spp, frames=args.frames,
+                      keep_images=bool(args.images))
+    if args.images:
+        write_method_images(args.images, result.images, inputs=inputs)
+    if args.json:
+        out.file.write(json.dumps(result.to_json()) + "\n")
+        return 0
+    table = Table(title=f"{original.name}: {args.views} views, {args.res}², ground truth "
+                  f"{args.gt_spp} spp; {result.device}")
+    for column in ("method", "L2", "PSNR (dB)", "ms", "time / 1spp"):
+        table.add_column(column, justify="left" if column == "method" else "right")
+    for name, m in result.methods.items():
+        table.add_row(name, f"{m.l2:.4f}", f"{m.psnr:.2f}", f"{m.ms:.2f}",
+                      f"{result.time_ratio(name, '1spp'):.2f}")
+    out.print(table)
+    out.print(f"noise floor (L2 between two ground truths): {result.noise_floor:.4f}")
+    if args.images:
+        out.print(f"images in {args.images}")
+    return 0
+
+
+def _add_eval(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    p = sub.add_parser("eval", help="L2 error and run time of the baselines (and a compiled shader) vs ground truth",
+                       description="Render ORIGINAL's ground truth and baselines (1 spp, 16 Gaussian spp, "
+                       "16 stratified spp) and, if given, CANDIDATE (a `bandlimit compile` output) on "
+                       "the evaluation scene; print L2 error, PSNR and run time per method.")
+    p.add_argument("original", help="the original shader: a GLSL file or a built-in name")
+    p.add_argument("candidate", nargs="?", help="its band-limited version (defines shade_bl(p, dpdx, dpdy))")
+    p.add_argument("--views", choices=["train", "validation", "all"], default="train",
+                   help="which views to score (default train)")
+    p.add_argument("--res", type=int, default=256, help="image width and height (default 256)")
+    p.add_argument("--gt-spp", type=int, default=2048, help="ground-truth samples per pixel (default 2048)")
+    p.add_argument("--frames", type=int, default=20, help="timed frames per method (default 20)")
+    p.add_argument("--images", metavar="DIR", help="also write each method's images and error heat maps")
+    p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
+    p.add_argument("--entry", help="the original's entry-point function (default: shade, mainImage or main)")
+    p.set_defaults(func=_cmd_eval)
+
+
+PARSERS: list[Callable[[argparse._SubParsersAction], None]] = [_add_check, _add_compile, _add_render, _add_eval]  # type: ignore[type-arg]
 
 
 def build_parser() -> argparse.ArgumentParser:

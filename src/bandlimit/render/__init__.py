@@ -1,0 +1,12 @@
+"""Rendering and measurement (DESIGN §4): moderngl on EGL, llvmpipe or a hardware GPU.
+
+- `context`, `quad`: the one GL context; full-screen draws into float32 targets.
+- `scene`: the textured plane and its ten views (`SCENE`), one definition for everything.
+- `wrapper`: shade-form GLSL (`shade(p)` or `shade_bl(p, dpdx, dpdy)`) into a fragment
+  program that computes p, and dpdx/dpdy analytically, per screen position.
+- `sampling`: 1 spp, N Gaussian, N stratified samples per pixel (`Renderer`, `Sampling`).
+- `groundtruth`: 2048-spp references, cached on disk.
+- `metrics`, `images`, `timing`: L2/PSNR/noise floor, PNGs and heat maps, frame times.
+- `evaluate`: the whole protocol (`evaluate(original, candidate) -> EvalResult`).
+- `source`: shader files into the forms above; `derivatives`: the dFdx agreement check.
+"""

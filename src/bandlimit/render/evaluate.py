@@ -1,0 +1,159 @@
+"""The evaluation protocol of DESIGN §4: error against ground truth and run time, per method.
+
+`evaluate(original, candidate)` renders the original shader's ground truth (2048 Gaussian
+samples per pixel, two seeds for the noise floor, cached), its baselines — 1 sample per pixel,
+16 Gaussian samples, 16 stratified samples — and, when given, the band-limited candidate at
+one sample per pixel; scores each over the chosen views; and times one frame of each method
+on the first view, all in this process at one resolution.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterator, Mapping
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from rich.console import Console
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+from bandlimit.render.context import device_name, gl_context
+from bandlimit.render.groundtruth import GROUND_TRUTH_SPP, GroundTruthCache, ground_truth
+from bandlimit.render.metrics import noise_floor, score
+from bandlimit.render.quad import UniformValue
+from bandlimit.render.sampling import Renderer, Sampling
+from bandlimit.render.scene import SCENE, Scene, View, ViewSet
+from bandlimit.render.timing import MIN_FRAMES, time_methods
+
+
+@dataclass(frozen=True)
+class MethodResult:
+    l2: float
+    psnr: float
+    ms: float  # median frame time of one view
+    per_view_l2: tuple[float, ...]
+    per_view_psnr: tuple[float, ...]
+
+
+@dataclass(frozen=True)
+class EvalResult:
+    device: str
+    resolution: int
+    gt_spp: int
+    noise_floor: float
+    views: ViewSet
+    view_keys: tuple[str, ...]
+    clock: str  # "wall" (llvmpipe) or "gpu" (timer queries)
+    methods: Mapping[str, MethodResult]
+    # name -> one image per view, (height, width, 3), row 0 at the bottom; with keep_images
+    images: Mapping[str, tuple[np.ndarray, ...]] = field(default_factory=dict, compare=False, repr=False)
+
+    def time_ratio(self, method: str, baseline: str) -> float:
+        return self.methods[method].ms / self.methods[baseline].ms
+
+    def to_json(self) -> dict[str, Any]:
+        """The CLI's `--json` object. JSON has no infinity: an exact PSNR is null."""
+        def finite(x: float) -> float | None:
+            return x if math.isfinite(x) else None
+        return {
+            "device": self.device, "resolution": self.resolution, "gt_spp": self.gt_spp,
+            "noise_floor": self.noise_floor, "views": self.views, "clock": self.clock,
+            "methods": {name: {"l2": m.l2, "psnr": finite(m.psnr), "ms": m.ms}
+                        for name, m in self.methods.items()},
+        }
+
+
+@contextmanager
+def _progress(enabled: bool) -> Iterator[Progress | None]:
+    if not enabled:
+        yield None
+        return
+    columns = (TextColumn("{task.description:<16}"), BarColumn(), MofNCompleteColumn(),
+               TimeRemainingColumn())
+    with Progress(*columns, console=Console(stderr=True), transient=True) as progress:
+        yield progress
+
+
+def evaluate(original: str, candidate: str | None = None, *, views: ViewSet = "train",
+             resolution: int = 256, gt_spp: int = GROUND_TRUTH_SPP, spp: int = 16, seed: int = 0,
+             gt_seed: int = 1, sigma: float = 1.0,
+             uniforms: Mapping[str, UniformValue] | None = None,
+             textures: Mapping[str, np.ndarray] | None = None, frames: int = MIN_FRAMES,
+             scene: Scene = SCENE, cache: GroundTruthCache | None = None,
+             keep_images: bool = False, progress: bool = True) -> EvalResult:
+    """Score and time the baselines (and `candidate`) against `original`'s ground truth.
+
+    `original` is GLSL in shade form (`shade(vec2 p)`), `candidate` compiled output defining
+    `shade_bl(vec2 p, vec2 dpdx, vec2 dpdy)`. Baselines use `seed`, the two ground truths
+    `gt_seed` and `gt_seed + 1`, so no baseline shares samples with its reference.
+    """
+    if seed in (gt_seed, gt_seed + 1):
+        raise ValueError("the baselines' seed must differ from both ground-truth seeds")
+    chosen = scene.views(views)
+    cache = cache or GroundTruthCache()
+    ctx = gl_context()
+    size = (resolution, resolution)
+    base = Renderer(original, size, uniforms=uniforms, textures=textures, ctx=ctx)
+    renderers = {"1spp": base, f"{spp}spp": base, f"{spp}spp_stratified": base}
+    samplings = {"1spp": Sampling(), f"{spp}spp": Sampling("gaussian", spp, seed, sigma),
+                 f"{spp}spp_stratified": Sampling("stratified", spp, seed, sigma)}
+    if candidate is not None:
+        renderers["bandlimited"] = Renderer(candidate, size, uniforms=uniforms, textures=textures,
+                                            ctx=ctx)
+        samplings["bandlimited"] = Sampling()
+
+    with _progress(progress) as bars:
+        def advancer(description: str, total: int) -> Callable[..., None]:
+            if bars is None:
+                return lambda n=1: None
+            task = bars.add_task(description, total=total)
+            return lambda n=1: bars.advance(task, n)
+
+        step = advancer("ground truth", 2 * len(chosen) * gt_spp)
+        truth = [tuple(ground_truth(base, v, gt_spp, s, sigma, cache, step) for v in chosen)
+                 for s in (gt_seed, gt_seed + 1)]
+        step = advancer("methods", len(samplings) * len(chosen))
+        images: dict[str, tuple[np.ndarray, ...]] = {}
+        for name, sampling in samplings.items():
+            images[name] = tuple(_render(renderers[name], v, sampling, step) for v in chosen)
+        step = advancer("timing", len(samplings) * frames)
+        runs = {name: renderers[name].frame(chosen[0], sampling).run
+                for name, sampling in samplings.items()}
+        timings = time_methods(runs, frames, ctx=ctx, on_frame=step)
+
+    methods = {}
+    for name, imgs in images.items():
+        s = score(imgs, truth[0])
+        methods[name] = MethodResult(s.l2, s.psnr, timings[name].median_ms, s.per_view_l2,
+                                     s.per_view_psnr)
+    kept = {"ground_truth": truth[0], **images} if keep_images else {}
+    return EvalResult(device_name(ctx), resolution, gt_spp, noise_floor(truth[0], truth[1]), views,
+                      tuple(v.key() for v in chosen), next(iter(timings.values())).clock,
+                      methods, kept)
+
+
+def _render(renderer: Renderer, view: View, sampling: Sampling, step: Callable[..., None]) -> np.ndarray:
+    image = renderer.render(view, sampling)
+    step()
+    return image
+
+
+def render_view(source: str, view: View, sampling: Sampling = Sampling(), *, resolution: int = 256,
+                uniforms: Mapping[str, UniformValue] | None = None,
+                textures: Mapping[str, np.ndarray] | None = None,
+                cache: GroundTruthCache | None = None, progress: bool = True) -> np.ndarray:
+    """One image of `source` (shade or shade_bl form); Gaussian renders go through the
+    ground-truth cache, so `--spp 2048` is the reference image evaluate compares against."""
+    renderer = Renderer(source, resolution, uniforms=uniforms, textures=textures)
+    with _progress(progress and sampling.count > 1) as bars:
+        task = bars.add_task("rendering", total=sampling.count) if bars else None
+
+        def step(n: int) -> None:
+            if bars is not None and task is not None:
+                bars.advance(task, n)
+        if sampling.kind == "gaussian":
+            return ground_truth(renderer, view, sampling.count, sampling.seed, sampling.sigma,
+                                cache, step)
+        return renderer.render(view, sampling, step)

@@ -1,0 +1,141 @@
+"""Ground-truth images: the original shader with 2048 Gaussian samples per pixel, cached on disk.
+
+A cache entry is one view's image, keyed by everything that changes its pixels: the shader
+text, the view, the sampling (kind, spp, seed, σ), the resolution, user uniforms and textures,
+and the file format version. Entries live in `$BANDLIMIT_CACHE` (default
+`~/.cache/bandlimit`) as `gt-<key hash>.bin`: a magic line, a JSON header (key, shape, SHA-256
+of the payload) and the raw float32 pixels. Writes are atomic (temporary file, fsync,
+rename); a file that is truncated, garbled or written for another key fails its checks and is
+rendered again and replaced, never used.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from bandlimit.files import write_atomic
+from bandlimit.render.quad import UniformValue
+from bandlimit.render.sampling import Renderer, Sampling
+from bandlimit.render.scene import View
+
+FORMAT_VERSION = 1
+GROUND_TRUTH_SPP = 2048
+_MAGIC = b"BANDLIMIT-GT\n"
+
+
+def cache_dir(override: str | os.PathLike[str] | None = None) -> Path:
+    """`override`, else `$BANDLIMIT_CACHE`, else `~/.cache/bandlimit`."""
+    if override is not None:
+        return Path(override)
+    env = os.environ.get("BANDLIMIT_CACHE")
+    return Path(env) if env else Path.home() / ".cache" / "bandlimit"
+
+
+def _digest(data: bytes) -> str:
+    return hashlib.sha256(data).hexdigest()
+
+
+def _uniform_text(value: UniformValue) -> object:
+    if isinstance(value, np.ndarray):
+        return [value.dtype.str, list(value.shape), _digest(np.ascontiguousarray(value).tobytes())]
+    return list(value) if isinstance(value, tuple) else value
+
+
+@dataclass(frozen=True)
+class CacheKey:
+    text: str  # canonical JSON of everything the pixels depend on
+
+    @property
+    def name(self) -> str:
+        return f"gt-{_digest(self.text.encode())[:32]}.bin"
+
+
+def cache_key(source: str, view: View, sampling: Sampling, resolution: tuple[int, int],
+              uniforms: Mapping[str, UniformValue] | None = None,
+              textures: Mapping[str, np.ndarray] | None = None) -> CacheKey:
+    fields = {
+        "format": FORMAT_VERSION,
+        "shader": _digest(source.encode()),
+        "view": view.key(),
+        "sampling": sampling.key(),
+        "resolution": list(resolution),
+        "uniforms": {k: _uniform_text(v) for k, v in sorted((uniforms or {}).items())},
+        "textures": {k: _uniform_text(np.asarray(v)) for k, v in sorted((textures or {}).items())},
+    }
+    return CacheKey(json.dumps(fields, sort_keys=True))
+
+
+def encode(key: CacheKey, image: np.ndarray) -> bytes:
+    payload = np.ascontiguousarray(image, dtype=np.float32).tobytes()
+    header = {"key": key.text, "shape": list(image.shape), "sha256": _digest(payload)}
+    return _MAGIC + json.dumps(header).encode() + b"\n" + payload
+
+
+def decode(key: CacheKey, data: bytes) -> np.ndarray | None:
+    """The cached image, or None when the file is not a complete, intact entry for `key`."""
+    if not data.startswith(_MAGIC):
+        return None
+    head, sep, payload = data[len(_MAGIC):].partition(b"\n")
+    if not sep:
+        return None
+    try:
+        header = json.loads(head)
+        shape = tuple(int(n) for n in header["shape"])
+        ok = header["key"] == key.text and header["sha256"] == _digest(payload)
+    except (ValueError, KeyError, TypeError):
+        return None
+    if not ok or len(payload) != 4 * int(np.prod(shape)):
+        return None
+    return np.frombuffer(payload, dtype=np.float32).reshape(shape).copy()
+
+
+class GroundTruthCache:
+    """Load-or-render of cached images in one directory; counts hits and misses."""
+
+    def __init__(self, directory: str | os.PathLike[str] | None = None) -> None:
+        self.directory = cache_dir(directory)
+        self.hits = 0
+        self.misses = 0
+
+    def path(self, key: CacheKey) -> Path:
+        return self.directory / key.name
+
+    def load(self, key: CacheKey) -> np.ndarray | None:
+        try:
+            data = self.path(key).read_bytes()
+        except FileNotFoundError:
+            return None
+        return decode(key, data)
+
+    def get(self, key: CacheKey, render: Callable[[], np.ndarray]) -> tuple[np.ndarray, bool]:
+        """The cached image and True, or `render()`'s, stored, and False."""
+        image = self.load(key)
+        if image is not None:
+            self.hits += 1
+            return image, True
+        self.misses += 1
+        image = np.ascontiguousarray(render(), dtype=np.float32)
+        write_atomic(self.path(key), encode(key, image))
+        return image, False
+
+
+def ground_truth(renderer: Renderer, view: View, spp: int = GROUND_TRUTH_SPP, seed: int = 1,
+                 sigma: float = 1.0, cache: GroundTruthCache | None = None,
+                 on_chunk: Callable[[int], None] | None = None) -> np.ndarray:
+    """One view of `renderer`'s shader with `spp` Gaussian samples per pixel, from the cache
+    when it holds it. `on_chunk(samples)` reports progress (all `spp` at once on a hit)."""
+    sampling = Sampling("gaussian", spp, seed, sigma)
+    key = cache_key(renderer.source, view, sampling, (renderer.width, renderer.height),
+                    renderer.uniforms, renderer.textures)
+    cache = cache or GroundTruthCache()
+    image, hit = cache.get(key, lambda: renderer.render(view, sampling, on_chunk))
+    if hit and on_chunk:
+        on_chunk(spp)
+    return image

@@ -1,0 +1,67 @@
+"""Image error against a ground truth: the paper's L2 (mean per-pixel RGB distance) and PSNR.
+
+Both images are clamped to [0, 1] first (a display can show nothing else). The L2 of a set
+of views is the mean of the per-view values; PSNR pools the squared error over all views and
+channels (peak 1). The noise floor is the L2 between two ground truths of different seeds:
+no method can be measured as closer to the truth than that.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+
+def _rgb(image: np.ndarray) -> np.ndarray:
+    image = np.asarray(image, dtype=np.float64)
+    if image.ndim != 3 or image.shape[2] < 3:
+        raise ValueError(f"expected an (height, width, 3 or 4) image, got shape {image.shape}")
+    return np.clip(image[..., :3], 0.0, 1.0)
+
+
+def pixel_error(image: np.ndarray, reference: np.ndarray) -> np.ndarray:
+    """Per-pixel Euclidean distance of the clamped RGB values, shape (height, width)."""
+    a, b = _rgb(image), _rgb(reference)
+    if a.shape != b.shape:
+        raise ValueError(f"image shapes differ: {a.shape} vs {b.shape}")
+    return np.sqrt(np.sum((a - b) ** 2, axis=-1))
+
+
+def l2_error(image: np.ndarray, reference: np.ndarray) -> float:
+    """The paper's error: mean over pixels of the RGB distance."""
+    return float(np.mean(pixel_error(image, reference)))
+
+
+def mean_squared_error(image: np.ndarray, reference: np.ndarray) -> float:
+    """Mean over pixels and channels of the squared difference of clamped values."""
+    return float(np.mean(pixel_error(image, reference) ** 2) / 3.0)
+
+
+def psnr(mse: float) -> float:
+    """Peak signal-to-noise ratio in dB for peak value 1 (infinite for identical images)."""
+    return math.inf if mse <= 0.0 else -10.0 * math.log10(mse)
+
+
+@dataclass(frozen=True)
+class Score:
+    l2: float
+    psnr: float
+    per_view_l2: tuple[float, ...]
+    per_view_psnr: tuple[float, ...]
+
+
+def score(images: Sequence[np.ndarray], references: Sequence[np.ndarray]) -> Score:
+    """L2 averaged over views and PSNR pooled over views, for images paired with references."""
+    if len(images) != len(references) or not images:
+        raise ValueError(f"need one reference per image (got {len(images)} and {len(references)})")
+    l2s = tuple(l2_error(a, b) for a, b in zip(images, references, strict=True))
+    mses = [mean_squared_error(a, b) for a, b in zip(images, references, strict=True)]
+    return Score(float(np.mean(l2s)), psnr(float(np.mean(mses))), l2s, tuple(psnr(m) for m in mses))
+
+
+def noise_floor(ground_truth: Sequence[np.ndarray], other_seed: Sequence[np.ndarray]) -> float:
+    """The L2 between two ground truths rendered with different seeds, averaged over views."""
+    return score(ground_truth, other_seed).l2

@@ -1,0 +1,217 @@
+"""Pixel sampling: 1 sample at the centre, N Gaussian samples, N stratified Gaussian samples.
+
+Every supersampled pixel value is `Σ w_i f(s + o_i) / Σ w_i` with offsets `o_i` in pixels
+(σ = 1 px by default). The offsets live in a small RGBA32F texture (x, y, weight, 0), one row
+per *set*; a draw loops over a uniform range of sample indices, so one draw takes many samples
+and a long render is a few additive (blended) draws into one float32 target with a single
+readback at the end. Alpha accumulates Σ w, so weights need no normalization on the GPU
+(every estimator here weights its samples equally; the weights keep weighted ones possible).
+
+Decorrelation. Every pixel of a 2×2 quad uses the same set, rotated by an angle that, with the
+set's row, is a hash of (quad, seed). Offsets shared by every pixel would repeat the same
+sampling error across the image, and on periodic patterns that error is itself a pattern
+(moiré) that biases comparisons. A uniformly random rotation of an isotropic Gaussian sample
+set is again an i.i.d. Gaussian set, so each pixel's estimate is exactly as good as with
+independent samples, while the error no longer repeats. Keeping the set constant over a quad
+(not per pixel) keeps hardware derivatives meaningful inside the loop: `dFdx` of a sample's
+value is a one-pixel difference at the same offset, so `texture()` picks the LOD it would at
+one sample per pixel (as hardware MSAA does) and shaders that use `fwidth` still work.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from typing import Literal
+
+import moderngl
+import numpy as np
+from scipy.special import ndtri
+
+from bandlimit.render.quad import FloatTarget, UniformValue, draw, float_target
+from bandlimit.render.scene import View
+from bandlimit.render.wrapper import WrappedProgram, wrap
+
+SamplingKind = Literal["center", "gaussian", "stratified"]
+
+_KIND_IDS = {"center": 0, "gaussian": 1, "stratified": 2}
+MAX_SAMPLES_PER_DRAW = 256  # ≈ 0.1–0.4 s per 256² draw on llvmpipe; milliseconds on a GPU
+
+
+@dataclass(frozen=True)
+class Sampling:
+    """How a pixel is sampled; `key()` is part of every cache key."""
+
+    kind: SamplingKind = "center"
+    count: int = 1
+    seed: int = 0
+    sigma: float = 1.0  # the Gaussian pixel kernel's standard deviation, in pixels
+
+    def __post_init__(self) -> None:
+        if self.kind not in _KIND_IDS:
+            raise ValueError(f"unknown sampling kind {self.kind!r}")
+        if self.count < 1 or (self.kind == "center" and self.count != 1):
+            raise ValueError(f"{self.kind} sampling cannot take {self.count} samples")
+        if self.kind == "stratified" and math.isqrt(self.count) ** 2 != self.count:
+            raise ValueError(f"stratified sampling needs a square sample count, not {self.count}")
+
+    def key(self) -> str:
+        return f"{self.kind}:{self.count}:{self.seed}:{self.sigma!r}"
+
+    @property
+    def sets(self) -> int:
+        """Rows of distinct offset sets: many for small counts (so quads differ in more than
+        the rotation), one or two for ground truths."""
+        return max(1, min(64, 4096 // self.count))
+
+
+def _rng(sampling: Sampling, salt: int = 0) -> np.random.Generator:
+    entropy = [_KIND_IDS[sampling.kind], sampling.count, sampling.seed, salt]
+    return np.random.default_rng(np.random.SeedSequence(entropy))
+
+
+def sample_table(sampling: Sampling) -> np.ndarray:
+    """Offsets and weights, shape (sets, count, 4) float32: (dx, dy, weight, 0) in pixels."""
+    rng, n, sets = _rng(sampling), sampling.count, sampling.sets
+    table = np.zeros((sets, n, 4), dtype=np.float64)
+    if sampling.kind == "center":
+        table[..., 2] = 1.0
+    elif sampling.kind == "gaussian":
+        table[..., :2] = rng.standard_normal((sets, n, 2)) * sampling.sigma
+        table[..., 2] = 1.0
+    else:
+        # One jittered sample per cell of an m×m grid in the unit square, warped per axis by
+        # the inverse normal CDF: m² strata of equal Gaussian mass, equal weights. (Gaussian
+        # weights on a jittered grid over the ±3σ box waste samples on the tails: an effective
+        # 5.8 of 16, and measured worse than 16 i.i.d. samples on checker2 and circles1.)
+        m = math.isqrt(n)
+        cells = np.stack(np.meshgrid(np.arange(m), np.arange(m), indexing="ij"), -1).reshape(n, 2)
+        u = (cells[None] + rng.random((sets, n, 2))) / m
+        table[..., :2] = ndtri(np.clip(u, 1e-12, 1.0 - 1e-12)) * sampling.sigma
+        table[..., 2] = 1.0
+    return table.astype(np.float32)
+
+
+def hash_salt(sampling: Sampling) -> int:
+    """The 32-bit seed of the per-quad rotation hash."""
+    return int(_rng(sampling, salt=1).integers(0, 2**32))
+
+
+_CENTER_MAIN = """
+void main() { blr_color = vec4(blr_eval(gl_FragCoord.xy), 1.0); }
+"""
+
+_SAMPLES_DECLS = """uniform sampler2D blr_offsets;
+uniform int blr_first;
+uniform int blr_count;
+uniform int blr_sets;
+uniform uint blr_salt;
+"""
+
+_SAMPLES_MAIN = """
+uint blr_hash(uint x) {  // an integer mixer (xorshift-multiply), full avalanche
+    x ^= x >> 16; x *= 0x7feb352du;
+    x ^= x >> 15; x *= 0x846ca68bu;
+    x ^= x >> 16;
+    return x;
+}
+
+void main() {
+    uvec2 quad = uvec2(gl_FragCoord.xy) >> 1u;
+    uint h = blr_hash(quad.x ^ blr_hash(quad.y ^ blr_salt));
+    float angle = float(h >> 8u) * (6.28318530717958648 / 16777216.0);
+    int set = int(blr_hash(h ^ 0x9e3779b9u) % uint(blr_sets));
+    mat2 rot = mat2(cos(angle), sin(angle), -sin(angle), cos(angle));
+    vec4 acc = vec4(0.0);
+    for (int i = blr_first; i < blr_first + blr_count; ++i) {
+        vec4 o = texelFetch(blr_offsets, ivec2(i, set), 0);
+        acc += o.z * vec4(blr_eval(gl_FragCoord.xy + rot * o.xy), 1.0);
+    }
+    blr_color = acc;
+}
+"""
+
+
+@dataclass
+class Frame:
+    """Everything to render one view with one sampling; `run()` reissues it (for timing too)."""
+
+    program: WrappedProgram
+    target: FloatTarget
+    view: View
+    uniforms: dict[str, UniformValue]  # the user's values and the sampling's
+    chunks: list[tuple[int, int]]  # (first, count) sample ranges, one draw each
+    offsets: moderngl.Texture | None
+
+    def run(self, on_chunk: Callable[[int], None] | None = None) -> None:
+        """Bind this frame's state, clear, and issue every draw (no readback)."""
+        self.program.bind(self.view, self.target.width, self.target.height, self.uniforms)
+        self.target.fbo.clear(0.0, 0.0, 0.0, 0.0)
+        if self.offsets is not None:
+            self.offsets.use(location=0)
+        for first, count in self.chunks:
+            uniforms = {"blr_first": first, "blr_count": count} if self.offsets is not None else {}
+            draw(self.program.quad, self.target, uniforms, blend_add=True)
+            if on_chunk:
+                on_chunk(count)
+
+    def read(self) -> np.ndarray:
+        """The weighted mean colour: (height, width, 3) float32, row 0 at the bottom."""
+        acc = self.target.read()
+        return (acc[..., :3] / acc[..., 3:4]).astype(np.float32)
+
+
+class Renderer:
+    """Renders one shader in shade form (`shade` or `shade_bl`) at one resolution.
+
+    Programs compile once (one for the centre sample, one for sample sets); offsets upload
+    once per sampling. Uniform values override Shadertoy's defaults (iResolution = (W, H, 1),
+    iTime = 0, iMouse = 0, ...); textures map sampler names to RGBA images.
+    """
+
+    def __init__(self, source: str, resolution: int | tuple[int, int] = 256, *,
+                 uniforms: Mapping[str, UniformValue] | None = None,
+                 textures: Mapping[str, np.ndarray] | None = None,
+                 ctx: moderngl.Context | None = None) -> None:
+        self.source = source
+        self.width, self.height = (resolution, resolution) if isinstance(resolution, int) else resolution
+        self.uniforms = dict(uniforms or {})
+        self.textures = dict(textures or {})
+        self._ctx = ctx
+        self._programs: dict[str, WrappedProgram] = {}
+        self._offsets: dict[Sampling, moderngl.Texture] = {}
+        self._target: FloatTarget | None = None
+
+    def _program(self, kind: str) -> WrappedProgram:
+        if kind not in self._programs:
+            main, decls = (_CENTER_MAIN, "") if kind == "center" else (_SAMPLES_MAIN, _SAMPLES_DECLS)
+            self._programs[kind] = wrap(self.source, main, decls, self.textures, ctx=self._ctx)
+        return self._programs[kind]
+
+    def frame(self, view: View, sampling: Sampling = Sampling(),
+              samples_per_draw: int = MAX_SAMPLES_PER_DRAW) -> Frame:
+        program = self._program("center" if sampling.kind == "center" else "samples")
+        if self._target is None:
+            self._target = float_target(self.width, self.height, program.quad.program.ctx)
+        if sampling.kind == "center":
+            return Frame(program, self._target, view, self.uniforms, [(0, 1)], None)
+        offsets = self._offsets.get(sampling)
+        if offsets is None:
+            table = sample_table(sampling)
+            ctx = program.quad.program.ctx
+            offsets = ctx.texture((sampling.count, sampling.sets), 4, table.tobytes(), dtype="f4")
+            offsets.filter = (moderngl.NEAREST, moderngl.NEAREST)
+            self._offsets[sampling] = offsets
+        uniforms = {**self.uniforms, "blr_offsets": 0, "blr_sets": sampling.sets,
+                    "blr_salt": hash_salt(sampling)}
+        step = max(1, samples_per_draw)
+        chunks = [(i, min(step, sampling.count - i)) for i in range(0, sampling.count, step)]
+        return Frame(program, self._target, view, uniforms, chunks, offsets)
+
+    def render(self, view: View, sampling: Sampling = Sampling(),
+               on_chunk: Callable[[int], None] | None = None) -> np.ndarray:
+        """One view: (height, width, 3) float32 RGB, row 0 at the bottom (OpenGL's order)."""
+        frame = self.frame(view, sampling)
+        frame.run(on_chunk)
+        return frame.read()

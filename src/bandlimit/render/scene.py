@@ -1,0 +1,144 @@
+"""The evaluation scene: an infinite textured plane z = 0 seen from a tilted pinhole camera.
+
+This is the one definition of the views every render, cache key and metric uses (DESIGN §4).
+The camera looks at the plane from `height` above it, pitched `pitch_deg` below the horizon,
+with a vertical field of view `fov_deg`; `yaw_deg` rotates it about the plane normal. The
+plane coordinate is `p = P.xy` of the ray–plane intersection `P`.
+
+Screen positions `s` are window coordinates as in `gl_FragCoord` (pixel centres at k + 0.5,
+y up). The ray through `s` is `d(s) = dir0 + s.x·dirdx + s.y·dirdy`, affine in `s`, so
+`p(s)` is a planar projective map and its Jacobian has a closed form:
+with `t = -eye.z / d.z`, `∂P/∂s_i = t·(∂d/∂s_i − (∂d_z/∂s_i / d_z)·d)`.
+
+The defaults put the horizon 8 pixels above the top edge of a 256² image: for a pattern of
+period 1 in `p` the bottom row is magnified (≥ 8 pixels per period) and the top row extremely
+minified (≥ 50 periods per pixel), in every view (`tests/test_render_scene.py` measures it).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+from dataclasses import asdict, dataclass
+from typing import Literal
+
+import numpy as np
+
+SCENE_VERSION = 1  # bump when the meaning of any field changes: it is part of every cache key
+
+ViewSet = Literal["train", "validation", "all"]
+
+
+@dataclass(frozen=True)
+class Camera:
+    """World-space ray generator for one view at one resolution (float64)."""
+
+    eye: tuple[float, float, float]
+    dir0: tuple[float, float, float]  # the ray direction at window position (0, 0)
+    dirdx: tuple[float, float, float]  # its change per pixel to the right
+    dirdy: tuple[float, float, float]  # its change per pixel upwards
+
+
+@dataclass(frozen=True)
+class View:
+    yaw_deg: float
+    height: float
+    pitch_deg: float = 21.14
+    fov_deg: float = 40.0
+    origin: tuple[float, float] = (0.3125, 0.1875)  # off the lattice, so no view is symmetric
+
+    def key(self) -> str:
+        """A stable text key: every field, the scene version; part of every cache key."""
+        fields = {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(self).items()}
+        return json.dumps({"scene_version": SCENE_VERSION, **fields}, sort_keys=True)
+
+    def camera(self, width: int, height: int) -> Camera:
+        yaw, pitch = math.radians(self.yaw_deg), math.radians(self.pitch_deg)
+        tan_half = math.tan(math.radians(self.fov_deg) / 2)
+        forward = np.array([math.cos(pitch) * math.cos(yaw), math.cos(pitch) * math.sin(yaw),
+                            -math.sin(pitch)])
+        right = np.array([math.sin(yaw), -math.cos(yaw), 0.0])
+        up = np.cross(right, forward)
+        aspect = width / height
+        dir0 = forward - tan_half * aspect * right - tan_half * up
+        dirdx = right * (2 * tan_half * aspect / width)
+        dirdy = up * (2 * tan_half / height)
+        eye = (self.origin[0], self.origin[1], self.height)
+        return Camera(eye, tuple(dir0), tuple(dirdx), tuple(dirdy))  # type: ignore[arg-type]
+
+    def horizon_margin(self, width: int, height: int) -> float:
+        """Pixels between the image's top edge and the horizon (samples must stay below it)."""
+        cam = self.camera(width, height)
+        # d_z(s) = dir0.z + s.y·dirdy.z (dirdx.z = 0: the camera has no roll)
+        return -cam.dir0[2] / cam.dirdy[2] - height
+
+    def plane_points(self, sx: np.ndarray, sy: np.ndarray, width: int, height: int) -> np.ndarray:
+        """p at window positions (sx, sy): shape (..., 2), float64."""
+        return self._intersect(sx, sy, width, height)[0]
+
+    def jacobian(self, sx: np.ndarray, sy: np.ndarray, width: int, height: int) -> np.ndarray:
+        """∂p/∂s at window positions: shape (..., 2, 2), [..., :, 0] = dpdx, [..., :, 1] = dpdy."""
+        _, t, d, cam = self._intersect(sx, sy, width, height)
+        cols = []
+        for dd in (np.asarray(cam.dirdx), np.asarray(cam.dirdy)):
+            dP = t[..., None] * (dd - (dd[2] / d[..., 2])[..., None] * d)
+            cols.append(dP[..., :2])
+        return np.stack(cols, axis=-1)
+
+    def _intersect(self, sx: np.ndarray, sy: np.ndarray, width: int, height: int
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray, Camera]:
+        cam = self.camera(width, height)
+        sx, sy = np.asarray(sx, dtype=np.float64), np.asarray(sy, dtype=np.float64)
+        d = (np.asarray(cam.dir0) + sx[..., None] * np.asarray(cam.dirdx)
+             + sy[..., None] * np.asarray(cam.dirdy))
+        if np.any(d[..., 2] >= 0):
+            raise ValueError("a ray misses the plane (above the horizon)")
+        t = -cam.eye[2] / d[..., 2]
+        P = np.asarray(cam.eye) + t[..., None] * d
+        return P[..., :2], t, d, cam
+
+
+def pixel_centres(width: int, height: int) -> tuple[np.ndarray, np.ndarray]:
+    """Window coordinates of every pixel centre, shape (height, width), row 0 at the bottom."""
+    return np.meshgrid(np.arange(width) + 0.5, np.arange(height) + 0.5)
+
+
+def footprint(view: View, width: int, height: int) -> np.ndarray:
+    """Per-pixel spacing in p along the footprint's major axis (largest singular value of ∂p/∂s).
+
+    For a pattern of period 1, `1 / footprint` is pixels per period and `footprint` is
+    periods per pixel; rotation about the normal leaves it unchanged.
+    """
+    sx, sy = pixel_centres(width, height)
+    return np.linalg.svd(view.jacobian(sx, sy, width, height), compute_uv=False)[..., 0]
+
+
+@dataclass(frozen=True)
+class Scene:
+    """Five training and five validation views; validation uses other yaws and another height."""
+
+    train: tuple[View, ...]
+    validation: tuple[View, ...]
+    resolution: int = 256
+
+    def views(self, which: ViewSet = "train") -> tuple[View, ...]:
+        if which == "train":
+            return self.train
+        if which == "validation":
+            return self.validation
+        if which == "all":
+            return self.train + self.validation
+        raise ValueError(f"unknown view set {which!r} (train, validation or all)")
+
+    def key(self) -> str:
+        text = json.dumps([v.key() for v in self.train + self.validation] + [self.resolution])
+        return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+# Yaws 72° apart cover the checkerboard's 90° symmetry at 18° steps (10, 82, 64, 46, 28 mod 90);
+# the validation yaws sit half-way between them (19, 1, 73, 55, 37 mod 90), 4 units lower.
+SCENE = Scene(
+    train=tuple(View(yaw_deg=10.0 + 72.0 * k, height=16.0) for k in range(5)),
+    validation=tuple(View(yaw_deg=19.0 + 72.0 * k, height=12.0) for k in range(5)),
+)

@@ -1,0 +1,50 @@
+"""Shader files into the two forms the renderer draws: `shade(vec2 p)` and compiled `shade_bl`.
+
+A user's shader of any kind (shade, Shadertoy `mainImage`, plain `main()`) goes through the
+front end and is re-emitted as `shade(vec2 p)` with every uniform declared, so the renderer
+draws every input on its own scene. A compiled file (`bandlimit compile` output) is drawn as it
+is, through its `shade_bl(vec2 p, vec2 dpdx, vec2 dpdy)`.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+from bandlimit.diagnostics import BandlimitError, Diagnostic
+from bandlimit.render.wrapper import entry_kind
+
+
+def _read(path: str | os.PathLike[str]) -> str:
+    try:
+        return Path(path).read_text(encoding="utf-8")
+    except UnicodeDecodeError as exc:
+        raise BandlimitError([Diagnostic(f"not a UTF-8 text file ({exc.reason})", path=str(path))]) from exc
+
+
+def is_compiled(path: str | os.PathLike[str]) -> bool:
+    """Whether the file defines the explicit-footprint entry point `shade_bl(p, dpdx, dpdy)`."""
+    return entry_kind(_read(path)) == "shade_bl"
+
+
+def shade_source(path: str | os.PathLike[str], entry: str | None = None) -> str:
+    """The shader in `path`, validated and lowered, as GLSL defining `shade(vec2 p)`."""
+    from bandlimit.back.glsl import EmitOptions, emit_program
+    from bandlimit.front.glsl import load_shader
+
+    return emit_program(load_shader(path, entry=entry), EmitOptions(as_kind="shade"))
+
+
+def compiled_source(path: str | os.PathLike[str]) -> str:
+    """The text of a compiled file; a diagnostic if it lacks `shade_bl(p, dpdx, dpdy)`."""
+    text = _read(path)
+    if entry_kind(text) != "shade_bl":
+        raise BandlimitError([Diagnostic(
+            "this is not a band-limited shader: it defines no shade_bl(vec2 p, vec2 dpdx, vec2 dpdy)",
+            path=str(path), hint="write one with `bandlimit compile SHADER -o OUT.glsl`")])
+    return text
+
+
+def render_source(path: str | os.PathLike[str], entry: str | None = None) -> str:
+    """What `bandlimit render` draws: a compiled file as it is, any other shader in shade form."""
+    return compiled_source(path) if is_compiled(path) else shade_source(path, entry)

@@ -1,0 +1,178 @@
+"""Wrap a shader in shade form into a full-screen fragment program that renders the plane.
+
+The user's text defines `T shade(vec2 p)` (the original) or `T shade_bl(vec2 p, vec2 dpdx,
+vec2 dpdy)` (compiled output), T one of float/vec3/vec4. The wrapper adds the camera
+uniforms, computes `p` per screen position by ray–plane intersection (and, for `shade_bl`,
+dpdx/dpdy analytically: the Jacobian of the intersection, see `scene`), turns the return
+type into RGB by overloads, and declares Shadertoy's uniforms that the text uses without
+declaring; a `main()` in the text is renamed out of the way. Every wrapper identifier has the prefix `blr_`, which neither users nor the
+compiler's `bl_` helpers use. The user's text follows `#line 1`, so driver messages point at
+its own lines.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Literal
+
+import moderngl
+import numpy as np
+
+from bandlimit.render.quad import QuadProgram, UniformValue, compile_quad
+from bandlimit.render.scene import View
+
+EntryKind = Literal["shade", "shade_bl"]
+
+# Shadertoy's inputs and the values a still frame has (iResolution is set per render).
+SHADERTOY_UNIFORMS: dict[str, tuple[str, UniformValue]] = {
+    "iResolution": ("vec3", (0.0, 0.0, 1.0)),
+    "iTime": ("float", 0.0),
+    "iTimeDelta": ("float", 0.0),
+    "iFrameRate": ("float", 60.0),
+    "iFrame": ("int", 0),
+    "iMouse": ("vec4", (0.0, 0.0, 0.0, 0.0)),
+    "iDate": ("vec4", (0.0, 0.0, 0.0, 0.0)),
+    "iSampleRate": ("float", 44100.0),
+}
+_CHANNELS = tuple(f"iChannel{i}" for i in range(4))
+
+_PRELUDE = """#version 330
+uniform vec3 blr_eye;
+uniform vec3 blr_dir0;
+uniform vec3 blr_dirdx;
+uniform vec3 blr_dirdy;
+layout(location = 0) out vec4 blr_color;
+"""
+
+# Source string 1 marks the wrapper's own lines in driver messages.
+_POSTLUDE = """
+#line 1 1
+vec3 blr_rgb(float v) { return vec3(v); }
+vec3 blr_rgb(vec3 v) { return v; }
+vec3 blr_rgb(vec4 v) { return v.rgb; }
+
+// A sample beyond the horizon (possible only at reduced resolutions, where the horizon is
+// fewer pixels above the image) sees the plane at the horizon instead of the sky.
+vec2 blr_plane(vec2 s) {
+    vec3 d = blr_dir0 + s.x * blr_dirdx + s.y * blr_dirdy;
+    return blr_eye.xy - (blr_eye.z / min(d.z, -1e-4)) * d.xy;
+}
+
+// p and its screen derivatives: dP/ds_i = t (dd/ds_i - (dd_z/ds_i / d_z) d), t = -eye_z / d_z.
+void blr_plane_jacobian(vec2 s, out vec2 p, out vec2 dpdx, out vec2 dpdy) {
+    vec3 d = blr_dir0 + s.x * blr_dirdx + s.y * blr_dirdy;
+    float t = -blr_eye.z / d.z;
+    p = blr_eye.xy + t * d.xy;
+    dpdx = t * (blr_dirdx.xy - (blr_dirdx.z / d.z) * d.xy);
+    dpdy = t * (blr_dirdy.xy - (blr_dirdy.z / d.z) * d.xy);
+}
+"""
+
+_EVAL = {
+    "shade": "vec3 blr_eval(vec2 s) { return blr_rgb(shade(blr_plane(s))); }\n",
+    "shade_bl": """vec3 blr_eval(vec2 s) {
+    vec2 p, dpdx, dpdy;
+    blr_plane_jacobian(s, p, dpdx, dpdy);
+    return blr_rgb(shade_bl(p, dpdx, dpdy));
+}
+""",
+}
+
+_VERSION_RE = re.compile(r"^[ \t]*#[ \t]*version\b.*$", re.MULTILINE)
+
+
+def entry_kind(source: str) -> EntryKind:
+    """`shade_bl` when the text defines the explicit-footprint entry point, else `shade`."""
+    return "shade_bl" if re.search(r"\bshade_bl\s*\(\s*(highp\s+)?vec2\s+\w+\s*,", source) else "shade"
+
+
+def _declared_uniforms(source: str) -> set[str]:
+    names: set[str] = set()
+    for m in re.finditer(r"\buniform\s+(?:\w+\s+)*?\w+\s+([^;]+);", source):
+        names.update(re.findall(r"\b([A-Za-z_]\w*)\s*(?:\[[^\]]*\])?\s*(?:,|$)", m.group(1)))
+    return names
+
+
+def implicit_declarations(source: str) -> str:
+    """Declarations of the Shadertoy inputs `source` uses but does not declare."""
+    declared = _declared_uniforms(source)
+    lines = []
+    for name, (glsl_type, _) in SHADERTOY_UNIFORMS.items():
+        if name not in declared and re.search(rf"\b{name}\b", source):
+            lines.append(f"uniform {glsl_type} {name};")
+    for name in _CHANNELS:
+        if name not in declared and re.search(rf"\b{name}\b", source):
+            lines.append(f"uniform sampler2D {name};")
+    if "iChannelResolution" not in declared and re.search(r"\biChannelResolution\b", source):
+        lines.append("uniform vec3 iChannelResolution[4];")
+    return "\n".join(lines) + ("\n" if lines else "")
+
+
+def fragment_program(source: str, main: str, decls: str = "") -> str:
+    """The complete fragment shader: prelude, `decls`, the user's text, helpers, `main`."""
+    user = _VERSION_RE.sub("", source)  # the wrapper's own #version comes first; line count kept
+    # Compiled output may keep the input's own `main()` beside shade_bl: renamed, it is unused.
+    return (_PRELUDE + decls + implicit_declarations(user) + "#define main blr_user_main\n"
+            + "#line 1 0\n" + user + "\n#undef main\n" + _POSTLUDE + _EVAL[entry_kind(user)] + main)
+
+
+def camera_uniforms(view: View, width: int, height: int) -> dict[str, UniformValue]:
+    cam = view.camera(width, height)
+    return {"blr_eye": cam.eye, "blr_dir0": cam.dir0, "blr_dirdx": cam.dirdx, "blr_dirdy": cam.dirdy}
+
+
+def shadertoy_uniforms(width: int, height: int) -> dict[str, UniformValue]:
+    values = {name: value for name, (_, value) in SHADERTOY_UNIFORMS.items()}
+    values["iResolution"] = (float(width), float(height), 1.0)
+    return values
+
+
+def upload_texture(ctx: moderngl.Context, image: np.ndarray) -> moderngl.Texture:
+    """An RGBA image (rows top to bottom, uint8 or float) as a mipmapped, trilinear, repeating
+    texture; flipped so that texture coordinate y = 0 is the image's bottom row."""
+    image = np.asarray(image)
+    if image.ndim != 3 or image.shape[2] != 4:
+        raise ValueError(f"a texture must be an (height, width, 4) RGBA array, not {image.shape}")
+    data = np.ascontiguousarray(image[::-1])
+    dtype = "f1" if data.dtype == np.uint8 else "f4"
+    if dtype == "f4":
+        data = data.astype(np.float32)
+    tex = ctx.texture((data.shape[1], data.shape[0]), 4, data.tobytes(), dtype=dtype)
+    tex.build_mipmaps()
+    tex.filter = (moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR)
+    tex.repeat_x = tex.repeat_y = True
+    return tex
+
+
+@dataclass
+class WrappedProgram:
+    """A compiled wrapper with its user uniforms and textures bound; reused across views."""
+
+    quad: QuadProgram
+    textures: dict[str, moderngl.Texture]
+    first_unit: int  # user textures use units first_unit, first_unit + 1, ...
+
+    def bind(self, view: View, width: int, height: int,
+             uniforms: Mapping[str, UniformValue] | None = None) -> None:
+        """Set camera, Shadertoy defaults and user values (user values win); bind textures."""
+        values: dict[str, UniformValue] = shadertoy_uniforms(width, height)
+        resolutions = np.zeros((4, 3), dtype=np.float32)
+        for unit, (name, tex) in enumerate(self.textures.items(), start=self.first_unit):
+            tex.use(location=unit)
+            values[name] = unit
+            if name in _CHANNELS:
+                resolutions[_CHANNELS.index(name)] = (tex.width, tex.height, 1.0)
+        values["iChannelResolution"] = resolutions
+        values.update(uniforms or {})
+        values.update(camera_uniforms(view, width, height))
+        self.quad.set_uniforms(values)
+
+
+def wrap(source: str, main: str, decls: str = "", textures: Mapping[str, np.ndarray] | None = None,
+         first_unit: int = 1, ctx: moderngl.Context | None = None) -> WrappedProgram:
+    """Compile `source` wrapped around `main` and upload its textures."""
+    quad = compile_quad(fragment_program(source, main, decls), ctx)
+    uploaded = {name: upload_texture(quad.program.ctx, image) for name, image in (textures or {}).items()}
+    return WrappedProgram(quad, uploaded, first_unit)
