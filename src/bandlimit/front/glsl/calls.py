@@ -60,7 +60,7 @@ class FuncDef:
 
 
 class CallLowerer(ExprLowerer):
-    functions: dict[str, list[FuncDef]]
+    functions: dict[str, list[FuncDef]]  # type: ignore[assignment]
 
     def inline(self, fn: FuncDef, args: list[Value | None], node: TSNode) -> tuple[Value | None, list[Value]]:
         """Run `fn` on `args` (None for `out` parameters); its result and final parameter values."""

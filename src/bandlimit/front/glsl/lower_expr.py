@@ -8,6 +8,7 @@ Every operator goes through the typed IR builders; the GLSL implicit conversions
 from __future__ import annotations
 
 import re
+from collections.abc import Container
 from dataclasses import dataclass
 
 from bandlimit.front.glsl.scope import Frame, Var, is_false, is_true, land, lnot, lor
@@ -30,6 +31,8 @@ _FLOAT_LIT = re.compile(r"^(\d+\.\d*|\.\d+|\d+)([eE][+-]?\d+)?$")
 EXPR_HINT = ("expressions may use literals, variables, swizzles, indexing, constructors, the "
              "GLSL operators and built-ins, and user functions")
 
+_LITERALS: dict[str, Node] = {}  # literal text -> constant (a pure function of the text)
+
 Step = tuple[str, object]  # ("field", i) | ("index", k) | ("swizzle", (i, ...))
 
 
@@ -50,15 +53,21 @@ def swizzle_indices(name: str, n: int) -> tuple[int, ...] | None:
     return None
 
 
-def has_effects(node: TSNode) -> bool:
-    """Whether an expression may assign (so a `?:` must merge its branches' variables)."""
-    if node.type in ("assignment_expression", "update_expression", "function_call"):
+def has_effects(node: TSNode, functions: Container[str]) -> bool:
+    """Whether an expression may assign (so a `?:` must merge its branches' variables):
+    assignments, `++`/`--`, and calls of user functions (which may write globals)."""
+    if node.type in ("assignment_expression", "update_expression"):
         return True
-    return any(has_effects(c) for c in node.children)
+    if node.type == "function_call":
+        fn = node.child_by_field_name("function")
+        if fn is not None and text(fn) in functions:
+            return True
+    return any(has_effects(c, functions) for c in node.children)
 
 
 class ExprLowerer(LowerContext):
     frame: Frame
+    functions: Container[str]
 
     # -- hooks the statement lowerer provides -------------------------------------------
 
@@ -80,8 +89,9 @@ class ExprLowerer(LowerContext):
         value = method(node)
         if value is None:
             raise self.error(node, "a void function call has no value", EXPR_HINT)
-        if isinstance(value, Node) and value.op not in ("const", "input", "uniform"):
-            self.spans.setdefault(value, self.span(node))
+        if isinstance(value, Node) and value.op not in ("const", "input", "uniform") \
+                and value not in self.spans:
+            self.spans[value] = self.span(node)
         return value
 
     def plain(self, node: TSNode) -> Node:
@@ -119,6 +129,12 @@ class ExprLowerer(LowerContext):
 
     def _x_number_literal(self, node: TSNode) -> Value:
         lit = text(node)
+        cached = _LITERALS.get(lit)
+        if cached is None:
+            cached = _LITERALS[lit] = self._literal(lit, node)
+        return cached
+
+    def _literal(self, lit: str, node: TSNode) -> Node:
         low = lit.lower()
         if low.endswith(("lf",)):
             raise self.error(node, "double-precision literals are not supported", "drop the 'lf' suffix")
@@ -225,7 +241,7 @@ class ExprLowerer(LowerContext):
             return self.expr(a_node)
         if is_false(cond):
             return self.expr(b_node)
-        if has_effects(a_node) or has_effects(b_node):
+        if has_effects(a_node, self.functions) or has_effects(b_node, self.functions):
             snap = self.frame.snapshot()
             a = self.expr(a_node)
             then_state = self.frame.snapshot()

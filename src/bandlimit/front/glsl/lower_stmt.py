@@ -262,7 +262,7 @@ class StmtLowerer(CallLowerer):
     def _has_bound(self, cond_node: TSNode, body: TSNode) -> bool:
         """Whether a loop whose condition is dynamic can still have a compile-time bound: a
         constant conjunct (`i < 64 && d > eps`), or a break/return in the body."""
-        if _contains(body, ("break_statement", "return_statement")) or has_effects(cond_node):
+        if _contains(body, ("break_statement", "return_statement")) or has_effects(cond_node, self.functions):
             return True
         return any(self.condition(c).op == "const" for c in _conjuncts(cond_node))
 
