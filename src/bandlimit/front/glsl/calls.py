@@ -80,6 +80,9 @@ class CallLowerer(ExprLowerer):
                 t = ArrayT(self.structs[text(base)], self.const_int(size))
                 return self.construct_value(t, args, arg_nodes, node)
             raise self.error(fn_node, "this expression cannot be called", "call a function or a constructor")
+        if fn_node.type == "type_specifier" and text(fn_node) in RENAMED:
+            # `texture2D` is also a Vulkan GLSL type name; here it is GLSL 100's texture()
+            return self._builtin(RENAMED[text(fn_node)], text(fn_node), fn_node, arg_nodes)
         if fn_node.type == "type_specifier":
             args = [self.expr(a) for a in arg_nodes]
             sizes = [len(args)]

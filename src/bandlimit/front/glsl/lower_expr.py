@@ -454,6 +454,8 @@ class ExprLowerer(LowerContext):
                                  f"{t.components}", EXPR_HINT)
         if t.is_matrix and any(a.type.is_matrix for a in plain_args) and not single:
             raise self.error(node, f"a matrix argument must be the only argument of {t}()", EXPR_HINT)
+        if t.is_matrix and single and plain_args[0].type.is_matrix and plain_args[0].type != t:
+            return construct(t, _resized_columns(plain_args[0], t))
         return construct(t, plain_args)
 
     def ir_type_of(self, t: FType, node: TSNode) -> Type:
@@ -461,3 +463,22 @@ class ExprLowerer(LowerContext):
         if ty is None:
             raise self.error(node, f"{t} values are not supported here", EXPR_HINT)
         return ty
+
+
+def _resized_columns(m: Node, t: Type) -> list[Node]:
+    """The columns of `t(m)` for a matrix `m` of another size: GLSL copies the overlap and
+    fills the rest from the identity (explicit, so the IR needs no resize rule)."""
+    src = m.type
+    cols = []
+    for c in range(t.cols):
+        if c < src.cols:
+            col = index_value(m, const(c, INT))
+            assert isinstance(col, Node)
+            if src.n >= t.n:
+                cols.append(col if src.n == t.n else swizzle(col, tuple(range(t.n))))
+            else:
+                fill = [const(1.0 if r == c else 0.0, Type("float")) for r in range(src.n, t.n)]
+                cols.append(construct(Type("float", t.n), [col, *fill]))
+        else:
+            cols.append(const(tuple(1.0 if r == c else 0.0 for r in range(t.n)), Type("float", t.n)))
+    return cols

@@ -82,14 +82,14 @@ class Frame:
                 return var.value
         return FALSE
 
-    def local_active(self) -> Node:
+    def local_active(self, ignore: Var | None = None) -> Node:
         """Whether the current statement runs: not returned, not broken or continued in any
-        enclosing loop of this function."""
+        enclosing loop of this function (`ignore`: leave out that flag)."""
         out = TRUE
         for scope in self.scopes[1:]:
             for flag in (RET, BRK, CONT):
                 var = scope.get(flag)
-                if var is not None:
+                if var is not None and var is not ignore:
                     assert isinstance(var.value, Node)
                     if var.value.op != "const" or var.value.attr[0]:
                         out = land(out, lnot(var.value))
@@ -103,8 +103,12 @@ class Frame:
         raise KeyError(name)
 
     def raise_flag(self, name: str, when: Node = TRUE) -> None:
-        """Set loop/return flag `name` wherever this statement is active (and `when` holds)."""
-        self.set_flag(name, lor(self.flag(name), land(self.local_active(), when)))
+        """Set loop/return flag `name` wherever this statement is active (and `when` holds).
+        `flag || (active && when)` where active includes `!flag` is `flag || (others && when)`."""
+        found = self.lookup(name)
+        assert found is not None
+        var = found[1]
+        self.set_flag(name, lor(self.flag(name), land(self.local_active(ignore=var), when)))
 
     def write(self, name: str, value: Value) -> None:
         """Assign `value` to variable `name` under the active predicate."""
