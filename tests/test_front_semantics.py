@@ -1,5 +1,6 @@
 """The lowered IR computes what the GPU computes: each snippet is rendered unmodified on
-llvmpipe (through `wrap_user_source`) and its IR is evaluated at the same coordinates."""
+llvmpipe (through `wrap_user_source`) and its IR is evaluated at the same coordinates
+(`tests/front/ir_eval.py`, which folds ops with the IR's own folding rules)."""
 
 from __future__ import annotations
 
@@ -10,9 +11,9 @@ import numpy as np
 import pytest
 
 sys.path.insert(0, str(Path(__file__).parent / "front"))
-from ir_eval import evaluate  # noqa: E402
+from ir_eval import evaluate, gpu_image  # noqa: E402
 
-from bandlimit.front.glsl import parse_shader, wrap_user_source  # noqa: E402
+from bandlimit.front.glsl import parse_shader  # noqa: E402
 from bandlimit.ir import verify  # noqa: E402
 
 N = 4  # a 4x4 image: p = (i + 0.5) / 4
@@ -131,11 +132,8 @@ float shade(vec2 p) { S s = S(p, 0.0); for (int i = 0; i < 5; i++) { s.v = s.v *
 }
 
 
-def _render(src: str, kind_entry, uniforms: dict) -> np.ndarray:
-    from bandlimit.render.quad import render_fragment
-
-    text = wrap_user_source(src, kind_entry, coord_expr=f"gl_FragCoord.xy / {N:.1f}", target="glsl330")
-    return render_fragment(text, N, N, uniforms)
+def _render(src: str, entry: object, uniforms: dict) -> np.ndarray:
+    return gpu_image(src, entry, N, f"gl_FragCoord.xy / {N:.1f}", uniforms)
 
 
 def _coords() -> list[tuple[int, int, tuple[float, float]]]:

@@ -62,3 +62,21 @@ def evaluate(root: Node, env: Mapping[str, Any]) -> np.ndarray:
             assert out is not None, f"cannot evaluate {node!r}"
             vals[node] = out
     return as_array(vals[root], root.type)
+
+
+def gpu_image(src: str, entry: Any, size: int, coord_expr: str,
+              uniforms: Mapping[str, Any]) -> np.ndarray:
+    """The unmodified source rendered on llvmpipe at `coord_expr`: (size, size, 4), row 0 at the
+    bottom (pixel (row, col) has gl_FragCoord.xy = (col + 0.5, row + 0.5))."""
+    from bandlimit.front.glsl import wrap_user_source
+    from bandlimit.render.quad import render_fragment
+
+    text = wrap_user_source(src, entry, coord_expr=coord_expr, target="glsl330")
+    return render_fragment(text, size, size, dict(uniforms))
+
+
+def input_value(entry: Any, coord: tuple[float, float]) -> dict[str, Any]:
+    """The `env` entry for the spatial input at a vec2 coordinate (gl_FragCoord gets z, w)."""
+    if entry.kind == "main":
+        return {"gl_FragCoord": (*coord, 0.5, 1.0)}
+    return {entry.param: coord}
