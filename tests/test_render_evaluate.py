@@ -97,6 +97,22 @@ def test_cli_eval_json_prints_one_object(tmp_path: Path, monkeypatch: pytest.Mon
     assert "shade_bl" in capsys.readouterr().err
 
 
+def test_cli_passes_uniforms_and_textures(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    shader = tmp_path / "t.glsl"
+    shader.write_text("uniform sampler2D tex;\nuniform vec3 tint;\nuniform int k;\n"
+                      "vec3 shade(vec2 p) { return texture(tex, vec2(0.5)).rgb * tint * float(k); }\n")
+    image = tmp_path / "grey.png"
+    Image.new("RGBA", (4, 4), (128, 128, 128, 255)).save(image)
+    out = tmp_path / "o.png"
+    args = ["render", str(shader), "--res", "8", "-o", str(out), "--texture", f"tex={image}",
+            "--uniform", "tint=1,0.5,0", "--uniform", "k=2"]
+    assert main(args) == 0
+    assert tuple(np.asarray(Image.open(out))[0, 0]) == (255, 128, 0)  # 128/255·(2, 1, 0), clamped
+    assert main(args[:6]) == 2  # no texture for the sampler
+    assert "no texture was given" in capsys.readouterr().err
+    assert main(args + ["--uniform", "k=a"]) == 2
+
+
 @pytest.mark.slow
 def test_full_protocol_on_the_checkerboard(tmp_path: Path) -> None:
     cache = GroundTruthCache(tmp_path)

@@ -154,3 +154,28 @@ vec3 shade(vec2 p) { return textureLod(tex, vec2(0.5), 3.0).rgb; }"""
 def test_compile_errors_point_at_the_user_line() -> None:
     with pytest.raises(ShaderCompileError, match=r"0:2\(|0:2:"):
         Renderer("vec3 shade(vec2 p) {\n  return vec3(undefined_name);\n}\n", N).render(VIEW)
+
+
+def test_texture_lod_inside_the_sample_loop_is_the_one_pixel_lod() -> None:
+    # A one-texel checker: level 0 is black and white, every coarser level grey. Where texels
+    # are magnified (the bottom rows, ~1.2 px per texel) supersampled `texture()` must pick
+    # level 0, as `textureLod(..., 0)` does; per-pixel offsets would inflate the derivatives
+    # to several pixels and blend in the grey levels.
+    tex = np.zeros((8, 8, 4), dtype=np.uint8)
+    tex[..., 3] = 255
+    tex[(np.add.outer(np.arange(8), np.arange(8)) % 2) == 0, :3] = 255
+    implicit = "uniform sampler2D t;\nvec3 shade(vec2 p) { return texture(t, p / 4.0).rgb; }"
+    explicit = "uniform sampler2D t;\nvec3 shade(vec2 p) { return textureLod(t, p / 4.0, 0.0).rgb; }"
+    sampling = Sampling("gaussian", 16, seed=2)
+    a = Renderer(implicit, N, textures={"t": tex}).render(VIEW, sampling)[:8]
+    b = Renderer(explicit, N, textures={"t": tex}).render(VIEW, sampling)[:8]
+    assert a.std() > 0.03  # not the grey of a coarse level
+    assert np.mean(np.abs(a - b)) < 1e-3  # (per-pixel rotations: 0.024)
+
+
+def test_a_sampler_without_a_texture_is_a_diagnostic() -> None:
+    from bandlimit.diagnostics import BandlimitError
+
+    source = "uniform sampler2D t;\nvec3 shade(vec2 p) { return texture(t, p).rgb; }"
+    with pytest.raises(BandlimitError, match="samples t but no texture"):
+        Renderer(source, 8).render(VIEW)

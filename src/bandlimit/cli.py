@@ -111,6 +111,51 @@ def _add_compile(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-
     p.set_defaults(func=_cmd_compile)
 
 
+def _positive(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}")
+    return value
+
+
+def _assignment(text: str) -> tuple[str, str]:
+    name, sep, value = text.partition("=")
+    if not sep or not name.isidentifier() or not value:
+        raise argparse.ArgumentTypeError(f"expected NAME=VALUE, got {text!r}")
+    return name, value
+
+
+def _uniform_value(text: str) -> int | float | tuple[float, ...]:
+    """`3` an int, `0.5` a float, `1,0.5,0` a vector (GLSL int uniforms need int values)."""
+    try:
+        parts = [float(x) for x in text.split(",")]
+    except ValueError:
+        raise BandlimitError([Diagnostic(f"a --uniform value is numbers separated by commas, not "
+                                         f"{text!r}", path="<arguments>")]) from None
+    if len(parts) > 1:
+        return tuple(parts)
+    return int(text) if text.strip().lstrip("+-").isdigit() else parts[0]
+
+
+def _render_inputs(args: argparse.Namespace) -> dict[str, object]:
+    """--uniform and --texture as the renderer's `uniforms` and `textures` arguments."""
+    from bandlimit.render.images import read_image
+
+    uniforms = {name: _uniform_value(value) for name, value in args.uniform}
+    textures = {name: read_image(value) for name, value in args.texture}
+    return {"uniforms": uniforms, "textures": textures}
+
+
+def _add_render_inputs(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--uniform", type=_assignment, action="append", default=[], metavar="NAME=V[,V..]",
+                   help="a uniform's value (repeatable; Shadertoy inputs default to a still frame)")
+    p.add_argument("--texture", type=_assignment, action="append", default=[], metavar="NAME=IMAGE",
+                   help="an image file for a sampler2D (repeatable; mipmapped, trilinear, repeating)")
+
+
 def _cmd_render(args: argparse.Namespace, out: Console) -> int:
     from bandlimit.files import check_output_path
     from bandlimit.render.evaluate import render_view
@@ -131,7 +176,7 @@ def _cmd_render(args: argparse.Namespace, out: Console) -> int:
     except ValueError as exc:
         raise BandlimitError([Diagnostic(str(exc), path="<arguments>")]) from exc
     image = render_view(render_source(path, args.entry), views[args.view], sampling,
-                        resolution=args.res)
+                        resolution=args.res, **_render_inputs(args))  # type: ignore[arg-type]
     write_png(args.output, image, inputs=[path])
     out.print(f"wrote {args.output} ({args.res}x{args.res}, view {args.view}, {args.spp} spp)")
     return 0
@@ -143,15 +188,16 @@ def _add_render(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-a
                        "view of the evaluation scene and write a PNG. Gaussian renders are cached.")
     p.add_argument("shader", help="a GLSL file, or the name of a built-in shader (e.g. checker2)")
     p.add_argument("-o", "--output", required=True, help="the PNG to write")
-    p.add_argument("--spp", type=int, default=1,
+    p.add_argument("--spp", type=_positive, default=1,
                    help="samples per pixel: 1 = the pixel centre, N = N Gaussian samples (default 1)")
     p.add_argument("--stratified", action="store_true",
                    help="stratified Gaussian samples (a square --spp) instead of independent ones")
     p.add_argument("--view", type=int, default=0, help="view 0-4 (training) or 5-9 (validation); default 0")
-    p.add_argument("--res", type=int, default=256, help="image width and height (default 256)")
+    p.add_argument("--res", type=_positive, default=256, help="image width and height (default 256)")
     p.add_argument("--seed", type=int, default=1, help="sample seed (default 1, the ground truth's)")
     p.add_argument("--sigma", type=float, default=1.0, help="pixel filter std. dev. in pixels (default 1)")
     p.add_argument("--entry", help="the entry-point function (default: shade, mainImage or main)")
+    _add_render_inputs(p)
     p.set_defaults(func=_cmd_render)
 
 
@@ -172,7 +218,7 @@ def _cmd_eval(args: argparse.Namespace, out: Console) -> int:
         candidate = compiled_source(inputs[-1])
     result = evaluate(shade_source(original, args.entry), candidate, views=args.views,
                       resolution=args.res, gt_spp=args.gt_spp, frames=args.frames,
-                      keep_images=bool(args.images))
+                      keep_images=bool(args.images), **_render_inputs(args))  # type: ignore[arg-type]
     if args.images:
         write_method_images(args.images, result.images, inputs=inputs)
     if args.json:
@@ -201,12 +247,13 @@ def _add_eval(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg
     p.add_argument("candidate", nargs="?", help="its band-limited version (defines shade_bl(p, dpdx, dpdy))")
     p.add_argument("--views", choices=["train", "validation", "all"], default="train",
                    help="which views to score (default train)")
-    p.add_argument("--res", type=int, default=256, help="image width and height (default 256)")
-    p.add_argument("--gt-spp", type=int, default=2048, help="ground-truth samples per pixel (default 2048)")
-    p.add_argument("--frames", type=int, default=20, help="timed frames per method (default 20)")
+    p.add_argument("--res", type=_positive, default=256, help="image width and height (default 256)")
+    p.add_argument("--gt-spp", type=_positive, default=2048, help="ground-truth samples per pixel (default 2048)")
+    p.add_argument("--frames", type=_positive, default=20, help="timed frames per method (default 20)")
     p.add_argument("--images", metavar="DIR", help="also write each method's images and error heat maps")
     p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
     p.add_argument("--entry", help="the original's entry-point function (default: shade, mainImage or main)")
+    _add_render_inputs(p)
     p.set_defaults(func=_cmd_eval)
 
 

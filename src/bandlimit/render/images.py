@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 from PIL import Image
 
+from bandlimit.diagnostics import BandlimitError, Diagnostic
 from bandlimit.files import write_atomic
 from bandlimit.render.metrics import pixel_error
 
@@ -50,6 +51,15 @@ def write_png(path: str | os.PathLike[str], image: np.ndarray, bottom_up: bool =
               inputs: Iterable[str | os.PathLike[str]] = ()) -> Path:
     """Write a float RGB image as an 8-bit PNG, atomically and never over one of `inputs`."""
     return write_atomic(path, png_bytes(image, bottom_up), inputs=inputs)
+
+
+def read_image(path: str | os.PathLike[str]) -> np.ndarray:
+    """An image file as (height, width, 4) RGBA uint8, row 0 at the top (a texture's input)."""
+    try:
+        with Image.open(path) as image:
+            return np.asarray(image.convert("RGBA")).copy()
+    except (OSError, ValueError) as exc:  # PIL's UnidentifiedImageError is an OSError
+        raise BandlimitError([Diagnostic(f"cannot read the image: {exc}", path=str(path))]) from exc
 
 
 def heat_colors(values: np.ndarray, vmax: float = DEFAULT_HEAT_MAX) -> np.ndarray:

@@ -36,7 +36,7 @@ from bandlimit.render.wrapper import WrappedProgram, wrap
 SamplingKind = Literal["center", "gaussian", "stratified"]
 
 _KIND_IDS = {"center": 0, "gaussian": 1, "stratified": 2}
-MAX_SAMPLES_PER_DRAW = 256  # ≈ 0.1–0.4 s per 256² draw on llvmpipe; milliseconds on a GPU
+MAX_SAMPLES_PER_DRAW = 128  # 8M shader calls per 256² draw: ~0.15 s on llvmpipe, well under 1 s on GPUs
 
 
 @dataclass(frozen=True)
@@ -53,6 +53,8 @@ class Sampling:
             raise ValueError(f"unknown sampling kind {self.kind!r}")
         if self.count < 1 or (self.kind == "center" and self.count != 1):
             raise ValueError(f"{self.kind} sampling cannot take {self.count} samples")
+        if not self.sigma > 0:
+            raise ValueError(f"the pixel kernel's sigma must be positive, not {self.sigma}")
         if self.kind == "stratified" and math.isqrt(self.count) ** 2 != self.count:
             raise ValueError(f"stratified sampling needs a square sample count, not {self.count}")
 

@@ -20,6 +20,7 @@ from typing import Literal
 import moderngl
 import numpy as np
 
+from bandlimit.diagnostics import BandlimitError, Diagnostic
 from bandlimit.render.quad import QuadProgram, UniformValue, compile_quad
 from bandlimit.render.scene import View
 
@@ -37,6 +38,9 @@ SHADERTOY_UNIFORMS: dict[str, tuple[str, UniformValue]] = {
     "iSampleRate": ("float", 44100.0),
 }
 _CHANNELS = tuple(f"iChannel{i}" for i in range(4))
+_SAMPLER_2D = 0x8B5E
+# GL_SAMPLER_1D, _3D, _CUBE, _1D_SHADOW, _2D_SHADOW: reported as unsupported
+_OTHER_SAMPLERS = frozenset({0x8B5D, 0x8B5F, 0x8B60, 0x8B61, 0x8B62})
 
 _PRELUDE = """#version 330
 uniform vec3 blr_eye;
@@ -170,9 +174,31 @@ class WrappedProgram:
         self.quad.set_uniforms(values)
 
 
+def samplers(quad: QuadProgram) -> dict[str, bool]:
+    """The user's sampler uniforms that the compiled program reads: name -> is a sampler2D."""
+    found = {}
+    for name in quad.program:
+        member = quad.program[name]
+        if (isinstance(member, moderngl.Uniform) and not name.startswith("blr_")
+                and member.gl_type in _OTHER_SAMPLERS | {_SAMPLER_2D}):
+            found[name] = member.gl_type == _SAMPLER_2D
+    return found
+
+
 def wrap(source: str, main: str, decls: str = "", textures: Mapping[str, np.ndarray] | None = None,
          first_unit: int = 1, ctx: moderngl.Context | None = None) -> WrappedProgram:
-    """Compile `source` wrapped around `main` and upload its textures."""
+    """Compile `source` wrapped around `main` and upload its textures; every sampler the
+    shader reads needs one (an unbound sampler would read whatever texture is bound)."""
     quad = compile_quad(fragment_program(source, main, decls), ctx)
+    used = samplers(quad)
+    unsupported = [name for name, is_2d in used.items() if not is_2d]
+    if unsupported:
+        raise BandlimitError([Diagnostic(
+            f"{', '.join(unsupported)}: only sampler2D textures can be rendered", path="<render>")])
+    missing = [name for name in used if name not in (textures or {})]
+    if missing:
+        raise BandlimitError([Diagnostic(
+            f"the shader samples {', '.join(missing)} but no texture was given for it",
+            path="<render>", hint="give an RGBA image per sampler (CLI: --texture NAME=image.png)")])
     uploaded = {name: upload_texture(quad.program.ctx, image) for name, image in (textures or {}).items()}
     return WrappedProgram(quad, uploaded, first_unit)
