@@ -5,12 +5,12 @@ from __future__ import annotations
 
 from bandlimit.front.glsl import parse_shader
 from bandlimit.ir import (
-    FLOAT, INT, SAMPLER2D, VEC2, VEC3, VEC4, Node, Type, Uniform, construct, input_, topological,
+    FLOAT, Program, INT, SAMPLER2D, VEC2, VEC3, VEC4, Node, Type, Uniform, construct, input_, topological,
     verify,
 )
 
 
-def lower(src: str, **kw: str):  # type: ignore[no-untyped-def]
+def lower(src: str, **kw: str) -> Program:
     prog = parse_shader(src, "t.glsl", **kw)
     verify(prog)
     return prog

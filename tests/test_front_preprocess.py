@@ -7,10 +7,10 @@ import pytest
 
 from bandlimit.diagnostics import BandlimitError, SourceFile
 from bandlimit.front.glsl.ppexpr import PPExprError, evaluate
-from bandlimit.front.glsl.preprocess import detect_dialect, preprocess
+from bandlimit.front.glsl.preprocess import Preprocessed, detect_dialect, preprocess
 
 
-def pp(text: str):  # type: ignore[no-untyped-def]
+def pp(text: str) -> Preprocessed:
     return preprocess(SourceFile("t.glsl", text))
 
 

@@ -129,6 +129,23 @@ float shade(vec2 p) { float a = 0.0; float b = (a = 1.0, a + 2.0);
 struct S { vec2 v; float n; };
 float shade(vec2 p) { S s = S(p, 0.0); for (int i = 0; i < 5; i++) { s.v = s.v * 1.5 + 0.1; s.n += 1.0;
   if (s.v.x > 1.0) break; } return s.v.x + s.n * 0.1; }""",
+    "whole_arrays": """
+float[2] two(float x) { return float[2](x, 2.0 * x); }
+vec3 shade(vec2 p) { float a[2] = float[2](p.x, p.y); float b[2] = two(p.y); b = p.x > 0.5 ? a : b;
+  int c[2] = int[2](1, 2); c = int[2](3, 4); return vec3(b[0], b[1], float(c[0] + c[1])); }""",
+    "chained_and_ordered_effects": """
+vec3 shade(vec2 p) { vec3 c = vec3(1.0); c.xy = c.yx = p; float x = 1.0; x = (x += p.x) * 2.0;
+  int i = 0; int j = i++ * 10 + i++; return c + vec3(x, float(i), float(j)); }""",
+    "float_induction": """
+float shade(vec2 p) { float s = 0.0; for (float x = 0.0; x < 1.0; x += 0.25) s += x * p.x; return s; }""",
+    "out_to_field_and_element": """
+struct S { float a; vec2 b; };
+void f(out float x, inout vec2 y) { x = 2.0; y = y.yx * x; }
+vec3 shade(vec2 p) { S s = S(0.0, p); float arr[2]; arr[1] = 0.5; f(arr[0], s.b); f(s.a, s.b);
+  return vec3(s.a + arr[0] + arr[1], s.b); }""",
+    "nonsquare_matrices": """
+vec3 shade(vec2 p) { mat3x2 m = mat3x2(p.x, 2, 3, 4, 5, p.y); vec2 v = m * vec3(1.0, p);
+  vec3 w = vec2(1.0, p.x) * m; mat2 q = m * transpose(m); return vec3(v, w.x + w.z + q[1][1] + q[0][1]); }""",
 }
 
 

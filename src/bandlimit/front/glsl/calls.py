@@ -61,6 +61,7 @@ class FuncDef:
 
 class CallLowerer(ExprLowerer):
     functions: dict[str, list[FuncDef]]  # type: ignore[assignment]
+    prototypes: set[str]
 
     def inline(self, fn: FuncDef, args: list[Value | None], node: TSNode) -> tuple[Value | None, list[Value]]:
         """Run `fn` on `args` (None for `out` parameters); its result and final parameter values."""
@@ -105,6 +106,9 @@ class CallLowerer(ExprLowerer):
         builtin = RENAMED.get(name, name)
         if is_builtin(builtin):
             return self._builtin(builtin, name, fn_node, arg_nodes)
+        if name in self.prototypes:
+            raise self.error(fn_node, f"function '{name}' is declared but never defined",
+                             f"add a body for '{name}' (a prototype alone cannot be inlined)")
         if name in UNSUPPORTED_BUILTINS:
             raise self.error(fn_node, f"built-in function '{name}' is not supported", BUILTIN_HINT)
         raise self.error(fn_node, f"unknown function '{name}'",

@@ -16,7 +16,7 @@ from bandlimit.front.glsl.typenames import LowerContext, named_children, text
 from bandlimit.front.glsl.parse import TSNode
 from bandlimit.front.glsl.values import (
     ArrayT, ArrayVal, FType, StructT, StructVal, Value, can_convert, common_scalar, converted,
-    equal_values, index_value, ir_type, select_value, type_of, zero,
+    equal_values, index_value, select_value, type_of, zero,
 )
 from bandlimit.ir import BOOL, INT, IRTypeError, Node, Type, component, const, construct, swizzle
 from bandlimit.ir.build import binary, unary
@@ -457,12 +457,6 @@ class ExprLowerer(LowerContext):
         if t.is_matrix and single and plain_args[0].type.is_matrix and plain_args[0].type != t:
             return construct(t, _resized_columns(plain_args[0], t))
         return construct(t, plain_args)
-
-    def ir_type_of(self, t: FType, node: TSNode) -> Type:
-        ty = ir_type(t)
-        if ty is None:
-            raise self.error(node, f"{t} values are not supported here", EXPR_HINT)
-        return ty
 
 
 def _resized_columns(m: Node, t: Type) -> list[Node]:

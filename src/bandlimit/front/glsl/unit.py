@@ -12,7 +12,7 @@ from bandlimit.front.glsl.preprocess import Preprocessed
 from bandlimit.front.glsl.scope import Frame, Scope, Var
 from bandlimit.front.glsl.typenames import named_children, text
 from bandlimit.front.glsl.values import ArrayT, FType, StructT, as_node
-from bandlimit.ir import SAMPLER2D, VEC4, Entry, Node, Program, Type, Uniform, input_, uniform
+from bandlimit.ir import SAMPLER2D, VEC4, Entry, Program, Type, Uniform, input_, uniform
 
 SHADERTOY_UNIFORMS: dict[str, Type] = {
     "iResolution": Type("float", 3), "iTime": Type("float"), "iTimeDelta": Type("float"),
@@ -30,6 +30,7 @@ class ShaderLowerer(StmtLowerer):
         self.entry = entry
         self.functions: dict[str, list[FuncDef]] = {}
         self.function_order: list[str] = []
+        self.prototypes: set[str] = set()
         self.globals: Scope = {}
         self.frame = Frame("<global>", [self.globals])
         self.uniforms: list[Uniform] = []
@@ -113,8 +114,12 @@ class ShaderLowerer(StmtLowerer):
         if any(c.type == "field_declaration_list" for c in node.children):
             raise self.error(node, "interface blocks (uniform or buffer blocks) are not supported", UNIFORM_HINT)
         dl = next((c for c in node.children if c.type == "declarator_list"), None)
-        if dl is None:
-            return  # a precision statement or a function prototype
+        if dl is None:  # a precision statement or a function prototype
+            proto = next((c for c in node.children if c.type == "function_declarator"), None)
+            name = proto.child_by_field_name("name") if proto is not None else None
+            if name is not None:
+                self.prototypes.add(text(name))
+            return
         base: FType | None = None
         quals: list[str] = []
         for decl in named_children(dl):

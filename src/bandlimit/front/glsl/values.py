@@ -100,15 +100,6 @@ def as_node(value: Value) -> Node:
     raise TypeError(f"{type_of(value)} has no single IR node")
 
 
-def from_node(node: Node, t: FType) -> Value:
-    """Split an IR array node back into an `ArrayVal` (for uniform-free const arrays)."""
-    if isinstance(t, ArrayT):
-        elem_t = t.elem
-        return ArrayVal(t, tuple(from_node(index(node, const(i, Type("int"))), elem_t)
-                                 for i in range(t.length)))
-    return node
-
-
 def select_value(cond: Node, a: Value, b: Value) -> Value:
     """`cond ? a : b` for values of one type, sharing unchanged parts."""
     if a is b:
