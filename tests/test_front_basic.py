@@ -28,3 +28,12 @@ def test_entry_forms() -> None:
                         "void main() { o = gl_FragCoord; }")
     assert (main.entry.kind, main.output_decl, main.dialect) == ("main", "o", "es300")
     assert main.result is input_("gl_FragCoord", VEC4)
+
+
+def test_cli_check_reports_a_valid_shader(capsys: pytest.CaptureFixture[str]) -> None:
+    from bandlimit.cli import main
+
+    assert main(["check", "checker2"]) == 0
+    out = capsys.readouterr().out
+    assert "entry point   shade shade -> vec3" in out
+    assert "functions     shade" in out
