@@ -1,10 +1,9 @@
 """Pixel sampling: 1 sample at the centre, N Gaussian samples, N stratified Gaussian samples.
 
 Every supersampled pixel value is `Σ w_i f(s + o_i) / Σ w_i` with offsets `o_i` in pixels
-(σ = 1 px by default). The offsets live in a small RGBA32F texture (x, y, weight, 0), one row
-per *set*; a draw loops over a uniform range of sample indices, so one draw takes many samples
-and a long render is a few additive (blended) draws into one float32 target with a single
-readback at the end. Alpha accumulates Σ w, so weights need no normalization on the GPU
+(σ = 1 px by default). The offsets form a table of *sets* of (x, y, weight, 0); a draw loops
+over a slice of it held in a uniform block, so one draw takes many samples and a long render
+is a few additive (blended) draws into one float32 target with a single readback at the end. Alpha accumulates Σ w, so weights need no normalization on the GPU
 (every estimator here weights its samples equally; the weights keep weighted ones possible).
 
 Decorrelation. Every pixel of a 2×2 quad uses the same set, rotated by an angle that, with the
@@ -29,6 +28,7 @@ import moderngl
 import numpy as np
 from scipy.special import ndtri
 
+from bandlimit.render.context import gl_context
 from bandlimit.render.quad import FloatTarget, UniformValue, draw, float_target
 from bandlimit.render.scene import View
 from bandlimit.render.wrapper import WrappedProgram, wrap
@@ -104,8 +104,7 @@ _CENTER_MAIN = """
 void main() { blr_color = vec4(blr_eval(gl_FragCoord.xy), 1.0); }
 """
 
-_SAMPLES_DECLS = """uniform sampler2D blr_offsets;
-uniform int blr_first;
+_SAMPLES_DECLS = """layout(std140) uniform blr_samples { vec4 blr_table[BLR_CAPACITY]; };
 uniform int blr_count;
 uniform int blr_sets;
 uniform uint blr_salt;
@@ -123,12 +122,16 @@ void main() {
     uvec2 quad = uvec2(gl_FragCoord.xy) >> 1u;
     uint h = blr_hash(quad.x ^ blr_hash(quad.y ^ blr_salt));
     float angle = float(h >> 8u) * (6.28318530717958648 / 16777216.0);
-    int set = int(blr_hash(h ^ 0x9e3779b9u) % uint(blr_sets));
-    mat2 rot = mat2(cos(angle), sin(angle), -sin(angle), cos(angle));
+    int base = int(blr_hash(h ^ 0x9e3779b9u) % uint(blr_sets)) * blr_count;
+    float c = cos(angle), s = sin(angle);
+    // the ray through gl_FragCoord + rot * o is d0 + o.x * ax + o.y * ay (d is affine in s)
+    vec3 d0 = blr_ray(gl_FragCoord.xy);
+    vec3 ax = c * blr_dirdx + s * blr_dirdy;
+    vec3 ay = c * blr_dirdy - s * blr_dirdx;
     vec4 acc = vec4(0.0);
-    for (int i = blr_first; i < blr_first + blr_count; ++i) {
-        vec4 o = texelFetch(blr_offsets, ivec2(i, set), 0);
-        acc += o.z * vec4(blr_eval(gl_FragCoord.xy + rot * o.xy), 1.0);
+    for (int i = 0; i < blr_count; ++i) {
+        vec4 o = blr_table[base + i];
+        acc += o.z * vec4(blr_eval_ray(d0 + o.x * ax + o.y * ay), 1.0);
     }
     blr_color = acc;
 }
@@ -143,18 +146,18 @@ class Frame:
     target: FloatTarget
     view: View
     uniforms: dict[str, UniformValue]  # the user's values and the sampling's
-    chunks: list[tuple[int, int]]  # (first, count) sample ranges, one draw each
-    offsets: moderngl.Texture | None
+    chunks: list[tuple[int, bytes]]  # per draw: samples, and their (sets, samples) table slice
+    table: moderngl.Buffer | None  # the uniform block the slices are written to
 
     def run(self, on_chunk: Callable[[int], None] | None = None) -> None:
         """Bind this frame's state, clear, and issue every draw (no readback)."""
         self.program.bind(self.view, self.target.width, self.target.height, self.uniforms)
         self.target.fbo.clear(0.0, 0.0, 0.0, 0.0)
-        if self.offsets is not None:
-            self.offsets.use(location=0)
-        for first, count in self.chunks:
-            uniforms = {"blr_first": first, "blr_count": count} if self.offsets is not None else {}
-            draw(self.program.quad, self.target, uniforms, blend_add=True)
+        for count, data in self.chunks:
+            if self.table is not None:
+                self.table.write(data)
+                self.table.bind_to_uniform_block(0)
+            draw(self.program.quad, self.target, {"blr_count": count}, blend_add=True)
             if on_chunk:
                 on_chunk(count)
 
@@ -167,9 +170,11 @@ class Frame:
 class Renderer:
     """Renders one shader in shade form (`shade` or `shade_bl`) at one resolution.
 
-    Programs compile once (one for the centre sample, one for sample sets); offsets upload
-    once per sampling. Uniform values override Shadertoy's defaults (iResolution = (W, H, 1),
-    iTime = 0, iMouse = 0, ...); textures map sampler names to RGBA images.
+    Programs compile once (one for the centre sample, one for sample sets). Each draw of a
+    supersampled frame writes its slice of the sample table (every set's samples
+    `first..first+n`) to one uniform block. Uniform values override Shadertoy's defaults
+    (iResolution = (W, H, 1), iTime = 0, iMouse = 0, ...); textures map sampler names to
+    RGBA images.
     """
 
     def __init__(self, source: str, resolution: int | tuple[int, int] = 256, *,
@@ -180,36 +185,43 @@ class Renderer:
         self.width, self.height = (resolution, resolution) if isinstance(resolution, int) else resolution
         self.uniforms = dict(uniforms or {})
         self.textures = dict(textures or {})
-        self._ctx = ctx
+        self._ctx = ctx or gl_context()
+        # vec4 entries of the uniform block: GL guarantees 16 KiB (1024), most devices 64 KiB
+        self.capacity = min(4096, int(self._ctx.info["GL_MAX_UNIFORM_BLOCK_SIZE"]) // 16)
         self._programs: dict[str, WrappedProgram] = {}
-        self._offsets: dict[Sampling, moderngl.Texture] = {}
+        self._tables: dict[Sampling, np.ndarray] = {}
         self._target: FloatTarget | None = None
+        self._block: moderngl.Buffer | None = None
 
     def _program(self, kind: str) -> WrappedProgram:
         if kind not in self._programs:
-            main, decls = (_CENTER_MAIN, "") if kind == "center" else (_SAMPLES_MAIN, _SAMPLES_DECLS)
-            self._programs[kind] = wrap(self.source, main, decls, self.textures, ctx=self._ctx)
+            if kind == "center":
+                main, decls = _CENTER_MAIN, ""
+            else:
+                main, decls = _SAMPLES_MAIN, _SAMPLES_DECLS.replace("BLR_CAPACITY", str(self.capacity))
+            program = wrap(self.source, main, decls, self.textures, ctx=self._ctx)
+            if kind != "center":
+                program.quad.program["blr_samples"].binding = 0
+            self._programs[kind] = program
         return self._programs[kind]
 
     def frame(self, view: View, sampling: Sampling = Sampling(),
               samples_per_draw: int = MAX_SAMPLES_PER_DRAW) -> Frame:
         program = self._program("center" if sampling.kind == "center" else "samples")
         if self._target is None:
-            self._target = float_target(self.width, self.height, program.quad.program.ctx)
+            self._target = float_target(self.width, self.height, self._ctx)
         if sampling.kind == "center":
-            return Frame(program, self._target, view, self.uniforms, [(0, 1)], None)
-        offsets = self._offsets.get(sampling)
-        if offsets is None:
-            table = sample_table(sampling)
-            ctx = program.quad.program.ctx
-            offsets = ctx.texture((sampling.count, sampling.sets), 4, table.tobytes(), dtype="f4")
-            offsets.filter = (moderngl.NEAREST, moderngl.NEAREST)
-            self._offsets[sampling] = offsets
-        uniforms = {**self.uniforms, "blr_offsets": 0, "blr_sets": sampling.sets,
-                    "blr_salt": hash_salt(sampling)}
-        step = max(1, samples_per_draw)
-        chunks = [(i, min(step, sampling.count - i)) for i in range(0, sampling.count, step)]
-        return Frame(program, self._target, view, uniforms, chunks, offsets)
+            return Frame(program, self._target, view, self.uniforms, [(1, b"")], None)
+        table = self._tables.get(sampling)
+        if table is None:
+            table = self._tables[sampling] = sample_table(sampling)
+        if self._block is None:
+            self._block = self._ctx.buffer(reserve=16 * self.capacity)
+        step = max(1, min(samples_per_draw, self.capacity // sampling.sets))
+        chunks = [(min(step, sampling.count - i), np.ascontiguousarray(table[:, i:i + step]).tobytes())
+                  for i in range(0, sampling.count, step)]
+        uniforms = {**self.uniforms, "blr_sets": sampling.sets, "blr_salt": hash_salt(sampling)}
+        return Frame(program, self._target, view, uniforms, chunks, self._block)
 
     def render(self, view: View, sampling: Sampling = Sampling(),
                on_chunk: Callable[[int], None] | None = None) -> np.ndarray:

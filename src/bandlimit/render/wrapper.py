@@ -57,28 +57,35 @@ vec3 blr_rgb(float v) { return vec3(v); }
 vec3 blr_rgb(vec3 v) { return v; }
 vec3 blr_rgb(vec4 v) { return v.rgb; }
 
+vec3 blr_ray(vec2 s) { return blr_dir0 + s.x * blr_dirdx + s.y * blr_dirdy; }
+
 // A sample beyond the horizon (possible only at reduced resolutions, where the horizon is
 // fewer pixels above the image) sees the plane at the horizon instead of the sky.
-vec2 blr_plane(vec2 s) {
-    vec3 d = blr_dir0 + s.x * blr_dirdx + s.y * blr_dirdy;
-    return blr_eye.xy - (blr_eye.z / min(d.z, -1e-4)) * d.xy;
-}
+float blr_distance(vec3 d) { return -blr_eye.z / min(d.z, -1e-4); }
 
-// p and its screen derivatives: dP/ds_i = t (dd/ds_i - (dd_z/ds_i / d_z) d), t = -eye_z / d_z.
-void blr_plane_jacobian(vec2 s, out vec2 p, out vec2 dpdx, out vec2 dpdy) {
-    vec3 d = blr_dir0 + s.x * blr_dirdx + s.y * blr_dirdy;
-    float t = -blr_eye.z / d.z;
-    p = blr_eye.xy + t * d.xy;
+vec2 blr_plane_ray(vec3 d) { return blr_eye.xy + blr_distance(d) * d.xy; }
+vec2 blr_plane(vec2 s) { return blr_plane_ray(blr_ray(s)); }
+
+// p and its screen derivatives along ray d: dP/ds_i = t (dd/ds_i - (dd_z/ds_i / d_z) d).
+void blr_plane_jacobian_ray(vec3 d, out vec2 p, out vec2 dpdx, out vec2 dpdy) {
+    float t = blr_distance(d);
+    p = blr_plane_ray(d);
     dpdx = t * (blr_dirdx.xy - (blr_dirdx.z / d.z) * d.xy);
     dpdy = t * (blr_dirdy.xy - (blr_dirdy.z / d.z) * d.xy);
 }
+
+void blr_plane_jacobian(vec2 s, out vec2 p, out vec2 dpdx, out vec2 dpdy) {
+    blr_plane_jacobian_ray(blr_ray(s), p, dpdx, dpdy);
+}
 """
 
+# blr_eval_ray(d): the shader's colour where ray d meets the plane; the sampling loops step
+# rays rather than screen positions (d is affine in s), which saves work per sample.
 _EVAL = {
-    "shade": "vec3 blr_eval(vec2 s) { return blr_rgb(shade(blr_plane(s))); }\n",
-    "shade_bl": """vec3 blr_eval(vec2 s) {
+    "shade": "vec3 blr_eval_ray(vec3 d) { return blr_rgb(shade(blr_plane_ray(d))); }\n",
+    "shade_bl": """vec3 blr_eval_ray(vec3 d) {
     vec2 p, dpdx, dpdy;
-    blr_plane_jacobian(s, p, dpdx, dpdy);
+    blr_plane_jacobian_ray(d, p, dpdx, dpdy);
     return blr_rgb(shade_bl(p, dpdx, dpdy));
 }
 """,
@@ -119,7 +126,8 @@ def fragment_program(source: str, main: str, decls: str = "") -> str:
     user = _VERSION_RE.sub("", source)  # the wrapper's own #version comes first; line count kept
     # Compiled output may keep the input's own `main()` beside shade_bl: renamed, it is unused.
     return (_PRELUDE + decls + implicit_declarations(user) + "#define main blr_user_main\n"
-            + "#line 1 0\n" + user + "\n#undef main\n" + _POSTLUDE + _EVAL[entry_kind(user)] + main)
+            + "#line 1 0\n" + user + "\n#undef main\n" + _POSTLUDE + _EVAL[entry_kind(user)]
+            + "vec3 blr_eval(vec2 s) { return blr_eval_ray(blr_ray(s)); }\n" + main)
 
 
 def camera_uniforms(view: View, width: int, height: int) -> dict[str, UniformValue]:
