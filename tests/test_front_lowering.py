@@ -171,3 +171,11 @@ def test_mutual_calls_without_recursion_inline() -> None:
                  "float g(float x) { return x * 2.0; }\nfloat shade(vec2 p) { return f(p.x); }")
     assert prog.functions == ("f", "g", "shade")
     assert len(ops(prog.result, "select")) == 1
+
+
+def test_implicit_uniform_first_used_in_an_else_branch() -> None:
+    prog = lower("void mainImage(out vec4 c, in vec2 f) {\n"
+                 "  if (f.x > 1.0) { c = vec4(1.0); } else { c = vec4(iTime); }\n"
+                 "  c += iTime; }")
+    assert [u.name for u in prog.uniforms] == ["iTime"]
+    assert len(ops(prog.result, "select")) == 1

@@ -135,7 +135,10 @@ class Frame:
         `cond ? then : else` where the branches differ."""
         for scope, then_scope in zip(self.scopes, then_state):
             for name, var in scope.items():
-                tv = then_scope[name].value
+                then_var = then_scope.get(name)
+                if then_var is None:  # first seen in the else branch (an implicit uniform)
+                    continue
+                tv = then_var.value
                 ev = var.value
                 if tv is ev:
                     continue
