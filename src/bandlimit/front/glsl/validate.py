@@ -22,6 +22,25 @@ _QUOTED = re.compile(r"^'(.*?)' :\s*(.*)$")
 _QUALIFIER_NOISE = re.compile(r"' ?(?:(?:temp|const|global|uniform|in|out|inout|highp|mediump|lowp|smooth|flat)\s+)+")
 
 
+# a hint per kind of glslang error: what the user can write instead
+_HINTS = (
+    ("undeclared identifier", "declare variables before use; uniforms as `uniform float NAME;`"),
+    ("no matching overloaded function", "call a function defined above, a constructor or a GLSL "
+     "built-in, with argument types that match its parameters"),
+    ("cannot convert", "convert explicitly, e.g. float(i), vec3(x) or v.xy"),
+    ("l-value", "only variables, fields, swizzles and elements can be assigned; const values and "
+     "uniforms are read-only"),
+    ("Non-L-value", "pass a variable (or field or element) to an out/inout parameter"),
+    ("does not return a value", "end every non-void function with return <value>;"),
+    ("must return a value", "write return <value>; in a function with a result type"),
+    ("index out of range", "indices run from 0 to the array size minus 1"),
+    ("not enough data", "give a constructor as many components as its type has"),
+    ("too many arguments", "give a constructor as many components as its type has"),
+    ("wrong operand types", "both operands need matching types; convert one, e.g. float(i)"),
+    ("syntax error", "check the statement just before this point"),
+)
+
+
 def _result_to_vec4(entry: Entry, value: str) -> str:
     t = entry.result_type.glsl
     if t == "float":
@@ -110,11 +129,12 @@ def message_diagnostic(msg: GlslangMessage, pp: Preprocessed, entry_span: Span, 
     m = _QUOTED.match(msg.text)
     token, detail = (m.group(1), m.group(2)) if m else ("", msg.text)
     detail = _QUALIFIER_NOISE.sub("'", detail).strip().rstrip(".")
-    hint = f"the shader must compile as GLSL {version} (checked with glslangValidator)"
+    hint = next((h for key, h in _HINTS if key in detail), "the shader must be valid GLSL") + \
+        f" (checked with glslangValidator as GLSL {version})"
     lines = pp.source.text.split("\n")
     if msg.source == 0 and 1 <= msg.line <= len(lines):
         line = lines[msg.line - 1].rstrip("\r")
-        found = _find(line, token)
+        found = _find(line, token) or _find(line, detail.rsplit(": ", 1)[-1] if ": " in detail else "")
         if found is None:  # glslang names an internal operation ('assign'): point at the line
             col = len(line) - len(line.lstrip()) + 1
             found = (col, col + 1)
