@@ -71,3 +71,10 @@ def test_es300_input_is_validated_as_es300() -> None:
     text = _error(src)
     assert text.startswith("u.glsl:3:") and "GLSL 300 es" in text
     parse_shader(src.replace("#version 300 es\n", "#version 330\n"))  # fine in GLSL 330
+
+
+@pytest.mark.parametrize("version", ["110", "120", "150", "330", "100", "300 es"])
+def test_line_numbers_in_every_version(version: str) -> None:
+    # desktop GLSL before 3.30 counts #line differently; the mapping must not shift
+    src = f"#version {version}\n// two\nfloat shade(vec2 p) {{\n  return p.x + missing;\n}}\n"
+    assert _error(src).startswith("u.glsl:4:16: error: 'missing'")

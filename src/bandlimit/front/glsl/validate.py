@@ -50,6 +50,13 @@ def _result_to_vec4(entry: Entry, value: str) -> str:
     return value
 
 
+def _first_line(version: str) -> int:
+    """What `#line` says so that the next line is line 1: desktop GLSL before 3.30 numbers
+    the directive's own line (glslang follows each version's rule)."""
+    number = int(version.split()[0])
+    return 0 if version not in ES_VERSIONS and number < 330 else 1
+
+
 def _without_version(text: str, version: str | None) -> list[str]:
     """The source lines with the `#version` line emptied (ours goes first; lines stay put)."""
     lines = text.split("\n")
@@ -90,7 +97,8 @@ def wrap_user_source(text: str, entry: Entry, coord_expr: str | None = None,
     for name, t in SHADERTOY_UNIFORMS.items():
         if name not in own and re.search(rf"\b{name}\b", code):
             head.append(f"uniform {t.glsl} {name};")
-    out_var = "gl_FragColor" if out_version == "100" else "_bl_out"
+    old_desktop = out_version not in ES_VERSIONS and int(out_version.split()[0]) < 130
+    out_var = "gl_FragColor" if out_version == "100" or old_desktop else "_bl_out"  # no `out`
     adds_main = entry.kind != "main" or coord_expr is not None
     if adds_main and entry.kind != "main" and out_var == "_bl_out":
         head.append("out vec4 _bl_out;")
@@ -98,10 +106,11 @@ def wrap_user_source(text: str, entry: Entry, coord_expr: str | None = None,
         head.append("#define main _bl_user_main")
     if entry.kind == "main" and coord_expr is not None:
         head += ["vec4 _bl_FragCoord;", "#define gl_FragCoord _bl_FragCoord"]
-    head.append("#line 1")
+    first = _first_line(out_version)
+    head.append(f"#line {first}")
     tail: list[str] = []
     if adds_main:
-        tail += ["#line 1 1", "#undef main"]
+        tail += [f"#line {first} 1", "#undef main"]
         coord = coord_expr or "gl_FragCoord.xy"
         if entry.kind == "shade":
             tail.append(f"void main() {{ {out_var} = {_result_to_vec4(entry, f'{entry.name}({coord})')}; }}")
@@ -182,7 +191,8 @@ def refine_syntax_errors(pp: Preprocessed, found: list[Diagnostic]) -> list[Diag
     """tree-sitter finds where the parse broke; glslang says what it expected. Combine them
     into `expected ';' before 'return'` at the end of the previous token, when glslang agrees."""
     version = pp.version or ("100" if pp.es else "330")
-    text = "\n".join([f"#version {version}", "#line 1"] + _without_version(pp.source.text, pp.version))
+    text = "\n".join([f"#version {version}", f"#line {_first_line(version)}"]
+                     + _without_version(pp.source.text, pp.version))
     try:
         msgs = validate(text)
     except GlslangMissing:
