@@ -5,7 +5,8 @@ vec2 dpdy)` (compiled output), T one of float/vec3/vec4. The wrapper adds the ca
 uniforms, computes `p` per screen position by ray–plane intersection (and, for `shade_bl`,
 dpdx/dpdy analytically: the Jacobian of the intersection, see `scene`), turns the return
 type into RGB by overloads, and declares Shadertoy's uniforms that the text uses without
-declaring; a `main()` in the text is renamed out of the way. Every wrapper identifier has the prefix `blr_`, which neither users nor the
+declaring (and sets glslCanvas' u_resolution, u_time, u_mouse where declared); a `main()`
+in the text is renamed out of the way. Every wrapper identifier has the prefix `blr_`, which neither users nor the
 compiler's `bl_` helpers use. The user's text follows `#line 1`, so driver messages point at
 its own lines.
 """
@@ -13,6 +14,7 @@ its own lines.
 from __future__ import annotations
 
 import re
+import struct
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Literal
@@ -177,9 +179,29 @@ class WrappedProgram:
             if name in _CHANNELS:
                 resolutions[_CHANNELS.index(name)] = (tex.width, tex.height, 1.0)
         values["iChannelResolution"] = resolutions
-        values.update(uniforms or {})
+        values.update(self._canvas_defaults(width, height))
         values.update(camera_uniforms(view, width, height))
         self.quad.set_uniforms(values)
+        for name, value in (uniforms or {}).items():  # one by one, to name a bad value
+            try:
+                self.quad.set_uniforms({name: value})
+            except (struct.error, TypeError, ValueError, moderngl.Error) as exc:
+                raise BandlimitError([Diagnostic(
+                    f"cannot set uniform {name} to {value!r}: {exc}", path="<render>",
+                    hint="give as many numbers as the uniform has components, integers for int types")]) from exc
+
+    def _canvas_defaults(self, width: int, height: int) -> dict[str, UniformValue]:
+        """glslCanvas / Book of Shaders inputs, where declared: u_resolution (vec2 or vec3),
+        u_time = 0, u_mouse = 0."""
+        program, values = self.quad.program, {}
+        if "u_resolution" in program:
+            dims = getattr(program["u_resolution"], "dimension", 2)
+            values["u_resolution"] = (float(width), float(height), 1.0)[:max(2, min(3, dims))]
+        if "u_time" in program:
+            values["u_time"] = 0.0
+        if "u_mouse" in program:
+            values["u_mouse"] = (0.0,) * max(2, min(4, getattr(program["u_mouse"], "dimension", 2)))
+        return values  # type: ignore[return-value]
 
 
 def samplers(quad: QuadProgram) -> dict[str, bool]:
