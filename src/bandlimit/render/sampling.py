@@ -3,8 +3,9 @@
 Every supersampled pixel value is `Σ w_i f(s + o_i) / Σ w_i` with offsets `o_i` in pixels
 (σ = 1 px by default). The offsets form a table of *sets* of (x, y, weight, 0); a draw loops
 over a slice of it held in a uniform block, so one draw takes many samples and a long render
-is a few additive (blended) draws into one float32 target with a single readback at the end. Alpha accumulates Σ w, so weights need no normalization on the GPU
-(every estimator here weights its samples equally; the weights keep weighted ones possible).
+is a few additive (blended) draws into one float32 target with a single readback at the end.
+Alpha accumulates Σ w, so weights need no normalization on the GPU (every estimator here
+weights its samples equally; the weights keep weighted ones possible).
 
 Decorrelation. Every pixel of a 2×2 quad uses the same set, rotated by an angle that, with the
 set's row, is a hash of (quad, seed). Offsets shared by every pixel would repeat the same
@@ -36,7 +37,7 @@ from bandlimit.render.wrapper import WrappedProgram, wrap
 SamplingKind = Literal["center", "gaussian", "stratified"]
 
 _KIND_IDS = {"center": 0, "gaussian": 1, "stratified": 2}
-MAX_SAMPLES_PER_DRAW = 128  # 8M shader calls per 256² draw: ~0.15 s on llvmpipe, well under 1 s on GPUs
+MAX_SAMPLES_PER_DRAW = 128  # 8M shader calls per 256² draw: ~0.1 s on llvmpipe, ms on a GPU
 
 
 @dataclass(frozen=True)
