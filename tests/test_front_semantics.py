@@ -146,6 +146,12 @@ vec3 shade(vec2 p) { S s = S(0.0, p); float arr[2]; arr[1] = 0.5; f(arr[0], s.b)
     "nonsquare_matrices": """
 vec3 shade(vec2 p) { mat3x2 m = mat3x2(p.x, 2, 3, 4, 5, p.y); vec2 v = m * vec3(1.0, p);
   vec3 w = vec2(1.0, p.x) * m; mat2 q = m * transpose(m); return vec3(v, w.x + w.z + q[1][1] + q[0][1]); }""",
+    "switch": """
+float shade(vec2 p) { int k = int(p.x * 4.0); float v = 0.0;
+  switch (k) { case 0: v = 1.0; break; case 1: v = 2.0; case 2: v += 3.0; break; default: v = -1.0; }
+  for (int i = 0; i < 3; i++) { switch (i) { case 1: continue; default: v += 0.5; } v += 0.25; }
+  switch (int(p.y * 2.0)) { default: v *= 2.0; case 5: v += 10.0; }
+  return v; }""",
 }
 
 

@@ -14,11 +14,11 @@ from dataclasses import replace
 from bandlimit.front.glsl.calls import CallLowerer, FuncDef
 from bandlimit.front.glsl.lower_expr import has_effects
 from bandlimit.front.glsl.parse import TSNode
-from bandlimit.front.glsl.scope import BRK, CONT, FALSE, RET, RETVAL, Frame, Scope, Var, is_false, \
-    is_true, land, lnot
+from bandlimit.front.glsl.scope import BRK, CONT, FALSE, NOCASE, RET, RETVAL, TRUE, Frame, Scope, Var, \
+    is_false, is_true, land, lnot, lor
 from bandlimit.front.glsl.typenames import named_children, text
 from bandlimit.front.glsl.values import FType, StructVal, Value, zero
-from bandlimit.ir import BOOL, Node
+from bandlimit.ir import BOOL, INT, UINT, Node
 
 MAX_ITERATIONS = 4096  # per loop
 MAX_TOTAL_ITERATIONS = 1 << 16  # over the whole shader (nested loops, inlined calls)
@@ -107,8 +107,7 @@ class StmtLowerer(CallLowerer):
                              "a band-limited shader needs a value at every pixel: return a colour "
                              "(e.g. vec4(0.0)) instead of discarding")
         elif kind == "switch_statement":
-            raise self.error(node.children[0], "switch statements are not supported",
-                             "write the cases as an if / else if chain")
+            self.switch_statement(node)
         else:
             raise self.error(node, f"unsupported statement ({kind.replace('_', ' ')})", STMT_HINT)
 
@@ -195,6 +194,40 @@ class StmtLowerer(CallLowerer):
             value = self.convert(self.expr(values[0]), ret_var.type, values[0], "return value")
             self.frame.write(RETVAL, value)
         self.frame.raise_flag(RET)
+
+    def switch_statement(self, node: TSNode) -> None:
+        """Cases fall through: a statement runs once a label has matched (`$nocase` false)
+        and until a `break`; both are flags, so a constant selector folds every label."""
+        sel_node = node.child_by_field_name("condition")
+        assert sel_node is not None
+        sel = self.plain(sel_node)
+        if sel.type not in (INT, UINT):
+            raise self.error(sel_node, f"a switch selector must be an int or uint, got {sel.type}", STMT_HINT)
+        lists = [c for c in node.children if c.type == "statement_list"]
+        items = [c for c in lists[0].children if c.is_named and c.type != "comment"] if lists else []
+        matches = []
+        for item in items:
+            value = item.child_by_field_name("value") if item.type == "case_label" else None
+            if value is not None:
+                matches.append(self.binary_op("==", sel, self.convert(self.plain(value), sel.type, value), value))
+        any_case = FALSE
+        for m in matches:
+            any_case = lor(any_case, m)  # type: ignore[arg-type]
+        scope: Scope = {BRK: Var(BRK, BOOL, FALSE), NOCASE: Var(NOCASE, BOOL, TRUE)}
+        self.frame.scopes.append(scope)
+        try:
+            k = 0
+            for item in items:
+                if item.type == "case_label":
+                    is_case = item.child_by_field_name("value") is not None
+                    hit = matches[k] if is_case else lnot(any_case)
+                    k += is_case
+                    nocase = scope[NOCASE].value
+                    scope[NOCASE] = replace(scope[NOCASE], value=land(nocase, lnot(hit)))  # type: ignore[arg-type]
+                elif not is_false(self.frame.local_active()):
+                    self.statement(item)
+        finally:
+            self.frame.scopes.pop()
 
     # -- loops --------------------------------------------------------------------------
 

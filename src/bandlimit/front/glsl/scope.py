@@ -2,7 +2,8 @@
 
 Locals are SSA values: a variable maps to its current value and an assignment replaces it.
 Control flow that cannot be decided at compile time is carried by flags stored as ordinary
-variables (`$ret` and `$retval` in the function's scope, `$brk`/`$cont` in a loop's scope), so
+variables (`$ret` and `$retval` in the function's scope, `$brk`/`$cont` in a loop's scope, `$brk` and
+`$nocase` (no case label matched yet) in a switch's scope), so
 the snapshot and merge of an `if` treat them like any user variable. A statement runs under
 the *active* predicate (not returned, broken or continued); writes under a predicate that is
 not constant become `select(active, new, old)`.
@@ -19,7 +20,7 @@ from bandlimit.front.glsl.values import FType, Value, select_value
 
 VarKind = Literal["var", "const", "uniform", "input", "readonly"]
 
-RET, RETVAL, BRK, CONT = "$ret", "$retval", "$brk", "$cont"
+RET, RETVAL, BRK, CONT, NOCASE = "$ret", "$retval", "$brk", "$cont", "$nocase"
 TRUE, FALSE = bconst(True), bconst(False)
 
 
@@ -87,7 +88,7 @@ class Frame:
         enclosing loop of this function (`ignore`: leave out that flag)."""
         out = TRUE
         for scope in self.scopes[1:]:
-            for flag in (RET, BRK, CONT):
+            for flag in (RET, BRK, CONT, NOCASE):
                 var = scope.get(flag)
                 if var is not None and var is not ignore:
                     assert isinstance(var.value, Node)

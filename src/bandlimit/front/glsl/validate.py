@@ -38,6 +38,8 @@ _HINTS = (
     ("too many arguments", "give a constructor as many components as its type has"),
     ("wrong operand types", "both operands need matching types; convert one, e.g. float(i)"),
     ("syntax error", "check the statement just before this point"),
+    ("only allowed in loops", "continue belongs inside a for/while/do loop; break inside a loop or switch"),
+    ("only allowed in switch and loops", "break belongs inside a for/while/do loop or a switch"),
 )
 
 
