@@ -97,3 +97,30 @@ def test_entry_option_picks_a_function() -> None:
     assert (prog.entry.kind, prog.entry.name, prog.entry.param) == ("shade", "b", "q")
     with pytest.raises(BandlimitError):
         parse_shader(src, "x.glsl")  # neither is called shade
+
+
+def test_mutated_shaders_never_crash() -> None:
+    """Truncated, spliced and cut corpus shaders give diagnostics (or lower), never a crash."""
+    import random
+
+    files = sorted((FRONT.parent / "corpus" / "valid").glob("*.glsl")) + sorted((FRONT / "valid").glob("*.glsl"))
+    rng = random.Random(7)
+    tokens = ["+", "(", ")", "{", "}", ";", ",", ".x", "[0]", "1.0", "return", "for", "float", "=", "++",
+              "?", "break", "discard", "#define X\n", "\n#if 1\n", "struct", "uniform"]
+    diagnosed = 0
+    for _ in range(40):
+        src = rng.choice(files).read_text()
+        i = rng.randrange(len(src))
+        kind = rng.randrange(3)
+        if kind == 0:
+            src = src[:i]
+        elif kind == 1:
+            src = src[:i] + rng.choice(tokens) + src[i:]
+        else:
+            src = src[:i] + src[i + rng.randrange(1, 20):]
+        try:
+            parse_shader(src, "m.glsl")
+        except BandlimitError as exc:
+            diagnosed += 1
+            assert all(d.render().startswith("m.glsl") for d in exc.diagnostics)
+    assert diagnosed >= 20
