@@ -1,0 +1,6 @@
+// bl_step(edge, x, w): step(edge, x) band-limited (Table 1): Phi((x - edge) / w). Exact when
+// edge varies too, with w the footprint of x - edge.
+// requires: bl_normcdf bl_zscore
+T bl_step(P edge, T x, T w) {
+    return bl_normcdf(bl_zscore(x - T(edge), w));
+}
