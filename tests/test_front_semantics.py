@@ -152,6 +152,12 @@ float shade(vec2 p) { int k = int(p.x * 4.0); float v = 0.0;
   for (int i = 0; i < 3; i++) { switch (i) { case 1: continue; default: v += 0.5; } v += 0.25; }
   switch (int(p.y * 2.0)) { default: v *= 2.0; case 5: v += 10.0; }
   return v; }""",
+    "outer_counters_dynamic_break": """
+float shade(vec2 p) { int i; float t = 0.0;
+  for (i = 0; i < 16; i++) { float d = length(p) - 0.5 + t; if (d < 0.01) break; t += d * 0.5; }
+  int j = 0; while (j < 8) { if (t > p.y) break; t += 0.1; j++; }
+  int k = 0; do { k += 2; if (float(k) > p.x * 10.0) break; } while (k < 9);
+  return float(i) / 16.0 + t + float(j) + float(k) * 0.01; }""",
 }
 
 

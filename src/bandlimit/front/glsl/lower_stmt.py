@@ -13,6 +13,7 @@ from dataclasses import replace
 
 from bandlimit.front.glsl.calls import CallLowerer, FuncDef
 from bandlimit.front.glsl.lower_expr import has_effects
+from bandlimit.front.glsl.loopexit import ExitFolder
 from bandlimit.front.glsl.parse import TSNode
 from bandlimit.front.glsl.scope import BRK, CONT, FALSE, NOCASE, RET, RETVAL, TRUE, Frame, Scope, Var, \
     is_false, is_true, land, lnot, lor
@@ -248,10 +249,14 @@ class StmtLowerer(CallLowerer):
             count = 0
             ever_const = cond_node is None
             previous: dict[tuple[int, str], Node] | None = None
+            exits = ExitFolder()
             while True:
+                _assume_staying(frame, loop_scope, exits)
                 if count > 0 or node.type != "do_statement":
                     if cond_node is not None:
                         cond = self.condition(cond_node)
+                        if cond.op != "const":
+                            cond = exits.fold(cond)
                         if is_false(cond):
                             break
                         if not is_true(cond):  # a data-dependent exit masks the rest
@@ -263,7 +268,7 @@ class StmtLowerer(CallLowerer):
                             ever_const = True
                     if is_false(frame.local_active()):
                         break
-                state = frame.const_state()
+                state = _constant_state(frame, exits)
                 if previous is not None and state == previous:
                     raise self.error(cond_node or node.children[0],
                                      "loop bound is not a compile-time constant", LOOP_HINT)
@@ -348,3 +353,28 @@ def _conjuncts(node: TSNode) -> list[TSNode]:
 
 def _contains(node: TSNode, kinds: tuple[str, ...]) -> bool:
     return node.type in kinds or any(_contains(c, kinds) for c in node.children)
+
+
+def _assume_staying(frame: Frame, loop_scope: Scope, exits: ExitFolder) -> None:
+    """Tell `exits` the flags that are false on every path still in this loop (see loopexit)."""
+    for scope in frame.scopes[1:]:
+        for flag in (BRK, RET, NOCASE, CONT):
+            var = scope.get(flag)
+            if var is not None and not (flag == CONT and scope is loop_scope):
+                assert isinstance(var.value, Node)
+                exits.assume_false(var.value)
+
+
+def _constant_state(frame: Frame, exits: ExitFolder) -> dict[tuple[int, str], Node]:
+    """The variables that are constants on the paths still looping; when this repeats from
+    one iteration to the next, the loop can never reach a constant exit."""
+    out = {}
+    for k, scope in enumerate(frame.scopes):
+        for name, var in scope.items():
+            v = var.value
+            if isinstance(v, Node):
+                if v.op != "const":
+                    v = exits.fold(v, budget=64)
+                if v.op == "const":
+                    out[(k, name)] = v
+    return out

@@ -149,17 +149,6 @@ class Frame:
                     merged = select_value(cond, tv, ev)
                 scope[name] = replace(var, value=merged)
 
-    def const_state(self) -> dict[tuple[int, str], Node]:
-        """The variables holding compile-time constants; a loop whose constant state repeats
-        can never reach a constant exit."""
-        out = {}
-        for k, scope in enumerate(self.scopes):
-            for name, var in scope.items():
-                v = var.value
-                if isinstance(v, Node) and v.op == "const":
-                    out[(k, name)] = v
-        return out
-
 
 def is_true(node: Node) -> bool:
     return node.op == "const" and node.type == BOOL and bool(node.attr[0])
