@@ -12,8 +12,9 @@ arguments that change every call (so nothing is hoisted out of the loop) with x 
 includes the loop's own work in both, so it is what a replacement costs in a shader that does
 nothing else. Prints a markdown table (docs/builtins.md holds a copy).
 
-`--accuracy` prints, instead, the max |error| of the three paper variants of fract against
-the exact Gaussian fract per w (docs/builtins.md's error tables), from the numpy references.
+`--accuracy` prints, instead, one table per paper variant of fract (fract1-3): its max and
+mean |error| against the exact Gaussian fract per w, from the numpy references (the error
+tables of docs/builtins.md).
 """
 
 from __future__ import annotations
@@ -95,18 +96,23 @@ def cost_table(rows: list[tuple[Rule, float, float]], size: int, calls: int, fra
 
 
 ACCURACY_W = (1e-3, 0.01, 0.05, 0.1, 0.2, 0.3, 0.5, 1.0, 2.0)
+VARIANTS = ("fract_fourier", "fract_box", "fract_tent")
 
 
-def accuracy_table() -> str:
-    """Max |variant − exact Gaussian fract| over x ∈ [0, 1] per w, and the mean over w."""
-    x = np.linspace(0.0, 1.0, 20001)
-    names = ("fract", "fract_fourier", "fract_box", "fract_tent")
-    lines = ["| w | " + " | ".join(names) + " |", "|---:|" + "---:|" * len(names)]
-    for w in ACCURACY_W:
-        exact = pf.fract(x, w)
-        errs = [float(np.abs(rule(n).reference(x, w) - exact).max()) for n in names]
-        lines.append(f"| {w:g} | " + " | ".join(f"{e:.1e}" if e > 0 else "0" for e in errs) + " |")
-    return "\n".join(lines)
+def accuracy_tables() -> str:
+    """Per variant: max and mean |variant − exact Gaussian fract| over a period, per w."""
+    x = (np.arange(100000) + 0.5) / 100000.0
+    out = []
+    for name in VARIANTS:
+        fourier = name == "fract_fourier"
+        lines = [f"**{name}**", "", "| w | max abs error | mean abs error |" + (" terms N |" if fourier else ""),
+                 "|---:|---:|---:|" + ("---:|" if fourier else "")]
+        for w in ACCURACY_W:
+            err = np.abs(rule(name).reference(x, w) - pf.fract(x, w))
+            terms = f" {int(pf.fourier_terms(w))} |" if fourier else ""
+            lines.append(f"| {w:g} | {err.max():.1e} | {err.mean():.1e} |{terms}")
+        out.append("\n".join(lines))
+    return "\n\n".join(out)
 
 
 def main() -> None:
@@ -118,7 +124,7 @@ def main() -> None:
     ap.add_argument("--accuracy", action="store_true")
     args = ap.parse_args()
     if args.accuracy:
-        print(accuracy_table())
+        print(accuracy_tables())
         return
     rows = bench(args.size, args.calls, args.frames, args.only)
     print(cost_table(rows, args.size, args.calls, args.frames))

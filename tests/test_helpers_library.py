@@ -79,5 +79,6 @@ def test_file_format() -> None:
     assert f.requires == ("bl_b", "bl_a") and f.generic and f.doc == ("// bl_demo(x): a demo.",)
     assert f.instantiate("vec3", "vec3", keep_comments=False).startswith("vec3 bl_demo(vec3 x)")
     for name, helper in helper_files().items():
+        assert (helper.body + "".join(helper.doc)).isascii(), f"{name}: some GLSL hosts reject non-ASCII"
         assert helper.doc and helper.doc[0].startswith(f"// {name}("), f"{name}: first line names it"
         assert all(dep in helper_files() for dep in helper.requires), name

@@ -1,5 +1,5 @@
 // bl_erfc(x): the complementary error function, float32-accurate on all reals.
-// Numerical Recipes' Chebyshev fit (Press et al., "erfcc", §6.2): relative error < 1.2e-7
+// Numerical Recipes' Chebyshev fit (Press et al., "erfcc", section 6.2): relative error < 1.2e-7
 // for x >= 0, so tails keep their relative accuracy; erfc(-x) = 2 - erfc(x).
 T bl_erfc(T x) {
     T z = abs(x);
