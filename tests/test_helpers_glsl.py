@@ -11,6 +11,7 @@ other lanes hold the neighbouring samples, so the componentwise vector code is c
 from __future__ import annotations
 
 import functools
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import moderngl
@@ -37,11 +38,12 @@ class Case:
 
     @property
     def helper(self) -> str:
-        assert self.rule.helper is not None
-        return self.rule.derivative_helper if self.derivative else self.rule.helper  # type: ignore[return-value]
+        name = self.rule.derivative_helper if self.derivative else self.rule.helper
+        assert name is not None
+        return name
 
     @property
-    def reference(self):  # type: ignore[no-untyped-def]
+    def reference(self) -> Callable[..., np.ndarray]:
         return self.rule.derivative if self.derivative else self.rule.reference
 
 
