@@ -281,7 +281,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return int(args.func(args, out))
     except BandlimitError as exc:
         for diag in exc.diagnostics:
-            err.print(diag.render(), markup=False, highlight=False)
+            err.print(diag.render(), markup=False, highlight=False, soft_wrap=True)
         return 2
     except KeyboardInterrupt:
         err.print("interrupted")

@@ -7,7 +7,7 @@ The same path emits the *search variant*, whose site switches and coefficients a
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Literal
 
@@ -102,12 +102,13 @@ def compile_program(program: Program, options: CompileOptions = CompileOptions()
     coefs = {i: float(options.coefficients.get(i, 1.0)) for i in range(len(sites))}
     switches = (UniformSwitches(len(sites)) if options.search_variant
                 else Switches(chosen, coefs))
-    rewritten = band_limit(program.result, program.input, options.rewrite, switches, lines)
+    rewritten = band_limit(program.result, program.input, options.rewrite, switches, lines,
+                           program.names)
     verify(rewritten.result)
     helpers = helper_source(sorted(rewritten.helpers), options.target)
     emit = EmitOptions(target=options.target, as_kind="shade" if options.as_shade else None)
     glsl = emit_bandlimited(
-        program, rewritten.result, rewritten.screen.dpdx, rewritten.screen.dpdy, options=emit,
+        replace(program, names=rewritten.names), rewritten.result, rewritten.screen.dpdx, rewritten.screen.dpdy, options=emit,
         helpers=helpers, notes=rewritten.notes, extra_uniforms=rewritten.uniforms,
         header=_header(program, options, chosen, len(sites)))
     exact = exactness(program.result, program.input, sites)

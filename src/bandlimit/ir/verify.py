@@ -26,7 +26,9 @@ def verify_node(node: Node) -> None:
     if node.op == "construct":
         have = sum(a.type.components for a in node.args)
         need = node.type.components
-        if not node.args or (have < need and not (len(node.args) == 1 and node.args[0].type.is_scalar)):
+        single = len(node.args) == 1 and (node.args[0].type.is_scalar
+                                          or (node.type.is_matrix and node.args[0].type.is_matrix))
+        if not node.args or (have < need and not single):
             raise IRVerifyError(f"constructor of {node.type} from {have} components")
         return
     if node.op == "helper":

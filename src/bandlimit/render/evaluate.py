@@ -76,18 +76,25 @@ def _progress(enabled: bool) -> Iterator[Progress | None]:
         yield progress
 
 
+TIMING_RESOLUTION = 1024
+
+
 def evaluate(original: str, candidate: str | None = None, *, views: ViewSet = "train",
              resolution: int = 256, gt_spp: int = GROUND_TRUTH_SPP, spp: int = 16, seed: int = 0,
              gt_seed: int = 1, sigma: float = 1.0,
              uniforms: Mapping[str, UniformValue] | None = None,
              textures: Mapping[str, np.ndarray] | None = None, frames: int = MIN_FRAMES,
              scene: Scene = SCENE, cache: GroundTruthCache | None = None,
-             keep_images: bool = False, progress: bool = True) -> EvalResult:
+             keep_images: bool = False, progress: bool = True,
+             timing_resolution: int | None = TIMING_RESOLUTION) -> EvalResult:
     """Score and time the baselines (and `candidate`) against `original`'s ground truth.
 
     `original` is GLSL in shade form (`shade(vec2 p)`), `candidate` compiled output defining
     `shade_bl(vec2 p, vec2 dpdx, vec2 dpdy)`. Baselines use `seed`, the two ground truths
     `gt_seed` and `gt_seed + 1`, so no baseline shares samples with its reference.
+    Run times are measured at `timing_resolution` (default 1024², every method alike): at 256²
+    a software rasterizer's frame is dominated by per-draw fixed costs, which hides the
+    per-pixel cost that the ratios are about. `None` times at the evaluation resolution.
     """
     if seed in (gt_seed, gt_seed + 1):
         raise ValueError("the baselines' seed must differ from both ground-truth seeds")
@@ -119,7 +126,14 @@ def evaluate(original: str, candidate: str | None = None, *, views: ViewSet = "t
         for name, sampling in samplings.items():
             images[name] = tuple(_render(renderers[name], v, sampling, step) for v in chosen)
         step = advancer("timing", len(samplings) * frames)
-        runs = {name: renderers[name].frame(chosen[0], sampling).run
+        timers = renderers
+        if timing_resolution is not None and timing_resolution != resolution:
+            sized = {source: Renderer(source, (timing_resolution, timing_resolution),
+                                      uniforms=uniforms, textures=textures, ctx=ctx)
+                     for source in {original, candidate} if source is not None}
+            timers = {name: sized[original if name != "bandlimited" else candidate]
+                      for name in renderers}
+        runs = {name: timers[name].frame(chosen[0], sampling).run
                 for name, sampling in samplings.items()}
         timings = time_methods(runs, frames, ctx=ctx, on_frame=step)
 

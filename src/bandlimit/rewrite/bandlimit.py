@@ -21,6 +21,7 @@ nothing) or uniform arrays (the search variant: one compile, every genome a unif
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Literal
@@ -30,6 +31,7 @@ from bandlimit.analysis.candidates import Site, candidate_sites
 from bandlimit.analysis.dependence import input_dependence
 from bandlimit.analysis.derivatives import Derivatives
 from bandlimit.analysis.footprint import FootprintModel, ScreenInputs, make_footprint
+from bandlimit.analysis.ranges import value_ranges
 from bandlimit.ir import Node
 from bandlimit.ir.node import topological
 from bandlimit.rewrite.call_rules import CallRule, match_call
@@ -37,6 +39,8 @@ from bandlimit.rewrite.patterns import PatternContext, match_pattern
 from bandlimit.rewrite.table import helper_name
 
 FractVariant = Literal["fourier", "box", "tent"]
+# Rules whose helpers already stay within the original function's range.
+SELF_BOUNDED = frozenset({"fract", "step", "saturate", "clamp", "smoothstep", "sin", "cos", "sign"})
 SITE_ON = "bl_site_on"
 SITE_COEF = "bl_site_coef"
 
@@ -92,6 +96,7 @@ class Rewritten:
     helpers: set[str] = field(default_factory=set)
     notes: dict[Node, str] = field(default_factory=dict)
     uniforms: list[Node] = field(default_factory=list)
+    names: dict[Node, str] = field(default_factory=dict)  # user names carried to the new nodes
 
 
 def find_sites(root: Node, point: Node, options: RewriteOptions) -> list[Site]:
@@ -133,6 +138,7 @@ class BandLimiter:
         self.site_at = {s.node: s for s in self.sites}
         deps = input_dependence(root, point)
         self.varies = lambda n: bool(deps[n]) if n in deps else True  # noqa: E731
+        self.ranges = value_ranges(root)
         self.new: dict[Node, Node] = {}
         self.notes: dict[Node, str] = {}
         self.chain: dict[Node, tuple[Node, Node]] = {}  # helper call -> (d/du, u), for covariances
@@ -173,11 +179,25 @@ class BandLimiter:
             if on.op == "const" and not on.attr[0]:
                 self.new[n] = plain
                 continue
-            limited = self._site(site, n, args)
+            limited = self._bounded(site, n, self._site(site, n, args))
             self.new[n] = ir.select(on, limited, plain)
             line = self.lines.get(n)
             self.notes[limited] = f"band-limited {site.rule}" + (f" (line {line})" if line else "") + f" [site {site.index}]"
         return self.new[self.root]
+
+    def _bounded(self, site: Site, n: Node, limited: Node) -> Node:
+        """Clamp a site's band-limited value to the range of the node it replaces: a Gaussian
+        average of a bounded function is bounded by it, whatever the model of its argument."""
+        if site.rule in SELF_BOUNDED or limited.op == "const":
+            return limited
+        lo, hi = self.ranges.get(n, (-math.inf, math.inf))
+        if math.isfinite(lo) and math.isfinite(hi):
+            return ir.call("clamp", [limited, ir.fconst(lo), ir.fconst(hi)])
+        if math.isfinite(lo):
+            return ir.call("max", [limited, ir.fconst(lo)])
+        if math.isfinite(hi):
+            return ir.call("min", [limited, ir.fconst(hi)])
+        return limited
 
     def _site(self, site: Site, n: Node, args: tuple[Node, ...]) -> Node:
         if site.kind == "call":
@@ -208,7 +228,13 @@ class BandLimiter:
         if cov is None:
             return product
         sigma2 = self.options.sigma**2
-        return ir.add(product, cov if sigma2 == 1.0 else ir.mul(cov, ir.fconst(sigma2)))
+        limited = ir.add(product, cov if sigma2 == 1.0 else ir.mul(cov, ir.fconst(sigma2)))
+        # First order: the covariance term itself is not differentiated again. (Doing so would
+        # nest derivatives of derivatives, which grows exponentially with the depth of
+        # products, e.g. in an unrolled iteration z = z*z + c.)
+        for derivatives in (self.value_dx, self.value_dy):
+            derivatives.memo[limited] = derivatives.of(product)
+        return limited
 
     def _covariance(self, a: Node, b: Node) -> Node | None:
         ax, ay = self.value_dx.of(a), self.value_dy.of(a)
@@ -249,11 +275,19 @@ def _match_width(w: Node, ty: ir.Type) -> Node:
 
 
 def band_limit(root: Node, point: Node, options: RewriteOptions, switches: Switches,
-               lines: Mapping[Node, int] | None = None) -> Rewritten:
-    """Rewrite the DAG under `root` (spatial input `point`) with the chosen sites replaced."""
+               lines: Mapping[Node, int] | None = None,
+               names: Mapping[Node, str] | None = None) -> Rewritten:
+    """Rewrite the DAG under `root` (spatial input `point`) with the chosen sites replaced;
+    `names` (the user's variable names) are carried over to the nodes that replace them."""
     limiter = BandLimiter(root, point, options, switches, lines)
     result = limiter.run()
     uniforms = [switches.on_array, switches.coef_array] if isinstance(switches, UniformSwitches) else []
-    used = {n.attr for n in topological(result) if n.op == "helper"}  # patterns drop inner helpers
-    live = {n: note for n, note in limiter.notes.items() if n in set(topological(result))}
-    return Rewritten(result, limiter.screen, limiter.sites, used, live, uniforms)
+    live_nodes = set(topological(result))
+    used = {n.attr for n in live_nodes if n.op == "helper"}  # patterns drop inner helpers
+    live = {n: note for n, note in limiter.notes.items() if n in live_nodes}
+    new_names: dict[Node, str] = {}
+    for old, name in (names or {}).items():
+        new = limiter.new.get(old)
+        if new is not None and new in live_nodes and new.op not in ("const", "input", "uniform"):
+            new_names.setdefault(new, name)
+    return Rewritten(result, limiter.screen, limiter.sites, used, live, uniforms, new_names)

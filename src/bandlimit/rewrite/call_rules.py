@@ -83,7 +83,7 @@ CALL_RULES: tuple[CallRule, ...] = (
     CallRule("sin", "sin", _always, _first, table1=True),
     CallRule("cos", "cos", _always, _first, table1=True),
     CallRule("step", "step", _step_varies, _step_smooth, table1=True),
-    CallRule("clamp", "saturate", _saturate, _first, table1=True),
+    CallRule("clamp", "saturate", _saturate, _first, lambda a, v: a[:1], table1=True),
     CallRule("clamp", "clamp", _only_first_varies, _first),
     CallRule("round", "round", _always, _first),
     CallRule("sign", "sign", _always, _first),

@@ -1,0 +1,112 @@
+"""Value ranges: an interval [lo, hi] that bounds every component of each float node.
+
+The Gaussian average of a function lies within the function's own bounds, so a band-limited
+site can be clamped to the range of the node it replaces. That matters where a site's argument
+is itself bounded but the Gaussian model of it is not: `min(x, 1)` of a triangle wave `x` in
+[0, 10] must stay in [0, 1] however wide the footprint, while the closed form for a Gaussian `x`
+tends to −∞. Unknown ranges are (−inf, inf).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+
+from bandlimit.ir import Node
+from bandlimit.ir.node import topological
+
+Interval = tuple[float, float]
+FULL: Interval = (-math.inf, math.inf)
+
+
+def _mul(a: Interval, b: Interval) -> Interval:
+    products = [x * y for x in a for y in b if not (math.isinf(x) and y == 0 or math.isinf(y) and x == 0)]
+    if not products or any(math.isnan(p) for p in products):
+        return FULL
+    return (min(products), max(products))
+
+
+def _hull(*xs: Interval) -> Interval:
+    return (min(x[0] for x in xs), max(x[1] for x in xs))
+
+
+def _const(n: Node) -> Interval:
+    vals = [float(v) for v in n.attr]
+    return (min(vals), max(vals)) if vals and not any(math.isnan(v) for v in vals) else FULL
+
+
+def _call(name: str, r: list[Interval], n: Node) -> Interval:
+    fixed = _FIXED.get(name)
+    if fixed is not None:
+        return fixed
+    fn = _MONOTONE.get(name)
+    if fn is not None:
+        try:
+            return (fn(r[0][0]), fn(r[0][1]))
+        except (OverflowError, ValueError):
+            return FULL
+    if name == "abs":
+        lo, hi = r[0]
+        return (0.0 if lo <= 0.0 <= hi else min(abs(lo), abs(hi)), max(abs(lo), abs(hi)))
+    if name == "min":
+        return (min(r[0][0], r[1][0]), min(r[0][1], r[1][1]))
+    if name == "max":
+        return (max(r[0][0], r[1][0]), max(r[0][1], r[1][1]))
+    if name == "clamp":
+        lo = max(r[0][0], r[1][0])
+        hi = min(r[0][1], r[2][1])
+        return (min(lo, r[2][1]), max(hi, r[1][0]))
+    if name == "mix" and n.args[2].type.scalar == "float" and 0.0 <= r[2][0] and r[2][1] <= 1.0:
+        return _hull(r[0], r[1])
+    if name == "mod" and r[1][0] > 0.0:
+        return (0.0, r[1][1])
+    return FULL
+
+
+_FIXED: dict[str, Interval] = {
+    "fract": (0.0, 1.0), "step": (0.0, 1.0), "smoothstep": (0.0, 1.0), "sin": (-1.0, 1.0),
+    "cos": (-1.0, 1.0), "sign": (-1.0, 1.0), "tanh": (-1.0, 1.0), "atan": (-math.pi, math.pi),
+    "acos": (0.0, math.pi), "asin": (-math.pi / 2, math.pi / 2), "length": (0.0, math.inf),
+    "distance": (0.0, math.inf), "sqrt": (0.0, math.inf), "exp": (0.0, math.inf),
+    "exp2": (0.0, math.inf),
+}
+_MONOTONE: dict[str, Callable[[float], float]] = {"floor": math.floor, "ceil": math.ceil,
+                                                   "trunc": math.trunc, "round": round}
+
+
+def _range(n: Node, r: list[Interval]) -> Interval:
+    op = n.op
+    if op == "const":
+        return _const(n)
+    if op in ("swizzle", "index"):
+        return r[0]
+    if op == "construct":
+        # int/bool parts convert to floats of unknown range; one full part makes the hull full
+        return _hull(*r) if all(a.type.scalar == "float" for a in n.args) else FULL
+    if op == "neg":
+        return (-r[0][1], -r[0][0])
+    if op == "add":
+        return (r[0][0] + r[1][0], r[0][1] + r[1][1])
+    if op == "sub":
+        return (r[0][0] - r[1][1], r[0][1] - r[1][0])
+    if op == "mul" and not any(a.type.is_matrix for a in n.args):
+        return _mul(r[0], r[1])
+    if op == "div" and (r[1][0] > 0.0 or r[1][1] < 0.0):
+        return _mul(r[0], (1.0 / r[1][1], 1.0 / r[1][0]))
+    if op == "select":
+        return _hull(r[1], r[2])
+    if op == "call":
+        return _call(n.attr, r, n)
+    return FULL
+
+
+def value_ranges(root: Node) -> dict[Node, Interval]:
+    """The interval of every float node under `root` (others get FULL)."""
+    table: dict[Node, Interval] = {}
+    for n in topological(root):
+        if n.type.scalar != "float" or n.op in ("input", "uniform"):
+            table[n] = FULL
+            continue
+        lo, hi = _range(n, [table[a] for a in n.args])
+        table[n] = (lo, hi) if not (math.isnan(lo) or math.isnan(hi)) else FULL
+    return table
