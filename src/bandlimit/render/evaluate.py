@@ -47,11 +47,19 @@ class EvalResult:
     view_keys: tuple[str, ...]
     clock: str  # "wall" (llvmpipe) or "gpu" (timer queries)
     methods: Mapping[str, MethodResult]
+    # median frame time of the same harness with a constant shader: the fixed cost of a frame
+    # (rasterization, sample loop set-up, write-out) that every method pays alike
+    harness_ms: float = 0.0
     # name -> one image per view, (height, width, 3), row 0 at the bottom; with keep_images
     images: Mapping[str, tuple[np.ndarray, ...]] = field(default_factory=dict, compare=False, repr=False)
 
     def time_ratio(self, method: str, baseline: str) -> float:
         return self.methods[method].ms / self.methods[baseline].ms
+
+    def shading_ratio(self, method: str, baseline: str) -> float:
+        """The ratio of frame times less the harness's fixed cost (the shading work alone)."""
+        net = [max(self.methods[m].ms - self.harness_ms, 1e-6) for m in (method, baseline)]
+        return net[0] / net[1]
 
     def to_json(self) -> dict[str, Any]:
         """The CLI's `--json` object. JSON has no infinity: an exact PSNR is null."""
@@ -60,6 +68,7 @@ class EvalResult:
         return {
             "device": self.device, "resolution": self.resolution, "gt_spp": self.gt_spp,
             "noise_floor": self.noise_floor, "views": self.views, "clock": self.clock,
+            "harness_ms": self.harness_ms,
             "methods": {name: {"l2": m.l2, "psnr": finite(m.psnr), "ms": m.ms}
                         for name, m in self.methods.items()},
         }
@@ -77,6 +86,8 @@ def _progress(enabled: bool) -> Iterator[Progress | None]:
 
 
 TIMING_RESOLUTION = 1024
+HARNESS = "harness"
+HARNESS_SHADER = "vec3 shade(vec2 p) { return vec3(0.5); }\n"
 
 
 def evaluate(original: str, candidate: str | None = None, *, views: ViewSet = "train",
@@ -125,7 +136,7 @@ def evaluate(original: str, candidate: str | None = None, *, views: ViewSet = "t
         images: dict[str, tuple[np.ndarray, ...]] = {}
         for name, sampling in samplings.items():
             images[name] = tuple(_render(renderers[name], v, sampling, step) for v in chosen)
-        step = advancer("timing", len(samplings) * frames)
+        step = advancer("timing", (len(samplings) + 1) * frames)
         timers = renderers
         if timing_resolution is not None and timing_resolution != resolution:
             sized = {source: Renderer(source, (timing_resolution, timing_resolution),
@@ -135,7 +146,11 @@ def evaluate(original: str, candidate: str | None = None, *, views: ViewSet = "t
                       for name in renderers}
         runs = {name: timers[name].frame(chosen[0], sampling).run
                 for name, sampling in samplings.items()}
+        size_t = timing_resolution or resolution
+        harness = Renderer(HARNESS_SHADER, (size_t, size_t), ctx=ctx)
+        runs[HARNESS] = harness.frame(chosen[0], Sampling()).run
         timings = time_methods(runs, frames, ctx=ctx, on_frame=step)
+        harness_ms = timings.pop(HARNESS).median_ms
 
     methods = {}
     for name, imgs in images.items():
@@ -145,7 +160,7 @@ def evaluate(original: str, candidate: str | None = None, *, views: ViewSet = "t
     kept = {"ground_truth": truth[0], **images} if keep_images else {}
     return EvalResult(device_name(ctx), resolution, gt_spp, noise_floor(truth[0], truth[1]), views,
                       tuple(v.key() for v in chosen), next(iter(timings.values())).clock,
-                      methods, kept)
+                      methods, harness_ms, kept)
 
 
 def _render(renderer: Renderer, view: View, sampling: Sampling, step: Callable[..., None]) -> np.ndarray:
