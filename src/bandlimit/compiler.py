@@ -13,7 +13,7 @@ from typing import Literal
 
 from bandlimit import __version__
 from bandlimit.analysis.candidates import Site
-from bandlimit.analysis.exactness import exactness
+from bandlimit.analysis.exactness import exact_nodes
 from bandlimit.back.glsl import EmitOptions, Target
 from bandlimit.back.glsl.bandlimited import emit_bandlimited
 from bandlimit.back.glsl.helper_library import helper_source
@@ -21,6 +21,8 @@ from bandlimit.diagnostics import BandlimitError, Diagnostic
 from bandlimit.ir import Node
 from bandlimit.ir.program import Program
 from bandlimit.ir.verify import verify
+from bandlimit.rewrite.call_rules import match_call
+from bandlimit.rewrite.table import is_exact
 from bandlimit.rewrite.bandlimit import (
     RewriteOptions, Rewritten, Switches, UniformSwitches, band_limit, find_sites,
 )
@@ -57,10 +59,12 @@ class Result:
     program: Program
     rewritten: Rewritten
     sites: tuple[SiteReport, ...]
+    exact: bool  # the whole output is exactly band-limited (for axis-aligned footprints)
 
     @property
     def report(self) -> str:
-        lines = [f"{len(self.sites)} candidate sites, {sum(s.chosen for s in self.sites)} replaced"]
+        lines = [f"{len(self.sites)} candidate sites, {sum(s.chosen for s in self.sites)} replaced; "
+                 f"output {'exactly band-limited' if self.exact else 'approximately band-limited'}"]
         for s in self.sites:
             where = f"line {s.line}" if s.line else "-"
             mark = "replaced" if s.chosen else "kept"
@@ -111,10 +115,41 @@ def compile_program(program: Program, options: CompileOptions = CompileOptions()
         replace(program, names=rewritten.names), rewritten.result, rewritten.screen.dpdx, rewritten.screen.dpdy, options=emit,
         helpers=helpers, notes=rewritten.notes, extra_uniforms=rewritten.uniforms,
         header=_header(program, options, chosen, len(sites)))
-    exact = exactness(program.result, program.input, sites)
+    exact = site_exactness(program, sites, chosen, options.rewrite)
     reports = tuple(SiteReport(s.index, s.rule, s.kind, lines.get(s.node), s.index in chosen,
-                               exact.get(s.index, False), coefs[s.index]) for s in sites)
-    return Result(glsl, program, rewritten, reports)
+                               exact[s.node], coefs[s.index]) for s in sites)
+    return Result(glsl, program, rewritten, reports, exact[program.result])
+
+
+def site_exactness(program: Program, sites: Sequence[Site], chosen: Sequence[int],
+                   options: RewriteOptions) -> dict[Node, bool]:
+    """The exactness side table for the chosen sites (patterns count as their exact forms)."""
+    chosen_sites = {s.node: s for s in sites if s.index in set(chosen)}
+    varies = lambda n: True  # noqa: E731 - sites are already known to vary
+
+    def rule_of(site: Site):  # type: ignore[no-untyped-def]
+        return match_call(site.node, varies, options.table1_only)
+
+    def smoothed(site: Site) -> Node:
+        arg = site.node.args[0] if site.node.args else site.node
+        inner = chosen_sites.get(arg)
+        if options.patterns and inner is not None and inner.rule == "fract":
+            return arg.args[0]  # step(fract(u), c), abs(fract(u) - .5): smoothed argument u
+        if options.patterns and site.rule == "step":
+            for a in site.node.args:
+                if chosen_sites.get(a) is not None and chosen_sites[a].rule == "fract":
+                    return a.args[0]
+        if options.patterns and site.rule == "abs" and arg.op == "sub":
+            inner = chosen_sites.get(arg.args[0])
+            if inner is not None and inner.rule == "fract":
+                return arg.args[0].args[0]
+        rule = rule_of(site)
+        return rule.smooth(site.node.args, lambda n: True) if rule else arg
+
+    def exact_rule(site: Site) -> bool:
+        return is_exact(site.rule, options.fract)
+
+    return exact_nodes(program.result, program.input, chosen_sites, exact_rule, smoothed)
 
 
 def compile_shader(source: str, path: str = "<input>", options: CompileOptions = CompileOptions(),
@@ -123,3 +158,34 @@ def compile_shader(source: str, path: str = "<input>", options: CompileOptions =
     from bandlimit.front.glsl import parse_shader
 
     return compile_program(parse_shader(source, path, entry), options)
+
+
+def dump_footprints(program: Program, options: RewriteOptions = RewriteOptions()) -> str:
+    """Each candidate site with the IR of its footprint `w` (golden tests compare these)."""
+    from bandlimit.analysis.footprint import ScreenInputs, make_footprint
+    from bandlimit.ir.dump import dump_node
+
+    screen = ScreenInputs.for_input(program.input)
+    footprint = make_footprint(options.footprint, screen, options.sigma)
+    lines = site_lines(program)
+    out = [f"footprint {options.footprint}, sigma {options.sigma:g}\n"]
+    for site in find_sites(program.result, program.input, options):
+        rule = match_call(site.node, lambda n: True, options.table1_only) if site.kind == "call" else None
+        smoothed = rule.smooth(site.node.args, lambda n: True) if rule else site.node.args[0]
+        line = lines.get(site.node)
+        out.append(f"\n# site {site.index}: {site.rule}" + (f" (line {line})" if line else "") + "\n")
+        if site.kind == "select":
+            out.append("# w of each comparison's difference, in the condition\n")
+            smoothed = _condition_difference(site.node.args[0])
+        out.append(dump_node(footprint.width(smoothed)))
+    return "".join(out)
+
+
+def _condition_difference(cond: Node) -> Node:
+    """hi − lo of the first comparison in a select's condition (what its blend step smooths)."""
+    from bandlimit.ir import sub
+
+    while cond.op in ("and", "or", "not"):
+        cond = cond.args[0]
+    lo, hi = cond.args if cond.op in ("lt", "le") else reversed(cond.args)
+    return sub(hi, lo)

@@ -1,21 +1,27 @@
-"""Which replaced sites are *exactly* band-limited (a side table keyed by site index).
+"""Which sub-expressions come out *exactly* band-limited (a side table keyed by node).
 
-A site's band-limited form is exact when its rule is an exact Gaussian convolution and its
-smoothed argument is an affine function of the spatial input (then its footprint is exact too).
-Linear combinations of exact terms stay exact; so do products of exact factors over disjoint
-input dimensions (the paper's §3.1: the kernel factors when it is axis-aligned).
+After the rewrite, a node's value is the exact Gaussian convolution of the original node when:
+- it does not vary over the image (constants, uniforms), or is affine in the spatial input
+  (the Gaussian mean of an affine function is its value);
+- it is a replaced site whose rule is an exact convolution and whose smoothed argument is affine
+  (then its footprint is exact too); composite patterns count as their own rule;
+- it is a linear combination of exact terms (convolution is linear: ±, scaling by constants);
+- it is a product of exact factors over disjoint input dimensions (the paper's §3.1: the kernel
+  factors when it is axis-aligned; under a rotated footprint the covariance term corrects it
+  to first order, so such products are exact for axis-aligned views).
+Everything else is an approximation, for the search to judge.
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Mapping
 
 from bandlimit.analysis.candidates import Site
+from bandlimit.analysis.dependence import input_dependence
 from bandlimit.ir import Node
 from bandlimit.ir.node import topological
 
-APPROXIMATE_RULES = frozenset({"fract_box", "fract_tent", "product", "select"})
-LINEAR_OPS = frozenset({"add", "sub", "neg", "swizzle", "construct"})
+LINEAR_OPS = frozenset({"add", "sub", "neg", "swizzle", "construct", "index"})
 
 
 def affine_nodes(root: Node, point: Node) -> set[Node]:
@@ -33,13 +39,30 @@ def affine_nodes(root: Node, point: Node) -> set[Node]:
     return affine
 
 
-def exactness(root: Node, point: Node, sites: Sequence[Site]) -> dict[int, bool]:
-    """For each site: is its band-limited form exact (rule exact, argument affine)?"""
+def exact_nodes(root: Node, point: Node, chosen: Mapping[Node, Site],
+                exact_rule: Callable[[Site], bool],
+                smoothed: Callable[[Site], Node]) -> dict[Node, bool]:
+    """For every node: is its rewritten value exactly band-limited? `chosen` maps the replaced
+    sites' nodes to their sites, `exact_rule(site)` says whether its rule (or the pattern it
+    matched) is an exact convolution, `smoothed(site)` is its smoothed argument."""
     affine = affine_nodes(root, point)
-    table: dict[int, bool] = {}
-    for s in sites:
-        if s.kind != "call" or s.rule in APPROXIMATE_RULES:
-            table[s.index] = s.rule == "square" and s.node.args[0] in affine
-            continue
-        table[s.index] = all(a in affine for a in s.node.args)
-    return table
+    deps = input_dependence(root, point)
+    exact: dict[Node, bool] = {}
+    for n in topological(root):
+        site = chosen.get(n)
+        if n in affine or not deps[n]:
+            exact[n] = True
+        elif site is not None and site.kind == "call":
+            exact[n] = exact_rule(site) and smoothed(site) in affine
+        elif site is not None and site.kind == "product":
+            a, b = n.args
+            exact[n] = exact[a] and exact[b] and (a in affine and a is b or not deps[a] & deps[b])
+        elif n.op in LINEAR_OPS:
+            exact[n] = all(exact[a] for a in n.args)
+        elif n.op in ("mul", "div"):
+            a, b = n.args
+            scaling = not deps[b] or (n.op == "mul" and not deps[a])
+            exact[n] = exact[a] and exact[b] and (scaling or (n.op == "mul" and not deps[a] & deps[b]))
+        else:
+            exact[n] = False
+    return exact

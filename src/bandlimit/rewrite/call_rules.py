@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import bandlimit.ir as ir
 from bandlimit.ir import Node
+from bandlimit.rewrite.table import in_table1
 
 Varies = Callable[[Node], bool]
 
@@ -28,7 +29,6 @@ class CallRule:
     applies: Callable[[Sequence[Node], Varies], bool]
     smooth: Callable[[Sequence[Node], Varies], Node]
     helper_args: Callable[[Sequence[Node], Varies], Sequence[Node]] = lambda args, varies: args
-    table1: bool = False  # in the paper's Table 1 (the `dorn2015` configuration uses only those)
 
 
 def _first(args: Sequence[Node], varies: Varies) -> Node:
@@ -75,15 +75,15 @@ def _step_varies(args: Sequence[Node], varies: Varies) -> bool:
 
 
 CALL_RULES: tuple[CallRule, ...] = (
-    CallRule("floor", "floor", _always, _first, table1=True),
-    CallRule("ceil", "ceil", _always, _first, table1=True),
-    CallRule("trunc", "trunc", _always, _first, table1=True),
-    CallRule("fract", "fract", _always, _first, table1=True),
-    CallRule("abs", "abs", _always, _first, table1=True),
-    CallRule("sin", "sin", _always, _first, table1=True),
-    CallRule("cos", "cos", _always, _first, table1=True),
-    CallRule("step", "step", _step_varies, _step_smooth, table1=True),
-    CallRule("clamp", "saturate", _saturate, _first, lambda a, v: a[:1], table1=True),
+    CallRule("floor", "floor", _always, _first),
+    CallRule("ceil", "ceil", _always, _first),
+    CallRule("trunc", "trunc", _always, _first),
+    CallRule("fract", "fract", _always, _first),
+    CallRule("abs", "abs", _always, _first),
+    CallRule("sin", "sin", _always, _first),
+    CallRule("cos", "cos", _always, _first),
+    CallRule("step", "step", _step_varies, _step_smooth),
+    CallRule("clamp", "saturate", _saturate, _first, lambda a, v: a[:1]),
     CallRule("clamp", "clamp", _only_first_varies, _first),
     CallRule("round", "round", _always, _first),
     CallRule("sign", "sign", _always, _first),
@@ -106,6 +106,6 @@ def match_call(node: Node, varies: Varies, table1_only: bool = False) -> CallRul
     if node.op != "call" or node.type.scalar != "float":
         return None
     for rule in CALL_RULES:
-        if rule.call == node.attr and (rule.table1 or not table1_only) and rule.applies(node.args, varies):
+        if rule.call == node.attr and (not table1_only or in_table1(rule.rule)) and rule.applies(node.args, varies):
             return rule
     return None

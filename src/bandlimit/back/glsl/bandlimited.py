@@ -35,10 +35,12 @@ def emit_bandlimited(program: Program, result: Node, dpdx: Node, dpdy: Node, *,
         namer.reserve(called)
     for fixed in ("shade_bl", "mainImage_bl", "mainImage", "main"):
         namer.reserve(fixed)
-    sections: list[str] = [header] if header else []
+    sections: list[str] = []
     if kind == "main" or (options.as_kind is None and program.version is not None):
         samplers = any(u.type.scalar == "sampler2D" for u in program.uniforms)
-        sections.append(version_header(options.target, samplers))
+        sections.append(version_header(options.target, samplers))  # `#version` must come first
+    if header:
+        sections.append(header)
     decls = [f"uniform {declaration(u.type, u.name)};" for u in program.uniforms
              if u.declared or declare_all]
     decls += [f"uniform {declaration(u.type, u.attr)};" for u in extra_uniforms]
