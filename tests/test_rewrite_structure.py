@@ -55,3 +55,17 @@ def test_search_variant_reads_every_switch_from_uniforms() -> None:
     assert names == {"bl_site_on", "bl_site_coef"}
     assert {"bl_pulsetrain", "bl_step", "bl_fract"} <= _helpers(out.result)
     ir.verify(out.result)
+
+
+def test_checker_pattern_of_summed_floors() -> None:
+    p = ir.input_("p", ir.VEC2)
+    s, t = ir.swizzle(p, (0,)), ir.swizzle(p, (1,))
+    checker = ir.call("mod", [ir.add(ir.call("floor", [s]), ir.call("floor", [t])), ir.fconst(2.0)])
+    sites = find_sites(checker, p, RewriteOptions())
+    assert [x.rule for x in sites] == ["floor", "floor", "mod"]
+    out = band_limit(checker, p, RewriteOptions(), Switches(range(3)))
+    assert out.helpers == {"bl_pulsetrain", "bl_pulsetrain_dx"}
+    only_mod = band_limit(checker, p, RewriteOptions(), Switches([2]))
+    assert only_mod.helpers == {"bl_mod"}
+    searched = band_limit(checker, p, RewriteOptions(), UniformSwitches(3))
+    assert {"bl_pulsetrain", "bl_mod", "bl_floor"} <= _helpers(searched.result)

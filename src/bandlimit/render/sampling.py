@@ -168,6 +168,21 @@ class Frame:
         return (acc[..., :3] / acc[..., 3:4]).astype(np.float32)
 
 
+def active_arrays(program: WrappedProgram, uniforms: Mapping[str, UniformValue]
+                  ) -> dict[str, UniformValue]:
+    """`uniforms` with each array value cut to the elements the compiled program keeps: drivers
+    drop unused trailing elements of a uniform array (`float a[6]` read only at [0..3] is
+    active as `a[4]`), and writing the whole array would then be refused."""
+    fitted = dict(uniforms)
+    for name, value in uniforms.items():
+        if isinstance(value, np.ndarray) and name in program.quad.program:
+            member = program.quad.program[name]
+            size = int(member.array_length) * int(member.dimension)
+            if isinstance(member, moderngl.Uniform) and value.size > size:
+                fitted[name] = np.ascontiguousarray(value).reshape(-1)[:size]
+    return fitted
+
+
 class Renderer:
     """Renders one shader in shade form (`shade` or `shade_bl`) at one resolution.
 
@@ -175,7 +190,8 @@ class Renderer:
     supersampled frame writes its slice of the sample table (every set's samples
     `first..first+n`) to one uniform block. Uniform values override Shadertoy's defaults
     (iResolution = (W, H, 1), iTime = 0, iMouse = 0, ...); textures map sampler names to
-    RGBA images.
+    RGBA images. `uniforms` is read at every `frame()`, so assigning new values to it between
+    renders (a search changing site switches) costs nothing and never recompiles.
     """
 
     def __init__(self, source: str, resolution: int | tuple[int, int] = 256, *,
@@ -211,8 +227,9 @@ class Renderer:
         program = self._program("center" if sampling.kind == "center" else "samples")
         if self._target is None:
             self._target = float_target(self.width, self.height, self._ctx)
+        user = active_arrays(program, self.uniforms)
         if sampling.kind == "center":
-            return Frame(program, self._target, view, self.uniforms, [(1, b"")], None)
+            return Frame(program, self._target, view, user, [(1, b"")], None)
         table = self._tables.get(sampling)
         if table is None:
             table = self._tables[sampling] = sample_table(sampling)
@@ -221,7 +238,7 @@ class Renderer:
         step = max(1, min(samples_per_draw, self.capacity // sampling.sets))
         chunks = [(min(step, sampling.count - i), np.ascontiguousarray(table[:, i:i + step]).tobytes())
                   for i in range(0, sampling.count, step)]
-        uniforms = {**self.uniforms, "blr_sets": sampling.sets, "blr_salt": hash_salt(sampling)}
+        uniforms = {**user, "blr_sets": sampling.sets, "blr_salt": hash_salt(sampling)}
         return Frame(program, self._target, view, uniforms, chunks, self._block)
 
     def render(self, view: View, sampling: Sampling = Sampling(),

@@ -8,6 +8,7 @@ is chosen too (otherwise the general rule composes over whatever the inner site 
 | `step(fract(u), c)`             | 1 where `fract(u) <= c`: pulse train | `bl_pulsetrain(u, c, w)` |
 | `step(c, fract(u))`             | 1 where `fract(u) >= c`              | `1 − bl_pulsetrain(u, c, w)` |
 | `abs(fract(u) − 0.5)`           | triangle wave                        | `bl_triangle(u, w)`   |
+| `mod(floor(a) + floor(b), 2)`   | checker                              | `(1 − s(a)s(b))/2`, s = 2·pulsetrain(·/2, ½) − 1, plus Cov |
 
 `c` must be uniform over the image and `w` is the footprint of `u`. Naively composing
 `bl_step(bl_fract(u))` blurs the pulse's edges by the *fract's* width, not u's, and
@@ -33,13 +34,16 @@ class PatternContext:
     limiter: BandLimiter
     site: Site
 
-    def inner_site(self, node: Node) -> Site | None:
+    def inner_site(self, node: Node, rule: str = "fract") -> Site | None:
         inner = self.limiter.site_at.get(node)
-        return inner if inner is not None and inner.rule == "fract" else None
+        return inner if inner is not None and inner.rule == rule else None
 
-    def gated(self, inner: Site, pattern: Node, fallback: Callable[[], Node]) -> Node | None:
-        """The pattern where the inner site is on; the general composition elsewhere."""
-        on = self.limiter.switches.on(inner)
+    def gated(self, inner: Site | list[Site], pattern: Node, fallback: Callable[[], Node]) -> Node | None:
+        """The pattern where the inner sites are on; the general composition elsewhere."""
+        inners = inner if isinstance(inner, list) else [inner]
+        on = self.limiter.switches.on(inners[0])
+        for other in inners[1:]:
+            on = ir.binary("and", on, self.limiter.switches.on(other))
         if on.op == "const":
             return pattern if on.attr[0] else None
         return ir.select(on, pattern, fallback())
@@ -80,6 +84,36 @@ def _triangle(ctx: PatternContext, n: Node) -> Node | None:
     return ctx.gated(inner, wave, lambda: lim._call(ctx.site, _abs_rule(), n, _args(lim, n)))
 
 
+def _square_wave(lim: BandLimiter, site: Site, a: Node) -> Node:
+    """(−1)^floor(a) band-limited: 2·pulsetrain(a/2, 1/2) − 1 (floor(a) even ⟺ fract(a/2) < 1/2)."""
+    half = ir.fconst(0.5)
+    u = ir.mul(lim.rewritten(a), half)
+    train = lim.helper("pulsetrain", ir.FLOAT, [u, half], ir.mul(lim.width(a, site), half), u)
+    return ir.sub(ir.mul(ir.fconst(2.0), train), ir.fconst(1.0))
+
+
+def _checker(ctx: PatternContext, n: Node) -> Node | None:
+    """mod(floor(a) + floor(b), 2) = (1 − s(a)·s(b)) / 2 with s the ±1 square wave; the product of
+    the two band-limited waves gets the covariance term of correlated factors."""
+    x, c = n.args
+    if x.op != "add" or not (c.op == "const" and c.attr == (2.0,)) or n.type != ir.FLOAT:
+        return None
+    fa, fb = x.args
+    inner = [ctx.inner_site(fa, "floor"), ctx.inner_site(fb, "floor")]
+    if None in inner or fa.type != ir.FLOAT or fb.type != ir.FLOAT:
+        return None
+    lim = ctx.limiter
+    sa, sb = _square_wave(lim, ctx.site, fa.args[0]), _square_wave(lim, ctx.site, fb.args[0])
+    product = ir.mul(sa, sb)
+    cov = lim._covariance(sa, sb) if lim.options.covariance and lim.options.footprint == "jacobian" else None
+    if cov is not None:
+        product = ir.add(product, cov)
+    half = ir.fconst(0.5)
+    value = ir.sub(half, ir.mul(half, product))
+    return ctx.gated([s for s in inner if s is not None], value,
+                     lambda: lim._call(ctx.site, _rule("mod"), n, _args(lim, n)))
+
+
 def _args(lim: BandLimiter, n: Node) -> tuple[Node, ...]:
     return tuple(lim.rewritten(a) for a in n.args)
 
@@ -101,6 +135,7 @@ def _abs_rule():  # type: ignore[no-untyped-def]
 PATTERNS: dict[str, Callable[[PatternContext, Node], Node | None]] = {
     "step": _pulse,
     "abs": _triangle,
+    "mod": _checker,
 }
 
 
