@@ -3,7 +3,7 @@
 # the Debian packages (as root) and a virtual environment at .venv with the pinned dependencies.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-debs=(libegl1 libegl-mesa0 libgl1-mesa-dri glslang-tools python3-venv)
+debs=(libegl1 libegl-mesa0 libgl1-mesa-dri glslang-tools python3-venv chromium)
 missing=()
 for d in "${debs[@]}"; do
   dpkg-query -W -f='${Status}' "$d" 2>/dev/null | grep -q "install ok installed" || missing+=("$d")

@@ -10,7 +10,7 @@ on the first view, all in this process at one resolution.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import Any
@@ -97,7 +97,8 @@ def evaluate(original: str, candidate: str | None = None, *, views: ViewSet = "t
              textures: Mapping[str, np.ndarray] | None = None, frames: int = MIN_FRAMES,
              scene: Scene = SCENE, cache: GroundTruthCache | None = None,
              keep_images: bool = False, progress: bool = True,
-             timing_resolution: int | None = TIMING_RESOLUTION) -> EvalResult:
+             timing_resolution: int | None = TIMING_RESOLUTION,
+             supersampling: Sequence[int] = ()) -> EvalResult:
     """Score and time the baselines (and `candidate`) against `original`'s ground truth.
 
     `original` is GLSL in shade form (`shade(vec2 p)`), `candidate` compiled output defining
@@ -106,6 +107,8 @@ def evaluate(original: str, candidate: str | None = None, *, views: ViewSet = "t
     Run times are measured at `timing_resolution` (default 1024², every method alike): at 256²
     a software rasterizer's frame is dominated by per-draw fixed costs, which hides the
     per-pixel cost that the ratios are about. `None` times at the evaluation resolution.
+    `supersampling` adds a method `{k}spp` (k Gaussian samples, `seed`) for each count k > 1,
+    scored and timed with the others: the error-versus-time curve of the report.
     """
     if seed in (gt_seed, gt_seed + 1):
         raise ValueError("the baselines' seed must differ from both ground-truth seeds")
@@ -117,6 +120,9 @@ def evaluate(original: str, candidate: str | None = None, *, views: ViewSet = "t
     renderers = {"1spp": base, f"{spp}spp": base, f"{spp}spp_stratified": base}
     samplings = {"1spp": Sampling(), f"{spp}spp": Sampling("gaussian", spp, seed, sigma),
                  f"{spp}spp_stratified": Sampling("stratified", spp, seed, sigma)}
+    for k in supersampling:
+        if k > 1 and f"{k}spp" not in samplings:
+            renderers[f"{k}spp"], samplings[f"{k}spp"] = base, Sampling("gaussian", k, seed, sigma)
     if candidate is not None:
         renderers["bandlimited"] = Renderer(candidate, size, uniforms=uniforms, textures=textures,
                                             ctx=ctx)

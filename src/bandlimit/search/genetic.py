@@ -2,8 +2,13 @@
 
 A genome has one bit per candidate site (1 = replace with the band-limited form). Fitness is
 an error to minimize, cached by genome, so a genome is never rendered twice. The all-replaced
-and none-replaced genomes are always evaluated; when 2^N genomes fit the evaluation budget the
-space is enumerated exhaustively instead. Deterministic for a given seed.
+and none-replaced genomes are always evaluated first; when 2^N genomes fit the evaluation
+budget (population × generations × restarts, or `max_exhaustive`) and, under a time budget, the
+time the first evaluations took says they fit it too, the space is enumerated exhaustively
+instead. Each restart is a fresh random population (the first also holds the two baselines)
+evolved by tournament selection, uniform crossover, per-bit mutation 1/N and elitism.
+Deterministic for a given seed (unless the time budget cuts a run short). A KeyboardInterrupt
+or the budget ends the search with the best genome evaluated so far.
 """
 
 from __future__ import annotations
@@ -33,7 +38,7 @@ class GeneticOptions:
 class SearchLog:
     """What happened: best error after every generation, evaluations, timing."""
 
-    generations: list[dict[str, float | int]] = field(default_factory=list)
+    generations: list[dict[str, float | int | str]] = field(default_factory=list)
     evaluations: int = 0
     exhaustive: bool = False
     stopped_early: str | None = None
@@ -76,13 +81,21 @@ class CachedFitness:
         return genome, self.cache[genome]
 
 
+def genome_text(genome: Genome) -> str:
+    """`10110`: site 0 first, 1 = replaced."""
+    return "".join("1" if b else "0" for b in genome)
+
+
+StepHook = Callable[[int, int], None]  # (steps done, total steps): genomes or generations
+
+
 def _tournament(rng: np.random.Generator, pop: list[Genome], errors: list[float], k: int) -> Genome:
     picks = rng.integers(0, len(pop), size=k)
     return pop[min(picks, key=lambda i: errors[i])]
 
 
 def _evolve(n: int, fit: CachedFitness, opts: GeneticOptions, rng: np.random.Generator,
-            log: SearchLog, restart: int) -> None:
+            log: SearchLog, restart: int, step: Callable[[], None]) -> None:
     pop: list[Genome] = [tuple(bool(b) for b in rng.integers(0, 2, size=n)) for _ in range(opts.population)]
     if restart == 0:
         pop[0], pop[-1] = (True,) * n, (False,) * n
@@ -91,7 +104,10 @@ def _evolve(n: int, fit: CachedFitness, opts: GeneticOptions, rng: np.random.Gen
         errors = [fit(g) for g in pop]
         order = np.argsort(errors, kind="stable")
         log.generations.append({"restart": restart, "generation": gen,
-                                "best": float(errors[order[0]]), "evaluations": log.evaluations})
+                                "best": float(errors[order[0]]),
+                                "best_genome": genome_text(pop[order[0]]),
+                                "evaluations": log.evaluations})
+        step()
         children: list[Genome] = [pop[i] for i in order[: opts.elite]]
         while len(children) < opts.population:
             a = np.array(_tournament(rng, pop, errors, opts.tournament))
@@ -104,10 +120,22 @@ def _evolve(n: int, fit: CachedFitness, opts: GeneticOptions, rng: np.random.Gen
         fit(g)
 
 
+def _exhaustive_fits(n: int, limit: int, fit: CachedFitness, start: float) -> bool:
+    if n > 20 or 2**n > limit:
+        return False
+    if fit.deadline is None or not fit.cache:
+        return True
+    # the baselines' evaluations measured the rate: enumerate only if the rest fits the budget
+    per_genome = (time.monotonic() - start) / len(fit.cache)
+    return time.monotonic() + per_genome * (2**n - len(fit.cache)) <= fit.deadline
+
+
 def genetic_search(n_sites: int, fitness: Callable[[Genome], float],
                    options: GeneticOptions = GeneticOptions(),
-                   max_exhaustive: int | None = None) -> GeneticResult:
-    """Minimize `fitness` over genomes of `n_sites` bits."""
+                   max_exhaustive: int | None = None, on_step: StepHook | None = None) -> GeneticResult:
+    """Minimize `fitness` over genomes of `n_sites` bits. `on_step(done, total)` reports
+    progress: once with done = 0 when the plan (exhaustive or not) is known, then per genome
+    enumerated or generation evolved."""
     start = time.monotonic()
     log = SearchLog()
     deadline = start + options.budget_s if options.budget_s is not None else None
@@ -115,21 +143,33 @@ def genetic_search(n_sites: int, fitness: Callable[[Genome], float],
     fit = CachedFitness(fitness, deadline, log, frozenset(baselines))
     budget_evals = options.population * options.generations * options.restarts
     limit = budget_evals if max_exhaustive is None else max_exhaustive
+    report = on_step or (lambda done, total: None)
     try:
         for genome in baselines:
             fit(genome)
-        if n_sites <= 20 and 2**n_sites <= limit:
+        if _exhaustive_fits(n_sites, limit, fit, start):
             log.exhaustive = True
+            report(0, 2**n_sites)
             for code in range(2**n_sites):
                 fit(tuple(bool(code >> (n_sites - 1 - i) & 1) for i in range(n_sites)))
+                report(code + 1, 2**n_sites)
         else:
+            total, done = options.restarts * options.generations, 0
+            report(0, total)
+
+            def step() -> None:
+                nonlocal done
+                done += 1
+                report(done, total)
             for restart in range(options.restarts):
                 rng = np.random.default_rng([options.seed, restart])
-                _evolve(n_sites, fit, options, rng, log, restart)
+                _evolve(n_sites, fit, options, rng, log, restart, step)
     except BudgetExceeded:
         log.stopped_early = "budget"
     except KeyboardInterrupt:
         log.stopped_early = "interrupted"
     log.seconds = time.monotonic() - start
+    if not fit.cache:  # interrupted before the first evaluation finished
+        return GeneticResult((True,) * n_sites, float("inf"), {}, log)
     best, error = fit.best()
     return GeneticResult(best, error, dict(fit.cache), log)
