@@ -216,9 +216,18 @@ def _cmd_eval(args: argparse.Namespace, out: Console) -> int:
     if args.candidate:
         inputs.append(resolve_shader_path(args.candidate))
         candidate = compiled_source(inputs[-1])
-    result = evaluate(shade_source(original, args.entry), candidate, views=args.views,
-                      resolution=args.res, gt_spp=args.gt_spp, frames=args.frames,
-                      keep_images=bool(args.images), **_render_inputs(args))  # type: ignore[arg-type]
+    shade = shade_source(original, args.entry)
+    if args.results:
+        from bandlimit.report.results import write_results
+
+        result = write_results(shade, candidate, args.results, name=original.stem,
+                               views=args.views, resolution=args.res, gt_spp=args.gt_spp,
+                               frames=args.frames, inputs=inputs,
+                               **_render_inputs(args))  # type: ignore[arg-type]
+    else:
+        result = evaluate(shade, candidate, views=args.views, resolution=args.res,
+                          gt_spp=args.gt_spp, frames=args.frames, keep_images=bool(args.images),
+                          **_render_inputs(args))  # type: ignore[arg-type]
     if args.images:
         write_method_images(args.images, result.images, inputs=inputs)
     if args.json:
@@ -235,6 +244,8 @@ def _cmd_eval(args: argparse.Namespace, out: Console) -> int:
     out.print(f"noise floor (L2 between two ground truths): {result.noise_floor:.4f}")
     if args.images:
         out.print(f"images in {args.images}")
+    if args.results:
+        out.print(f"results in {args.results} (`bandlimit report {args.results} -o report.html`)")
     return 0
 
 
@@ -252,12 +263,70 @@ def _add_eval(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg
     p.add_argument("--frames", type=_positive, default=20, help="timed frames per method (default 20)")
     p.add_argument("--images", metavar="DIR", help="also write each method's images and error heat maps")
     p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
+    p.add_argument("--results", metavar="DIR", help="also measure supersampling at 1-64 spp and write "
+                   "a result directory (results.json, images) for `bandlimit report`")
     p.add_argument("--entry", help="the original's entry-point function (default: shade, mainImage or main)")
     _add_render_inputs(p)
     p.set_defaults(func=_cmd_eval)
 
 
-PARSERS: list[Callable[[argparse._SubParsersAction], None]] = [_add_check, _add_compile, _add_render, _add_eval]  # type: ignore[type-arg]
+def _cmd_report(args: argparse.Namespace, out: Console) -> int:
+    from bandlimit.report.html import write_report
+
+    path = write_report(args.results, args.output, title=args.title, views=args.views)
+    out.print(f"wrote {path}")
+    return 0
+
+
+def _add_report(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    p = sub.add_parser("report", help="write a self-contained HTML report of a result directory",
+                       description="Write one HTML file (images inline, no network) from RESULT_DIR: "
+                       "a result directory (results.json, written by `eval --results`, `tune`, "
+                       "`bench`) or a directory of them, one per shader.")
+    p.add_argument("results", metavar="RESULT_DIR", help="a result directory, or a directory of them")
+    p.add_argument("-o", "--output", required=True, help="the HTML file to write")
+    p.add_argument("--title", help="the page title (default: the shader names)")
+    p.add_argument("--views", type=_positive, default=1, help="how many views to show per shader (default 1)")
+    p.set_defaults(func=_cmd_report)
+
+
+def _cmd_view(args: argparse.Namespace, out: Console) -> int:
+    import webbrowser
+
+    from bandlimit.report.viewer import ViewerOptions, write_viewer
+
+    path = resolve_shader_path(args.shader)
+    output = Path(args.output or f"{path.stem}_view.html")
+    options = ViewerOptions(spp=args.spp, resolution=args.res, view=args.view,
+                            **_render_inputs(args))  # type: ignore[arg-type]
+    write_viewer(path, output, args.tuned, entry=args.entry, options=options)
+    out.print(f"wrote {output}")
+    if args.open and not webbrowser.open(output.resolve().as_uri()):
+        out.print("no browser could be started; open the file yourself")
+    return 0
+
+
+def _add_view(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    p = sub.add_parser("view", help="write a live WebGL2 page: original, ours and supersampling side by side",
+                       description="Write one self-contained WebGL2 page (no network) that draws SHADER at "
+                       "1 spp, its band-limited version and N-spp supersampling on the evaluation "
+                       "plane, with one shared camera (drag, wheel, play) and frame times.")
+    p.add_argument("shader", help="a GLSL file, or the name of a built-in shader (e.g. checker2)")
+    p.add_argument("--tuned", metavar="OUT.glsl",
+                   help="draw this band-limited file (a `compile` or `tune` output) as ours, "
+                   "instead of compiling SHADER with every site replaced")
+    p.add_argument("-o", "--output", help="the HTML file to write (default: SHADER_view.html)")
+    p.add_argument("--open", action="store_true", help="open the page in the default browser")
+    p.add_argument("--spp", type=_positive, default=16,
+                   help="the supersampled pane's initial samples per pixel: 2, 4, ..., 64 (default 16)")
+    p.add_argument("--res", type=_positive, default=256, help="each pane's width and height (default 256)")
+    p.add_argument("--view", type=int, default=0, help="the initial view, 0-4 training or 5-9 validation")
+    p.add_argument("--entry", help="the entry-point function (default: shade, mainImage or main)")
+    _add_render_inputs(p)
+    p.set_defaults(func=_cmd_view)
+
+
+PARSERS: list[Callable[[argparse._SubParsersAction], None]] = [_add_check, _add_compile, _add_render, _add_eval, _add_report, _add_view]  # type: ignore[type-arg]
 
 
 def build_parser() -> argparse.ArgumentParser:

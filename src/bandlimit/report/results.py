@@ -1,0 +1,182 @@
+"""Result directories: what `eval --results`, `tune` and `bench` write, and `report` reads.
+
+A *result directory* holds one evaluated shader:
+
+    results.json       the measurements (format below)
+    original.glsl      the original in shade form (`shade(vec2 p)`), as evaluated
+    bandlimited.glsl   the candidate (`shade_bl(p, dpdx, dpdy)`), when there is one
+    images/NAME_viewK.png, images/NAME_error_viewK.png
+                       every shown method's image of view K and its error heat map against
+                       the ground truth (`render.images.write_method_images`)
+
+`results.json` is `EvalResult.to_json()` (device, resolution, gt_spp, noise_floor, views,
+clock, harness_ms, methods: name → {l2, psnr, ms}) plus `format`, `shader` (a name),
+`timing_resolution` (the width and height the frames were timed at),
+`per_view_l2` (name → one L2 per view), `curve` (the supersampling counts of the
+error-versus-time plot, each a method: 1 is `1spp`, the pixel centre; k > 1 is `{k}spp`,
+k Gaussian samples), `images` (method → its images, paths relative to the directory),
+`error_images` (the same for heat maps) and `meta` (whatever the writer adds, e.g. a
+search's settings). A directory of several shaders (a benchmark) holds one result directory
+per shader: `load_results` accepts either.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from bandlimit.diagnostics import BandlimitError, Diagnostic
+from bandlimit.files import write_atomic
+from bandlimit.render.evaluate import TIMING_RESOLUTION, EvalResult, evaluate
+from bandlimit.render.groundtruth import GROUND_TRUTH_SPP, GroundTruthCache
+from bandlimit.render.images import write_method_images
+from bandlimit.render.quad import UniformValue
+from bandlimit.render.scene import ViewSet
+from bandlimit.render.timing import MIN_FRAMES
+
+FORMAT = 1
+RESULTS_FILE = "results.json"
+CURVE_SPP = (1, 2, 4, 8, 16, 32, 64)
+GROUND_TRUTH = "ground_truth"
+OURS = "bandlimited"
+# The methods whose images a result directory keeps (the curve's other counts are numbers only).
+SHOWN = (GROUND_TRUTH, "1spp", "16spp", "16spp_stratified", OURS)
+
+
+@dataclass(frozen=True)
+class MethodRecord:
+    name: str
+    l2: float
+    psnr: float | None  # None: identical to the ground truth
+    ms: float
+    per_view_l2: tuple[float, ...]
+    images: tuple[Path, ...]  # absolute paths, one per view (empty when not kept)
+    error_images: tuple[Path, ...]
+
+
+@dataclass(frozen=True)
+class ShaderResults:
+    """One result directory, read back."""
+
+    name: str
+    directory: Path
+    device: str
+    resolution: int
+    gt_spp: int
+    noise_floor: float
+    views: str
+    clock: str
+    harness_ms: float
+    methods: Mapping[str, MethodRecord]
+    curve: tuple[int, ...]
+    ground_truth_images: tuple[Path, ...]
+    original_source: str
+    candidate_source: str | None
+    timing_resolution: int  # the frames were timed at this width and height
+    meta: Mapping[str, Any] = field(default_factory=dict)
+
+    def curve_method(self, spp: int) -> str:
+        return "1spp" if spp == 1 else f"{spp}spp"
+
+
+def write_results(original: str, candidate: str | None, out_dir: str | os.PathLike[str], *,
+                  name: str, curve: Sequence[int] = CURVE_SPP, views: ViewSet = "train",
+                  resolution: int = 256, gt_spp: int = GROUND_TRUTH_SPP,
+                  frames: int = MIN_FRAMES, timing_resolution: int | None = TIMING_RESOLUTION,
+                  uniforms: Mapping[str, UniformValue] | None = None,
+                  textures: Mapping[str, np.ndarray] | None = None,
+                  cache: GroundTruthCache | None = None, progress: bool = True,
+                  meta: Mapping[str, Any] | None = None,
+                  inputs: Sequence[str | os.PathLike[str]] = ()) -> EvalResult:
+    """Evaluate `original` (shade form) and `candidate` (compiled, or None) with the
+    supersampling `curve`, and write a result directory at `out_dir`; returns the evaluation.
+
+    Nothing is written over one of `inputs` (the user's shader files)."""
+    if any(k < 1 for k in curve):
+        raise ValueError(f"supersampling counts must be positive, not {list(curve)}")
+    result = evaluate(original, candidate, views=views, resolution=resolution, gt_spp=gt_spp,
+                      uniforms=uniforms, textures=textures, frames=frames, cache=cache,
+                      keep_images=True, progress=progress, timing_resolution=timing_resolution,
+                      supersampling=curve)
+    out = Path(out_dir)
+    shown = {k: v for k, v in result.images.items() if k in SHOWN}
+    write_method_images(out / "images", shown, reference=GROUND_TRUTH, inputs=inputs)
+    # the names write_method_images gives: NAME_viewK.png, NAME_error_viewK.png
+    images = {k: [f"images/{k}_view{i}.png" for i in range(len(v))] for k, v in shown.items()}
+    errors = {k: [f"images/{k}_error_view{i}.png" for i in range(len(v))]
+              for k, v in shown.items() if k != GROUND_TRUTH}
+    write_atomic(out / "original.glsl", original, inputs=inputs)
+    if candidate is not None:
+        write_atomic(out / "bandlimited.glsl", candidate, inputs=inputs)
+    data = {
+        "format": FORMAT, "shader": name, **result.to_json(),
+        "per_view_l2": {k: list(m.per_view_l2) for k, m in result.methods.items()},
+        "timing_resolution": timing_resolution or resolution,
+        "curve": sorted(set(curve)), "images": images, "error_images": errors,
+        "meta": dict(meta or {}),
+    }
+    write_atomic(out / RESULTS_FILE, json.dumps(data, indent=1) + "\n", inputs=inputs)
+    return result
+
+
+def result_directories(path: str | os.PathLike[str]) -> list[Path]:
+    """`path` itself when it holds results.json, else its subdirectories that do (sorted)."""
+    root = Path(path)
+    if (root / RESULTS_FILE).is_file():
+        return [root]
+    found = sorted(p.parent for p in root.glob(f"*/{RESULTS_FILE}")) if root.is_dir() else []
+    if not found:
+        raise BandlimitError([Diagnostic(
+            f"no {RESULTS_FILE} here or in a subdirectory" if root.is_dir() else "no such directory",
+            path=str(root),
+            hint="write a result directory with `bandlimit eval ORIGINAL CANDIDATE --results DIR`")])
+    return found
+
+
+def load_results(path: str | os.PathLike[str]) -> list[ShaderResults]:
+    """Every shader's results under `path` (one result directory, or a directory of them)."""
+    return [_load_one(d) for d in result_directories(path)]
+
+
+def _load_one(directory: Path) -> ShaderResults:
+    file = directory / RESULTS_FILE
+    try:
+        data = json.loads(file.read_text(encoding="utf-8"))
+        if data.get("format") != FORMAT:
+            raise ValueError(f"format {data.get('format')!r}, expected {FORMAT}")
+        per_view = data["per_view_l2"]
+        methods = {
+            name: MethodRecord(
+                name, float(m["l2"]), None if m["psnr"] is None else float(m["psnr"]),
+                float(m["ms"]), tuple(float(x) for x in per_view.get(name, ())),
+                _paths(directory, data["images"].get(name, ())),
+                _paths(directory, data["error_images"].get(name, ())))
+            for name, m in data["methods"].items()}
+        candidate = directory / "bandlimited.glsl"
+        return ShaderResults(
+            str(data["shader"]), directory, str(data["device"]), int(data["resolution"]),
+            int(data["gt_spp"]), float(data["noise_floor"]), str(data["views"]),
+            str(data["clock"]), float(data.get("harness_ms", 0.0)), methods,
+            tuple(int(k) for k in data["curve"]),
+            _paths(directory, data["images"].get(GROUND_TRUTH, ())),
+            (directory / "original.glsl").read_text(encoding="utf-8"),
+            candidate.read_text(encoding="utf-8") if candidate.is_file() else None,
+            int(data["timing_resolution"]), dict(data.get("meta", {})))
+    except (OSError, ValueError, KeyError, TypeError, AttributeError) as exc:
+        raise BandlimitError([Diagnostic(
+            f"not a readable result directory: {type(exc).__name__}: {exc}", path=str(file),
+            hint="write it again with `bandlimit eval ORIGINAL CANDIDATE --results DIR`")]) from exc
+
+
+def _paths(directory: Path, names: Sequence[str]) -> tuple[Path, ...]:
+    paths = tuple(directory / n for n in names)
+    missing = [p for p in paths if not p.is_file()]
+    if missing:
+        raise ValueError(f"missing image {missing[0]}")
+    return paths
