@@ -135,3 +135,12 @@ def test_cli_view(tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytes
     err = capsys.readouterr().err
     assert "--spp must be one of" in err and "--view must be" in err and "defines no shade_bl" in err
     assert "Traceback" not in err and not (tmp_path / "x.html").exists()
+
+
+def test_cli_view_open_hands_the_file_to_a_browser(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    import webbrowser
+
+    opened: list[str] = []
+    monkeypatch.setattr(webbrowser, "open", lambda url: opened.append(url) or True)
+    assert main(["view", "checker2", "-o", str(tmp_path / "v.html"), "--open"]) == 0
+    assert opened == [(tmp_path / "v.html").resolve().as_uri()]

@@ -239,3 +239,28 @@ def test_tuned_file_is_what_the_ours_pane_draws(browser: BrowserContext, tmp_pat
     assert opened.page.locator("#spp").input_value() == "4"
     assert opened.problems() == []
     opened.page.close()
+
+
+def test_textures_are_the_renderers(browser: BrowserContext, tmp_path: Path) -> None:
+    """A sampler2D shader: the texture arrives the right way up, mipmapped and filtered as in
+    the renderer (an upside-down upload would differ by a third of the range)."""
+    image = np.zeros((16, 32, 4), dtype=np.uint8)
+    image[..., 3] = 255
+    image[:8, :, 0] = 255  # top half red, left half green, a blue bar: no symmetry
+    image[:, :16, 1] = 200
+    image[4:6, 20:30, 2] = 255
+    shader = Path(__file__).parent / "corpus" / "valid" / "texture_shade.glsl"
+    page_path = write_viewer(shader, tmp_path / "texture.html",
+                             options=ViewerOptions(textures={"u_tex": image}))
+    opened = open_page(browser, page_path)
+    opened.page.wait_for_function("window.bandlimit && window.bandlimit.ready")
+    view = SCENE.train[0]
+    set_view(opened.page, view)
+    original = emit_program(load_shader(shader), EmitOptions(target="es300", as_kind="shade"))
+    web = read_pane(opened.page, "original")
+    ref = to_8bit(Renderer(original, RES, textures={"u_tex": image}).render(view), bottom_up=False)
+    flipped = to_8bit(Renderer(original, RES, textures={"u_tex": image[::-1]}).render(view), bottom_up=False)
+    assert np.abs(web - ref.astype(int)).mean() <= 2.0
+    assert np.abs(web - flipped.astype(int)).mean() > 20.0
+    assert opened.problems() == []
+    opened.page.close()

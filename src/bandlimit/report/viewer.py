@@ -36,8 +36,9 @@ from bandlimit.diagnostics import BandlimitError, Diagnostic, SourceFile, Span
 from bandlimit.files import write_atomic
 from bandlimit.glslang import errors
 from bandlimit.render.quad import UniformValue
+# the renderer's own mains and sample block (private there: the viewer is their one other user)
 from bandlimit.render.sampling import (
-    _SAMPLES_DECLS, _SAMPLES_MAIN, MAX_SAMPLES_PER_DRAW, Sampling, hash_salt, sample_table,
+    _CENTER_MAIN, _SAMPLES_DECLS, _SAMPLES_MAIN, MAX_SAMPLES_PER_DRAW, Sampling, hash_salt, sample_table,
 )
 from bandlimit.render.scene import SCENE, SCENE_VERSION, Scene, View
 from bandlimit.render.wrapper import fragment_program, shadertoy_uniforms
@@ -53,10 +54,6 @@ void main() {
     vec2 pos = vec2(gl_VertexID == 1 ? 3.0 : -1.0, gl_VertexID == 2 ? 3.0 : -1.0);
     gl_Position = vec4(pos, 0.0, 1.0);
 }
-"""
-
-_CENTER_MAIN = """
-void main() { blr_color = vec4(blr_eval(gl_FragCoord.xy), 1.0); }
 """
 
 # The renderer's sample loop accumulates (Σ w·rgb, Σ w) over additive draws; a pane takes all
@@ -233,6 +230,7 @@ def build_viewer(shader: str | os.PathLike[str], tuned: str | os.PathLike[str] |
 def write_viewer(shader: str | os.PathLike[str], output: str | os.PathLike[str],
                  tuned: str | os.PathLike[str] | None = None, *, entry: str | None = None,
                  options: ViewerOptions = ViewerOptions()) -> Path:
+    """Write `build_viewer`'s page to `output` (atomically, never over an input)."""
     inputs = [shader] + ([tuned] if tuned is not None else [])
     page = build_viewer(shader, tuned, entry=entry, options=options)
     return write_atomic(output, page, inputs=inputs)
