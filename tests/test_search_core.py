@@ -56,3 +56,61 @@ def test_nelder_mead_tunes_log_coefficients() -> None:
     assert result.error < 1e-4
     untuned = float(np.sum(np.log(1.0 / want) ** 2))
     assert result.error <= untuned
+
+
+def test_near_ties_go_to_fewer_replacements() -> None:
+    errors = {(True, True): 1.0, (True, False): 1.0005, (False, True): 1.2, (False, False): 2.0}
+    result = genetic_search(2, lambda g: errors[g], GeneticOptions(tie_tolerance=1e-3))
+    assert result.best == (True, False) and result.error == 1.0005
+    strict = genetic_search(2, lambda g: errors[g], GeneticOptions(tie_tolerance=0.0))
+    assert strict.best == (True, True)
+
+
+def test_progress_reports_the_plan_then_each_step() -> None:
+    steps: list[tuple[int, int]] = []
+    genetic_search(3, lambda g: float(sum(g)), GeneticOptions(), on_step=lambda d, t: steps.append((d, t)))
+    assert steps == [(i, 8) for i in range(9)]
+    steps.clear()
+    fitness, _ = _hamming_to((True,) * 12)
+    result = genetic_search(12, fitness, GeneticOptions(population=10, generations=4, restarts=2),
+                            on_step=lambda d, t: steps.append((d, t)))
+    assert steps == [(i, 8) for i in range(9)] and not result.log.exhaustive
+    assert all(len(str(g["best_genome"])) == 12 for g in result.log.generations)
+
+
+def test_a_time_budget_that_cannot_hold_every_genome_is_not_enumerated() -> None:
+    import time
+
+    def slow(g: tuple[bool, ...]) -> float:
+        time.sleep(0.01)
+        return float(sum(g))
+    result = genetic_search(10, slow, GeneticOptions(population=8, generations=2, restarts=1,
+                                                     budget_s=1.0), max_exhaustive=2**10)
+    assert not result.log.exhaustive  # 1024 genomes x 10 ms do not fit one second
+    assert result.best == (False,) * 10
+
+
+def test_an_interrupt_inside_a_restart_keeps_its_best_point() -> None:
+    seen: list[float] = []
+
+    def error(c: np.ndarray) -> float:
+        seen.append(float(c[0]))
+        if len(seen) == 8:
+            raise KeyboardInterrupt
+        return float(np.log(c[0] / 3.0) ** 2)
+    result = tune_coefficients(1, error, SimplexOptions(restarts=5, max_evaluations=100))
+    assert result.stopped_early == "interrupted" and result.restarts_done == 0
+    assert result.error < float(np.log(3.0) ** 2) / 10  # well on its way from c = 1 to c = 3
+    assert result.error == min(float(np.log(c / 3.0) ** 2) for c in seen[:7])
+
+
+def test_simplex_budget_stops_inside_a_restart() -> None:
+    import time
+
+    def slow(c: np.ndarray) -> float:
+        time.sleep(0.01)
+        return float(np.sum(np.log(c) ** 2))
+    start = time.monotonic()
+    result = tune_coefficients(2, slow, SimplexOptions(restarts=50, budget_s=0.3))
+    assert time.monotonic() - start < 0.6
+    assert result.stopped_early == "budget" and result.restarts_done < 50

@@ -326,7 +326,95 @@ def _add_view(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg
     p.set_defaults(func=_cmd_view)
 
 
-PARSERS: list[Callable[[argparse._SubParsersAction], None]] = [_add_check, _add_compile, _add_render, _add_eval, _add_report, _add_view]  # type: ignore[type-arg]
+def _nonnegative(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        value = -1
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"expected a non-negative integer, got {text!r}")
+    return value
+
+
+def _seconds(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        value = -1.0
+    if not value > 0:
+        raise argparse.ArgumentTypeError(f"expected a positive number of seconds, got {text!r}")
+    return value
+
+
+def _cmd_tune(args: argparse.Namespace, out: Console) -> int:
+    from rich.table import Table
+
+    from bandlimit.files import check_output_path, write_atomic
+    from bandlimit.front.glsl import load_shader
+    from bandlimit.search.log import write_log
+    from bandlimit.search.progress import RichProgress
+    from bandlimit.search.tune import TuneOptions, tune
+
+    path = resolve_shader_path(args.shader)
+    log_path = Path(args.log) if args.log else Path(args.output).with_suffix(".tune.json")
+    check_output_path(args.output, inputs=[path])
+    check_output_path(log_path, inputs=[path, args.output])
+    try:
+        options = TuneOptions(population=args.population, generations=args.generations,
+                              restarts=args.restarts, simplex_restarts=args.simplex_restarts,
+                              seed=args.seed, budget_s=args.budget, resolution=args.res,
+                              gt_spp=args.gt_spp, target=args.target)
+    except ValueError as exc:
+        raise BandlimitError([Diagnostic(str(exc), path="<arguments>")]) from exc
+    program = load_shader(path, entry=args.entry)
+    with RichProgress() as bars:
+        result = tune(program, options, progress=bars, **_render_inputs(args))  # type: ignore[arg-type]
+    write_atomic(args.output, result.glsl, inputs=[path])
+    write_log(log_path, result, str(path), inputs=(path, args.output))
+    table = Table(title=f"{path.name}: L2 vs {args.gt_spp}-spp ground truth, {args.res}², {result.device}")
+    for column in ("candidate", "train", "validation"):
+        table.add_column(column, justify="left" if column == "candidate" else "right")
+    for name, e in result.errors.items():
+        table.add_row(name, f"{e.train:.4f}", f"{e.validation:.4f}")
+    out.print(table)
+    coefs = ", ".join(f"{i}: {c:g}" for i, c in sorted(result.coefficients.items())) or "all 1"
+    replaced = [i for i, on in enumerate(result.genome) if on]
+    out.print(f"replaced sites {replaced or 'none'} of {len(result.genome)}; coefficients {coefs}")
+    out.print(f"{result.evaluations} candidates, {result.evaluations_per_second:.1f}/s, "
+              f"{result.timings['total']:.1f} s")
+    out.print(f"wrote {args.output} and {log_path}")
+    if result.stopped_early == "interrupted":
+        out.print("interrupted: wrote the best result found so far")
+        return 130
+    return 0
+
+
+def _add_tune(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    p = sub.add_parser("tune", help="search which sites to replace and their footprint coefficients",
+                       description="Genetic search over the sites to replace, then Nelder-Mead over "
+                       "their footprint coefficients, against SHADER's ground truth on the training "
+                       "views; scored on the validation views. Writes the specialized band-limited "
+                       "shader and a JSON log. Ctrl-C stops and writes the best result so far.")
+    p.add_argument("shader", help="a GLSL file, or the name of a built-in shader (e.g. circles1)")
+    p.add_argument("-o", "--output", required=True, help="the band-limited GLSL file to write")
+    p.add_argument("--log", metavar="FILE.json", help="the JSON log (default: OUTPUT with .tune.json)")
+    p.add_argument("--budget", type=_seconds, metavar="SECONDS", help="wall-clock limit for the whole run")
+    p.add_argument("--seed", type=int, default=0, help="search seed (default 0)")
+    p.add_argument("--population", type=_positive, default=200, help="genomes per generation (default 200)")
+    p.add_argument("--generations", type=_positive, default=20, help="generations per restart (default 20)")
+    p.add_argument("--restarts", type=_nonnegative, default=10, help="genetic restarts (default 10)")
+    p.add_argument("--simplex-restarts", type=_nonnegative, default=100,
+                   help="Nelder-Mead restarts (default 100; 0 keeps every coefficient 1)")
+    p.add_argument("--res", type=_positive, default=256, help="image width and height (default 256)")
+    p.add_argument("--gt-spp", type=_positive, default=2048, help="ground-truth samples per pixel (default 2048)")
+    p.add_argument("--target", choices=["glsl330", "es300"], default="glsl330", help="GLSL dialect of the output")
+    p.add_argument("--entry", help="the entry-point function (default: shade, mainImage or main)")
+    _add_render_inputs(p)
+    p.set_defaults(func=_cmd_tune)
+
+
+PARSERS: list[Callable[[argparse._SubParsersAction], None]] = [  # type: ignore[type-arg]
+    _add_check, _add_compile, _add_render, _add_eval, _add_tune, _add_report, _add_view]
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -32,6 +32,10 @@ class GeneticOptions:
     elite: int = 2
     seed: int = 0
     budget_s: float | None = None  # wall-clock limit for the whole search
+    # Genomes within this relative error of the best count as ties, won by the one with fewer
+    # replacements (cheaper to run, fewer coefficients to tune): differences of 0.1% are far
+    # below the ground truth's own noise floor.
+    tie_tolerance: float = 1e-3
 
 
 @dataclass
@@ -61,8 +65,9 @@ class CachedFitness:
     """Memoizes fitness by genome and enforces the time budget between evaluations."""
 
     def __init__(self, fitness: Callable[[Genome], float], deadline: float | None, log: SearchLog,
-                 always: frozenset[Genome] = frozenset()):
+                 always: frozenset[Genome] = frozenset(), tie_tolerance: float = 0.0):
         self.fitness, self.deadline, self.log, self.always = fitness, deadline, log, always
+        self.tie_tolerance = tie_tolerance
         self.cache: dict[Genome, float] = {}
 
     def __call__(self, genome: Genome) -> float:
@@ -76,8 +81,12 @@ class CachedFitness:
         return self.cache[genome]
 
     def best(self) -> tuple[Genome, float]:
-        # Ties go to the genome with fewer replacements, then the lexicographically smaller one.
-        genome = min(self.cache, key=lambda g: (self.cache[g], sum(g), g))
+        # Ties go to the genome with fewer replacements, then the lower error, then the
+        # lexicographically smaller genome.
+        lowest = min(self.cache.values())
+        limit = lowest + abs(lowest) * self.tie_tolerance
+        genome = min((g for g, e in self.cache.items() if e <= limit),
+                     key=lambda g: (sum(g), self.cache[g], g))
         return genome, self.cache[genome]
 
 
@@ -140,7 +149,7 @@ def genetic_search(n_sites: int, fitness: Callable[[Genome], float],
     log = SearchLog()
     deadline = start + options.budget_s if options.budget_s is not None else None
     baselines = ((False,) * n_sites, (True,) * n_sites)
-    fit = CachedFitness(fitness, deadline, log, frozenset(baselines))
+    fit = CachedFitness(fitness, deadline, log, frozenset(baselines), options.tie_tolerance)
     budget_evals = options.population * options.generations * options.restarts
     limit = budget_evals if max_exhaustive is None else max_exhaustive
     report = on_step or (lambda done, total: None)

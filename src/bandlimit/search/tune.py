@@ -1,0 +1,260 @@
+"""`bandlimit tune`: choose the sites to replace and their footprint coefficients (DESIGN §5).
+
+1. Compile the shader's *search variant* once: every site's switch and coefficient is a
+   uniform, so every candidate below is drawn by this one program.
+2. Ground truth of the original on the training and validation views (cached on disk), and
+   the 16-spp baseline for reference.
+3. Genetic search over genomes (one bit per site) with fitness = mean L2 over the training
+   views; exhaustive when 2^N fits (`genetic.py`).
+4. Nelder–Mead over the log-coefficients of the best genome's replaced sites that have one
+   (`simplex.py`); coefficients are rounded to 4 significant digits, each is dropped (back to
+   1) when that does not raise the error, and they are kept only if they beat coefficient 1.
+   The result is never worse than the none- or all-replaced genome on the training views.
+5. The none-replaced, all-replaced, genetic-best and tuned candidates re-scored on the
+   validation views, and the specialized output (no uniforms left) compiled.
+
+`budget_s` bounds the whole run: the genetic search gets `genetic_share` of what is left
+after the ground truth, Nelder–Mead the rest less a reserve for step 5. A KeyboardInterrupt
+during steps 3–4 stops the search; step 5 still runs, so the best result so far comes back.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from bandlimit.back.glsl import EmitOptions, Target, emit_program
+from bandlimit.compiler import CompileOptions, Result, SiteReport, compile_program
+from bandlimit.ir.program import Program
+from bandlimit.render.context import device_name, gl_context
+from bandlimit.render.groundtruth import GROUND_TRUTH_SPP, GroundTruthCache, ground_truth
+from bandlimit.render.metrics import score
+from bandlimit.render.quad import UniformValue
+from bandlimit.render.sampling import Renderer, Sampling
+from bandlimit.render.scene import SCENE, Scene
+from bandlimit.rewrite.bandlimit import RewriteOptions
+from bandlimit.search.genetic import (
+    Genome, GeneticOptions, GeneticResult, SearchLog, genetic_search,
+)
+from bandlimit.search.objective import Objective, tunable_sites
+from bandlimit.search.progress import TuneProgress
+from bandlimit.search.simplex import SimplexOptions, SimplexResult, tune_coefficients
+
+BASELINE_SEED = 0  # the 16-spp baseline's samples; the ground truth's seed must differ
+CANDIDATES = ("none", "all", "genetic", "tuned")
+
+
+@dataclass(frozen=True)
+class TuneOptions:
+    population: int = 200
+    generations: int = 20
+    restarts: int = 10
+    simplex_restarts: int = 100
+    simplex_evaluations: int = 200  # per Nelder–Mead restart
+    seed: int = 0
+    budget_s: float | None = None  # wall clock for the whole run
+    genetic_share: float = 0.5  # of the budget left after the ground truth, the GA's part
+    resolution: int = 256
+    gt_spp: int = GROUND_TRUTH_SPP
+    gt_seed: int = 1
+    baseline_spp: int = 16
+    rewrite: RewriteOptions = RewriteOptions()
+    target: Target = "glsl330"
+
+    def __post_init__(self) -> None:
+        if self.gt_seed == BASELINE_SEED:
+            raise ValueError(f"the ground truth's seed must differ from the baseline's ({BASELINE_SEED})")
+        if min(self.population, self.generations, self.resolution, self.gt_spp, self.baseline_spp) < 1:
+            raise ValueError("population, generations, resolution and sample counts must be positive")
+        if min(self.restarts, self.simplex_restarts) < 0 or self.simplex_evaluations < 1:
+            raise ValueError("restart counts cannot be negative")
+        if self.budget_s is not None and self.budget_s < 0:
+            raise ValueError("the budget cannot be negative")
+
+
+@dataclass(frozen=True)
+class Errors:
+    train: float
+    validation: float
+
+
+@dataclass(frozen=True)
+class TuneResult:
+    """The specialized shader and everything the log records."""
+
+    glsl: str
+    genome: Genome
+    coefficients: Mapping[int, float]  # replaced, tunable sites only; others are 1
+    errors: Mapping[str, Errors]  # none, all, genetic, tuned and "{baseline_spp}spp"
+    sites: tuple[SiteReport, ...]
+    tunable: frozenset[int]
+    genetic: GeneticResult = field(repr=False)
+    simplex: SimplexResult | None
+    evaluations: int  # candidates rendered on the training views
+    evaluations_per_second: float
+    timings: Mapping[str, float]
+    device: str
+    resolution: int
+    stopped_early: str | None
+    options: TuneOptions
+    compiled: Result = field(repr=False, compare=False)
+
+
+class _Clock:
+    def __init__(self, budget_s: float | None) -> None:
+        self.start = time.monotonic()
+        self.deadline = self.start + budget_s if budget_s is not None else None
+        self.timings: dict[str, float] = {}
+        self._mark = self.start
+
+    def lap(self, name: str) -> None:
+        now = time.monotonic()
+        self.timings[name] = now - self._mark
+        self._mark = now
+
+    def left(self, reserve: float = 0.0) -> float | None:
+        return None if self.deadline is None else max(0.0, self.deadline - time.monotonic() - reserve)
+
+
+def _round(c: float) -> float:
+    return float(f"{c:.4g}")
+
+
+def tune(program: Program, options: TuneOptions = TuneOptions(), *,
+         uniforms: Mapping[str, UniformValue] | None = None,
+         textures: Mapping[str, np.ndarray] | None = None, scene: Scene = SCENE,
+         cache: GroundTruthCache | None = None, progress: TuneProgress | None = None) -> TuneResult:
+    """Search sites and coefficients of a lowered program against its ground truth."""
+    report = progress or TuneProgress()
+    clock = _Clock(options.budget_s)
+    ctx = gl_context()
+    size = (options.resolution, options.resolution)
+    sigma = options.rewrite.sigma
+    search = compile_program(program, CompileOptions(rewrite=options.rewrite, search_variant=True,
+                                                     as_shade=True))
+    n = len(search.sites)
+    tunable = tunable_sites(search.rewritten.result)
+    original = Renderer(emit_program(program, EmitOptions(as_kind="shade")), size,
+                        uniforms=uniforms, textures=textures, ctx=ctx)
+    views = {"train": scene.views("train"), "validation": scene.views("validation")}
+    clock.lap("compile")
+
+    total = sum(len(v) for v in views.values()) * options.gt_spp
+    report.stage("ground truth", total)
+    done = 0
+
+    def gt_step(samples: int) -> None:
+        nonlocal done
+        done += samples
+        report.update(done)
+    truth = {name: tuple(ground_truth(original, v, options.gt_spp, options.gt_seed, sigma, cache,
+                                      gt_step) for v in vs) for name, vs in views.items()}
+    clock.lap("ground_truth")
+    baseline = Sampling("gaussian", options.baseline_spp, BASELINE_SEED, sigma)
+    base_errors = Errors(*(score([original.render(v, baseline) for v in views[k]], truth[k]).l2
+                           for k in ("train", "validation")))
+    clock.lap("baseline")
+
+    renderer = Renderer(search.glsl, size, uniforms=uniforms, textures=textures, ctx=ctx)
+    train = Objective(renderer, views["train"], truth["train"], on_render=report.evaluated)
+    validation = Objective(renderer, views["validation"], truth["validation"])
+    simplex_planned = options.simplex_restarts > 0 and bool(tunable)
+    stopped: str | None = None
+    ga: GeneticResult | None = None
+    sx: SimplexResult | None = None
+    coefficients: dict[int, float] = {}
+    try:
+        share = options.genetic_share if simplex_planned else 1.0
+        left = clock.left()
+        report.stage("genetic search", None)
+        ga = genetic_search(
+            n, train, GeneticOptions(population=options.population, generations=options.generations,
+                                     restarts=options.restarts, seed=options.seed,
+                                     budget_s=None if left is None else left * share),
+            on_step=lambda d, t: report.update(d, t))
+        stopped = ga.log.stopped_early
+        clock.lap("genetic")
+        replaced = [i for i in sorted(tunable) if ga.best[i]]
+        if replaced and options.simplex_restarts > 0 and stopped != "interrupted":
+            per_eval = train.seconds / max(train.evaluations, 1)
+            # the reserve: settling the coefficients, four validation scores, one compile
+            left = clock.left(reserve=(len(replaced) + 6) * per_eval + clock.timings["compile"])
+            if left is None or left > 0:
+                report.stage("nelder-mead", options.simplex_restarts)
+                sx = tune_coefficients(
+                    len(replaced), lambda c: train(ga.best, dict(zip(replaced, c.tolist()))),
+                    SimplexOptions(restarts=options.simplex_restarts,
+                                   max_evaluations=options.simplex_evaluations, seed=options.seed,
+                                   budget_s=left),
+                    on_restart=lambda d, t, best: report.update(d, t, best))
+                stopped = stopped or sx.stopped_early
+                coefficients = {i: _round(c) for i, c in zip(replaced, sx.coefficients)}
+            else:
+                stopped = stopped or "budget"
+    except KeyboardInterrupt:
+        stopped = "interrupted"
+    clock.lap("simplex")
+    if ga is None:  # interrupted before the search began: the all-replaced shader
+        ga = GeneticResult((True,) * n, float("inf"), {}, SearchLog(stopped_early="interrupted"))
+    return _finish(program, options, search, ga, sx, coefficients, train, validation,
+                   base_errors, tunable, clock, stopped, device_name(ctx))
+
+
+def _settle(train: Objective, genome: Genome, coefficients: dict[int, float], untuned: float
+            ) -> tuple[dict[int, float], float]:
+    """The rounded coefficients' own error, less every coefficient that does not help (a site
+    whose footprint no longer matters under this genome leaves its dimension flat, where
+    Nelder–Mead wanders); none at all unless they beat coefficient 1."""
+    if not coefficients:
+        return {}, untuned
+    error = train(genome, coefficients)
+    for i in sorted(coefficients):
+        trial = {j: c for j, c in coefficients.items() if j != i}
+        trial_error = train(genome, trial) if trial else untuned
+        if trial_error <= error:
+            coefficients, error = trial, trial_error
+    return (coefficients, error) if error < untuned else ({}, untuned)
+
+
+def _finish(program: Program, options: TuneOptions, search: Result, ga: GeneticResult,
+            sx: SimplexResult | None, coefficients: dict[int, float], train: Objective,
+            validation: Objective, base_errors: Errors, tunable: frozenset[int], clock: _Clock,
+            stopped: str | None, device: str) -> TuneResult:
+    """Score the four candidates on both view sets and compile the specialized output."""
+    n = len(search.sites)
+    train_errors = dict(ga.cache)
+
+    def on_train(genome: Genome) -> float:
+        if genome not in train_errors:
+            train_errors[genome] = train(genome)
+        return train_errors[genome]
+    genome = ga.best
+    coefficients, tuned_error = _settle(train, genome, coefficients, on_train(genome))
+    # The GA's tie tolerance may prefer a genome a hair worse than a baseline; the result is
+    # never worse than both.
+    for fallback in ((True,) * n, (False,) * n):
+        if on_train(fallback) < tuned_error:
+            genome, coefficients, tuned_error = fallback, {}, on_train(fallback)
+    candidates = {"none": ((False,) * n, {}), "all": ((True,) * n, {}),
+                  "genetic": (ga.best, {}), "tuned": (genome, coefficients)}
+    scored: dict[tuple[Genome, tuple[tuple[int, float], ...]], Errors] = {}
+    errors: dict[str, Errors] = {}
+    for name, (g, coefs) in candidates.items():
+        key = (g, tuple(sorted(coefs.items())))
+        if key not in scored:
+            scored[key] = Errors(tuned_error if coefs else on_train(g), validation(g, coefs))
+        errors[name] = scored[key]
+    errors[f"{options.baseline_spp}spp"] = base_errors
+    clock.lap("validation")
+    chosen = tuple(i for i in range(n) if genome[i])
+    compiled = compile_program(program, CompileOptions(
+        rewrite=options.rewrite, sites=chosen, coefficients=coefficients, target=options.target))
+    clock.lap("specialize")
+    timings = dict(clock.timings)
+    timings["total"] = time.monotonic() - clock.start
+    return TuneResult(compiled.glsl, genome, coefficients, errors, compiled.sites, tunable, ga, sx,
+                      train.evaluations, train.per_second, timings, device,
+                      options.resolution, stopped, options, compiled)
