@@ -9,16 +9,17 @@ import pytest
 from bandlimit.back.glsl import EmitOptions, emit_program
 from bandlimit.compiler import CompileOptions, compile_program
 from bandlimit.front.glsl import load_shader
+from bandlimit.ir.program import Program
 from bandlimit.render.metrics import l2_error
 from bandlimit.render.sampling import Renderer, Sampling
 from bandlimit.render.scene import SCENE
-from bandlimit.search.objective import Objective, site_uniforms, tunable_sites, view_error, clamped
+from bandlimit.search.objective import Objective, clamped, site_uniforms, tunable_sites, view_error
 from bandlimit.shaders import builtin_path
 
 RES = 48
 
 
-def _program(name: str):  # type: ignore[no-untyped-def]
+def _program(name: str) -> Program:
     path = builtin_path(name)
     assert path is not None
     return load_shader(path)

@@ -18,9 +18,9 @@ from bandlimit.cli import main
 from bandlimit.front.glsl import load_shader
 from bandlimit.render.context import gl_context
 from bandlimit.render.groundtruth import GroundTruthCache, ground_truth
+from bandlimit.render.metrics import score
 from bandlimit.render.sampling import Renderer
 from bandlimit.render.scene import SCENE
-from bandlimit.render.metrics import score
 from bandlimit.render.source import shade_source
 from bandlimit.search.log import tune_log
 from bandlimit.search.progress import TuneProgress
@@ -50,8 +50,8 @@ class _CountPrograms:
         self.fragments: list[str] = []
         original = ctx.program
 
-        def program(*args, **kwargs):  # type: ignore[no-untyped-def]
-            self.fragments.append(kwargs.get("fragment_shader", ""))
+        def program(*args: object, **kwargs: object) -> object:
+            self.fragments.append(str(kwargs.get("fragment_shader", "")))
             return original(*args, **kwargs)
         monkeypatch.setattr(ctx, "program", program)
 
@@ -97,7 +97,7 @@ def test_log_records_the_search(cache: GroundTruthCache) -> None:
     assert log["simplex"]["restarts_done"] == 2
     assert log["evaluations_per_second"] > 1
     assert set(log["timings"]) >= {"ground_truth", "genetic", "simplex", "validation", "total"}
-    assert "llvmpipe" in log["device"] or log["device"]
+    assert log["device"] == result.device != ""
     assert [s["tunable"] for s in log["sites"]] == [True, False, True, False, True]
 
 
@@ -198,3 +198,12 @@ def test_sigint_writes_the_best_result_so_far(tmp_path: Path) -> None:
     assert log["stopped_early"] == "interrupted"
     assert log["simplex"]["restarts_done"] < 100
     assert "shade_bl" in out.read_text() and np.isfinite(log["errors"]["tuned"]["validation"])
+
+
+def test_a_shader_without_sites_tunes_to_itself(tmp_path: Path, cache: GroundTruthCache) -> None:
+    shader = tmp_path / "ramp.glsl"
+    shader.write_text("vec3 shade(vec2 p) { return vec3(0.25 * p.x, 0.5, 0.75); }\n")
+    result = tune(load_shader(shader), SMALL, cache=cache)
+    assert result.genome == () and result.coefficients == {} and result.simplex is None
+    assert result.errors["tuned"] == result.errors["none"] == result.errors["all"]
+    assert "shade_bl" in result.glsl

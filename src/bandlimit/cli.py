@@ -371,7 +371,8 @@ def _cmd_tune(args: argparse.Namespace, out: Console) -> int:
         result = tune(program, options, progress=bars, **_render_inputs(args))  # type: ignore[arg-type]
     write_atomic(args.output, result.glsl, inputs=[path])
     write_log(log_path, result, str(path), inputs=(path, args.output))
-    table = Table(title=f"{path.name}: L2 vs {args.gt_spp}-spp ground truth, {args.res}², {result.device}")
+    out.print(f"{path.name}: L2 vs the {args.gt_spp}-spp ground truth at {args.res}²")
+    table = Table()
     for column in ("candidate", "train", "validation"):
         table.add_column(column, justify="left" if column == "candidate" else "right")
     for name, e in result.errors.items():
@@ -381,7 +382,7 @@ def _cmd_tune(args: argparse.Namespace, out: Console) -> int:
     replaced = [i for i, on in enumerate(result.genome) if on]
     out.print(f"replaced sites {replaced or 'none'} of {len(result.genome)}; coefficients {coefs}")
     out.print(f"{result.evaluations} candidates, {result.evaluations_per_second:.1f}/s, "
-              f"{result.timings['total']:.1f} s")
+              f"{result.timings['total']:.1f} s on {result.device}")
     out.print(f"wrote {args.output} and {log_path}")
     if result.stopped_early == "interrupted":
         out.print("interrupted: wrote the best result found so far")

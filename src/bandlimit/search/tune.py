@@ -177,7 +177,8 @@ def tune(program: Program, options: TuneOptions = TuneOptions(), *,
             on_step=lambda d, t: report.update(d, t))
         stopped = ga.log.stopped_early
         clock.lap("genetic")
-        replaced = [i for i in sorted(tunable) if ga.best[i]]
+        best = ga.best
+        replaced = [i for i in sorted(tunable) if best[i]]
         if replaced and options.simplex_restarts > 0 and stopped != "interrupted":
             per_eval = train.seconds / max(train.evaluations, 1)
             # the reserve: settling the coefficients, four validation scores, one compile
@@ -185,7 +186,7 @@ def tune(program: Program, options: TuneOptions = TuneOptions(), *,
             if left is None or left > 0:
                 report.stage("nelder-mead", options.simplex_restarts)
                 sx = tune_coefficients(
-                    len(replaced), lambda c: train(ga.best, dict(zip(replaced, c.tolist()))),
+                    len(replaced), lambda c: train(best, dict(zip(replaced, c.tolist()))),
                     SimplexOptions(restarts=options.simplex_restarts,
                                    max_evaluations=options.simplex_evaluations, seed=options.seed,
                                    budget_s=left),
