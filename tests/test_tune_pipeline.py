@@ -172,6 +172,9 @@ def test_cli_tune_refuses_bad_input(tmp_path: Path, capsys: pytest.CaptureFixtur
     bad.write_text("vec3 shade(vec2 p) { return vec3(q); }\n")
     assert main(["tune", str(bad), "-o", str(tmp_path / "o.glsl")]) == 2
     assert "bad.glsl:1:" in capsys.readouterr().err
+    assert main(["tune", str(shader), "-o", str(tmp_path / "o.glsl"), "--log",
+                 str(tmp_path / "o.glsl")]) == 2
+    assert "the log would overwrite the output" in capsys.readouterr().err
     with pytest.raises(SystemExit):
         main(["tune", str(shader), "-o", str(tmp_path / "o.glsl"), "--budget", "0"])
     assert not (tmp_path / "o.glsl").exists()

@@ -358,7 +358,10 @@ def _cmd_tune(args: argparse.Namespace, out: Console) -> int:
     path = resolve_shader_path(args.shader)
     log_path = Path(args.log) if args.log else Path(args.output).with_suffix(".tune.json")
     check_output_path(args.output, inputs=[path])
-    check_output_path(log_path, inputs=[path, args.output])
+    check_output_path(log_path, inputs=[path])
+    if log_path.resolve() == Path(args.output).resolve():
+        raise BandlimitError([Diagnostic("the log would overwrite the output", path=str(log_path),
+                                         hint="give --log another name, e.g. out.tune.json")])
     try:
         options = TuneOptions(population=args.population, generations=args.generations,
                               restarts=args.restarts, simplex_restarts=args.simplex_restarts,
@@ -370,7 +373,7 @@ def _cmd_tune(args: argparse.Namespace, out: Console) -> int:
     with RichProgress() as bars:
         result = tune(program, options, progress=bars, **_render_inputs(args))  # type: ignore[arg-type]
     write_atomic(args.output, result.glsl, inputs=[path])
-    write_log(log_path, result, str(path), inputs=(path, args.output))
+    write_log(log_path, result, str(path), inputs=(path,))
     out.print(f"{path.name}: L2 vs the {args.gt_spp}-spp ground truth at {args.res}²")
     table = Table()
     for column in ("candidate", "train", "validation"):
