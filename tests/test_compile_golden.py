@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from bandlimit.compiler import CompileOptions, compile_program, dump_footprints
+from bandlimit.compiler import compile_program, dump_footprints
 from bandlimit.front.glsl import load_shader
 from bandlimit.glslang import errors
 from bandlimit.ir.dump import dump_node

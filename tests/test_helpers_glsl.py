@@ -130,7 +130,6 @@ def rendered() -> Rendered:
     for i, case in enumerate(CASES):
         args, _ = per_rule[case.rule.name]
         data[i, :, : args.shape[1]] = args
-    ctx = gl_context()
     out = draw_with_data(fragment_source(CASES), data)
     return Rendered(
         {c.helper: per_rule[c.rule.name][0] for c in CASES},
@@ -209,7 +208,6 @@ def test_helper_corner_cases(case: Case) -> None:
     # and the limits themselves, for the values: w → 0 is the original away from its jumps
     if not case.derivative:
         small = w <= 1e-7
-        xs = args[small, case.rule.smooth_arg].astype(np.float64)
         cols = [args[small, i].astype(np.float64) for i in range(case.rule.arity)]
         orig = case.rule.original(*cols)
         cols_l = [c - 1e-3 * (i == case.rule.smooth_arg) for i, c in enumerate(cols)]

@@ -14,8 +14,9 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 
 from bandlimit.back.glsl.emit import declaration, emit_function
-from bandlimit.back.glsl.namer import Namer
-from bandlimit.back.glsl.program import _CALLED, EmitOptions, _spatial, as_vec4, version_header
+from bandlimit.back.glsl.program import (
+    EmitOptions, as_vec4, global_namer, head_sections, output_name, spatial_input,
+)
 from bandlimit.ir.node import Node
 from bandlimit.ir.program import Program
 
@@ -29,34 +30,21 @@ def emit_bandlimited(program: Program, result: Node, dpdx: Node, dpdy: Node, *,
     """The whole band-limited GLSL file for `program` whose band-limited value is `result`,
     a DAG over `program.input`, `dpdx` and `dpdy`."""
     kind = options.as_kind or program.entry.kind
-    declare_all = options.as_kind == "shade" or kind == "main"
-    namer = Namer([u.name for u in program.uniforms] + [u.attr for u in extra_uniforms])
-    for called in _CALLED.findall(helpers):
-        namer.reserve(called)
-    for fixed in ("shade_bl", "mainImage_bl", "mainImage", "main"):
-        namer.reserve(fixed)
-    sections: list[str] = []
-    if kind == "main" or (options.as_kind is None and program.version is not None):
-        samplers = any(u.type.scalar == "sampler2D" for u in program.uniforms)
-        sections.append(version_header(options.target, samplers))  # `#version` must come first
-    if header:
-        sections.append(header)
-    decls = [f"uniform {declaration(u.type, u.name)};" for u in program.uniforms
-             if u.declared or declare_all]
-    decls += [f"uniform {declaration(u.type, u.attr)};" for u in extra_uniforms]
-    if decls:
-        sections.append("\n".join(decls) + "\n")
+    fixed = ("shade_bl", "mainImage_bl", "mainImage", "main")
+    namer = global_namer(program, helpers, [u.attr for u in extra_uniforms] + list(fixed))
+    sections = head_sections(program, options, [declaration(u.type, u.attr) for u in extra_uniforms])
+    if header:  # after `#version`, which must come first
+        sections.insert(1 if sections and sections[0].startswith("#version") else 0, header)
     out_name = None
     if kind == "main":
-        wanted = program.entry.out_name if program.entry.kind == "main" else None
-        out_name = namer.fresh(wanted if wanted and wanted != "gl_FragColor" else "fragColor")
+        out_name = output_name(program, namer)
         sections.append(f"out vec4 {out_name};\n")
     if helpers.strip():
         sections.append(helpers.rstrip("\n") + "\n")
 
     body_namer = namer.scope()
     p, dx, dy = (body_namer.reserve(n) for n in ("p", "dpdx", "dpdy"))
-    spatial, prologue = _spatial(program, p, body_namer)
+    spatial, prologue = spatial_input(program, p, body_namer)
     ret = result.type.glsl
     sections.append(emit_function(
         f"{ret} shade_bl(vec2 {p}, vec2 {dx}, vec2 {dy})",
