@@ -25,16 +25,17 @@ LINEAR_OPS = frozenset({"add", "sub", "neg", "swizzle", "construct", "index"})
 
 
 def affine_nodes(root: Node, point: Node) -> set[Node]:
-    """Nodes that are affine functions of `point` (constants and uniforms included)."""
+    """Nodes that are affine functions of `point` (everything that does not vary included)."""
+    deps = input_dependence(root, point)
     affine: set[Node] = set()
     for n in topological(root):
-        if n.op in ("const", "uniform") or n is point:
+        if not deps[n] or n is point:
             affine.add(n)
         elif n.op in LINEAR_OPS and all(a in affine for a in n.args):
             affine.add(n)
         elif n.op in ("mul", "div") and all(a in affine for a in n.args):
-            # affine × constant stays affine; a product of two varying terms does not
-            if n.args[1].op in ("const", "uniform") or (n.op == "mul" and n.args[0].op in ("const", "uniform")):
+            # affine × (something constant over the image) stays affine; affine × affine does not
+            if not deps[n.args[1]] or (n.op == "mul" and not deps[n.args[0]]):
                 affine.add(n)
     return affine
 
