@@ -101,13 +101,13 @@ def _header(program: Program, options: CompileOptions, chosen: Sequence[int], to
 def compile_program(program: Program, options: CompileOptions = CompileOptions()) -> Result:
     """Band-limit a lowered program."""
     lines = site_lines(program)
-    sites = find_sites(program.result, program.input, options.rewrite)
+    sites = find_sites(program.result, program.input, options.rewrite, program.calls)
     chosen = chosen_indices(options.sites, sites)
     coefs = {i: float(options.coefficients.get(i, 1.0)) for i in range(len(sites))}
     switches = (UniformSwitches(len(sites)) if options.search_variant
                 else Switches(chosen, coefs))
     rewritten = band_limit(program.result, program.input, options.rewrite, switches, lines,
-                           program.names)
+                           program.names, program.calls)
     verify(rewritten.result)
     helpers = helper_source(sorted(rewritten.helpers), options.target)
     emit = EmitOptions(target=options.target, as_kind="shade" if options.as_shade else None)
@@ -166,12 +166,17 @@ def dump_footprints(program: Program, options: RewriteOptions = RewriteOptions()
     from bandlimit.ir.dump import dump_node
 
     screen = ScreenInputs.for_input(program.input)
-    footprint = make_footprint(options.footprint, screen, options.sigma)
+    from bandlimit.analysis.lattice import cell_indices
+
+    cells = cell_indices(program.result) if options.hashes else frozenset()
+    footprint = make_footprint(options.footprint, screen, options.sigma, cells)
     lines = site_lines(program)
     out = [f"footprint {options.footprint}, sigma {options.sigma:g}\n"]
-    for site in find_sites(program.result, program.input, options):
-        rule = match_call(site.node, lambda n: True, options.table1_only) if site.kind == "call" else None
-        smoothed = rule.smooth(site.node.args, lambda n: True) if rule else site.node.args[0]
+    from bandlimit.rewrite.sites import site_argument, site_table
+
+    table = site_table(program.result, program.input, options, program.calls)
+    for site in table.sites:
+        smoothed = site_argument(site, table, options)
         line = lines.get(site.node)
         out.append(f"\n# site {site.index}: {site.rule}" + (f" (line {line})" if line else "") + "\n")
         if site.kind == "select":

@@ -21,7 +21,8 @@ from bandlimit.analysis.dependence import input_dependence
 from bandlimit.ir import Node
 from bandlimit.ir.node import topological
 
-SiteKind = Literal["call", "product", "select"]
+# the rewrite adds "texture", "gabor" and "noise" sites (rewrite/sites.py)
+SiteKind = Literal["call", "product", "select", "texture", "gabor", "noise"]
 
 # The built-ins of the paper's Table 1 (`bandlimit check` counts these and squares).
 TABLE1_CALLS = frozenset({"fract", "abs", "floor", "ceil", "cos", "sin", "clamp", "step", "trunc"})

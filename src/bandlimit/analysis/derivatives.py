@@ -1,11 +1,12 @@
 """Forward-mode screen-space derivatives of IR nodes, as IR nodes (dual numbers).
 
 `Derivatives(seed)` differentiates along one screen axis: `seed` maps each input node to its
-derivative along that axis (`dpdx` or `dpdy`). `of(node)` returns d node / d axis, or None when it
+derivative along that axis (`dpdx` or `dpdy`), or to None for a node held constant. `of(node)` returns d node / d axis, or None when it
 is identically zero. Discontinuous built-ins propagate the slope of their smooth envelope
 (DESIGN §3): `floor ceil round trunc fract mod` have slope 1, `step` and `sign` take the average
 of their inputs' derivatives, so that a footprint keeps flowing through them. Only float-typed
-nodes have derivatives; integers and bools are piecewise constant.
+nodes have derivatives; integers and bools are piecewise constant, and so are hash outputs
+(`fract(x * 43758.5453)`, `lattice.hash_input`): their slope is noise, not a footprint.
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 
 import bandlimit.ir as ir
+from bandlimit.analysis.lattice import hash_input
 from bandlimit.ir import Node
 from bandlimit.ir.node import topological
 
@@ -72,7 +74,7 @@ class Derivatives:
     for a band-limited helper call, `(d helper / d u, u)` with `u` its smoothed argument.
     """
 
-    def __init__(self, seed: Mapping[Node, Node], envelope: bool = True,
+    def __init__(self, seed: Mapping[Node, Node | None], envelope: bool = True,
                  helper_chain: HelperChain | None = None) -> None:
         self.memo: dict[Node, Node | None] = dict(seed)
         self.envelope = envelope
@@ -96,6 +98,10 @@ class Derivatives:
             return ir.mul(factor, d_inner) if d_inner is not None else None
         if not self.envelope and n.op == "call" and n.attr in PIECEWISE_CONSTANT:
             return None
+        if n.op == "call" and hash_input(n) is not None:
+            return None
+        if self.envelope and _is_fract_idiom(n):
+            return self.of(n.args[0])  # x − floor(x) is fract(x): slope 1, not 1 − 1
         ds = [self.memo.get(a) if a.type.scalar == "float" else None for a in n.args]
         if all(d is None for d in ds):
             return None
@@ -105,6 +111,12 @@ class Derivatives:
         if n.op == "call":
             return _call(n, ds)
         return None
+
+
+def _is_fract_idiom(n: Node) -> bool:
+    a, b = (n.args + (None, None))[:2] if n.op == "sub" else (None, None)
+    return (a is not None and b is not None and b.op == "call" and b.attr == "floor"
+            and b.args[0] is a)
 
 
 def _zeros(n: Node, ds: list[Node | None]) -> list[Node]:
@@ -126,7 +138,7 @@ def _mul(_: Derivatives, n: Node, ds: list[Node | None]) -> Node | None:
 
 
 def _div(_: Derivatives, n: Node, ds: list[Node | None]) -> Node | None:
-    (a, b), (da, db) = n.args, ds
+    b, (da, db) = n.args[1], ds
     first = ir.div(da, b) if da is not None else None
     second = ir.neg(ir.div(ir.mul(n, db), b)) if db is not None else None
     return _sum([first, second], n.type)

@@ -17,6 +17,7 @@ Both return IR nodes (componentwise for vectors), so the width is computed in th
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Literal
 
@@ -59,14 +60,43 @@ def _hypot(dx: Node | None, dy: Node | None, like: Node) -> Node:
 
 @dataclass
 class JacobianFootprint:
+    """`cells`: lattice cell indices (`floor` nodes that feed a hash) — constant over their
+    cell, so slope 0 instead of the envelope's 1: what moves with the footprint is the point
+    inside the cell (`q − cell`), not the cell.
+
+    `caps`: noise values with their standard deviation. A noise's screen gradient says how
+    far its value moves across a pixel only while the pixel is small next to its lattice; once
+    it spans many cells the value within the pixel is spread like the noise itself, however
+    steep. So the gradient of such a node is scaled so that `σ·|∇n|` never exceeds its
+    standard deviation (what later sites, e.g. a palette lookup of the noise, then smooth by)."""
+
     screen: ScreenInputs
     sigma: float = 1.0
+    cells: frozenset[Node] = frozenset()
+    caps: tuple[tuple[Node, float], ...] = ()
     dx: Derivatives = field(init=False)
     dy: Derivatives = field(init=False)
 
     def __post_init__(self) -> None:
-        self.dx = Derivatives({self.screen.point: self.screen.seed(self.screen.dpdx)})
-        self.dy = Derivatives({self.screen.point: self.screen.seed(self.screen.dpdy)})
+        zero: dict[Node, Node | None] = {c: None for c in self.cells}
+        self.dx = Derivatives({**zero, self.screen.point: self.screen.seed(self.screen.dpdx)})
+        self.dy = Derivatives({**zero, self.screen.point: self.screen.seed(self.screen.dpdy)})
+        for node, cap in self.caps:  # inner noises first (the caller orders them)
+            self._cap(node, cap)
+
+    def _cap(self, node: Node, cap: float) -> None:
+        dx, dy = self.dx.of(node), self.dy.of(node)
+        if dx is None and dy is None or not math.isfinite(cap):
+            return
+        width = _hypot(dx, dy, node)
+        width = width if self.sigma == 1.0 else ir.mul(width, ir.fconst(self.sigma))
+        limit = ir.const(cap, node.type)
+        scale = ir.call("min", [ir.const(1.0, node.type),
+                                ir.div(limit, ir.call("max", [width, ir.const(1e-30, node.type)]))])
+        if dx is not None:
+            self.dx.memo[node] = ir.mul(dx, scale)
+        if dy is not None:
+            self.dy.memo[node] = ir.mul(dy, scale)
 
     def gradient(self, node: Node) -> tuple[Node | None, Node | None]:
         return self.dx.of(node), self.dy.of(node)
@@ -149,9 +179,11 @@ def _widen(s: Node, ty: ir.Type) -> Node:
 Footprint = JacobianFootprint | PaperFootprint
 
 
-def make_footprint(model: FootprintModel, screen: ScreenInputs, sigma: float = 1.0) -> Footprint:
+def make_footprint(model: FootprintModel, screen: ScreenInputs, sigma: float = 1.0,
+                   cells: frozenset[Node] = frozenset(),
+                   caps: tuple[tuple[Node, float], ...] = ()) -> Footprint:
     if model == "jacobian":
-        return JacobianFootprint(screen, sigma)
+        return JacobianFootprint(screen, sigma, cells, caps)
     if model == "paper":
         return PaperFootprint(screen, sigma)
     raise ValueError(f"unknown footprint model {model!r}")

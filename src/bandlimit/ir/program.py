@@ -38,6 +38,15 @@ class Uniform:
     declared: bool = True  # False for Shadertoy's implicit iTime, iResolution, ...
 
 
+@dataclass(frozen=True, slots=True)
+class InlinedCall:
+    """One call of a user function, inlined by the front end: the function's name and the
+    argument values it was called with (None for `out` parameters and non-node values)."""
+
+    name: str
+    args: tuple[Node | None, ...]
+
+
 @dataclass(frozen=True)
 class Program:
     """The whole shader as one expression DAG.
@@ -45,6 +54,8 @@ class Program:
     `input` is the spatial input node (`p`, `fragCoord` as vec2; `gl_FragCoord` as vec4) and
     `result` the value the entry point returns or writes. `spans` and `names` are side tables:
     where a node came from, and the user's variable name for it (a hint for the back end).
+    `calls` maps the result of each inlined user-function call to that call (analyses that
+    recognize a function's value, e.g. lattice noise, need it after inlining).
     """
 
     entry: Entry
@@ -57,6 +68,7 @@ class Program:
     spans: Mapping[Node, Span] = field(default_factory=dict)
     names: Mapping[Node, str] = field(default_factory=dict)
     output_decl: str | None = None  # the `out vec4 NAME;` declaration of a plain `main()` shader
+    calls: Mapping[Node, InlinedCall] = field(default_factory=dict)
 
     def with_result(self, result: Node) -> Program:
         return replace(self, result=result)

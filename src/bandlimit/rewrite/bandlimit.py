@@ -13,6 +13,10 @@ times the site's coefficient. What each site does:
   *band-limited* factors (jacobian footprint). With the paper's footprint only squares are
   sites, and `a·a → a² + w²` (Table 1).
 - `select` sites: both branches blended by the band-limited step of the condition (paper §6).
+- `texture`, `gabor`, `noise` sites (`sites.py`): `textureGrad` with the coordinate's footprint
+  (`texture.py`), the exact convolution of a Gabor kernel and the Gaussian attenuation of a
+  lattice-noise call (`noise.py`). The `adhoc` configuration turns `step` sites into
+  `smoothstep` over `fwidth` instead.
 
 `Switches` decide how a site's on/off bit and coefficient enter the IR: constants (the
 specialized output; selects on constant conditions fold away, so an unchosen site costs
@@ -24,36 +28,31 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Literal
 
 import bandlimit.ir as ir
-from bandlimit.analysis.candidates import Site, candidate_sites
+from bandlimit.analysis.candidates import Site
 from bandlimit.analysis.dependence import input_dependence
 from bandlimit.analysis.derivatives import Derivatives
-from bandlimit.analysis.footprint import FootprintModel, ScreenInputs, make_footprint
+from bandlimit.analysis.footprint import ScreenInputs, make_footprint
+from bandlimit.analysis.lattice import NoiseStats, calibrate, cell_indices, lattice_noises
 from bandlimit.analysis.ranges import value_ranges
 from bandlimit.ir import Node
 from bandlimit.ir.node import topological
+from bandlimit.ir.program import InlinedCall
 from bandlimit.rewrite.call_rules import CallRule, match_call
+from bandlimit.rewrite.noise import gabor_kernel, lattice_noise
+from bandlimit.rewrite.options import FractVariant, RewriteOptions
 from bandlimit.rewrite.patterns import PatternContext, match_pattern
+from bandlimit.rewrite.sites import find_sites, site_table
 from bandlimit.rewrite.table import helper_name
+from bandlimit.rewrite.texture import adhoc_step, texture_lookup
 
-FractVariant = Literal["fourier", "box", "tent"]
 # Rules whose helpers already stay within the original function's range.
 SELF_BOUNDED = frozenset({"fract", "step", "saturate", "clamp", "smoothstep", "sin", "cos", "sign"})
+__all__ = ["BandLimiter", "FractVariant", "RewriteOptions", "Rewritten", "Switches",
+           "UniformSwitches", "band_limit", "find_sites"]
 SITE_ON = "bl_site_on"
 SITE_COEF = "bl_site_coef"
-
-
-@dataclass(frozen=True)
-class RewriteOptions:
-    footprint: FootprintModel = "jacobian"
-    fract: FractVariant | None = None  # None: the rule table's default variant
-    sigma: float = 1.0
-    covariance: bool = True  # product sites (jacobian footprint only)
-    patterns: bool = True  # composite patterns before general composition
-    selects: bool = True  # φ-merges of conditionals are sites
-    table1_only: bool = False  # only the paper's Table 1 rules (the `dorn2015` configuration)
 
 
 class Switches:
@@ -99,46 +98,25 @@ class Rewritten:
     names: dict[Node, str] = field(default_factory=dict)  # user names carried to the new nodes
 
 
-def find_sites(root: Node, point: Node, options: RewriteOptions) -> list[Site]:
-    """The candidate sites under the rewrite's options, in genome order."""
-    def call_site(node: Node, varies) -> str | None:  # type: ignore[no-untyped-def]
-        rule = match_call(node, varies, options.table1_only)
-        return rule.rule if rule else None
-
-    kinds = ["call"]
-    if options.footprint == "jacobian" and options.covariance:
-        kinds.append("product")
-    if options.selects:
-        kinds.append("select")
-    sites = candidate_sites(root, point, call_site, kinds)
-    if options.footprint == "paper":
-        # Table 1's x² row: squares are sites under the paper's model too.
-        squares = [s for s in candidate_sites(root, point, lambda n, v: None, ["product"])
-                   if s.rule == "square"]
-        merged = sorted(sites + squares, key=_order(root))
-        sites = [Site(i, s.node, s.kind, s.rule) for i, s in enumerate(merged)]
-    return sites
-
-
-def _order(root: Node):  # type: ignore[no-untyped-def]
-    position = {n: i for i, n in enumerate(topological(root))}
-    return lambda site: position[site.node]
-
-
 class BandLimiter:
     """One rewrite of one DAG under one set of switches."""
 
     def __init__(self, root: Node, point: Node, options: RewriteOptions, switches: Switches,
-                 lines: Mapping[Node, int] | None = None):
+                 lines: Mapping[Node, int] | None = None,
+                 calls: Mapping[Node, InlinedCall] | None = None):
         self.root, self.point, self.options, self.switches = root, point, options, switches
         self.lines = lines or {}
         self.screen = ScreenInputs.for_input(point)
-        self.footprint = make_footprint(options.footprint, self.screen, options.sigma)
-        self.sites = find_sites(root, point, options)
+        cells = cell_indices(root) if options.hashes else frozenset()
+        self.ranges = value_ranges(root)
+        self.noise_stats = self._noise_stats(root, point, calls) if options.noise else {}
+        caps = tuple((n, s.std) for n, s in self.noise_stats.items())
+        self.footprint = make_footprint(options.footprint, self.screen, options.sigma, cells, caps)
+        self.table = site_table(root, point, options, calls)
+        self.sites = self.table.sites
         self.site_at = {s.node: s for s in self.sites}
         deps = input_dependence(root, point)
         self.varies = lambda n: bool(deps[n]) if n in deps else True  # noqa: E731
-        self.ranges = value_ranges(root)
         self.new: dict[Node, Node] = {}
         self.notes: dict[Node, str] = {}
         self.chain: dict[Node, tuple[Node, Node]] = {}  # helper call -> (d/du, u), for covariances
@@ -146,6 +124,15 @@ class BandLimiter:
         seed_y = {point: self.screen.seed(self.screen.dpdy)}
         self.value_dx = Derivatives(seed_x, envelope=False, helper_chain=self.chain.get)
         self.value_dy = Derivatives(seed_y, envelope=False, helper_chain=self.chain.get)
+
+    def _noise_stats(self, root: Node, point: Node,
+                     calls: Mapping[Node, InlinedCall] | None) -> dict[Node, NoiseStats]:
+        """Every noise value (Gabor noise included), calibrated; inner ones first."""
+        if not calls:
+            return {}
+        deps = input_dependence(root, point)
+        found = lattice_noises(root, point, calls, lambda n: bool(deps[n]))
+        return {f.node: calibrate(f, _midpoint(self.ranges, f.node)) for f in found}
 
     # -- building blocks used by site rules and patterns ------------------------------------
     def width(self, original: Node, site: Site) -> Node:
@@ -200,6 +187,15 @@ class BandLimiter:
         return limited
 
     def _site(self, site: Site, n: Node, args: tuple[Node, ...]) -> Node:
+        if site.kind == "texture":
+            return texture_lookup(self, site, n, args)
+        if site.kind == "gabor":
+            return gabor_kernel(self, site, self.table.gabor[n])
+        if site.kind == "noise":
+            plain = n if args == n.args else Node(n.op, n.type, args, n.attr)
+            return lattice_noise(self, site, plain, self.table.noise[n])
+        if site.kind == "call" and self.options.adhoc:
+            return adhoc_step(args)
         if site.kind == "call":
             rule = match_call(n, self.varies, self.options.table1_only)
             assert rule is not None
@@ -265,6 +261,11 @@ class BandLimiter:
                            ir.sub(hi_new, lo_new))
 
 
+def _midpoint(ranges: Mapping[Node, tuple[float, float]], n: Node) -> float:
+    lo, hi = ranges.get(n, (-math.inf, math.inf))
+    return 0.5 * (lo + hi) if math.isfinite(lo) and math.isfinite(hi) else 0.0
+
+
 def _match_width(w: Node, ty: ir.Type) -> Node:
     """Helpers take `w` of their smoothed argument's type (componentwise)."""
     if w.type == ty:
@@ -276,10 +277,12 @@ def _match_width(w: Node, ty: ir.Type) -> Node:
 
 def band_limit(root: Node, point: Node, options: RewriteOptions, switches: Switches,
                lines: Mapping[Node, int] | None = None,
-               names: Mapping[Node, str] | None = None) -> Rewritten:
+               names: Mapping[Node, str] | None = None,
+               calls: Mapping[Node, InlinedCall] | None = None) -> Rewritten:
     """Rewrite the DAG under `root` (spatial input `point`) with the chosen sites replaced;
-    `names` (the user's variable names) are carried over to the nodes that replace them."""
-    limiter = BandLimiter(root, point, options, switches, lines)
+    `names` (the user's variable names) are carried over to the nodes that replace them;
+    `calls` (the front end's inlined user calls) lets lattice-noise calls be sites."""
+    limiter = BandLimiter(root, point, options, switches, lines, calls)
     result = limiter.run()
     uniforms = [switches.on_array, switches.coef_array] if isinstance(switches, UniformSwitches) else []
     live_nodes = set(topological(result))

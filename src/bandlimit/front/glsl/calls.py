@@ -11,6 +11,7 @@ from bandlimit.front.glsl.typenames import named_children, text
 from bandlimit.front.glsl.values import ArrayT, FType, Value, can_convert, type_of
 from bandlimit.ir import INT, Node, Type, call, const, sub
 from bandlimit.ir.builtins import is_builtin, resolve_builtin
+from bandlimit.ir.program import InlinedCall
 
 # GLSL 100 texture functions and their GLSL 330 names
 RENAMED = {"texture2D": "texture", "texture2DLod": "textureLod", "texture2DLodEXT": "textureLod",
@@ -169,6 +170,9 @@ class CallLowerer(ExprLowerer):
             lvalues.append(self.lvalue(an) if p.qual != "in" else None)
             inputs.append(None if p.qual == "out" else self.convert(a, p.type, an, f"argument '{p.name}'"))
         result, finals = self.inline(fn, inputs, node)
+        if isinstance(result, Node):
+            self.calls.setdefault(result, InlinedCall(
+                name, tuple(a if isinstance(a, Node) else None for a in inputs)))
         for p, lv, an, final in zip(fn.params, lvalues, arg_nodes, finals):
             if lv is not None:
                 self.write(lv, final, an)

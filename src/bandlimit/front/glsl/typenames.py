@@ -7,6 +7,7 @@ from bandlimit.front.glsl.parse import TSNode, span_of
 from bandlimit.front.glsl.preprocess import Preprocessed
 from bandlimit.front.glsl.values import ArrayT, FType, StructT
 from bandlimit.ir import Node, Type, parse_type_name
+from bandlimit.ir.program import InlinedCall
 
 TYPES_HINT = ("supported types: float int uint bool, vec2-4 ivec2-4 uvec2-4 bvec2-4, mat2-4 and "
               "matCxR, sampler2D (uniforms), structs, and one-dimensional arrays of these")
@@ -28,6 +29,7 @@ class LowerContext:
         self.pp = pp
         self.structs: dict[str, StructT] = {}
         self.spans: dict[Node, Span] = {}
+        self.calls: dict[Node, InlinedCall] = {}  # result of an inlined user call -> the call
 
     def span(self, node: TSNode) -> Span:
         return span_of(self.pp, node)

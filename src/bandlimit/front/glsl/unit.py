@@ -200,7 +200,7 @@ class ShaderLowerer(StmtLowerer):
             entry=e, input=inp, result=node, uniforms=tuple(uniforms),
             functions=tuple(self.function_order), version=version,
             dialect="es300" if dialect == "es300" else "glsl330",
-            spans=self.spans, names=self.names,
+            spans=self.spans, names=self.names, calls=self.calls,
             output_decl=e.out_name if e.kind == "main" and e.out_name != "gl_FragColor" else None)
 
 

@@ -1,0 +1,78 @@
+"""Band-limited forms of noise: lattice noise by its Gaussian attenuation, Gabor kernels exactly.
+
+**Lattice noise** (value, Perlin; a `noise` site, `analysis/lattice.py`). A stationary noise
+`n(l)` with mean `m` and power spectrum `P(ν)` over its lattice coordinate `l`, filtered by a
+Gaussian of covariance `S` in `l`, keeps each frequency with gain `exp(−2π² νᵀSν)`. The
+least-squares scalar model of the filtered noise is `m + a·(n − m)` with
+`a = E_P[exp(−2π² νᵀSν)]`; for an isotropic spectrum concentrated around `|ν| = f0` and
+`S` of trace `tr S` over a plane, `a ≈ exp(−2π² f0² tr(S)/2)`. The compiler measures `m`
+and `f0` of each noise by sampling it in numpy (`analysis/lattice.calibrate`: value noise
+gives f0 ≈ 0.37, gradient noise ≈ 0.6 cycles per lattice unit); where the noise cannot be
+evaluated, `m` is the midpoint of its value range (0 when unbounded) and f0 = 0.5. The site's
+coefficient (tuned by Nelder–Mead) scales `w`. In an octave sum every call is its own site with
+its own lattice footprint, so octaves fade one after another as the footprint grows: the
+spatially varying loop bound of DESIGN §3. Once `a` < `FADE_THRESHOLD` the octave is exactly
+its mean (a select: straight-line GLSL still evaluates the octave, so this saves no time).
+
+**Gabor kernels** (a `gabor` site, `analysis/gabor.py`). For `d ~ N(μ, S)`,
+`E[exp(−α|d|²)·cos(kᵀd + φ)] = det(I + 2αS)^(−½) · exp(−α μᵀMμ − ½ kᵀMSk) · cos(kᵀMμ + φ)`
+with `M = (I + 2αS)⁻¹` (completing the square in the Gaussian integral; Lagae et al. 2009
+filter their kernels the same way). `S = σ²(JₓJₓᵀ + J_yJ_yᵀ)` from the slopes of `d` along
+the screen axes (derivatives almost everywhere: the impulse positions are constant over a
+cell), times the site's coefficient squared; under the paper's footprint `S` is diagonal,
+`diag(w_s², w_t²)`. `bl_gabor(μ, α, k, φ, jx, jy)` takes the two scaled slope vectors.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING
+
+import bandlimit.ir as ir
+from bandlimit.analysis.candidates import Site
+from bandlimit.analysis.gabor import GaborKernel
+from bandlimit.analysis.lattice import LatticeNoise, calibrate
+from bandlimit.ir import Node
+
+if TYPE_CHECKING:
+    from bandlimit.rewrite.bandlimit import BandLimiter
+
+FADE_THRESHOLD = 1.0 / 1024.0  # below this attenuation an octave is its mean
+
+
+def _squared_norm(w: Node) -> Node:
+    return ir.call("dot", [w, w]) if w.type.is_vector else ir.mul(w, w)
+
+
+def lattice_noise(lim: BandLimiter, site: Site, plain: Node, noise: LatticeNoise) -> Node:
+    """`m + a·(n − m)`, `a = exp(−π² f0² |w|²)` with `w` the lattice coordinate's footprint;
+    exactly `m` where `a` is negligible."""
+    stats = lim.noise_stats.get(noise.node) or calibrate(noise, 0.0)
+    w = lim.width(noise.lattice, site)
+    gain = ir.call("exp", [ir.mul(_squared_norm(w), ir.fconst(-(math.pi * stats.frequency) ** 2))])
+    mean = ir.const(stats.mean if len(stats.mean) > 1 else stats.mean[0], noise.node.type)
+    gain_t = gain if plain.type.is_scalar else ir.construct(plain.type, [gain])
+    faded = ir.add(mean, ir.mul(gain_t, ir.sub(plain, mean)))
+    return ir.select(ir.binary("gt", gain, ir.fconst(FADE_THRESHOLD)), faded, mean)
+
+
+def _slopes(lim: BandLimiter, site: Site, d: Node) -> tuple[Node, Node]:
+    """σ·c·∂d/∂x and σ·c·∂d/∂y (or the paper's axis-aligned widths as two axes)."""
+    if lim.options.footprint == "paper":
+        w = lim.width(d, site)
+        return (ir.construct(ir.VEC2, [ir.swizzle(w, (0,)), ir.fconst(0.0)]),
+                ir.construct(ir.VEC2, [ir.fconst(0.0), ir.swizzle(w, (1,))]))
+    scale = ir.mul(lim.switches.coefficient(site), ir.fconst(lim.options.sigma))
+    zero = ir.const(0.0, ir.VEC2)
+    dx, dy = lim.value_dx.of(d), lim.value_dy.of(d)
+    return (ir.mul(dx, scale) if dx is not None else zero,
+            ir.mul(dy, scale) if dy is not None else zero)
+
+
+def gabor_kernel(lim: BandLimiter, site: Site, kernel: GaborKernel) -> Node:
+    """K · bl_gabor(d, α, k, φ, jx, jy)."""
+    jx, jy = _slopes(lim, site, kernel.d)
+    value = ir.helper("bl_gabor", ir.FLOAT, [kernel.d, kernel.alpha, kernel.k, kernel.phase, jx, jy])
+    for factor in kernel.factors:
+        value = ir.mul(factor, value)
+    return value

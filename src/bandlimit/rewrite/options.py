@@ -1,0 +1,26 @@
+"""The rewrite's options: which footprint model, which rules and site kinds, which fract."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+from bandlimit.analysis.footprint import FootprintModel
+
+FractVariant = Literal["fourier", "box", "tent"]
+
+
+@dataclass(frozen=True)
+class RewriteOptions:
+    footprint: FootprintModel = "jacobian"
+    fract: FractVariant | None = None  # None: the rule table's default variant
+    sigma: float = 1.0
+    covariance: bool = True  # product sites (jacobian footprint only)
+    patterns: bool = True  # composite patterns before general composition
+    selects: bool = True  # φ-merges of conditionals are sites
+    table1_only: bool = False  # only the paper's Table 1 rules (the `dorn2015` configuration)
+    textures: bool = True  # texture() → textureGrad with the footprint of its coordinate
+    gabor: bool = True  # Gabor kernels → their exact Gaussian convolution
+    noise: bool = True  # lattice-noise calls → their Gaussian attenuation (one site per call)
+    hashes: bool = True  # nothing that feeds a hash is a site
+    adhoc: bool = False  # only step sites, as smoothstep over fwidth (the hand-written idiom)
