@@ -417,8 +417,58 @@ def _add_tune(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg
     p.set_defaults(func=_cmd_tune)
 
 
+def _cmd_bench(args: argparse.Namespace, out: Console) -> int:
+    import json
+
+    from bandlimit.bench import BenchOptions, run_bench
+    from bandlimit.bench.table import markdown, to_json
+    from bandlimit.files import write_atomic
+    from bandlimit.shaders import suite
+
+    names = tuple(n.strip() for n in args.shaders.split(",") if n.strip()) if args.shaders else ()
+    known = suite(args.suite)
+    unknown = [n for n in names if n not in known]
+    if unknown:
+        raise BandlimitError([Diagnostic(f"no shader {unknown[0]!r} in suite {args.suite}",
+                                         path="--shaders", hint=f"suite {args.suite}: {', '.join(known)}")])
+    options = BenchOptions.quick(args.suite, names) if args.quick else BenchOptions(suite=args.suite, shaders=names)
+    if args.tune_s is not None:
+        from dataclasses import replace
+
+        options = replace(options, tune_s=args.tune_s, max_tune_s=max(args.tune_s, options.max_tune_s))
+    err = Console(stderr=True, highlight=False)
+    out_dir = Path(args.out) if args.out else None
+    result = run_bench(options, out_dir=out_dir, events=lambda line: err.print(line, markup=False))
+    table = markdown(result)
+    document = json.dumps(to_json(result), indent=1) + "\n"
+    if out_dir is not None:
+        write_atomic(out_dir / "table.md", table)
+        write_atomic(out_dir / "bench.json", document)
+    if args.json:
+        write_atomic(args.json, document)
+    out.print(table, markup=False, highlight=False, soft_wrap=True)
+    return 0
+
+
+def _add_bench(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    p = sub.add_parser("bench", help="the paper's Table 2 on the built-in suite: every method, L2 and run time",
+                       description="For each shader of the suite: L2 error and frame time of 1 spp, 16 "
+                       "Gaussian spp, 16 stratified spp, supersampling at equal time, adhoc, dorn2015 "
+                       "(tuned), ours compiled and ours tuned; a markdown table, JSON and figures.")
+    p.add_argument("--suite", choices=["a", "b", "all"], default="a",
+                   help="a: the paper's Table 2 (default); b: Yang & Barnes 2018; all: both")
+    p.add_argument("--shaders", metavar="A,B", help="only these shaders of the suite")
+    p.add_argument("--quick", action="store_true",
+                   help="64² images, 256-spp ground truth, 3-second tunes (a smoke run, minutes)")
+    p.add_argument("--tune-s", type=float, default=None, metavar="SECONDS",
+                   help="tune budget of a 16-site shader (scaled by site count; default 60)")
+    p.add_argument("--json", metavar="FILE", help="write the results as JSON")
+    p.add_argument("--out", metavar="DIR", help="write table.md, bench.json and one figure per shader")
+    p.set_defaults(func=_cmd_bench)
+
+
 PARSERS: list[Callable[[argparse._SubParsersAction], None]] = [  # type: ignore[type-arg]
-    _add_check, _add_compile, _add_render, _add_eval, _add_tune, _add_report, _add_view]
+    _add_check, _add_compile, _add_render, _add_eval, _add_tune, _add_report, _add_view, _add_bench]
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -182,6 +182,12 @@ def _call(n: Node, ds: list[Node | None]) -> Node | None:
     return _average(ds, n.type) if all(a.type == n.type or a.type.is_scalar for a in args) else None
 
 
+def _positive(x: Node) -> Node:
+    """A divisor that is 0 where the slope of sqrt/length is infinite, kept finite: the
+    footprint there becomes large, never inf (inf·0 would make the whole pixel NaN)."""
+    return ir.call("max", [x, _f(1e-30, x)])
+
+
 def _c(name: str, *args: Node) -> Node:
     return ir.call(name, list(args))
 
@@ -195,7 +201,7 @@ _CHAIN: dict[str, Callable[[Node, Node], Node]] = {
     "exp2": lambda x, fx: ir.mul(fx, _f(0.6931471805599453, x)),
     "log": lambda x, fx: ir.div(_f(1.0, x), x),
     "log2": lambda x, fx: ir.div(_f(1.4426950408889634, x), x),
-    "sqrt": lambda x, fx: ir.div(_f(0.5, x), fx),
+    "sqrt": lambda x, fx: ir.div(_f(0.5, x), _positive(fx)),
     "inversesqrt": lambda x, fx: ir.mul(_f(-0.5, x), ir.div(fx, x)),
     "abs": lambda x, fx: _c("sign", x),
     "radians": lambda x, fx: _f(0.017453292519943295, x),
@@ -276,13 +282,14 @@ def _dot(n: Node, d: list[Node]) -> Node:
 
 def _length(n: Node, d: list[Node]) -> Node:
     v, dv = n.args[0], d[0]
-    return ir.div(ir.call("dot", [v, dv]) if v.type.is_vector else ir.mul(v, dv), n)
+    return ir.div(ir.call("dot", [v, dv]) if v.type.is_vector else ir.mul(v, dv), _positive(n))
 
 
 def _distance(n: Node, d: list[Node]) -> Node:
     diff = ir.sub(n.args[0], n.args[1])
     ddiff = ir.sub(d[0], d[1])
-    return ir.div(ir.call("dot", [diff, ddiff]) if diff.type.is_vector else ir.mul(diff, ddiff), n)
+    return ir.div(ir.call("dot", [diff, ddiff]) if diff.type.is_vector else ir.mul(diff, ddiff),
+                  _positive(n))
 
 
 def _normalize(n: Node, d: list[Node]) -> Node:

@@ -1,0 +1,121 @@
+"""The bench's outputs: a markdown table (Table 2's columns first) and a JSON document.
+
+Columns: shader, lines, exprs (our candidate sites), L2 of ours (tuned) and of 16 Gaussian spp
+on the training views, their frame times — Table 2's — then the L2 ratio ours / 16 spp beside
+the paper's, the other methods' L2, supersampling at equal time (its sample count), ours on the
+validation views, the frame-time ratio ours / 16 spp raw and net of the harness's fixed cost
+(`shading`), the two tune times and the ground truth's noise floor. `PAPER` is the paper's
+Table 2 (`paper/table2.json`, NVIDIA GPU, its own shaders and scene): compare ratios.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict
+from typing import Any
+
+from bandlimit.bench.measure import BenchResult, ShaderResult
+
+# the paper's Table 2: lines, exprs, L2 ours, L2 16x MSAA, ms ours, ms 16x MSAA
+PAPER: dict[str, tuple[int, int, float, float, float, float]] = {
+    "step": (1, 1, 0.000, 0.001, 0.6, 17), "ridges": (1, 1, 0.011, 0.056, 1.3, 17),
+    "pulse": (2, 2, 0.021, 0.089, 2.2, 18), "noise1": (26, 3, 0.042, 0.044, 39, 241),
+    "checker": (3, 4, 0.072, 0.125, 4.1, 18), "circles1": (3, 5, 0.268, 0.308, 0.9, 18),
+    "wood": (51, 18, 0.141, 0.049, 268, 1337), "brick": (40, 26, 0.048, 0.118, 116, 683),
+    "noise2": (66, 28, 0.222, 0.218, 55, 319), "circles2": (71, 74, 0.157, 0.066, 58, 1180),
+    "perlin": (79, 244, 0.146, 0.068, 4.0, 71),
+}
+# the acceptance bound on L2(ours tuned) / L2(16 spp): the paper's ratio, rounded as the issue
+PAPER_RATIO: dict[str, float] = {
+    "step": 0.1, "ridges": 0.20, "pulse": 0.24, "noise1": 0.95, "checker": 0.58,
+    "circles1": 0.87, "wood": 2.9, "brick": 0.41, "noise2": 1.02, "circles2": 2.4, "perlin": 2.1,
+}
+COLUMNS = ("shader", "lines", "exprs", "L2 ours", "L2 16spp", "ms ours", "ms 16spp",
+           "ours/16spp (paper)", "L2 1spp", "L2 16 strat", "L2 adhoc", "L2 dorn2015",
+           "L2 ours compile", "L2 equal time (spp)", "L2 ours val", "time ours/16spp raw | shading",
+           "tune s ours | dorn", "noise floor")
+
+
+def _ratio_text(r: ShaderResult) -> str:
+    paper = PAPER_RATIO.get(r.name)
+    ratio = r.l2_ratio("ours_tune")
+    return f"{ratio:.2f}" + (f" ({paper:g})" if paper is not None else "")
+
+
+def row(r: ShaderResult) -> list[str]:
+    m = r.methods
+    return [
+        r.name, str(r.lines), str(r.sites["ours"]), f"{m['ours_tune'].train:.4f}",
+        f"{m['16spp'].train:.4f}", f"{m['ours_tune'].ms:.1f}", f"{m['16spp'].ms:.1f}",
+        _ratio_text(r), f"{m['1spp'].train:.4f}", f"{m['16spp_stratified'].train:.4f}",
+        f"{m['adhoc'].train:.4f}", f"{m['dorn2015'].train:.4f}", f"{m['ours_compile'].train:.4f}",
+        f"{m['equal_time'].train:.4f} ({r.equal_time_spp})", f"{m['ours_tune'].validation:.4f}",
+        f"{r.time_ratio('ours_tune'):.2f} \\| {r.shading_ratio('ours_tune'):.2f}",
+        f"{r.tunes['ours_tune'].seconds:.0f} \\| {r.tunes['dorn2015'].seconds:.0f}",
+        f"{r.noise_floor:.4f}",
+    ]
+
+
+def markdown(result: BenchResult) -> str:
+    """The table, with a line naming the device, resolution and ground truth."""
+    o = result.options
+    head = (f"Device: {result.device} ({result.clock} clock); {o.resolution}² images, 5 training + "
+            f"5 validation views, ground truth {o.gt_spp} spp; frame times at "
+            f"{o.timing_resolution}², median of {o.frames}; total {result.seconds / 60:.1f} min.\n\n")
+    lines = ["| " + " | ".join(COLUMNS) + " |", "|" + "|".join("---" for _ in COLUMNS) + "|"]
+    lines += ["| " + " | ".join(row(r)) + " |" for r in result.shaders]
+    return head + "\n".join(lines) + "\n"
+
+
+def _finite(x: Any) -> Any:
+    if isinstance(x, float) and not math.isfinite(x):
+        return None
+    if isinstance(x, dict):
+        return {str(k): _finite(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_finite(v) for v in x]
+    return x
+
+
+def shader_json(r: ShaderResult) -> dict[str, Any]:
+    paper = PAPER.get(r.name)
+    return _finite({
+        "name": r.name, "lines": r.lines, "sites": dict(r.sites),
+        "methods": {k: asdict(v) for k, v in r.methods.items()},
+        "l2_ratio_16spp": {"train": r.l2_ratio("ours_tune"),
+                           "validation": r.l2_ratio("ours_tune", views="validation")},
+        "paper_ratio": PAPER_RATIO.get(r.name),
+        "time_ratio_16spp": {"raw": r.time_ratio("ours_tune"), "shading": r.shading_ratio("ours_tune")},
+        "harness_ms": r.harness_ms, "noise_floor": r.noise_floor,
+        "equal_time_spp": r.equal_time_spp,
+        "tunes": {k: {**asdict(v), "coefficients": {str(i): c for i, c in v.coefficients.items()}}
+                  for k, v in r.tunes.items()},
+        "paper": dict(zip(("lines", "exprs", "l2_ours", "l2_msaa16", "ms_ours", "ms_msaa16"), paper))
+        if paper else None,
+        "seconds": r.seconds, "figure": r.figure,
+    })
+
+
+def to_json(result: BenchResult) -> dict[str, Any]:
+    options = asdict(result.options)
+    return {"device": result.device, "clock": result.clock, "seconds": result.seconds,
+            "options": _finite(options), "shaders": [shader_json(r) for r in result.shaders],
+            "acceptance": acceptance(result)}
+
+
+def acceptance(result: BenchResult) -> dict[str, Any]:
+    """The issue's acceptance checks over the Suite A shaders of this run (train views)."""
+    rows = [r for r in result.shaders if r.name in PAPER_RATIO]
+    def count(pred) -> int:  # type: ignore[no-untyped-def]
+        return sum(1 for r in rows if pred(r))
+    m = lambda r, k: r.methods[k].train  # noqa: E731
+    return {
+        "shaders": len(rows),
+        "beats_1spp": count(lambda r: m(r, "ours_tune") < m(r, "1spp")),
+        "beats_16spp": count(lambda r: m(r, "ours_tune") < m(r, "16spp")),
+        "within_paper_ratio": count(lambda r: r.l2_ratio("ours_tune") <= PAPER_RATIO[r.name]),
+        "beats_dorn2015": count(lambda r: m(r, "ours_tune") < m(r, "dorn2015")),
+        "beats_adhoc": count(lambda r: m(r, "ours_tune") < m(r, "adhoc")),
+        "time_quarter_raw": count(lambda r: r.time_ratio("ours_tune") <= 0.25),
+        "time_quarter_shading": count(lambda r: r.shading_ratio("ours_tune") <= 0.25),
+    }
