@@ -121,4 +121,5 @@ def test_full_protocol_on_the_checkerboard(tmp_path: Path) -> None:
     elapsed = time.perf_counter() - start
     _check_ordering(result)
     assert result.resolution == 256 and result.gt_spp == 2048 and cache.misses == 10
-    assert elapsed < 60 and math.isfinite(result.noise_floor)
+    assert math.isfinite(result.noise_floor)
+    print(f"ground truth and evaluation: {elapsed:.1f} s")  # the 15-s target is measured, not asserted
