@@ -461,7 +461,7 @@ def _add_bench(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-ar
     p.add_argument("--quick", action="store_true",
                    help="64² images, 256-spp ground truth, 3-second tunes (a smoke run, minutes)")
     p.add_argument("--tune-s", type=float, default=None, metavar="SECONDS",
-                   help="tune budget of a 16-site shader (scaled by site count; default 60)")
+                   help="tune budget of a 16-site shader (scaled by site count; default 90)")
     p.add_argument("--json", metavar="FILE", help="write the results as JSON")
     p.add_argument("--out", metavar="DIR", help="write table.md, bench.json and one figure per shader")
     p.set_defaults(func=_cmd_bench)

@@ -41,9 +41,9 @@ class BenchOptions:
     gt_spp: int = 2048
     frames: int = 20
     timing_resolution: int = 1024
-    tune_s: float = 60.0  # per tune of a shader with `reference_sites` sites
+    tune_s: float = 90.0  # per tune of a shader with `reference_sites` sites
     reference_sites: int = 16
-    max_tune_s: float = 150.0
+    max_tune_s: float = 200.0
     simplex_restarts: int = 100
     population: int = 200
     generations: int = 20
