@@ -62,7 +62,8 @@ def markdown(result: BenchResult) -> str:
     head = (f"Device: {result.device} ({result.clock} clock); {o.resolution}² images, 5 training + "
             f"5 validation views, ground truth {o.gt_spp} spp; frame times at "
             f"{o.timing_resolution}², median of {o.frames}; total {result.seconds / 60:.1f} min.\n\n")
-    lines = ["| " + " | ".join(COLUMNS) + " |", "|" + "|".join("---" for _ in COLUMNS) + "|"]
+    header = [c.replace(" | ", " \\| ") for c in COLUMNS]  # one column holds two values
+    lines = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in COLUMNS) + "|"]
     lines += ["| " + " | ".join(row(r)) + " |" for r in result.shaders]
     return head + "\n".join(lines) + "\n"
 
