@@ -109,7 +109,8 @@ class BandLimiter:
         self.screen = ScreenInputs.for_input(point)
         cells = cell_indices(root) if options.hashes else frozenset()
         self.ranges = value_ranges(root)
-        self.noise_stats = self._noise_stats(root, point, calls) if options.noise else {}
+        wanted = options.noise and not options.adhoc and options.footprint == "jacobian"
+        self.noise_stats = self._noise_stats(root, point, calls) if wanted else {}
         caps = tuple((n, s.std) for n, s in self.noise_stats.items())
         self.footprint = make_footprint(options.footprint, self.screen, options.sigma, cells, caps)
         self.table = site_table(root, point, options, calls)
