@@ -52,7 +52,8 @@ def _sum(terms: list[Node | None], ty: ir.Type) -> Node | None:
     return out
 
 
-def _average(ds: list[Node | None], ty: ir.Type) -> Node | None:
+def average(ds: list[Node | None], ty: ir.Type) -> Node | None:
+    """The mean of the present values, scalars broadcast to `ty` (None when none is present)."""
     present = [broadcast(d, ty) if d.type != ty else d for d in ds if d is not None]
     if not present:
         return None
@@ -170,7 +171,7 @@ def _call(n: Node, ds: list[Node | None]) -> Node | None:
     if name in ENVELOPE_SLOPE_ONE:
         return ds[0]
     if name in AVERAGE_OF_INPUTS:
-        return _average(ds, n.type)
+        return average(ds, n.type)
     d0 = ds[0]
     x = args[0]
     chain = _CHAIN.get(name)
@@ -179,7 +180,7 @@ def _call(n: Node, ds: list[Node | None]) -> Node | None:
     full = _MULTI.get(name)
     if full is not None:
         return full(n, _zeros(n, ds))
-    return _average(ds, n.type) if all(a.type == n.type or a.type.is_scalar for a in args) else None
+    return average(ds, n.type) if all(a.type == n.type or a.type.is_scalar for a in args) else None
 
 
 def _positive(x: Node) -> Node:

@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 from typing import Literal
 
 import bandlimit.ir as ir
-from bandlimit.analysis.derivatives import Derivatives
+from bandlimit.analysis.derivatives import Derivatives, average
 from bandlimit.ir import Node
 from bandlimit.ir.node import topological
 
@@ -159,13 +159,7 @@ class PaperFootprint:
             if n.op == "mul":
                 return _widen(ir.mul(sb, ir.call("abs", [a])), n.type)
         # Everything else: the average of the non-zero input spacings.
-        present = [_widen(s, n.type) for s in ss if s is not None and _fits(s, n.type)]
-        if not present:
-            return None
-        total = present[0]
-        for s in present[1:]:
-            total = ir.add(total, s)
-        return total if len(present) == 1 else ir.mul(total, ir.fconst(1.0 / len(present)))
+        return average([s for s in ss if s is not None and _fits(s, n.type)], n.type)
 
 
 def _fits(s: Node, ty: ir.Type) -> bool:
