@@ -21,7 +21,6 @@ from bandlimit.diagnostics import BandlimitError, Diagnostic
 from bandlimit.ir import Node
 from bandlimit.ir.program import Program
 from bandlimit.ir.verify import verify
-from bandlimit.rewrite.call_rules import match_call
 from bandlimit.rewrite.table import is_exact
 from bandlimit.rewrite.bandlimit import (
     RewriteOptions, Rewritten, Switches, UniformSwitches, band_limit, find_sites,
@@ -115,39 +114,24 @@ def compile_program(program: Program, options: CompileOptions = CompileOptions()
         replace(program, names=rewritten.names), rewritten.result, rewritten.screen.dpdx, rewritten.screen.dpdy, options=emit,
         helpers=helpers, notes=rewritten.notes, extra_uniforms=rewritten.uniforms,
         header=_header(program, options, chosen, len(sites)))
-    exact = site_exactness(program, sites, chosen, options.rewrite)
+    exact = site_exactness(program, rewritten, chosen, options.rewrite)
     reports = tuple(SiteReport(s.index, s.rule, s.kind, lines.get(s.node), s.index in chosen,
                                exact[s.node], coefs[s.index]) for s in sites)
     return Result(glsl, program, rewritten, reports, exact[program.result])
 
 
-def site_exactness(program: Program, sites: Sequence[Site], chosen: Sequence[int],
+def site_exactness(program: Program, rewritten: Rewritten, chosen: Sequence[int],
                    options: RewriteOptions) -> dict[Node, bool]:
-    """The exactness side table for the chosen sites (patterns count as their exact forms)."""
-    chosen_sites = {s.node: s for s in sites if s.index in set(chosen)}
-    varies = lambda n: True  # noqa: E731 - sites are already known to vary
-
-    def rule_of(site: Site):  # type: ignore[no-untyped-def]
-        return match_call(site.node, varies, options.table1_only)
-
-    def smoothed(site: Site) -> Node:
-        arg = site.node.args[0] if site.node.args else site.node
-        inner = chosen_sites.get(arg)
-        if options.patterns and inner is not None and inner.rule == "fract":
-            return arg.args[0]  # step(fract(u), c), abs(fract(u) - .5): smoothed argument u
-        if options.patterns and site.rule == "step":
-            for a in site.node.args:
-                if chosen_sites.get(a) is not None and chosen_sites[a].rule == "fract":
-                    return a.args[0]
-        if options.patterns and site.rule == "abs" and arg.op == "sub":
-            inner = chosen_sites.get(arg.args[0])
-            if inner is not None and inner.rule == "fract":
-                return arg.args[0].args[0]
-        rule = rule_of(site)
-        return rule.smooth(site.node.args, lambda n: True) if rule else arg
+    """The exactness side table of the replaced sites, from the rules (or patterns) the rewrite
+    actually applied and the original arguments they smoothed."""
+    chosen_sites = {s.node: s for s in rewritten.sites if s.index in set(chosen)}
+    applied = rewritten.applied
 
     def exact_rule(site: Site) -> bool:
-        return is_exact(site.rule, options.fract)
+        return site.node in applied and is_exact(applied[site.node][0], options.fract)
+
+    def smoothed(site: Site) -> Node:
+        return applied[site.node][1] if site.node in applied else site.node
 
     return exact_nodes(program.result, program.input, chosen_sites, exact_rule, smoothed)
 

@@ -96,6 +96,8 @@ class Rewritten:
     notes: dict[Node, str] = field(default_factory=dict)
     uniforms: list[Node] = field(default_factory=list)
     names: dict[Node, str] = field(default_factory=dict)  # user names carried to the new nodes
+    # each replaced call site's node -> (the rule or pattern used, its original smoothed argument)
+    applied: dict[Node, tuple[str, Node]] = field(default_factory=dict)
 
 
 class BandLimiter:
@@ -121,6 +123,7 @@ class BandLimiter:
         self.new: dict[Node, Node] = {}
         self.notes: dict[Node, str] = {}
         self.chain: dict[Node, tuple[Node, Node]] = {}  # helper call -> (d/du, u), for covariances
+        self.applied: dict[Node, tuple[str, Node]] = {}
         seed_x = {point: self.screen.seed(self.screen.dpdx)}
         seed_y = {point: self.screen.seed(self.screen.dpdy)}
         self.value_dx = Derivatives(seed_x, envelope=False, helper_chain=self.chain.get)
@@ -150,6 +153,12 @@ class BandLimiter:
         if self.options.covariance and self.options.footprint == "jacobian":
             self.chain[call] = (ir.helper(name + "_dx", ty, [*args, w]), smoothed)
         return call
+
+    def record(self, site: Site, rule: str, smoothed: Node) -> None:
+        """Remember which rule (or pattern) replaced a call site and over which original argument
+        (the exactness table reads it). The first wins: a pattern's fallback composition, built
+        only for the search variant, does not overwrite it."""
+        self.applied.setdefault(site.node, (rule, smoothed))
 
     def rewritten(self, original: Node) -> Node:
         return self.new[original]
@@ -211,6 +220,7 @@ class BandLimiter:
 
     def _call(self, site: Site, rule: CallRule, n: Node, args: tuple[Node, ...]) -> Node:
         smoothed_orig = rule.smooth(n.args, self.varies)
+        self.record(site, rule.rule, smoothed_orig)
         smoothed_new = rule.smooth(args, self.varies)
         helper_args = rule.helper_args(args, self.varies)
         return self.helper(rule.rule, n.type, helper_args, self.width(smoothed_orig, site), smoothed_new)
@@ -294,4 +304,5 @@ def band_limit(root: Node, point: Node, options: RewriteOptions, switches: Switc
         new = limiter.new.get(old)
         if new is not None and new in live_nodes and new.op not in ("const", "input", "uniform"):
             new_names.setdefault(new, name)
-    return Rewritten(result, limiter.screen, limiter.sites, used, live, uniforms, new_names)
+    return Rewritten(result, limiter.screen, limiter.sites, used, live, uniforms, new_names,
+                     limiter.applied)

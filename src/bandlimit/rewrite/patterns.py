@@ -63,6 +63,7 @@ def _pulse(ctx: PatternContext, n: Node) -> Node | None:
         if inner is None or lim.varies(c) or c.type != u.type:
             continue
         u_new, c_new = lim.rewritten(u), lim.rewritten(c)
+        lim.record(ctx.site, "pulsetrain", u)
         train = lim.helper("pulsetrain", n.type, [u_new, c_new], lim.width(u, ctx.site), u_new)
         value = train if below else ir.sub(ir.const(1.0, n.type), train)
         return ctx.gated(inner, value, lambda: lim._call(ctx.site, _step_rule(), n, _args(lim, n)))
@@ -80,6 +81,7 @@ def _triangle(ctx: PatternContext, n: Node) -> Node | None:
         return None
     lim = ctx.limiter
     u_new = lim.rewritten(u)
+    lim.record(ctx.site, "triangle", u)
     wave = lim.helper("triangle", n.type, [u_new], lim.width(u, ctx.site), u_new)
     return ctx.gated(inner, wave, lambda: lim._call(ctx.site, _abs_rule(), n, _args(lim, n)))
 
@@ -103,6 +105,7 @@ def _checker(ctx: PatternContext, n: Node) -> Node | None:
     if None in inner or fa.type != ir.FLOAT or fb.type != ir.FLOAT:
         return None
     lim = ctx.limiter
+    lim.record(ctx.site, "checker", x)  # a product of correlated waves: approximate
     sa, sb = _square_wave(lim, ctx.site, fa.args[0]), _square_wave(lim, ctx.site, fb.args[0])
     product = ir.mul(sa, sb)
     cov = lim._covariance(sa, sb) if lim.options.covariance and lim.options.footprint == "jacobian" else None
