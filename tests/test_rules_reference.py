@@ -57,6 +57,7 @@ BREAKS: dict[str, Callable[..., Breaks]] = {
     "fract": lambda: UNIT, "fract_fourier": lambda: UNIT, "fract_box": lambda: UNIT,
     "fract_tent": lambda: UNIT, "floor": lambda: UNIT, "ceil": lambda: UNIT,
     "trunc": lambda: UNIT, "round": lambda: Breaks((0.5,), 1.0), "fract_sq": lambda: UNIT,
+    "fract_cube": lambda: UNIT, "fract_pow4": lambda: UNIT,
     "mod": lambda c: Breaks((0.0,), abs(c)), "triangle": lambda: Breaks((0.0,), 0.5),
     "pulsetrain": lambda c: Breaks((0.0, c), 1.0), "pulsetrain_upper": lambda c: Breaks((0.0, c), 1.0),
     "abs": lambda: Breaks((0.0,)), "sign": lambda: Breaks((0.0,)), "saturate": lambda: Breaks((0.0, 1.0)),

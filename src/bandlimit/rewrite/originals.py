@@ -99,3 +99,11 @@ def triangle(x: npt.ArrayLike) -> Array:
 
 def fract_sq(x: npt.ArrayLike) -> Array:
     return fract(x) ** 2
+
+
+def fract_cube(x: npt.ArrayLike) -> Array:
+    return fract(x) ** 3
+
+
+def fract_pow4(x: npt.ArrayLike) -> Array:
+    return fract(x) ** 4

@@ -1,5 +1,5 @@
 """Numpy references of `fract` and everything built on it: floor, ceil, trunc, round, mod, and
-the composite patterns (pulse trains, the triangle wave, fract²).
+the composite patterns (pulse trains, the triangle wave, fract², fract³, fract⁴).
 
 Same conventions as `closed_forms.py`. The exact Gaussian `fract` is a theta-function series
 that converges fast one way or the other: for small w as a sum over the jumps near x
@@ -11,11 +11,13 @@ three approximations (Table 1's fract1–fract3), with the kernels moment-matche
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import numpy.typing as npt
 
 from bandlimit.rewrite.closed_forms import (
-    TINY, Array, abs_, abs_dx, density, f64, normcdf, step, step_dx, zscore,
+    TINY, Array, abs_, abs_dx, density, f64, normcdf, normpdf, step, step_dx, zscore,
 )
 
 _SWITCH_W = 0.25  # spatial sums below, Fourier series above (both exact there)
@@ -270,22 +272,73 @@ def triangle_dx(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
     return np.where(w < _SWITCH_W, spatial, fourier)
 
 
-_SQ_KINKS = np.arange(-3, 4, dtype=np.float64)
-_SQ_CONST = 1.0 / 6.0 + 12.0  # 1/6 + M(M+1) for M = 3
+_POWER_JUMPS = 3  # jumps 1..3 above and 0..−2 below u ∈ [−½, ½): the next are ≥ 10σ away for w < ¼
 
 
-def fract_sq(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
-    """fract(x)²: = B(x) + fract(x) − 1/6 with B = fract² − fract + 1/6 continuous (kinks only):
-    near the centred u, B = u² − Σ_m |u − m| + 1/6 + M(M+1), so B̂ = u² + w² − Σ abŝ(u − m) + …;
-    above w = ¼ the series 1/3 + Σ e^{−2π²n²w²}(cos 2πnx/(π²n²) − sin 2πnx/(πn))."""
+def _upper_moments(m: Array, w: Array, k: int) -> list[Array]:
+    """T_j = E[Y^j; Y ≥ 0] for Y ~ N(m, w²), j < k: T_0 = Φ(m/w), T_1 = m·T_0 + w·φ(m/w),
+    T_j = m·T_{j−1} + (j−1)w²·T_{j−2} (integration by parts)."""
+    z = zscore(m, w)
+    t = [normcdf(z), m * normcdf(z) + w * normpdf(z)]
+    for j in range(2, k):
+        t.append(m * t[j - 1] + (j - 1) * w * w * t[j - 2])
+    return t[:k]
+
+
+def _power_coefficients(k: int, n: Array) -> tuple[Array, Array]:
+    """(sin, cos) Fourier coefficients of fract^k: 2·(−Im, Re) of I_k = ∫_0^1 t^k e^{−2πint} dt,
+    I_j = (1 − j·I_{j−1})/a with a = −2πin, I_0 = 0."""
+    a = -2j * np.pi * n
+    i = np.zeros_like(a)
+    for j in range(1, k + 1):
+        i = (1.0 - j * i) / a
+    return -2.0 * i.imag, 2.0 * i.real
+
+
+def _fract_power(x: npt.ArrayLike, w: npt.ArrayLike, k: int) -> Array:
+    """E[fract(X)^k], X ~ N(x, w²). Near the centred u, fract^k = X^k − Σ_{m≥1} [X ≥ m]·D(X − m)
+    + Σ_{m≥0} [X < −m]·D(X + m) with D(y) = (y + 1)^k − y^k: the Gaussian moment E[X^k] plus
+    truncated moments of D at each jump; above w = ¼ the Fourier series of fract^k."""
     u, w = np.broadcast_arrays(_centred(x), f64(w))
-    b = u * u + w * w - sum(abs_(u - m, w) for m in _SQ_KINKS) + _SQ_CONST
-    spatial = b + fract(u, w) - 1.0 / 6.0
+    d = [math.comb(k, j) for j in range(k)]  # D(y) = Σ_j d_j y^j
+    # E[X^k] = Σ_{i even} C(k, i) u^{k−i} w^i (i − 1)!!
+    spatial = sum(math.comb(k, i) * math.prod(range(i - 1, 0, -2)) * u ** (k - i) * w**i
+                  for i in range(0, k + 1, 2))
+    for m in range(_POWER_JUMPS):
+        above = _upper_moments(u - (m + 1.0), w, k)  # Y = X − (m + 1) ≥ 0
+        below = _upper_moments(-(u + m), w, k)  # −Y for Y = X + m < 0: E[Y^j; Y < 0] = (−1)^j T_j
+        spatial = spatial + sum(d[j] * ((-1.0) ** j * below[j] - above[j]) for j in range(k))
     n = _harmonics()
-    fourier = 1.0 / 3.0 + _series(u, w, -1.0 / (np.pi * n), 1.0 / (np.pi * n) ** 2, n)
+    fourier = 1.0 / (k + 1.0) + _series(u, w, *_power_coefficients(k, n), n)
     return np.where(w < _SWITCH_W, spatial, fourier)
 
 
+def fract_sq(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
+    """fract(x)²: u² + w² plus the truncated moments of 2y + 1 at the jumps near the centred u;
+    above w = ¼ the series 1/3 + Σ e^{−2π²n²w²}(cos 2πnx/(π²n²) − sin 2πnx/(πn))."""
+    return _fract_power(x, w, 2)
+
+
 def fract_sq_dx(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
-    """d/dx fract² = 2·fract − comb (each jump drops by 1)."""
+    """d/dx E[fract^k] = k·E[fract^(k−1)] − comb (each jump drops by 1)."""
     return 2.0 * fract(x, w) - comb(x, w)
+
+
+def fract_cube(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
+    """fract(x)³: u³ + 3uw² plus the truncated moments of 3y² + 3y + 1 at the jumps near the
+    centred u; above w = ¼, 1/4 + Σ e^{−2π²n²w²}(A_n cos 2πnx + B_n sin 2πnx)."""
+    return _fract_power(x, w, 3)
+
+
+def fract_cube_dx(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
+    return 3.0 * fract_sq(x, w) - comb(x, w)
+
+
+def fract_pow4(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
+    """fract(x)⁴: u⁴ + 6u²w² + 3w⁴ plus the truncated moments of 4y³ + 6y² + 4y + 1 at the jumps
+    near the centred u; above w = ¼, 1/5 + Σ e^{−2π²n²w²}(A_n cos 2πnx + B_n sin 2πnx)."""
+    return _fract_power(x, w, 4)
+
+
+def fract_pow4_dx(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
+    return 4.0 * fract_cube(x, w) - comb(x, w)

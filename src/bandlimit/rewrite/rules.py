@@ -106,7 +106,8 @@ _COST: dict[str, float] = {
     "abs": 7.4, "floor": 17.0, "ceil": 16.0, "cos": 2.0, "sin": 1.8, "saturate": 19.0, "step": 5.3,
     "trunc": 20.0, "round": 16.0, "mod": 16.0, "sign": 5.4, "clamp": 18.0, "min": 6.8, "max": 6.8,
     "smoothstep": 20.0, "cube": 1.3, "pow4": 1.2, "exp": 1.3, "pulse": 8.8, "pulsetrain": 24.0,
-    "pulsetrain_upper": 24.0, "triangle": 20.0, "fract_sq": 20.0,
+    "pulsetrain_upper": 24.0, "triangle": 20.0, "fract_sq": 20.0, "fract_cube": 21.0,
+    "fract_pow4": 20.0,
 }
 
 
@@ -194,6 +195,16 @@ RULES: tuple[Rule, ...] = (
     _rule("fract_sq", "x", "fract(x)²: fract² − fract + 1/6 is continuous with kinks only, so "
           "u² + w² − Σ abŝ(u − m) + … near the centred u; 1/3 + Σ e^{−2π²n²w²}(cos 2πnx/(π²n²) − "
           "sin 2πnx/(πn)) above", original=og.fract_sq, pattern="fract(x) * fract(x)"),
+    # fract³ and fract⁴: with fract and fract², the moments E[fract^k] of the variance model
+    _rule("fract_cube", "x", "fract(x)³: near the centred u, E[X³] = u³ + 3uw² minus the truncated "
+          "moments of D(y) = 3y² + 3y + 1 above the jump at 1, plus those below the jumps at 0 and −1; "
+          "1/4 + Σ_{n≤3} e^{−2π²n²w²}(A_n cos 2πnx + B_n sin 2πnx), (A_n, B_n) = 2(Re, −Im) "
+          "∫_0^1 t³e^{−2πint} dt, above", original=og.fract_cube, pattern="fract(x) * fract(x) * fract(x)"),
+    _rule("fract_pow4", "x", "fract(x)⁴: near the centred u, E[X⁴] = u⁴ + 6u²w² + 3w⁴ minus the "
+          "truncated moments of D(y) = 4y³ + 6y² + 4y + 1 above the jump at 1, plus those below the "
+          "jumps at 0 and −1; 1/5 + Σ_{n≤3} e^{−2π²n²w²}(A_n cos 2πnx + B_n sin 2πnx), (A_n, B_n) = "
+          "2(Re, −Im) ∫_0^1 t⁴e^{−2πint} dt, above", original=og.fract_pow4,
+          pattern="fract(x) * fract(x) * fract(x) * fract(x)"),
 )
 
 RULES_BY_NAME: Mapping[str, Rule] = MappingProxyType({r.name: r for r in RULES})
