@@ -31,6 +31,7 @@ CONFIGS: dict[str, RewriteOptions] = {
     "tent": replace(BASE, fract="tent"),
     "no covariance": replace(BASE, covariance=False),
     "no patterns": replace(BASE, patterns=False),
+    "no moments": replace(BASE, moments=False),
 }
 
 

@@ -42,8 +42,11 @@ def test_patterns_replace_step_of_fract_when_both_sites_are_chosen() -> None:
     all_sites = band_limit(root, p, RewriteOptions(), Switches(range(6)))
     assert all_sites.helpers == {"bl_pulsetrain", "bl_pulsetrain_dx"}
     only_steps = band_limit(root, p, RewriteOptions(), Switches([1, 3]))
-    assert only_steps.helpers == {"bl_step"}
-    naive = band_limit(root, p, RewriteOptions(patterns=False, covariance=False), Switches(range(4)))
+    # the step over an unreplaced fract takes its width from fract's variance (moments.py)
+    assert only_steps.helpers == {"bl_step", "bl_fract_moments"}
+    assert band_limit(root, p, RewriteOptions(moments=False), Switches([1, 3])).helpers == {"bl_step"}
+    naive = band_limit(root, p, RewriteOptions(patterns=False, covariance=False, moments=False),
+                       Switches(range(4)))
     assert naive.helpers == {"bl_step", "bl_fract"}
     ir.verify(all_sites.result)
 

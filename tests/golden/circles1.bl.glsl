@@ -1,18 +1,6 @@
 // Band-limited by bandlimit 0.1.0 from circles1.glsl
 // footprint=jacobian fract=default sigma=1 sites=5/5
 
-// bl_maxc(v): the largest component (loop bounds of componentwise series).
-float bl_maxc(float v) { return v; }
-float bl_maxc(vec2 v) { return max(v.x, v.y); }
-float bl_maxc(vec3 v) { return max(max(v.x, v.y), v.z); }
-float bl_maxc(vec4 v) { return max(max(v.x, v.y), max(v.z, v.w)); }
-
-// bl_minc(v): the smallest component (with bl_maxc: which regimes of a split helper to compute).
-float bl_minc(float v) { return v; }
-float bl_minc(vec2 v) { return min(v.x, v.y); }
-float bl_minc(vec3 v) { return min(min(v.x, v.y), v.z); }
-float bl_minc(vec4 v) { return min(min(v.x, v.y), min(v.z, v.w)); }
-
 // bl_erfc(x): the complementary error function, float32-accurate on all reals.
 // Numerical Recipes' Chebyshev fit (Press et al., "erfcc", section 6.2): relative error < 1.2e-7
 // for x >= 0, so tails keep their relative accuracy; erfc(-x) = 2 - erfc(x).
@@ -74,6 +62,23 @@ vec4 bl_normcdf(vec4 z) {
     return 0.5 * bl_erfc(-0.70710678119 * z);
 }
 
+// bl_normpdf(z): the standard normal density exp(-z^2 / 2) / sqrt(2 pi).
+float bl_normpdf(float z) {
+    return 0.39894228040 * exp(-0.5 * z * z);
+}
+
+vec2 bl_normpdf(vec2 z) {
+    return 0.39894228040 * exp(-0.5 * z * z);
+}
+
+vec3 bl_normpdf(vec3 z) {
+    return 0.39894228040 * exp(-0.5 * z * z);
+}
+
+vec4 bl_normpdf(vec4 z) {
+    return 0.39894228040 * exp(-0.5 * z * z);
+}
+
 // bl_zscore(x, w): x / w, safe for w = 0: clamped to +-30, where the normal CDF is 0 or 1 and
 // the density 0 in float32, so no helper divides by zero or multiplies infinity by zero.
 float bl_zscore(float x, float w) {
@@ -92,235 +97,50 @@ vec4 bl_zscore(vec4 x, vec4 w) {
     return clamp(x / max(w, vec4(1e-30)), -30.0, 30.0);
 }
 
-// bl_fract(x, w): fract(x) band-limited with the exact Gaussian, the default variant. The
-// theta-function series converges fast on one side of w = 0.18 or the other: below, the two
-// smoothed jumps next to u = fract(x) (u + 1 - Phi(u / w) - Phi((u - 1) / w); the next jumps
-// are > 5.5 w away); above, four terms of the Fourier series of Table 1 (the fifth is < 1e-8).
-// Each form is computed only when some component needs it (w is coherent across pixels).
-float bl_fract(float x, float w) {
-    float u = fract(x);
-    float near = float(0.0);
-    float far = float(0.0);
-    if (bl_minc(w) <= 0.18) {
-        near = u + 1.0 - bl_normcdf(bl_zscore(u, w)) - bl_normcdf(bl_zscore(u - 1.0, w));
+// bl_fract_moments(x, w): (E[f], E[f^2], E[f^3], E[f^4]) for f = fract(X), X ~ N(x, w^2), in
+// one pass: the compiler's variance model needs all four, and they share every normal CDF and
+// harmonic (four separate helpers cost about three times as much on llvmpipe). Each component
+// equals bl_fract, bl_fract_sq, bl_fract_cube, bl_fract_pow4 (same derivation: truncated normal
+// moments at the three jumps near u = x - floor(x + 1/2) for w <= 0.27, where
+// f^k = X^k - [X >= 1] D_k(X - 1) + [X < 0] D_k(X) + [X < -1] D_k(X + 1) with
+// D_k(y) = (y + 1)^k - y^k, the rows of D below; three Fourier harmonics above).
+vec4 bl_fract_moments(float x, float w) {
+    float u = x - floor(x + 0.5);
+    if (w <= 0.27) {
+        float w2 = w * w;
+        float u2 = u * u;
+        vec4 near = vec4(u, u2 + w2, u * (u2 + 3.0 * w2), u2 * u2 + w2 * (6.0 * u2 + 3.0 * w2));
+        // column j holds the coefficient of y^j in D_1 .. D_4
+        const mat4 D = mat4(1.0, 1.0, 1.0, 1.0, 0.0, 2.0, 3.0, 4.0, 0.0, 0.0, 3.0, 6.0,
+                            0.0, 0.0, 0.0, 4.0);
+        for (int i = -1; i <= 1; ++i) {
+            float g = i <= 0 ? 1.0 : -1.0;  // +1 below a rising jump, -1 above the falling one
+            float m = g * (float(i) - u);
+            float z = bl_zscore(m, w);
+            float t0 = bl_normcdf(z);  // E[V^j; V >= 0], V ~ N(m, w^2)
+            float t1 = m * t0 + w * bl_normpdf(z);
+            float t2 = m * t1 + w2 * t0;
+            float t3 = m * t2 + 2.0 * w2 * t1;
+            near += g * (D * vec4(t0, -g * t1, t2, -g * t3));
+        }
+        return near;
     }
-    if (bl_maxc(w) > 0.18) {
-        float s1 = sin(6.28318530718 * u);
-        float c1 = cos(6.28318530718 * u);
-        float s2 = 2.0 * s1 * c1;
-        float c2 = 2.0 * c1 * c1 - 1.0;
-        float s3 = s2 * c1 + c2 * s1;
-        float s4 = 2.0 * s2 * c2;
-        float q = exp(-19.7392088022 * w * w);
-        float q4 = q * q * q * q;
-        float q8 = q4 * q4;
-        float series = q * s1 + q4 * s2 / 2.0 + q8 * q * s3 / 3.0 + q8 * q8 * s4 / 4.0;
-        far = 0.5 - 0.31830988618 * series;
-    }
-    return mix(far, near, bool(step(w, float(0.18))));
-}
-
-vec2 bl_fract(vec2 x, vec2 w) {
-    vec2 u = fract(x);
-    vec2 near = vec2(0.0);
-    vec2 far = vec2(0.0);
-    if (bl_minc(w) <= 0.18) {
-        near = u + 1.0 - bl_normcdf(bl_zscore(u, w)) - bl_normcdf(bl_zscore(u - 1.0, w));
-    }
-    if (bl_maxc(w) > 0.18) {
-        vec2 s1 = sin(6.28318530718 * u);
-        vec2 c1 = cos(6.28318530718 * u);
-        vec2 s2 = 2.0 * s1 * c1;
-        vec2 c2 = 2.0 * c1 * c1 - 1.0;
-        vec2 s3 = s2 * c1 + c2 * s1;
-        vec2 s4 = 2.0 * s2 * c2;
-        vec2 q = exp(-19.7392088022 * w * w);
-        vec2 q4 = q * q * q * q;
-        vec2 q8 = q4 * q4;
-        vec2 series = q * s1 + q4 * s2 / 2.0 + q8 * q * s3 / 3.0 + q8 * q8 * s4 / 4.0;
-        far = 0.5 - 0.31830988618 * series;
-    }
-    return mix(far, near, bvec2(step(w, vec2(0.18))));
-}
-
-vec3 bl_fract(vec3 x, vec3 w) {
-    vec3 u = fract(x);
-    vec3 near = vec3(0.0);
-    vec3 far = vec3(0.0);
-    if (bl_minc(w) <= 0.18) {
-        near = u + 1.0 - bl_normcdf(bl_zscore(u, w)) - bl_normcdf(bl_zscore(u - 1.0, w));
-    }
-    if (bl_maxc(w) > 0.18) {
-        vec3 s1 = sin(6.28318530718 * u);
-        vec3 c1 = cos(6.28318530718 * u);
-        vec3 s2 = 2.0 * s1 * c1;
-        vec3 c2 = 2.0 * c1 * c1 - 1.0;
-        vec3 s3 = s2 * c1 + c2 * s1;
-        vec3 s4 = 2.0 * s2 * c2;
-        vec3 q = exp(-19.7392088022 * w * w);
-        vec3 q4 = q * q * q * q;
-        vec3 q8 = q4 * q4;
-        vec3 series = q * s1 + q4 * s2 / 2.0 + q8 * q * s3 / 3.0 + q8 * q8 * s4 / 4.0;
-        far = 0.5 - 0.31830988618 * series;
-    }
-    return mix(far, near, bvec3(step(w, vec3(0.18))));
-}
-
-vec4 bl_fract(vec4 x, vec4 w) {
-    vec4 u = fract(x);
-    vec4 near = vec4(0.0);
-    vec4 far = vec4(0.0);
-    if (bl_minc(w) <= 0.18) {
-        near = u + 1.0 - bl_normcdf(bl_zscore(u, w)) - bl_normcdf(bl_zscore(u - 1.0, w));
-    }
-    if (bl_maxc(w) > 0.18) {
-        vec4 s1 = sin(6.28318530718 * u);
-        vec4 c1 = cos(6.28318530718 * u);
-        vec4 s2 = 2.0 * s1 * c1;
-        vec4 c2 = 2.0 * c1 * c1 - 1.0;
-        vec4 s3 = s2 * c1 + c2 * s1;
-        vec4 s4 = 2.0 * s2 * c2;
-        vec4 q = exp(-19.7392088022 * w * w);
-        vec4 q4 = q * q * q * q;
-        vec4 q8 = q4 * q4;
-        vec4 series = q * s1 + q4 * s2 / 2.0 + q8 * q * s3 / 3.0 + q8 * q8 * s4 / 4.0;
-        far = 0.5 - 0.31830988618 * series;
-    }
-    return mix(far, near, bvec4(step(w, vec4(0.18))));
-}
-
-// bl_normpdf(z): the standard normal density exp(-z^2 / 2) / sqrt(2 pi).
-float bl_normpdf(float z) {
-    return 0.39894228040 * exp(-0.5 * z * z);
-}
-
-vec2 bl_normpdf(vec2 z) {
-    return 0.39894228040 * exp(-0.5 * z * z);
-}
-
-vec3 bl_normpdf(vec3 z) {
-    return 0.39894228040 * exp(-0.5 * z * z);
-}
-
-vec4 bl_normpdf(vec4 z) {
-    return 0.39894228040 * exp(-0.5 * z * z);
-}
-
-// bl_density(x, w): the normal density N(x; w^2) = phi(x / w) / w, the slope of a smoothed unit
-// step; large but finite as w -> 0.
-float bl_density(float x, float w) {
-    return bl_normpdf(bl_zscore(x, w)) / max(w, float(1e-30));
-}
-
-vec2 bl_density(vec2 x, vec2 w) {
-    return bl_normpdf(bl_zscore(x, w)) / max(w, vec2(1e-30));
-}
-
-vec3 bl_density(vec3 x, vec3 w) {
-    return bl_normpdf(bl_zscore(x, w)) / max(w, vec3(1e-30));
-}
-
-vec4 bl_density(vec4 x, vec4 w) {
-    return bl_normpdf(bl_zscore(x, w)) / max(w, vec4(1e-30));
-}
-
-// bl_comb(x, w): the smoothed Dirac comb sum_k N(x - k; w^2) = 1 + 2 sum_n e^(-2 pi^2 n^2 w^2)
-// cos(2 pi n x), the slope of band-limited floor; split at w = 0.18 as bl_fract.
-float bl_comb(float x, float w) {
-    float u = fract(x);
-    float near = float(0.0);
-    float far = float(0.0);
-    if (bl_minc(w) <= 0.18) {
-        near = bl_density(u, w) + bl_density(u - 1.0, w);
-    }
-    if (bl_maxc(w) > 0.18) {
-        float c1 = cos(6.28318530718 * u);
-        float c2 = 2.0 * c1 * c1 - 1.0;
-        float c3 = 2.0 * c2 * c1 - c1;
-        float c4 = 2.0 * c2 * c2 - 1.0;
-        float q = exp(-19.7392088022 * w * w);
-        float q4 = q * q * q * q;
-        float q8 = q4 * q4;
-        far = 1.0 + 2.0 * (q * c1 + q4 * c2 + q8 * q * c3 + q8 * q8 * c4);
-    }
-    return mix(far, near, bool(step(w, float(0.18))));
-}
-
-vec2 bl_comb(vec2 x, vec2 w) {
-    vec2 u = fract(x);
-    vec2 near = vec2(0.0);
-    vec2 far = vec2(0.0);
-    if (bl_minc(w) <= 0.18) {
-        near = bl_density(u, w) + bl_density(u - 1.0, w);
-    }
-    if (bl_maxc(w) > 0.18) {
-        vec2 c1 = cos(6.28318530718 * u);
-        vec2 c2 = 2.0 * c1 * c1 - 1.0;
-        vec2 c3 = 2.0 * c2 * c1 - c1;
-        vec2 c4 = 2.0 * c2 * c2 - 1.0;
-        vec2 q = exp(-19.7392088022 * w * w);
-        vec2 q4 = q * q * q * q;
-        vec2 q8 = q4 * q4;
-        far = 1.0 + 2.0 * (q * c1 + q4 * c2 + q8 * q * c3 + q8 * q8 * c4);
-    }
-    return mix(far, near, bvec2(step(w, vec2(0.18))));
-}
-
-vec3 bl_comb(vec3 x, vec3 w) {
-    vec3 u = fract(x);
-    vec3 near = vec3(0.0);
-    vec3 far = vec3(0.0);
-    if (bl_minc(w) <= 0.18) {
-        near = bl_density(u, w) + bl_density(u - 1.0, w);
-    }
-    if (bl_maxc(w) > 0.18) {
-        vec3 c1 = cos(6.28318530718 * u);
-        vec3 c2 = 2.0 * c1 * c1 - 1.0;
-        vec3 c3 = 2.0 * c2 * c1 - c1;
-        vec3 c4 = 2.0 * c2 * c2 - 1.0;
-        vec3 q = exp(-19.7392088022 * w * w);
-        vec3 q4 = q * q * q * q;
-        vec3 q8 = q4 * q4;
-        far = 1.0 + 2.0 * (q * c1 + q4 * c2 + q8 * q * c3 + q8 * q8 * c4);
-    }
-    return mix(far, near, bvec3(step(w, vec3(0.18))));
-}
-
-vec4 bl_comb(vec4 x, vec4 w) {
-    vec4 u = fract(x);
-    vec4 near = vec4(0.0);
-    vec4 far = vec4(0.0);
-    if (bl_minc(w) <= 0.18) {
-        near = bl_density(u, w) + bl_density(u - 1.0, w);
-    }
-    if (bl_maxc(w) > 0.18) {
-        vec4 c1 = cos(6.28318530718 * u);
-        vec4 c2 = 2.0 * c1 * c1 - 1.0;
-        vec4 c3 = 2.0 * c2 * c1 - c1;
-        vec4 c4 = 2.0 * c2 * c2 - 1.0;
-        vec4 q = exp(-19.7392088022 * w * w);
-        vec4 q4 = q * q * q * q;
-        vec4 q8 = q4 * q4;
-        far = 1.0 + 2.0 * (q * c1 + q4 * c2 + q8 * q * c3 + q8 * q8 * c4);
-    }
-    return mix(far, near, bvec4(step(w, vec4(0.18))));
-}
-
-// bl_fract_dx(x, w): d/dx of bl_fract: 1 - comb (slope 1 between the smoothed jumps).
-float bl_fract_dx(float x, float w) {
-    return 1.0 - bl_comb(x, w);
-}
-
-vec2 bl_fract_dx(vec2 x, vec2 w) {
-    return 1.0 - bl_comb(x, w);
-}
-
-vec3 bl_fract_dx(vec3 x, vec3 w) {
-    return 1.0 - bl_comb(x, w);
-}
-
-vec4 bl_fract_dx(vec4 x, vec4 w) {
-    return 1.0 - bl_comb(x, w);
+    float s1 = sin(6.28318530718 * u);
+    float c1 = cos(6.28318530718 * u);
+    float s2 = 2.0 * s1 * c1;
+    float c2 = 2.0 * c1 * c1 - 1.0;
+    float s3 = s2 * c1 + c2 * s1;
+    float c3 = c2 * c1 - s2 * s1;
+    float q = exp(-19.7392088022 * w * w);
+    float q4 = q * q * q * q;
+    float q9 = q4 * q4 * q;
+    return vec4(0.5, 1.0 / 3.0, 0.25, 0.2)
+        + q * (vec4(0.0, 0.10132118364, 0.15198177546, 0.17184442052) * c1
+               - vec4(0.31830988618, 0.31830988618, 0.26993258453, 0.22155528288) * s1)
+        + q4 * (vec4(0.0, 0.02533029591, 0.03799544387, 0.04873572015) * c2
+                - vec4(0.15915494309, 0.15915494309, 0.15310778039, 0.14706061768) * s2)
+        + q9 * (vec4(0.0, 0.01125790929, 0.01688686394, 0.02213559702) * c3
+                - vec4(0.10610329539, 0.10610329539, 0.10431154348, 0.10251979157) * s3);
 }
 
 // bl_step(edge, x, w): step(edge, x) band-limited (Table 1): Phi((x - edge) / w). Exact when
@@ -354,37 +174,23 @@ vec4 bl_step(float edge, vec4 x, vec4 w) {
 }
 
 vec3 shade_bl(vec2 p, vec2 dpdx, vec2 dpdy) {
-    float _t0 = p.x * 10.0;
-    float _t1 = dpdx.x * 10.0;
-    float _t2 = dpdy.x * 10.0;
-    float _t3 = sqrt(_t1 * _t1 + _t2 * _t2);
-    // band-limited fract (line 4) [site 0]
-    float _t4 = bl_fract(_t0, _t3);
-    float ss = _t4 - 0.5;
-    float _t5 = bl_fract_dx(_t0, _t3);
-    float _t6 = _t5 * _t1;
-    float _t7 = _t5 * _t2;
+    float _t0 = dpdx.x * 10.0;
+    float _t1 = dpdy.x * 10.0;
+    vec4 _t2 = bl_fract_moments(p.x * 10.0, sqrt(_t0 * _t0 + _t1 * _t1));
+    float _t3 = -_t2.x + _t2.y + 0.25;
     // band-limited square (line 6) [site 1]
-    float _t8 = clamp(ss * ss + (_t6 * _t6 + _t7 * _t7), -0.25, 0.25);
-    float _t9 = p.y * 10.0;
-    float _t10 = dpdx.y * 10.0;
-    float _t11 = dpdy.y * 10.0;
-    float _t12 = sqrt(_t10 * _t10 + _t11 * _t11);
-    // band-limited fract (line 5) [site 2]
-    float _t13 = bl_fract(_t9, _t12);
-    float tt = _t13 - 0.5;
-    float _t14 = bl_fract_dx(_t9, _t12);
-    float _t15 = _t14 * _t10;
-    float _t16 = _t14 * _t11;
+    float _t4 = clamp(_t3, 0.0, 0.25);
+    float _t5 = dpdx.y * 10.0;
+    float _t6 = dpdy.y * 10.0;
+    vec4 _t7 = bl_fract_moments(p.y * 10.0, sqrt(_t5 * _t5 + _t6 * _t6));
+    float _t8 = -_t7.x + _t7.y + 0.25;
     // band-limited square (line 6) [site 3]
-    float _t17 = clamp(tt * tt + (_t15 * _t15 + _t16 * _t16), -0.25, 0.25);
-    float _t18 = fract(_t0) - 0.5;
-    float _t19 = fract(_t9) - 0.5;
-    float _t20 = -(_t1 * _t18 + _t18 * _t1 + (_t10 * _t19 + _t19 * _t10));
-    float _t21 = -(_t2 * _t18 + _t18 * _t2 + (_t11 * _t19 + _t19 * _t11));
+    float _t9 = clamp(_t8, 0.0, 0.25);
+    float _t10 = max(-(0.5 * _t2.x) + 1.5 * _t2.y - 2.0 * _t2.z + _t2.w + 0.0625 - _t3 * _t3, 0.0);
+    float _t11 = max(-(0.5 * _t7.x) + 1.5 * _t7.y - 2.0 * _t7.z + _t7.w + 0.0625 - _t8 * _t8, 0.0);
     // band-limited step (line 6) [site 4]
-    float _t22 = bl_step(_t8 + _t17, 0.2, sqrt(_t20 * _t20 + _t21 * _t21));
-    return vec3(_t22);
+    float _t12 = bl_step(_t4 + _t9, 0.2, sqrt(_t10 + _t11));
+    return vec3(_t12);
 }
 
 vec3 shade_bl(vec2 p) {

@@ -55,6 +55,8 @@ def exact_nodes(root: Node, point: Node, chosen: Mapping[Node, Site],
             exact[n] = True
         elif site is not None and site.kind == "call":
             exact[n] = exact_rule(site) and smoothed(site) in affine
+        elif site is not None and site.kind == "product" and exact_rule(site):
+            exact[n] = smoothed(site) in affine  # a moment form of one fract (rewrite/moments.py)
         elif site is not None and site.kind == "product":
             a, b = n.args
             exact[n] = exact[a] and exact[b] and (a in affine and a is b or not deps[a] & deps[b])

@@ -26,6 +26,12 @@ def _mul(a: Interval, b: Interval) -> Interval:
     return (min(products), max(products))
 
 
+def _square(a: Interval) -> Interval:
+    """x·x of the same x is never negative: [-0.5, 0.5]² is [0, 0.25], not [-0.25, 0.25]."""
+    lo, hi = _mul(a, a)
+    return (0.0 if a[0] <= 0.0 <= a[1] else min(a[0] * a[0], a[1] * a[1]), hi)
+
+
 def _hull(*xs: Interval) -> Interval:
     return (min(x[0] for x in xs), max(x[1] for x in xs))
 
@@ -89,6 +95,8 @@ def _range(n: Node, r: list[Interval]) -> Interval:
         return (r[0][0] + r[1][0], r[0][1] + r[1][1])
     if op == "sub":
         return (r[0][0] - r[1][1], r[0][1] - r[1][0])
+    if op == "mul" and n.args[0] == n.args[1] and n.type.scalar == "float" and not n.type.is_matrix:
+        return _square(r[0])
     if op == "mul" and not any(a.type.is_matrix for a in n.args):
         return _mul(r[0], r[1])
     if op == "div" and (r[1][0] > 0.0 or r[1][1] < 0.0):

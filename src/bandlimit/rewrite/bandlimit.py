@@ -40,6 +40,7 @@ from bandlimit.ir import Node
 from bandlimit.ir.node import topological
 from bandlimit.ir.program import InlinedCall
 from bandlimit.rewrite.call_rules import CallRule, match_call
+from bandlimit.rewrite.moments import MOMENT_RULES, Moments
 from bandlimit.rewrite.noise import gabor_kernel, lattice_noise
 from bandlimit.rewrite.options import FractVariant, RewriteOptions
 from bandlimit.rewrite.patterns import PatternContext, match_pattern
@@ -128,6 +129,9 @@ class BandLimiter:
         seed_y = {point: self.screen.seed(self.screen.dpdy)}
         self.value_dx = Derivatives(seed_x, envelope=False, helper_chain=self.chain.get)
         self.value_dy = Derivatives(seed_y, envelope=False, helper_chain=self.chain.get)
+        modelled = (options.moments and options.footprint == "jacobian" and not options.table1_only
+                    and not options.adhoc)
+        self.moments = Moments(self) if modelled else None
 
     def _noise_stats(self, root: Node, point: Node,
                      calls: Mapping[Node, InlinedCall] | None) -> dict[Node, NoiseStats]:
@@ -140,8 +144,11 @@ class BandLimiter:
 
     # -- building blocks used by site rules and patterns ------------------------------------
     def width(self, original: Node, site: Site) -> Node:
-        """The footprint of an original sub-expression, times the site's coefficient."""
-        w = self.footprint.width(original)
+        """The standard deviation of an original sub-expression under the pixel kernel — the
+        variance model's where it has one (`moments.py`), else the footprint — times the
+        site's coefficient."""
+        w = self.moments.spread(original) if self.moments is not None else None
+        w = self.footprint.width(original) if w is None else w
         coef = self.switches.coefficient(site)
         return w if coef.op == "const" and coef.attr == (1.0,) else ir.mul(w, coef)
 
@@ -162,6 +169,14 @@ class BandLimiter:
 
     def rewritten(self, original: Node) -> Node:
         return self.new[original]
+
+    def rebuilt(self, original: Node) -> Node:
+        """The rewrite of an original node, or of one built over original nodes (a swizzle the
+        variance model made) from its arguments' rewrites."""
+        if original in self.new:
+            return self.new[original]
+        args = tuple(self.rebuilt(a) for a in original.args)
+        return Node(original.op, original.type, args, original.attr)
 
     # -- the pass ------------------------------------------------------------------------------
     def run(self) -> Node:
@@ -231,6 +246,13 @@ class BandLimiter:
         if self.options.footprint == "paper":  # Table 1: a² + w²
             w = self.width(n.args[0], site)
             return ir.add(product, ir.mul(w, w))
+        if self.moments is not None:
+            modelled = self.moments.square_mean(*n.args, self.switches.coefficient(site))
+            if modelled is not None:
+                poly = self.moments.poly(n)
+                if poly is not None:  # a polynomial of one fract: exact for an affine argument
+                    self.record(site, MOMENT_RULES[poly.degree - 1], poly.source)
+                return modelled
         cov = self._covariance(a, b)
         if cov is None:
             return product

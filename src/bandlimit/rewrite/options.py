@@ -16,6 +16,7 @@ class RewriteOptions:
     fract: FractVariant | None = None  # None: the rule table's default variant
     sigma: float = 1.0
     covariance: bool = True  # product sites (jacobian footprint only)
+    moments: bool = True  # the variance model of fract polynomials (jacobian footprint only)
     patterns: bool = True  # composite patterns before general composition
     selects: bool = True  # φ-merges of conditionals are sites
     table1_only: bool = False  # only the paper's Table 1 rules (the `dorn2015` configuration)

@@ -1,0 +1,288 @@
+"""The variance model: pixel-kernel means and variances of expressions built on `fract`.
+
+A site's width `w` is the standard deviation of its argument under the pixel kernel. For an
+affine argument the footprint (`σ·|∇a|`) is exactly that; for an argument built on a periodic
+function it is not: `fract(u)` stays in [0, 1) however wide the footprint, its variance tends
+to 1/12, while its envelope slope (1) makes `σ·|∇fract(u)|` grow without bound. Composing on the
+envelope therefore over-blurs everything downstream in the far field — the paper's circles
+(`step(ss² + tt², r²)` with `ss = fract(u) − ½`) drift from the true 0.63 grey to 0.5.
+
+This model tracks the actual distribution where it can, exactly or by a stated approximation:
+
+- **Polynomials of one fract** (`Poly`): a node that is a polynomial of degree ≤ 4 in
+  `f = fract(u)` (sums, products, constant scales, swizzles of it) has the exact kernel mean
+  `Σ c_k E[f^k]` (E[fract(X)^k] for X ~ N(u, w²), w the footprint of `u`: the rules `fract`,
+  `fract_sq`, `fract_cube`, `fract_pow4`, computed together by `bl_fract_moments`); of degree
+  ≤ 2 it also has its exact variance `E[P²] − E[P]²`.
+- **Sums** of modelled nodes and anything else: variances add (the terms are treated as
+  independent: in the far field, where the model matters, `fract(10x)` and `fract(10y)` are;
+  the first-order covariance term changed nothing measurable on the circles).
+- **Squares** of a modelled node that is no polynomial: Gaussian moments, `E[a²] = m² + v`,
+  `Var(a²) = 4m²v + 2v²`.
+- **Constant scales** and negation: `c²·v`.
+- **Square roots** of a modelled node (distances): `v/4m` to first order about its mean `m`,
+  capped at `m` (Var √a ≤ E[a]).
+
+Nodes with no `fract` polynomial under them have no model here (`variance` returns None) and
+keep the footprint: nothing changes for affine arguments. The model describes the original
+function's distribution, so it does not depend on which sites are switched on; a site's own
+coefficient scales the width it takes from it (`BandLimiter.width`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import bandlimit.ir as ir
+from bandlimit.ir import Node
+
+if TYPE_CHECKING:
+    from bandlimit.rewrite.bandlimit import BandLimiter
+
+# The rules of E[fract(X)^k] by power k (what the exactness table records), and the helper that
+# computes all four at once.
+MOMENT_RULES: tuple[str, ...] = ("fract", "fract_sq", "fract_cube", "fract_pow4")
+MOMENTS_HELPER = "bl_fract_moments"
+MAX_DEGREE = len(MOMENT_RULES)
+
+
+@dataclass(frozen=True)
+class Poly:
+    """`Σ coeffs[k]·fract(source)^k`, componentwise, with scalar constant coefficients."""
+
+    source: Node  # the original argument u of fract(u)
+    coeffs: tuple[float, ...]
+
+    @property
+    def degree(self) -> int:
+        return len(self.coeffs) - 1
+
+    def plus(self, other: Poly, sign: float = 1.0) -> Poly:
+        n = max(len(self.coeffs), len(other.coeffs))
+        a, b = (_padded(p.coeffs, n) for p in (self, other))
+        return Poly(self.source, _trimmed(tuple(x + sign * y for x, y in zip(a, b, strict=True))))
+
+    def times(self, other: Poly) -> Poly:
+        out = [0.0] * (self.degree + other.degree + 1)
+        for i, x in enumerate(self.coeffs):
+            for j, y in enumerate(other.coeffs):
+                out[i + j] += x * y
+        return Poly(self.source, _trimmed(tuple(out)))
+
+    def scaled(self, c: float) -> Poly:
+        return Poly(self.source, tuple(c * x for x in self.coeffs))
+
+    def shifted(self, c: float) -> Poly:
+        return self.plus(Poly(self.source, (c,)))
+
+
+def _padded(coeffs: tuple[float, ...], n: int) -> tuple[float, ...]:
+    return coeffs + (0.0,) * (n - len(coeffs))
+
+
+def _trimmed(coeffs: tuple[float, ...]) -> tuple[float, ...]:
+    while len(coeffs) > 1 and coeffs[-1] == 0.0:
+        coeffs = coeffs[:-1]
+    return coeffs
+
+
+def _scalar_const(n: Node) -> float | None:
+    """The value of a float constant with all components equal (a scalar coefficient)."""
+    if n.op != "const" or n.type.scalar != "float" or n.type.is_array or not n.attr:
+        return None
+    first = float(n.attr[0])
+    return first if all(float(v) == first for v in n.attr) else None
+
+
+class Moments:
+    """Kernel means and variances of original nodes, built as IR over the limiter's rewrite."""
+
+    def __init__(self, limiter: BandLimiter):
+        self.lim = limiter
+        self._poly: dict[Node, Poly | None] = {}
+        self._variance: dict[Node, Node | None] = {}
+        self._powers: dict[tuple[Node, Node], Node] = {}
+
+    # -- polynomials of one fract ---------------------------------------------------------
+    def poly(self, n: Node) -> Poly | None:
+        if n not in self._poly:
+            self._poly[n] = self._poly_of(n)
+        return self._poly[n]
+
+    def _poly_of(self, n: Node) -> Poly | None:
+        if n.type.scalar != "float" or n.type.is_array or n.type.is_matrix:
+            return None
+        if n.op == "call" and n.attr == "fract":
+            site = self.lim.site_at.get(n)
+            return Poly(n.args[0], (0.0, 1.0)) if site is not None and site.rule == "fract" else None
+        if n.op == "swizzle":
+            inner = self.poly(n.args[0])
+            return None if inner is None else Poly(ir.swizzle(inner.source, n.attr), inner.coeffs)
+        if n.op == "neg":
+            inner = self.poly(n.args[0])
+            return None if inner is None else inner.scaled(-1.0)
+        if n.op in ("add", "sub", "mul", "div") and len(n.args) == 2:
+            return self._binary(n)
+        return None
+
+    def _binary(self, n: Node) -> Poly | None:
+        found = self._combined(n)
+        # a scalar polynomial broadcast against a vector is no polynomial of the vector's source
+        return found if found is not None and found.source.type == n.type else None
+
+    def _combined(self, n: Node) -> Poly | None:
+        a, b = n.args
+        pa, pb = self.poly(a), self.poly(b)
+        ca, cb = _scalar_const(a), _scalar_const(b)
+        if n.op == "div":
+            return pa.scaled(1.0 / cb) if pa is not None and cb not in (None, 0.0) else None
+        if pa is not None and pb is not None:
+            if pa.source != pb.source:
+                return None
+            if n.op == "mul":
+                return pa.times(pb) if pa.degree + pb.degree <= MAX_DEGREE else None
+            return pa.plus(pb, 1.0 if n.op == "add" else -1.0)
+        poly, const = (pa, cb) if pa is not None else (pb, ca)
+        if poly is None or const is None:
+            return None
+        if n.op == "mul":
+            return poly.scaled(const)
+        if n.op == "add":
+            return poly.shifted(const)
+        # a − b with one constant side: p − c, or c − p
+        return poly.shifted(-const) if pa is not None else poly.scaled(-1.0).shifted(const)
+
+    # -- kernel moments -----------------------------------------------------------------------
+    def power_mean(self, source: Node, k: int, w: Node) -> Node:
+        """E[fract(X)^k], X ~ N(u, w²), for the original argument `source` (componentwise)."""
+        return ir.swizzle(self.powers(source, w), (k - 1,)) if source.type == ir.FLOAT else \
+            ir.construct(source.type, [ir.swizzle(self.powers(ir.component(source, c), ir.component(w, c)), (k - 1,))
+                                       for c in range(source.type.n)])
+
+    def powers(self, source: Node, w: Node) -> Node:
+        """`bl_fract_moments(u, w)`: the vec4 of E[fract(X)^k], k = 1..4, of a float source, with
+        its slope d/du E[f^k] = k·E[f^(k−1)] − comb(u, w) (each unit jump drops f^k by 1) for
+        the derivatives that covariance terms take of it."""
+        key = (source, w)
+        if key not in self._powers:
+            u = self.lim.rebuilt(source)
+            moments = ir.helper(MOMENTS_HELPER, ir.VEC4, [u, w])
+            lower = ir.construct(ir.VEC4, [ir.fconst(1.0), ir.swizzle(moments, (0, 1, 2))])
+            slope = ir.sub(ir.mul(ir.const((1.0, 2.0, 3.0, 4.0), ir.VEC4), lower),
+                           ir.construct(ir.VEC4, [ir.helper("bl_comb", ir.FLOAT, [u, w])]))
+            self.lim.chain[moments] = (slope, u)
+            self._powers[key] = moments
+        return self._powers[key]
+
+    def mean(self, poly: Poly, coefficient: Node | None = None) -> Node:
+        """Σ c_k E[f^k]; `coefficient` scales the width of the fract's argument."""
+        w = self.lim.footprint.width(poly.source)
+        if coefficient is not None and not (coefficient.op == "const" and coefficient.attr == (1.0,)):
+            w = ir.mul(w, coefficient)
+        terms = [(c, self.power_mean(poly.source, k, w)) for k, c in enumerate(poly.coeffs) if k and c]
+        if poly.coeffs[0] or not terms:
+            terms.append((poly.coeffs[0], ir.const(1.0, poly.source.type)))
+        return _linear(terms)
+
+    def variance(self, n: Node) -> Node | None:
+        """The modelled kernel variance of original node `n`, or None where there is no model."""
+        if n not in self._variance:
+            self._variance[n] = self._variance_of(n)
+        return self._variance[n]
+
+    def _variance_of(self, n: Node) -> Node | None:
+        poly = self.poly(n)
+        if poly is not None:
+            if poly.degree == 0:
+                return ir.const(0.0, n.type)
+            if 2 * poly.degree > MAX_DEGREE:
+                return None
+            m = self.mean(poly)
+            return ir.call("max", [ir.sub(self.mean(poly.times(poly)), ir.mul(m, m)),
+                                   ir.const(0.0, n.type)])
+        if n.type.scalar != "float" or n.type.is_array or n.type.is_matrix:
+            return None
+        if n.op == "neg":
+            return self.variance(n.args[0])
+        if n.op in ("add", "sub") and len(n.args) == 2:
+            parts = [self.variance(a) for a in n.args]
+            if all(p is None for p in parts):
+                return None
+            terms = [p if p is not None else self._first_order(a, n.type)
+                     for p, a in zip(parts, n.args, strict=True) if p is not None or self.lim.varies(a)]
+            return _linear([(1.0, t) for t in terms])
+        if n.op in ("mul", "div") and len(n.args) == 2:
+            return self._scaled_or_square(n)
+        if n.op == "call" and n.attr == "sqrt":
+            return self._sqrt(n.args[0])
+        return None
+
+    def _sqrt(self, a: Node) -> Node | None:
+        """Var √a ≈ v / 4m (first order about the mean m of a ≥ 0), and never above m itself,
+        since Var √a = E[a] − (E√a)² ≤ E[a]: bounded where the mean nears 0."""
+        v = self.variance(a)
+        if v is None:
+            return None
+        m = ir.call("max", [self.lim.rewritten(a), ir.const(0.0, a.type)])
+        linear = ir.div(v, ir.mul(ir.fconst(4.0), ir.call("max", [m, ir.const(1e-30, a.type)])))
+        return ir.call("min", [linear, m])
+
+    def _scaled_or_square(self, n: Node) -> Node | None:
+        a, b = n.args
+        if n.op == "mul" and a == b:
+            v = self.variance(a)
+            if v is None:
+                return None
+            m = self.lim.rewritten(a)
+            four = ir.mul(ir.fconst(4.0), ir.mul(ir.mul(m, m), v))
+            return ir.add(four, ir.mul(ir.fconst(2.0), ir.mul(v, v)))
+        for x, c in ((a, b), (b, a)) if n.op == "mul" else ((a, b),):
+            value = _scalar_const(c)
+            v = self.variance(x) if value is not None and x.type == n.type else None
+            if v is not None and value is not None:
+                scale = value if n.op == "mul" else 1.0 / value if value != 0.0 else None
+                return None if scale is None else ir.mul(v, ir.fconst(scale * scale))
+        return None
+
+    def _first_order(self, n: Node, ty: ir.Type) -> Node:
+        w = self.lim.footprint.width(n)
+        w2 = ir.mul(w, w)
+        return w2 if w2.type == ty else ir.construct(ty, [w2])
+
+    # -- what the sites use ------------------------------------------------------------------
+    def square_mean(self, a: Node, b: Node, coefficient: Node) -> Node | None:
+        """E[a·b] for a product site, when the model has it: exact for polynomials of one
+        fract (the site's coefficient scales the fract argument's width), `m² + v` for the
+        square of another modelled node; None otherwise."""
+        pa, pb = self.poly(a), self.poly(b)
+        if pa is not None and pb is not None and pa.source == pb.source \
+                and pa.degree + pb.degree <= MAX_DEGREE and pa.degree > 0 and pb.degree > 0:
+            return self.mean(pa.times(pb), coefficient)
+        if a == b and pa is None:
+            v = self.variance(a)
+            if v is not None:
+                m = self.lim.rewritten(a)
+                return ir.add(ir.mul(m, m), v)
+        return None
+
+    def spread(self, n: Node) -> Node | None:
+        """The modelled standard deviation of original node `n` (None: use the footprint)."""
+        v = self.variance(n)
+        return None if v is None else ir.call("sqrt", [v])
+
+
+def _linear(terms: Sequence[tuple[float, Node]]) -> Node:
+    """Σ c·x, written without multiplications by ±1 (the emitted GLSL stays readable)."""
+    total: Node | None = None
+    for c, x in terms:
+        scaled = x if abs(c) == 1.0 else ir.mul(ir.fconst(abs(c)), x)
+        if x.op == "const":
+            scaled = ir.const(abs(c), x.type)
+        if total is None:
+            total = scaled if c > 0 else ir.neg(scaled)
+        else:
+            total = ir.add(total, scaled) if c > 0 else ir.sub(total, scaled)
+    assert total is not None
+    return total
