@@ -13,7 +13,9 @@ from bandlimit.ir.program import Program
 from bandlimit.render.metrics import l2_error
 from bandlimit.render.sampling import Renderer, Sampling
 from bandlimit.render.scene import SCENE
-from bandlimit.search.objective import Objective, clamped, site_uniforms, tunable_sites, view_error
+from bandlimit.rewrite.options import RewriteOptions
+from bandlimit.search.objective import (Objective, clamped, live_coefficients, site_uniforms, tunable_sites,
+                                        view_error)
 from bandlimit.shaders import builtin_path
 
 RES = 48
@@ -43,6 +45,16 @@ def test_tunable_sites_are_those_with_a_footprint() -> None:
     assert rules == ["fract", "step", "fract", "step", "product", "product"]
     # products have no footprint of their own: nothing to tune there
     assert tunable_sites(checker2.rewritten.result) == frozenset({0, 1, 2, 3})
+
+
+def test_live_coefficients_follow_the_genome() -> None:
+    """Circles: sites fract, square, fract, square, step. With the squares replaced they are
+    computed from the fract moments, so the fracts' own values (and coefficients) are dead."""
+    circles = _program("circles1")
+    options = RewriteOptions()
+    assert live_coefficients(circles, options, (True,) * 5) == frozenset({1, 3, 4})
+    assert live_coefficients(circles, options, (True, False, True, False, True)) == frozenset({0, 2, 4})
+    assert live_coefficients(circles, options, (False,) * 5) == frozenset()
 
 
 def test_site_uniforms() -> None:

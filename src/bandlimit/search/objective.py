@@ -18,11 +18,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
+import bandlimit.ir as ir
+from bandlimit.analysis.candidates import Site
 from bandlimit.ir import Node, topological
+from bandlimit.ir.program import Program
 from bandlimit.render.quad import UniformValue
 from bandlimit.render.sampling import Renderer
 from bandlimit.render.scene import View
-from bandlimit.rewrite.bandlimit import SITE_COEF, SITE_ON
+from bandlimit.rewrite.bandlimit import SITE_COEF, SITE_ON, UniformSwitches, band_limit
+from bandlimit.rewrite.options import RewriteOptions
 
 Genome = tuple[bool, ...]
 
@@ -36,6 +40,27 @@ def tunable_sites(result: Node) -> frozenset[int]:
                 and node.args[1].op == "const"):
             found.add(int(node.args[1].attr[0]))
     return frozenset(found)
+
+
+class _GenomeSwitches(UniformSwitches):
+    """A genome's bits as constants and every coefficient a uniform, so the rewrite shows which
+    coefficients the genome's output reads."""
+
+    def __init__(self, genome: Genome):
+        super().__init__(len(genome))
+        self.genome = genome
+
+    def on(self, site: Site) -> Node:
+        return ir.bconst(self.genome[site.index])
+
+
+def live_coefficients(program: Program, options: RewriteOptions, genome: Genome) -> frozenset[int]:
+    """The replaced sites whose coefficient reaches the output under `genome`: a fract whose only
+    use is a square computed from its moments (`rewrite/moments.py`) is replaced but dead there,
+    and tuning its coefficient would only spend Nelder–Mead's evaluations."""
+    switches = _GenomeSwitches(genome)
+    rewritten = band_limit(program.result, program.input, options, switches, calls=program.calls)
+    return tunable_sites(rewritten.result)
 
 
 def site_uniforms(genome: Sequence[bool], coefficients: Mapping[int, float] | None = None

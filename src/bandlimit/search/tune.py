@@ -39,7 +39,7 @@ from bandlimit.rewrite.bandlimit import RewriteOptions
 from bandlimit.search.genetic import (
     Genome, GeneticOptions, GeneticResult, SearchLog, genetic_search,
 )
-from bandlimit.search.objective import Objective, tunable_sites
+from bandlimit.search.objective import Objective, live_coefficients, tunable_sites
 from bandlimit.search.progress import TuneProgress
 from bandlimit.search.simplex import SimplexOptions, SimplexResult, tune_coefficients
 
@@ -178,7 +178,7 @@ def tune(program: Program, options: TuneOptions = TuneOptions(), *,
         stopped = ga.log.stopped_early
         clock.lap("genetic")
         best = ga.best
-        replaced = [i for i in sorted(tunable) if best[i]]
+        replaced = sorted(live_coefficients(program, options.rewrite, best) & tunable)
         if replaced and options.simplex_restarts > 0 and stopped != "interrupted":
             per_eval = train.seconds / max(train.evaluations, 1)
             # the reserve: settling the coefficients, four validation scores, one compile
