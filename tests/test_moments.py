@@ -26,7 +26,7 @@ SHADER = """
 vec3 shade(vec2 p) {
     float s = fract(p.x * 3.0) - 0.5;
     float t = fract(p.y * 3.0) - 0.5;
-    return vec3(s * s, step(s * s + t * t, 0.2), 0.0);
+    return vec3(s * s, step(s * s + t * t, 0.2), s * s * p.x);
 }
 """
 N = 32  # 32 × 32 probes: x and y spread over many periods, w log-spaced from 1e-3 to 10^0.5
@@ -34,8 +34,9 @@ N = 32  # 32 × 32 probes: x and y spread over many periods, w log-spaced from 1
 
 def _probes() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     i, j = np.meshgrid(np.arange(N), np.arange(N), indexing="xy")
-    x = (-37.3 + i * 2.713 + j * 0.0137).astype(np.float32)
-    y = (11.1 - i * 0.377 + j * 1.91).astype(np.float32)
+    # dyadic steps: the same float32 values in GLSL and numpy
+    x = (-37.25 + i * 2.71875 + j * 0.013671875).astype(np.float32)
+    y = (11.125 - i * 0.376953125 + j * 1.91015625).astype(np.float32)
     w = (10.0 ** (-3.0 + 3.5 * j / (N - 1))).astype(np.float32)  # std of p.x and p.y
     return x.astype(np.float64), y.astype(np.float64), w.astype(np.float64)
 
@@ -46,8 +47,8 @@ def _draw(options: RewriteOptions) -> np.ndarray:
     source = "#version 330\nout vec4 o;\n" + result.glsl + """
 void main() {
     vec2 ij = floor(gl_FragCoord.xy);
-    float x = -37.3 + ij.x * 2.713 + ij.y * 0.0137;
-    float y = 11.1 - ij.x * 0.377 + ij.y * 1.91;
+    float x = -37.25 + ij.x * 2.71875 + ij.y * 0.013671875;
+    float y = 11.125 - ij.x * 0.376953125 + ij.y * 1.91015625;
     float w = pow(10.0, -3.0 + 3.5 * ij.y / 31.0);
     o = vec4(shade_bl(vec2(x, y), vec2(w, 0.0), vec2(0.0, w)), 1.0);
 }
@@ -58,6 +59,11 @@ void main() {
 def _centred_square(v: np.ndarray) -> np.ndarray:
     s = 3.0 * v - np.floor(3.0 * v) - 0.5
     return s * s
+
+
+@pytest.fixture(scope="module")
+def drawn() -> np.ndarray:
+    return _draw(RewriteOptions())
 
 
 @pytest.fixture(scope="module")
@@ -80,17 +86,29 @@ def truth() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return square, np.where(3.0 * w >= 1.5, 0.2 * np.pi, disc), w
 
 
-def test_square_of_a_centred_fract_is_exact(truth: tuple[np.ndarray, ...]) -> None:
+def test_square_of_a_centred_fract_is_exact(drawn: np.ndarray, truth: tuple[np.ndarray, ...]) -> None:
     square, _, _ = truth
-    got = _draw(RewriteOptions())[..., 0]
-    np.testing.assert_allclose(got, square, atol=1e-4)
+    np.testing.assert_allclose(drawn[..., 0], square, atol=1e-4)
 
 
-def test_disc_through_the_variance_of_its_argument(truth: tuple[np.ndarray, ...]) -> None:
+def test_slope_of_the_moments_gives_the_exact_covariance(drawn: np.ndarray) -> None:
+    """s²·x: a product site of a moment-computed square and the Gaussian x itself, composed as
+    E[s²]·x + σ²·∂E[s²]·∂x — exact by Stein's lemma (Cov(g(X), X) = w²·E[g'(X)]) when the slope
+    of bl_fract_moments is right."""
+    x, _, w = _probes()
+    z = np.linspace(-7.0, 7.0, 40001)
+    g = np.exp(-0.5 * z * z)
+    g /= g.sum()
+    xs = x[..., None] + w[..., None] * z
+    want = (_centred_square(xs) * xs * g).sum(-1)
+    np.testing.assert_allclose(drawn[..., 2], want, atol=1e-4)
+
+
+def test_disc_through_the_variance_of_its_argument(drawn: np.ndarray, truth: tuple[np.ndarray, ...]) -> None:
     """step(s² + t², r²): the step's width is the standard deviation of its argument, not its
     envelope's footprint; far out the Gaussian model of s² + t² is within 0.01 of the area."""
     _, disc, w = truth
-    err = np.abs(_draw(RewriteOptions())[..., 1] - disc)
+    err = np.abs(drawn[..., 1] - disc)
     assert err[3.0 * w >= 1.5].max() < 0.01
     assert err.max() < 0.08
     # without the model the far field drifts and fract jumps flip whole discs

@@ -49,10 +49,10 @@ def test_tunable_sites_are_those_with_a_footprint() -> None:
 
 def test_live_coefficients_follow_the_genome() -> None:
     """Circles: sites fract, square, fract, square, step. With the squares replaced they are
-    computed from the fract moments, so the fracts' own values (and coefficients) are dead."""
+    their exact moments (no width to tune) and the fracts' own values are dead."""
     circles = _program("circles1")
     options = RewriteOptions()
-    assert live_coefficients(circles, options, (True,) * 5) == frozenset({1, 3, 4})
+    assert live_coefficients(circles, options, (True,) * 5) == frozenset({4})
     assert live_coefficients(circles, options, (True, False, True, False, True)) == frozenset({0, 2, 4})
     assert live_coefficients(circles, options, (False,) * 5) == frozenset()
 

@@ -98,8 +98,8 @@ def test_log_records_the_search(cache: GroundTruthCache) -> None:
     assert log["evaluations_per_second"] > 1
     assert set(log["timings"]) >= {"ground_truth", "genetic", "simplex", "validation", "total"}
     assert log["device"] == result.device != ""
-    # every site's coefficient reaches the output: the squares' scales the fract moments' width
-    assert [s["tunable"] for s in log["sites"]] == [True] * 5
+    # squares are their exact moments: no width of their own to tune
+    assert [s["tunable"] for s in log["sites"]] == [True, False, True, False, True]
 
 
 def test_specialized_output_scores_what_the_log_says(cache: GroundTruthCache) -> None:

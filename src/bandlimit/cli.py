@@ -53,12 +53,20 @@ def _cmd_check(args: argparse.Namespace, out: Console) -> int:
     return 0
 
 
+def _add_shader(p: argparse.ArgumentParser, example: str = "checker2") -> None:
+    p.add_argument("shader", help=f"a GLSL file, or the name of a built-in shader (e.g. {example})")
+
+
+def _add_entry(p: argparse.ArgumentParser, whose: str = "the ") -> None:
+    p.add_argument("--entry", help=f"{whose}entry-point function (default: shade, mainImage or main)")
+
+
 def _add_check(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     p = sub.add_parser("check", help="parse and type-check a shader; report its entry point and sites",
                        description="Parse, validate and lower SHADER; print its entry point, "
                        "functions, IR size and candidate sites, or the diagnostics (exit 2).")
-    p.add_argument("shader", help="a GLSL file, or the name of a built-in shader (e.g. checker2)")
-    p.add_argument("--entry", help="the entry-point function (default: shade, mainImage or main)")
+    _add_shader(p)
+    _add_entry(p)
     p.add_argument("--emit", metavar="OUT", help="also write the shader re-emitted from the IR")
     p.add_argument("--target", choices=["glsl330", "es300"], default="glsl330",
                    help="GLSL dialect of --emit (default glsl330)")
@@ -97,9 +105,9 @@ def _add_compile(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-
     p = sub.add_parser("compile", help="band-limit a shader: replace candidate sites (no search)",
                        description="Write the band-limited version of SHADER: `shade_bl(p, dpdx, dpdy)`, "
                        "`shade_bl(p)` (or the Shadertoy / main() entry point of the input).")
-    p.add_argument("shader", help="a GLSL file, or the name of a built-in shader (e.g. checker2)")
+    _add_shader(p)
     p.add_argument("-o", "--output", required=True, help="the band-limited GLSL file to write")
-    p.add_argument("--entry", help="the entry-point function (default: shade, mainImage or main)")
+    _add_entry(p)
     p.add_argument("--footprint", choices=["jacobian", "paper"], default="jacobian",
                    help="footprint model: forward-mode derivatives (default) or the paper's axis-aligned widths")
     p.add_argument("--fract", choices=["fourier", "box", "tent"], default=None,
@@ -186,7 +194,7 @@ def _add_render(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-a
     p = sub.add_parser("render", help="render a shader on the evaluation plane (reference or baseline image)",
                        description="Render SHADER (any entry point, or a compiled shade_bl file) on one "
                        "view of the evaluation scene and write a PNG. Gaussian renders are cached.")
-    p.add_argument("shader", help="a GLSL file, or the name of a built-in shader (e.g. checker2)")
+    _add_shader(p)
     p.add_argument("-o", "--output", required=True, help="the PNG to write")
     p.add_argument("--spp", type=_positive, default=1,
                    help="samples per pixel: 1 = the pixel centre, N = N Gaussian samples (default 1)")
@@ -196,7 +204,7 @@ def _add_render(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-a
     p.add_argument("--res", type=_positive, default=256, help="image width and height (default 256)")
     p.add_argument("--seed", type=int, default=1, help="sample seed (default 1, the ground truth's)")
     p.add_argument("--sigma", type=float, default=1.0, help="pixel filter std. dev. in pixels (default 1)")
-    p.add_argument("--entry", help="the entry-point function (default: shade, mainImage or main)")
+    _add_entry(p)
     _add_render_inputs(p)
     p.set_defaults(func=_cmd_render)
 
@@ -265,7 +273,7 @@ def _add_eval(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg
     p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
     p.add_argument("--results", metavar="DIR", help="also measure supersampling at 1-64 spp and write "
                    "a result directory (results.json, images) for `bandlimit report`")
-    p.add_argument("--entry", help="the original's entry-point function (default: shade, mainImage or main)")
+    _add_entry(p, whose="the original's ")
     _add_render_inputs(p)
     p.set_defaults(func=_cmd_eval)
 
@@ -311,7 +319,7 @@ def _add_view(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg
                        description="Write one self-contained WebGL2 page (no network) that draws SHADER at "
                        "1 spp, its band-limited version and N-spp supersampling on the evaluation "
                        "plane, with one shared camera (drag, wheel, play) and frame times.")
-    p.add_argument("shader", help="a GLSL file, or the name of a built-in shader (e.g. checker2)")
+    _add_shader(p)
     p.add_argument("--tuned", metavar="OUT.glsl",
                    help="draw this band-limited file (a `compile` or `tune` output) as ours, "
                    "instead of compiling SHADER with every site replaced")
@@ -321,7 +329,7 @@ def _add_view(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg
                    help="the supersampled pane's initial samples per pixel: 2, 4, ..., 64 (default 16)")
     p.add_argument("--res", type=_positive, default=256, help="each pane's width and height (default 256)")
     p.add_argument("--view", type=int, default=0, help="the initial view, 0-4 training or 5-9 validation")
-    p.add_argument("--entry", help="the entry-point function (default: shade, mainImage or main)")
+    _add_entry(p)
     _add_render_inputs(p)
     p.set_defaults(func=_cmd_view)
 
@@ -399,7 +407,7 @@ def _add_tune(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg
                        "their footprint coefficients, against SHADER's ground truth on the training "
                        "views; scored on the validation views. Writes the specialized band-limited "
                        "shader and a JSON log. Ctrl-C stops and writes the best result so far.")
-    p.add_argument("shader", help="a GLSL file, or the name of a built-in shader (e.g. circles1)")
+    _add_shader(p, example="circles1")
     p.add_argument("-o", "--output", required=True, help="the band-limited GLSL file to write")
     p.add_argument("--log", metavar="FILE.json", help="the JSON log (default: OUTPUT with .tune.json)")
     p.add_argument("--budget", type=_seconds, metavar="SECONDS", help="wall-clock limit for the whole run")
@@ -412,7 +420,7 @@ def _add_tune(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg
     p.add_argument("--res", type=_positive, default=256, help="image width and height (default 256)")
     p.add_argument("--gt-spp", type=_positive, default=2048, help="ground-truth samples per pixel (default 2048)")
     p.add_argument("--target", choices=["glsl330", "es300"], default="glsl330", help="GLSL dialect of the output")
-    p.add_argument("--entry", help="the entry-point function (default: shade, mainImage or main)")
+    _add_entry(p)
     _add_render_inputs(p)
     p.set_defaults(func=_cmd_tune)
 

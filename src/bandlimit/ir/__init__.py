@@ -44,7 +44,7 @@ convolution (σ = 1 pixel, mapped through the input's Jacobian) of the original 
 
 from bandlimit.ir.build import (
     add, bconst, binary, call, component, const, construct, div, fconst, helper, iconst, index,
-    input_, mul, neg, select, sub, swizzle, unary, uniform,
+    input_, mul, neg, select, splat_value, sub, swizzle, unary, uniform,
 )
 from bandlimit.ir.dump import dump, dump_node
 from bandlimit.ir.node import Node, rebuild, topological, use_counts
@@ -57,6 +57,6 @@ __all__ = [
     "BOOL", "FLOAT", "INT", "SAMPLER2D", "UINT", "VEC2", "VEC3", "VEC4", "Entry", "IRTypeError",
     "IRVerifyError", "Node", "Program", "Type", "Uniform", "add", "bconst", "binary", "call",
     "component", "const", "construct", "div", "dump", "dump_node", "fconst", "helper", "iconst",
-    "index", "infer_type", "input_", "mul", "neg", "parse_type_name", "rebuild", "select", "sub",
+    "index", "infer_type", "input_", "mul", "neg", "parse_type_name", "rebuild", "select", "splat_value", "sub",
     "swizzle", "topological", "unary", "uniform", "use_counts", "verify",
 ]

@@ -29,6 +29,14 @@ def const(value: Any, ty: Type) -> Node:
     return Node("const", ty, (), vals)
 
 
+def splat_value(n: Node) -> float | None:
+    """The value of a float constant whose components are all equal (`vec3(0.5)`, `2.0`); else None."""
+    if n.op != "const" or n.type.scalar != "float" or n.type.is_array or not n.attr:
+        return None
+    first = float(n.attr[0])
+    return first if all(float(v) == first for v in n.attr) else None
+
+
 def fconst(x: float) -> Node:
     return const(x, FLOAT)
 

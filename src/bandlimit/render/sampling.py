@@ -101,17 +101,17 @@ def hash_salt(sampling: Sampling) -> int:
     return int(_rng(sampling, salt=1).integers(0, 2**32))
 
 
-_CENTER_MAIN = """
+CENTER_MAIN = """
 void main() { blr_color = vec4(blr_eval(gl_FragCoord.xy), 1.0); }
 """
 
-_SAMPLES_DECLS = """layout(std140) uniform blr_samples { vec4 blr_table[BLR_CAPACITY]; };
+SAMPLES_DECLS = """layout(std140) uniform blr_samples { vec4 blr_table[BLR_CAPACITY]; };
 uniform int blr_count;
 uniform int blr_sets;
 uniform uint blr_salt;
 """
 
-_SAMPLES_MAIN = """
+SAMPLES_MAIN = """
 uint blr_hash(uint x) {  // an integer mixer (xorshift-multiply), full avalanche
     x ^= x >> 16; x *= 0x7feb352du;
     x ^= x >> 15; x *= 0x846ca68bu;
@@ -213,9 +213,9 @@ class Renderer:
     def _program(self, kind: str) -> WrappedProgram:
         if kind not in self._programs:
             if kind == "center":
-                main, decls = _CENTER_MAIN, ""
+                main, decls = CENTER_MAIN, ""
             else:
-                main, decls = _SAMPLES_MAIN, _SAMPLES_DECLS.replace("BLR_CAPACITY", str(self.capacity))
+                main, decls = SAMPLES_MAIN, SAMPLES_DECLS.replace("BLR_CAPACITY", str(self.capacity))
             program = wrap(self.source, main, decls, self.textures, ctx=self._ctx)
             if kind != "center":
                 program.quad.program["blr_samples"].binding = 0

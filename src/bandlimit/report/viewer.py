@@ -36,9 +36,9 @@ from bandlimit.diagnostics import BandlimitError, Diagnostic, SourceFile, Span
 from bandlimit.files import write_atomic
 from bandlimit.glslang import errors
 from bandlimit.render.quad import UniformValue
-# the renderer's own mains and sample block (private there: the viewer is their one other user)
+# the renderer's own mains and sample block, so the page draws exactly what the renderer draws
 from bandlimit.render.sampling import (
-    _CENTER_MAIN, _SAMPLES_DECLS, _SAMPLES_MAIN, MAX_SAMPLES_PER_DRAW, Sampling, hash_salt, sample_table,
+    CENTER_MAIN, MAX_SAMPLES_PER_DRAW, SAMPLES_DECLS, SAMPLES_MAIN, Sampling, hash_salt, sample_table,
 )
 from bandlimit.render.scene import SCENE, SCENE_VERSION, Scene, View
 from bandlimit.render.wrapper import fragment_program, shadertoy_uniforms
@@ -58,7 +58,7 @@ void main() {
 
 # The renderer's sample loop accumulates (Σ w·rgb, Σ w) over additive draws; a pane takes all
 # its samples in one draw and divides at once.
-_SAMPLES_PANE_MAIN = ("\n#define main blr_accumulate\n" + _SAMPLES_MAIN + "#undef main\n"
+_SAMPLES_PANE_MAIN = ("\n#define main blr_accumulate\n" + SAMPLES_MAIN + "#undef main\n"
                       "void main() { blr_accumulate(); blr_color = vec4(blr_color.rgb / blr_color.a, 1.0); }\n")
 
 
@@ -94,9 +94,9 @@ def demote_outputs(source: str) -> str:
 
 def pane_programs(original: str, candidate: str) -> dict[str, str]:
     """The fragment shader of every pane (`original` in shade form, `candidate` compiled)."""
-    decls = _SAMPLES_DECLS.replace("BLR_CAPACITY", str(TABLE_CAPACITY))
-    return {"original": es_fragment(original, _CENTER_MAIN),
-            "ours": es_fragment(demote_outputs(candidate), _CENTER_MAIN),
+    decls = SAMPLES_DECLS.replace("BLR_CAPACITY", str(TABLE_CAPACITY))
+    return {"original": es_fragment(original, CENTER_MAIN),
+            "ours": es_fragment(demote_outputs(candidate), CENTER_MAIN),
             "supersampled": es_fragment(original, _SAMPLES_PANE_MAIN, decls)}
 
 

@@ -173,10 +173,7 @@ class BandLimiter:
     def rebuilt(self, original: Node) -> Node:
         """The rewrite of an original node, or of one built over original nodes (a swizzle the
         variance model made) from its arguments' rewrites."""
-        if original in self.new:
-            return self.new[original]
-        args = tuple(self.rebuilt(a) for a in original.args)
-        return Node(original.op, original.type, args, original.attr)
+        return ir.rebuild(original, lambda n, _: self.new.get(n))
 
     # -- the pass ------------------------------------------------------------------------------
     def run(self) -> Node:
@@ -247,7 +244,7 @@ class BandLimiter:
             w = self.width(n.args[0], site)
             return ir.add(product, ir.mul(w, w))
         if self.moments is not None:
-            modelled = self.moments.square_mean(*n.args, self.switches.coefficient(site))
+            modelled = self.moments.square_mean(*n.args)
             if modelled is not None:
                 poly = self.moments.poly(n)
                 if poly is not None:  # a polynomial of one fract: exact for an affine argument

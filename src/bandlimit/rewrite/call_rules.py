@@ -44,7 +44,7 @@ def _always(args: Sequence[Node], varies: Varies) -> bool:
 
 
 def _is_const(node: Node, value: float) -> bool:
-    return node.op == "const" and all(v == value for v in node.attr)
+    return ir.splat_value(node) == value
 
 
 def _saturate(args: Sequence[Node], varies: Varies) -> bool:

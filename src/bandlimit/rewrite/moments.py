@@ -88,14 +88,6 @@ def _trimmed(coeffs: tuple[float, ...]) -> tuple[float, ...]:
     return coeffs
 
 
-def _scalar_const(n: Node) -> float | None:
-    """The value of a float constant with all components equal (a scalar coefficient)."""
-    if n.op != "const" or n.type.scalar != "float" or n.type.is_array or not n.attr:
-        return None
-    first = float(n.attr[0])
-    return first if all(float(v) == first for v in n.attr) else None
-
-
 class Moments:
     """Kernel means and variances of original nodes, built as IR over the limiter's rewrite."""
 
@@ -135,7 +127,7 @@ class Moments:
     def _combined(self, n: Node) -> Poly | None:
         a, b = n.args
         pa, pb = self.poly(a), self.poly(b)
-        ca, cb = _scalar_const(a), _scalar_const(b)
+        ca, cb = ir.splat_value(a), ir.splat_value(b)
         if n.op == "div":
             return pa.scaled(1.0 / cb) if pa is not None and cb not in (None, 0.0) else None
         if pa is not None and pb is not None:
@@ -176,11 +168,9 @@ class Moments:
             self._powers[key] = moments
         return self._powers[key]
 
-    def mean(self, poly: Poly, coefficient: Node | None = None) -> Node:
-        """Σ c_k E[f^k]; `coefficient` scales the width of the fract's argument."""
+    def mean(self, poly: Poly) -> Node:
+        """Σ c_k E[f^k] over the footprint of the fract's argument."""
         w = self.lim.footprint.width(poly.source)
-        if coefficient is not None and not (coefficient.op == "const" and coefficient.attr == (1.0,)):
-            w = ir.mul(w, coefficient)
         terms = [(c, self.power_mean(poly.source, k, w)) for k, c in enumerate(poly.coeffs) if k and c]
         if poly.coeffs[0] or not terms:
             terms.append((poly.coeffs[0], ir.const(1.0, poly.source.type)))
@@ -239,7 +229,7 @@ class Moments:
             four = ir.mul(ir.fconst(4.0), ir.mul(ir.mul(m, m), v))
             return ir.add(four, ir.mul(ir.fconst(2.0), ir.mul(v, v)))
         for x, c in ((a, b), (b, a)) if n.op == "mul" else ((a, b),):
-            value = _scalar_const(c)
+            value = ir.splat_value(c)
             v = self.variance(x) if value is not None and x.type == n.type else None
             if v is not None and value is not None:
                 scale = value if n.op == "mul" else 1.0 / value if value != 0.0 else None
@@ -252,14 +242,15 @@ class Moments:
         return w2 if w2.type == ty else ir.construct(ty, [w2])
 
     # -- what the sites use ------------------------------------------------------------------
-    def square_mean(self, a: Node, b: Node, coefficient: Node) -> Node | None:
+    def square_mean(self, a: Node, b: Node) -> Node | None:
         """E[a·b] for a product site, when the model has it: exact for polynomials of one
-        fract (the site's coefficient scales the fract argument's width), `m² + v` for the
-        square of another modelled node; None otherwise."""
+        fract, `m² + v` for the square of another modelled node; None otherwise. There is no
+        width to tune: the exact mean shares its `bl_fract_moments` call with the variances that
+        later sites take their widths from, which a scaled width would duplicate."""
         pa, pb = self.poly(a), self.poly(b)
         if pa is not None and pb is not None and pa.source == pb.source \
                 and pa.degree + pb.degree <= MAX_DEGREE and pa.degree > 0 and pb.degree > 0:
-            return self.mean(pa.times(pb), coefficient)
+            return self.mean(pa.times(pb))
         if a == b and pa is None:
             v = self.variance(a)
             if v is not None:

@@ -73,7 +73,7 @@ def _pulse(ctx: PatternContext, n: Node) -> Node | None:
 def _triangle(ctx: PatternContext, n: Node) -> Node | None:
     """abs(fract(u) − 0.5)."""
     (arg,) = n.args
-    if arg.op != "sub" or not (arg.args[1].op == "const" and all(v == 0.5 for v in arg.args[1].attr)):
+    if arg.op != "sub" or ir.splat_value(arg.args[1]) != 0.5:
         return None
     u = _fract_arg(arg.args[0])
     inner = ctx.inner_site(arg.args[0]) if u is not None else None
