@@ -1,41 +1,18 @@
-// bl_fract_cube(x, w): the composite fract(x)^3 band-limited (a moment of fract for the variance
-// model). For X ~ N(u, w^2), u = x - round(x) in [-1/2, 1/2), and X in [-2, 2):
-// fract(X)^3 = X^3 - [X >= 1] D(X - 1) + [X < 0] D(X) + [X < -1] D(X + 1), D(y) = 3y^2 + 3y + 1,
-// so for w <= 0.27 it is E[X^3] = u^3 + 3 u w^2 plus truncated moments T_j = E[V^j; V >= 0] of
-// V ~ N(m, w^2) at each jump (V = X - 1 above, V = -(X - i) below jump i: m <= 1/2, no
-// cancellation); above, three terms of 1/4 + sum_n e^(-2 pi^2 n^2 w^2) (A_n cos + B_n sin)(2 pi n u),
-// (A_n, B_n) = 2 (Re, -Im) of the integral of t^3 e^(-2 pi i n t) over [0, 1].
-// requires: bl_maxc bl_minc bl_normcdf bl_normpdf bl_zscore
-T bl_fract_cube(T x, T w) {
-    T u = x - floor(x + 0.5);
-    T near = T(0.0);
-    T far = T(0.0);
-    if (bl_minc(w) <= 0.27) {
-        T w2 = w * w;
-        near = u * (u * u + 3.0 * w2);
-        for (int i = -1; i <= 1; ++i) {
-            float g = i <= 0 ? 1.0 : -1.0;  // +1 below a rising jump, -1 above the falling one
-            T m = g * (float(i) - u);
-            T z = bl_zscore(m, w);
-            T t0 = bl_normcdf(z);
-            T t1 = m * t0 + w * bl_normpdf(z);
-            T t2 = m * t1 + w2 * t0;
-            near += g * (3.0 * t2 + t0) - 3.0 * t1;  // g E[D(-g V); V >= 0]
-        }
-    }
-    if (bl_maxc(w) > 0.27) {
-        T s1 = sin(6.28318530718 * u);
-        T c1 = cos(6.28318530718 * u);
-        T s2 = 2.0 * s1 * c1;
-        T c2 = 2.0 * c1 * c1 - 1.0;
-        T s3 = s2 * c1 + c2 * s1;
-        T c3 = c2 * c1 - s2 * s1;
-        T q = exp(-19.7392088022 * w * w);
-        T q4 = q * q * q * q;
-        T q9 = q4 * q4 * q;
-        far = 0.25 + q * (0.15198177546 * c1 - 0.26993258453 * s1)
-            + q4 * (0.03799544387 * c2 - 0.15310778039 * s2)
-            + q9 * (0.01688686394 * c3 - 0.10431154348 * s3);
-    }
-    return mix(far, near, BT(step(w, T(0.27))));
+// bl_fract_cube(x, w): the composite fract(x)^3 band-limited, E[fract(X)^3] for X ~ N(x, w^2): the
+// .z component of bl_fract_moments (truncated normal moments at the three jumps nearest x for
+// w <= 0.27, three Fourier harmonics above; docs/builtins.md), componentwise for vectors.
+// generic: no
+// requires: bl_fract_moments
+float bl_fract_cube(float x, float w) {
+    return bl_fract_moments(x, w).z;
+}
+vec2 bl_fract_cube(vec2 x, vec2 w) {
+    return vec2(bl_fract_moments(x.x, w.x).z, bl_fract_moments(x.y, w.y).z);
+}
+vec3 bl_fract_cube(vec3 x, vec3 w) {
+    return vec3(bl_fract_moments(x.x, w.x).z, bl_fract_moments(x.y, w.y).z, bl_fract_moments(x.z, w.z).z);
+}
+vec4 bl_fract_cube(vec4 x, vec4 w) {
+    return vec4(bl_fract_moments(x.x, w.x).z, bl_fract_moments(x.y, w.y).z, bl_fract_moments(x.z, w.z).z,
+                bl_fract_moments(x.w, w.w).z);
 }
