@@ -106,8 +106,8 @@ _COST: dict[str, float] = {
     "abs": 7.4, "floor": 17.0, "ceil": 16.0, "cos": 2.0, "sin": 1.8, "saturate": 19.0, "step": 5.3,
     "trunc": 20.0, "round": 16.0, "mod": 16.0, "sign": 5.4, "clamp": 18.0, "min": 6.8, "max": 6.8,
     "smoothstep": 20.0, "cube": 1.3, "pow4": 1.2, "exp": 1.3, "pulse": 8.8, "pulsetrain": 24.0,
-    "pulsetrain_upper": 24.0, "triangle": 20.0, "fract_sq": 20.0, "fract_cube": 21.0,
-    "fract_pow4": 20.0,
+    "pulsetrain_upper": 24.0, "triangle": 20.0, "fract_sq": 20.0, "fract_cube": 20.0,
+    "fract_pow4": 21.0,
 }
 
 
