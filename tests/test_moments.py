@@ -22,6 +22,15 @@ def test_poly_algebra() -> None:
     assert s.scaled(2.0).shifted(1.0).coeffs == (0.0, 2.0)
 
 
+def test_linear_combinations_keep_constant_terms() -> None:
+    """A constant term keeps its value times its coefficient (a zero variance stays zero)."""
+    from bandlimit.rewrite.moments import _linear
+
+    zero = _linear([(1.0, ir.fconst(0.0)), (1.0, ir.fconst(0.0))])
+    assert zero.op == "const" and zero.attr == (0.0,)
+    assert _linear([(0.25, ir.fconst(2.0)), (-1.0, ir.fconst(3.0))]).attr == (-2.5,)
+
+
 SHADER = """
 vec3 shade(vec2 p) {
     float s = fract(p.x * 3.0) - 0.5;

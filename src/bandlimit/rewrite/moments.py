@@ -268,9 +268,7 @@ def _linear(terms: Sequence[tuple[float, Node]]) -> Node:
     """Σ c·x, written without multiplications by ±1 (the emitted GLSL stays readable)."""
     total: Node | None = None
     for c, x in terms:
-        scaled = x if abs(c) == 1.0 else ir.mul(ir.fconst(abs(c)), x)
-        if x.op == "const":
-            scaled = ir.const(abs(c), x.type)
+        scaled = x if abs(c) == 1.0 else ir.mul(ir.fconst(abs(c)), x)  # folds c·constant
         if total is None:
             total = scaled if c > 0 else ir.neg(scaled)
         else:
