@@ -1,0 +1,25 @@
+"""One source for every default the commands share (DESIGN §4, §5).
+
+The CLI, `tune`, `eval`, `bench`, `report` and the renderer read these names instead of
+restating the numbers; changing a default here changes it everywhere. This module imports
+nothing from the package, so any layer may read it.
+"""
+
+from __future__ import annotations
+
+from typing import Final
+
+# --- the measurement protocol (DESIGN §4) ---------------------------------------------------
+RESOLUTION: Final = 256  # image width and height in pixels
+GROUND_TRUTH_SPP: Final = 2048  # Gaussian samples per pixel of a ground-truth image
+BASELINE_SPP: Final = 16  # the supersampled baseline (the paper's "16x MSAA")
+SIGMA: Final = 1.0  # the Gaussian pixel kernel's standard deviation, in pixels
+TIMING_RESOLUTION: Final = 1024  # every method is timed at this size
+TIMING_FRAMES: Final = 20  # timed frames after warm-up (median)
+
+# --- the search (DESIGN §5, the paper's defaults) -------------------------------------------
+POPULATION: Final = 200
+GENERATIONS: Final = 20
+RESTARTS: Final = 10
+SIMPLEX_RESTARTS: Final = 100
+SIMPLEX_EVALUATIONS: Final = 200  # per Nelder–Mead restart
