@@ -16,6 +16,10 @@ BASELINE_SPP: Final = 16  # the supersampled baseline (the paper's "16x MSAA")
 SIGMA: Final = 1.0  # the Gaussian pixel kernel's standard deviation, in pixels
 TIMING_RESOLUTION: Final = 1024  # every method is timed at this size
 TIMING_FRAMES: Final = 20  # timed frames after warm-up (median)
+# Seeds: a baseline never shares samples with its references (the ground truth and, one seed
+# up, the second ground truth whose distance to the first is the noise floor).
+BASELINE_SEED: Final = 0
+GROUND_TRUTH_SEED: Final = 1
 
 # --- the search (DESIGN §5, the paper's defaults) -------------------------------------------
 POPULATION: Final = 200
@@ -23,3 +27,4 @@ GENERATIONS: Final = 20
 RESTARTS: Final = 10
 SIMPLEX_RESTARTS: Final = 100
 SIMPLEX_EVALUATIONS: Final = 200  # per Nelder–Mead restart
+BENCH_TUNE_S: Final = 90.0  # `bench`: seconds per tune of a 16-site shader (scaled by sites)

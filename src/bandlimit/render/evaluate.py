@@ -1,31 +1,35 @@
 """The evaluation protocol of DESIGN §4: error against ground truth and run time, per method.
 
-`evaluate(original, candidate)` renders the original shader's ground truth (2048 Gaussian
-samples per pixel, two seeds for the noise floor, cached), its baselines — 1 sample per pixel,
-16 Gaussian samples, 16 stratified samples — and, when given, the band-limited candidate at
-one sample per pixel; scores each over the chosen views; and times one frame of each method
-on the first view, all in this process at one resolution.
+`evaluate(original, candidate)` renders the original shader's ground truth
+(`defaults.GROUND_TRUTH_SPP` Gaussian samples per pixel, two seeds for the noise floor,
+cached), its baselines — 1 sample per pixel, 16 Gaussian samples, 16 stratified samples — and,
+when given, the band-limited candidate at one sample per pixel; scores each over the chosen
+views; and times one frame of each method on the first view, all in this process at one
+resolution. `report.results` writes and reads the measurements as JSON.
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass, field
-from typing import Any
 
+import moderngl
 import numpy as np
 from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
+from bandlimit.defaults import (
+    BASELINE_SEED, BASELINE_SPP, GROUND_TRUTH_SEED, GROUND_TRUTH_SPP, RESOLUTION, SIGMA, TIMING_FRAMES,
+    TIMING_RESOLUTION,
+)
 from bandlimit.render.context import device_name, gl_context
-from bandlimit.render.groundtruth import GROUND_TRUTH_SPP, GroundTruthCache, ground_truth
+from bandlimit.render.groundtruth import GroundTruthCache, ground_truth
 from bandlimit.render.metrics import noise_floor, score
 from bandlimit.render.quad import UniformValue
 from bandlimit.render.sampling import Renderer, Sampling
 from bandlimit.render.scene import SCENE, Scene, View, ViewSet
-from bandlimit.render.timing import MIN_FRAMES, time_methods
+from bandlimit.render.timing import time_methods
 
 
 @dataclass(frozen=True)
@@ -50,6 +54,7 @@ class EvalResult:
     # median frame time of the same harness with a constant shader: the fixed cost of a frame
     # (rasterization, sample loop set-up, write-out) that every method pays alike
     harness_ms: float = 0.0
+    timing_resolution: int = 0  # the frames were timed at this width and height
     # name -> one image per view, (height, width, 3), row 0 at the bottom; with keep_images
     images: Mapping[str, tuple[np.ndarray, ...]] = field(default_factory=dict, compare=False, repr=False)
 
@@ -60,18 +65,6 @@ class EvalResult:
         """The ratio of frame times less the harness's fixed cost (the shading work alone)."""
         net = [max(self.methods[m].ms - self.harness_ms, 1e-6) for m in (method, baseline)]
         return net[0] / net[1]
-
-    def to_json(self) -> dict[str, Any]:
-        """The CLI's `--json` object. JSON has no infinity: an exact PSNR is null."""
-        def finite(x: float) -> float | None:
-            return x if math.isfinite(x) else None
-        return {
-            "device": self.device, "resolution": self.resolution, "gt_spp": self.gt_spp,
-            "noise_floor": self.noise_floor, "views": self.views, "clock": self.clock,
-            "harness_ms": self.harness_ms,
-            "methods": {name: {"l2": m.l2, "psnr": finite(m.psnr), "ms": m.ms}
-                        for name, m in self.methods.items()},
-        }
 
 
 @contextmanager
@@ -85,16 +78,60 @@ def _progress(enabled: bool) -> Iterator[Progress | None]:
         yield progress
 
 
-TIMING_RESOLUTION = 1024
 HARNESS = "harness"
 HARNESS_SHADER = "vec3 shade(vec2 p) { return vec3(0.5); }\n"
+CANDIDATE = "bandlimited"
+
+
+@dataclass(frozen=True)
+class _Setup:
+    """What one evaluation draws: a renderer and a sampling per method, on one GL context."""
+
+    ctx: moderngl.Context
+    original: Renderer
+    renderers: dict[str, Renderer]
+    samplings: dict[str, Sampling]
+
+
+def _setup(original: str, candidate: str | None, size: tuple[int, int], spp: int, seed: int,
+           sigma: float, supersampling: Sequence[int], uniforms: Mapping[str, UniformValue] | None,
+           textures: Mapping[str, np.ndarray] | None) -> _Setup:
+    ctx = gl_context()
+    base = Renderer(original, size, uniforms=uniforms, textures=textures, ctx=ctx)
+    renderers = {"1spp": base, f"{spp}spp": base, f"{spp}spp_stratified": base}
+    samplings = {"1spp": Sampling(), f"{spp}spp": Sampling("gaussian", spp, seed, sigma),
+                 f"{spp}spp_stratified": Sampling("stratified", spp, seed, sigma)}
+    for k in supersampling:
+        if k > 1 and f"{k}spp" not in samplings:
+            renderers[f"{k}spp"], samplings[f"{k}spp"] = base, Sampling("gaussian", k, seed, sigma)
+    if candidate is not None:
+        renderers[CANDIDATE] = Renderer(candidate, size, uniforms=uniforms, textures=textures, ctx=ctx)
+        samplings[CANDIDATE] = Sampling()
+    return _Setup(ctx, base, renderers, samplings)
+
+
+def _timers(setup: _Setup, timing_size: int, resolution: int,
+            uniforms: Mapping[str, UniformValue] | None,
+            textures: Mapping[str, np.ndarray] | None) -> dict[str, Renderer]:
+    """The renderers that time each method: the evaluation's own, or the same sources at
+    `timing_size` when it differs from the evaluation resolution."""
+    if timing_size == resolution:
+        return setup.renderers
+    sized: dict[int, Renderer] = {}
+    timers = {}
+    for name, renderer in setup.renderers.items():
+        if id(renderer) not in sized:
+            sized[id(renderer)] = Renderer(renderer.source, (timing_size, timing_size),
+                                           uniforms=uniforms, textures=textures, ctx=setup.ctx)
+        timers[name] = sized[id(renderer)]
+    return timers
 
 
 def evaluate(original: str, candidate: str | None = None, *, views: ViewSet = "train",
-             resolution: int = 256, gt_spp: int = GROUND_TRUTH_SPP, spp: int = 16, seed: int = 0,
-             gt_seed: int = 1, sigma: float = 1.0,
+             resolution: int = RESOLUTION, gt_spp: int = GROUND_TRUTH_SPP, spp: int = BASELINE_SPP,
+             seed: int = BASELINE_SEED, gt_seed: int = GROUND_TRUTH_SEED, sigma: float = SIGMA,
              uniforms: Mapping[str, UniformValue] | None = None,
-             textures: Mapping[str, np.ndarray] | None = None, frames: int = MIN_FRAMES,
+             textures: Mapping[str, np.ndarray] | None = None, frames: int = TIMING_FRAMES,
              scene: Scene = SCENE, cache: GroundTruthCache | None = None,
              keep_images: bool = False, progress: bool = True,
              timing_resolution: int | None = TIMING_RESOLUTION,
@@ -104,9 +141,10 @@ def evaluate(original: str, candidate: str | None = None, *, views: ViewSet = "t
     `original` is GLSL in shade form (`shade(vec2 p)`), `candidate` compiled output defining
     `shade_bl(vec2 p, vec2 dpdx, vec2 dpdy)`. Baselines use `seed`, the two ground truths
     `gt_seed` and `gt_seed + 1`, so no baseline shares samples with its reference.
-    Run times are measured at `timing_resolution` (default 1024², every method alike): at 256²
-    a software rasterizer's frame is dominated by per-draw fixed costs, which hides the
-    per-pixel cost that the ratios are about. `None` times at the evaluation resolution.
+    Run times are measured at `timing_resolution` (default `defaults.TIMING_RESOLUTION`,
+    every method alike): at the evaluation resolution a software rasterizer's frame is
+    dominated by per-draw fixed costs, which hides the per-pixel cost that the ratios are
+    about. `None` times at the evaluation resolution.
     `supersampling` adds a method `{k}spp` (k Gaussian samples, `seed`) for each count k > 1,
     scored and timed with the others: the error-versus-time curve of the report.
     """
@@ -114,48 +152,23 @@ def evaluate(original: str, candidate: str | None = None, *, views: ViewSet = "t
         raise ValueError("the baselines' seed must differ from both ground-truth seeds")
     chosen = scene.views(views)
     cache = cache or GroundTruthCache()
-    ctx = gl_context()
-    size = (resolution, resolution)
-    base = Renderer(original, size, uniforms=uniforms, textures=textures, ctx=ctx)
-    renderers = {"1spp": base, f"{spp}spp": base, f"{spp}spp_stratified": base}
-    samplings = {"1spp": Sampling(), f"{spp}spp": Sampling("gaussian", spp, seed, sigma),
-                 f"{spp}spp_stratified": Sampling("stratified", spp, seed, sigma)}
-    for k in supersampling:
-        if k > 1 and f"{k}spp" not in samplings:
-            renderers[f"{k}spp"], samplings[f"{k}spp"] = base, Sampling("gaussian", k, seed, sigma)
-    if candidate is not None:
-        renderers["bandlimited"] = Renderer(candidate, size, uniforms=uniforms, textures=textures,
-                                            ctx=ctx)
-        samplings["bandlimited"] = Sampling()
-
+    setup = _setup(original, candidate, (resolution, resolution), spp, seed, sigma, supersampling,
+                   uniforms, textures)
+    timing_size = timing_resolution or resolution
     with _progress(progress) as bars:
-        def advancer(description: str, total: int) -> Callable[..., None]:
-            if bars is None:
-                return lambda n=1: None
-            task = bars.add_task(description, total=total)
-            return lambda n=1: bars.advance(task, n)
-
-        step = advancer("ground truth", 2 * len(chosen) * gt_spp)
-        truth = [tuple(ground_truth(base, v, gt_spp, s, sigma, cache, step) for v in chosen)
+        step = _advancer(bars, "ground truth", 2 * len(chosen) * gt_spp)
+        truth = [tuple(ground_truth(setup.original, v, gt_spp, s, sigma, cache, step) for v in chosen)
                  for s in (gt_seed, gt_seed + 1)]
-        step = advancer("methods", len(samplings) * len(chosen))
-        images: dict[str, tuple[np.ndarray, ...]] = {}
-        for name, sampling in samplings.items():
-            images[name] = tuple(_render(renderers[name], v, sampling, step) for v in chosen)
-        step = advancer("timing", (len(samplings) + 1) * frames)
-        timers = renderers
-        if timing_resolution is not None and timing_resolution != resolution:
-            sized = {source: Renderer(source, (timing_resolution, timing_resolution),
-                                      uniforms=uniforms, textures=textures, ctx=ctx)
-                     for source in {original, candidate} if source is not None}
-            timers = {name: sized[original if name != "bandlimited" else candidate]
-                      for name in renderers}
+        step = _advancer(bars, "methods", len(setup.samplings) * len(chosen))
+        images = {name: tuple(_render(setup.renderers[name], v, sampling, step) for v in chosen)
+                  for name, sampling in setup.samplings.items()}
+        timers = _timers(setup, timing_size, resolution, uniforms, textures)
         runs = {name: timers[name].frame(chosen[0], sampling).run
-                for name, sampling in samplings.items()}
-        size_t = timing_resolution or resolution
-        harness = Renderer(HARNESS_SHADER, (size_t, size_t), ctx=ctx)
+                for name, sampling in setup.samplings.items()}
+        harness = Renderer(HARNESS_SHADER, (timing_size, timing_size), ctx=setup.ctx)
         runs[HARNESS] = harness.frame(chosen[0], Sampling()).run
-        timings = time_methods(runs, frames, ctx=ctx, on_frame=step)
+        step = _advancer(bars, "timing", len(runs) * frames)
+        timings = time_methods(runs, frames, ctx=setup.ctx, on_frame=step)
         harness_ms = timings.pop(HARNESS).median_ms
 
     methods = {}
@@ -164,9 +177,16 @@ def evaluate(original: str, candidate: str | None = None, *, views: ViewSet = "t
         methods[name] = MethodResult(s.l2, s.psnr, timings[name].median_ms, s.per_view_l2,
                                      s.per_view_psnr)
     kept = {"ground_truth": truth[0], **images} if keep_images else {}
-    return EvalResult(device_name(ctx), resolution, gt_spp, noise_floor(truth[0], truth[1]), views,
-                      tuple(v.key() for v in chosen), next(iter(timings.values())).clock,
-                      methods, harness_ms, kept)
+    return EvalResult(device_name(setup.ctx), resolution, gt_spp, noise_floor(truth[0], truth[1]),
+                      views, tuple(v.key() for v in chosen), next(iter(timings.values())).clock,
+                      methods, harness_ms, timing_size, kept)
+
+
+def _advancer(bars: Progress | None, description: str, total: int) -> Callable[..., None]:
+    if bars is None:
+        return lambda n=1: None
+    task = bars.add_task(description, total=total)
+    return lambda n=1: bars.advance(task, n)
 
 
 def _render(renderer: Renderer, view: View, sampling: Sampling, step: Callable[..., None]) -> np.ndarray:
@@ -175,7 +195,8 @@ def _render(renderer: Renderer, view: View, sampling: Sampling, step: Callable[.
     return image
 
 
-def render_view(source: str, view: View, sampling: Sampling = Sampling(), *, resolution: int = 256,
+def render_view(source: str, view: View, sampling: Sampling = Sampling(), *,
+                resolution: int = RESOLUTION,
                 uniforms: Mapping[str, UniformValue] | None = None,
                 textures: Mapping[str, np.ndarray] | None = None,
                 cache: GroundTruthCache | None = None, progress: bool = True) -> np.ndarray:

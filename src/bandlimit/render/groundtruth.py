@@ -20,13 +20,13 @@ from pathlib import Path
 
 import numpy as np
 
+from bandlimit.defaults import GROUND_TRUTH_SEED, GROUND_TRUTH_SPP, SIGMA
 from bandlimit.files import write_atomic
 from bandlimit.render.quad import UniformValue
 from bandlimit.render.sampling import Renderer, Sampling
 from bandlimit.render.scene import View
 
 FORMAT_VERSION = 1
-GROUND_TRUTH_SPP = 2048
 _MAGIC = b"BANDLIMIT-GT\n"
 
 
@@ -126,8 +126,8 @@ class GroundTruthCache:
         return image, False
 
 
-def ground_truth(renderer: Renderer, view: View, spp: int = GROUND_TRUTH_SPP, seed: int = 1,
-                 sigma: float = 1.0, cache: GroundTruthCache | None = None,
+def ground_truth(renderer: Renderer, view: View, spp: int = GROUND_TRUTH_SPP, seed: int = GROUND_TRUTH_SEED,
+                 sigma: float = SIGMA, cache: GroundTruthCache | None = None,
                  on_chunk: Callable[[int], None] | None = None) -> np.ndarray:
     """One view of `renderer`'s shader with `spp` Gaussian samples per pixel, from the cache
     when it holds it. `on_chunk(samples)` reports progress (all `spp` at once on a hit)."""

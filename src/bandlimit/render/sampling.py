@@ -29,6 +29,7 @@ import moderngl
 import numpy as np
 from scipy.special import ndtri
 
+from bandlimit.defaults import RESOLUTION, SIGMA
 from bandlimit.render.context import gl_context
 from bandlimit.render.quad import FloatTarget, UniformValue, draw, float_target
 from bandlimit.render.scene import View
@@ -47,7 +48,7 @@ class Sampling:
     kind: SamplingKind = "center"
     count: int = 1
     seed: int = 0
-    sigma: float = 1.0  # the Gaussian pixel kernel's standard deviation, in pixels
+    sigma: float = SIGMA  # the Gaussian pixel kernel's standard deviation, in pixels
 
     def __post_init__(self) -> None:
         if self.kind not in _KIND_IDS:
@@ -194,7 +195,7 @@ class Renderer:
     renders (a search changing site switches) costs nothing and never recompiles.
     """
 
-    def __init__(self, source: str, resolution: int | tuple[int, int] = 256, *,
+    def __init__(self, source: str, resolution: int | tuple[int, int] = RESOLUTION, *,
                  uniforms: Mapping[str, UniformValue] | None = None,
                  textures: Mapping[str, np.ndarray] | None = None,
                  ctx: moderngl.Context | None = None) -> None:

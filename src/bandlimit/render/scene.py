@@ -25,6 +25,8 @@ from typing import Literal
 
 import numpy as np
 
+from bandlimit.defaults import RESOLUTION
+
 SCENE_VERSION = 1  # bump when the meaning of any field changes: it is part of every cache key
 
 ViewSet = Literal["train", "validation", "all"]
@@ -120,7 +122,7 @@ class Scene:
 
     train: tuple[View, ...]
     validation: tuple[View, ...]
-    resolution: int = 256
+    resolution: int = RESOLUTION
 
     def views(self, which: ViewSet = "train") -> tuple[View, ...]:
         if which == "train":

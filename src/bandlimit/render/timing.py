@@ -19,10 +19,8 @@ from typing import Literal
 
 import moderngl
 
+from bandlimit.defaults import TIMING_FRAMES
 from bandlimit.render.context import gl_context, is_software
-
-MIN_FRAMES = 20
-
 
 @dataclass(frozen=True)
 class Timing:
@@ -31,7 +29,7 @@ class Timing:
     clock: Literal["wall", "gpu"]
 
 
-def time_methods(runs: Mapping[str, Callable[[], None]], frames: int = MIN_FRAMES, warmup: int = 3,
+def time_methods(runs: Mapping[str, Callable[[], None]], frames: int = TIMING_FRAMES, warmup: int = 3,
                  ctx: moderngl.Context | None = None,
                  on_frame: Callable[[], None] | None = None) -> dict[str, Timing]:
     """Each `run()` issues the draws of one frame of a method; `warmup` untimed frames each,

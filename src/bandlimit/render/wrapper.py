@@ -25,21 +25,10 @@ import numpy as np
 from bandlimit.diagnostics import BandlimitError, Diagnostic
 from bandlimit.render.quad import QuadProgram, UniformValue, compile_quad
 from bandlimit.render.scene import View
+from bandlimit.shadertoy import CHANNELS, INPUTS, still_frame
 
 EntryKind = Literal["shade", "shade_bl"]
 
-# Shadertoy's inputs and the values a still frame has (iResolution is set per render).
-SHADERTOY_UNIFORMS: dict[str, tuple[str, UniformValue]] = {
-    "iResolution": ("vec3", (0.0, 0.0, 1.0)),
-    "iTime": ("float", 0.0),
-    "iTimeDelta": ("float", 0.0),
-    "iFrameRate": ("float", 60.0),
-    "iFrame": ("int", 0),
-    "iMouse": ("vec4", (0.0, 0.0, 0.0, 0.0)),
-    "iDate": ("vec4", (0.0, 0.0, 0.0, 0.0)),
-    "iSampleRate": ("float", 44100.0),
-}
-_CHANNELS = tuple(f"iChannel{i}" for i in range(4))
 _SAMPLER_2D = 0x8B5E
 # GL_SAMPLER_1D, _3D, _CUBE, _1D_SHADOW, _2D_SHADOW: reported as unsupported
 _OTHER_SAMPLERS = frozenset({0x8B5D, 0x8B5F, 0x8B60, 0x8B61, 0x8B62})
@@ -111,15 +100,8 @@ def _declared_uniforms(source: str) -> set[str]:
 def implicit_declarations(source: str) -> str:
     """Declarations of the Shadertoy inputs `source` uses but does not declare."""
     declared = _declared_uniforms(source)
-    lines = []
-    for name, (glsl_type, _) in SHADERTOY_UNIFORMS.items():
-        if name not in declared and re.search(rf"\b{name}\b", source):
-            lines.append(f"uniform {glsl_type} {name};")
-    for name in _CHANNELS:
-        if name not in declared and re.search(rf"\b{name}\b", source):
-            lines.append(f"uniform sampler2D {name};")
-    if "iChannelResolution" not in declared and re.search(r"\biChannelResolution\b", source):
-        lines.append("uniform vec3 iChannelResolution[4];")
+    lines = [i.declaration(name) for name, i in INPUTS.items()
+             if name not in declared and re.search(rf"\b{name}\b", source)]
     return "\n".join(lines) + ("\n" if lines else "")
 
 
@@ -138,9 +120,8 @@ def camera_uniforms(view: View, width: int, height: int) -> dict[str, UniformVal
 
 
 def shadertoy_uniforms(width: int, height: int) -> dict[str, UniformValue]:
-    values = {name: value for name, (_, value) in SHADERTOY_UNIFORMS.items()}
-    values["iResolution"] = (float(width), float(height), 1.0)
-    return values
+    """Shadertoy's inputs in a still frame (textures and their sizes are bound per render)."""
+    return dict(still_frame(width, height))
 
 
 def upload_texture(ctx: moderngl.Context, image: np.ndarray) -> moderngl.Texture:
@@ -176,8 +157,8 @@ class WrappedProgram:
         for unit, (name, tex) in enumerate(self.textures.items(), start=self.first_unit):
             tex.use(location=unit)
             values[name] = unit
-            if name in _CHANNELS:
-                resolutions[_CHANNELS.index(name)] = (tex.width, tex.height, 1.0)
+            if name in CHANNELS:
+                resolutions[CHANNELS.index(name)] = (tex.width, tex.height, 1.0)
         values["iChannelResolution"] = resolutions
         values.update(self._canvas_defaults(width, height))
         values.update(camera_uniforms(view, width, height))

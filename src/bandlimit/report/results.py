@@ -9,20 +9,21 @@ A *result directory* holds one evaluated shader:
                        every shown method's image of view K and its error heat map against
                        the ground truth (`render.images.write_method_images`)
 
-`results.json` is `EvalResult.to_json()` (device, resolution, gt_spp, noise_floor, views,
-clock, harness_ms, methods: name → {l2, psnr, ms}) plus `format`, `shader` (a name),
-`timing_resolution` (the width and height the frames were timed at),
-`per_view_l2` (name → one L2 per view), `curve` (the supersampling counts of the
-error-versus-time plot, each a method: 1 is `1spp`, the pixel centre; k > 1 is `{k}spp`,
-k Gaussian samples), `images` (method → its images, paths relative to the directory),
-`error_images` (the same for heat maps) and `meta` (whatever the writer adds, e.g. a
-search's settings). A directory of several shaders (a benchmark) holds one result directory
+`results.json` is `measurement_record` (`format`, `shader` (a name), device, resolution,
+gt_spp, noise_floor, views, clock, harness_ms, methods: name → {l2, psnr, ms}, `per_view_l2`:
+name → one L2 per view, `timing_resolution`: the width and height the frames were timed at)
+plus `curve` (the supersampling counts of the error-versus-time plot, each a method: 1 is
+`1spp`, the pixel centre; k > 1 is `{k}spp`, k Gaussian samples), `images` (method → its
+images, paths relative to the directory), `error_images` (the same for heat maps) and `meta`
+(whatever the writer adds, e.g. a search's settings). This module is the one place that writes
+and reads the format; `eval --json` prints `measurement_record` alone. A directory of several shaders (a benchmark) holds one result directory
 per shader: `load_results` accepts either.
 """
 
 from __future__ import annotations
 
 import json
+import math
 import os
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -31,20 +32,20 @@ from typing import Any
 
 import numpy as np
 
+from bandlimit.defaults import GROUND_TRUTH_SPP, RESOLUTION, TIMING_FRAMES, TIMING_RESOLUTION
 from bandlimit.diagnostics import BandlimitError, Diagnostic
 from bandlimit.files import write_atomic
-from bandlimit.render.evaluate import TIMING_RESOLUTION, EvalResult, evaluate
-from bandlimit.render.groundtruth import GROUND_TRUTH_SPP, GroundTruthCache
+from bandlimit.render.evaluate import CANDIDATE, EvalResult, evaluate
+from bandlimit.render.groundtruth import GroundTruthCache
 from bandlimit.render.images import write_method_images
 from bandlimit.render.quad import UniformValue
 from bandlimit.render.scene import ViewSet
-from bandlimit.render.timing import MIN_FRAMES
 
 FORMAT = 1
 RESULTS_FILE = "results.json"
 CURVE_SPP = (1, 2, 4, 8, 16, 32, 64)
 GROUND_TRUTH = "ground_truth"
-OURS = "bandlimited"
+OURS = CANDIDATE
 # The methods whose images a result directory keeps (the curve's other counts are numbers only).
 SHOWN = (GROUND_TRUTH, "1spp", "16spp", "16spp_stratified", OURS)
 
@@ -87,8 +88,8 @@ class ShaderResults:
 
 def write_results(original: str, candidate: str | None, out_dir: str | os.PathLike[str], *,
                   name: str, curve: Sequence[int] = CURVE_SPP, views: ViewSet = "train",
-                  resolution: int = 256, gt_spp: int = GROUND_TRUTH_SPP,
-                  frames: int = MIN_FRAMES, timing_resolution: int | None = TIMING_RESOLUTION,
+                  resolution: int = RESOLUTION, gt_spp: int = GROUND_TRUTH_SPP,
+                  frames: int = TIMING_FRAMES, timing_resolution: int | None = TIMING_RESOLUTION,
                   uniforms: Mapping[str, UniformValue] | None = None,
                   textures: Mapping[str, np.ndarray] | None = None,
                   cache: GroundTruthCache | None = None, progress: bool = True,
@@ -114,15 +115,27 @@ def write_results(original: str, candidate: str | None, out_dir: str | os.PathLi
     write_atomic(out / "original.glsl", original, inputs=inputs)
     if candidate is not None:
         write_atomic(out / "bandlimited.glsl", candidate, inputs=inputs)
-    data = {
-        "format": FORMAT, "shader": name, **result.to_json(),
-        "per_view_l2": {k: list(m.per_view_l2) for k, m in result.methods.items()},
-        "timing_resolution": timing_resolution or resolution,
-        "curve": sorted(set(curve)), "images": images, "error_images": errors,
-        "meta": dict(meta or {}),
-    }
+    data = {**measurement_record(result, name), "curve": sorted(set(curve)), "images": images,
+            "error_images": errors, "meta": dict(meta or {})}
     write_atomic(out / RESULTS_FILE, json.dumps(data, indent=1) + "\n", inputs=inputs)
     return result
+
+
+def measurement_record(result: EvalResult, name: str) -> dict[str, Any]:
+    """The measurements of one evaluation as results.json holds them. JSON has no infinity:
+    an exact PSNR is null."""
+    def finite(x: float) -> float | None:
+        return x if math.isfinite(x) else None
+    return {
+        "format": FORMAT, "shader": name, "device": result.device,
+        "resolution": result.resolution, "gt_spp": result.gt_spp,
+        "noise_floor": result.noise_floor, "views": result.views, "clock": result.clock,
+        "harness_ms": result.harness_ms,
+        "methods": {k: {"l2": m.l2, "psnr": finite(m.psnr), "ms": m.ms}
+                    for k, m in result.methods.items()},
+        "per_view_l2": {k: list(m.per_view_l2) for k, m in result.methods.items()},
+        "timing_resolution": result.timing_resolution,
+    }
 
 
 def result_directories(path: str | os.PathLike[str]) -> list[Path]:

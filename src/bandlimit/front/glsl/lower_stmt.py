@@ -9,7 +9,8 @@ A loop whose constant state stops changing can never end, which is reported at o
 
 from __future__ import annotations
 
-from dataclasses import replace
+from collections.abc import Iterator
+from dataclasses import dataclass, replace
 
 from bandlimit.front.glsl.calls import CallLowerer, FuncDef
 from bandlimit.front.glsl.lower_expr import has_effects
@@ -19,7 +20,7 @@ from bandlimit.front.glsl.scope import BRK, CONT, FALSE, NOCASE, RET, RETVAL, TR
     is_false, is_true, land, lnot, lor
 from bandlimit.front.glsl.typenames import named_children, text
 from bandlimit.front.glsl.values import FType, StructVal, Value, zero
-from bandlimit.ir import BOOL, INT, UINT, Node
+from bandlimit.ir import BOOL, INT, SAMPLER2D, UINT, Node
 
 MAX_ITERATIONS = 4096  # per loop
 MAX_TOTAL_ITERATIONS = 1 << 16  # over the whole shader (nested loops, inlined calls)
@@ -28,6 +29,30 @@ LOOP_HINT = ("loops are unrolled: give each a compile-time bound of at most "
              f"{MAX_ITERATIONS} iterations, e.g. for (int i = 0; i < 64; i++) {{ if (done) break; }}")
 STMT_HINT = ("supported statements: declarations, expressions, if/else, for/while/do loops with "
              "constant bounds, break, continue, return")
+UNIFORM_HINT = ("uniforms may be float, int, uint, bool, vectors, matrices or sampler2D; "
+                "uniform arrays, structs and blocks are not supported")
+
+
+@dataclass(frozen=True)
+class Declarator:
+    """One name of a declaration list (`const float a = 1.0, b[2];`), global or local."""
+
+    node: TSNode
+    name_node: TSNode
+    base: FType  # the list's type, before this name's own array specifiers
+    quals: tuple[str, ...]  # the list's storage qualifiers (`const`, `uniform`, `out`, ...)
+    type_node: TSNode | None  # the type written on this declarator (only the first has one)
+    specs: tuple[TSNode, ...]  # this name's array specifiers
+    value_node: TSNode | None
+
+    @property
+    def name(self) -> str:
+        return text(self.name_node)
+
+    @property
+    def where(self) -> TSNode:
+        """Where a qualifier error points: the written type, else the declarator."""
+        return self.type_node or self.node
 
 
 class StmtLowerer(CallLowerer):
@@ -53,13 +78,56 @@ class StmtLowerer(CallLowerer):
             for (fname, _), fv in zip(value.type.fields, value.fields):
                 self.name_value(f"{name}_{fname}", fv)
 
-    def declare(self, name: str, t: FType, value: Value | None, kind: str, node: TSNode) -> None:
-        scope = self.frame.scopes[-1]
-        if name in scope and not name.startswith("$"):
+    def check_undeclared(self, name: str, node: TSNode) -> None:
+        if name in self.frame.scopes[-1] and not name.startswith("$"):
             raise self.error(node, f"'{name}' is already declared in this scope",
                              "use another name, or assign to the existing variable")
-        scope[name] = Var(name, t, value, kind)  # type: ignore[arg-type]
+
+    def declare(self, name: str, t: FType, value: Value | None, kind: str, node: TSNode) -> None:
+        self.check_undeclared(name, node)
+        self.frame.scopes[-1][name] = Var(name, t, value, kind)  # type: ignore[arg-type]
         self.name_value(name, value)
+
+    # -- declaration lists (global and local) -------------------------------------------
+
+    def declarators(self, declarator_list: TSNode) -> Iterator[Declarator]:
+        """The names of a declaration list, lazily: an initializer may read an earlier name
+        (`float a = 1.0, b = a;`), so each is declared before the next is read."""
+        base: FType | None = None
+        quals: tuple[str, ...] = ()
+        for decl in named_children(declarator_list):
+            type_node = decl.child_by_field_name("type") or next(
+                (c for c in decl.children if c.type == "type"), None)
+            if type_node is not None:  # written once, it holds for every later name
+                base = self.type_of_type_node(type_node)
+                quals = tuple(self.qualifiers(type_node))
+            assert base is not None
+            name_node = decl.child_by_field_name("name")
+            if name_node is None:
+                continue  # a bare struct definition
+            specs = tuple(c for c in decl.children if c.type == "array_specifier")
+            yield Declarator(decl, name_node, base, quals, type_node, specs,
+                             decl.child_by_field_name("value"))
+
+    def reject_qualifiers(self, d: Declarator, where: str, hint: str) -> None:
+        bad = [q for q in d.quals if q != "const"]
+        if bad:
+            raise self.error(d.where, f"'{bad[0]}' is not allowed on a {where} variable", hint)
+
+    def variable(self, d: Declarator) -> tuple[FType, Value | None]:
+        """The type and converted initial value of a variable, global or local: an unsized
+        array takes its initializer's size; a sampler or a const without a value is an error."""
+        value = self.expr(d.value_node) if d.value_node is not None else None
+        sizes = [len(value.elems)] if value is not None and hasattr(value, "elems") else None
+        t = self.with_arrays(d.base, list(d.specs), sizes)
+        if t == SAMPLER2D:
+            raise self.error(d.name_node, "samplers must be uniforms", UNIFORM_HINT)
+        if value is not None:
+            value = self.convert(value, t, d.value_node, "initializer")  # type: ignore[arg-type]
+        elif "const" in d.quals:
+            raise self.error(d.name_node, f"const '{d.name}' needs an initializer",
+                             "write e.g. const float k = 2.0;")
+        return t, value
 
     # -- statements ---------------------------------------------------------------------
 
@@ -118,33 +186,10 @@ class StmtLowerer(CallLowerer):
             if any(c.type == "precision_qualifier" for c in node.children):
                 return  # `precision highp float;` has no effect on values
             raise self.error(node, "unsupported declaration", STMT_HINT)
-        base: FType | None = None
-        quals: list[str] = []
-        for decl in named_children(dl):
-            type_node = decl.child_by_field_name("type") or next(
-                (c for c in decl.children if c.type == "type"), None)
-            if type_node is not None:
-                base = self.type_of_type_node(type_node)
-                quals = self.qualifiers(type_node)
-            assert base is not None
-            name_node = decl.child_by_field_name("name")
-            if name_node is None:
-                continue  # a bare struct definition
-            value_node = decl.child_by_field_name("value")
-            value = self.expr(value_node) if value_node is not None else None
-            specs = [c for c in decl.children if c.type == "array_specifier"]
-            sizes = [len(value.elems)] if value is not None and hasattr(value, "elems") else None
-            t = self.with_arrays(base, specs, sizes)
-            bad = [q for q in quals if q not in ("const",)]
-            if bad:
-                raise self.error(type_node or decl, f"'{bad[0]}' is not allowed on a local variable",
-                                 "locals may be const; uniforms and outputs are declared globally")
-            if value is not None:
-                value = self.convert(value, t, value_node, "initializer")  # type: ignore[arg-type]
-            elif "const" in quals:
-                raise self.error(name_node, f"const '{text(name_node)}' needs an initializer",
-                                 "write e.g. const float k = 2.0;")
-            self.declare(text(name_node), t, value, "const" if "const" in quals else "var", name_node)
+        for d in self.declarators(dl):
+            self.reject_qualifiers(d, "local", "locals may be const; uniforms and outputs are declared globally")
+            t, value = self.variable(d)
+            self.declare(d.name, t, value, "const" if "const" in d.quals else "var", d.name_node)
 
     def if_statement(self, node: TSNode) -> None:
         cond_node = node.child_by_field_name("condition")

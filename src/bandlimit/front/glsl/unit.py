@@ -6,21 +6,20 @@ from __future__ import annotations
 
 from bandlimit.front.glsl.calls import FuncDef, Param
 from bandlimit.front.glsl.entry import input_type
-from bandlimit.front.glsl.lower_stmt import StmtLowerer
+from bandlimit.front.glsl.lower_stmt import UNIFORM_HINT, Declarator, StmtLowerer
 from bandlimit.front.glsl.parse import TSNode
 from bandlimit.front.glsl.preprocess import Preprocessed
 from bandlimit.front.glsl.scope import Frame, Scope, Var
 from bandlimit.front.glsl.typenames import named_children, text
 from bandlimit.front.glsl.values import ArrayT, FType, StructT, as_node
-from bandlimit.ir import SAMPLER2D, VEC4, Entry, Program, Type, Uniform, input_, uniform
+from bandlimit.ir import VEC4, Entry, Program, Type, Uniform, input_, parse_type_name, uniform
+from bandlimit.shadertoy import INPUTS
 
+# Shadertoy's inputs as IR types, from the one table the renderer also reads; the lowering has
+# no uniform arrays, so `iChannelResolution[4]` stays undeclared (an unknown identifier).
 SHADERTOY_UNIFORMS: dict[str, Type] = {
-    "iResolution": Type("float", 3), "iTime": Type("float"), "iTimeDelta": Type("float"),
-    "iFrame": Type("int"), "iMouse": VEC4, "iDate": VEC4,
-    "iChannel0": SAMPLER2D, "iChannel1": SAMPLER2D, "iChannel2": SAMPLER2D, "iChannel3": SAMPLER2D,
-}
-UNIFORM_HINT = ("uniforms may be float, int, uint, bool, vectors, matrices or sampler2D; "
-                "uniform arrays, structs and blocks are not supported")
+    name: t for name, i in INPUTS.items() if not i.array and (t := parse_type_name(i.glsl_type)) is not None}
+STORAGE = ("uniform", "in", "out", "varying", "attribute", "buffer", "shared", "inout")
 
 
 class ShaderLowerer(StmtLowerer):
@@ -120,47 +119,26 @@ class ShaderLowerer(StmtLowerer):
             if name is not None:
                 self.prototypes.add(text(name))
             return
-        base: FType | None = None
-        quals: list[str] = []
-        for decl in named_children(dl):
-            type_node = next((c for c in decl.children if c.type == "type"), None)
-            if type_node is not None:
-                base = self.type_of_type_node(type_node)
-                quals = self.qualifiers(type_node)
-            assert base is not None
-            name_node = decl.child_by_field_name("name")
-            if name_node is None:
-                continue  # a struct definition
-            name = text(name_node)
-            value_node = decl.child_by_field_name("value")
-            specs = [c for c in decl.children if c.type == "array_specifier"]
-            storage = [q for q in quals if q in ("uniform", "in", "out", "varying", "attribute", "buffer",
-                                                 "shared", "inout")]
-            if storage and storage[0] == "uniform":
-                t = self.with_arrays(base, specs)
-                self._uniform(name, t, name_node)
-                continue
-            if storage and storage[0] == "out":
-                t = self.with_arrays(base, specs)
-                self.globals[name] = Var(name, t, None)
-                continue
-            if storage:
-                raise self.error(type_node or decl, f"'{storage[0]}' variables are not supported",
-                                 "the only per-pixel input is the entry's coordinate (or gl_FragCoord "
-                                 "in main()); use uniforms for other parameters")
-            value = self.expr(value_node) if value_node is not None else None
-            sizes = [len(value.elems)] if value is not None and hasattr(value, "elems") else None
-            t = self.with_arrays(base, specs, sizes)
-            if t == SAMPLER2D:
-                raise self.error(name_node, "samplers must be uniforms", UNIFORM_HINT)
-            if value is not None:
-                value = self.convert(value, t, value_node, "initializer")  # type: ignore[arg-type]
-            elif "const" in quals:
-                raise self.error(name_node, f"const '{name}' needs an initializer", "write e.g. const float k = 2.0;")
-            if name in self.globals:
-                raise self.error(name_node, f"'{name}' is already declared", "use another name")
-            self.globals[name] = Var(name, t, value, "const" if "const" in quals else "var")
-            self.name_value(name, value)
+        for d in self.declarators(dl):
+            self._global_variable(d)
+
+    def _global_variable(self, d: Declarator) -> None:
+        storage = [q for q in d.quals if q in STORAGE]
+        if storage and storage[0] in ("uniform", "out"):
+            t = self.with_arrays(d.base, list(d.specs))
+            self.check_undeclared(d.name, d.name_node)
+            if storage[0] == "uniform":
+                self._uniform(d.name, t, d.name_node)
+            else:
+                self.globals[d.name] = Var(d.name, t, None)
+            return
+        if storage:
+            raise self.error(d.where, f"'{storage[0]}' variables are not supported",
+                             "the only per-pixel input is the entry's coordinate (or gl_FragCoord "
+                             "in main()); use uniforms for other parameters")
+        self.reject_qualifiers(d, "global", "globals may be const, uniform or out")
+        t, value = self.variable(d)
+        self.declare(d.name, t, value, "const" if "const" in d.quals else "var", d.name_node)
 
     def _uniform(self, name: str, t: FType, node: TSNode) -> None:
         if isinstance(t, (ArrayT, StructT)):
