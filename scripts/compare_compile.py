@@ -17,7 +17,7 @@ from bandlimit.compiler import CompileOptions, compile_program
 from bandlimit.front.glsl import load_shader
 from bandlimit.render.context import device_name
 from bandlimit.render.evaluate import evaluate
-from bandlimit.render.source import shade_source
+from bandlimit.sources import shade_source
 from bandlimit.rewrite.bandlimit import RewriteOptions
 from bandlimit.shaders import builtin_path
 

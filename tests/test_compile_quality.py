@@ -9,7 +9,7 @@ import pytest
 from bandlimit.compiler import compile_program
 from bandlimit.front.glsl import load_shader
 from bandlimit.render.evaluate import evaluate
-from bandlimit.render.source import shade_source
+from bandlimit.sources import shade_source
 from bandlimit.compiler import CompileOptions
 from bandlimit.shaders import builtin_path
 

@@ -14,6 +14,7 @@ from PIL import Image
 from bandlimit.cli import main
 from bandlimit.render.evaluate import EvalResult, evaluate
 from bandlimit.render.groundtruth import GroundTruthCache
+from bandlimit.report.results import measurement_record
 from bandlimit.shaders import builtin_path
 
 CHECKER_PATH = builtin_path("checker2")
@@ -51,9 +52,10 @@ def test_candidate_is_scored_and_timed_beside_the_baselines(small: EvalResult) -
 
 
 def test_json_has_the_documented_shape(small: EvalResult) -> None:
-    obj = json.loads(json.dumps(small.to_json()))
-    assert {"device", "resolution", "gt_spp", "noise_floor", "methods"} <= set(obj)
-    assert obj["resolution"] == 128 and obj["gt_spp"] == 256
+    obj = json.loads(json.dumps(measurement_record(small, "checker2")))
+    assert {"device", "resolution", "gt_spp", "noise_floor", "methods", "per_view_l2"} <= set(obj)
+    assert obj["resolution"] == 128 and obj["gt_spp"] == 256 and obj["shader"] == "checker2"
+    assert obj["timing_resolution"] == small.timing_resolution == 1024
     for method in obj["methods"].values():
         assert set(method) == {"l2", "psnr", "ms"}
 

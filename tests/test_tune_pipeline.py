@@ -21,7 +21,7 @@ from bandlimit.render.groundtruth import GroundTruthCache, ground_truth
 from bandlimit.render.metrics import score
 from bandlimit.render.sampling import Renderer
 from bandlimit.render.scene import SCENE
-from bandlimit.render.source import shade_source
+from bandlimit.sources import shade_source
 from bandlimit.search.log import tune_log
 from bandlimit.search.progress import TuneProgress
 from bandlimit.search.tune import TuneOptions, TuneResult, tune

@@ -19,9 +19,8 @@ from bandlimit.front.glsl import load_shader
 from bandlimit.glslang import errors
 from bandlimit.render.sampling import Sampling, hash_salt, sample_table
 from bandlimit.render.scene import SCENE, SCENE_VERSION
-from bandlimit.report.viewer import (
-    PANES, SPP_CHOICES, TABLE_CAPACITY, VERTEX_SHADER, ViewerOptions, build_viewer, demote_outputs,
-)
+from bandlimit.render.webgl import TABLE_CAPACITY, VERTEX_SHADER, demote_outputs
+from bandlimit.report.viewer import PANES, SPP_CHOICES, ViewerOptions, build_viewer
 from bandlimit.shaders import builtin_path
 
 CORPUS = Path(__file__).parent / "corpus" / "valid"

@@ -10,11 +10,11 @@
 - `adhoc`: only `step` replaced, by `smoothstep(−f, f, x − e)` with `f = fwidth(x − e)`, the
   hand-written idiom the paper cites; untuned.
 
-Budgets. The full run (256², 2048-spp ground truths, 20 timed frames at 1024²) gives each
-tune `tune_s` seconds scaled by the shader's site count (`tune_budget`): exhaustive genomes
-finish early, so small shaders cost seconds and the budget goes to the large ones. The sum is
-planned to fit in 90 minutes on a 2-core llvmpipe machine (docs/bench.md has the measured
-split). `--quick` renders 64², 256-spp ground truths, 5 frames at 128², 3-second tunes.
+Budgets. The full run (`bandlimit.defaults`: 256², 2048-spp ground truths, 20 timed frames
+at 1024²) gives each tune `tune_s` seconds scaled by the shader's site count (`tune_budget`):
+exhaustive genomes finish early, so small shaders cost seconds and the budget goes to the
+large ones. The sum is planned to fit in 90 minutes on a 2-core llvmpipe machine
+(docs/bench.md has the measured split). `--quick` renders 64², 256-spp ground truths, 5 frames at 128², 3-second tunes.
 """
 
 from __future__ import annotations
@@ -23,6 +23,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from types import MappingProxyType
 
+from bandlimit import defaults
 from bandlimit.rewrite.options import RewriteOptions
 
 CONFIGS: Mapping[str, RewriteOptions] = MappingProxyType({
@@ -37,17 +38,17 @@ CONFIGS: Mapping[str, RewriteOptions] = MappingProxyType({
 class BenchOptions:
     suite: str = "a"
     shaders: tuple[str, ...] = ()  # a subset of the suite (empty: all of it)
-    resolution: int = 256
-    gt_spp: int = 2048
-    frames: int = 20
-    timing_resolution: int = 1024
-    tune_s: float = 90.0  # per tune of a shader with `reference_sites` sites
+    resolution: int = defaults.RESOLUTION
+    gt_spp: int = defaults.GROUND_TRUTH_SPP
+    frames: int = defaults.TIMING_FRAMES
+    timing_resolution: int = defaults.TIMING_RESOLUTION
+    tune_s: float = defaults.BENCH_TUNE_S  # per tune of a shader with `reference_sites` sites
     reference_sites: int = 16
     max_tune_s: float = 200.0
-    simplex_restarts: int = 100
-    population: int = 200
-    generations: int = 20
-    restarts: int = 10
+    simplex_restarts: int = defaults.SIMPLEX_RESTARTS
+    population: int = defaults.POPULATION
+    generations: int = defaults.GENERATIONS
+    restarts: int = defaults.RESTARTS
     seed: int = 0
     figures: bool = True
 

@@ -31,6 +31,7 @@ import numpy as np
 from bandlimit.back.glsl import EmitOptions, emit_program
 from bandlimit.bench.configs import CONFIGS, BenchOptions
 from bandlimit.compiler import CompileOptions, compile_program
+from bandlimit.defaults import BASELINE_SEED, BASELINE_SPP, GROUND_TRUTH_SEED
 from bandlimit.front.glsl import load_shader
 from bandlimit.render.context import device_name, gl_context, is_software
 from bandlimit.render.evaluate import HARNESS_SHADER
@@ -43,8 +44,9 @@ from bandlimit.search.tune import TuneOptions, TuneResult, tune
 from bandlimit.shaders import builtin_path, suite
 from bandlimit.textures import textures_for
 
-BASELINE_SEED, GT_SEED, FLOOR_SEED = 0, 1, 2
-SPP = 16  # the paper's "16x MSAA" baseline
+GT_SEED = GROUND_TRUTH_SEED
+FLOOR_SEED = GT_SEED + 1  # the second ground truth, for the noise floor
+SPP = BASELINE_SPP  # the paper's "16x MSAA" baseline
 BASELINES = ("1spp", "16spp", "16spp_stratified")
 CANDIDATES = ("adhoc", "dorn2015", "ours_compile", "ours_tune")
 MAX_EQUAL_TIME_SPP = 256

@@ -17,7 +17,6 @@ import re
 import struct
 from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Literal
 
 import moderngl
 import numpy as np
@@ -26,8 +25,7 @@ from bandlimit.diagnostics import BandlimitError, Diagnostic
 from bandlimit.render.quad import QuadProgram, UniformValue, compile_quad
 from bandlimit.render.scene import View
 from bandlimit.shadertoy import CHANNELS, INPUTS, still_frame
-
-EntryKind = Literal["shade", "shade_bl"]
+from bandlimit.sources import entry_kind
 
 _SAMPLER_2D = 0x8B5E
 # GL_SAMPLER_1D, _3D, _CUBE, _1D_SHADOW, _2D_SHADOW: reported as unsupported
@@ -83,11 +81,6 @@ _EVAL = {
 }
 
 _VERSION_RE = re.compile(r"^[ \t]*#[ \t]*version\b.*$", re.MULTILINE)
-
-
-def entry_kind(source: str) -> EntryKind:
-    """`shade_bl` when the text defines the explicit-footprint entry point, else `shade`."""
-    return "shade_bl" if re.search(r"\bshade_bl\s*\(\s*(highp\s+)?vec2\s+\w+\s*,", source) else "shade"
 
 
 def _declared_uniforms(source: str) -> set[str]:

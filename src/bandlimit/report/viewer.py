@@ -2,10 +2,9 @@
 
 Three panes on the evaluation plane under one shared camera: the original at 1 sample per
 pixel (the pixel centre), ours (the band-limited shader) at 1 spp, and the original with N
-Gaussian samples per pixel. The fragment programs are the renderer's own
-(`render.wrapper.fragment_program` around the same mains and sample tables as
-`render.sampling`), with the `#version 330` prelude swapped for GLSL ES 3.00's, so a pane
-shows what `bandlimit render` draws for the same view. The page's camera is a JavaScript port
+Gaussian samples per pixel. The fragment programs and sample tables are the renderer's own
+in GLSL ES 3.00 (`render.webgl`), so a pane shows what `bandlimit render` draws for the same
+view. The page's camera is a JavaScript port
 of `View.camera` fed with the constants of `render/scene.py` written into the page, so there
 is one definition of the scene. Everything is inline: no network, no external scripts.
 
@@ -20,9 +19,8 @@ from __future__ import annotations
 import base64
 import json
 import os
-import re
-from collections.abc import Mapping, Sequence
-from dataclasses import asdict, dataclass, field
+from collections.abc import Mapping
+from dataclasses import dataclass, field
 from html import escape
 from importlib import resources
 from pathlib import Path
@@ -31,73 +29,29 @@ from typing import Any
 
 import numpy as np
 
-from bandlimit.back.glsl.program import version_header
 from bandlimit.diagnostics import BandlimitError, Diagnostic, SourceFile, Span
 from bandlimit.files import write_atomic
 from bandlimit.glslang import errors
+from bandlimit.defaults import BASELINE_SPP
 from bandlimit.render.quad import UniformValue
-# the renderer's own mains and sample block, so the page draws exactly what the renderer draws
-from bandlimit.render.sampling import (
-    CENTER_MAIN, MAX_SAMPLES_PER_DRAW, SAMPLES_DECLS, SAMPLES_MAIN, Sampling, hash_salt, sample_table,
+from bandlimit.render.scene import SCENE
+# the renderer's own programs and sample tables, so the page draws exactly what the renderer draws
+from bandlimit.render.webgl import (
+    TABLE_CAPACITY, VERTEX_SHADER, demote_outputs, pane_programs, sample_tables, scene_constants,
 )
-from bandlimit.render.scene import SCENE, SCENE_VERSION, Scene, View
-from bandlimit.render.wrapper import fragment_program, shadertoy_uniforms
+from bandlimit.render.wrapper import shadertoy_uniforms
 
 PANES = ("original", "ours", "supersampled")
 SPP_CHOICES = (2, 4, 8, 16, 32, 64)
-# vec4 entries of the sample block: 16 KiB, the size every WebGL2 device must support
-TABLE_CAPACITY = 1024
-
-VERTEX_SHADER = """#version 300 es
-// One full-screen triangle from the vertex index; no vertex buffers.
-void main() {
-    vec2 pos = vec2(gl_VertexID == 1 ? 3.0 : -1.0, gl_VertexID == 2 ? 3.0 : -1.0);
-    gl_Position = vec4(pos, 0.0, 1.0);
-}
-"""
-
-# The renderer's sample loop accumulates (Σ w·rgb, Σ w) over additive draws; a pane takes all
-# its samples in one draw and divides at once.
-_SAMPLES_PANE_MAIN = ("\n#define main blr_accumulate\n" + SAMPLES_MAIN + "#undef main\n"
-                      "void main() { blr_accumulate(); blr_color = vec4(blr_color.rgb / blr_color.a, 1.0); }\n")
 
 
 @dataclass(frozen=True)
 class ViewerOptions:
-    spp: int = 16  # the supersampled pane's initial sample count (one of SPP_CHOICES)
+    spp: int = BASELINE_SPP  # the supersampled pane's initial sample count (one of SPP_CHOICES)
     resolution: int = SCENE.resolution  # each pane's width and height in pixels
     view: int = 0  # the initial view: 0-4 training, 5-9 validation
     uniforms: Mapping[str, UniformValue] = field(default_factory=dict)
     textures: Mapping[str, np.ndarray] = field(default_factory=dict)  # RGBA, row 0 at the top
-
-
-def es_fragment(source: str, main: str, decls: str = "") -> str:
-    """The renderer's wrapper around `source` as a GLSL ES 3.00 fragment shader."""
-    text = fragment_program(source, main, decls)
-    first, _, rest = text.partition("\n")
-    if not first.startswith("#version"):
-        raise AssertionError("the renderer's wrapper no longer starts with its #version line")
-    return version_header("es300", samplers=True) + rest
-
-
-# A compiled plain fragment shader keeps its `out vec4 NAME;`: GLSL ES wants a location on
-# every output once there are two, so beside the wrapper's own output it becomes a plain
-# global (the renamed main() that writes it is never called).
-_OUTPUT = re.compile(r"^([ \t]*)(?:layout\s*\([^)]*\)\s*)?out\s+((?:(?:highp|mediump|lowp)\s+)?vec4\s+\w+\s*;)",
-                     re.MULTILINE)
-
-
-def demote_outputs(source: str) -> str:
-    """`source` with its global `out vec4 NAME;` declarations as plain globals (lines kept)."""
-    return _OUTPUT.sub(r"\1\2", source)
-
-
-def pane_programs(original: str, candidate: str) -> dict[str, str]:
-    """The fragment shader of every pane (`original` in shade form, `candidate` compiled)."""
-    decls = SAMPLES_DECLS.replace("BLR_CAPACITY", str(TABLE_CAPACITY))
-    return {"original": es_fragment(original, CENTER_MAIN),
-            "ours": es_fragment(demote_outputs(candidate), CENTER_MAIN),
-            "supersampled": es_fragment(original, _SAMPLES_PANE_MAIN, decls)}
 
 
 def check_programs(programs: Mapping[str, str], candidate: str, candidate_path: str) -> None:
@@ -116,36 +70,6 @@ def check_programs(programs: Mapping[str, str], candidate: str, candidate_path: 
             raise BandlimitError(diags)
         raise RuntimeError(f"viewer pane {pane}: the generated program does not validate: "
                            f"{found[0].source}:{found[0].line}: {found[0].text}\n{text}")
-
-
-def scene_constants(scene: Scene = SCENE) -> dict[str, Any]:
-    """`render/scene.py`'s definitions as the page's JavaScript reads them."""
-    views = scene.views("all")
-    return {"version": SCENE_VERSION, "resolution": scene.resolution, "train": len(scene.train),
-            "views": [_view_json(v) for v in views]}
-
-
-def _view_json(view: View) -> dict[str, Any]:
-    return {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(view).items()}
-
-
-def sample_tables(choices: Sequence[int] = SPP_CHOICES, seed: int = 0) -> dict[str, Any]:
-    """Per sample count: the renderer's Gaussian offset sets (as many as fit the block) and
-    rotation-hash seed. Up to 16 spp this is the renderer's whole table, so the pane draws
-    the very samples `Renderer` does."""
-    tables = {}
-    for n in choices:
-        if n > min(TABLE_CAPACITY, MAX_SAMPLES_PER_DRAW):
-            raise ValueError(f"a pane takes at most {min(TABLE_CAPACITY, MAX_SAMPLES_PER_DRAW)} samples")
-        sampling = Sampling("gaussian", n, seed)
-        table = sample_table(sampling)[: max(1, TABLE_CAPACITY // n)]
-        tables[str(n)] = {"sets": int(table.shape[0]), "salt": hash_salt(sampling),
-                          "data": _b64(np.ascontiguousarray(table, dtype="<f4").tobytes())}
-    return tables
-
-
-def _b64(data: bytes) -> str:
-    return base64.b64encode(data).decode("ascii")
 
 
 def _uniform_table(options: ViewerOptions) -> dict[str, list[float]]:
@@ -169,7 +93,7 @@ def _texture_table(textures: Mapping[str, np.ndarray]) -> dict[str, Any]:
             rgba = np.rint(np.clip(rgba, 0.0, 1.0) * 255.0).astype(np.uint8)
         # rows bottom to top: texture coordinate y = 0 is the image's bottom row, as the renderer
         out[name] = {"width": int(rgba.shape[1]), "height": int(rgba.shape[0]),
-                     "data": _b64(np.ascontiguousarray(rgba[::-1]).tobytes())}
+                     "data": base64.b64encode(np.ascontiguousarray(rgba[::-1]).tobytes()).decode("ascii")}
     return out
 
 
@@ -188,7 +112,7 @@ def viewer_page(original: str, candidate: str, *, title: str,
     data = {
         "title": title, "resolution": options.resolution, "scene": scene_constants(),
         "view": options.view, "spp": options.spp, "capacity": TABLE_CAPACITY,
-        "vertex": VERTEX_SHADER, "fragments": programs, "tables": sample_tables(),
+        "vertex": VERTEX_SHADER, "fragments": programs, "tables": sample_tables(SPP_CHOICES),
         "uniforms": _uniform_table(options), "textures": _texture_table(options.textures),
     }
     files = resources.files("bandlimit.report")
@@ -208,7 +132,7 @@ def build_viewer(shader: str | os.PathLike[str], tuned: str | os.PathLike[str] |
     from bandlimit.back.glsl import EmitOptions, emit_program
     from bandlimit.compiler import CompileOptions, compile_program
     from bandlimit.front.glsl import load_shader
-    from bandlimit.render.source import compiled_source
+    from bandlimit.sources import compiled_source
 
     program = load_shader(shader, entry=entry)
     samplers = [u.name for u in program.uniforms if u.type.scalar == "sampler2D"]

@@ -4,15 +4,26 @@ A user's shader of any kind (shade, Shadertoy `mainImage`, plain `main()`) goes 
 front end and is re-emitted as `shade(vec2 p)` with every uniform declared, so the renderer
 draws every input on its own scene. A compiled file (`bandlimit compile` output) is drawn as it
 is, through its `shade_bl(vec2 p, vec2 dpdx, vec2 dpdy)`.
+
+This sits beside `compiler` (front end in, back end out), below `render`: the renderer draws
+GLSL text and never parses a shader; `entry_kind` is what it reads of the compiler's output.
 """
 
 from __future__ import annotations
 
 import os
+import re
 from pathlib import Path
+from typing import Literal
 
 from bandlimit.diagnostics import BandlimitError, Diagnostic
-from bandlimit.render.wrapper import entry_kind
+
+EntryKind = Literal["shade", "shade_bl"]
+
+
+def entry_kind(source: str) -> EntryKind:
+    """`shade_bl` when the text defines the explicit-footprint entry point, else `shade`."""
+    return "shade_bl" if re.search(r"\bshade_bl\s*\(\s*(highp\s+)?vec2\s+\w+\s*,", source) else "shade"
 
 
 def _read(path: str | os.PathLike[str]) -> str:

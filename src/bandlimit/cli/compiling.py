@@ -1,0 +1,89 @@
+"""`bandlimit check` and `bandlimit compile`: a shader's summary, and its band-limited version.
+
+Each command is an `add_*` function (its arguments, in one place) and a `run_*` function
+(parse, call the library, print); adding an option to one command is an edit to its pair.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+from rich.console import Console
+
+from bandlimit.cli.arguments import Subparsers, add_entry, add_shader, add_sigma, add_target, resolve_shader_path
+
+
+def run_check(args: argparse.Namespace, out: Console) -> int:
+    from bandlimit.files import write_atomic
+    from bandlimit.front.glsl import load_shader
+    from bandlimit.summary import round_trip, summarize
+
+    path = resolve_shader_path(args.shader)
+    program = load_shader(path, entry=args.entry)
+    s = summarize(program)
+    out.print(f"[bold]{path}[/bold]: ok")
+    out.print(f"  entry point   {s.entry}")
+    out.print(f"  functions     {', '.join(s.functions) or '-'}")
+    out.print(f"  uniforms      {', '.join(s.uniforms) or '-'}")
+    out.print(f"  IR nodes      {s.ir_nodes}")
+    out.print(f"  candidate sites {s.candidate_sites}")
+    if args.emit:
+        write_atomic(args.emit, round_trip(program, args.target), inputs=[path])
+        out.print(f"  round trip    wrote {args.emit}")
+    return 0
+
+
+def add_check(sub: Subparsers) -> None:
+    p = sub.add_parser("check", help="parse and type-check a shader; report its entry point and sites",
+                       description="Parse, validate and lower SHADER; print its entry point, "
+                       "functions, IR size and candidate sites, or the diagnostics (exit 2).")
+    add_shader(p)
+    add_entry(p)
+    p.add_argument("--emit", metavar="OUT", help="also write the shader re-emitted from the IR")
+    add_target(p, "GLSL dialect of --emit")
+    p.set_defaults(func=run_check)
+
+
+def parse_sites(text: str) -> str | tuple[int, ...]:
+    if text in ("all", "none"):
+        return text
+    try:
+        return tuple(int(part) for part in text.split(",") if part.strip())
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--sites takes all, none or indices like 0,2,5; got {text!r}")
+
+
+def run_compile(args: argparse.Namespace, out: Console) -> int:
+    from bandlimit.compiler import CompileOptions, RewriteOptions, compile_program
+    from bandlimit.files import check_output_path, write_atomic
+    from bandlimit.front.glsl import load_shader
+
+    path = resolve_shader_path(args.shader)
+    check_output_path(args.output, inputs=[path])
+    program = load_shader(path, entry=args.entry)
+    options = CompileOptions(
+        rewrite=RewriteOptions(footprint=args.footprint, fract=args.fract, sigma=args.sigma),
+        sites=args.sites, target=args.target)
+    result = compile_program(program, options)
+    write_atomic(args.output, result.glsl, inputs=[path])
+    out.print(result.report, markup=False)
+    out.print(f"wrote {args.output}")
+    return 0
+
+
+def add_compile(sub: Subparsers) -> None:
+    p = sub.add_parser("compile", help="band-limit a shader: replace candidate sites (no search)",
+                       description="Write the band-limited version of SHADER: `shade_bl(p, dpdx, dpdy)`, "
+                       "`shade_bl(p)` (or the Shadertoy / main() entry point of the input).")
+    add_shader(p)
+    p.add_argument("-o", "--output", required=True, help="the band-limited GLSL file to write")
+    add_entry(p)
+    p.add_argument("--footprint", choices=["jacobian", "paper"], default="jacobian",
+                   help="footprint model: forward-mode derivatives (default) or the paper's axis-aligned widths")
+    p.add_argument("--fract", choices=["fourier", "box", "tent"], default=None,
+                   help="fract variant (default: the rule table's default)")
+    p.add_argument("--sites", type=parse_sites, default="all",
+                   help="which candidate sites to replace: all (default), none, or a list like 0,2,5")
+    add_sigma(p)
+    add_target(p)
+    p.set_defaults(func=run_compile)

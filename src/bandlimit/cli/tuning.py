@@ -1,0 +1,151 @@
+"""`bandlimit tune` and `bandlimit bench`: the search, and the paper's Table 2 on the suite.
+
+Each command is an `add_*` function (its arguments) and a `run_*` function (parse, call the
+library, print). The search's defaults are `bandlimit.defaults`'s, as `TuneOptions` reads them.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from rich.console import Console
+
+from bandlimit import defaults
+from bandlimit.cli.arguments import (
+    Subparsers, add_entry, add_ground_truth_spp, add_render_inputs, add_resolution, add_shader, add_target,
+    argument_error, nonnegative, positive, render_inputs, resolve_shader_path, seconds,
+)
+from bandlimit.diagnostics import BandlimitError, Diagnostic
+
+if TYPE_CHECKING:
+    from bandlimit.search.tune import TuneResult
+
+
+def run_tune(args: argparse.Namespace, out: Console) -> int:
+    from bandlimit.files import check_output_path, write_atomic
+    from bandlimit.front.glsl import load_shader
+    from bandlimit.search.log import write_log
+    from bandlimit.search.progress import RichProgress
+    from bandlimit.search.tune import TuneOptions, tune
+
+    path = resolve_shader_path(args.shader)
+    log_path = Path(args.log) if args.log else Path(args.output).with_suffix(".tune.json")
+    check_output_path(args.output, inputs=[path])
+    check_output_path(log_path, inputs=[path])
+    if log_path.resolve() == Path(args.output).resolve():
+        raise BandlimitError([Diagnostic("the log would overwrite the output", path=str(log_path),
+                                         hint="give --log another name, e.g. out.tune.json")])
+    try:
+        options = TuneOptions(population=args.population, generations=args.generations,
+                              restarts=args.restarts, simplex_restarts=args.simplex_restarts,
+                              seed=args.seed, budget_s=args.budget, resolution=args.res,
+                              gt_spp=args.gt_spp, target=args.target)
+    except ValueError as exc:
+        raise argument_error(str(exc)) from exc
+    program = load_shader(path, entry=args.entry)
+    with RichProgress() as bars:
+        result = tune(program, options, progress=bars, **render_inputs(args))  # type: ignore[arg-type]
+    write_atomic(args.output, result.glsl, inputs=[path])
+    write_log(log_path, result, str(path), inputs=(path,))
+    print_tune(args, out, result, path)
+    out.print(f"wrote {args.output} and {log_path}")
+    if result.stopped_early == "interrupted":
+        out.print("interrupted: wrote the best result found so far")
+        return 130
+    return 0
+
+
+def print_tune(args: argparse.Namespace, out: Console, result: TuneResult, path: Path) -> None:
+    from rich.table import Table
+
+    out.print(f"{path.name}: L2 vs the {args.gt_spp}-spp ground truth at {args.res}²")
+    table = Table()
+    for column in ("candidate", "train", "validation"):
+        table.add_column(column, justify="left" if column == "candidate" else "right")
+    for name, e in result.errors.items():
+        table.add_row(name, f"{e.train:.4f}", f"{e.validation:.4f}")
+    out.print(table)
+    coefs = ", ".join(f"{i}: {c:g}" for i, c in sorted(result.coefficients.items())) or "all 1"
+    replaced = [i for i, on in enumerate(result.genome) if on]
+    out.print(f"replaced sites {replaced or 'none'} of {len(result.genome)}; coefficients {coefs}")
+    out.print(f"{result.evaluations} candidates, {result.evaluations_per_second:.1f}/s, "
+              f"{result.timings['total']:.1f} s on {result.device}")
+
+
+def add_tune(sub: Subparsers) -> None:
+    p = sub.add_parser("tune", help="search which sites to replace and their footprint coefficients",
+                       description="Genetic search over the sites to replace, then Nelder-Mead over "
+                       "their footprint coefficients, against SHADER's ground truth on the training "
+                       "views; scored on the validation views. Writes the specialized band-limited "
+                       "shader and a JSON log. Ctrl-C stops and writes the best result so far.")
+    add_shader(p, example="circles1")
+    p.add_argument("-o", "--output", required=True, help="the band-limited GLSL file to write")
+    p.add_argument("--log", metavar="FILE.json", help="the JSON log (default: OUTPUT with .tune.json)")
+    p.add_argument("--budget", type=seconds, metavar="SECONDS", help="wall-clock limit for the whole run")
+    p.add_argument("--seed", type=int, default=0, help="search seed (default 0)")
+    p.add_argument("--population", type=positive, default=defaults.POPULATION,
+                   help=f"genomes per generation (default {defaults.POPULATION})")
+    p.add_argument("--generations", type=positive, default=defaults.GENERATIONS,
+                   help=f"generations per restart (default {defaults.GENERATIONS})")
+    p.add_argument("--restarts", type=nonnegative, default=defaults.RESTARTS,
+                   help=f"genetic restarts (default {defaults.RESTARTS})")
+    p.add_argument("--simplex-restarts", type=nonnegative, default=defaults.SIMPLEX_RESTARTS,
+                   help=f"Nelder-Mead restarts (default {defaults.SIMPLEX_RESTARTS}; 0 keeps every coefficient 1)")
+    add_resolution(p)
+    add_ground_truth_spp(p)
+    add_target(p, "GLSL dialect of the output")
+    add_entry(p)
+    add_render_inputs(p)
+    p.set_defaults(func=run_tune)
+
+
+def run_bench(args: argparse.Namespace, out: Console) -> int:
+    import json
+
+    from bandlimit.bench import BenchOptions, run_bench
+    from bandlimit.bench.table import markdown, to_json
+    from bandlimit.files import write_atomic
+    from bandlimit.shaders import suite
+
+    names = tuple(n.strip() for n in args.shaders.split(",") if n.strip()) if args.shaders else ()
+    known = suite(args.suite)
+    unknown = [n for n in names if n not in known]
+    if unknown:
+        raise BandlimitError([Diagnostic(f"no shader {unknown[0]!r} in suite {args.suite}",
+                                         path="--shaders", hint=f"suite {args.suite}: {', '.join(known)}")])
+    options = BenchOptions.quick(args.suite, names) if args.quick else BenchOptions(suite=args.suite, shaders=names)
+    if args.tune_s is not None:
+        from dataclasses import replace
+
+        options = replace(options, tune_s=args.tune_s, max_tune_s=max(args.tune_s, options.max_tune_s))
+    err = Console(stderr=True, highlight=False)
+    out_dir = Path(args.out) if args.out else None
+    result = run_bench(options, out_dir=out_dir, events=lambda line: err.print(line, markup=False))
+    table = markdown(result)
+    document = json.dumps(to_json(result), indent=1) + "\n"
+    if out_dir is not None:
+        write_atomic(out_dir / "table.md", table)
+        write_atomic(out_dir / "bench.json", document)
+    if args.json:
+        write_atomic(args.json, document)
+    out.print(table, markup=False, highlight=False, soft_wrap=True)
+    return 0
+
+
+def add_bench(sub: Subparsers) -> None:
+    p = sub.add_parser("bench", help="the paper's Table 2 on the built-in suite: every method, L2 and run time",
+                       description="For each shader of the suite: L2 error and frame time of 1 spp, 16 "
+                       "Gaussian spp, 16 stratified spp, supersampling at equal time, adhoc, dorn2015 "
+                       "(tuned), ours compiled and ours tuned; a markdown table, JSON and figures.")
+    p.add_argument("--suite", choices=["a", "b", "all"], default="a",
+                   help="a: the paper's Table 2 (default); b: Yang & Barnes 2018; all: both")
+    p.add_argument("--shaders", metavar="A,B", help="only these shaders of the suite")
+    p.add_argument("--quick", action="store_true",
+                   help="64² images, 256-spp ground truth, 3-second tunes (a smoke run, minutes)")
+    p.add_argument("--tune-s", type=float, default=None, metavar="SECONDS",
+                   help=f"tune budget of a 16-site shader (scaled by site count; default {defaults.BENCH_TUNE_S:g})")
+    p.add_argument("--json", metavar="FILE", help="write the results as JSON")
+    p.add_argument("--out", metavar="DIR", help="write table.md, bench.json and one figure per shader")
+    p.set_defaults(func=run_bench)
