@@ -20,7 +20,7 @@ count too). `docs/layers.md` explains each row.
     search    search                                             render, compiler, rewrite, analysis,
                                                                  back, ir, util
     bench     bench                                              search, render, compiler, front,
-                                                                 rewrite, back, util
+                                                                 rewrite, back, ir, util
     report    report                                             render, compiler, front, back, util
     cli       cli                                                bench, report, search, render,
                                                                  compiler, front, back, util
@@ -61,7 +61,7 @@ ALLOWED = {
     "compiler": {"front", "analysis", "rewrite", "back", "ir", "util"},
     "render": {"compiler", "back", "ir", "util"},
     "search": {"render", "compiler", "rewrite", "analysis", "back", "ir", "util"},
-    "bench": {"search", "render", "compiler", "front", "rewrite", "back", "util"},
+    "bench": {"search", "render", "compiler", "front", "rewrite", "back", "ir", "util"},
     "report": {"render", "compiler", "front", "back", "util"},
     "cli": {"bench", "report", "search", "render", "compiler", "front", "back", "util"},
 }

@@ -14,7 +14,8 @@ Budgets. The full run (`bandlimit.defaults`: 256², 2048-spp ground truths, 20 t
 at 1024²) gives each tune `tune_s` seconds scaled by the shader's site count (`tune_budget`):
 exhaustive genomes finish early, so small shaders cost seconds and the budget goes to the
 large ones. The sum is planned to fit in 90 minutes on a 2-core llvmpipe machine
-(docs/bench.md has the measured split). `--quick` renders 64², 256-spp ground truths, 5 frames at 128², 3-second tunes.
+(docs/bench.md has the measured split). `--quick` renders 64², 256-spp ground truths, 5
+frames at 128², 3-second tunes.
 """
 
 from __future__ import annotations

@@ -31,8 +31,9 @@ import numpy as np
 from bandlimit.back.glsl import EmitOptions, emit_program
 from bandlimit.bench.configs import CONFIGS, BenchOptions
 from bandlimit.compiler import CompileOptions, compile_program
-from bandlimit.defaults import BASELINE_SEED, BASELINE_SPP, GROUND_TRUTH_SEED
+from bandlimit.defaults import BASELINE_SEED, BASELINE_SPP, GROUND_TRUTH_SEED, SIGMA
 from bandlimit.front.glsl import load_shader
+from bandlimit.ir import Program
 from bandlimit.render.context import device_name, gl_context, is_software
 from bandlimit.render.evaluate import HARNESS_SHADER
 from bandlimit.render.groundtruth import GroundTruthCache, ground_truth
@@ -150,7 +151,7 @@ def _equal_time_spp(ms: Mapping[str, float], target: float) -> int:
     return int(min(max(round(k), 1), MAX_EQUAL_TIME_SPP))
 
 
-def _tune(program: Any, config: str, options: BenchOptions, budget: float,
+def _tune(program: Program, config: str, options: BenchOptions, budget: float,
           textures: Mapping[str, np.ndarray], cache: GroundTruthCache) -> TuneResult:
     return tune(program, TuneOptions(
         population=options.population, generations=options.generations, restarts=options.restarts,
@@ -186,20 +187,10 @@ def measure_shader(name: str, options: BenchOptions, *, ctx: moderngl.Context | 
     views = {"train": SCENE.views("train"), "validation": SCENE.views("validation")}
 
     events(f"{name}: ground truth")
-    truth = {k: [ground_truth(base, v, options.gt_spp, GT_SEED, 1.0, cache) for v in vs]
+    truth = {k: [ground_truth(base, v, options.gt_spp, GT_SEED, SIGMA, cache) for v in vs]
              for k, vs in views.items()}
-    floor_truth = [ground_truth(base, v, options.gt_spp, FLOOR_SEED, 1.0, cache) for v in views["train"]]
-
-    compiled = {c: compile_program(program, CompileOptions(rewrite=CONFIGS[c], as_shade=True))
-                for c in ("ours", "dorn2015", "adhoc")}
-    sites = {c: len(r.sites) for c, r in compiled.items()}
-    tunes: dict[str, TuneResult] = {}
-    for config, method in (("dorn2015", "dorn2015"), ("ours", "ours_tune")):
-        budget = options.tune_budget(sites[config])
-        events(f"{name}: tune {config} ({sites[config]} sites, {budget:.0f} s)")
-        tunes[method] = _tune(program, config, options, budget, textures, cache)
-    sources = {"adhoc": compiled["adhoc"].glsl, "dorn2015": tunes["dorn2015"].glsl,
-               "ours_compile": compiled["ours"].glsl, "ours_tune": tunes["ours_tune"].glsl}
+    floor_truth = [ground_truth(base, v, options.gt_spp, FLOOR_SEED, SIGMA, cache) for v in views["train"]]
+    sites, tunes, sources = _candidates(name, program, options, textures, cache, events)
 
     events(f"{name}: scoring")
     samplings = {"1spp": Sampling(), "16spp": Sampling("gaussian", SPP, BASELINE_SEED),
@@ -222,7 +213,7 @@ def measure_shader(name: str, options: BenchOptions, *, ctx: moderngl.Context | 
 
     methods = {}
     for method, imgs in images.items():
-        train, validation = score(imgs["train"], truth["train"]), score(imgs["validation"], truth["validation"])
+        train, validation = (score(imgs[k], truth[k]) for k in ("train", "validation"))
         methods[method] = MethodScore(train.l2, validation.l2, train.psnr, ms[method])
     figure = None
     if figure_dir is not None and options.figures:
@@ -235,6 +226,23 @@ def measure_shader(name: str, options: BenchOptions, *, ctx: moderngl.Context | 
         noise_floor=noise_floor(truth["train"], floor_truth), equal_time_spp=equal_spp,
         tunes={m: _summary(t) for m, t in tunes.items()}, seconds=time.monotonic() - start,
         figure=figure)
+
+
+def _candidates(name: str, program: Program, options: BenchOptions,
+                textures: Mapping[str, np.ndarray], cache: GroundTruthCache,
+                events: Events) -> tuple[dict[str, int], dict[str, TuneResult], dict[str, str]]:
+    """Each configuration's site count, the two tunes, and every candidate method's GLSL."""
+    compiled = {c: compile_program(program, CompileOptions(rewrite=CONFIGS[c], as_shade=True))
+                for c in ("ours", "dorn2015", "adhoc")}
+    sites = {c: len(r.sites) for c, r in compiled.items()}
+    tunes: dict[str, TuneResult] = {}
+    for config, method in (("dorn2015", "dorn2015"), ("ours", "ours_tune")):
+        budget = options.tune_budget(sites[config])
+        events(f"{name}: tune {config} ({sites[config]} sites, {budget:.0f} s)")
+        tunes[method] = _tune(program, config, options, budget, textures, cache)
+    sources = {"adhoc": compiled["adhoc"].glsl, "dorn2015": tunes["dorn2015"].glsl,
+               "ours_compile": compiled["ours"].glsl, "ours_tune": tunes["ours_tune"].glsl}
+    return sites, tunes, sources
 
 
 def _timing_renderers(original: str, sources: Mapping[str, str], textures: Mapping[str, np.ndarray],

@@ -10,7 +10,9 @@ import argparse
 
 from rich.console import Console
 
-from bandlimit.cli.arguments import Subparsers, add_entry, add_shader, add_sigma, add_target, resolve_shader_path
+from bandlimit.cli.arguments import (
+    Subparsers, add_entry, add_shader, add_sigma, add_target, resolve_shader_path,
+)
 
 
 def run_check(args: argparse.Namespace, out: Console) -> int:

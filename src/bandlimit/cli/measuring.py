@@ -87,7 +87,8 @@ def run_eval(args: argparse.Namespace, out: Console) -> int:
         result = write_results(shade, candidate, args.results, name=original.stem, inputs=inputs,
                                **measure)  # type: ignore[arg-type]
     else:
-        result = evaluate(shade, candidate, keep_images=bool(args.images), **measure)  # type: ignore[arg-type]
+        result = evaluate(shade, candidate, keep_images=bool(args.images),
+                          **measure)  # type: ignore[arg-type]
     if args.images:
         write_method_images(args.images, result.images, inputs=inputs)
     return print_evaluation(args, out, result, original)
@@ -120,11 +121,12 @@ def print_evaluation(args: argparse.Namespace, out: Console, result: EvalResult,
 
 
 def add_eval(sub: Subparsers) -> None:
+    spp = defaults.BASELINE_SPP
     p = sub.add_parser("eval", help="L2 error and run time of the baselines (and a compiled shader) vs ground truth",
-                       description=f"Render ORIGINAL's ground truth and baselines (1 spp, {defaults.BASELINE_SPP} "
-                       f"Gaussian spp, {defaults.BASELINE_SPP} stratified spp) and, if given, CANDIDATE (a "
-                       "`bandlimit compile` output) on the evaluation scene; print L2 error, PSNR and run "
-                       "time per method.")
+                       description=f"Render ORIGINAL's ground truth and baselines (1 spp, {spp} "
+                       f"Gaussian spp, {spp} stratified spp) and, if given, CANDIDATE (a `bandlimit "
+                       "compile` output) on the evaluation scene; print L2 error, PSNR and run time "
+                       "per method.")
     p.add_argument("original", help="the original shader: a GLSL file or a built-in name")
     p.add_argument("candidate", nargs="?", help="its band-limited version (defines shade_bl(p, dpdx, dpdy))")
     p.add_argument("--views", choices=["train", "validation", "all"], default="train",

@@ -92,7 +92,8 @@ def add_tune(sub: Subparsers) -> None:
     p.add_argument("--restarts", type=nonnegative, default=defaults.RESTARTS,
                    help=f"genetic restarts (default {defaults.RESTARTS})")
     p.add_argument("--simplex-restarts", type=nonnegative, default=defaults.SIMPLEX_RESTARTS,
-                   help=f"Nelder-Mead restarts (default {defaults.SIMPLEX_RESTARTS}; 0 keeps every coefficient 1)")
+                   help=f"Nelder-Mead restarts (default {defaults.SIMPLEX_RESTARTS}; "
+                   "0 keeps every coefficient 1)")
     add_resolution(p)
     add_ground_truth_spp(p)
     add_target(p, "GLSL dialect of the output")
@@ -145,7 +146,8 @@ def add_bench(sub: Subparsers) -> None:
     p.add_argument("--quick", action="store_true",
                    help="64² images, 256-spp ground truth, 3-second tunes (a smoke run, minutes)")
     p.add_argument("--tune-s", type=float, default=None, metavar="SECONDS",
-                   help=f"tune budget of a 16-site shader (scaled by site count; default {defaults.BENCH_TUNE_S:g})")
+                   help="tune budget of a 16-site shader (scaled by site count; "
+                   f"default {defaults.BENCH_TUNE_S:g})")
     p.add_argument("--json", metavar="FILE", help="write the results as JSON")
     p.add_argument("--out", metavar="DIR", help="write table.md, bench.json and one figure per shader")
     p.set_defaults(func=run_bench)

@@ -201,7 +201,8 @@ def render_view(source: str, view: View, sampling: Sampling = Sampling(), *,
                 textures: Mapping[str, np.ndarray] | None = None,
                 cache: GroundTruthCache | None = None, progress: bool = True) -> np.ndarray:
     """One image of `source` (shade or shade_bl form); Gaussian renders go through the
-    ground-truth cache, so `--spp 2048` is the reference image evaluate compares against."""
+    ground-truth cache, so the ground truth's count and seed give the very image `evaluate`
+    compares against."""
     renderer = Renderer(source, resolution, uniforms=uniforms, textures=textures)
     with _progress(progress and sampling.count > 1) as bars:
         task = bars.add_task("rendering", total=sampling.count) if bars else None

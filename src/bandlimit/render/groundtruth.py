@@ -1,4 +1,5 @@
-"""Ground-truth images: the original shader with 2048 Gaussian samples per pixel, cached on disk.
+"""Ground-truth images: the original shader with many Gaussian samples per pixel (by default
+`defaults.GROUND_TRUTH_SPP`, 2048), cached on disk.
 
 A cache entry is one view's image, keyed by everything that changes its pixels: the shader
 text, the view, the sampling (kind, spp, seed, σ), the resolution, user uniforms and textures,

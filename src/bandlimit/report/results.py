@@ -16,8 +16,8 @@ plus `curve` (the supersampling counts of the error-versus-time plot, each a met
 `1spp`, the pixel centre; k > 1 is `{k}spp`, k Gaussian samples), `images` (method → its
 images, paths relative to the directory), `error_images` (the same for heat maps) and `meta`
 (whatever the writer adds, e.g. a search's settings). This module is the one place that writes
-and reads the format; `eval --json` prints `measurement_record` alone. A directory of several shaders (a benchmark) holds one result directory
-per shader: `load_results` accepts either.
+and reads the format; `eval --json` prints `measurement_record` alone. A directory of several
+shaders (a benchmark) holds one result directory per shader: `load_results` accepts either.
 """
 
 from __future__ import annotations

@@ -6,6 +6,7 @@ from dataclasses import dataclass
 from typing import Literal
 
 from bandlimit.analysis.footprint import FootprintModel
+from bandlimit.defaults import SIGMA
 
 FractVariant = Literal["fourier", "box", "tent"]
 
@@ -14,7 +15,7 @@ FractVariant = Literal["fourier", "box", "tent"]
 class RewriteOptions:
     footprint: FootprintModel = "jacobian"
     fract: FractVariant | None = None  # None: the rule table's default variant
-    sigma: float = 1.0
+    sigma: float = SIGMA
     covariance: bool = True  # product sites (jacobian footprint only)
     moments: bool = True  # the variance model of fract polynomials (jacobian footprint only)
     patterns: bool = True  # composite patterns before general composition

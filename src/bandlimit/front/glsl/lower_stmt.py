@@ -187,7 +187,8 @@ class StmtLowerer(CallLowerer):
                 return  # `precision highp float;` has no effect on values
             raise self.error(node, "unsupported declaration", STMT_HINT)
         for d in self.declarators(dl):
-            self.reject_qualifiers(d, "local", "locals may be const; uniforms and outputs are declared globally")
+            self.reject_qualifiers(d, "local",
+                                   "locals may be const; uniforms and outputs are declared globally")
             t, value = self.variable(d)
             self.declare(d.name, t, value, "const" if "const" in d.quals else "var", d.name_node)
 
@@ -319,16 +320,7 @@ class StmtLowerer(CallLowerer):
                                      "loop bound is not a compile-time constant", LOOP_HINT)
                 previous = state
                 count += 1
-                self.total_iterations += 1
-                if count > MAX_ITERATIONS:
-                    if not ever_const:
-                        raise self.error(cond_node or node.children[0],
-                                         "loop bound is not a compile-time constant", LOOP_HINT)
-                    raise self.error(node.children[0], f"loop runs more than {MAX_ITERATIONS} iterations",
-                                     LOOP_HINT)
-                if self.total_iterations > MAX_TOTAL_ITERATIONS:
-                    raise self.error(node.children[0], f"the shader unrolls more than "
-                                     f"{MAX_TOTAL_ITERATIONS} loop iterations in total", LOOP_HINT)
+                self._check_iterations(node, cond_node, count, ever_const)
                 self.sub_statement(body)
                 loop_scope[CONT] = replace(loop_scope[CONT], value=FALSE)
                 if update is not None and not is_false(frame.local_active()):
@@ -341,6 +333,19 @@ class StmtLowerer(CallLowerer):
                     break
         finally:
             frame.scopes.pop()
+
+    def _check_iterations(self, node: TSNode, cond_node: TSNode | None, count: int, ever_const: bool) -> None:
+        """Count one more iteration of loop `node` (its `count`th) against both limits."""
+        self.total_iterations += 1
+        if count > MAX_ITERATIONS:
+            if not ever_const:
+                raise self.error(cond_node or node.children[0],
+                                 "loop bound is not a compile-time constant", LOOP_HINT)
+            raise self.error(node.children[0], f"loop runs more than {MAX_ITERATIONS} iterations",
+                             LOOP_HINT)
+        if self.total_iterations > MAX_TOTAL_ITERATIONS:
+            raise self.error(node.children[0], f"the shader unrolls more than "
+                             f"{MAX_TOTAL_ITERATIONS} loop iterations in total", LOOP_HINT)
 
     def _has_bound(self, cond_node: TSNode, body: TSNode) -> bool:
         """Whether a loop whose condition is dynamic can still have a compile-time bound: a
