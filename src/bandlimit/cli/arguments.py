@@ -32,24 +32,22 @@ def argument_error(message: str, hint: str | None = None) -> BandlimitError:
 
 # -- value parsers --------------------------------------------------------------------------
 
-def positive(text: str) -> int:
+def _integer_at_least(text: str, minimum: int, what: str) -> int:
     try:
         value = int(text)
     except ValueError:
-        value = 0
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}")
+        value = minimum - 1
+    if value < minimum:
+        raise argparse.ArgumentTypeError(f"expected a {what} integer, got {text!r}")
     return value
+
+
+def positive(text: str) -> int:
+    return _integer_at_least(text, 1, "positive")
 
 
 def nonnegative(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        value = -1
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"expected a non-negative integer, got {text!r}")
-    return value
+    return _integer_at_least(text, 0, "non-negative")
 
 
 def seconds(text: str) -> float:

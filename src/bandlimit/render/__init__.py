@@ -5,8 +5,12 @@
 - `wrapper`: shade-form GLSL (`shade(p)` or `shade_bl(p, dpdx, dpdy)`) into a fragment
   program that computes p, and dpdx/dpdy analytically, per screen position.
 - `sampling`: 1 spp, N Gaussian, N stratified samples per pixel (`Renderer`, `Sampling`).
-- `groundtruth`: 2048-spp references, cached on disk.
+- `groundtruth`: references (`defaults.GROUND_TRUTH_SPP` samples), cached on disk.
 - `metrics`, `images`, `timing`: L2/PSNR/noise floor, PNGs and heat maps, frame times.
 - `evaluate`: the whole protocol (`evaluate(original, candidate) -> EvalResult`).
-- `source`: shader files into the forms above; `derivatives`: the dFdx agreement check.
+- `webgl`: the same programs and sample tables in GLSL ES 3.00 for the viewer.
+- `derivatives`: the dFdx agreement check.
+
+The renderer draws GLSL text; `bandlimit.sources` turns shader files into it (DESIGN §2:
+the renderer never parses a shader).
 """
