@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
+import pytest
 
 from bandlimit.search.genetic import GeneticOptions, genetic_search
 from bandlimit.search.simplex import SimplexOptions, tune_coefficients
@@ -59,7 +62,8 @@ def test_nelder_mead_tunes_log_coefficients() -> None:
 
 
 def test_near_ties_go_to_fewer_replacements() -> None:
-    errors = {(True, True): 1.0, (True, False): 1.0005, (False, True): 1.2, (False, False): 2.0}
+    errors: dict[tuple[bool, ...], float] = {(True, True): 1.0, (True, False): 1.0005,
+                                             (False, True): 1.2, (False, False): 2.0}
     result = genetic_search(2, lambda g: errors[g], GeneticOptions(tie_tolerance=1e-3))
     assert result.best == (True, False) and result.error == 1.0005
     strict = genetic_search(2, lambda g: errors[g], GeneticOptions(tie_tolerance=0.0))
@@ -114,3 +118,28 @@ def test_simplex_budget_stops_inside_a_restart() -> None:
     result = tune_coefficients(2, slow, SimplexOptions(restarts=50, budget_s=0.3))
     assert time.monotonic() - start < 0.6
     assert result.stopped_early == "budget" and result.restarts_done < 50
+
+
+def test_search_defaults_are_the_shared_ones() -> None:
+    from bandlimit import defaults
+    from bandlimit.search.tune import TuneOptions
+
+    ga, sx, run = GeneticOptions(), SimplexOptions(), TuneOptions()
+    assert (ga.population, ga.generations, ga.restarts) == (
+        defaults.POPULATION, defaults.GENERATIONS, defaults.RESTARTS)
+    assert (sx.restarts, sx.max_evaluations) == (defaults.SIMPLEX_RESTARTS,
+                                                 defaults.SIMPLEX_EVALUATIONS)
+    assert (run.genetic, run.simplex) == (ga, sx)  # composed, not copied
+    assert (run.resolution, run.gt_spp, run.baseline_spp) == (
+        defaults.RESOLUTION, defaults.GROUND_TRUTH_SPP, defaults.BASELINE_SPP)
+
+
+@pytest.mark.parametrize("make", [
+    lambda: GeneticOptions(population=0), lambda: GeneticOptions(generations=0),
+    lambda: GeneticOptions(restarts=-1), lambda: GeneticOptions(budget_s=-1.0),
+    lambda: SimplexOptions(restarts=-1), lambda: SimplexOptions(max_evaluations=0),
+    lambda: SimplexOptions(budget_s=-1.0),
+])
+def test_bad_search_options_are_refused(make: Callable[[], object]) -> None:
+    with pytest.raises(ValueError):
+        make()

@@ -13,9 +13,7 @@ from bandlimit.ir.program import Program
 from bandlimit.render.metrics import l2_error
 from bandlimit.render.sampling import Renderer, Sampling
 from bandlimit.render.scene import SCENE
-from bandlimit.rewrite.options import RewriteOptions
-from bandlimit.search.objective import (Objective, clamped, live_coefficients, site_uniforms, tunable_sites,
-                                        view_error)
+from bandlimit.search.objective import Objective, clamped, site_uniforms, view_error
 from bandlimit.shaders import builtin_path
 
 RES = 48
@@ -39,22 +37,23 @@ def test_fast_error_is_the_papers_l2() -> None:
     assert view_error(truth[..., :3], clamped(truth)) == 0.0
 
 
-def test_tunable_sites_are_those_with_a_footprint() -> None:
+def test_coefficient_slots_are_those_of_sites_with_a_footprint() -> None:
     checker2 = compile_program(_program("checker2"), CompileOptions(search_variant=True, as_shade=True))
     rules = [s.rule for s in checker2.sites]
     assert rules == ["fract", "step", "fract", "step", "product", "product"]
     # products have no footprint of their own: nothing to tune there
-    assert tunable_sites(checker2.rewritten.result) == frozenset({0, 1, 2, 3})
+    assert checker2.liveness.slots == (0, 1, 2, 3, None, None)
+    assert checker2.liveness.tunable == frozenset({0, 1, 2, 3})
 
 
 def test_live_coefficients_follow_the_genome() -> None:
     """Circles: sites fract, square, fract, square, step. With the squares replaced they are
     their exact moments (no width to tune) and the fracts' own values are dead."""
-    circles = _program("circles1")
-    options = RewriteOptions()
-    assert live_coefficients(circles, options, (True,) * 5) == frozenset({4})
-    assert live_coefficients(circles, options, (True, False, True, False, True)) == frozenset({0, 2, 4})
-    assert live_coefficients(circles, options, (False,) * 5) == frozenset()
+    live = compile_program(_program("circles1"), CompileOptions(search_variant=True)).liveness
+    assert live.coefficients((True,) * 5) == frozenset({4})
+    assert live.coefficients((True, False, True, False, True)) == frozenset({0, 2, 4})
+    assert live.coefficients((False,) * 5) == frozenset()
+    assert live.switches((True,) * 5) == frozenset({1, 3, 4})  # the fracts' bits do not matter
 
 
 def test_site_uniforms() -> None:

@@ -10,10 +10,12 @@ import subprocess
 import sys
 import time
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
 
+import bandlimit.rewrite.bandlimit as rewrite
 from bandlimit.cli import main
 from bandlimit.front.glsl import load_shader
 from bandlimit.render.context import gl_context
@@ -22,15 +24,18 @@ from bandlimit.render.metrics import score
 from bandlimit.render.sampling import Renderer
 from bandlimit.render.scene import SCENE
 from bandlimit.render.source import shade_source
+from bandlimit.search.genetic import GeneticOptions
 from bandlimit.search.log import tune_log
 from bandlimit.search.progress import TuneProgress
+from bandlimit.search.simplex import SimplexOptions
 from bandlimit.search.tune import TuneOptions, TuneResult, tune
 from bandlimit.shaders import builtin_path
 
 ROOT = Path(__file__).resolve().parents[1]
 # checker2 has 6 sites (64 genomes); 6 x 3 x 2 = 36 proposals keep the GA from enumerating
-SMALL = TuneOptions(population=6, generations=3, restarts=2, simplex_restarts=2,
-                    simplex_evaluations=25, resolution=48, gt_spp=64)
+SMALL_GA = GeneticOptions(population=6, generations=3, restarts=2)
+SMALL = TuneOptions(SMALL_GA, SimplexOptions(restarts=2, max_evaluations=25), resolution=48,
+                    gt_spp=64)
 
 
 def _path(name: str) -> Path:
@@ -56,10 +61,30 @@ class _CountPrograms:
         monkeypatch.setattr(ctx, "program", program)
 
 
+class _CountRewrites:
+    """Counts calls of the rewrite's entry point, wherever a module imported it from."""
+
+    def __init__(self, monkeypatch: pytest.MonkeyPatch) -> None:
+        self.calls = 0
+        original = rewrite.band_limit
+
+        def counted(*args: Any, **kwargs: Any) -> Any:
+            self.calls += 1
+            return original(*args, **kwargs)
+        for name, module in list(sys.modules.items()):
+            if name.startswith("bandlimit") and getattr(module, "band_limit", None) is original:
+                monkeypatch.setattr(module, "band_limit", counted)
+
+
 def test_one_compile_of_the_search_variant_per_tune(monkeypatch: pytest.MonkeyPatch,
                                                      cache: GroundTruthCache) -> None:
     count = _CountPrograms(monkeypatch)
+    rewrites = _CountRewrites(monkeypatch)
     result = tune(load_shader(_path("checker2")), SMALL, cache=cache)
+    # the search variant and the specialized output; which coefficients the best genome reads
+    # comes from the first (`Result.liveness`), not from a rewrite of its own
+    assert rewrites.calls == 2
+    assert result.simplex is not None  # Nelder–Mead ran: the live coefficients were asked for
     searched = [f for f in count.fragments if "bl_site_on" in f]
     assert len(searched) == 1
     # the only other program: the original's sampling program (ground truth and baseline)
@@ -128,8 +153,7 @@ class _InterruptAfter(TuneProgress):
 @pytest.mark.parametrize("after", [1, 5, 40])
 def test_an_interrupt_keeps_the_best_so_far(after: int, cache: GroundTruthCache) -> None:
     # 1: during the first genome; 5: in the genetic search; 40: in Nelder–Mead
-    options = TuneOptions(population=6, generations=3, restarts=2, simplex_restarts=50,
-                          resolution=48, gt_spp=64)
+    options = TuneOptions(SMALL_GA, SimplexOptions(restarts=50), resolution=48, gt_spp=64)
     result = tune(load_shader(_path("checker2")), options, cache=cache,
                   progress=_InterruptAfter(after))
     assert result.stopped_early == "interrupted"
@@ -160,7 +184,7 @@ def test_cli_tune_writes_output_and_log_deterministically(tmp_path: Path,
     assert main(args + ["-o", str(tmp_path / "b.glsl"), "--log", str(tmp_path / "b.json")]) == 0
     assert (tmp_path / "a.glsl").read_bytes() == (tmp_path / "b.glsl").read_bytes()
     log = json.loads((tmp_path / "a.tune.json").read_text())
-    assert log["options"]["seed"] == 4 and (tmp_path / "b.json").exists()
+    assert log["options"]["genetic"]["seed"] == log["options"]["simplex"]["seed"] == 4 and (tmp_path / "b.json").exists()
 
 
 def test_cli_tune_refuses_bad_input(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

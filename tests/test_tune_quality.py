@@ -11,6 +11,7 @@ import pytest
 
 from bandlimit.front.glsl import load_shader
 from bandlimit.rewrite.options import RewriteOptions
+from bandlimit.search.simplex import SimplexOptions
 from bandlimit.search.tune import TuneOptions, TuneResult, tune
 from bandlimit.shaders import builtin_path
 
@@ -25,7 +26,7 @@ def _tune(name: str, options: TuneOptions) -> TuneResult:
 
 @pytest.fixture(scope="module")
 def circles() -> TuneResult:
-    return _tune("circles1", TuneOptions(simplex_restarts=10))
+    return _tune("circles1", TuneOptions(simplex=SimplexOptions(restarts=10)))
 
 
 @pytest.mark.slow
@@ -44,7 +45,8 @@ def test_tuned_circles_within_six_tenths_of_composed_all_replaced(circles: TuneR
     every site's own form over its footprint, the paper's all-replaced, here without the variance
     model. With the model on, all-replaced is itself the best genome on circles and lies at the
     ground truth's noise floor (docs/search.md), so 0.6 × of it could not be measured."""
-    composed = _tune("circles1", TuneOptions(simplex_restarts=0, rewrite=RewriteOptions(moments=False)))
+    composed = _tune("circles1", TuneOptions(simplex=SimplexOptions(restarts=0),
+                                       rewrite=RewriteOptions(moments=False)))
     for which in ("train", "validation"):
         tuned, all_composed = getattr(circles.errors["tuned"], which), getattr(composed.errors["all"], which)
         assert tuned <= 0.6 * all_composed, which
@@ -53,7 +55,7 @@ def test_tuned_circles_within_six_tenths_of_composed_all_replaced(circles: TuneR
 @pytest.mark.slow
 @pytest.mark.parametrize("name", SHADERS)
 def test_tuned_never_worse_than_both_baselines(name: str) -> None:
-    result = _tune(name, TuneOptions(resolution=128, gt_spp=512, simplex_restarts=4))
+    result = _tune(name, TuneOptions(simplex=SimplexOptions(restarts=4), resolution=128, gt_spp=512))
     e = result.errors
     assert e["tuned"].train <= min(e["none"].train, e["all"].train)
     # held-out views: coefficients fitted to the training views may give back a little

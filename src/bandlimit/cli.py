@@ -359,8 +359,10 @@ def _cmd_tune(args: argparse.Namespace, out: Console) -> int:
 
     from bandlimit.files import check_output_path, write_atomic
     from bandlimit.front.glsl import load_shader
+    from bandlimit.search.genetic import GeneticOptions
     from bandlimit.search.log import write_log
     from bandlimit.search.progress import RichProgress
+    from bandlimit.search.simplex import SimplexOptions
     from bandlimit.search.tune import TuneOptions, tune
 
     path = resolve_shader_path(args.shader)
@@ -371,10 +373,11 @@ def _cmd_tune(args: argparse.Namespace, out: Console) -> int:
         raise BandlimitError([Diagnostic("the log would overwrite the output", path=str(log_path),
                                          hint="give --log another name, e.g. out.tune.json")])
     try:
-        options = TuneOptions(population=args.population, generations=args.generations,
-                              restarts=args.restarts, simplex_restarts=args.simplex_restarts,
-                              seed=args.seed, budget_s=args.budget, resolution=args.res,
-                              gt_spp=args.gt_spp, target=args.target)
+        options = TuneOptions(
+            GeneticOptions(population=args.population, generations=args.generations,
+                           restarts=args.restarts, seed=args.seed),
+            SimplexOptions(restarts=args.simplex_restarts, seed=args.seed),
+            budget_s=args.budget, resolution=args.res, gt_spp=args.gt_spp, target=args.target)
     except ValueError as exc:
         raise BandlimitError([Diagnostic(str(exc), path="<arguments>")]) from exc
     program = load_shader(path, entry=args.entry)

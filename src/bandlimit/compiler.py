@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 from pathlib import Path
 from typing import Literal
 
@@ -21,6 +22,7 @@ from bandlimit.diagnostics import BandlimitError, Diagnostic
 from bandlimit.ir import Node
 from bandlimit.ir.program import Program
 from bandlimit.ir.verify import verify
+from bandlimit.rewrite.liveness import SiteLiveness
 from bandlimit.rewrite.table import is_exact
 from bandlimit.rewrite.bandlimit import (
     RewriteOptions, Rewritten, Switches, UniformSwitches, band_limit, find_sites,
@@ -59,6 +61,12 @@ class Result:
     rewritten: Rewritten
     sites: tuple[SiteReport, ...]
     exact: bool  # the whole output is exactly band-limited (for axis-aligned footprints)
+
+    @cached_property
+    def liveness(self) -> SiteLiveness:
+        """Per site its coefficient slot, and which switches and coefficients the output reads
+        under a genome (the search variant's; `rewrite/liveness.py`)."""
+        return SiteLiveness.of(self.rewritten.result, self.rewritten.sites)
 
     @property
     def report(self) -> str:

@@ -39,6 +39,8 @@ from bandlimit.render.metrics import noise_floor, score
 from bandlimit.render.sampling import Renderer, Sampling
 from bandlimit.render.scene import SCENE, View
 from bandlimit.render.timing import time_methods
+from bandlimit.search.genetic import GeneticOptions
+from bandlimit.search.simplex import SimplexOptions
 from bandlimit.search.tune import TuneOptions, TuneResult, tune
 from bandlimit.shaders import builtin_path, suite
 from bandlimit.textures import textures_for
@@ -151,8 +153,9 @@ def _equal_time_spp(ms: Mapping[str, float], target: float) -> int:
 def _tune(program: Any, config: str, options: BenchOptions, budget: float,
           textures: Mapping[str, np.ndarray], cache: GroundTruthCache) -> TuneResult:
     return tune(program, TuneOptions(
-        population=options.population, generations=options.generations, restarts=options.restarts,
-        simplex_restarts=options.simplex_restarts, seed=options.seed, budget_s=budget,
+        GeneticOptions(population=options.population, generations=options.generations,
+                       restarts=options.restarts, seed=options.seed),
+        SimplexOptions(restarts=options.simplex_restarts, seed=options.seed), budget_s=budget,
         resolution=options.resolution, gt_spp=options.gt_spp, gt_seed=GT_SEED,
         baseline_spp=SPP, rewrite=CONFIGS[config]), textures=textures, cache=cache)
 

@@ -19,14 +19,16 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from bandlimit.defaults import GENERATIONS, POPULATION, RESTARTS
+
 Genome = tuple[bool, ...]
 
 
 @dataclass(frozen=True)
 class GeneticOptions:
-    population: int = 200
-    generations: int = 20
-    restarts: int = 10
+    population: int = POPULATION
+    generations: int = GENERATIONS
+    restarts: int = RESTARTS
     tournament: int = 3
     crossover_rate: float = 0.9
     elite: int = 2
@@ -36,6 +38,12 @@ class GeneticOptions:
     # replacements (cheaper to run, fewer coefficients to tune): differences of 0.1% are far
     # below the ground truth's own noise floor.
     tie_tolerance: float = 1e-3
+
+    def __post_init__(self) -> None:
+        if min(self.population, self.generations) < 1 or self.restarts < 0:
+            raise ValueError("population and generations must be positive, restarts not negative")
+        if self.budget_s is not None and self.budget_s < 0:
+            raise ValueError("the budget cannot be negative")
 
 
 @dataclass

@@ -21,7 +21,7 @@ from bandlimit.files import write_atomic
 from bandlimit.search.genetic import genome_text
 from bandlimit.search.tune import TuneResult
 
-LOG_FORMAT = 1
+LOG_FORMAT = 2  # 2: `options` nests the genetic and simplex options
 BEST_GENOMES = 10  # how many of the best evaluated genomes the log lists
 
 

@@ -8,6 +8,9 @@ a readback, and the paper's L2 against the reference images. The references are 
 [0, 1] once, and the error is computed in float32 (what the renderer returns) with a float64
 mean: this is `metrics.l2_error` without its per-call float64 copies, which cost more than the
 render on llvmpipe (`tests/test_tune_objective.py` checks the two agree).
+
+Which coefficients a genome's candidate reads is the compiler's answer, not the search's: the
+compile result's `liveness` (`rewrite/liveness.py`) walks the same search variant.
 """
 
 from __future__ import annotations
@@ -18,49 +21,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-import bandlimit.ir as ir
-from bandlimit.analysis.candidates import Site
-from bandlimit.ir import Node, topological
-from bandlimit.ir.program import Program
 from bandlimit.render.quad import UniformValue
 from bandlimit.render.sampling import Renderer
 from bandlimit.render.scene import View
-from bandlimit.rewrite.bandlimit import SITE_COEF, SITE_ON, UniformSwitches, band_limit
-from bandlimit.rewrite.options import RewriteOptions
-
-Genome = tuple[bool, ...]
-
-
-def tunable_sites(result: Node) -> frozenset[int]:
-    """The sites whose coefficient the search variant reads (a product or select site has no
-    footprint of its own, so there is nothing to tune)."""
-    found = set()
-    for node in topological(result):
-        if (node.op == "index" and node.args[0].op == "uniform" and node.args[0].attr == SITE_COEF
-                and node.args[1].op == "const"):
-            found.add(int(node.args[1].attr[0]))
-    return frozenset(found)
-
-
-class _GenomeSwitches(UniformSwitches):
-    """A genome's bits as constants and every coefficient a uniform, so the rewrite shows which
-    coefficients the genome's output reads."""
-
-    def __init__(self, genome: Genome):
-        super().__init__(len(genome))
-        self.genome = genome
-
-    def on(self, site: Site) -> Node:
-        return ir.bconst(self.genome[site.index])
-
-
-def live_coefficients(program: Program, options: RewriteOptions, genome: Genome) -> frozenset[int]:
-    """The replaced sites whose coefficient reaches the output under `genome`: a fract whose only
-    use is a square computed from its moments (`rewrite/moments.py`) is replaced but dead there,
-    and tuning its coefficient would only spend Nelder–Mead's evaluations."""
-    switches = _GenomeSwitches(genome)
-    rewritten = band_limit(program.result, program.input, options, switches, calls=program.calls)
-    return tunable_sites(rewritten.result)
+from bandlimit.rewrite.bandlimit import SITE_COEF, SITE_ON
 
 
 def site_uniforms(genome: Sequence[bool], coefficients: Mapping[int, float] | None = None

@@ -16,19 +16,27 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import minimize
 
+from bandlimit.defaults import SIMPLEX_EVALUATIONS, SIMPLEX_RESTARTS
+
 LOG_LIMIT = 12.0  # coefficients stay within e^±12: beyond, a footprint is 0 or infinite anyway
 
 
 @dataclass(frozen=True)
 class SimplexOptions:
-    restarts: int = 100
+    restarts: int = SIMPLEX_RESTARTS
     spread: float = 1.0  # std. dev. of the random starting log-coefficients
     step: float = 0.5  # edge of the initial simplex, in log-coefficient units
-    max_evaluations: int = 200  # per restart
+    max_evaluations: int = SIMPLEX_EVALUATIONS  # per restart
     xatol: float = 1e-2  # convergence in log units: 1% in a coefficient
     fatol: float = 1e-5  # and in error (the L2 noise floor of a ground truth is ~1e-2)
     seed: int = 0
     budget_s: float | None = None
+
+    def __post_init__(self) -> None:
+        if self.restarts < 0 or self.max_evaluations < 1:
+            raise ValueError("restart counts cannot be negative, evaluations must be positive")
+        if self.budget_s is not None and self.budget_s < 0:
+            raise ValueError("the budget cannot be negative")
 
 
 @dataclass(frozen=True)

@@ -22,24 +22,26 @@ from __future__ import annotations
 
 import time
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from bandlimit.back.glsl import EmitOptions, Target, emit_program
 from bandlimit.compiler import CompileOptions, Result, SiteReport, compile_program
+from bandlimit.defaults import BASELINE_SPP, GROUND_TRUTH_SPP, RESOLUTION
 from bandlimit.ir.program import Program
 from bandlimit.render.context import device_name, gl_context
-from bandlimit.render.groundtruth import GROUND_TRUTH_SPP, GroundTruthCache, ground_truth
+from bandlimit.render.groundtruth import GroundTruthCache, ground_truth
 from bandlimit.render.metrics import score
 from bandlimit.render.quad import UniformValue
 from bandlimit.render.sampling import Renderer, Sampling
-from bandlimit.render.scene import SCENE, Scene
+from bandlimit.render.scene import SCENE, Scene, View
 from bandlimit.rewrite.bandlimit import RewriteOptions
+from bandlimit.rewrite.liveness import SiteLiveness
 from bandlimit.search.genetic import (
     Genome, GeneticOptions, GeneticResult, SearchLog, genetic_search,
 )
-from bandlimit.search.objective import Objective, live_coefficients, tunable_sites
+from bandlimit.search.objective import Objective
 from bandlimit.search.progress import TuneProgress
 from bandlimit.search.simplex import SimplexOptions, SimplexResult, tune_coefficients
 
@@ -49,28 +51,25 @@ CANDIDATES = ("none", "all", "genetic", "tuned")
 
 @dataclass(frozen=True)
 class TuneOptions:
-    population: int = 200
-    generations: int = 20
-    restarts: int = 10
-    simplex_restarts: int = 100
-    simplex_evaluations: int = 200  # per Nelder–Mead restart
-    seed: int = 0
+    """The run's options; the two searches keep their own (`--seed` seeds both). A budget of
+    either search caps the share of `budget_s` the run gives it."""
+
+    genetic: GeneticOptions = GeneticOptions()
+    simplex: SimplexOptions = SimplexOptions()
     budget_s: float | None = None  # wall clock for the whole run
     genetic_share: float = 0.5  # of the budget left after the ground truth, the GA's part
-    resolution: int = 256
+    resolution: int = RESOLUTION
     gt_spp: int = GROUND_TRUTH_SPP
     gt_seed: int = 1
-    baseline_spp: int = 16
+    baseline_spp: int = BASELINE_SPP
     rewrite: RewriteOptions = RewriteOptions()
     target: Target = "glsl330"
 
     def __post_init__(self) -> None:
         if self.gt_seed == BASELINE_SEED:
             raise ValueError(f"the ground truth's seed must differ from the baseline's ({BASELINE_SEED})")
-        if min(self.population, self.generations, self.resolution, self.gt_spp, self.baseline_spp) < 1:
-            raise ValueError("population, generations, resolution and sample counts must be positive")
-        if min(self.restarts, self.simplex_restarts) < 0 or self.simplex_evaluations < 1:
-            raise ValueError("restart counts cannot be negative")
+        if min(self.resolution, self.gt_spp, self.baseline_spp) < 1:
+            raise ValueError("resolution and sample counts must be positive")
         if self.budget_s is not None and self.budget_s < 0:
             raise ValueError("the budget cannot be negative")
 
@@ -123,6 +122,10 @@ def _round(c: float) -> float:
     return float(f"{c:.4g}")
 
 
+def _capped(budget: float | None, cap: float | None) -> float | None:
+    return cap if budget is None else budget if cap is None else min(budget, cap)
+
+
 def tune(program: Program, options: TuneOptions = TuneOptions(), *,
          uniforms: Mapping[str, UniformValue] | None = None,
          textures: Mapping[str, np.ndarray] | None = None, scene: Scene = SCENE,
@@ -132,28 +135,17 @@ def tune(program: Program, options: TuneOptions = TuneOptions(), *,
     clock = _Clock(options.budget_s)
     ctx = gl_context()
     size = (options.resolution, options.resolution)
-    sigma = options.rewrite.sigma
+    # The one rewrite the search reads: every genome is drawn by it, and its liveness says
+    # which coefficients each genome reads (`rewrite/liveness.py`).
     search = compile_program(program, CompileOptions(rewrite=options.rewrite, search_variant=True,
                                                      as_shade=True))
-    n = len(search.sites)
-    tunable = tunable_sites(search.rewritten.result)
     original = Renderer(emit_program(program, EmitOptions(as_kind="shade")), size,
                         uniforms=uniforms, textures=textures, ctx=ctx)
     views = {"train": scene.views("train"), "validation": scene.views("validation")}
     clock.lap("compile")
-
-    total = sum(len(v) for v in views.values()) * options.gt_spp
-    report.stage("ground truth", total)
-    done = 0
-
-    def gt_step(samples: int) -> None:
-        nonlocal done
-        done += samples
-        report.update(done)
-    truth = {name: tuple(ground_truth(original, v, options.gt_spp, options.gt_seed, sigma, cache,
-                                      gt_step) for v in vs) for name, vs in views.items()}
+    truth = _ground_truths(original, views, options, cache, report)
     clock.lap("ground_truth")
-    baseline = Sampling("gaussian", options.baseline_spp, BASELINE_SEED, sigma)
+    baseline = Sampling("gaussian", options.baseline_spp, BASELINE_SEED, options.rewrite.sigma)
     base_errors = Errors(*(score([original.render(v, baseline) for v in views[k]], truth[k]).l2
                            for k in ("train", "validation")))
     clock.lap("baseline")
@@ -161,7 +153,35 @@ def tune(program: Program, options: TuneOptions = TuneOptions(), *,
     renderer = Renderer(search.glsl, size, uniforms=uniforms, textures=textures, ctx=ctx)
     train = Objective(renderer, views["train"], truth["train"], on_render=report.evaluated)
     validation = Objective(renderer, views["validation"], truth["validation"])
-    simplex_planned = options.simplex_restarts > 0 and bool(tunable)
+    ga, sx, coefficients, stopped = _search(len(search.sites), train, search.liveness, options,
+                                            clock, report)
+    clock.lap("simplex")
+    return _finish(program, options, search, ga, sx, coefficients, train, validation,
+                   base_errors, clock, stopped, device_name(ctx))
+
+
+def _ground_truths(original: Renderer, views: Mapping[str, tuple[View, ...]], options: TuneOptions,
+                   cache: GroundTruthCache | None, report: TuneProgress
+                   ) -> dict[str, tuple[np.ndarray, ...]]:
+    """The original's ground truth on every view (cached on disk), with progress."""
+    report.stage("ground truth", sum(len(v) for v in views.values()) * options.gt_spp)
+    done = 0
+
+    def gt_step(samples: int) -> None:
+        nonlocal done
+        done += samples
+        report.update(done)
+    return {name: tuple(ground_truth(original, v, options.gt_spp, options.gt_seed,
+                                     options.rewrite.sigma, cache, gt_step) for v in vs)
+            for name, vs in views.items()}
+
+
+def _search(n: int, train: Objective, liveness: SiteLiveness, options: TuneOptions, clock: _Clock,
+            report: TuneProgress
+            ) -> tuple[GeneticResult, SimplexResult | None, dict[int, float], str | None]:
+    """Steps 3–4: the genetic search, then Nelder–Mead over the coefficients the best genome
+    reads; a KeyboardInterrupt ends either with the best found so far."""
+    simplex_planned = options.simplex.restarts > 0 and bool(liveness.tunable)
     stopped: str | None = None
     ga: GeneticResult | None = None
     sx: SimplexResult | None = None
@@ -170,26 +190,22 @@ def tune(program: Program, options: TuneOptions = TuneOptions(), *,
         share = options.genetic_share if simplex_planned else 1.0
         left = clock.left()
         report.stage("genetic search", None)
-        ga = genetic_search(
-            n, train, GeneticOptions(population=options.population, generations=options.generations,
-                                     restarts=options.restarts, seed=options.seed,
-                                     budget_s=None if left is None else left * share),
-            on_step=lambda d, t: report.update(d, t))
+        genetic = replace(options.genetic, budget_s=_capped(options.genetic.budget_s,
+                                                            None if left is None else left * share))
+        ga = genetic_search(n, train, genetic, on_step=lambda d, t: report.update(d, t))
         stopped = ga.log.stopped_early
         clock.lap("genetic")
         best = ga.best
-        replaced = sorted(live_coefficients(program, options.rewrite, best) & tunable)
-        if replaced and options.simplex_restarts > 0 and stopped != "interrupted":
+        replaced = sorted(liveness.coefficients(best))
+        if replaced and options.simplex.restarts > 0 and stopped != "interrupted":
             per_eval = train.seconds / max(train.evaluations, 1)
             # the reserve: settling the coefficients, four validation scores, one compile
             left = clock.left(reserve=(len(replaced) + 6) * per_eval + clock.timings["compile"])
             if left is None or left > 0:
-                report.stage("nelder-mead", options.simplex_restarts)
+                report.stage("nelder-mead", options.simplex.restarts)
                 sx = tune_coefficients(
                     len(replaced), lambda c: train(best, dict(zip(replaced, c.tolist()))),
-                    SimplexOptions(restarts=options.simplex_restarts,
-                                   max_evaluations=options.simplex_evaluations, seed=options.seed,
-                                   budget_s=left),
+                    replace(options.simplex, budget_s=_capped(options.simplex.budget_s, left)),
                     on_restart=lambda d, t, best: report.update(d, t, best))
                 stopped = stopped or sx.stopped_early
                 coefficients = {i: _round(c) for i, c in zip(replaced, sx.coefficients)}
@@ -197,11 +213,9 @@ def tune(program: Program, options: TuneOptions = TuneOptions(), *,
                 stopped = stopped or "budget"
     except KeyboardInterrupt:
         stopped = "interrupted"
-    clock.lap("simplex")
     if ga is None:  # interrupted before the search began: the all-replaced shader
         ga = GeneticResult((True,) * n, float("inf"), {}, SearchLog(stopped_early="interrupted"))
-    return _finish(program, options, search, ga, sx, coefficients, train, validation,
-                   base_errors, tunable, clock, stopped, device_name(ctx))
+    return ga, sx, coefficients, stopped
 
 
 def _settle(train: Objective, genome: Genome, coefficients: dict[int, float], untuned: float
@@ -222,8 +236,8 @@ def _settle(train: Objective, genome: Genome, coefficients: dict[int, float], un
 
 def _finish(program: Program, options: TuneOptions, search: Result, ga: GeneticResult,
             sx: SimplexResult | None, coefficients: dict[int, float], train: Objective,
-            validation: Objective, base_errors: Errors, tunable: frozenset[int], clock: _Clock,
-            stopped: str | None, device: str) -> TuneResult:
+            validation: Objective, base_errors: Errors, clock: _Clock, stopped: str | None,
+            device: str) -> TuneResult:
     """Score the four candidates on both view sets and compile the specialized output."""
     n = len(search.sites)
     train_errors = dict(ga.cache)
@@ -256,6 +270,7 @@ def _finish(program: Program, options: TuneOptions, search: Result, ga: GeneticR
     clock.lap("specialize")
     timings = dict(clock.timings)
     timings["total"] = time.monotonic() - clock.start
-    return TuneResult(compiled.glsl, genome, coefficients, errors, compiled.sites, tunable, ga, sx,
+    return TuneResult(compiled.glsl, genome, coefficients, errors, compiled.sites,
+                      search.liveness.tunable, ga, sx,
                       train.evaluations, train.per_second, timings, device,
                       options.resolution, stopped, options, compiled)
