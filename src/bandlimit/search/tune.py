@@ -6,12 +6,14 @@
    the 16-spp baseline for reference.
 3. Genetic search over genomes (one bit per site) with fitness = mean L2 over the training
    views; exhaustive when 2^N fits (`genetic.py`).
-4. Nelder–Mead over the log-coefficients of the best genome's replaced sites that have one
-   (`simplex.py`); coefficients are rounded to 4 significant digits, each is dropped (back to
-   1) when that does not raise the error, and they are kept only if they beat coefficient 1.
+4. Nelder–Mead over the log-coefficients the best genome's output reads (`simplex.py`; the
+   search variant's `Result.liveness` says which, without another rewrite); coefficients
+   are rounded to 4 significant digits, each is dropped (back to 1) when that does not
+   raise the error, and they are kept only if they beat coefficient 1.
    The result is never worse than the none- or all-replaced genome on the training views.
 5. The none-replaced, all-replaced, genetic-best and tuned candidates re-scored on the
-   validation views, and the specialized output (no uniforms left) compiled.
+   validation views, and the specialized output (no uniforms left) compiled: the run's
+   second and last rewrite.
 
 `budget_s` bounds the whole run: the genetic search gets `genetic_share` of what is left
 after the ground truth, Nelder–Mead the rest less a reserve for step 5. A KeyboardInterrupt
