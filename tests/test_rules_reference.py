@@ -6,13 +6,13 @@ function with the rule's kernel (Gaussian; box or tent for the paper's fract2/fr
 rule's tolerance (1e-4; 1e-3 for the truncated Fourier fract), relative where values exceed 1.
 The convolution is Gauss–Legendre on pieces split at every breakpoint of the original (its
 test row below) and at most one length unit long; smooth originals use Gauss–Hermite of
-order 200. Also: derivatives against finite differences, the w → 0 and w → ∞ limits.
+order 200. Also: derivatives against finite differences, the w → 0 and w → ∞ limits. The
+breakpoints are the rule record's own (`Rule.breaks`).
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
 
 import numpy as np
 import pytest
@@ -26,45 +26,6 @@ GL_NODES, GL_WEIGHTS = np.polynomial.legendre.leggauss(16)
 GH_NODES, GH_WEIGHTS = np.polynomial.hermite_e.hermegauss(200)
 GH_WEIGHTS = GH_WEIGHTS / np.sqrt(2.0 * np.pi)
 T_MAX = 9.0  # the Gaussian beyond ±9σ weighs < 1e-18
-
-
-@dataclass(frozen=True)
-class Breaks:
-    """Where the original has kinks or jumps: `points`, repeated with `period` if given."""
-
-    points: tuple[float, ...] = ()
-    period: float | None = None
-
-    def within(self, lo: float, hi: float) -> np.ndarray:
-        if self.period is None:
-            pts = np.array(self.points, dtype=np.float64)
-        else:
-            k = np.arange(np.floor(lo / self.period) - 1, np.ceil(hi / self.period) + 2)
-            pts = (k[:, None] * self.period + np.array(self.points)[None, :]).ravel()
-        return pts[(pts > lo) & (pts < hi)]
-
-    @property
-    def smooth(self) -> bool:
-        return not self.points
-
-
-UNIT = Breaks((0.0,), 1.0)
-# The test row of each rule: its breakpoints, given its uniform parameters.
-BREAKS: dict[str, Callable[..., Breaks]] = {
-    "x": lambda: Breaks(), "square": lambda: Breaks(), "cube": lambda: Breaks(),
-    "pow4": lambda: Breaks(), "sin": lambda: Breaks(), "cos": lambda: Breaks(),
-    "exp": lambda: Breaks(), "mix": lambda b, t: Breaks(),
-    "fract": lambda: UNIT, "fract_fourier": lambda: UNIT, "fract_box": lambda: UNIT,
-    "fract_tent": lambda: UNIT, "floor": lambda: UNIT, "ceil": lambda: UNIT,
-    "trunc": lambda: UNIT, "round": lambda: Breaks((0.5,), 1.0), "fract_sq": lambda: UNIT,
-    "fract_cube": lambda: UNIT, "fract_pow4": lambda: UNIT,
-    "mod": lambda c: Breaks((0.0,), abs(c)), "triangle": lambda: Breaks((0.0,), 0.5),
-    "pulsetrain": lambda c: Breaks((0.0, c), 1.0), "pulsetrain_upper": lambda c: Breaks((0.0, c), 1.0),
-    "abs": lambda: Breaks((0.0,)), "sign": lambda: Breaks((0.0,)), "saturate": lambda: Breaks((0.0, 1.0)),
-    "step": lambda edge: Breaks((edge,)), "pulse": lambda a, b: Breaks((a, b)),
-    "clamp": lambda lo, hi: Breaks((lo, hi)), "min": lambda c: Breaks((c,)), "max": lambda c: Breaks((c,)),
-    "smoothstep": lambda e0, e1: Breaks((e0, e1)),
-}
 
 
 def full_args(r: Rule, sample: tuple[float, ...], x: np.ndarray) -> list[np.ndarray | float]:
@@ -86,7 +47,7 @@ def _kernel(kind: str, w: float) -> tuple[float, Callable[[np.ndarray], np.ndarr
 
 def convolve(r: Rule, sample: tuple[float, ...], x: float, w: float) -> float:
     """∫ original(y) k(x − y) dy by piecewise Gauss–Legendre (Gauss–Hermite if smooth)."""
-    breaks = BREAKS[r.name](*sample)
+    breaks = r.breaks(*sample)
     f = lambda y: r.original(*full_args(r, sample, y))  # noqa: E731
     if breaks.smooth and r.kernel == "gaussian":
         return float(np.sum(GH_WEIGHTS * f(x + w * GH_NODES)))
@@ -139,7 +100,7 @@ def slope_scale(r: Rule, sample: tuple[float, ...], w: np.ndarray | float) -> np
 @pytest.mark.parametrize("case", _cases(), ids=_id)
 def test_derivative_matches_finite_differences(case: tuple[Rule, tuple[float, ...]]) -> None:
     r, sample = case
-    breaks = BREAKS[r.name](*sample)
+    breaks = r.breaks(*sample)
     for w in W_GRID:
         h = 1e-3 * min(w, 1.0)
         at = lambda x: r.reference(*full_args(r, sample, x), w)  # noqa: E731
@@ -162,14 +123,16 @@ def test_limits(case: tuple[Rule, tuple[float, ...]]) -> None:
     """w = 0 gives the original away from its breakpoints; a huge w the period's mean."""
     r, sample = case
     x = np.linspace(-7.3, 7.3, 2001)
-    breaks = BREAKS[r.name](*sample).within(-10.0, 10.0)
+    breaks = r.breaks(*sample).within(-10.0, 10.0)
     away = np.min(np.abs(x[:, None] - breaks[None, :]), axis=1) > 1e-6 if breaks.size else np.ones_like(x, bool)
     for w in (0.0, 1e-9):
         value = r.reference(*full_args(r, sample, x), w)
         assert np.isfinite(value).all() and np.isfinite(r.derivative(*full_args(r, sample, x), w)).all()
         orig = r.original(*full_args(r, sample, x))
-        assert np.abs(value - orig)[away].max() <= 1e-9 * max(1.0, np.abs(orig).max())
-    breaks_row = BREAKS[r.name](*sample)
+        # an approximation of the original itself (tanh's fit), not of the kernel, keeps its error
+        tol = r.tolerance if not r.exact and r.kernel == "gaussian" and r.variant_of is None else 1e-9
+        assert np.abs(value - orig)[away].max() <= tol * max(1.0, np.abs(orig).max())
+    breaks_row = r.breaks(*sample)
     if breaks_row.period is not None and r.name not in ("floor", "ceil", "trunc", "round"):
         p = breaks_row.period
         y = (np.arange(2_000_000) + 0.5) * (p / 2_000_000)  # midpoints: exact at the jumps

@@ -18,6 +18,7 @@ def test_names_are_unique_and_looked_up() -> None:
         rule("nonesuch")
     assert {r.name for r in rules_for_builtin("fract")} == {"fract", "fract_fourier", "fract_box", "fract_tent"}
     assert rule(DEFAULT_FRACT).helper == "bl_fract"
+    assert [r.name for r in rules_for_builtin("clamp")] == ["saturate", "clamp"]  # first match wins
 
 
 def test_table1_is_complete() -> None:
@@ -29,11 +30,17 @@ def test_table1_is_complete() -> None:
 @pytest.mark.parametrize("r", RULES, ids=lambda r: r.name)
 def test_record_is_consistent(r: Rule) -> None:
     assert 0 <= r.smooth_arg < r.arity
-    assert all(p in r.params and p != r.params[r.smooth_arg] for p in r.uniform_params)
     assert all(len(s) == r.arity - 1 for s in r.samples)
-    assert r.spacing in ("arg", "average", "product") and r.kernel in ("gaussian", "box", "tent")
+    assert r.kernel in ("gaussian", "box", "tent")
     assert r.cost > 0.0
-    assert r.exact == (r.kernel == "gaussian" and r.tolerance <= 1e-4)
+    # exact rules convolve with the Gaussian to the reference tests' 1e-4; an approximation may
+    # be as close (tanh's fit) but says so
+    assert not r.exact or (r.kernel == "gaussian" and r.tolerance <= 1e-4)
+    assert r.exact or r.kernel != "gaussian" or r.name in ("fract_fourier", "tanh")
+    if r.call is not None:
+        positions = [r.call.smooth, *r.call.uniform, *(i for i, _ in r.call.consts)]
+        assert len(set(positions)) == len(positions), "an argument is smoothed and fixed at once"
+        assert r.call.keep is None or len(r.call.keep) == r.arity
     assert (r.variant_of == "fract") == (r.name in ("fract_fourier", "fract_box", "fract_tent"))
     x = np.linspace(-2.0, 2.0, 9)
     args = [x if i == r.smooth_arg else v for i, v in zip(range(r.arity), _fill(r))]
@@ -64,11 +71,12 @@ def test_helpers_lists_values_and_derivatives() -> None:
     assert len(names) == len(set(names)) == 2 * sum(1 for r in RULES if r.helper)
 
 
-def test_every_rule_the_compiler_calls_is_in_the_table() -> None:
-    """The rewrite pass names helpers `bl_` + its rule names (and `bl_fract_VARIANT`)."""
-    from bandlimit.rewrite.call_rules import CALL_RULES
+def test_every_helper_the_compiler_names_is_in_the_table() -> None:
+    """The rewrite names helpers by rule (`bl_` + name, and `bl_fract_VARIANT`); patterns build
+    the helpers of table records too (the checker records itself but builds pulse trains)."""
+    from bandlimit.rewrite.patterns import PATTERNS
 
-    for call_rule in CALL_RULES:
-        assert call_rule.rule in RULES_BY_NAME, call_rule.rule
-    for pattern in ("pulsetrain", "triangle"):
-        assert pattern in RULES_BY_NAME
+    for pattern in PATTERNS:
+        assert pattern.builtin in RULES_BY_NAME
+        assert pattern.name in RULES_BY_NAME or pattern.name == "checker"
+    assert {"pulsetrain", "triangle"} <= set(RULES_BY_NAME)

@@ -1,7 +1,14 @@
 """The compiler pipeline: GLSL in, band-limited GLSL out (`bandlimit compile`, `compile_shader`).
 
-front end → candidate sites → rewrite (chosen sites, coefficients) → helpers → back end.
-The same path emits the *search variant*, whose site switches and coefficients are uniforms.
+Named stages, each with a dump (`dump`, `bandlimit compile --dump STAGE`):
+
+    front end → `ir` → analyses (one frozen bundle: dependence, ranges, noise statistics,
+    `footprints`, `sites`, fract polynomials) → rewrite of the chosen sites → `bl-ir` →
+    helpers → back end
+
+The analyses run once per compile (`rewrite/analyses.py`) and the rewrite, the exactness
+report and every dump read that one bundle. The same path emits the *search variant*, whose
+site switches and coefficients are uniforms.
 """
 
 from __future__ import annotations
@@ -18,15 +25,20 @@ from bandlimit.back.glsl import EmitOptions, Target
 from bandlimit.back.glsl.bandlimited import emit_bandlimited
 from bandlimit.back.glsl.helper_library import helper_source
 from bandlimit.diagnostics import BandlimitError, Diagnostic
-from bandlimit.ir import Node
+from bandlimit.ir import Node, sub
+from bandlimit.ir.dump import dump_node
 from bandlimit.ir.program import Program
 from bandlimit.ir.verify import verify
-from bandlimit.rewrite.table import is_exact
+from bandlimit.rewrite.analyses import Analyses, analyse
 from bandlimit.rewrite.bandlimit import (
-    RewriteOptions, Rewritten, Switches, UniformSwitches, band_limit, find_sites,
+    RewriteOptions, Rewritten, Switches, UniformSwitches, band_limit,
 )
+from bandlimit.rewrite.rules import Matched, is_exact
+from bandlimit.rewrite.sites import site_argument
 
 SiteSelection = Literal["all", "none"] | tuple[int, ...]
+Stage = Literal["sites", "footprints", "ir", "bl-ir"]
+STAGES: tuple[Stage, ...] = ("sites", "footprints", "ir", "bl-ir")
 
 
 @dataclass(frozen=True)
@@ -97,34 +109,43 @@ def _header(program: Program, options: CompileOptions, chosen: Sequence[int], to
             f"sites={len(chosen)}/{total}\n")
 
 
-def compile_program(program: Program, options: CompileOptions = CompileOptions()) -> Result:
-    """Band-limit a lowered program."""
+def analyses_of(program: Program, options: RewriteOptions) -> Analyses:
+    """The analyses' bundle of a lowered program under rewrite `options`."""
+    return analyse(program.result, program.input, options, program.calls)
+
+
+def compile_program(program: Program, options: CompileOptions = CompileOptions(),
+                    analyses: Analyses | None = None) -> Result:
+    """Band-limit a lowered program (over `analyses` of it under `options.rewrite`, if given)."""
+    bundle = analyses if analyses is not None else analyses_of(program, options.rewrite)
     lines = site_lines(program)
-    sites = find_sites(program.result, program.input, options.rewrite, program.calls)
+    sites = bundle.sites
     chosen = chosen_indices(options.sites, sites)
     coefs = {i: float(options.coefficients.get(i, 1.0)) for i in range(len(sites))}
     switches = (UniformSwitches(len(sites)) if options.search_variant
                 else Switches(chosen, coefs))
     rewritten = band_limit(program.result, program.input, options.rewrite, switches, lines,
-                           program.names, program.calls)
+                           program.names, program.calls, analyses=bundle)
     verify(rewritten.result)
     helpers = helper_source(sorted(rewritten.helpers), options.target)
     emit = EmitOptions(target=options.target, as_kind="shade" if options.as_shade else None)
     glsl = emit_bandlimited(
-        replace(program, names=rewritten.names), rewritten.result, rewritten.screen.dpdx, rewritten.screen.dpdy, options=emit,
-        helpers=helpers, notes=rewritten.notes, extra_uniforms=rewritten.uniforms,
-        header=_header(program, options, chosen, len(sites)))
-    exact = site_exactness(program, rewritten, chosen, options.rewrite)
-    reports = tuple(SiteReport(s.index, s.rule, s.kind, lines.get(s.node), s.index in chosen,
+        replace(program, names=rewritten.names), rewritten.result, rewritten.screen.dpdx,
+        rewritten.screen.dpdy, options=emit, helpers=helpers, notes=rewritten.notes,
+        extra_uniforms=rewritten.uniforms, header=_header(program, options, chosen, len(sites)))
+    exact = site_exactness(program, rewritten, chosen, options.rewrite, bundle)
+    picked = frozenset(chosen)
+    reports = tuple(SiteReport(s.index, s.rule, s.kind, lines.get(s.node), s.index in picked,
                                exact[s.node], coefs[s.index]) for s in sites)
     return Result(glsl, program, rewritten, reports, exact[program.result])
 
 
 def site_exactness(program: Program, rewritten: Rewritten, chosen: Sequence[int],
-                   options: RewriteOptions) -> dict[Node, bool]:
+                   options: RewriteOptions, analyses: Analyses | None = None) -> dict[Node, bool]:
     """The exactness side table of the replaced sites, from the rules (or patterns) the rewrite
     actually applied and the original arguments they smoothed."""
-    chosen_sites = {s.node: s for s in rewritten.sites if s.index in set(chosen)}
+    picked = frozenset(chosen)  # once: a set per site made this quadratic in the site count
+    chosen_sites = {s.node: s for s in rewritten.sites if s.index in picked}
     applied = rewritten.applied
 
     def exact_rule(site: Site) -> bool:
@@ -133,7 +154,8 @@ def site_exactness(program: Program, rewritten: Rewritten, chosen: Sequence[int]
     def smoothed(site: Site) -> Node:
         return applied[site.node][1] if site.node in applied else site.node
 
-    return exact_nodes(program.result, program.input, chosen_sites, exact_rule, smoothed)
+    dependence = analyses.dependence if analyses is not None else None
+    return exact_nodes(program.result, program.input, chosen_sites, exact_rule, smoothed, dependence)
 
 
 def compile_shader(source: str, path: str = "<input>", options: CompileOptions = CompileOptions(),
@@ -144,36 +166,55 @@ def compile_shader(source: str, path: str = "<input>", options: CompileOptions =
     return compile_program(parse_shader(source, path, entry), options)
 
 
-def dump_footprints(program: Program, options: RewriteOptions = RewriteOptions()) -> str:
-    """Each candidate site with the IR of its footprint `w` (golden tests compare these)."""
-    from bandlimit.analysis.footprint import ScreenInputs, make_footprint
-    from bandlimit.ir.dump import dump_node
-
-    screen = ScreenInputs.for_input(program.input)
-    from bandlimit.analysis.lattice import cell_indices
-
-    cells = cell_indices(program.result) if options.hashes else frozenset()
-    footprint = make_footprint(options.footprint, screen, options.sigma, cells)
+def dump_footprints(program: Program, options: RewriteOptions = RewriteOptions(),
+                    analyses: Analyses | None = None) -> str:
+    """Each candidate site with the IR of its footprint `w` (golden tests compare these), from
+    the footprint the rewrite uses (noise caps included)."""
+    bundle = analyses if analyses is not None else analyses_of(program, options)
     lines = site_lines(program)
     out = [f"footprint {options.footprint}, sigma {options.sigma:g}\n"]
-    from bandlimit.rewrite.sites import site_argument, site_table
-
-    table = site_table(program.result, program.input, options, program.calls)
-    for site in table.sites:
-        smoothed = site_argument(site, table, options)
-        line = lines.get(site.node)
-        out.append(f"\n# site {site.index}: {site.rule}" + (f" (line {line})" if line else "") + "\n")
+    for site in bundle.sites:
+        smoothed = site_argument(site, bundle.table)
+        out.append(f"\n# {site.describe(lines.get(site.node))}\n")
         if site.kind == "select":
             out.append("# w of each comparison's difference, in the condition\n")
             smoothed = _condition_difference(site.node.args[0])
-        out.append(dump_node(footprint.width(smoothed)))
+        out.append(dump_node(bundle.footprint.width(smoothed)))
     return "".join(out)
+
+
+def dump_sites(program: Program, analyses: Analyses) -> str:
+    """One line per candidate site: index, kind, rule (and pattern), line, smoothed argument."""
+    lines = site_lines(program)
+    out = [f"{len(analyses.sites)} candidate sites\n"]
+    for site in analyses.sites:
+        where = f"line {lines[site.node]}" if site.node in lines else "-"
+        matched = site.matched if isinstance(site.matched, Matched) else None
+        pattern = f" pattern={matched.pattern.pattern.name}" if matched and matched.pattern else ""
+        arg = site_argument(site, analyses.table) if site.kind != "select" else site.node.args[0]
+        out.append(f"[{site.index}] {site.kind:<7} {site.rule:<11} {where:<8} "
+                   f"smooths {arg.op}:{arg.type}{pattern}\n")
+    return "".join(out)
+
+
+def dump(program: Program, options: CompileOptions, stage: Stage) -> str:
+    """The named stage of compiling `program`, built from the bundle the rewrite uses: the
+    candidate `sites`, their `footprints`, the input `ir`, or the band-limited IR (`bl-ir`)."""
+    if stage == "ir":
+        return dump_node(program.result, program.names)
+    bundle = analyses_of(program, options.rewrite)
+    if stage == "sites":
+        return dump_sites(program, bundle)
+    if stage == "footprints":
+        return dump_footprints(program, options.rewrite, bundle)
+    if stage == "bl-ir":
+        rewritten = compile_program(program, options, bundle).rewritten
+        return dump_node(rewritten.result, rewritten.names, rewritten.notes)
+    raise ValueError(f"unknown stage {stage!r}; known: {', '.join(STAGES)}")
 
 
 def _condition_difference(cond: Node) -> Node:
     """hi − lo of the first comparison in a select's condition (what its blend step smooths)."""
-    from bandlimit.ir import sub
-
     while cond.op in ("and", "or", "not"):
         cond = cond.args[0]
     lo, hi = cond.args if cond.op in ("lt", "le") else reversed(cond.args)

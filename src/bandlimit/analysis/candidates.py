@@ -9,13 +9,17 @@ Three kinds (DESIGN §3, the paper's §4.1):
   it blends the branches by the band-limited step of the comparison.
 
 Sites are numbered in a deterministic (topological) order; that index is the genome bit.
+
+A call site carries what matched it (`Site.matched`): the rewrite's rule-table record with the
+argument it smooths, typed here only by the `SiteRule` protocol, so this layer never imports
+the rewrite (DESIGN §2) and the rewrite never matches a site again.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Collection, Mapping
 from dataclasses import dataclass
-from typing import Literal
+from typing import Literal, Protocol
 
 from bandlimit.analysis.dependence import input_dependence
 from bandlimit.ir import Node
@@ -30,12 +34,27 @@ TABLE1_CALLS = frozenset({"fract", "abs", "floor", "ceil", "cos", "sin", "clamp"
 COMPARISONS = frozenset({"lt", "le", "gt", "ge"})
 
 
+class SiteRule(Protocol):
+    """What matched a call site (opaque to the analyses): at least the rule's name."""
+
+    @property
+    def name(self) -> str: ...
+
+
+@dataclass(frozen=True, slots=True)
+class BuiltinCall:
+    """A call site matched by built-in name alone (`table1_call`, what `bandlimit check` counts)."""
+
+    name: str
+
+
 @dataclass(frozen=True)
 class Site:
     index: int
     node: Node
     kind: SiteKind
     rule: str  # the rule-table name for calls; "square", "product" or "select" otherwise
+    matched: SiteRule | None = None  # what matched a call site (the rewrite's `rules.Matched`)
 
     def describe(self, line: int | None = None) -> str:
         where = f" (line {line})" if line else ""
@@ -54,38 +73,41 @@ def smooth_condition(cond: Node, varying: Mapping[Node, frozenset[int]]) -> bool
 
 
 Varies = Callable[[Node], bool]
-CallSite = Callable[[Node, Varies], "str | None"]
+CallSite = Callable[[Node, Varies], "SiteRule | None"]
 
 
-def table1_call(node: Node, varies: Varies) -> str | None:
+def table1_call(node: Node, varies: Varies) -> SiteRule | None:
     """A call of a Table 1 built-in on a varying argument (what `bandlimit check` counts)."""
     if node.op != "call" or node.attr not in TABLE1_CALLS or node.type.scalar != "float":
         return None
-    return node.attr if any(varies(a) for a in node.args) else None
+    return BuiltinCall(node.attr) if any(varies(a) for a in node.args) else None
 
 
 def candidate_sites(root: Node, point: Node | None = None, call_site: CallSite = table1_call,
-                    kinds: Collection[SiteKind] = ("call", "product")) -> list[Site]:
+                    kinds: Collection[SiteKind] = ("call", "product"),
+                    varying: Mapping[Node, frozenset[int]] | None = None) -> list[Site]:
     """The candidate sites under `root`, in topological order.
 
-    `call_site(node, varies)` names the rule that band-limits a call node, or None; `varies`
-    tells whether a node depends on the spatial input `point` (default: the first input node).
+    `call_site(node, varies)` matches a call node to what band-limits it, or None; `varies`
+    tells whether a node depends on the spatial input `point` (default: the first input node),
+    from `varying` when the caller has computed the dependence already.
     """
     nodes = topological(root)
     if point is None:
         inputs = [n for n in nodes if n.op == "input"]
         point = inputs[0] if inputs else None
-    varying = input_dependence(root, point) if point is not None else {n: frozenset() for n in nodes}
+    if varying is None:
+        varying = input_dependence(root, point) if point is not None else {n: frozenset() for n in nodes}
     varies: Varies = lambda n: bool(varying[n])  # noqa: E731
     sites: list[Site] = []
 
-    def add(node: Node, kind: SiteKind, rule: str) -> None:
-        sites.append(Site(len(sites), node, kind, rule))
+    def add(node: Node, kind: SiteKind, rule: str, matched: SiteRule | None = None) -> None:
+        sites.append(Site(len(sites), node, kind, rule, matched))
 
     for n in nodes:
-        rule = call_site(n, varies) if n.op == "call" and "call" in kinds else None
-        if rule is not None:
-            add(n, "call", rule)
+        matched = call_site(n, varies) if n.op == "call" and "call" in kinds else None
+        if matched is not None:
+            add(n, "call", matched.name, matched)
         elif (n.op == "mul" and "product" in kinds and n.type.scalar == "float"
               and not n.type.is_matrix and all(not a.type.is_matrix for a in n.args)
               and all(varying[a] for a in n.args)):

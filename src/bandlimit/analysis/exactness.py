@@ -24,9 +24,10 @@ from bandlimit.ir.node import topological
 LINEAR_OPS = frozenset({"add", "sub", "neg", "swizzle", "construct", "index"})
 
 
-def affine_nodes(root: Node, point: Node) -> set[Node]:
+def affine_nodes(root: Node, point: Node,
+                 dependence: Mapping[Node, frozenset[int]] | None = None) -> set[Node]:
     """Nodes that are affine functions of `point` (everything that does not vary included)."""
-    deps = input_dependence(root, point)
+    deps = dependence if dependence is not None else input_dependence(root, point)
     affine: set[Node] = set()
     for n in topological(root):
         if not deps[n] or n is point:
@@ -42,7 +43,8 @@ def affine_nodes(root: Node, point: Node) -> set[Node]:
 
 def exact_nodes(root: Node, point: Node, chosen: Mapping[Node, Site],
                 exact_rule: Callable[[Site], bool],
-                smoothed: Callable[[Site], Node]) -> dict[Node, bool]:
+                smoothed: Callable[[Site], Node],
+                dependence: Mapping[Node, frozenset[int]] | None = None) -> dict[Node, bool]:
     """For every node: is its rewritten value exactly band-limited? `chosen` maps the replaced
     sites' nodes to their sites, `exact_rule(site)` says whether its rule (or the pattern it
     matched) is an exact convolution, `smoothed(site)` is its smoothed argument."""

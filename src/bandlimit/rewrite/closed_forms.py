@@ -302,3 +302,31 @@ def mix(a: npt.ArrayLike, b: npt.ArrayLike, t: npt.ArrayLike, w: npt.ArrayLike) 
 def mix_dx(a: npt.ArrayLike, b: npt.ArrayLike, t: npt.ArrayLike, w: npt.ArrayLike) -> Array:
     """d/da (b varies alike: its slope is t)."""
     return 1.0 - f64(t) + 0.0 * (f64(a) + f64(b) + f64(w))
+
+
+# --- tanh: no closed form under a Gaussian; a fitted sum of erfs has one. tanh(x) ≈
+# Σ a_k erf(c_k x) (Σ a_k = 1, a_k > 0, minimax on x ≥ 0; odd, so on all reals), and
+# E[erf(c X)] = erf(c x / √(1 + 2c²w²)) for X ~ N(x, w²) exactly, so the smoothed sum is within
+# the fit's own max error of E[tanh X] for every x and w (convolution with a probability
+# density never increases a sup norm). docs/builtins.md gives the measured error.
+# Five terms, fitted by least squares and then an L^p refinement (p up to 128) on [0, 12]:
+# max |tanh(x) − Σ a_k erf(c_k x)| = 1.33e-6 (beyond 12 both are 1 to float64's 1e-10).
+TANH_C = (0.41346223271850663, 0.5822541111184948, 0.815042001934341, 1.1355500162614844,
+          1.5850280391942322)
+TANH_A = (0.02395091029978276, 0.20822136351228757, 0.427663231162352, 0.2951376313072674,
+          0.04502686371831022)
+
+
+def tanh(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
+    x, w = f64(x), f64(w)
+    return sum(a * special.erf(c * x / np.sqrt(1.0 + 2.0 * (c * w) ** 2))
+               for a, c in zip(TANH_A, TANH_C, strict=True))
+
+
+def tanh_dx(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
+    x, w = f64(x), f64(w)
+    total = np.zeros(np.broadcast(x, w).shape)
+    for a, c in zip(TANH_A, TANH_C, strict=True):
+        k = c / np.sqrt(1.0 + 2.0 * (c * w) ** 2)  # the erf's slope factor
+        total = total + a * k * (2.0 / np.sqrt(np.pi)) * np.exp(-((k * x) ** 2))
+    return total

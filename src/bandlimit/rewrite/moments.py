@@ -26,125 +26,39 @@ This model tracks the actual distribution where it can, exactly or by a stated a
 Nodes with no `fract` polynomial under them have no model here (`variance` returns None) and
 keep the footprint: nothing changes for affine arguments. The model describes the original
 function's distribution, so it does not depend on which sites are switched on; a site's own
-coefficient scales the width it takes from it (`BandLimiter.width`).
+coefficient scales the width it takes from it (`RewriteContext.width`).
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import bandlimit.ir as ir
 from bandlimit.ir import Node
+from bandlimit.rewrite.context import RewriteContext
+from bandlimit.rewrite.polynomials import MAX_DEGREE, FractPolynomials, Poly
 
-if TYPE_CHECKING:
-    from bandlimit.rewrite.bandlimit import BandLimiter
+__all__ = ["MAX_DEGREE", "MOMENTS_HELPER", "MOMENT_RULES", "Moments", "Poly"]
 
 # The rules of E[fract(X)^k] by power k (what the exactness table records), and the helper that
 # computes all four at once.
 MOMENT_RULES: tuple[str, ...] = ("fract", "fract_sq", "fract_cube", "fract_pow4")
 MOMENTS_HELPER = "bl_fract_moments"
-MAX_DEGREE = len(MOMENT_RULES)
-
-
-@dataclass(frozen=True)
-class Poly:
-    """`Σ coeffs[k]·fract(source)^k`, componentwise, with scalar constant coefficients."""
-
-    source: Node  # the original argument u of fract(u)
-    coeffs: tuple[float, ...]
-
-    @property
-    def degree(self) -> int:
-        return len(self.coeffs) - 1
-
-    def plus(self, other: Poly, sign: float = 1.0) -> Poly:
-        n = max(len(self.coeffs), len(other.coeffs))
-        a, b = (_padded(p.coeffs, n) for p in (self, other))
-        return Poly(self.source, _trimmed(tuple(x + sign * y for x, y in zip(a, b, strict=True))))
-
-    def times(self, other: Poly) -> Poly:
-        out = [0.0] * (self.degree + other.degree + 1)
-        for i, x in enumerate(self.coeffs):
-            for j, y in enumerate(other.coeffs):
-                out[i + j] += x * y
-        return Poly(self.source, _trimmed(tuple(out)))
-
-    def scaled(self, c: float) -> Poly:
-        return Poly(self.source, tuple(c * x for x in self.coeffs))
-
-    def shifted(self, c: float) -> Poly:
-        return self.plus(Poly(self.source, (c,)))
-
-
-def _padded(coeffs: tuple[float, ...], n: int) -> tuple[float, ...]:
-    return coeffs + (0.0,) * (n - len(coeffs))
-
-
-def _trimmed(coeffs: tuple[float, ...]) -> tuple[float, ...]:
-    while len(coeffs) > 1 and coeffs[-1] == 0.0:
-        coeffs = coeffs[:-1]
-    return coeffs
+assert len(MOMENT_RULES) == MAX_DEGREE
 
 
 class Moments:
-    """Kernel means and variances of original nodes, built as IR over the limiter's rewrite."""
+    """Kernel means and variances of original nodes, built as IR over the rewrite; `polys` is
+    the polynomial side table of the analyses (`polynomials.py`)."""
 
-    def __init__(self, limiter: BandLimiter):
-        self.lim = limiter
-        self._poly: dict[Node, Poly | None] = {}
+    def __init__(self, ctx: RewriteContext, polys: FractPolynomials):
+        self.lim = ctx
+        self.polys = polys
         self._variance: dict[Node, Node | None] = {}
         self._powers: dict[tuple[Node, Node], Node] = {}
 
-    # -- polynomials of one fract ---------------------------------------------------------
     def poly(self, n: Node) -> Poly | None:
-        if n not in self._poly:
-            self._poly[n] = self._poly_of(n)
-        return self._poly[n]
-
-    def _poly_of(self, n: Node) -> Poly | None:
-        if n.type.scalar != "float" or n.type.is_array or n.type.is_matrix:
-            return None
-        if n.op == "call" and n.attr == "fract":
-            site = self.lim.site_at.get(n)
-            return Poly(n.args[0], (0.0, 1.0)) if site is not None and site.rule == "fract" else None
-        if n.op == "swizzle":
-            inner = self.poly(n.args[0])
-            return None if inner is None else Poly(ir.swizzle(inner.source, n.attr), inner.coeffs)
-        if n.op == "neg":
-            inner = self.poly(n.args[0])
-            return None if inner is None else inner.scaled(-1.0)
-        if n.op in ("add", "sub", "mul", "div") and len(n.args) == 2:
-            return self._binary(n)
-        return None
-
-    def _binary(self, n: Node) -> Poly | None:
-        found = self._combined(n)
-        # a scalar polynomial broadcast against a vector is no polynomial of the vector's source
-        return found if found is not None and found.source.type == n.type else None
-
-    def _combined(self, n: Node) -> Poly | None:
-        a, b = n.args
-        pa, pb = self.poly(a), self.poly(b)
-        ca, cb = ir.splat_value(a), ir.splat_value(b)
-        if n.op == "div":
-            return pa.scaled(1.0 / cb) if pa is not None and cb not in (None, 0.0) else None
-        if pa is not None and pb is not None:
-            if pa.source != pb.source:
-                return None
-            if n.op == "mul":
-                return pa.times(pb) if pa.degree + pb.degree <= MAX_DEGREE else None
-            return pa.plus(pb, 1.0 if n.op == "add" else -1.0)
-        poly, const = (pa, cb) if pa is not None else (pb, ca)
-        if poly is None or const is None:
-            return None
-        if n.op == "mul":
-            return poly.scaled(const)
-        if n.op == "add":
-            return poly.shifted(const)
-        # a − b with one constant side: p − c, or c − p
-        return poly.shifted(-const) if pa is not None else poly.scaled(-1.0).shifted(const)
+        return self.polys.poly(n)
 
     # -- kernel moments -----------------------------------------------------------------------
     def power_mean(self, source: Node, k: int, w: Node) -> Node:
@@ -164,7 +78,7 @@ class Moments:
             lower = ir.construct(ir.VEC4, [ir.fconst(1.0), ir.swizzle(moments, (0, 1, 2))])
             slope = ir.sub(ir.mul(ir.const((1.0, 2.0, 3.0, 4.0), ir.VEC4), lower),
                            ir.construct(ir.VEC4, [ir.helper("bl_comb", ir.FLOAT, [u, w])]))
-            self.lim.chain[moments] = (slope, u)
+            self.lim.chain_rule(moments, slope, u)
             self._powers[key] = moments
         return self._powers[key]
 

@@ -26,16 +26,13 @@ cell), times the site's coefficient squared; under the paper's footprint `S` is 
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING
 
 import bandlimit.ir as ir
 from bandlimit.analysis.candidates import Site
 from bandlimit.analysis.gabor import GaborKernel
 from bandlimit.analysis.lattice import LatticeNoise, calibrate
 from bandlimit.ir import Node
-
-if TYPE_CHECKING:
-    from bandlimit.rewrite.bandlimit import BandLimiter
+from bandlimit.rewrite.context import RewriteContext
 
 FADE_THRESHOLD = 1.0 / 1024.0  # below this attenuation an octave is its mean
 
@@ -44,7 +41,7 @@ def _squared_norm(w: Node) -> Node:
     return ir.call("dot", [w, w]) if w.type.is_vector else ir.mul(w, w)
 
 
-def lattice_noise(lim: BandLimiter, site: Site, plain: Node, noise: LatticeNoise) -> Node:
+def lattice_noise(lim: RewriteContext, site: Site, plain: Node, noise: LatticeNoise) -> Node:
     """`m + a·(n − m)`, `a = exp(−π² f0² |w|²)` with `w` the lattice coordinate's footprint;
     exactly `m` where `a` is negligible."""
     stats = lim.noise_stats.get(noise.node) or calibrate(noise, 0.0)
@@ -56,7 +53,7 @@ def lattice_noise(lim: BandLimiter, site: Site, plain: Node, noise: LatticeNoise
     return ir.select(ir.binary("gt", gain, ir.fconst(FADE_THRESHOLD)), faded, mean)
 
 
-def _slopes(lim: BandLimiter, site: Site, d: Node) -> tuple[Node, Node]:
+def _slopes(lim: RewriteContext, site: Site, d: Node) -> tuple[Node, Node]:
     """σ·c·∂d/∂x and σ·c·∂d/∂y (or the paper's axis-aligned widths as two axes)."""
     if lim.options.footprint == "paper":
         w = lim.width(d, site)
@@ -64,12 +61,12 @@ def _slopes(lim: BandLimiter, site: Site, d: Node) -> tuple[Node, Node]:
                 ir.construct(ir.VEC2, [ir.fconst(0.0), ir.swizzle(w, (1,))]))
     scale = ir.mul(lim.switches.coefficient(site), ir.fconst(lim.options.sigma))
     zero = ir.const(0.0, ir.VEC2)
-    dx, dy = lim.value_dx.of(d), lim.value_dy.of(d)
+    dx, dy = lim.slopes(d)
     return (ir.mul(dx, scale) if dx is not None else zero,
             ir.mul(dy, scale) if dy is not None else zero)
 
 
-def gabor_kernel(lim: BandLimiter, site: Site, kernel: GaborKernel) -> Node:
+def gabor_kernel(lim: RewriteContext, site: Site, kernel: GaborKernel) -> Node:
     """K · bl_gabor(d, α, k, φ, jx, jy)."""
     jx, jy = _slopes(lim, site, kernel.d)
     value = ir.helper("bl_gabor", ir.FLOAT, [kernel.d, kernel.alpha, kernel.k, kernel.phase, jx, jy])

@@ -1,7 +1,10 @@
 """Composite patterns with exact band-limited forms of their own (DESIGN §3, "Composition").
 
-Matched at a chosen `call` site before general composition, and used only when the inner site
-is chosen too (otherwise the general rule composes over whatever the inner site became):
+A table of records, each a matcher and a builder (as tinygrad's pattern lists). The matcher runs
+once, when the site table is built (`sites.py`), on the original call of a `call` site; what it
+finds rides on the site (`Matched.pattern`). The builder runs in the rewrite of a chosen site,
+and the pattern's form is used only where its inner sites are chosen too (otherwise the general
+rule composes over whatever the inner site became):
 
 | pattern                         | meaning                              | form                  |
 |---------------------------------|--------------------------------------|-----------------------|
@@ -17,132 +20,139 @@ mis-estimates the mean; the pattern forms are exact for affine `u`.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import bandlimit.ir as ir
 from bandlimit.analysis.candidates import Site
 from bandlimit.ir import Node
+from bandlimit.rewrite.context import RewriteContext
 
-if TYPE_CHECKING:
-    from bandlimit.rewrite.bandlimit import BandLimiter
+Varies = Callable[[Node], bool]
+SiteAt = Callable[[Node, str], "Site | None"]  # the site at a node, if its rule is the one named
 
 
-@dataclass(frozen=True)
-class PatternContext:
-    limiter: BandLimiter
-    site: Site
+@dataclass(frozen=True, slots=True)
+class PatternMatch:
+    """What a matcher found: the inner sites the form needs, the original smoothed argument (the
+    exactness table's), and the original nodes the builder takes."""
 
-    def inner_site(self, node: Node, rule: str = "fract") -> Site | None:
-        inner = self.limiter.site_at.get(node)
-        return inner if inner is not None and inner.rule == rule else None
+    pattern: Pattern
+    inner: tuple[Site, ...]
+    smoothed: Node
+    parts: tuple[Node, ...]
 
-    def gated(self, inner: Site | list[Site], pattern: Node, fallback: Callable[[], Node]) -> Node | None:
-        """The pattern where the inner sites are on; the general composition elsewhere."""
-        inners = inner if isinstance(inner, list) else [inner]
-        on = self.limiter.switches.on(inners[0])
-        for other in inners[1:]:
-            on = ir.binary("and", on, self.limiter.switches.on(other))
-        if on.op == "const":
-            return pattern if on.attr[0] else None
-        return ir.select(on, pattern, fallback())
+
+@dataclass(frozen=True, slots=True)
+class Pattern:
+    name: str  # what the exactness table records (a rule of the table, or none: approximate)
+    builtin: str  # the rule of the outer call site
+    match: Callable[[Node, Varies, SiteAt], PatternMatch | None]
+    build: Callable[[RewriteContext, Site, Node, PatternMatch], Node]
 
 
 def _fract_arg(node: Node) -> Node | None:
     return node.args[0] if node.op == "call" and node.attr == "fract" else None
 
 
-def _pulse(ctx: PatternContext, n: Node) -> Node | None:
-    """step(fract(u), c) and step(c, fract(u))."""
+# -- step(fract(u), c) and step(c, fract(u)) ---------------------------------------------------
+def _match_pulse(n: Node, varies: Varies, site_at: SiteAt) -> PatternMatch | None:
     edge, x = n.args
-    lim = ctx.limiter
     for fract_node, c, below in ((edge, x, True), (x, edge, False)):
         u = _fract_arg(fract_node)
-        inner = ctx.inner_site(fract_node) if u is not None else None
-        if inner is None or lim.varies(c) or c.type != u.type:
+        inner = site_at(fract_node, "fract") if u is not None else None
+        if u is None or inner is None or varies(c) or c.type != u.type:
             continue
-        u_new, c_new = lim.rewritten(u), lim.rewritten(c)
-        lim.record(ctx.site, "pulsetrain", u)
-        train = lim.helper("pulsetrain", n.type, [u_new, c_new], lim.width(u, ctx.site), u_new)
-        value = train if below else ir.sub(ir.const(1.0, n.type), train)
-        return ctx.gated(inner, value, lambda: lim._call(ctx.site, _step_rule(), n, _args(lim, n)))
+        return PatternMatch(PULSETRAIN if below else PULSETRAIN_UPPER, (inner,), u, (u, c))
     return None
 
 
-def _triangle(ctx: PatternContext, n: Node) -> Node | None:
-    """abs(fract(u) − 0.5)."""
+def _build_pulse(ctx: RewriteContext, site: Site, n: Node, m: PatternMatch) -> Node:
+    u, c = m.parts
+    u_new, c_new = ctx.rewritten(u), ctx.rewritten(c)
+    return ctx.helper("pulsetrain", n.type, [u_new, c_new], ctx.width(u, site), u_new)
+
+
+def _build_upper(ctx: RewriteContext, site: Site, n: Node, m: PatternMatch) -> Node:
+    return ir.sub(ir.const(1.0, n.type), _build_pulse(ctx, site, n, m))
+
+
+# -- abs(fract(u) − 0.5) -------------------------------------------------------------------------
+def _match_triangle(n: Node, varies: Varies, site_at: SiteAt) -> PatternMatch | None:
     (arg,) = n.args
     if arg.op != "sub" or ir.splat_value(arg.args[1]) != 0.5:
         return None
     u = _fract_arg(arg.args[0])
-    inner = ctx.inner_site(arg.args[0]) if u is not None else None
-    if inner is None or u.type != n.type:
+    inner = site_at(arg.args[0], "fract") if u is not None else None
+    if u is None or inner is None or u.type != n.type:
         return None
-    lim = ctx.limiter
-    u_new = lim.rewritten(u)
-    lim.record(ctx.site, "triangle", u)
-    wave = lim.helper("triangle", n.type, [u_new], lim.width(u, ctx.site), u_new)
-    return ctx.gated(inner, wave, lambda: lim._call(ctx.site, _abs_rule(), n, _args(lim, n)))
+    return PatternMatch(TRIANGLE, (inner,), u, (u,))
 
 
-def _square_wave(lim: BandLimiter, site: Site, a: Node) -> Node:
-    """(−1)^floor(a) band-limited: 2·pulsetrain(a/2, 1/2) − 1 (floor(a) even ⟺ fract(a/2) < 1/2)."""
-    half = ir.fconst(0.5)
-    u = ir.mul(lim.rewritten(a), half)
-    train = lim.helper("pulsetrain", ir.FLOAT, [u, half], ir.mul(lim.width(a, site), half), u)
-    return ir.sub(ir.mul(ir.fconst(2.0), train), ir.fconst(1.0))
+def _build_triangle(ctx: RewriteContext, site: Site, n: Node, m: PatternMatch) -> Node:
+    (u,) = m.parts
+    u_new = ctx.rewritten(u)
+    return ctx.helper("triangle", n.type, [u_new], ctx.width(u, site), u_new)
 
 
-def _checker(ctx: PatternContext, n: Node) -> Node | None:
-    """mod(floor(a) + floor(b), 2) = (1 − s(a)·s(b)) / 2 with s the ±1 square wave; the product of
-    the two band-limited waves gets the covariance term of correlated factors."""
+# -- mod(floor(a) + floor(b), 2) -----------------------------------------------------------------
+def _match_checker(n: Node, varies: Varies, site_at: SiteAt) -> PatternMatch | None:
     x, c = n.args
     if x.op != "add" or not (c.op == "const" and c.attr == (2.0,)) or n.type != ir.FLOAT:
         return None
     fa, fb = x.args
-    inner = [ctx.inner_site(fa, "floor"), ctx.inner_site(fb, "floor")]
-    if None in inner or fa.type != ir.FLOAT or fb.type != ir.FLOAT:
+    sa, sb = site_at(fa, "floor"), site_at(fb, "floor")
+    if sa is None or sb is None or fa.type != ir.FLOAT or fb.type != ir.FLOAT:
         return None
-    lim = ctx.limiter
-    lim.record(ctx.site, "checker", x)  # a product of correlated waves: approximate
-    sa, sb = _square_wave(lim, ctx.site, fa.args[0]), _square_wave(lim, ctx.site, fb.args[0])
+    return PatternMatch(CHECKER, (sa, sb), x, (fa.args[0], fb.args[0]))
+
+
+def _square_wave(ctx: RewriteContext, site: Site, a: Node) -> Node:
+    """(−1)^floor(a) band-limited: 2·pulsetrain(a/2, 1/2) − 1 (floor(a) even ⟺ fract(a/2) < 1/2)."""
+    half = ir.fconst(0.5)
+    u = ir.mul(ctx.rewritten(a), half)
+    train = ctx.helper("pulsetrain", ir.FLOAT, [u, half], ir.mul(ctx.width(a, site), half), u)
+    return ir.sub(ir.mul(ir.fconst(2.0), train), ir.fconst(1.0))
+
+
+def _build_checker(ctx: RewriteContext, site: Site, n: Node, m: PatternMatch) -> Node:
+    """(1 − s(a)·s(b)) / 2 with s the ±1 square wave; the product of the two band-limited waves
+    gets the covariance term of correlated factors."""
+    a, b = m.parts
+    sa, sb = _square_wave(ctx, site, a), _square_wave(ctx, site, b)
     product = ir.mul(sa, sb)
-    cov = lim._covariance(sa, sb) if lim.options.covariance and lim.options.footprint == "jacobian" else None
+    options = ctx.options
+    cov = ctx.covariance(sa, sb) if options.covariance and options.footprint == "jacobian" else None
     if cov is not None:
         product = ir.add(product, cov)
     half = ir.fconst(0.5)
-    value = ir.sub(half, ir.mul(half, product))
-    return ctx.gated([s for s in inner if s is not None], value,
-                     lambda: lim._call(ctx.site, _rule("mod"), n, _args(lim, n)))
+    return ir.sub(half, ir.mul(half, product))
 
 
-def _args(lim: BandLimiter, n: Node) -> tuple[Node, ...]:
-    return tuple(lim.rewritten(a) for a in n.args)
+PULSETRAIN = Pattern("pulsetrain", "step", _match_pulse, _build_pulse)
+# the upper train is built from the lower one, and recorded as it (both are exact)
+PULSETRAIN_UPPER = Pattern("pulsetrain", "step", _match_pulse, _build_upper)
+TRIANGLE = Pattern("triangle", "abs", _match_triangle, _build_triangle)
+CHECKER = Pattern("checker", "mod", _match_checker, _build_checker)  # correlated waves: approximate
+
+PATTERNS: tuple[Pattern, ...] = (PULSETRAIN, TRIANGLE, CHECKER)
+_BY_BUILTIN: Mapping[str, Pattern] = {p.builtin: p for p in PATTERNS}
 
 
-def _rule(call: str):  # type: ignore[no-untyped-def]
-    from bandlimit.rewrite.call_rules import CALL_RULES
-
-    return next(r for r in CALL_RULES if r.rule == call)
-
-
-def _step_rule():  # type: ignore[no-untyped-def]
-    return _rule("step")
+def match_pattern(rule: str, n: Node, varies: Varies, site_at: SiteAt) -> PatternMatch | None:
+    """The composite pattern at a call site of rule `rule`, or None to compose generally."""
+    pattern = _BY_BUILTIN.get(rule)
+    return pattern.match(n, varies, site_at) if pattern is not None else None
 
 
-def _abs_rule():  # type: ignore[no-untyped-def]
-    return _rule("abs")
-
-
-PATTERNS: dict[str, Callable[[PatternContext, Node], Node | None]] = {
-    "step": _pulse,
-    "abs": _triangle,
-    "mod": _checker,
-}
-
-
-def match_pattern(ctx: PatternContext, n: Node) -> Node | None:
-    """The composite form of a chosen call site, or None to compose generally."""
-    fn = PATTERNS.get(ctx.site.rule)
-    return fn(ctx, n) if fn is not None else None
+def build_pattern(ctx: RewriteContext, site: Site, n: Node, m: PatternMatch) -> Node | None:
+    """The pattern where its inner sites are on, the general composition elsewhere; None where
+    the inner sites are constant off (the caller composes)."""
+    ctx.record(site, m.pattern.name, m.smoothed)
+    value = m.pattern.build(ctx, site, n, m)
+    on = ctx.switches.on(m.inner[0])
+    for other in m.inner[1:]:
+        on = ir.binary("and", on, ctx.switches.on(other))
+    if on.op == "const":
+        return value if on.attr[0] else None
+    return ir.select(on, value, ctx.composed(site, n))

@@ -12,26 +12,33 @@ never sites, nor are the hash outputs themselves (`hashes`): a band-limited cell
 to garbage, and a band-limited hash is its mean. Under the jacobian footprint, a call or select
 whose argument has no slope at all (a function of hash outputs) is not a site either. The `adhoc`
 configuration has only `step` sites (the hand-written `smoothstep`/`fwidth` idiom).
+
+Each call site is matched here, once: it carries its rule-table record and the original argument
+it smooths (`rules.Matched`), and the composite pattern rooted at it (`patterns.py`) if any.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
-from bandlimit.analysis.candidates import Site, candidate_sites
+import bandlimit.ir as ir
+from bandlimit.analysis.candidates import Site, SiteKind, candidate_sites
 from bandlimit.analysis.dependence import input_dependence
+from bandlimit.analysis.footprint import Footprint, JacobianFootprint, ScreenInputs
 from bandlimit.analysis.gabor import GaborKernel, gabor_kernels
 from bandlimit.analysis.lattice import (
     LatticeNoise, cell_indices, hash_nodes, hashed_nodes, interior, lattice_noises,
 )
-import bandlimit.ir as ir
-from bandlimit.analysis.footprint import JacobianFootprint, ScreenInputs
 from bandlimit.ir import Node
 from bandlimit.ir.node import topological
 from bandlimit.ir.program import InlinedCall
-from bandlimit.rewrite.call_rules import match_call
 from bandlimit.rewrite.options import RewriteOptions
+from bandlimit.rewrite.patterns import match_pattern
+from bandlimit.rewrite.rules import Matched, match_call
+
+Varies = Callable[[Node], bool]
+Dependence = Mapping[Node, frozenset[int]]
 
 
 @dataclass(frozen=True)
@@ -43,9 +50,14 @@ class SiteTable:
     noise: Mapping[Node, LatticeNoise] = field(default_factory=dict)
 
 
-def is_texture_site(node: Node, varies: Callable[[Node], bool]) -> bool:
+def is_texture_site(node: Node, varies: Varies) -> bool:
     return (node.op == "call" and node.attr == "texture" and len(node.args) == 2
             and node.args[0].type.scalar == "sampler2D" and varies(node.args[1]))
+
+
+@dataclass(frozen=True, slots=True)
+class _Texture:
+    name: str = "texture"
 
 
 def _order(root: Node) -> Callable[[Site], int]:
@@ -54,53 +66,68 @@ def _order(root: Node) -> Callable[[Site], int]:
 
 
 def site_table(root: Node, point: Node, options: RewriteOptions,
-               calls: Mapping[Node, InlinedCall] | None = None) -> SiteTable:
-    """Every candidate site under the options, numbered in topological order."""
+               calls: Mapping[Node, InlinedCall] | None, dependence: Dependence,
+               footprint: Footprint) -> SiteTable:
+    """Every candidate site under the options, numbered in topological order; `dependence` and
+    `footprint` are the analyses' (`analyses.py`)."""
     if options.adhoc:
-        def step_only(node: Node, varies: Callable[[Node], bool]) -> str | None:
-            rule = match_call(node, varies)
-            return "step" if rule is not None and rule.rule == "step" else None
-        return SiteTable(candidate_sites(root, point, step_only, ["call"]))
+        def step_only(node: Node, varies: Varies) -> Matched | None:
+            matched = match_call(node, varies)
+            return matched if matched is not None and matched.name == "step" else None
+        return SiteTable(candidate_sites(root, point, step_only, ["call"], dependence))
 
-    def call_site(node: Node, varies: Callable[[Node], bool]) -> str | None:
+    def call_site(node: Node, varies: Varies) -> Matched | _Texture | None:
         if options.textures and is_texture_site(node, varies):
-            return "texture"
-        rule = match_call(node, varies, options.table1_only)
-        return rule.rule if rule else None
+            return _Texture()
+        return match_call(node, varies, options.table1_only)
 
-    kinds = ["call"]
+    kinds: list[SiteKind] = ["call"]
     if options.footprint == "jacobian" and options.covariance:
         kinds.append("product")
     if options.selects:
         kinds.append("select")
-    sites = candidate_sites(root, point, call_site, kinds)
+    sites = candidate_sites(root, point, call_site, kinds, dependence)
     if options.footprint == "paper":
         # Table 1's x² row: squares are sites under the paper's model too.
-        sites += [s for s in candidate_sites(root, point, lambda n, v: None, ["product"])
+        sites += [s for s in candidate_sites(root, point, lambda n, v: None, ["product"], dependence)
                   if s.rule == "square"]
     sites = [Site(s.index, s.node, "texture", s.rule) if s.rule == "texture" else s for s in sites]
 
     gabor = {k.node: k for k in gabor_kernels(root, point)} if options.gabor else {}
     noise: dict[Node, LatticeNoise] = {}
     if options.noise and calls:
-        dependence = input_dependence(root, point)
         noise = {f.node: f for f in lattice_noises(root, point, calls, lambda n: bool(dependence[n]),
-                                                          exclude=gabor)}
+                                                   exclude=gabor)}
     special = set(gabor) | set(noise)
     inside = interior(root, special) if special else frozenset()
     hashed = hashed_nodes(root) | hash_nodes(root) if options.hashes else frozenset()
     kept = [s for s in sites if s.node not in special and s.node not in inside and s.node not in hashed]
     if options.footprint == "jacobian":
-        cells = cell_indices(root) if options.hashes else frozenset()
-        footprint = JacobianFootprint(ScreenInputs.for_input(point), cells=cells)
-        kept = [s for s in kept if _has_footprint(s, footprint, options)]
+        kept = [s for s in kept if _has_footprint(s, footprint)]
     kept += [Site(0, n, "gabor", "gabor") for n in gabor if n not in inside]
     kept += [Site(0, n, "noise", "noise") for n in noise if n not in inside]
     merged = sorted(kept, key=_order(root))
-    numbered = [Site(i, s.node, s.kind, s.rule) for i, s in enumerate(merged)]
+    numbered = [Site(i, s.node, s.kind, s.rule, s.matched) for i, s in enumerate(merged)]
+    if options.patterns:
+        numbered = _with_patterns(numbered, lambda n: bool(dependence[n]))
     live = {s.node for s in numbered}
     return SiteTable(numbered, {n: k for n, k in gabor.items() if n in live},
                      {n: f for n, f in noise.items() if n in live})
+
+
+def _with_patterns(sites: list[Site], varies: Varies) -> list[Site]:
+    """The sites, each call site with the composite pattern rooted at it (if any)."""
+    at = {s.node: s for s in sites}
+
+    def site_at(node: Node, rule: str) -> Site | None:
+        site = at.get(node)
+        return site if site is not None and site.rule == rule else None
+
+    out = []
+    for s in sites:
+        found = match_pattern(s.rule, s.node, varies, site_at) if isinstance(s.matched, Matched) else None
+        out.append(replace(s, matched=replace(s.matched, pattern=found)) if found is not None else s)
+    return out
 
 
 def _comparison_differences(cond: Node) -> list[Node]:
@@ -112,34 +139,38 @@ def _comparison_differences(cond: Node) -> list[Node]:
     return [ir.sub(hi, lo)]
 
 
-def _has_footprint(site: Site, footprint: JacobianFootprint, options: RewriteOptions) -> bool:
+def _has_footprint(site: Site, footprint: Footprint) -> bool:
     """Whether a call or select site's smoothed argument moves across the footprint at all: a
     function of hash outputs alone (constant over each cell, `lattice.hash_nodes`) has a
     footprint of zero, and band-limiting it would change nothing."""
-    if site.kind not in ("call", "select"):
-        return True
     if site.kind == "select":
         args = _comparison_differences(site.node.args[0])
+    elif site.kind == "call" and isinstance(site.matched, Matched):
+        args = [site.matched.smoothed]
     else:
-        rule = match_call(site.node, lambda n: True, options.table1_only)
-        args = [rule.smooth(site.node.args, lambda n: True)] if rule else []
+        return True
+    assert isinstance(footprint, JacobianFootprint)
     return not args or any(g is not None for a in args for g in footprint.gradient(a))
 
 
 def find_sites(root: Node, point: Node, options: RewriteOptions,
                calls: Mapping[Node, InlinedCall] | None = None) -> list[Site]:
-    """The candidate sites under the rewrite's options, in genome order."""
-    return site_table(root, point, options, calls).sites
+    """The candidate sites under the rewrite's options, in genome order (the compiler takes
+    them from its analyses; this is for callers that want the sites alone)."""
+    cells = cell_indices(root) if options.hashes else frozenset()
+    footprint = JacobianFootprint(ScreenInputs.for_input(point), cells=cells)
+    return site_table(root, point, options, calls, input_dependence(root, point), footprint).sites
 
 
-def site_argument(site: Site, table: SiteTable, options: RewriteOptions) -> Node:
-    """The expression whose footprint a site's band-limited form uses (dumps, reports); for a
-    select, its condition (the caller takes the comparison's difference)."""
+def site_argument(site: Site, table: SiteTable) -> Node:
+    """The original expression whose footprint a site's band-limited form uses (dumps, reports);
+    for a select, its condition (the caller takes the comparison's difference)."""
     if site.kind == "texture":
         return site.node.args[1]
     if site.kind == "gabor":
         return table.gabor[site.node].d
     if site.kind == "noise":
         return table.noise[site.node].lattice
-    rule = match_call(site.node, lambda n: True, options.table1_only) if site.kind == "call" else None
-    return rule.smooth(site.node.args, lambda n: True) if rule else site.node.args[0]
+    if isinstance(site.matched, Matched):
+        return site.matched.smoothed
+    return site.node.args[0]

@@ -19,20 +19,17 @@ axis-aligned widths as the two gradients (a box, as the paper's summed-area tabl
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING
 
 import bandlimit.ir as ir
 from bandlimit.analysis.candidates import Site
 from bandlimit.ir import Node
-
-if TYPE_CHECKING:
-    from bandlimit.rewrite.bandlimit import BandLimiter
+from bandlimit.rewrite.context import RewriteContext
 
 TEXTURE_SCALE = math.sqrt(5.0)
 ADHOC_MIN_WIDTH = 1e-7  # smoothstep needs edge0 < edge1
 
 
-def texture_lookup(lim: BandLimiter, site: Site, n: Node, args: tuple[Node, ...]) -> Node:
+def texture_lookup(lim: RewriteContext, site: Site, n: Node, args: tuple[Node, ...]) -> Node:
     sampler, uv = args
     coord = n.args[1]
     scale = ir.fconst(TEXTURE_SCALE)
