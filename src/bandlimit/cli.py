@@ -96,6 +96,10 @@ def _cmd_compile(args: argparse.Namespace, out: Console) -> int:
         sites=args.sites, target=args.target)
     result = compile_program(program, options)
     write_atomic(args.output, result.glsl, inputs=[path])
+    if args.dump:  # a pipeline stage instead of the report (compiler.dump)
+        from bandlimit.compiler import dump
+        out.file.write(dump(program, options, args.dump))
+        return 0
     out.print(result.report, markup=False)
     out.print(f"wrote {args.output}")
     return 0
@@ -116,6 +120,9 @@ def _add_compile(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-
                    help="which candidate sites to replace: all (default), none, or a list like 0,2,5")
     p.add_argument("--sigma", type=float, default=1.0, help="pixel filter std. dev. in pixels (default 1)")
     p.add_argument("--target", choices=["glsl330", "es300"], default="glsl330", help="GLSL dialect")
+    p.add_argument("--dump", choices=["sites", "footprints", "ir", "bl-ir"], default=None,
+                   help="print a pipeline stage (candidate sites, their footprints, the input IR, "
+                   "the band-limited IR) instead of the report")
     p.set_defaults(func=_cmd_compile)
 
 

@@ -47,9 +47,10 @@ def exact_nodes(root: Node, point: Node, chosen: Mapping[Node, Site],
                 dependence: Mapping[Node, frozenset[int]] | None = None) -> dict[Node, bool]:
     """For every node: is its rewritten value exactly band-limited? `chosen` maps the replaced
     sites' nodes to their sites, `exact_rule(site)` says whether its rule (or the pattern it
-    matched) is an exact convolution, `smoothed(site)` is its smoothed argument."""
-    affine = affine_nodes(root, point)
-    deps = input_dependence(root, point)
+    matched) is an exact convolution, `smoothed(site)` is its smoothed argument; `dependence` is
+    the caller's `input_dependence(root, point)`, if it has one."""
+    deps = dependence if dependence is not None else input_dependence(root, point)
+    affine = affine_nodes(root, point, deps)
     exact: dict[Node, bool] = {}
     for n in topological(root):
         site = chosen.get(n)

@@ -176,7 +176,7 @@ RULES: tuple[Rule, ...] = (
     _rule("tanh", "x", "Σ_k a_k·erf(c_k·x/√(1 + 2c_k²w²)), k ≤ 5: the exact convolution of the "
           "minimax fit tanh(x) ≈ Σ_k a_k·erf(c_k·x), so within the fit's error 1.4e-6 of E[tanh X]",
           original=np.tanh, call=CallMatch("tanh"), pattern="tanh(x)", exact=False,
-          tolerance=2e-6, cost=3.0, bounded=True,
+          tolerance=2e-6, cost=8.4, bounded=True,
           # smooth, but a near-step at the scale of a wide kernel: quadrature splits at 0
           breaks=_at_zero),
     _rule("mix", "a, b, t", "mix(â, b̂, t): linear in a and b for constant t", helper=False,
