@@ -191,9 +191,12 @@ def dump_sites(program: Program, analyses: Analyses) -> str:
         where = f"line {lines[site.node]}" if site.node in lines else "-"
         matched = site.matched if isinstance(site.matched, Matched) else None
         pattern = f" pattern={matched.pattern.pattern.name}" if matched and matched.pattern else ""
-        arg = site_argument(site, analyses.table) if site.kind != "select" else site.node.args[0]
-        out.append(f"[{site.index}] {site.kind:<7} {site.rule:<11} {where:<8} "
-                   f"smooths {arg.op}:{arg.type}{pattern}\n")
+        if site.kind in ("product", "select"):  # no argument of their own: w is per factor/comparison
+            smooths = ""
+        else:
+            arg = site_argument(site, analyses.table)
+            smooths = f" smooths {arg.op}:{arg.type}"
+        out.append(f"[{site.index}] {site.kind:<7} {site.rule:<11} {where:<8}{smooths}{pattern}\n")
     return "".join(out)
 
 
