@@ -196,7 +196,7 @@ def dump_sites(program: Program, analyses: Analyses) -> str:
         else:
             arg = site_argument(site, analyses.table)
             smooths = f" smooths {arg.op}:{arg.type}"
-        out.append(f"[{site.index}] {site.kind:<7} {site.rule:<11} {where:<8}{smooths}{pattern}\n")
+        out.append(f"[{site.index}] {site.kind:<7} {site.rule:<11} {where:<8}{smooths}{pattern}".rstrip() + "\n")
     return "".join(out)
 
 
