@@ -43,7 +43,8 @@ import pytest
 SRC = Path(__file__).resolve().parent.parent / "src" / "bandlimit"
 
 UTIL = ("bandlimit", "bandlimit.defaults", "bandlimit.diagnostics", "bandlimit.files",
-        "bandlimit.glslang", "bandlimit.shaders", "bandlimit.shadertoy", "bandlimit.textures")
+        "bandlimit.glslang", "bandlimit.shaders", "bandlimit.shadertoy", "bandlimit.stages",
+        "bandlimit.textures")
 LAYER_OF_PACKAGE = {
     "bandlimit.ir": "ir", "bandlimit.front": "front", "bandlimit.analysis": "analysis",
     "bandlimit.rewrite": "rewrite", "bandlimit.back": "back", "bandlimit.compiler": "compiler",

@@ -13,6 +13,7 @@ from rich.console import Console
 from bandlimit.cli.arguments import (
     Subparsers, add_entry, add_shader, add_sigma, add_target, resolve_shader_path,
 )
+from bandlimit.stages import STAGES
 
 
 def run_check(args: argparse.Namespace, out: Console) -> int:
@@ -56,7 +57,7 @@ def parse_sites(text: str) -> str | tuple[int, ...]:
 
 
 def run_compile(args: argparse.Namespace, out: Console) -> int:
-    from bandlimit.compiler import CompileOptions, RewriteOptions, compile_program
+    from bandlimit.compiler import CompileOptions, RewriteOptions, compile_program, dump
     from bandlimit.files import check_output_path, write_atomic
     from bandlimit.front.glsl import load_shader
 
@@ -68,6 +69,9 @@ def run_compile(args: argparse.Namespace, out: Console) -> int:
         sites=args.sites, target=args.target)
     result = compile_program(program, options)
     write_atomic(args.output, result.glsl, inputs=[path])
+    if args.dump:  # a pipeline stage instead of the report
+        out.file.write(dump(program, options, args.dump))
+        return 0
     out.print(result.report, markup=False)
     out.print(f"wrote {args.output}")
     return 0
@@ -88,4 +92,7 @@ def add_compile(sub: Subparsers) -> None:
                    help="which candidate sites to replace: all (default), none, or a list like 0,2,5")
     add_sigma(p)
     add_target(p)
+    p.add_argument("--dump", choices=STAGES, default=None,
+                   help="print a pipeline stage (candidate sites, their footprints, the input IR, "
+                   "the band-limited IR) instead of the report")
     p.set_defaults(func=run_compile)
