@@ -83,10 +83,13 @@ def _parse_sites(text: str) -> str | tuple[int, ...]:
 
 
 def _cmd_compile(args: argparse.Namespace, out: Console) -> int:
-    from bandlimit.compiler import CompileOptions, compile_program
+    import json
+
+    from bandlimit.compiler import CompileOptions
     from bandlimit.files import check_output_path, write_atomic
     from bandlimit.front.glsl import load_shader
     from bandlimit.rewrite.bandlimit import RewriteOptions
+    from bandlimit.search.verify import VerifyOptions, verified_compile
 
     path = resolve_shader_path(args.shader)
     check_output_path(args.output, inputs=[path])
@@ -94,9 +97,14 @@ def _cmd_compile(args: argparse.Namespace, out: Console) -> int:
     options = CompileOptions(
         rewrite=RewriteOptions(footprint=args.footprint, fract=args.fract, sigma=args.sigma),
         sites=args.sites, target=args.target)
-    result = compile_program(program, options)
+    result = verified_compile(program, options, None if args.no_verify else VerifyOptions())
     write_atomic(args.output, result.glsl, inputs=[path])
-    out.print(result.report, markup=False)
+    for warning in result.warnings:
+        Console(stderr=True, highlight=False).print(f"warning: {warning}", markup=False, soft_wrap=True)
+    if args.json:
+        out.file.write(json.dumps(result.to_json(shader=str(path), output=str(args.output))) + "\n")
+        return 0
+    out.print(result.report, markup=False, soft_wrap=True)
     out.print(f"wrote {args.output}")
     return 0
 
@@ -116,6 +124,9 @@ def _add_compile(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-
                    help="which candidate sites to replace: all (default), none, or a list like 0,2,5")
     p.add_argument("--sigma", type=float, default=1.0, help="pixel filter std. dev. in pixels (default 1)")
     p.add_argument("--target", choices=["glsl330", "es300"], default="glsl330", help="GLSL dialect")
+    p.add_argument("--no-verify", action="store_true",
+                   help="skip verification (a quick render that switches off sites that make it worse)")
+    p.add_argument("--json", action="store_true", help="print the report as one JSON object")
     p.set_defaults(func=_cmd_compile)
 
 
@@ -395,6 +406,8 @@ def _cmd_tune(args: argparse.Namespace, out: Console) -> int:
     out.print(f"{result.evaluations} candidates, {result.evaluations_per_second:.1f}/s, "
               f"{result.timings['total']:.1f} s on {result.device}")
     out.print(f"wrote {args.output} and {log_path}")
+    for warning in result.warnings:
+        Console(stderr=True, highlight=False).print(f"warning: {warning}", markup=False, soft_wrap=True)
     if result.stopped_early == "interrupted":
         out.print("interrupted: wrote the best result found so far")
         return 130

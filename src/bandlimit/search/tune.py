@@ -42,6 +42,7 @@ from bandlimit.search.genetic import (
 from bandlimit.search.objective import Objective, live_coefficients, tunable_sites
 from bandlimit.search.progress import TuneProgress
 from bandlimit.search.simplex import SimplexOptions, SimplexResult, tune_coefficients
+from bandlimit.search.verify import guard_validation
 
 BASELINE_SEED = 0  # the 16-spp baseline's samples; the ground truth's seed must differ
 CANDIDATES = ("none", "all", "genetic", "tuned")
@@ -101,6 +102,7 @@ class TuneResult:
     stopped_early: str | None
     options: TuneOptions
     compiled: Result = field(repr=False, compare=False)
+    warnings: tuple[str, ...] = ()
 
 
 class _Clock:
@@ -250,6 +252,9 @@ def _finish(program: Program, options: TuneOptions, search: Result, ga: GeneticR
         errors[name] = scored[key]
     errors[f"{options.baseline_spp}spp"] = base_errors
     clock.lap("validation")
+    guard = guard_validation(validation, genome, coefficients)  # never worse than the original
+    if guard.fall_back:
+        genome, coefficients = (False,) * n, {}
     chosen = tuple(i for i in range(n) if genome[i])
     compiled = compile_program(program, CompileOptions(
         rewrite=options.rewrite, sites=chosen, coefficients=coefficients, target=options.target))
@@ -258,4 +263,4 @@ def _finish(program: Program, options: TuneOptions, search: Result, ga: GeneticR
     timings["total"] = time.monotonic() - clock.start
     return TuneResult(compiled.glsl, genome, coefficients, errors, compiled.sites, tunable, ga, sx,
                       train.evaluations, train.per_second, timings, device,
-                      options.resolution, stopped, options, compiled)
+                      options.resolution, stopped, options, compiled, guard.warnings)

@@ -1,0 +1,430 @@
+"""Verified output: `bandlimit compile` never returns a shader worse than the original
+(issue 13, "do no harm by default"; `docs/compiler.md`, "Verification").
+
+The compiler replaces every candidate site it can. On shaders it was not written for, a
+replacement can make the picture worse than no antialiasing at all (a `fract` of a piecewise
+constant argument smoothed across a jump the argument never crosses), or produce NaN.
+`verified_compile` checks the output against a small ground truth and switches off what hurts:
+
+1. Compile the search variant once (every site's switch and coefficient a uniform,
+   `search/objective.py`), so each candidate set of sites is a uniform upload and one render
+   per view: no further GL compiles.
+2. Ground truth of the original on `VerifyOptions.views` (cached on disk like every ground
+   truth), and the plain original at 1 spp against it: the bar to clear.
+3. Backward elimination, then forward selection if needed (`search/prune.py`), over the chosen
+   sites, with at most `max_units` units so the number of renders is bounded.
+4. The output is the compiler's output with the kept sites; when even the best set is not
+   better than the original by `margin`, it is the original itself (compiled with no sites:
+   the same `shade_bl` interface) and a warning says so.
+
+Non-finite pixels are counted in the raw float renders, before the metric's clamp; a candidate
+with any is never chosen. Where no OpenGL context can be made (or the shader cannot be drawn),
+the unverified output comes back with a warning: verification is a safety net, never a reason
+for compile to fail. The Python API `compile_shader` stays unverified; this module is the
+verified path (it renders, so it lives in the search layer, above `render`).
+"""
+
+from __future__ import annotations
+
+import time
+import math
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field, replace
+
+import moderngl
+import numpy as np
+
+from bandlimit.back.glsl import EmitOptions, emit_program
+from bandlimit.compiler import CompileOptions, Result, compile_program
+from bandlimit.diagnostics import BandlimitError
+from bandlimit.ir.program import Program
+from bandlimit.render.context import device_name, gl_context
+from bandlimit.render.groundtruth import GroundTruthCache, ground_truth
+from bandlimit.render.quad import ShaderCompileError, UniformValue
+from bandlimit.render.sampling import Renderer
+from bandlimit.render.scene import View
+from bandlimit.search.objective import Objective, view_error
+from bandlimit.search.prune import Comparison, Score, Unit, select, units_of
+from bandlimit.textures import generated_texture
+
+ContextFactory = Callable[[], moderngl.Context]
+
+BASE_RESOLUTION = 256  # the scene's resolution (DESIGN §4), whose footprints the views keep
+VERIFY_YAWS = (5.0, 131.0, 247.0)  # 5°, 41°, 67° mod 90: none of the training or validation yaws
+
+
+def verification_views(resolution: int, yaws: tuple[float, ...] = VERIFY_YAWS) -> tuple[View, ...]:
+    """Views of the plane scene at `resolution` with the training views' footprints: the height
+    scales with the resolution (a pixel's footprint in p is proportional to height / size), so
+    a 128² image spans the same pixels per period, magnified bottom to minified top, as 256²."""
+    return tuple(View(yaw_deg=y, height=16.0 * resolution / BASE_RESOLUTION) for y in yaws)
+
+
+@dataclass(frozen=True)
+class VerifyOptions:
+    resolution: int = 128
+    yaws: tuple[float, ...] = VERIFY_YAWS
+    gt_spp: int = 256
+    gt_seed: int = 1
+    max_units: int = 24  # at most 2 + 4 × 24 candidate sets are rendered
+    margin: float = 1.0  # the output must have L2 < margin × the original's 1-spp L2
+
+    def __post_init__(self) -> None:
+        if min(self.resolution, self.gt_spp, self.max_units, len(self.yaws)) < 1:
+            raise ValueError("resolution, ground-truth spp, max_units and views must be positive")
+        if not self.margin > 0:
+            raise ValueError("the margin must be positive")
+
+    @property
+    def views(self) -> tuple[View, ...]:
+        return verification_views(self.resolution, self.yaws)
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """What verification measured (L2s against the verification ground truth)."""
+
+    original: Score  # the plain original, 1 spp
+    compiled: Score  # every chosen site replaced (the unverified output)
+    output: Score  # what was written
+    fell_back: bool  # the output is the original: no site replaced
+    renders: int  # sets of views rendered, the original's included
+    device: str
+    reference_nonfinite: int  # ground-truth pixels that were NaN or Inf (counted as 0)
+    units: tuple[Unit, ...]
+    decisions: Mapping[Unit, Comparison]
+
+
+@dataclass(frozen=True)
+class SiteDecision:
+    """One candidate site: whether the output replaces it and the comparison that decided."""
+
+    index: int
+    rule: str
+    line: int | None
+    chosen: bool  # by the compile options (`--sites`)
+    kept: bool  # replaced in the output
+    reason: str
+    with_site: Score | None = None  # the set the decision compared, with this site's unit
+    without_site: Score | None = None  # ... and without it
+    unit: Unit = ()
+    phase: str | None = None
+
+
+@dataclass(frozen=True)
+class VerifiedResult:
+    """The output (`result`) and how verification chose it (`verdict`; None when it did not
+    run, and then `result` is the unverified output)."""
+
+    result: Result
+    unverified: Result = field(repr=False)
+    verdict: Verdict | None
+    sites: tuple[SiteDecision, ...]
+    warnings: tuple[str, ...]
+    skipped: str | None  # why verification did not run ("--no-verify", a GL error)
+    options: VerifyOptions
+    timings: Mapping[str, float]
+
+    @property
+    def glsl(self) -> str:
+        return self.result.glsl
+
+    @property
+    def verified(self) -> bool:
+        return self.verdict is not None
+
+    @property
+    def report(self) -> str:
+        if self.skipped == "--no-verify":
+            return self.result.report  # what compile printed before verification existed
+        return self.result.report + "\n" + verification_report(self)
+
+    def to_json(self, **extra: object) -> dict[str, object]:
+        """The machine-readable report (`compile --json`); `extra` fields come first."""
+        return verification_json(self, extra)
+
+
+def stand_in_textures(program: Program, given: Mapping[str, np.ndarray] | None
+                      ) -> dict[str, np.ndarray]:
+    """`given`, plus a generic random texture for every sampler the user gave none for (the
+    ground truth and the candidates read the same one, so the comparison stays fair)."""
+    textures = dict(given or {})
+    for u in program.uniforms:
+        if u.type.scalar == "sampler2D" and u.name not in textures:
+            textures[u.name] = generated_texture("random64")
+    return textures
+
+
+def _score(images: tuple[np.ndarray, ...], references: tuple[np.ndarray, ...]) -> Score:
+    """Mean L2 over views and the non-finite pixel count of the raw renders (before any clamp;
+    the L2 of a render with non-finite pixels is computed with them at 0 or 1, for the report)."""
+    bad, l2s = 0, []
+    for image, reference in zip(images, references, strict=True):
+        rgb = image[..., :3]
+        bad += int(np.count_nonzero(~np.isfinite(rgb).all(axis=-1)))
+        l2s.append(view_error(np.nan_to_num(rgb, nan=0.0, posinf=1.0, neginf=0.0), reference))
+    return Score(float(np.mean(l2s)), bad)
+
+
+@dataclass
+class _Bench:
+    """The renderers and references of one verification (made once, reused by every set)."""
+
+    original: Renderer
+    objective: Objective
+    coefficients: Mapping[int, float]
+    n_sites: int
+    device: str
+    reference_nonfinite: int
+
+    def original_score(self) -> Score:
+        return _score(tuple(self.original.render(v) for v in self.objective.views),
+                      self.objective.references)
+
+    def measure(self, units: frozenset[Unit]) -> Score:
+        on = {i for unit in units for i in unit}
+        genome = tuple(i in on for i in range(self.n_sites))
+        return _score(self.objective.images(genome, self.coefficients), self.objective.references)
+
+
+def _bench(program: Program, compiled: Result, search: Result, options: VerifyOptions,
+           sigma: float, context: ContextFactory, uniforms: Mapping[str, UniformValue] | None,
+           textures: Mapping[str, np.ndarray], cache: GroundTruthCache | None,
+           timings: dict[str, float]) -> _Bench:
+    start = time.perf_counter()
+    ctx = context()
+    size = (options.resolution, options.resolution)
+    original = Renderer(emit_program(program, EmitOptions(as_kind="shade")), size,
+                        uniforms=uniforms, textures=textures, ctx=ctx)
+    variant = Renderer(search.glsl, size, uniforms=uniforms, textures=textures, ctx=ctx)
+    views = options.views
+    original.render(views[0])  # compile both programs now (errors surface here, timed as GL)
+    variant.render(views[0])
+    timings["gl"] = time.perf_counter() - start
+    start = time.perf_counter()
+    truth = [ground_truth(original, v, options.gt_spp, options.gt_seed, sigma, cache) for v in views]
+    timings["ground_truth"] = time.perf_counter() - start
+    bad = sum(int(np.count_nonzero(~np.isfinite(t[..., :3]).all(axis=-1))) for t in truth)
+    # a NaN in the reference would make every candidate's L2 NaN: those pixels count as 0
+    truth = [np.nan_to_num(t, nan=0.0, posinf=1.0, neginf=0.0) for t in truth]
+    objective = Objective(variant, views, truth)
+    chosen = {s.index: s.coefficient for s in compiled.sites if s.chosen}
+    return _Bench(original, objective, chosen, len(compiled.sites), device_name(ctx), bad)
+
+
+def _output(program: Program, options: CompileOptions, compiled: Result, kept: frozenset[int]
+            ) -> Result:
+    """The compiler's output with only `kept` replaced (the unverified result itself when
+    nothing was dropped, so verified output that drops nothing is byte-identical to it)."""
+    if kept == {s.index for s in compiled.sites if s.chosen}:
+        return compiled
+    return compile_program(program, replace(options, sites=tuple(sorted(kept))))
+
+
+def _skipped(compiled: Result, options: VerifyOptions, reason: str, warning: str | None,
+             timings: dict[str, float]) -> VerifiedResult:
+    warnings = (warning,) if warning else ()
+    return VerifiedResult(compiled, compiled, None, site_decisions(compiled, None, None), warnings,
+                          reason, options, timings)
+
+
+def verified_compile(program: Program, options: CompileOptions = CompileOptions(),
+                     verify: VerifyOptions | None = VerifyOptions(), *,
+                     uniforms: Mapping[str, UniformValue] | None = None,
+                     textures: Mapping[str, np.ndarray] | None = None,
+                     cache: GroundTruthCache | None = None,
+                     context: ContextFactory = gl_context) -> VerifiedResult:
+    """Compile `program` and verify the output (`verify=None`: compile only, as `--no-verify`).
+
+    `context` makes the OpenGL context (an injectable factory: a test can make it fail); a
+    failure to make it or to draw the shader gives the unverified output and a warning."""
+    start = time.perf_counter()
+    compiled = compile_program(program, options)
+    timings = {"compile": time.perf_counter() - start}
+    if verify is None:
+        return _skipped(compiled, VerifyOptions(), "--no-verify", None, timings)
+    chosen = sorted(s.index for s in compiled.sites if s.chosen)
+    if options.search_variant:
+        return _skipped(compiled, verify, "search variant", None, timings)
+    if not chosen:
+        return _skipped(compiled, verify, "no site replaced", None, timings)
+    started = time.perf_counter()
+    search = compile_program(program, replace(options, search_variant=True, as_shade=True,
+                                              target="glsl330"))
+    timings["search_variant"] = time.perf_counter() - started
+    try:
+        bench = _bench(program, compiled, search, verify, options.rewrite.sigma, context, uniforms,
+                       stand_in_textures(program, textures), cache, timings)
+    except (BandlimitError, ShaderCompileError, moderngl.Error) as exc:
+        reason = _first_line(exc)
+        return _skipped(compiled, verify, reason,
+                        f"cannot verify the output ({reason}); wrote it unverified", timings)
+    return _decide(program, options, compiled, verify, bench, chosen, timings, start)
+
+
+@dataclass(frozen=True)
+class Guard:
+    """The tuned candidate against the original on a set of views (tune's validation views)."""
+
+    tuned: Score
+    original: Score
+    fall_back: bool
+
+    @property
+    def warnings(self) -> tuple[str, ...]:
+        if not self.fall_back:
+            return ()
+        what = (_pixels(self.tuned.nonfinite) if self.tuned.nonfinite else
+                f"L2 {self.tuned.l2:.4f} against {self.original.l2:.4f}")
+        return (f"the tuned shader is worse than the original on the validation views ({what}): "
+                f"wrote the original (no site replaced)",)
+
+
+def guard_validation(objective: Objective, genome: tuple[bool, ...],
+                     coefficients: Mapping[int, float]) -> Guard:
+    """Whether `tune` must fall back to the original: its result has a non-finite pixel or a
+    higher L2 than the none-replaced genome on `objective`'s views (two renders per view; the
+    non-finite pixels are counted in the raw images, which the objective's L2 would clamp)."""
+    none = (False,) * len(genome)
+    original = _score(objective.images(none), objective.references)
+    if not any(genome):
+        return Guard(original, original, False)
+    tuned = _score(objective.images(genome, coefficients), objective.references)
+    return Guard(tuned, original, not tuned.acceptable or tuned.l2 > original.l2)
+
+
+def _pixels(n: int) -> str:
+    return f"{n} non-finite pixel" + ("" if n == 1 else "s")
+
+
+def _first_line(exc: Exception) -> str:
+    if isinstance(exc, BandlimitError) and exc.diagnostics:
+        return exc.diagnostics[0].message
+    return (str(exc).strip().splitlines() or [type(exc).__name__])[0]
+
+
+def _decide(program: Program, options: CompileOptions, compiled: Result, verify: VerifyOptions,
+            bench: _Bench, chosen: list[int], timings: dict[str, float], start: float
+            ) -> VerifiedResult:
+    """Measure, select, and build the output and its verdict."""
+    started = time.perf_counter()
+    original = bench.original_score()
+    units = units_of(chosen, verify.max_units)
+    target = Score(verify.margin * original.l2, original.nonfinite)
+    selection = select(units, bench.measure, target)
+    full = bench.measure(frozenset(units))  # cached: backward scored it first
+    good = selection.score.acceptable and selection.score.l2 < target.l2
+    kept = frozenset(i for u in selection.kept for i in u) if good else frozenset()
+    timings["search"] = time.perf_counter() - started
+    result = _output(program, options, compiled, kept)
+    verdict = Verdict(original, full, selection.score if kept else original, not kept,
+                      selection.sets_scored + 1, bench.device, bench.reference_nonfinite, units,
+                      selection.decisions)
+    timings["verify"] = time.perf_counter() - start - timings["compile"]
+    timings["total"] = time.perf_counter() - start
+    return VerifiedResult(result, compiled, verdict, site_decisions(compiled, verdict, kept),
+                          _warnings(verdict), None, verify, timings)
+
+
+def _warnings(verdict: Verdict) -> tuple[str, ...]:
+    if not verdict.fell_back:
+        return ()
+    o, c = verdict.original, verdict.compiled
+    what = (_pixels(c.nonfinite) if c.nonfinite else
+            f"L2 {c.l2:.4f} against {o.l2:.4f} for the original at 1 spp")
+    return (f"band-limiting did not improve this shader on the verification views ({what}), "
+            f"nor did any subset of its sites: wrote the original (no site replaced)",)
+
+
+def _reason(d: Comparison | None, kept: bool, fell_back: bool) -> str:
+    if d is None:
+        return "not verified"
+    if not kept and d.kept and fell_back:
+        return "dropped: the output is the original"
+    w, wo = d.with_unit, d.without_unit
+    if kept:
+        return "kept: the error is lower with it" if d.phase == "forward" else "kept: no better without it"
+    if not w.acceptable:
+        return f"dropped: {_pixels(w.nonfinite)} with it"
+    if d.phase == "forward":
+        return "dropped: no better with it"
+    return "dropped: worse with it"
+
+
+def site_decisions(compiled: Result, verdict: Verdict | None, kept: frozenset[int] | None
+                   ) -> tuple[SiteDecision, ...]:
+    """One decision per candidate site of the unverified output."""
+    unit_of = {i: u for u in (verdict.units if verdict else ()) for i in u}
+    out = []
+    for s in compiled.sites:
+        if not s.chosen:
+            out.append(SiteDecision(s.index, s.rule, s.line, False, False, "not selected"))
+            continue
+        if verdict is None or kept is None:
+            out.append(SiteDecision(s.index, s.rule, s.line, True, True, "not verified"))
+            continue
+        unit = unit_of[s.index]
+        d = verdict.decisions.get(unit)
+        on = s.index in kept
+        out.append(SiteDecision(s.index, s.rule, s.line, True, on,
+                                _reason(d, on, verdict.fell_back),
+                                d.with_unit if d else None, d.without_unit if d else None, unit,
+                                d.phase if d else None))
+    return tuple(out)
+
+
+def _l2(score: Score | None) -> str:
+    if score is None:
+        return "-"
+    return f"{score.l2:.4f}" + (f" ({_pixels(score.nonfinite)})" if score.nonfinite else "")
+
+
+def verification_report(v: VerifiedResult) -> str:
+    """The text report's verification part (after the compiler's own report)."""
+    if v.verdict is None:
+        return f"not verified ({v.skipped})"
+    d, o = v.verdict, v.options
+    lines = [f"verified on {len(o.views)} views at {o.resolution}², {o.gt_spp}-spp ground truth "
+             f"({d.device}): {d.renders} renders, {v.timings.get('verify', 0.0):.2f} s",
+             f"  L2 original 1 spp {_l2(d.original)}, every chosen site {_l2(d.compiled)}, "
+             f"output {_l2(d.output)}"]
+    for s in v.sites:
+        if s.chosen and (not s.kept or len(s.unit) > 1):
+            where = f"line {s.line}" if s.line else "-"
+            group = f" (group {s.unit[0]}..{s.unit[-1]})" if len(s.unit) > 1 else ""
+            lines.append(f"  [{s.index}] {s.rule:<11} {where:<8} {s.reason}{group}; L2 with "
+                         f"{_l2(s.with_site)}, without {_l2(s.without_site)}")
+    return "\n".join(lines)
+
+
+def _score_json(score: Score | None) -> dict[str, object] | None:
+    if score is None:
+        return None
+    return {"l2": score.l2 if math.isfinite(score.l2) else None, "nonfinite": score.nonfinite}
+
+
+def verification_json(v: VerifiedResult, extra: Mapping[str, object]) -> dict[str, object]:
+    d, o = v.verdict, v.options
+    sites = [{"index": s.index, "rule": s.rule, "line": s.line, "chosen": s.chosen,
+              "kept": s.kept, "reason": s.reason, "with": _score_json(s.with_site),
+              "without": _score_json(s.without_site), "unit": list(s.unit), "phase": s.phase}
+             for s in v.sites]
+    return {
+        **extra,
+        "verified": d is not None,
+        "skipped": v.skipped,
+        "fell_back": d.fell_back if d else False,
+        "warnings": list(v.warnings),
+        "replaced": [s.index for s in v.sites if s.kept],
+        "sites": sites,
+        "l2": None if d is None else {"original_1spp": _score_json(d.original),
+                                      "compiled": _score_json(d.compiled),
+                                      "output": _score_json(d.output)},
+        "ground_truth_nonfinite": d.reference_nonfinite if d else None,
+        "renders": d.renders if d else 0,
+        "device": d.device if d else None,
+        "settings": {"resolution": o.resolution, "views": [vw.key() for vw in o.views],
+                     "gt_spp": o.gt_spp, "gt_seed": o.gt_seed, "max_units": o.max_units,
+                     "margin": o.margin},
+        "timings_s": dict(v.timings),
+    }
