@@ -20,13 +20,12 @@ from bandlimit.compiler import CompileOptions, compile_program
 from bandlimit.diagnostics import BandlimitError, Diagnostic
 from bandlimit.front.glsl import load_shader, parse_shader
 from bandlimit.ir.program import Program
+from bandlimit.render.context import gl_context
 from bandlimit.render.groundtruth import ground_truth
 from bandlimit.render.sampling import Renderer
 from bandlimit.render.scene import SCENE, Scene, View
-from bandlimit.search.objective import clamped
+from bandlimit.search.objective import Objective, clamped
 from bandlimit.search.prune import Score, select, units_of
-from bandlimit.render.context import gl_context
-from bandlimit.search.objective import Objective
 from bandlimit.search.tune import TuneOptions, tune
 from bandlimit.search.verify import VerifyOptions, guard_validation, verified_compile
 from bandlimit.shaders import builtin_path
@@ -46,8 +45,10 @@ DOTS3 = """vec3 shade(vec2 p) {
 # 0.5 as the footprint grows, the difference to 0, and the quotient to ±Inf or NaN
 RECIP = "vec3 shade(vec2 p) { return vec3(0.25 / (fract(p.x) - fract(p.x - 0.5))); }\n"
 
-# views verification never renders: the validation views and another tilt and height
-UNSEEN = SCENE.views("validation") + (View(yaw_deg=63.0, height=6.0, pitch_deg=35.0),)
+# views verification never renders: the validation views and other tilts and heights
+UNSEEN = SCENE.views("validation") + (View(yaw_deg=63.0, height=6.0, pitch_deg=35.0),
+                                      View(yaw_deg=100.0, height=2.5, pitch_deg=55.0),
+                                      View(yaw_deg=200.0, height=30.0, pitch_deg=22.5))
 UNSEEN_RES, UNSEEN_SPP = 256, 256
 
 
@@ -146,7 +147,7 @@ def test_the_cli_without_egl_writes_the_unverified_output_and_exits_0(tmp_path: 
     env = {**os.environ, "__EGL_VENDOR_LIBRARY_FILENAMES": str(tmp_path / "none.json"),
            "PYTHONPATH": str(ROOT / "src")}
     run = subprocess.run([sys.executable, "-m", "bandlimit.cli", "compile", str(shader), "-o", str(out)],
-                         env=env, capture_output=True, text=True, timeout=300)
+                         check=False, env=env, capture_output=True, text=True, timeout=300)
     assert run.returncode == 0, run.stderr
     assert "Traceback" not in run.stderr and "warning: cannot verify" in run.stderr
     assert "not verified" in run.stdout
@@ -194,8 +195,9 @@ def test_selection_drops_a_harmful_site_and_keeps_the_rest() -> None:
     def measure(on: frozenset[tuple[int, ...]]) -> Score:
         sites = {i for u in on for i in u}
         return Score(1.0 - 0.1 * len(sites - {2}) + (0.3 if 2 in sites else 0.0), 0)
-    chosen = select(units, measure, Score(1.0, 0))
+    chosen = select(units, measure, lambda s: True, 1.0)
     assert chosen.kept == frozenset({(0,), (1,), (3,)}) and chosen.score.l2 == pytest.approx(0.7)
+    assert chosen.admissible and chosen.sets_scored == 1 + 4  # the whole set, leave-one-out
 
 
 def test_selection_finds_a_pair_that_only_fails_together() -> None:
@@ -204,9 +206,9 @@ def test_selection_finds_a_pair_that_only_fails_together() -> None:
     def measure(on: frozenset[tuple[int, ...]]) -> Score:
         sites = {i for u in on for i in u}
         return Score(1.0 - 0.1 * len(sites), 100 if {0, 1} <= sites else 0)
-    chosen = select(units_of(range(4), 24), measure, Score(1.0, 0))
+    chosen = select(units_of(range(4), 24), measure, lambda s: True, 1.0)
     kept = {i for u in chosen.kept for i in u}
-    assert chosen.score.acceptable and not {0, 1} <= kept and {2, 3} <= kept
+    assert chosen.admissible and not {0, 1} <= kept and {2, 3} <= kept
     assert units_of(range(100), 24) == tuple(tuple(range(a, b)) for a, b in zip(
         [0, 5, 10, 15] + list(range(20, 97, 4)), [5, 10, 15, 20] + list(range(24, 101, 4))))
     assert chosen.sets_scored <= 2 + 4 * 4
@@ -259,3 +261,15 @@ def test_tune_never_returns_a_shader_worse_than_the_original_on_its_validation_v
     assert tuned.validation > result.errors["none"].validation + 0.1
     assert not any(result.genome) and "wrote the original" in result.warnings[0]
     assert result.glsl == compile_program(half, CompileOptions(sites=())).glsl
+
+
+def test_selection_keeps_every_view_safe() -> None:
+    """Site 0 lowers the mean but doubles view 1's error: `safe` keeps it out."""
+    def measure(on: frozenset[tuple[int, ...]]) -> Score:
+        sites = {i for u in on for i in u}
+        views = (0.5 - 0.4 * (0 in sites) - 0.1 * (1 in sites), 0.1 + 0.1 * (0 in sites))
+        return Score(sum(views) / 2, 0, views)
+    original = measure(frozenset())
+    chosen = select(units_of(range(2), 24), measure,
+                    lambda s: all(v <= o for v, o in zip(s.per_view, original.per_view)), original.l2)
+    assert chosen.admissible and chosen.kept == frozenset({(1,)})

@@ -10,13 +10,13 @@ non-finite pixel, and among acceptable scores a lower L2 is better.
    leave-one-out set (1 + U renders); then try removing each unit whose leave-one-out score
    beat the whole set, best first, keeping a removal only when it improves the current set
    (at most U more renders). A unit that is harmless stays.
-2. *Forward*, only when the backward result is unacceptable or not better than `target` (the
-   original): start from nothing, score every single unit (U renders), then add the units that
-   beat nothing, best first, keeping an addition only when it improves (at most U more). This
-   finds what backward cannot when no single removal cures a defect (two sites that together
-   make NaN).
+2. *Forward*, only when the backward result is not admissible (acceptable, `safe`, and an L2
+   below `target`, the original's): start from nothing, score every single unit (U renders),
+   then add the units that beat nothing, best first, keeping an addition only when it improves
+   and stays `safe` (at most U more). This finds what backward cannot when no single removal
+   cures a defect (two sites that together make NaN, or one view made worse).
 
-The better of the two results comes back, with, for each unit, the last comparison that
+The admissible one of the two results comes back, with, for each unit, the last comparison that
 decided it (the L2 with and without it). At most 2 + 4U distinct sets are scored; `measure`
 results are cached, so a set met twice costs one render.
 """
@@ -32,8 +32,9 @@ Unit = tuple[int, ...]  # the site indices switched together
 
 @dataclass(frozen=True)
 class Score:
-    l2: float
+    l2: float  # mean over views
     nonfinite: int  # pixels with a NaN or Inf channel in the raw render, summed over views
+    per_view: tuple[float, ...] = ()
 
     @property
     def acceptable(self) -> bool:
@@ -61,6 +62,7 @@ class Selection:
     score: Score
     decisions: dict[Unit, Comparison]
     sets_scored: int
+    admissible: bool  # safe and below the target: the output may replace these units
 
 
 def units_of(sites: Sequence[int], max_units: int) -> tuple[Unit, ...]:
@@ -111,29 +113,33 @@ def backward(units: Sequence[Unit], score: Callable[[frozenset[Unit]], Score]
     return current, now, decisions
 
 
-def forward(units: Sequence[Unit], score: Callable[[frozenset[Unit]], Score]
-            ) -> tuple[frozenset[Unit], Score, dict[Unit, Comparison]]:
+def forward(units: Sequence[Unit], score: Callable[[frozenset[Unit]], Score],
+            safe: Callable[[Score], bool]) -> tuple[frozenset[Unit], Score, dict[Unit, Comparison]]:
     current: frozenset[Unit] = frozenset()
     now = score(current)
     trials = {u: score(frozenset({u})) for u in units}
     decisions = {u: Comparison(False, trials[u], now, "forward") for u in units}
-    for u in _rank(trials, now):
+    for u in _rank({u: t for u, t in trials.items() if safe(t)}, now):
         trial = score(current | {u})
-        add = better(trial, now)
+        add = better(trial, now) and safe(trial)
         decisions[u] = Comparison(add, trial, now, "forward")
         if add:
             current, now = current | {u}, trial
     return current, now, decisions
 
 
-def select(units: Sequence[Unit], measure: Callable[[frozenset[Unit]], Score], target: Score
-           ) -> Selection:
-    """Backward elimination from all `units`; forward selection as well when the backward
-    result is not better than `target`; the better result (backward on a tie)."""
+def select(units: Sequence[Unit], measure: Callable[[frozenset[Unit]], Score],
+           safe: Callable[[Score], bool], target: float) -> Selection:
+    """Backward elimination from all `units`; forward selection (adding only while `safe`) as
+    well when the backward result is not `safe` with an L2 below `target`; the admissible one
+    of the two (backward when both are), else the better."""
     score = _Cached(measure)
+
+    def admissible(s: Score) -> bool:
+        return s.acceptable and s.l2 < target and safe(s)
     kept, best, decisions = backward(units, score)
-    if not better(best, target):
-        f_kept, f_best, f_decisions = forward(units, score)
-        if better(f_best, best):
+    if not admissible(best):
+        f_kept, f_best, f_decisions = forward(units, score, safe)
+        if admissible(f_best) or better(f_best, best):
             kept, best, decisions = f_kept, f_best, f_decisions
-    return Selection(kept, best, decisions, len(score.seen))
+    return Selection(kept, best, decisions, len(score.seen), admissible(best))

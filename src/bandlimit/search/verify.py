@@ -26,8 +26,8 @@ verified path (it renders, so it lives in the search layer, above `render`).
 
 from __future__ import annotations
 
-import time
 import math
+import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
 
@@ -49,35 +49,41 @@ from bandlimit.textures import generated_texture
 
 ContextFactory = Callable[[], moderngl.Context]
 
-BASE_RESOLUTION = 256  # the scene's resolution (DESIGN §4), whose footprints the views keep
-VERIFY_YAWS = (5.0, 131.0, 247.0)  # 5°, 41°, 67° mod 90: none of the training or validation yaws
+BASE_RESOLUTION = 256  # the scene's resolution (DESIGN §4): view heights are given for it
+# (yaw°, pitch°, height at 256²): the scene's tilt (magnified bottom to the horizon), a steep
+# view that is magnified throughout, and a flatter, higher one that is mostly minified. The
+# yaws (5°, 41°, 67° mod 90) are none of the training or validation yaws.
+VERIFY_VIEWS: tuple[tuple[float, float, float], ...] = (
+    (5.0, 21.14, 16.0), (131.0, 40.0, 4.0), (247.0, 25.0, 24.0))
 
 
-def verification_views(resolution: int, yaws: tuple[float, ...] = VERIFY_YAWS) -> tuple[View, ...]:
-    """Views of the plane scene at `resolution` with the training views' footprints: the height
-    scales with the resolution (a pixel's footprint in p is proportional to height / size), so
-    a 128² image spans the same pixels per period, magnified bottom to minified top, as 256²."""
-    return tuple(View(yaw_deg=y, height=16.0 * resolution / BASE_RESOLUTION) for y in yaws)
+def verification_views(resolution: int, views: tuple[tuple[float, float, float], ...] = VERIFY_VIEWS
+                       ) -> tuple[View, ...]:
+    """The views at `resolution`, each with the footprints it has at 256²: the height scales
+    with the resolution (a pixel's footprint in p is proportional to height / size)."""
+    scale = resolution / BASE_RESOLUTION
+    return tuple(View(yaw_deg=y, pitch_deg=pitch, height=h * scale) for y, pitch, h in views)
 
 
 @dataclass(frozen=True)
 class VerifyOptions:
     resolution: int = 128
-    yaws: tuple[float, ...] = VERIFY_YAWS
+    view_set: tuple[tuple[float, float, float], ...] = VERIFY_VIEWS
     gt_spp: int = 256
     gt_seed: int = 1
     max_units: int = 24  # at most 2 + 4 × 24 candidate sets are rendered
-    margin: float = 1.0  # the output must have L2 < margin × the original's 1-spp L2
+    margin: float = 1.0  # the output must have L2 < margin × the original's 1-spp L2 ...
+    view_slack: float = 0.02  # ... and no view's L2 above the original's by 2% of that L2
 
     def __post_init__(self) -> None:
-        if min(self.resolution, self.gt_spp, self.max_units, len(self.yaws)) < 1:
+        if min(self.resolution, self.gt_spp, self.max_units, len(self.view_set)) < 1:
             raise ValueError("resolution, ground-truth spp, max_units and views must be positive")
-        if not self.margin > 0:
-            raise ValueError("the margin must be positive")
+        if not self.margin > 0 or self.view_slack < 0:
+            raise ValueError("the margin must be positive and the view slack not negative")
 
     @property
     def views(self) -> tuple[View, ...]:
-        return verification_views(self.resolution, self.yaws)
+        return verification_views(self.resolution, self.view_set)
 
 
 @dataclass(frozen=True)
@@ -163,7 +169,7 @@ def _score(images: tuple[np.ndarray, ...], references: tuple[np.ndarray, ...]) -
         rgb = image[..., :3]
         bad += int(np.count_nonzero(~np.isfinite(rgb).all(axis=-1)))
         l2s.append(view_error(np.nan_to_num(rgb, nan=0.0, posinf=1.0, neginf=0.0), reference))
-    return Score(float(np.mean(l2s)), bad)
+    return Score(float(np.mean(l2s)), bad, tuple(l2s))
 
 
 @dataclass
@@ -276,8 +282,8 @@ class Guard:
             return ()
         what = (_pixels(self.tuned.nonfinite) if self.tuned.nonfinite else
                 f"L2 {self.tuned.l2:.4f} against {self.original.l2:.4f}")
-        return (f"the tuned shader is worse than the original on the validation views ({what}): "
-                f"wrote the original (no site replaced)",)
+        return ((f"the tuned shader is worse than the original on the validation views ({what}): "
+                 f"wrote the original (no site replaced)"),)
 
 
 def guard_validation(objective: Objective, genome: tuple[bool, ...],
@@ -310,11 +316,13 @@ def _decide(program: Program, options: CompileOptions, compiled: Result, verify:
     started = time.perf_counter()
     original = bench.original_score()
     units = units_of(chosen, verify.max_units)
-    target = Score(verify.margin * original.l2, original.nonfinite)
-    selection = select(units, bench.measure, target)
+    slack = verify.view_slack * original.l2
+
+    def safe(s: Score) -> bool:  # no view worse than the original's by more than the slack
+        return all(v - o <= slack for v, o in zip(s.per_view, original.per_view, strict=True))
+    selection = select(units, bench.measure, safe, verify.margin * original.l2)
     full = bench.measure(frozenset(units))  # cached: backward scored it first
-    good = selection.score.acceptable and selection.score.l2 < target.l2
-    kept = frozenset(i for u in selection.kept for i in u) if good else frozenset()
+    kept = frozenset(i for u in selection.kept for i in u) if selection.admissible else frozenset()
     timings["search"] = time.perf_counter() - started
     result = _output(program, options, compiled, kept)
     verdict = Verdict(original, full, selection.score if kept else original, not kept,
@@ -323,17 +331,24 @@ def _decide(program: Program, options: CompileOptions, compiled: Result, verify:
     timings["verify"] = time.perf_counter() - start - timings["compile"]
     timings["total"] = time.perf_counter() - start
     return VerifiedResult(result, compiled, verdict, site_decisions(compiled, verdict, kept),
-                          _warnings(verdict), None, verify, timings)
+                          _warnings(verdict, verify.views), None, verify, timings)
 
 
-def _warnings(verdict: Verdict) -> tuple[str, ...]:
+def _warnings(verdict: Verdict, views: tuple[View, ...]) -> tuple[str, ...]:
     if not verdict.fell_back:
         return ()
     o, c = verdict.original, verdict.compiled
-    what = (_pixels(c.nonfinite) if c.nonfinite else
-            f"L2 {c.l2:.4f} against {o.l2:.4f} for the original at 1 spp")
-    return (f"band-limiting did not improve this shader on the verification views ({what}), "
-            f"nor did any subset of its sites: wrote the original (no site replaced)",)
+    if c.nonfinite:
+        what = _pixels(c.nonfinite)
+    elif c.l2 >= o.l2:
+        what = f"L2 {c.l2:.4f} against {o.l2:.4f} for the original at 1 spp"
+    else:  # better on average, but one view (a scale regime) much worse
+        k = int(np.argmax(np.subtract(c.per_view, o.per_view)))
+        v = views[k]
+        what = (f"L2 {c.l2:.4f} against {o.l2:.4f} on average, but {c.per_view[k]:.4f} against "
+                f"{o.per_view[k]:.4f} on the view at pitch {v.pitch_deg:g}°, height {v.height:g}")
+    return ((f"band-limiting made this shader worse on the verification views ({what}), and no "
+             f"subset of its sites was better everywhere: wrote the original (no site replaced)"),)
 
 
 def _reason(d: Comparison | None, kept: bool, fell_back: bool) -> str:
@@ -341,9 +356,9 @@ def _reason(d: Comparison | None, kept: bool, fell_back: bool) -> str:
         return "not verified"
     if not kept and d.kept and fell_back:
         return "dropped: the output is the original"
-    w, wo = d.with_unit, d.without_unit
+    w = d.with_unit
     if kept:
-        return "kept: the error is lower with it" if d.phase == "forward" else "kept: no better without it"
+        return "kept: lower error with it" if d.phase == "forward" else "kept: no better without it"
     if not w.acceptable:
         return f"dropped: {_pixels(w.nonfinite)} with it"
     if d.phase == "forward":
@@ -384,10 +399,10 @@ def verification_report(v: VerifiedResult) -> str:
     if v.verdict is None:
         return f"not verified ({v.skipped})"
     d, o = v.verdict, v.options
-    lines = [f"verified on {len(o.views)} views at {o.resolution}², {o.gt_spp}-spp ground truth "
-             f"({d.device}): {d.renders} renders, {v.timings.get('verify', 0.0):.2f} s",
-             f"  L2 original 1 spp {_l2(d.original)}, every chosen site {_l2(d.compiled)}, "
-             f"output {_l2(d.output)}"]
+    lines = [(f"verified on {len(o.views)} views at {o.resolution}², {o.gt_spp}-spp ground truth "
+              f"({d.device}): {d.renders} renders, {v.timings.get('verify', 0.0):.2f} s"),
+             (f"  L2 original 1 spp {_l2(d.original)}, every chosen site {_l2(d.compiled)}, "
+              f"output {_l2(d.output)}")]
     for s in v.sites:
         if s.chosen and (not s.kept or len(s.unit) > 1):
             where = f"line {s.line}" if s.line else "-"
