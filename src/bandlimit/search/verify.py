@@ -347,8 +347,8 @@ def _warnings(verdict: Verdict, views: tuple[View, ...]) -> tuple[str, ...]:
         v = views[k]
         what = (f"L2 {c.l2:.4f} against {o.l2:.4f} on average, but {c.per_view[k]:.4f} against "
                 f"{o.per_view[k]:.4f} on the view at pitch {v.pitch_deg:g}°, height {v.height:g}")
-    return ((f"band-limiting made this shader worse on the verification views ({what}), and no "
-             f"subset of its sites was better everywhere: wrote the original (no site replaced)"),)
+    return ((f"band-limiting did not improve this shader on the verification views ({what}), nor "
+             f"did any subset of its sites on every view: wrote the original (no site replaced)"),)
 
 
 def _reason(d: Comparison | None, kept: bool, fell_back: bool) -> str:
