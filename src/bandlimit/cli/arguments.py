@@ -7,8 +7,11 @@ uses, so the help cannot drift from the behaviour.
 from __future__ import annotations
 
 import argparse
+from collections.abc import Sequence
 from pathlib import Path
 from typing import get_args
+
+from rich.console import Console
 
 from bandlimit import defaults
 from bandlimit.diagnostics import BandlimitError, Diagnostic
@@ -31,6 +34,13 @@ def argument_error(message: str, hint: str | None = None) -> BandlimitError:
 
 
 # -- value parsers --------------------------------------------------------------------------
+
+def print_warnings(warnings: Sequence[str]) -> None:
+    """Each warning on stderr, as plain text (user paths may hold rich markup)."""
+    err = Console(stderr=True, highlight=False)
+    for warning in warnings:
+        err.print(f"warning: {warning}", markup=False, soft_wrap=True)
+
 
 def _integer_at_least(text: str, minimum: int, what: str) -> int:
     try:

@@ -11,7 +11,7 @@ import argparse
 from rich.console import Console
 
 from bandlimit.cli.arguments import (
-    Subparsers, add_entry, add_shader, add_sigma, add_target, resolve_shader_path,
+    Subparsers, add_entry, add_shader, add_sigma, add_target, print_warnings, resolve_shader_path,
 )
 from bandlimit.stages import STAGES
 
@@ -57,9 +57,12 @@ def parse_sites(text: str) -> str | tuple[int, ...]:
 
 
 def run_compile(args: argparse.Namespace, out: Console) -> int:
-    from bandlimit.compiler import CompileOptions, RewriteOptions, compile_program, dump
+    import json
+
+    from bandlimit.compiler import CompileOptions, RewriteOptions, dump
     from bandlimit.files import check_output_path, write_atomic
     from bandlimit.front.glsl import load_shader
+    from bandlimit.search.verify import VerifyOptions, verified_compile
 
     path = resolve_shader_path(args.shader)
     check_output_path(args.output, inputs=[path])
@@ -67,12 +70,16 @@ def run_compile(args: argparse.Namespace, out: Console) -> int:
     options = CompileOptions(
         rewrite=RewriteOptions(footprint=args.footprint, fract=args.fract, sigma=args.sigma),
         sites=args.sites, target=args.target)
-    result = compile_program(program, options)
+    result = verified_compile(program, options, None if args.no_verify else VerifyOptions())
     write_atomic(args.output, result.glsl, inputs=[path])
-    if args.dump:  # a pipeline stage instead of the report
+    print_warnings(result.warnings)
+    if args.dump:  # a pipeline stage (of the unverified pipeline) instead of the report
         out.file.write(dump(program, options, args.dump))
         return 0
-    out.print(result.report, markup=False)
+    if args.json:
+        out.file.write(json.dumps(result.to_json(shader=str(path), output=str(args.output))) + "\n")
+        return 0
+    out.print(result.report, markup=False, soft_wrap=True)
     out.print(f"wrote {args.output}")
     return 0
 
@@ -92,6 +99,9 @@ def add_compile(sub: Subparsers) -> None:
                    help="which candidate sites to replace: all (default), none, or a list like 0,2,5")
     add_sigma(p)
     add_target(p)
+    p.add_argument("--no-verify", action="store_true",
+                   help="skip verification (a quick render that switches off sites that make it worse)")
+    p.add_argument("--json", action="store_true", help="print the report as one JSON object")
     p.add_argument("--dump", choices=STAGES, default=None,
                    help="print a pipeline stage (candidate sites, their footprints, the input IR, "
                    "the band-limited IR) instead of the report")

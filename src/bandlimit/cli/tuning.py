@@ -15,7 +15,7 @@ from rich.console import Console
 from bandlimit import defaults
 from bandlimit.cli.arguments import (
     Subparsers, add_entry, add_ground_truth_spp, add_render_inputs, add_resolution, add_shader, add_target,
-    argument_error, nonnegative, positive, render_inputs, resolve_shader_path, seconds,
+    argument_error, nonnegative, positive, print_warnings, render_inputs, resolve_shader_path, seconds,
 )
 from bandlimit.diagnostics import BandlimitError, Diagnostic
 
@@ -54,6 +54,7 @@ def run_tune(args: argparse.Namespace, out: Console) -> int:
     write_log(log_path, result, str(path), inputs=(path,))
     print_tune(args, out, result, path)
     out.print(f"wrote {args.output} and {log_path}")
+    print_warnings(result.warnings)
     if result.stopped_early == "interrupted":
         out.print("interrupted: wrote the best result found so far")
         return 130

@@ -46,6 +46,7 @@ from bandlimit.search.genetic import (
 from bandlimit.search.objective import Objective
 from bandlimit.search.progress import TuneProgress
 from bandlimit.search.simplex import SimplexOptions, SimplexResult, tune_coefficients
+from bandlimit.search.verify import guard_validation
 
 BASELINE_SEED = 0  # the 16-spp baseline's samples; the ground truth's seed must differ
 CANDIDATES = ("none", "all", "genetic", "tuned")
@@ -102,6 +103,7 @@ class TuneResult:
     stopped_early: str | None
     options: TuneOptions
     compiled: Result = field(repr=False, compare=False)
+    warnings: tuple[str, ...] = ()
 
 
 class _Clock:
@@ -266,6 +268,9 @@ def _finish(program: Program, options: TuneOptions, search: Result, ga: GeneticR
         errors[name] = scored[key]
     errors[f"{options.baseline_spp}spp"] = base_errors
     clock.lap("validation")
+    guard = guard_validation(validation, genome, coefficients)  # never worse than the original
+    if guard.fall_back:
+        genome, coefficients = (False,) * n, {}
     chosen = tuple(i for i in range(n) if genome[i])
     compiled = compile_program(program, CompileOptions(
         rewrite=options.rewrite, sites=chosen, coefficients=coefficients, target=options.target))
@@ -275,4 +280,4 @@ def _finish(program: Program, options: TuneOptions, search: Result, ga: GeneticR
     return TuneResult(compiled.glsl, genome, coefficients, errors, compiled.sites,
                       search.liveness.tunable, ga, sx,
                       train.evaluations, train.per_second, timings, device,
-                      options.resolution, stopped, options, compiled)
+                      options.resolution, stopped, options, compiled, guard.warnings)
