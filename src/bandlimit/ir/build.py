@@ -110,7 +110,9 @@ def swizzle(a: Node, indices: Sequence[int]) -> Node:
         return swizzle(a.args[0], tuple(a.attr[i] for i in idx))
     if idx == tuple(range(a.type.n)):
         return a
-    if a.op == "construct" and a.type.is_vector and all(arg.type.is_scalar for arg in a.args):
+    # one scalar per component (a broadcast `vec3(x)` has a single argument)
+    if (a.op == "construct" and a.type.is_vector and len(a.args) == a.type.n
+            and all(arg.type.is_scalar for arg in a.args)):
         picked = [a.args[i] for i in idx]
         return picked[0] if len(picked) == 1 else construct(ty, picked)
     return _folded("swizzle", ty, (a,), idx)
