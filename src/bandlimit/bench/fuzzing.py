@@ -34,7 +34,7 @@ FAILURES = ("rejected", "crash", "invalid", "nonfinite", "worse")
 class FuzzSettings:
     resolution: int = 16
     views: tuple[tuple[str, int], ...] = (("train", 0), ("train", 2), ("validation", 1))
-    gt_spp: int = 64
+    gt_spp: int = 1024
     uniforms: Mapping[str, float] = field(default_factory=lambda: {"iTime": 1.3})
     bar: float = 1.02
     atol: float = 1.0 / 1024.0
@@ -160,9 +160,11 @@ def render_check(compiled: Compiled, settings: FuzzSettings = FuzzSettings()) ->
                    message=f"L2 {l2_out:.4f} vs 1 spp {l2_one:.4f}" if worse else "")
 
 
-def check_program(source: str, settings: FuzzSettings = FuzzSettings()) -> ProgramCheck:
-    """The whole differential check of one program (static, then rendered)."""
-    static, compiled = check_static(source)
+def check_program(source: str, settings: FuzzSettings = FuzzSettings(),
+                  static: tuple[ProgramCheck, Compiled | None] | None = None) -> ProgramCheck:
+    """The whole differential check of one program (static, then rendered); `static` is
+    `check_static(source)` when the caller has it already."""
+    static, compiled = static or check_static(source)
     if static.stage != "ok" or compiled is None:
         return static
     try:
@@ -268,3 +270,44 @@ def same_failure(stage: str, settings: FuzzSettings = FuzzSettings()) -> Callabl
     def predicate(text: str) -> bool:
         return check_program(text, settings).stage == stage
     return predicate
+
+
+def fuzz_seeds(count: int, first_seed: int = 0, settings: FuzzSettings = FuzzSettings(),
+               render: bool = True) -> Iterator[tuple[int, ProgramCheck]]:
+    """Check `count` programs from `first_seed` on. A seed whose original is non-finite is
+    yielded (stage `original-nonfinite`) and replaced by the next seed; at most 2·count + 10
+    seeds are tried, so a generator that only made such programs cannot loop forever."""
+    from bandlimit.bench.programs import random_program
+
+    checked = 0
+    for seed in range(first_seed, first_seed + 2 * count + 10):
+        if checked == count:
+            return
+        source = random_program(seed)
+        result = check_program(source, settings) if render else check_static(source)[0]
+        checked += result.stage != "original-nonfinite"
+        yield seed, result
+
+
+def called_names(tree: Node) -> list[str]:
+    """The functions a (reduced) program calls, in first-use order: a regression file's name."""
+    names: list[str] = []
+    stack = [tree]
+    while stack:
+        n = stack.pop()
+        if n.kind == "call" and n.text not in names and n.text not in ("vec2", "vec3", "vec4", "float"):
+            names.append(n.text)
+        stack.extend(reversed(n.kids))
+    return names
+
+
+def regression_text(seed: int, check: ProgramCheck, reduced: ProgramCheck, source: str) -> str:
+    """A reduced failing program with the header comment the regression corpus keeps."""
+    def numbers(c: ProgramCheck) -> str:
+        return (f"L2 compiled {c.l2_compiled:.4f}, 1 spp {c.l2_1spp:.4f}, ratio {c.ratio:.2f}, "
+                f"non-finite output pixels {c.nonfinite_compiled}")
+    lines = [f"// fuzz regression: random_program({seed}), reduced; fails with `{reduced.stage}`",
+             f"// reduced:  {numbers(reduced)}" + (f"; {reduced.message}" if reduced.message else ""),
+             f"// original: {numbers(check)}",
+             "// found by scripts/fuzz_programs.py at the FuzzSettings defaults (16x16, 3 views, 1024 gt spp)"]
+    return "\n".join(lines) + "\n" + source

@@ -19,10 +19,12 @@ harness (`bench/fuzzing.py`) still checks and skips the rare one that is not.
 from __future__ import annotations
 
 import random
+import re
 from collections.abc import Callable
 from dataclasses import dataclass
 
 MAX_DEPTH = 3
+_TOKEN = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 # every construct the generator can emit: the coverage test looks for each one's spelling
 RULE_CALLS = ("floor", "fract", "ceil", "trunc", "round", "mod", "abs", "sign", "step",
               "smoothstep", "clamp", "min", "max", "sin", "cos", "exp", "pow", "mix")
@@ -160,6 +162,7 @@ class _Generator:
         self.uses_time = False
         self.counter = 0
         self.loop_vars: list[str] = []
+        self.varying: set[str] = set()
         self.coord: str | None = "p"  # the vec2 position in scope (None: a float-only function)
 
     def fresh(self, stem: str) -> str:
@@ -180,6 +183,7 @@ class _Generator:
     # -- leaves
     def leaf(self, type_: str) -> Node:
         names = [n for n, t in self.scope if t == type_]
+        names = [n for n in names if n in self.varying] or names
         if names and self.chance(0.6):
             return leaf(type_, self.rng.choice(names))
         if type_ == "float":
@@ -349,9 +353,25 @@ class _Generator:
 
     # -- statements
     def declare(self, type_: str, stem: str) -> Node:
-        node = Node("decl", type_, self.fresh(stem), (self.expr(type_),))
+        init = self.expr(type_)
+        for _ in range(3):  # mostly values that vary over the plane: constants make flat images
+            if self.varies(init) or self.chance(0.2):
+                break
+            init = self.expr(type_)
+        node = Node("decl", type_, self.fresh(stem), (init,))
         self.scope.append((node.text, type_))
+        self.mark(node.text, init)
         return node
+
+    def varies(self, n: Node) -> bool:
+        """Whether `n` reads the position (directly or through a varying variable)."""
+        if n.kind == "leaf":
+            return bool(set(_TOKEN.findall(n.text)) & (self.varying | {"p", "q", "x", "fragCoord"}))
+        return any(self.varies(k) for k in n.kids)
+
+    def mark(self, name: str, value: Node) -> None:
+        if self.varies(value):
+            self.varying.add(name)
 
     def statement(self) -> list[Node]:
         """One to three statements; may add variables to the scope."""
@@ -368,9 +388,12 @@ class _Generator:
         if r < 0.62:
             op = self.rng.choice(("=", "+=", "*=", "-="))
             rhs = self.expr("float" if op == "*=" and self.chance(0.5) else t)
+            self.mark(name, rhs)
             return [Node("assign", t, f"{name} {op}", (rhs,))]
         if r < 0.77:
-            return [self._if(name, t)]
+            branch = self._if(name, t)
+            self.mark(name, branch)
+            return [branch]
         if r < 0.9:
             return [self._loop()]
         outs = [s for s in self.functions if s.result == "void"]
@@ -394,6 +417,7 @@ class _Generator:
         count = leaf("int", str(self.rng.choice((2, 3, 4))))
         body = Node("block", kids=(Node("assign", "float", f"{acc} +=", (term,)),))
         self.scope.append((acc, "float"))
+        self.mark(acc, term)
         init = Node("decl", "float", acc, (literal("float", 0.0),))
         return Node("block", kids=(init, Node("for", text=var, kids=(count, body))))
 
@@ -408,7 +432,10 @@ class _Generator:
             else:
                 args.append(self.expr(t, 1))
         self.scope += [(d.text, d.type) for d in decls]
-        return [*decls, Node("expr", kids=(call(sig.name, "void", *args),))]
+        statement = Node("expr", kids=(call(sig.name, "void", *args),))
+        for d in decls:
+            self.mark(d.text, statement)
+        return [*decls, statement]
 
     def function(self, index: int) -> Node:
         """A user function: `float fN(float x, vec2 q)` or `void fN(in vec2 q, out float r…)`."""
@@ -437,13 +464,27 @@ class _Generator:
 
     def result(self) -> Node:
         """The colour: built from the most recent locals, so few statements are dead."""
-        floats = [leaf("float", n) for n, t in self.scope[-4:] if t == "float"]
-        colours = [leaf("vec3", n) for n, t in self.scope if t == "vec3"]
+        floats = [leaf("float", n) for n, t in self.scope if t == "float" and n in self.varying][-3:]
+        colours = [leaf("vec3", n) for n, t in self.scope if t == "vec3" and n in self.varying]
         if colours and self.chance(0.5):
             base = colours[-1]
             return binary("*", "vec3", base, floats[-1]) if floats else base
-        parts = (floats + [self.expr("float", 1) for _ in range(3)])[:3]
+        parts = [self.display(x) for x in (floats + [self.expr("float", 1) for _ in range(3)])[:3]]
         return call("vec3", "vec3", *parts) if self.chance(0.7) else call("vec3", "vec3", parts[0])
+
+    def display(self, x: Node) -> Node:
+        """Map a value into [0, 1] as authors do before writing a colour (or leave it)."""
+        r = self.rng.random()
+        if r < 0.15:
+            return call("fract", "float", x)
+        if r < 0.3:
+            half = literal("float", 0.5)
+            return binary("+", "float", half, binary("*", "float", half, call("sin", "float", x)))
+        if r < 0.4:
+            return call("clamp", "float", x, literal("float", 0.0), literal("float", 1.0))
+        if r < 0.5:
+            return binary("/", "float", call("abs", "float", x), binary("+", "float", literal("float", 1.0), call("abs", "float", x)))
+        return x
 
 
 def random_tree(seed: int, statements: int | None = None) -> Node:
