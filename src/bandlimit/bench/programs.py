@@ -1,20 +1,15 @@
 """Random shaders for differential testing: a seeded generator over the front end's language.
 
-`random_program(seed)` is pure: it imports nothing of the compiler, and the same seed gives the
-same text on every machine (Python's `random.Random` is stable across versions). A program is a
-tree of `Node`s (the reducer in `bench/reduce.py` edits that tree, never the text) drawn from the
-constructs real authors write: built-ins that have band-limiting rules (floor, fract, ceil,
-trunc, round, mod, abs, sign, step, smoothstep, clamp, min, max, sin, cos, exp, pow with 2/3/4,
-mix) and ones that do not (length, dot, distance, atan, sqrt, normalize, log, …), float, vec2
-and vec3 arithmetic, swizzles, constructors, `if/else`, `?:`, constant-bound loops, user
-functions with `in`/`out` parameters, `const` values and the uniform `iTime`. The entry point
-is `vec3 shade(vec2 p)`, or in one program of eight a Shadertoy `mainImage`.
-
-Arguments that could leave a function's domain are guarded as authors guard them
-(`sqrt(abs(x))`, `x / (1.0 + abs(y))`, `log(1.0 + abs(x))`, `pow(abs(x), 3.0)`,
-`exp(clamp(x, -3.0, 3.0))`), so almost every original is finite on the whole plane; the
-harness (`bench/fuzzing.py`) still checks and skips the rare one that is not.
-"""
+`random_program(seed)` is pure (it imports nothing of the compiler) and deterministic on every
+machine (`random.Random` is stable across Python versions). A program is a tree of `Node`s,
+which the reducer (`bench/fuzzing.py`) edits, drawn from what real authors write: built-ins
+with band-limiting rules (`RULE_CALLS`) and without (`OTHER_CALLS`), float/vec2/vec3
+arithmetic, swizzles, constructors, `if/else`, `?:`, constant-bound loops, user functions with
+`in`/`out` parameters, `const` values and `iTime`; entry `vec3 shade(vec2 p)`, or in about one
+program of eight a Shadertoy `mainImage`. Arguments that could leave a function's domain are
+guarded as authors guard them (`sqrt(abs(x))`, `x / (1.0 + abs(y))`, `pow(abs(x), 3.0)`,
+`exp(clamp(x, -3.0, 3.0))`), so almost every original is finite on the plane; the harness still
+checks, and skips a seed whose original is not."""
 
 from __future__ import annotations
 
@@ -61,8 +56,6 @@ def literal(type_: str, value: float = 0.0) -> Node:
     text = _float_text(value)
     if type_ == "float":
         return leaf("float", text)
-    if type_ == "int":
-        return leaf("int", str(int(value)))
     if type_ == "bool":
         return leaf("bool", "true" if value else "false")
     return leaf(type_, f"{type_}({text})")
@@ -172,15 +165,10 @@ class _Generator:
     def chance(self, p: float) -> bool:
         return self.rng.random() < p
 
-    def number(self) -> float:
-        if self.chance(0.6):
-            return self.rng.choice(NICE)
-        return round(self.rng.uniform(-2.0, 4.0), 2)
-
     def lit(self) -> Node:
-        return literal("float", self.number())
+        nice = self.chance(0.6)
+        return literal("float", self.rng.choice(NICE) if nice else round(self.rng.uniform(-2.0, 4.0), 2))
 
-    # -- leaves
     def leaf(self, type_: str) -> Node:
         names = [n for n, t in self.scope if t == type_]
         names = [n for n in names if n in self.varying] or names
@@ -198,8 +186,7 @@ class _Generator:
     def _float_leaf(self) -> Node:
         r = self.rng.random()
         if r < 0.45:
-            coord = self.coord
-            return leaf("float", f"{coord}.{self.rng.choice('xy')}" if coord else "x")
+            return leaf("float", f"{self.coord}.{self.rng.choice('xy')}" if self.coord else "x")
         if r < 0.55 and self.loop_vars:
             return call("float", "float", leaf("int", self.loop_vars[-1]))
         if r < 0.62:
@@ -245,15 +232,9 @@ class _Generator:
         return self._pick(choices)
 
     def _pick(self, choices: list[tuple[float, Callable[[], Node]]]) -> Node:
-        total = sum(w for w, _ in choices)
-        r = self.rng.uniform(0.0, total)
-        for weight, make in choices:
-            r -= weight
-            if r <= 0.0:
-                return make()
-        return choices[-1][1]()
+        return self.rng.choices([m for _, m in choices], weights=[w for w, _ in choices])[0]()
 
-    def lit_unit(self) -> Node:
+    def lit_unit(self) -> Node:  # a constant mix weight
         return literal("float", self.rng.choice((0.1, 0.25, 0.5, 0.75, 0.9)))
 
     def _bounds(self) -> tuple[Node, Node]:
@@ -271,20 +252,19 @@ class _Generator:
         return call(name, "float", v()) if name == "length" else call(name, "float", v(), v())
 
     def _other_call(self, d: int) -> Node:
-        f = lambda: self.expr("float", d)  # noqa: E731
-        name = self.rng.choice(("atan", "atan2", "sqrt", "log", "inversesqrt", "tanh", "exp2", "asin"))
-        one = literal("float", 1.0)
-        if name == "atan2":
-            return call("atan", "float", f(), f())
-        if name == "sqrt":
-            return call("sqrt", "float", call("abs", "float", f()))
-        if name in ("log", "inversesqrt"):
-            return call(name, "float", binary("+", "float", one, call("abs", "float", f())))
-        if name == "exp2":
-            return call("exp2", "float", call("clamp", "float", f(), literal("float", -4.0), literal("float", 4.0)))
-        if name == "asin":
-            return call("asin", "float", call("clamp", "float", f(), literal("float", -1.0), one))
-        return call(name, "float", f())
+        """A built-in without a rule, its argument guarded into its domain."""
+        x = self.expr("float", d)
+        one, n = literal("float", 1.0), lambda v: literal("float", v)  # noqa: E731
+        guarded = {
+            "atan": lambda: call("atan", "float", x, self.expr("float", d)),
+            "sqrt": lambda: call("sqrt", "float", call("abs", "float", x)),
+            "log": lambda: call("log", "float", binary("+", "float", one, call("abs", "float", x))),
+            "inversesqrt": lambda: call("inversesqrt", "float", binary("+", "float", one, call("abs", "float", x))),
+            "exp2": lambda: call("exp2", "float", call("clamp", "float", x, n(-4.0), n(4.0))),
+            "asin": lambda: call("asin", "float", call("clamp", "float", x, n(-1.0), one)),
+            "tanh": lambda: call("tanh", "float", x),
+        }
+        return guarded[self.rng.choice(sorted(guarded))]()
 
     def _hash(self, d: int) -> Node:
         """The random-per-cell idiom `fract(sin(dot(floor(q), k)) * 43758.5453)`."""
@@ -409,10 +389,14 @@ class _Generator:
 
     def _loop(self) -> Node:
         """A constant-bound loop summing terms (an fBm when it also scales its domain)."""
-        acc = self.fresh("s")
-        var = self.fresh("i")
+        acc, var = self.fresh("s"), self.fresh("i")
+        octave = self.chance(0.4) and self.coord == "p"
         self.loop_vars.append(var)
+        if octave:  # octave i reads the position at frequency 2^i, with weight 2^-i
+            self.coord = f"(p * exp2(float({var})))"
         term = self.expr("float", 1)
+        if octave:
+            term, self.coord = binary("*", "float", call("exp2", "float", leaf("float", f"-float({var})")), term), "p"
         self.loop_vars.pop()
         count = leaf("int", str(self.rng.choice((2, 3, 4))))
         body = Node("block", kids=(Node("assign", "float", f"{acc} +=", (term,)),))
@@ -474,17 +458,13 @@ class _Generator:
 
     def display(self, x: Node) -> Node:
         """Map a value into [0, 1] as authors do before writing a colour (or leave it)."""
+        half, one = literal("float", 0.5), literal("float", 1.0)
+        maps = (lambda: call("fract", "float", x),
+                lambda: binary("+", "float", half, binary("*", "float", half, call("sin", "float", x))),
+                lambda: call("clamp", "float", x, literal("float", 0.0), one),
+                lambda: binary("/", "float", call("abs", "float", x), binary("+", "float", one, call("abs", "float", x))))
         r = self.rng.random()
-        if r < 0.15:
-            return call("fract", "float", x)
-        if r < 0.3:
-            half = literal("float", 0.5)
-            return binary("+", "float", half, binary("*", "float", half, call("sin", "float", x)))
-        if r < 0.4:
-            return call("clamp", "float", x, literal("float", 0.0), literal("float", 1.0))
-        if r < 0.5:
-            return binary("/", "float", call("abs", "float", x), binary("+", "float", literal("float", 1.0), call("abs", "float", x)))
-        return x
+        return maps[int(r / 0.125)]() if r < 0.5 else x
 
 
 def random_tree(seed: int, statements: int | None = None) -> Node:
@@ -492,10 +472,9 @@ def random_tree(seed: int, statements: int | None = None) -> Node:
     g = _Generator(seed)
     tops: list[Node] = []
     for _ in range(g.rng.choice((0, 1, 1, 2))):
-        node = Node("cdecl", g.rng.choice(("float", "vec2")), g.fresh("K"), ())
-        init = g.lit() if node.type == "float" else call("vec2", "vec2", g.lit(), g.lit())
-        tops.append(Node("cdecl", node.type, node.text, (init,)))
-        g.scope.append((node.text, node.type))
+        t, name = g.rng.choice(("float", "vec2")), g.fresh("K")
+        tops.append(Node("cdecl", t, name, (g.lit() if t == "float" else call("vec2", "vec2", g.lit(), g.lit()),)))
+        g.scope.append((name, t))
     tops += [g.function(i) for i in range(g.rng.choice((0, 1, 1, 2)))]
     shadertoy = g.chance(0.125)
     g.scope.append(("p", "vec2"))
