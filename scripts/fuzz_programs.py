@@ -1,7 +1,7 @@
 """Differential testing of `bandlimit compile` on random programs.
 
 Usage: .venv/bin/python scripts/fuzz_programs.py N [--seed S] [--res R] [--gt-spp K]
-                                                 [--out DIR] [--reduce] [--static]
+                                                 [--out DIR] [--reduce [--budget B]] [--static]
 
 Checks N programs of `bench/programs.random_program` from seed S on (a seed whose original is
 NaN/Inf somewhere on the plane is skipped and the next seed taken; the skips are listed): the
@@ -25,11 +25,17 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))
 
-from bandlimit.bench.fuzzing import (  # noqa: E402
-    FuzzSettings, ProgramCheck, called_names, check_program, fuzz_seeds, reduce_program,
-    regression_text, same_failure,
+from bandlimit.bench.fuzzing import (
+    FuzzSettings,
+    ProgramCheck,
+    called_names,
+    check_program,
+    fuzz_seeds,
+    reduce_program,
+    regression_text,
+    same_failure,
 )
-from bandlimit.bench.programs import program_text, random_program, random_tree  # noqa: E402
+from bandlimit.bench.programs import program_text, random_program, random_tree
 
 
 def summary(results: list[tuple[int, ProgramCheck]], seconds: float) -> str:
@@ -61,8 +67,9 @@ def _badness(r: ProgramCheck) -> float:
     return excess if math.isfinite(excess) else -math.inf
 
 
-def reduce_failure(seed: int, check: ProgramCheck, settings: FuzzSettings, out: Path) -> Path:
-    small = reduce_program(random_tree(seed), same_failure(check.stage, settings))
+def reduce_failure(seed: int, check: ProgramCheck, settings: FuzzSettings, out: Path,
+                   budget: int = 600) -> Path:
+    small = reduce_program(random_tree(seed), same_failure(check, settings), budget)
     source = program_text(small)
     reduced = check_program(source, settings)
     stem = "_".join([f"seed{seed}", check.stage.replace("-", ""), *called_names(small)[:3]])
@@ -79,6 +86,7 @@ def main() -> int:
     ap.add_argument("--gt-spp", type=int, default=FuzzSettings().gt_spp)
     ap.add_argument("--out", type=Path, default=Path("fuzz-failures"))
     ap.add_argument("--reduce", action="store_true", help="reduce each failure to a minimal shader")
+    ap.add_argument("--budget", type=int, default=600, help="predicate calls per reduction")
     ap.add_argument("--static", action="store_true", help="front end, compile and glslang only")
     args = ap.parse_args()
     settings = FuzzSettings(resolution=args.res, gt_spp=args.gt_spp)
@@ -101,7 +109,7 @@ def main() -> int:
     if args.reduce:
         for seed, check in results:
             if check.failed:
-                print(f"reduced seed {seed} -> {reduce_failure(seed, check, settings, args.out)}", flush=True)
+                print(f"reduced seed {seed} -> {reduce_failure(seed, check, settings, args.out, args.budget)}", flush=True)
     return 0
 
 

@@ -19,9 +19,20 @@ from pathlib import Path
 import pytest
 
 from bandlimit.bench.fuzzing import (
-    Compiled, ProgramCheck, check_program, check_static, reduce_program, size,
+    Compiled,
+    ProgramCheck,
+    check_program,
+    check_static,
+    reduce_program,
+    size,
 )
-from bandlimit.bench.programs import OTHER_CALLS, RULE_CALLS, program_text, random_program, random_tree
+from bandlimit.bench.programs import (
+    OTHER_CALLS,
+    RULE_CALLS,
+    program_text,
+    random_program,
+    random_tree,
+)
 
 ROOT = Path(__file__).resolve().parents[1]
 REGRESSIONS = sorted((ROOT / "tests" / "corpus" / "fuzz").glob("*.glsl"))

@@ -164,9 +164,9 @@ def check_program(source: str, settings: FuzzSettings = FuzzSettings(),
                   static: tuple[ProgramCheck, Compiled | None] | None = None) -> ProgramCheck:
     """The whole differential check of one program (static, then rendered); `static` is
     `check_static(source)` when the caller has it already."""
-    static, compiled = static or check_static(source)
-    if static.stage != "ok" or compiled is None:
-        return static
+    first, compiled = static or check_static(source)
+    if first.stage != "ok" or compiled is None:
+        return first
     try:
         return render_check(compiled, settings)
     except Exception as exc:  # noqa: BLE001 - a GL compile error of valid output is a finding
@@ -265,10 +265,19 @@ def reduce_program(tree: Node, still_fails: Callable[[str], bool], budget: int =
     return tree
 
 
-def same_failure(stage: str, settings: FuzzSettings = FuzzSettings()) -> Callable[[str], bool]:
-    """The reducer's predicate: the program still fails with `stage`."""
+def excess(check: ProgramCheck, settings: FuzzSettings = FuzzSettings()) -> float:
+    """How far the compiled L2 is above the bar (positive: worse)."""
+    return check.l2_compiled - settings.bar * check.l2_1spp - settings.atol
+
+
+def same_failure(found: ProgramCheck, settings: FuzzSettings = FuzzSettings()) -> Callable[[str], bool]:
+    """The reducer's predicate: the program still fails as `found` did; a `worse` one by at
+    least half its excess over the bar, so a reduction cannot drift to a borderline case."""
     def predicate(text: str) -> bool:
-        return check_program(text, settings).stage == stage
+        check = check_program(text, settings)
+        if check.stage != found.stage:
+            return False
+        return found.stage != "worse" or excess(check, settings) >= 0.5 * excess(found, settings)
     return predicate
 
 
@@ -307,7 +316,8 @@ def regression_text(seed: int, check: ProgramCheck, reduced: ProgramCheck, sourc
         return (f"L2 compiled {c.l2_compiled:.4f}, 1 spp {c.l2_1spp:.4f}, ratio {c.ratio:.2f}, "
                 f"non-finite output pixels {c.nonfinite_compiled}")
     lines = [f"// fuzz regression: random_program({seed}), reduced; fails with `{reduced.stage}`",
-             f"// reduced:  {numbers(reduced)}" + (f"; {reduced.message}" if reduced.message else ""),
+             f"// reduced:  {numbers(reduced)}"
+             + (f"; {reduced.message}" if reduced.stage in ("rejected", "crash", "invalid") else ""),
              f"// original: {numbers(check)}",
              "// found by scripts/fuzz_programs.py at the FuzzSettings defaults (16x16, 3 views, 1024 gt spp)"]
     return "\n".join(lines) + "\n" + source

@@ -17,6 +17,7 @@ import random
 import re
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import partial
 
 MAX_DEPTH = 3
 _TOKEN = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
@@ -206,7 +207,7 @@ class _Generator:
         return make(depth + 1)
 
     def _float(self, d: int) -> Node:
-        f = lambda: self.expr("float", d)  # noqa: E731 - a sub-expression one level down
+        f = partial(self.expr, "float", d)  # a sub-expression one level down
         choices: list[tuple[float, Callable[[], Node]]] = [
             (3, lambda: binary(self.rng.choice("+-*"), "float", f(), f())),
             (2, lambda: binary("*", "float", f(), self.lit())),
@@ -227,8 +228,7 @@ class _Generator:
             (1, lambda: Node("sel", "float", "", (self.cond(d), f(), f()))),
             (1, lambda: Node("swz", "float", self.rng.choice(("x", "y")), (self.expr("vec2", d),))),
         ]
-        choices += [(2, lambda sig=sig: self.call_user(sig, d)) for sig in self.functions
-                    if sig.result == "float"]
+        choices += [(2, partial(self.call_user, sig, d)) for sig in self.functions if sig.result == "float"]
         return self._pick(choices)
 
     def _pick(self, choices: list[tuple[float, Callable[[], Node]]]) -> Node:
@@ -247,14 +247,14 @@ class _Generator:
 
     def _geometric(self, d: int) -> Node:
         t = self.rng.choice(("vec2", "vec2", "vec3"))
-        v = lambda: self.expr(t, d)  # noqa: E731
+        v = partial(self.expr, t, d)
         name = self.rng.choice(("length", "dot", "distance"))
         return call(name, "float", v()) if name == "length" else call(name, "float", v(), v())
 
     def _other_call(self, d: int) -> Node:
         """A built-in without a rule, its argument guarded into its domain."""
         x = self.expr("float", d)
-        one, n = literal("float", 1.0), lambda v: literal("float", v)  # noqa: E731
+        one, n = literal("float", 1.0), partial(literal, "float")
         guarded = {
             "atan": lambda: call("atan", "float", x, self.expr("float", d)),
             "sqrt": lambda: call("sqrt", "float", call("abs", "float", x)),
@@ -282,8 +282,8 @@ class _Generator:
         return c
 
     def _vec2(self, d: int) -> Node:
-        v = lambda: self.expr("vec2", d)  # noqa: E731
-        f = lambda: self.expr("float", d)  # noqa: E731
+        v = partial(self.expr, "vec2", d)
+        f = partial(self.expr, "float", d)
         return self._pick([
             (2, lambda: call("vec2", "vec2", f(), f())),
             (3, lambda: binary(self.rng.choice("+-*"), "vec2", v(), v())),
@@ -305,8 +305,8 @@ class _Generator:
         return binary("*", "vec2", leaf("mat2", f"mat2(cos({a}), -sin({a}), sin({a}), cos({a}))"), v)
 
     def _vec3(self, d: int) -> Node:
-        v = lambda: self.expr("vec3", d)  # noqa: E731
-        f = lambda: self.expr("float", d)  # noqa: E731
+        v = partial(self.expr, "vec3", d)
+        f = partial(self.expr, "float", d)
         return self._pick([
             (2, lambda: call("vec3", "vec3", f())),
             (2, lambda: call("vec3", "vec3", f(), f(), f())),
@@ -426,7 +426,7 @@ class _Generator:
         name = f"f{index}"
         saved, self.scope = self.scope, [(n, t) for n, t in self.scope if n.startswith("K")]
         if self.chance(0.5):
-            params = (("in", "float"), ("", "vec2")) if self.chance(0.5) else (("", "float"),)
+            params: tuple[tuple[str, str], ...] = (("in", "float"), ("", "vec2")) if self.chance(0.5) else (("", "float"),)
             names = ("x", "q")[:len(params)]
             self.scope += [("x", "float"), ("q", "vec2")][:len(params)]
             self.coord = "q" if len(params) == 2 else None
