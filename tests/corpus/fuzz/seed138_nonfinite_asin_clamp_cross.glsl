@@ -1,5 +1,5 @@
 // fuzz regression: random_program(138), reduced; fails with `nonfinite`
-// reduced:  L2 compiled nan, 1 spp 0.0063, ratio nan, non-finite output pixels 304; 304 non-finite output pixels
+// reduced:  L2 compiled nan, 1 spp 0.0063, ratio nan, non-finite output pixels 304
 // original: L2 compiled nan, 1 spp 0.0408, ratio nan, non-finite output pixels 677
 // found by scripts/fuzz_programs.py at the FuzzSettings defaults (16x16, 3 views, 1024 gt spp)
 vec3 shade(vec2 p) {

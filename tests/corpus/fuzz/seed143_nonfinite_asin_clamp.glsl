@@ -1,5 +1,5 @@
 // fuzz regression: random_program(143), reduced; fails with `nonfinite`
-// reduced:  L2 compiled nan, 1 spp 0.0055, ratio nan, non-finite output pixels 2; 2 non-finite output pixels
+// reduced:  L2 compiled nan, 1 spp 0.0055, ratio nan, non-finite output pixels 2
 // original: L2 compiled nan, 1 spp 0.0259, ratio nan, non-finite output pixels 2
 // found by scripts/fuzz_programs.py at the FuzzSettings defaults (16x16, 3 views, 1024 gt spp)
 vec3 shade(vec2 p) {

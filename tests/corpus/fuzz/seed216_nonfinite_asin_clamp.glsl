@@ -1,5 +1,5 @@
 // fuzz regression: random_program(216), reduced; fails with `nonfinite`
-// reduced:  L2 compiled nan, 1 spp 0.0131, ratio nan, non-finite output pixels 362; 362 non-finite output pixels
+// reduced:  L2 compiled nan, 1 spp 0.0131, ratio nan, non-finite output pixels 362
 // original: L2 compiled nan, 1 spp 0.0247, ratio nan, non-finite output pixels 290
 // found by scripts/fuzz_programs.py at the FuzzSettings defaults (16x16, 3 views, 1024 gt spp)
 vec3 shade(vec2 p) {
