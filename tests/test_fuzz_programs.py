@@ -135,7 +135,8 @@ def _rendered_failures() -> tuple[dict[str, str], list[int]]:
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, reason="needs the verification pass of issue 13")
+@pytest.mark.xfail(strict=False, reason="verified compile still fails the bar on about 40 of 200 "
+                   "programs at 16x16, footprints far wider than the verification's views")
 def test_rendered_output_is_finite_and_no_worse_than_one_sample() -> None:
     failures, skipped = _rendered_failures()
     assert len(skipped) <= len(SEEDS) // 10, f"too many non-finite originals: {skipped}"

@@ -100,14 +100,16 @@ def compile_source(source: str, name: str = "fuzz.glsl") -> Compiled | ProgramCh
     from bandlimit.compiler import CompileOptions, compile_program
     from bandlimit.diagnostics import BandlimitError
     from bandlimit.front.glsl import parse_shader
+    from bandlimit.search.verify import verified_compile
 
     try:
         program = parse_shader(source, name)
     except BandlimitError as exc:
         return ProgramCheck("rejected", str(exc).splitlines()[0])
     try:
-        default = compile_program(program)
-        shade = compile_program(program, CompileOptions(as_shade=True))
+        default = verified_compile(program).result  # what `bandlimit compile` writes
+        kept = tuple(s.index for s in default.sites if s.chosen)
+        shade = compile_program(program, CompileOptions(sites=kept, as_shade=True))
         original = emit_program(program, EmitOptions(as_kind="shade"))
     except Exception as exc:  # noqa: BLE001 - any exception is the bug being looked for
         return ProgramCheck("crash", f"{type(exc).__name__}: {exc}")
