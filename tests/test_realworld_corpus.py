@@ -9,7 +9,7 @@ the shader, so the fix that makes it pass has to remove it from the lists below.
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 
 import numpy as np
@@ -46,7 +46,7 @@ def _known(path: Path, names: set[str], reason: str) -> object:
     return pytest.param(path, marks=marks, id=path.stem)
 
 
-@lru_cache(maxsize=None)
+@cache
 def _program(path: Path) -> Program:
     return load_shader(path)
 
@@ -58,7 +58,7 @@ def _render(glsl: str) -> np.ndarray:
 def test_corpus_is_large_enough() -> None:
     assert len(CORPUS) >= 85, f"only {len(CORPUS)} shaders in {CORPUS_DIR}"
     assert (CORPUS_DIR / "README.md").is_file()
-    assert {n for n in COMPILED_NAN | COMPILE_CRASH} <= {p.stem for p in CORPUS}
+    assert COMPILED_NAN | COMPILE_CRASH <= {p.stem for p in CORPUS}
 
 
 @pytest.mark.parametrize("path", CORPUS, ids=lambda p: p.stem)
@@ -99,7 +99,7 @@ def test_original_renders_finite(path: Path) -> None:
 @pytest.mark.parametrize("path", [
     _known(p, COMPILED_NAN, "compiled output has NaN (smoothed mod289/permute hash)")
     if p.stem in COMPILED_NAN else _known(p, COMPILE_CRASH, "compile raises IndexError")
-    for p in CORPUS])
+    for p in CORPUS])  # one known failure per shader at most
 def test_compiled_renders_finite(path: Path) -> None:
     image = _render(compile_program(_program(path), CompileOptions(as_shade=True)).glsl)
     assert np.isfinite(image).all(), f"{np.count_nonzero(~np.isfinite(image))} non-finite values"
