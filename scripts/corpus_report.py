@@ -52,24 +52,25 @@ class Row:
         return self.l2_compiled / max(self.l2_1spp, 1e-12)
 
 
-def measure(path: Path, res: int, gt_spp: int, views: str) -> Row:
+def measure(path: Path, root: Path, res: int, gt_spp: int, views: str) -> Row:
     """One shader: compile with defaults, evaluate original and output on the plane scene."""
     start = time.perf_counter()
     nan = math.nan
+    name = path.relative_to(root).with_suffix("").as_posix()
     try:
         program = load_shader(path)
         original = emit_program(program, EmitOptions(as_kind="shade"))
         candidate = compile_program(program, CompileOptions(as_shade=True)).glsl
     except BandlimitError as exc:
-        return Row(path.stem, nan, nan, nan, nan, 0, f"diagnostic: {exc}".splitlines()[0])
+        return Row(name, nan, nan, nan, nan, 0, f"diagnostic: {exc}".splitlines()[0])
     except Exception as exc:  # noqa: BLE001 -- a compiler bug is a measurement too: report it, go on
-        return Row(path.stem, nan, nan, nan, nan, 0, f"{type(exc).__name__}: {exc}")
+        return Row(name, nan, nan, nan, nan, 0, f"{type(exc).__name__}: {exc}")
     result = evaluate(original, candidate, views=views, resolution=res, gt_spp=gt_spp,  # type: ignore[arg-type]
                       frames=1, timing_resolution=None, keep_images=True, progress=False)
     images = result.images["bandlimited"]
     nonfinite = sum(int(np.count_nonzero(~np.isfinite(img).all(axis=-1))) for img in images)
     m = result.methods
-    return Row(path.stem, m["1spp"].l2, m["16spp"].l2, m["bandlimited"].l2, result.noise_floor,
+    return Row(name, m["1spp"].l2, m["16spp"].l2, m["bandlimited"].l2, result.noise_floor,
                nonfinite, seconds=time.perf_counter() - start)
 
 
@@ -118,12 +119,12 @@ def main() -> int:
     parser.add_argument("--only", default="", help="comma-separated shader names (default all)")
     parser.add_argument("--json", type=Path, help="also write the rows as JSON")
     args = parser.parse_args()
-    paths = sorted(args.dir.glob("*.glsl"))
+    paths = sorted(args.dir.rglob("*.glsl"))  # thirdparty/ too
     if args.only:
         paths = [p for p in paths if p.stem in set(args.only.split(","))]
     rows = []
     for path in paths:
-        rows.append(measure(path, args.res, args.gt_spp, args.views))
+        rows.append(measure(path, args.dir, args.res, args.gt_spp, args.views))
         r = rows[-1]
         print(f"{r.name}: 1spp {_num(r.l2_1spp)} 16spp {_num(r.l2_16spp)} compiled "
               f"{_num(r.l2_compiled)} {r.error} ({r.seconds:.1f} s)", file=sys.stderr, flush=True)

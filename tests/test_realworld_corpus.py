@@ -1,7 +1,7 @@
 """The real-world corpus (`tests/corpus/realworld/`): shaders we did not tune the compiler on.
 
-For every file: its header names the idiom, the entry form and the licence; the front end
-accepts it; the default `compile_program` output validates with glslangValidator; and the
+For every file: its header names the idiom, the entry form and the licence (a third-party
+file: the licence file beside it); the front end accepts it; the default `compile_program` output validates with glslangValidator; and the
 original and the compiled shader (shade form) render on the plane scene at 16x16 without a
 non-finite pixel. Where the compiler is known to fail today the test is a strict xfail naming
 the shader, so the fix that makes it pass has to remove it from the lists below.
@@ -9,6 +9,7 @@ the shader, so the fix that makes it pass has to remove it from the lists below.
 
 from __future__ import annotations
 
+import re
 from functools import cache
 from pathlib import Path
 
@@ -26,7 +27,9 @@ from bandlimit.render.scene import SCENE
 
 ROOT = Path(__file__).resolve().parents[1]
 CORPUS_DIR = ROOT / "tests" / "corpus" / "realworld"
-CORPUS = sorted(CORPUS_DIR.glob("*.glsl"))
+CORPUS = sorted(CORPUS_DIR.glob("*.glsl"))  # ours: MIT, bandlimit authors
+THIRDPARTY = sorted((CORPUS_DIR / "thirdparty").glob("*.glsl"))  # others', licence beside each
+ALL = CORPUS + THIRDPARTY
 LICENCE = "// licence: MIT (bandlimit authors)"
 SIZE = 16
 
@@ -34,7 +37,9 @@ SIZE = 16
 # test until its name is removed here.
 # The compiled output has NaN/Inf pixels (train view 0, 16x16): the mod289/permute hash and the
 # simplex kernel smoothed (issue 13, "Seven produce NaN").
-COMPILED_NAN = {"perlin_noise_3d_slice", "simplex_noise_2d", "simplex_noise_fbm"}
+COMPILED_NAN = {"perlin_noise_3d_slice", "simplex_noise_2d", "simplex_noise_fbm",
+                "glsl_noise_classic_2d", "glsl_noise_classic_3d", "glsl_noise_simplex_2d",
+                "glsl_noise_simplex_3d"}
 # compile_program raises (IndexError in ir.build.swizzle via analysis/derivatives.py while
 # rewriting a product of a select of value noise with the noise: `col * n` after
 # `col = n > 0.55 ? a : b`).
@@ -58,7 +63,7 @@ def _render(glsl: str) -> np.ndarray:
 def test_corpus_is_large_enough() -> None:
     assert len(CORPUS) >= 85, f"only {len(CORPUS)} shaders in {CORPUS_DIR}"
     assert (CORPUS_DIR / "README.md").is_file()
-    assert COMPILED_NAN | COMPILE_CRASH <= {p.stem for p in CORPUS}
+    assert COMPILED_NAN | COMPILE_CRASH <= {p.stem for p in ALL}
 
 
 @pytest.mark.parametrize("path", CORPUS, ids=lambda p: p.stem)
@@ -71,7 +76,16 @@ def test_header_names_idiom_entry_and_licence(path: Path) -> None:
     assert LICENCE in header
 
 
-@pytest.mark.parametrize("path", CORPUS, ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", THIRDPARTY, ids=lambda p: p.stem)
+def test_thirdparty_file_names_its_licence(path: Path) -> None:
+    header = path.read_text(encoding="utf-8").splitlines()[:3]
+    licence = re.search(r"see (LICENSE\.[\w.-]+) beside this file", "\n".join(header))
+    assert licence, header
+    assert (path.parent / licence.group(1)).is_file()
+    assert path.name in (CORPUS_DIR / "README.md").read_text(encoding="utf-8")
+
+
+@pytest.mark.parametrize("path", ALL, ids=lambda p: p.stem)
 def test_front_end_accepts(path: Path) -> None:
     program = _program(path)
     again = parse_shader(path.read_text(encoding="utf-8"), path=str(path))
@@ -81,7 +95,7 @@ def test_front_end_accepts(path: Path) -> None:
 
 @pytest.mark.slow
 @pytest.mark.parametrize("path", [_known(p, COMPILE_CRASH, "compile raises IndexError")
-                                  for p in CORPUS])
+                                  for p in ALL])
 def test_default_compile_validates(path: Path) -> None:
     program = _program(path)
     result = compile_program(program, CompileOptions())
@@ -89,7 +103,7 @@ def test_default_compile_validates(path: Path) -> None:
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("path", CORPUS, ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", ALL, ids=lambda p: p.stem)
 def test_original_renders_finite(path: Path) -> None:
     image = _render(emit_program(_program(path), EmitOptions(as_kind="shade")))
     assert np.isfinite(image).all(), f"{np.count_nonzero(~np.isfinite(image))} non-finite values"
@@ -99,7 +113,7 @@ def test_original_renders_finite(path: Path) -> None:
 @pytest.mark.parametrize("path", [
     _known(p, COMPILED_NAN, "compiled output has NaN (smoothed mod289/permute hash)")
     if p.stem in COMPILED_NAN else _known(p, COMPILE_CRASH, "compile raises IndexError")
-    for p in CORPUS])  # one known failure per shader at most
+    for p in ALL])  # one known failure per shader at most
 def test_compiled_renders_finite(path: Path) -> None:
     image = _render(compile_program(_program(path), CompileOptions(as_shade=True)).glsl)
     assert np.isfinite(image).all(), f"{np.count_nonzero(~np.isfinite(image))} non-finite values"
