@@ -97,6 +97,8 @@ def summary(rows: list[Row]) -> str:
     finite = sorted(r.ratio for r in measured if math.isfinite(r.ratio))
     median = finite[len(finite) // 2] if finite else math.nan
     worst = sorted(rows, key=lambda r: r.ratio, reverse=True)[:10]
+    worst_finite = sorted((r for r in measured if math.isfinite(r.ratio)), key=lambda r: r.ratio,
+                          reverse=True)[:10]
     out = [(f"- shaders: {len(rows)} ({len(rows) - len(measured)} without a measurement: "
             f"{', '.join(r.name for r in rows if r.error) or 'none'})"),
            f"- compiled worse than {WORSE} x 1 spp (or failed, or NaN): **{len(worse)}** / {len(rows)}",
@@ -106,7 +108,9 @@ def summary(rows: list[Row]) -> str:
            f"- median compiled / 1 spp (finite ones): {median:.2f}",
            "- worst 10 (compiled / 1 spp): " + ", ".join(
                f"{r.name} {r.ratio:.2f}" if math.isfinite(r.ratio) else f"{r.name} (NaN/failed)"
-               for r in worst)]
+               for r in worst),
+           "- worst 10 finite (compiled / 1 spp): " + ", ".join(
+               f"{r.name} {r.ratio:.2f}" for r in worst_finite)]
     return "\n".join(out)
 
 
