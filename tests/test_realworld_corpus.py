@@ -40,10 +40,9 @@ SIZE = 16
 COMPILED_NAN = {"perlin_noise_3d_slice", "simplex_noise_2d", "simplex_noise_fbm",
                 "glsl_noise_classic_2d", "glsl_noise_classic_3d", "glsl_noise_simplex_2d",
                 "glsl_noise_simplex_3d"}
-# compile_program raises (IndexError in ir.build.swizzle via analysis/derivatives.py while
-# rewriting a product of a select of value noise with the noise: `col * n` after
-# `col = n > 0.55 ? a : b`).
-COMPILE_CRASH = {"value_noise_quintic"}
+# compile_program raises: none now (value_noise_quintic's IndexError in ir.build.swizzle, a
+# swizzle of a broadcast constructor, is fixed; keep the set for the next one found).
+COMPILE_CRASH: set[str] = set()
 
 
 def _known(path: Path, names: set[str], reason: str) -> object:
