@@ -16,7 +16,7 @@ from collections.abc import Callable, Mapping
 import bandlimit.ir as ir
 from bandlimit.analysis.lattice import hash_input
 from bandlimit.ir import Node
-from bandlimit.ir.node import topological
+from bandlimit.ir.node import unvisited
 
 Rule = Callable[["Derivatives", Node, list["Node | None"]], "Node | None"]
 
@@ -82,8 +82,8 @@ class Derivatives:
         self.helper_chain = helper_chain
 
     def of(self, root: Node) -> Node | None:
-        for node in topological(root):
-            if node not in self.memo:
+        for node in unvisited(root, self.memo):
+            if node not in self.memo:  # a helper's chain rule may have filled it meanwhile
                 self.memo[node] = self._differentiate(node)
         return self.memo[root]
 

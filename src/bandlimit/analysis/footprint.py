@@ -24,7 +24,7 @@ from typing import Literal
 import bandlimit.ir as ir
 from bandlimit.analysis.derivatives import Derivatives, average
 from bandlimit.ir import Node
-from bandlimit.ir.node import topological
+from bandlimit.ir.node import unvisited
 
 FootprintModel = Literal["jacobian", "paper"]
 
@@ -121,9 +121,8 @@ class PaperFootprint:
         self.memo[p] = self.screen.seed(widths) if p.type != widths.type else widths
 
     def spacing(self, root: Node) -> Node | None:
-        for node in topological(root):
-            if node not in self.memo:
-                self.memo[node] = self._spacing(node)
+        for node in unvisited(root, self.memo):
+            self.memo[node] = self._spacing(node)
         return self.memo[root]
 
     def width(self, node: Node) -> Node:

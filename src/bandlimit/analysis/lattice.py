@@ -19,12 +19,13 @@ anything that feeds a hash is meaningless: a smoothed cell index hashes to garba
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Callable, Collection, Mapping
 from dataclasses import dataclass
 
 from bandlimit.ir import Node
-from bandlimit.ir.node import topological
+from bandlimit.ir.node import topological, unvisited
 from bandlimit.ir.program import InlinedCall
 
 HASH_MULTIPLIER = 1000.0  # |c| in fract(x * c) from which a fract is a hash, not a pattern
@@ -118,41 +119,93 @@ def _reaches(root: Node, target: Node, stop: Callable[[Node], bool]) -> bool:
     return False
 
 
+def _marked_closure(order: list[Node], marked: Callable[[Node], bool]) -> set[Node]:
+    """The nodes of `order` (arguments first) that are marked or have a marked descendant."""
+    above: set[Node] = set()
+    for n in order:
+        if marked(n) or any(a in above for a in n.args):
+            above.add(n)
+    return above
+
+
+def _cell_floors(node: Node, hashed: Collection[Node], varies: Callable[[Node], bool],
+                 toward: Collection[Node]) -> list[Node]:
+    """The hashed, varying `floor`s under `node`, walking only the nodes `toward` them."""
+    floors: list[Node] = []
+    seen: set[Node] = set()
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        if n in seen or n not in toward:
+            continue
+        seen.add(n)
+        if n.op == "call" and n.attr == "floor" and n in hashed and varies(n.args[0]):
+            floors.append(n)
+        stack.extend(n.args)
+    return floors
+
+
+def _cover(node: Node, covered: set[Node]) -> None:
+    """Add `node`'s sub-DAG to `covered`, which is closed under arguments (so a covered node's
+    arguments need no second visit: covering every noise costs one walk of the DAG in all)."""
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        if n not in covered:
+            covered.add(n)
+            stack.extend(n.args)
+
+
+def _lattice_of(node: Node, point: Node, floors: list[Node],
+                varies: Callable[[Node], bool]) -> Node | None:
+    """The one lattice coordinate of a candidate's cell floors, if its value depends on the input
+    only through it and interpolates inside the cell (not a function of the cell alone)."""
+    bases = {_base(f.args[0], varies) for f in floors}
+    if len(bases) != 1:
+        return None
+    lattice = bases.pop()
+    if not lattice.type.scalar == "float" or _reaches(node, point, lambda n: n is lattice):
+        return None  # depends on the input other than through the lattice coordinate
+    floor_set = set(floors)
+    if not _reaches(node, lattice, lambda n: n in floor_set):
+        return None  # a function of the cell alone (a hash), not an interpolation inside it
+    return lattice
+
+
 def lattice_noises(root: Node, point: Node, calls: Mapping[Node, InlinedCall],
                    varies: Callable[[Node], bool], exclude: Collection[Node] = ()) -> list[LatticeNoise]:
     """The outermost inlined calls under `root` that are lattice noise — noise values whose
     value is a smooth interpolation over hashed cells (value, Perlin, Gabor noise, ...);
     calls whose value contains a node of `exclude` (e.g. Gabor kernels, which have exact
-    forms of their own) are left out."""
-    live = set(topological(root))
+    forms of their own) are left out. In topological order (inner ones first).
+
+    The side tables are one pass over the DAG each, and a candidate walks only the part of its
+    sub-DAG that leads to a cell floor or lies above its lattice coordinate — not the chain of
+    domain transforms below each octave of an fBm, which made this quadratic in the octaves."""
+    order = topological(root)
+    position = {n: i for i, n in enumerate(order)}
     hashed = hashed_nodes(root)
     excluded = set(exclude)
+    tainted = _marked_closure(order, lambda n: n in excluded)
+    toward_floors = _marked_closure(order, lambda n: n.op == "call" and n.attr == "floor"
+                                    and n in hashed)
     found: list[LatticeNoise] = []
     covered: set[Node] = set()
-    candidates = [(n, c) for n, c in calls.items() if n in live and n.type.scalar == "float"
+    candidates = [(n, c) for n, c in calls.items() if n in position and n.type.scalar == "float"
                   and not n.type.is_array and varies(n) and n not in hashed]
-    # largest first, so that a noise built from another noise is kept whole
-    sizes = {n: len(topological(n)) for n, _ in candidates}
-    for node, call in sorted(candidates, key=lambda nc: -sizes[nc[0]]):
-        if node in covered:
+    # users before their arguments, so that a noise built from another noise is kept whole
+    for node, call in sorted(candidates, key=lambda c: -position[c[0]]):
+        if node in covered or node in tainted:
             continue
-        inside = topological(node)
-        if excluded.intersection(inside):
+        floors = _cell_floors(node, hashed, varies, toward_floors)
+        lattice = _lattice_of(node, point, floors, varies)
+        if lattice is None:
             continue
-        floors = [n for n in inside if n.op == "call" and n.attr == "floor" and n in hashed
-                  and varies(n.args[0])]
-        bases = {_base(f.args[0], varies) for f in floors}
-        if len(bases) != 1:
-            continue
-        lattice = bases.pop()
-        if not lattice.type.scalar == "float" or _reaches(node, point, lambda n: n is lattice):
-            continue  # depends on the input other than through the lattice coordinate
-        floor_set = set(floors)
-        if not _reaches(node, lattice, lambda n: n in floor_set):
-            continue  # a function of the cell alone (a hash), not an interpolation inside it
         found.append(LatticeNoise(node, lattice, call.name))
-        covered.update(inside)
-    return sorted(found, key=lambda f: sizes[f.node])
+        _cover(node, covered)
+    # The found calls never nest (a call inside a found one is covered), so any fixed order
+    # would do for the callers; arguments-first keeps "inner first" without sizing sub-DAGs.
+    return sorted(found, key=lambda f: position[f.node])
 
 
 def interior(root: Node, special: Collection[Node]) -> frozenset[Node]:
@@ -167,9 +220,7 @@ def interior(root: Node, special: Collection[Node]) -> frozenset[Node]:
         outside.add(n)
         if n not in special_set:
             stack.extend(n.args)
-    under: set[Node] = set()
-    for s in special_set:
-        under.update(topological(s))
+    under = set(topological(list(special_set))) if special_set else set()
     return frozenset(under - outside - special_set)
 
 
@@ -187,20 +238,46 @@ class NoiseStats:
 DEFAULT_FREQUENCY = 0.5
 CALIBRATION_WIDTH = 0.35  # lattice units: where the fitted attenuation is about 1/2
 _GRID, _STEP, _PATCHES, _SCATTERED = 96, 0.125, 4, 32768
+_LATTICE_VARIABLE = "bl_lattice"  # the bound variable of `_as_function` (no shader input has a bl_ name)
 
 
 def calibrate(noise: LatticeNoise, fallback_mean: float) -> NoiseStats:
+    """The noise's statistics (`measure`), or the static fallback when it cannot be measured.
+    Memoized on the noise as a function of its lattice coordinate: every octave of an fBm is
+    the same function of a different coordinate, so it is sampled once, not once per octave."""
+    variable = Node("input", noise.lattice.type, (), _LATTICE_VARIABLE)
+    stats = _measure_function(_as_function(noise.node, noise.lattice, variable), variable)
+    if stats is not None:
+        return stats
+    return NoiseStats((fallback_mean,) * noise.node.type.components, DEFAULT_FREQUENCY, math.inf, False)
+
+
+def _as_function(node: Node, lattice: Node, variable: Node) -> Node:
+    """`node` with `lattice` replaced by `variable`: the same node for equal functions of
+    different coordinates (nodes are interned). Only the part above `lattice` is rebuilt."""
+    new: dict[Node, Node] = {lattice: variable}
+    for n in unvisited(node, new):
+        args = tuple(new[a] for a in n.args)
+        new[n] = n if args == n.args else Node(n.op, n.type, args, n.attr)
+    return new[node]
+
+
+@functools.lru_cache(maxsize=256)
+def _measure_function(function: Node, variable: Node) -> NoiseStats | None:
+    return measure(LatticeNoise(function, variable, ""))
+
+
+def measure(noise: LatticeNoise) -> NoiseStats | None:
     """Sample the noise (numpy, `numeric.py`): its mean and spread over many random cells, and `f0`
     from the least-squares gain `a = Σ(n̂ − m)(n − m) / Σ(n − m)²` of a Gaussian-filtered
     patch (std `CALIBRATION_WIDTH` per axis), `a = exp(−2π² f0² w²)`. Falls back to the
-    static estimates when the noise cannot be evaluated (an unsupported op, a uniform)."""
+    static estimates (None) when the noise cannot be evaluated (an unsupported op, a uniform)."""
     import numpy as np
     from scipy.ndimage import gaussian_filter
 
     from bandlimit.analysis.numeric import Unsupported, evaluate
 
     comps = noise.node.type.components
-    fallback = NoiseStats((fallback_mean,) * comps, DEFAULT_FREQUENCY, math.inf, False)
     dims = noise.lattice.type.n
     rng = np.random.default_rng(12345)
     axis = (np.arange(_GRID) * _STEP).astype(np.float64)
@@ -218,10 +295,10 @@ def calibrate(noise: LatticeNoise, fallback_mean: float) -> NoiseStats:
         scattered = evaluate(noise.node, {noise.lattice: rng.uniform(
             -200.0, 200.0, size=(_SCATTERED, dims)).astype(np.float32)})
     except (Unsupported, ValueError, IndexError, TypeError):
-        return fallback
+        return None
     stack = np.stack(patches)
     if not (np.all(np.isfinite(stack)) and np.all(np.isfinite(scattered))):
-        return fallback
+        return None
     spread = np.asarray(scattered, dtype=np.float64)
     mean = spread.mean(axis=0)  # many independent cells
     std = float(np.max(spread.std(axis=0)))

@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 import struct
 import weakref
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Container, Iterator
 from typing import Any
 
 from bandlimit.ir.types import Type
@@ -70,25 +70,40 @@ class Node:
 
 
 def topological(roots: Node | tuple[Node, ...] | list[Node]) -> list[Node]:
-    """Every node reachable from `roots`, arguments before users, in a deterministic order."""
-    if isinstance(roots, Node):
-        roots = (roots,)
+    """Every node reachable from `roots`, arguments before users, in a deterministic order
+    (depth first, arguments left to right)."""
+    return _post_order((roots,) if isinstance(roots, Node) else roots, ())
+
+
+def unvisited(root: Node, known: Container[Node]) -> list[Node]:
+    """The nodes reachable from `root` without passing through a node of `known`, arguments
+    before users, in `topological`'s order: what a memoized bottom-up pass has still to do.
+    (Walking all of `topological(root)` on every query makes such a pass quadratic on a long
+    chain, e.g. the derivatives of each octave of a 512-octave fBm.)"""
+    return [] if root in known else _post_order((root,), known)
+
+
+def _post_order(roots: tuple[Node, ...] | list[Node], known: Container[Node]) -> list[Node]:
+    # An explicit stack of argument iterators: no recursion (a long sum is a deep DAG), and
+    # no per-argument tuple, so that a walk costs a few set and list operations per edge.
     order: list[Node] = []
-    seen: set[int] = set()
+    seen: set[Node] = set()
+    append = order.append
     for root in roots:
-        stack: list[tuple[Node, int]] = [(root, 0)]
+        if root in seen:
+            continue
+        seen.add(root)
+        stack = [(root, iter(root.args))]
         while stack:
-            node, i = stack.pop()
-            if i == 0 and id(node) in seen:
-                continue
-            if i < len(node.args):
-                stack.append((node, i + 1))
-                child = node.args[i]
-                if id(child) not in seen:
-                    stack.append((child, 0))
+            node, args = stack[-1]
+            for child in args:
+                if child not in seen and child not in known:
+                    seen.add(child)
+                    stack.append((child, iter(child.args)))
+                    break
             else:
-                seen.add(id(node))
-                order.append(node)
+                stack.pop()
+                append(node)
     return order
 
 

@@ -34,6 +34,10 @@ class Namer:
     def __init__(self, reserved: Iterable[str] = ()) -> None:
         self._taken: set[str] = set(reserved)
         self._next_temp = 0
+        # base -> the first suffix not yet known to be taken: names are never given back, so
+        # `base_1 .. base_{k-1}` stay taken and the next search starts at k (retrying from 1
+        # made a shader with N values named `s` cost N² probes).
+        self._next_suffix: dict[str, int] = {}
 
     def reserve(self, name: str) -> str:
         """Mark an exact name (a uniform, a parameter, a function) as used; returns it."""
@@ -52,14 +56,17 @@ class Namer:
             name = f"_t{self._next_temp}"
             self._next_temp += 1
             return self.reserve(name)
-        name, k = base, 1
-        while name in self._taken or is_reserved(name):
-            name = f"{base}_{k}"
+        if base not in self._taken and not is_reserved(base):
+            return self.reserve(base)
+        k = self._next_suffix.get(base, 1)
+        while (name := f"{base}_{k}") in self._taken or is_reserved(name):
             k += 1
+        self._next_suffix[base] = k + 1
         return self.reserve(name)
 
     def scope(self) -> Namer:
         """A namer for a nested scope (a new function): sees every name taken so far."""
         child = Namer(self._taken)
         child._next_temp = self._next_temp
+        child._next_suffix = dict(self._next_suffix)
         return child

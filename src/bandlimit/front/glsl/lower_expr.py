@@ -55,14 +55,19 @@ def swizzle_indices(name: str, n: int) -> tuple[int, ...] | None:
 
 def has_effects(node: TSNode, functions: Container[str]) -> bool:
     """Whether an expression may assign (so a `?:` must merge its branches' variables):
-    assignments, `++`/`--`, and calls of user functions (which may write globals)."""
-    if node.type in ("assignment_expression", "update_expression"):
-        return True
-    if node.type == "function_call":
-        fn = node.child_by_field_name("function")
-        if fn is not None and text(fn) in functions:
+    assignments, `++`/`--`, and calls of user functions (which may write globals).
+    Iterative: a long `a + b + ...` is a parse tree as deep as it is long."""
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        if n.type in ("assignment_expression", "update_expression"):
             return True
-    return any(has_effects(c, functions) for c in node.children)
+        if n.type == "function_call":
+            fn = n.child_by_field_name("function")
+            if fn is not None and text(fn) in functions:
+                return True
+        stack.extend(n.children)
+    return False
 
 
 class ExprLowerer(LowerContext):
@@ -86,7 +91,10 @@ class ExprLowerer(LowerContext):
         method = getattr(self, "_x_" + node.type, None)
         if method is None:
             raise self.error(node, f"unsupported expression ({node.type.replace('_', ' ')})", EXPR_HINT)
-        value = method(node)
+        return self._finish(node, method(node))
+
+    def _finish(self, node: TSNode, value: Value | None) -> Value:
+        """The checks and span bookkeeping of every lowered expression."""
         if value is None:
             raise self.error(node, "a void function call has no value", EXPR_HINT)
         if isinstance(value, Node) and value.op not in ("const", "input", "uniform") \
@@ -206,9 +214,24 @@ class ExprLowerer(LowerContext):
             raise self.error(node, str(exc), EXPR_HINT) from None
 
     def _x_binary_expression(self, node: TSNode) -> Value:
-        left, right, op = (node.child_by_field_name(f) for f in ("left", "right", "operator"))
-        assert left is not None and right is not None and op is not None
-        a = self.expr(left)
+        # `a + b + c + ...` parses left-deep; walk its left spine in a loop rather than
+        # recursing once per operator (a 4000-term sum would overflow Python's stack).
+        spine = [node]
+        while (left := spine[-1].child_by_field_name("left")) is not None \
+                and left.type == "binary_expression":
+            spine.append(left)
+        assert left is not None
+        value = self.expr(left)
+        for i, n in enumerate(reversed(spine)):
+            value = self._binary_step(n, value)
+            if i < len(spine) - 1:
+                value = self._finish(n, value)
+        return value
+
+    def _binary_step(self, node: TSNode, a: Value) -> Value:
+        """`a OP right` for a binary expression node whose left operand is `a`, already lowered."""
+        right, op = node.child_by_field_name("right"), node.child_by_field_name("operator")
+        assert right is not None and op is not None
         op_text = text(op)
         if op_text in ("&&", "||") and isinstance(a, Node) and a.op == "const" and a.type == BOOL:
             # constant short circuit: the right side is not evaluated
