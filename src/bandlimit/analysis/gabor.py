@@ -45,10 +45,34 @@ class _Cell:
         return n.type.scalar == "float" and self.dx.of(n) is None or n.type.scalar != "float"
 
 
+def _is_product(n: Node) -> bool:
+    return n.op == "mul" and n.type == ir.FLOAT and all(a.type == ir.FLOAT for a in n.args)
+
+
 def _factors(n: Node) -> list[Node]:
-    if n.op == "mul" and n.type == ir.FLOAT and all(a.type == ir.FLOAT for a in n.args):
-        return _factors(n.args[0]) + _factors(n.args[1])
-    return [n]
+    """The factors of a scalar product chain, left to right (a loop: chains can be long)."""
+    factors: list[Node] = []
+    stack = [n]
+    while stack:
+        f = stack.pop()
+        if _is_product(f):
+            stack.extend(reversed(f.args))
+        else:
+            factors.append(f)
+    return factors
+
+
+def _wave_counts(order: list[Node]) -> dict[Node, tuple[int, int]]:
+    """For each scalar product: how many `exp` and how many `cos`/`sin` factors it has (capped
+    at 2, enough to tell "exactly one"). Only a (1, 1) product can be a kernel, so the others
+    need no factor list (which would make a long product chain quadratic)."""
+    counts: dict[Node, tuple[int, int]] = {}
+    for n in order:
+        if _is_product(n):
+            parts = [counts.get(a) or (int(_is_call(a, "exp")), int(_is_call(a, "cos", "sin")))
+                     for a in n.args]
+            counts[n] = (min(parts[0][0] + parts[1][0], 2), min(parts[0][1] + parts[1][1], 2))
+    return counts
 
 
 def _product(nodes: list[Node]) -> Node:
@@ -154,8 +178,10 @@ def gabor_kernels(root: Node, point: Node) -> list[GaborKernel]:
     """The outermost Gabor-kernel products under `root`, in topological order."""
     cell = _Cell(point)
     found: dict[Node, GaborKernel] = {}
-    for n in topological(root):
-        if n.op == "mul" and n.type == ir.FLOAT:
+    order = topological(root)
+    counts = _wave_counts(order)
+    for n in order:
+        if n.op == "mul" and n.type == ir.FLOAT and counts.get(n, (1, 1)) == (1, 1):
             kernel = _kernel(n, cell)
             if kernel is not None:
                 found[n] = kernel

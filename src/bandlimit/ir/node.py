@@ -16,7 +16,22 @@ from typing import Any
 
 from bandlimit.ir.types import Type
 
-_interned: weakref.WeakValueDictionary[tuple[Any, ...], Node] = weakref.WeakValueDictionary()
+
+class _InternRef(weakref.ref["Node"]):
+    """A weak reference to an interned node that knows its key (to drop it when the node dies)."""
+
+    __slots__ = ("key",)
+    key: tuple[Any, ...]
+
+
+# key -> weak reference: a node lives as long as someone holds it. (A plain dict of these
+# refs; `WeakValueDictionary` does the same in Python-level code, a third slower per node.)
+_interned: dict[tuple[Any, ...], _InternRef] = {}
+
+
+def _forget(ref: _InternRef) -> None:
+    if _interned.get(ref.key) is ref:
+        del _interned[ref.key]
 
 
 def _attr_key(attr: Any) -> Any:
@@ -43,15 +58,18 @@ class Node:
     attr: Any
 
     def __new__(cls, op: str, type: Type, args: tuple[Node, ...] = (), attr: Any = None) -> Node:
-        key = (op, type, args, _attr_key(attr))
-        node = _interned.get(key)
+        key = (op, type, args, attr if attr is None or attr.__class__ is str else _attr_key(attr))
+        ref = _interned.get(key)
+        node = ref() if ref is not None else None
         if node is None:
             node = object.__new__(cls)
             object.__setattr__(node, "op", op)
             object.__setattr__(node, "type", type)
             object.__setattr__(node, "args", args)
             object.__setattr__(node, "attr", attr)
-            _interned[key] = node
+            ref = _InternRef(node, _forget)
+            ref.key = key
+            _interned[key] = ref
         return node
 
     def __setattr__(self, name: str, value: Any) -> None:

@@ -169,7 +169,9 @@ class ExprLowerer(LowerContext):
         return zero(var.type) if var.value is None else var.value
 
     def _x_parenthesized_expression(self, node: TSNode) -> Value:
-        return self.expr(named_children(node)[-1])
+        while node.type == "parenthesized_expression":  # ((((x)))) without a call per level
+            node = named_children(node)[-1]
+        return self.expr(node)
 
     def _x_comma_expression(self, node: TSNode) -> Value:
         left, right = node.child_by_field_name("left"), node.child_by_field_name("right")

@@ -31,12 +31,14 @@ def span_of(pp: Preprocessed, node: TSNode) -> Span:
 
 
 def _bad_nodes(node: TSNode) -> Iterator[TSNode]:
-    if node.is_missing or node.type == "ERROR":
-        yield node
-        return
-    if node.has_error:
-        for child in node.children:
-            yield from _bad_nodes(child)
+    """ERROR and MISSING nodes in source order (a loop: a long `a + b + ...` is a deep tree)."""
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        if n.is_missing or n.type == "ERROR":
+            yield n
+        elif n.has_error:
+            stack.extend(reversed(n.children))
 
 
 def _first_token(node: TSNode) -> TSNode:

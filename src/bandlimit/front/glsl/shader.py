@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+import contextlib
 import os
+import sys
+from collections.abc import Iterator
 
-from bandlimit.diagnostics import BandlimitError
+from bandlimit.diagnostics import BandlimitError, Diagnostic
 from bandlimit.front.glsl.entry import find_entry
 from bandlimit.front.glsl.parse import parse_tree, span_of, syntax_errors
 from bandlimit.front.glsl.preprocess import preprocess
@@ -12,6 +15,29 @@ from bandlimit.front.glsl.source import check_text, read_source
 from bandlimit.front.glsl.unit import ShaderLowerer
 from bandlimit.front.glsl.validate import refine_syntax_errors, validate_user_source
 from bandlimit.ir import Program
+
+# The lowering recurses once per level of syntactic nesting (a few frames each): a `(` or a
+# call inside another, a block inside a block, a function inlined into its caller. glslang
+# rejects sources nested more deeply than its parser stack allows (a few thousand levels) before
+# the lowering runs, so this bound covers every source it accepts (checked at glslang's limits
+# for nested parentheses, calls, `?:` chains and `if` blocks); Python's default of 1000 frames
+# did not (issue 17: RecursionError on large shaders). Since CPython 3.11 (our minimum) a
+# Python-to-Python call keeps its frame off the C stack, so the high limit is safe.
+LOWERING_RECURSION_LIMIT = 100_000
+
+
+@contextlib.contextmanager
+def _deep_recursion(path: str) -> Iterator[None]:
+    previous = sys.getrecursionlimit()
+    sys.setrecursionlimit(max(previous, LOWERING_RECURSION_LIMIT))
+    try:
+        yield
+    except RecursionError:
+        raise BandlimitError([Diagnostic(
+            "the shader nests too deeply to compile (expressions, blocks or inlined calls)",
+            path=path, hint="split deeply nested expressions or call chains into local variables")]) from None
+    finally:
+        sys.setrecursionlimit(previous)
 
 
 def parse_shader(text: str, path: str = "<input>", entry: str | None = None) -> Program:
@@ -25,7 +51,8 @@ def parse_shader(text: str, path: str = "<input>", entry: str | None = None) -> 
     ent, sig = find_entry(pp, tree.root_node, entry)
     validate_user_source(pp, ent, span_of(pp, sig.name_node))
     dialect = "es300" if pp.version is not None and pp.version.startswith("300") else "glsl330"
-    return ShaderLowerer(pp, tree.root_node, ent).lower(pp.version, dialect)
+    with _deep_recursion(path):
+        return ShaderLowerer(pp, tree.root_node, ent).lower(pp.version, dialect)
 
 
 def load_shader(path: str | os.PathLike[str], entry: str | None = None) -> Program:
