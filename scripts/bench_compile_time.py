@@ -8,7 +8,8 @@ Start-up (imports, the first tree-sitter parse, the first glslang run, helper fi
 once by a warm-up compile of a tiny shader, so the table reports the compile call alone: the
 minimum over `--repeat` runs (the machine is shared; the minimum is the least disturbed run),
 that time divided by N, and the least CPU time of this process (less sensitive to other load;
-the glslang validation runs in a child process and is not in it). `--profile sum:4000` prints a cProfile of one compile instead.
+the glslang validation runs in a child process and is not in it). `--profile sum:4000` prints
+a cProfile of one compile instead.
 Compile time should grow linearly; docs/compiler.md ("Compile time") holds a copy of the table.
 """
 
@@ -30,10 +31,11 @@ TINY = "vec3 shade(vec2 p) { return vec3(fract(p.x * 3.0)); }\n"
 
 
 def sum_shader(n: int) -> str:
-    """`float s = fract(p.x*k_0) + fract(p.y*k_1) + ...`: N terms, each a `fract` site with its own factor."""
+    """`float s = fract(p.x*k_0) + fract(p.y*k_1) + ...`: N `fract` sites, each factor different."""
     terms = [f"fract(p.{'xy'[i % 2]} * {1.0 + 0.01 * i:.2f})" for i in range(n)]
     body = "\n        + ".join(terms)
-    return f"vec3 shade(vec2 p) {{\n    float s = {body};\n    return vec3(s / {float(n):.1f});\n}}\n"
+    tail = f"    return vec3(s / {float(n):.1f});\n}}\n"
+    return f"vec3 shade(vec2 p) {{\n    float s = {body};\n{tail}"
 
 
 def accumulate_shader(n: int) -> str:
@@ -41,12 +43,13 @@ def accumulate_shader(n: int) -> str:
     values share the name `s`, which the back end's Namer must tell apart (`s`, `s_1`, ...)."""
     lines = [f"    s += fract(p.{'xy'[i % 2]} * {1.0 + 0.01 * i:.2f});" for i in range(n)]
     body = "\n".join(lines)
-    return f"vec3 shade(vec2 p) {{\n    float s = 0.0;\n{body}\n    return vec3(s / {float(n):.1f});\n}}\n"
+    tail = f"    return vec3(s / {float(n):.1f});\n}}\n"
+    return f"vec3 shade(vec2 p) {{\n    float s = 0.0;\n{body}\n{tail}"
 
 
 def fbm_shader(octaves: int) -> str:
     """Value noise summed over `octaves` octaves in a loop with a constant bound (unrolled by the
-    front end). The per-octave scale is 1.01 rather than 2 so that 512 octaves stay in float range."""
+    front end). The per-octave scale is 1.01 rather than 2: 512 octaves stay in float range."""
     return f"""float hash(vec2 c) {{
     return fract(sin(dot(c, vec2(127.1, 311.7))) * 43758.5453);
 }}

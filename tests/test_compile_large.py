@@ -14,7 +14,7 @@ import re
 import numpy as np
 import pytest
 
-import bandlimit.ir as ir
+from bandlimit import ir
 from bandlimit.analysis.dependence import input_dependence
 from bandlimit.analysis.lattice import calibrate, lattice_noises, measure
 from bandlimit.analysis.numeric import evaluate
@@ -37,20 +37,21 @@ def _factor(i: int) -> float:
 def _sum_shader(n: int) -> str:
     """One expression: fract(p.x*k_0) + fract(p.x*k_1) + ... (a left-deep chain n long)."""
     body = " + ".join(f"fract(p.x * {_factor(i):.2f})" for i in range(n))
-    return f"vec3 shade(vec2 p) {{\n    float s = {body};\n    return vec3(s / {float(n):.1f});\n}}\n"
+    return f"vec3 shade(vec2 p) {{\n    float s = {body};\n    return vec3(s / {n}.0);\n}}\n"
 
 
 def _accumulated_shader(n: int) -> str:
     """The same terms, one `s += ...` statement each: n SSA values share the name `s`."""
     lines = "".join(f"    s += fract(p.x * {_factor(i):.2f});\n" for i in range(n))
-    return f"vec3 shade(vec2 p) {{\n    float s = 0.0;\n{lines}    return vec3(s / {float(n):.1f});\n}}\n"
+    return f"vec3 shade(vec2 p) {{\n    float s = 0.0;\n{lines}    return vec3(s / {n}.0);\n}}\n"
 
 
 def _gaussian_fract(x: np.ndarray, w: np.ndarray) -> np.ndarray:
     """E[fract(x + w·Z)], Z ~ N(0, 1), from fract's Fourier series (each harmonic n is
     attenuated by exp(−2π²n²w²)); independent of the compiler's helpers."""
     n = np.arange(1, 400)[:, None]
-    terms = np.sin(2 * np.pi * n * x[None, :]) * np.exp(-2 * np.pi**2 * n**2 * w[None, :] ** 2) / (np.pi * n)
+    attenuation = np.exp(-2 * np.pi**2 * n**2 * w[None, :] ** 2)
+    terms = np.sin(2 * np.pi * n * x[None, :]) * attenuation / (np.pi * n)
     return 0.5 - terms.sum(axis=0)
 
 
@@ -99,7 +100,7 @@ def test_a_2000_statement_sum_names_each_value_once() -> None:
     text = _accumulated_shader(TERMS)
     result = compile_shader(text, "acc.glsl")
     assert errors(_explicit_footprint(result.glsl)) == []
-    declared = re.findall(r"^\s*float (\w+) =", result.glsl, re.M)
+    declared = re.findall(r"^\s*float (\w+) =", result.glsl, re.MULTILINE)
     sums = [name for name in declared if re.fullmatch(r"s(_\d+)?", name)]
     assert sums == ["s"] + [f"s_{i}" for i in range(1, TERMS)]
     assert len(declared) == len(set(declared))

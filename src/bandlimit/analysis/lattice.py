@@ -164,7 +164,7 @@ def _lattice_of(node: Node, point: Node, floors: list[Node],
     if len(bases) != 1:
         return None
     lattice = bases.pop()
-    if not lattice.type.scalar == "float" or _reaches(node, point, lambda n: n is lattice):
+    if lattice.type.scalar != "float" or _reaches(node, point, lambda n: n is lattice):
         return None  # depends on the input other than through the lattice coordinate
     floor_set = set(floors)
     if not _reaches(node, lattice, lambda n: n in floor_set):
@@ -238,7 +238,7 @@ class NoiseStats:
 DEFAULT_FREQUENCY = 0.5
 CALIBRATION_WIDTH = 0.35  # lattice units: where the fitted attenuation is about 1/2
 _GRID, _STEP, _PATCHES, _SCATTERED = 96, 0.125, 4, 32768
-_LATTICE_VARIABLE = "bl_lattice"  # the bound variable of `_as_function` (no shader input has a bl_ name)
+_LATTICE_VARIABLE = "bl_lattice"  # `_as_function`'s bound variable (no shader input is bl_*)
 
 
 def calibrate(noise: LatticeNoise, fallback_mean: float) -> NoiseStats:
@@ -249,7 +249,8 @@ def calibrate(noise: LatticeNoise, fallback_mean: float) -> NoiseStats:
     stats = _measure_function(_as_function(noise.node, noise.lattice, variable), variable)
     if stats is not None:
         return stats
-    return NoiseStats((fallback_mean,) * noise.node.type.components, DEFAULT_FREQUENCY, math.inf, False)
+    mean = (fallback_mean,) * noise.node.type.components
+    return NoiseStats(mean, DEFAULT_FREQUENCY, math.inf, False)
 
 
 def _as_function(node: Node, lattice: Node, variable: Node) -> Node:

@@ -35,7 +35,8 @@ def _deep_recursion(path: str) -> Iterator[None]:
     except RecursionError:
         raise BandlimitError([Diagnostic(
             "the shader nests too deeply to compile (expressions, blocks or inlined calls)",
-            path=path, hint="split deeply nested expressions or call chains into local variables")]) from None
+            path=path, hint="split deeply nested expressions or call chains into local variables",
+        )]) from None
     finally:
         sys.setrecursionlimit(previous)
 
