@@ -11,12 +11,27 @@ from __future__ import annotations
 import math
 import struct
 import weakref
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Container, Iterator
 from typing import Any
 
 from bandlimit.ir.types import Type
 
-_interned: weakref.WeakValueDictionary[tuple[Any, ...], Node] = weakref.WeakValueDictionary()
+
+class _InternRef(weakref.ref["Node"]):
+    """A weak reference to an interned node that knows its key (to drop it when the node dies)."""
+
+    __slots__ = ("key",)
+    key: tuple[Any, ...]
+
+
+# key -> weak reference: a node lives as long as someone holds it. (A plain dict of these
+# refs; `WeakValueDictionary` does the same in Python-level code, a third slower per node.)
+_interned: dict[tuple[Any, ...], _InternRef] = {}
+
+
+def _forget(ref: _InternRef) -> None:
+    if _interned.get(ref.key) is ref:
+        del _interned[ref.key]
 
 
 def _attr_key(attr: Any) -> Any:
@@ -43,15 +58,18 @@ class Node:
     attr: Any
 
     def __new__(cls, op: str, type: Type, args: tuple[Node, ...] = (), attr: Any = None) -> Node:
-        key = (op, type, args, _attr_key(attr))
-        node = _interned.get(key)
+        key = (op, type, args, attr if attr is None or attr.__class__ is str else _attr_key(attr))
+        ref = _interned.get(key)
+        node = ref() if ref is not None else None
         if node is None:
             node = object.__new__(cls)
             object.__setattr__(node, "op", op)
             object.__setattr__(node, "type", type)
             object.__setattr__(node, "args", args)
             object.__setattr__(node, "attr", attr)
-            _interned[key] = node
+            ref = _InternRef(node, _forget)
+            ref.key = key
+            _interned[key] = ref
         return node
 
     def __setattr__(self, name: str, value: Any) -> None:
@@ -70,25 +88,40 @@ class Node:
 
 
 def topological(roots: Node | tuple[Node, ...] | list[Node]) -> list[Node]:
-    """Every node reachable from `roots`, arguments before users, in a deterministic order."""
-    if isinstance(roots, Node):
-        roots = (roots,)
+    """Every node reachable from `roots`, arguments before users, in a deterministic order
+    (depth first, arguments left to right)."""
+    return _post_order((roots,) if isinstance(roots, Node) else roots, ())
+
+
+def unvisited(root: Node, known: Container[Node]) -> list[Node]:
+    """The nodes reachable from `root` without passing through a node of `known`, arguments
+    before users, in `topological`'s order: what a memoized bottom-up pass has still to do.
+    (Walking all of `topological(root)` on every query makes such a pass quadratic on a long
+    chain, e.g. the derivatives of each octave of a 512-octave fBm.)"""
+    return [] if root in known else _post_order((root,), known)
+
+
+def _post_order(roots: tuple[Node, ...] | list[Node], known: Container[Node]) -> list[Node]:
+    # An explicit stack of argument iterators: no recursion (a long sum is a deep DAG), and
+    # no per-argument tuple, so that a walk costs a few set and list operations per edge.
     order: list[Node] = []
-    seen: set[int] = set()
+    seen: set[Node] = set()
+    append = order.append
     for root in roots:
-        stack: list[tuple[Node, int]] = [(root, 0)]
+        if root in seen:
+            continue
+        seen.add(root)
+        stack = [(root, iter(root.args))]
         while stack:
-            node, i = stack.pop()
-            if i == 0 and id(node) in seen:
-                continue
-            if i < len(node.args):
-                stack.append((node, i + 1))
-                child = node.args[i]
-                if id(child) not in seen:
-                    stack.append((child, 0))
+            node, args = stack[-1]
+            for child in args:
+                if child not in seen and child not in known:
+                    seen.add(child)
+                    stack.append((child, iter(child.args)))
+                    break
             else:
-                seen.add(id(node))
-                order.append(node)
+                stack.pop()
+                append(node)
     return order
 
 
