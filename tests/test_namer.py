@@ -71,3 +71,11 @@ def test_same_names_as_the_retry_from_one_scheme() -> None:
                 continue
             hint = rng.choice(hints)
             assert namer.fresh(hint) == reference.fresh(hint)
+
+
+def test_a_hint_whose_suffixes_are_all_reserved_gets_a_prefix() -> None:
+    """`bl_1`, `bl_2`, … all carry the helpers' reserved `bl_` prefix: the second `bl` must
+    not search them forever."""
+    namer = Namer()
+    assert [namer.fresh("bl"), namer.fresh("bl"), namer.fresh("bl")] == ["bl", "v_bl", "v_bl_1"]
+    assert namer.fresh("gl") == "gl" and namer.fresh("gl") == "v_gl"

@@ -127,10 +127,10 @@ vec3 shade(vec2 p) { return vec3(box(fract(p), vec2(0.1)) - box(fract(p), vec2(0
 """
 
 
-@pytest.mark.timeout(5, method="signal")  # a fixed namer finishes in well under 1 s
-@pytest.mark.xfail(strict=True, reason="Namer.fresh loops forever: `bl` taken, `bl_1`, `bl_2`, "
-                   "... all start with the reserved prefix `bl_` (back/glsl/namer.py)")
-def test_known_hang_repeated_bl_local() -> None:
-    """The Book of Shaders' rect() names its corner test `bl`; inlined twice it needs `bl_1`."""
+@pytest.mark.timeout(5, method="signal")  # the namer used to loop forever here
+def test_repeated_bl_local_gets_a_name() -> None:
+    """The Book of Shaders' rect() names its corner test `bl`; inlined twice, the second can't
+    be `bl_1` (the reserved `bl_` prefix), so it becomes `v_bl`."""
     program = parse_shader(REPEATED_BL, path="repeated_bl.glsl")
-    assert "shade" in emit_program(program, EmitOptions(as_kind="shade"))
+    text = emit_program(program, EmitOptions(as_kind="shade"))
+    assert " bl = " in text and " v_bl = " in text

@@ -58,6 +58,8 @@ class Namer:
             return self.reserve(name)
         if base not in self._taken and not is_reserved(base):
             return self.reserve(base)
+        if is_reserved(f"{base}_1"):  # `bl`, `gl`: every suffixed name has a reserved prefix
+            return self.fresh("v_" + base)
         k = self._next_suffix.get(base, 1)
         while (name := f"{base}_{k}") in self._taken or is_reserved(name):
             k += 1
