@@ -28,16 +28,21 @@ from bandlimit.back.glsl.helper_library import helper_source
 from bandlimit.diagnostics import BandlimitError, Diagnostic
 from bandlimit.ir import Node, sub
 from bandlimit.ir.dump import dump_node
+from bandlimit.ir.ops import Op
 from bandlimit.ir.program import Program
 from bandlimit.ir.verify import verify
-from bandlimit.stages import STAGES, Stage
 from bandlimit.rewrite.analyses import Analyses, analyse
-from bandlimit.rewrite.liveness import SiteLiveness
 from bandlimit.rewrite.bandlimit import (
-    RewriteOptions, Rewritten, Switches, UniformSwitches, band_limit,
+    RewriteOptions,
+    Rewritten,
+    Switches,
+    UniformSwitches,
+    band_limit,
 )
+from bandlimit.rewrite.liveness import SiteLiveness
 from bandlimit.rewrite.rules import Matched, is_exact
 from bandlimit.rewrite.sites import site_argument
+from bandlimit.stages import STAGES, Stage
 
 SiteSelection = Literal["all", "none"] | tuple[int, ...]
 
@@ -225,7 +230,7 @@ def dump(program: Program, options: CompileOptions, stage: Stage) -> str:
 
 def _condition_difference(cond: Node) -> Node:
     """hi − lo of the first comparison in a select's condition (what its blend step smooths)."""
-    while cond.op in ("and", "or", "not"):
+    while cond.op in (Op.AND, Op.OR, Op.NOT):
         cond = cond.args[0]
-    lo, hi = cond.args if cond.op in ("lt", "le") else reversed(cond.args)
+    lo, hi = cond.args if cond.op in (Op.LT, Op.LE) else reversed(cond.args)
     return sub(hi, lo)

@@ -24,6 +24,7 @@ from typing import Literal, Protocol
 from bandlimit.analysis.dependence import input_dependence
 from bandlimit.ir import Node
 from bandlimit.ir.node import topological
+from bandlimit.ir.ops import Op
 
 # the rewrite adds "texture", "gabor" and "noise" sites (rewrite/sites.py)
 SiteKind = Literal["call", "product", "select", "texture", "gabor", "noise"]
@@ -65,9 +66,9 @@ def smooth_condition(cond: Node, varying: Mapping[Node, frozenset[int]]) -> bool
     """True when a bool condition is built from comparisons of floats (with && || !) and varies."""
     if cond.op in COMPARISONS:
         return cond.args[0].type.scalar == "float" and bool(varying[cond])
-    if cond.op in ("and", "or"):
+    if cond.op in (Op.AND, Op.OR):
         return smooth_condition(cond.args[0], varying) and smooth_condition(cond.args[1], varying)
-    if cond.op == "not":
+    if cond.op == Op.NOT:
         return smooth_condition(cond.args[0], varying)
     return False
 
@@ -78,7 +79,7 @@ CallSite = Callable[[Node, Varies], "SiteRule | None"]
 
 def table1_call(node: Node, varies: Varies) -> SiteRule | None:
     """A call of a Table 1 built-in on a varying argument (what `bandlimit check` counts)."""
-    if node.op != "call" or node.attr not in TABLE1_CALLS or node.type.scalar != "float":
+    if node.op != Op.CALL or node.attr not in TABLE1_CALLS or node.type.scalar != "float":
         return None
     return BuiltinCall(node.attr) if any(varies(a) for a in node.args) else None
 
@@ -94,7 +95,7 @@ def candidate_sites(root: Node, point: Node | None = None, call_site: CallSite =
     """
     nodes = topological(root)
     if point is None:
-        inputs = [n for n in nodes if n.op == "input"]
+        inputs = [n for n in nodes if n.op == Op.INPUT]
         point = inputs[0] if inputs else None
     if varying is None:
         varying = input_dependence(root, point) if point is not None else {n: frozenset() for n in nodes}
@@ -105,14 +106,14 @@ def candidate_sites(root: Node, point: Node | None = None, call_site: CallSite =
         sites.append(Site(len(sites), node, kind, rule, matched))
 
     for n in nodes:
-        matched = call_site(n, varies) if n.op == "call" and "call" in kinds else None
+        matched = call_site(n, varies) if n.op == Op.CALL and "call" in kinds else None
         if matched is not None:
             add(n, "call", matched.name, matched)
-        elif (n.op == "mul" and "product" in kinds and n.type.scalar == "float"
+        elif (n.op == Op.MUL and "product" in kinds and n.type.scalar == "float"
               and not n.type.is_matrix and all(not a.type.is_matrix for a in n.args)
               and all(varying[a] for a in n.args)):
             add(n, "product", "square" if n.args[0] is n.args[1] else "product")
-        elif (n.op == "select" and "select" in kinds and n.type.scalar == "float"
+        elif (n.op == Op.SELECT and "select" in kinds and n.type.scalar == "float"
               and smooth_condition(n.args[0], varying)):
             add(n, "select", "select")
     return sites

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from bandlimit.ir import Node
 from bandlimit.ir.node import topological
+from bandlimit.ir.ops import Op
 
 Dependence = frozenset[int]
 NONE: Dependence = frozenset()
@@ -21,7 +22,7 @@ def input_dependence(root: Node, point: Node) -> dict[Node, Dependence]:
     for n in topological(root):
         if n is point:
             table[n] = everything
-        elif n.op == "swizzle" and n.args[0] is point:
+        elif n.op == Op.SWIZZLE and n.args[0] is point:
             table[n] = frozenset(n.attr)
         elif not n.args:
             table[n] = NONE

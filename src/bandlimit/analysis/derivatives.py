@@ -17,6 +17,7 @@ import bandlimit.ir as ir
 from bandlimit.analysis.lattice import hash_input
 from bandlimit.ir import Node
 from bandlimit.ir.node import unvisited
+from bandlimit.ir.ops import Op
 
 Rule = Callable[["Derivatives", Node, list["Node | None"]], "Node | None"]
 
@@ -88,18 +89,18 @@ class Derivatives:
         return self.memo[root]
 
     def _differentiate(self, n: Node) -> Node | None:
-        if n.type.scalar != "float" or n.op in ("const", "uniform", "input"):
+        if n.type.scalar != "float" or n.op in (Op.CONST, Op.UNIFORM, Op.INPUT):
             return None
-        if n.op == "helper":
+        if n.op == Op.HELPER:
             recipe = self.helper_chain(n) if self.helper_chain else None
             if recipe is None:
                 return None
             factor, inner = recipe
             d_inner = self.of(inner)
             return ir.mul(factor, d_inner) if d_inner is not None else None
-        if not self.envelope and n.op == "call" and n.attr in PIECEWISE_CONSTANT:
+        if not self.envelope and n.op == Op.CALL and n.attr in PIECEWISE_CONSTANT:
             return None
-        if n.op == "call" and hash_input(n) is not None:
+        if n.op == Op.CALL and hash_input(n) is not None:
             return None
         if self.envelope and _is_fract_idiom(n):
             return self.of(n.args[0])  # x − floor(x) is fract(x): slope 1, not 1 − 1
@@ -109,14 +110,14 @@ class Derivatives:
         rule = _RULES.get(n.op)
         if rule is not None:
             return rule(self, n, ds)
-        if n.op == "call":
+        if n.op == Op.CALL:
             return _call(n, ds)
         return None
 
 
 def _is_fract_idiom(n: Node) -> bool:
-    a, b = (n.args + (None, None))[:2] if n.op == "sub" else (None, None)
-    return (a is not None and b is not None and b.op == "call" and b.attr == "floor"
+    a, b = (n.args + (None, None))[:2] if n.op == Op.SUB else (None, None)
+    return (a is not None and b is not None and b.op == Op.CALL and b.attr == "floor"
             and b.args[0] is a)
 
 
@@ -270,7 +271,7 @@ def _pow(n: Node, d: list[Node]) -> Node:
     a, b = n.args
     da, db = d
     first = ir.mul(ir.mul(b, ir.call("pow", [a, ir.sub(b, _f(1.0, b))])), da)
-    if db.op == "const" and not any(db.attr):
+    if db.op == Op.CONST and not any(db.attr):
         return first
     return ir.add(first, ir.mul(ir.mul(ir.call("log", [a]), n), db))
 

@@ -20,6 +20,7 @@ from bandlimit.analysis.candidates import Site
 from bandlimit.analysis.dependence import input_dependence
 from bandlimit.ir import Node
 from bandlimit.ir.node import topological
+from bandlimit.ir.ops import Op
 
 LINEAR_OPS = frozenset({"add", "sub", "neg", "swizzle", "construct", "index"})
 
@@ -34,9 +35,9 @@ def affine_nodes(root: Node, point: Node,
             affine.add(n)
         elif n.op in LINEAR_OPS and all(a in affine for a in n.args):
             affine.add(n)
-        elif n.op in ("mul", "div") and all(a in affine for a in n.args):
+        elif n.op in (Op.MUL, Op.DIV) and all(a in affine for a in n.args):
             # affine × (something constant over the image) stays affine; affine × affine does not
-            if not deps[n.args[1]] or (n.op == "mul" and not deps[n.args[0]]):
+            if not deps[n.args[1]] or (n.op == Op.MUL and not deps[n.args[0]]):
                 affine.add(n)
     return affine
 
@@ -65,10 +66,10 @@ def exact_nodes(root: Node, point: Node, chosen: Mapping[Node, Site],
             exact[n] = exact[a] and exact[b] and (a in affine and a is b or not deps[a] & deps[b])
         elif n.op in LINEAR_OPS:
             exact[n] = all(exact[a] for a in n.args)
-        elif n.op in ("mul", "div"):
+        elif n.op in (Op.MUL, Op.DIV):
             a, b = n.args
-            scaling = not deps[b] or (n.op == "mul" and not deps[a])
-            exact[n] = exact[a] and exact[b] and (scaling or (n.op == "mul" and not deps[a] & deps[b]))
+            scaling = not deps[b] or (n.op == Op.MUL and not deps[a])
+            exact[n] = exact[a] and exact[b] and (scaling or (n.op == Op.MUL and not deps[a] & deps[b]))
         else:
             exact[n] = False
     return exact

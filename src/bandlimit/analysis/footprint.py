@@ -25,6 +25,7 @@ import bandlimit.ir as ir
 from bandlimit.analysis.derivatives import Derivatives, average
 from bandlimit.ir import Node
 from bandlimit.ir.node import unvisited
+from bandlimit.ir.ops import Op
 
 FootprintModel = Literal["jacobian", "paper"]
 
@@ -132,30 +133,30 @@ class PaperFootprint:
         return s if self.sigma == 1.0 else ir.mul(s, ir.fconst(self.sigma))
 
     def _spacing(self, n: Node) -> Node | None:
-        if n.type.scalar != "float" or n.op in ("const", "uniform", "input"):
+        if n.type.scalar != "float" or n.op in (Op.CONST, Op.UNIFORM, Op.INPUT):
             return None
         ss = [self.memo.get(a) if a.type.scalar == "float" else None for a in n.args]
         if all(s is None for s in ss):
             return None
-        if n.op in ("swizzle", "index"):
-            return ir.swizzle(ss[0], n.attr) if n.op == "swizzle" else ir.index(ss[0], n.args[1])
-        if n.op == "construct":
+        if n.op in (Op.SWIZZLE, Op.INDEX):
+            return ir.swizzle(ss[0], n.attr) if n.op == Op.SWIZZLE else ir.index(ss[0], n.args[1])
+        if n.op == Op.CONSTRUCT:
             parts = [s if s is not None else ir.const(0.0, a.type.with_scalar("float"))
                      for a, s in zip(n.args, ss)]
             return ir.construct(n.type, parts)
-        if n.op == "neg":
+        if n.op == Op.NEG:
             return ss[0]
-        if n.op in ("add", "sub"):
+        if n.op in (Op.ADD, Op.SUB):
             present = [_widen(s, n.type) for s in ss if s is not None]
             return present[0] if len(present) == 1 else ir.add(present[0], present[1])
-        if n.op in ("mul", "div") and not (n.args[0].type.is_matrix or n.args[1].type.is_matrix):
+        if n.op in (Op.MUL, Op.DIV) and not (n.args[0].type.is_matrix or n.args[1].type.is_matrix):
             (a, b), (sa, sb) = n.args, ss
             if sa is not None and sb is not None:
-                return _widen(ir.mul(sa, sb) if n.op == "mul" else ir.div(sa, sb), n.type)
+                return _widen(ir.mul(sa, sb) if n.op == Op.MUL else ir.div(sa, sb), n.type)
             if sb is None:  # a·c or a/c: scale by |c|
                 c = ir.call("abs", [b])
-                return _widen(ir.mul(sa, c) if n.op == "mul" else ir.div(sa, c), n.type)
-            if n.op == "mul":
+                return _widen(ir.mul(sa, c) if n.op == Op.MUL else ir.div(sa, c), n.type)
+            if n.op == Op.MUL:
                 return _widen(ir.mul(sb, ir.call("abs", [a])), n.type)
         # Everything else: the average of the non-zero input spacings.
         return average([s for s in ss if s is not None and _fits(s, n.type)], n.type)

@@ -21,6 +21,7 @@ import bandlimit.ir as ir
 from bandlimit.analysis.derivatives import Derivatives
 from bandlimit.ir import Node
 from bandlimit.ir.node import topological
+from bandlimit.ir.ops import Op
 
 
 @dataclass(frozen=True)
@@ -46,7 +47,7 @@ class _Cell:
 
 
 def _is_product(n: Node) -> bool:
-    return n.op == "mul" and n.type == ir.FLOAT and all(a.type == ir.FLOAT for a in n.args)
+    return n.op == Op.MUL and n.type == ir.FLOAT and all(a.type == ir.FLOAT for a in n.args)
 
 
 def _factors(n: Node) -> list[Node]:
@@ -83,16 +84,16 @@ def _product(nodes: list[Node]) -> Node:
 
 
 def _is_call(n: Node, *names: str) -> bool:
-    return n.op == "call" and n.attr in names and len(n.args) == 1
+    return n.op == Op.CALL and n.attr in names and len(n.args) == 1
 
 
 def _envelope(arg: Node, cell: _Cell) -> tuple[Node, Node] | None:
     """`−α·dot(d, d)` → (d, α)."""
-    factors = _factors(arg) if arg.op == "mul" else [arg]
+    factors = _factors(arg) if arg.op == Op.MUL else [arg]
     negate = False
-    if len(factors) == 1 and arg.op == "neg":
+    if len(factors) == 1 and arg.op == Op.NEG:
         factors, negate = _factors(arg.args[0]), True
-    dots = [f for f in factors if f.op == "call" and f.attr == "dot" and f.args[0] is f.args[1]
+    dots = [f for f in factors if f.op == Op.CALL and f.attr == "dot" and f.args[0] is f.args[1]
             and f.args[0].type == ir.VEC2]
     if len(dots) != 1:
         return None
@@ -111,26 +112,26 @@ def _affine(e: Node, d: Node, cell: _Cell) -> tuple[Node | None, Node] | None:
         return None
     if cell.constant(e):
         return None, e
-    if e.op == "swizzle" and e.args[0] is d and len(e.attr) == 1:
+    if e.op == Op.SWIZZLE and e.args[0] is d and len(e.attr) == 1:
         unit = [0.0, 0.0]
         unit[e.attr[0]] = 1.0
         return ir.const(tuple(unit), ir.VEC2), zero
-    if e.op == "call" and e.attr == "dot":
+    if e.op == Op.CALL and e.attr == "dot":
         a, b = e.args
         if a is d and cell.constant(b):
             return b, zero
         if b is d and cell.constant(a):
             return a, zero
         return None
-    if e.op == "neg":
+    if e.op == Op.NEG:
         inner = _affine(e.args[0], d, cell)
         if inner is None:
             return None
         k, phi = inner
         return (ir.neg(k) if k is not None else None), ir.neg(phi)
-    if e.op in ("mul", "div"):
+    if e.op in (Op.MUL, Op.DIV):
         a, b = e.args
-        if e.op == "mul" and cell.constant(a):
+        if e.op == Op.MUL and cell.constant(a):
             a, b = b, a
         if not cell.constant(b):
             return None
@@ -138,14 +139,14 @@ def _affine(e: Node, d: Node, cell: _Cell) -> tuple[Node | None, Node] | None:
         if inner is None:
             return None
         k, phi = inner
-        op = ir.mul if e.op == "mul" else ir.div
+        op = ir.mul if e.op == Op.MUL else ir.div
         return (op(k, b) if k is not None else None), op(phi, b)
-    if e.op in ("add", "sub"):
+    if e.op in (Op.ADD, Op.SUB):
         parts = [_affine(a, d, cell) for a in e.args]
         if parts[0] is None or parts[1] is None:
             return None
         (k1, p1), (k2, p2) = parts
-        if e.op == "sub":
+        if e.op == Op.SUB:
             k2, p2 = (ir.neg(k2) if k2 is not None else None), ir.neg(p2)
         k = k1 if k2 is None else k2 if k1 is None else ir.add(k1, k2)
         return k, ir.add(p1, p2)
@@ -181,7 +182,7 @@ def gabor_kernels(root: Node, point: Node) -> list[GaborKernel]:
     order = topological(root)
     counts = _wave_counts(order)
     for n in order:
-        if n.op == "mul" and n.type == ir.FLOAT and counts.get(n, (1, 1)) == (1, 1):
+        if n.op == Op.MUL and n.type == ir.FLOAT and counts.get(n, (1, 1)) == (1, 1):
             kernel = _kernel(n, cell)
             if kernel is not None:
                 found[n] = kernel

@@ -26,6 +26,7 @@ from dataclasses import dataclass
 
 from bandlimit.ir import Node
 from bandlimit.ir.node import topological, unvisited
+from bandlimit.ir.ops import Op
 from bandlimit.ir.program import InlinedCall
 
 HASH_MULTIPLIER = 1000.0  # |c| in fract(x * c) from which a fract is a hash, not a pattern
@@ -33,15 +34,15 @@ HASH_CALLS = frozenset({"fract", "sin", "cos"})
 
 
 def _big_constant(n: Node) -> bool:
-    return n.op == "const" and n.type.scalar == "float" and any(abs(v) >= HASH_MULTIPLIER for v in n.attr)
+    return n.op == Op.CONST and n.type.scalar == "float" and any(abs(v) >= HASH_MULTIPLIER for v in n.attr)
 
 
 def hash_input(n: Node) -> Node | None:
     """For a hash output `fract(x * c)` (or `sin`, `cos`, either factor order): x; else None."""
-    if n.op != "call" or n.attr not in HASH_CALLS or len(n.args) != 1:
+    if n.op != Op.CALL or n.attr not in HASH_CALLS or len(n.args) != 1:
         return None
     arg = n.args[0]
-    if arg.op != "mul":
+    if arg.op != Op.MUL:
         return None
     a, b = arg.args
     if _big_constant(b):
@@ -58,9 +59,9 @@ def hash_nodes(root: Node) -> frozenset[Node]:
 def _hashed_operands(n: Node) -> list[Node]:
     if hash_input(n) is not None:
         return [n.args[0]]
-    if n.op == "index" and n.args[1].op != "const":
+    if n.op == Op.INDEX and n.args[1].op != Op.CONST:
         return [n.args[1]]
-    if n.op == "construct" and n.type.scalar in ("int", "uint"):
+    if n.op == Op.CONSTRUCT and n.type.scalar in ("int", "uint"):
         return [a for a in n.args if a.type.scalar == "float"]
     return []
 
@@ -74,12 +75,12 @@ def hashed_nodes(root: Node) -> frozenset[Node]:
             hashed.update(n.args)
         else:
             hashed.update(_hashed_operands(n))
-    return frozenset(h for h in hashed if h.op not in ("const", "uniform"))
+    return frozenset(h for h in hashed if h.op not in (Op.CONST, Op.UNIFORM))
 
 
 def cell_indices(root: Node) -> frozenset[Node]:
     """The `floor` nodes that feed a hash: lattice cell indices (constant over a cell)."""
-    return frozenset(n for n in hashed_nodes(root) if n.op == "call" and n.attr == "floor")
+    return frozenset(n for n in hashed_nodes(root) if n.op == Op.CALL and n.attr == "floor")
 
 
 @dataclass(frozen=True)
@@ -94,11 +95,11 @@ class LatticeNoise:
 def _base(n: Node, varies: Callable[[Node], bool]) -> Node:
     """The coordinate under a component pick and constant offsets: `floor(q.x − 0.5)` → q."""
     while True:
-        if n.op == "swizzle":
+        if n.op == Op.SWIZZLE:
             n = n.args[0]
-        elif n.op in ("add", "sub") and not varies(n.args[1]):
+        elif n.op in (Op.ADD, Op.SUB) and not varies(n.args[1]):
             n = n.args[0]
-        elif n.op == "add" and not varies(n.args[0]):
+        elif n.op == Op.ADD and not varies(n.args[0]):
             n = n.args[1]
         else:
             return n
@@ -139,7 +140,7 @@ def _cell_floors(node: Node, hashed: Collection[Node], varies: Callable[[Node], 
         if n in seen or n not in toward:
             continue
         seen.add(n)
-        if n.op == "call" and n.attr == "floor" and n in hashed and varies(n.args[0]):
+        if n.op == Op.CALL and n.attr == "floor" and n in hashed and varies(n.args[0]):
             floors.append(n)
         stack.extend(n.args)
     return floors
@@ -187,7 +188,7 @@ def lattice_noises(root: Node, point: Node, calls: Mapping[Node, InlinedCall],
     hashed = hashed_nodes(root)
     excluded = set(exclude)
     tainted = _marked_closure(order, lambda n: n in excluded)
-    toward_floors = _marked_closure(order, lambda n: n.op == "call" and n.attr == "floor"
+    toward_floors = _marked_closure(order, lambda n: n.op == Op.CALL and n.attr == "floor"
                                     and n in hashed)
     found: list[LatticeNoise] = []
     covered: set[Node] = set()

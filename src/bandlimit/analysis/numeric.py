@@ -17,6 +17,7 @@ from collections.abc import Callable, Mapping
 import numpy as np
 
 from bandlimit.ir import Node
+from bandlimit.ir.ops import Op
 from bandlimit.ir.types import Type
 
 _DTYPE = {"float": np.float32, "int": np.int32, "uint": np.uint32, "bool": np.bool_}
@@ -121,17 +122,17 @@ def _eval(n: Node, values: dict[Node, np.ndarray], bindings: Mapping[Node, np.nd
     args = [values[a] for a in n.args]
     types = [a.type for a in n.args]
     op = n.op
-    if op == "const":
+    if op == Op.CONST:
         dtype = _DTYPE[n.type.scalar]
         arr = np.array(n.attr, dtype=dtype)
         if n.type.is_array:
             return arr.reshape(1, n.type.length, -1)
         return arr.reshape(1, -1)
-    if op in ("input", "uniform"):
+    if op in (Op.INPUT, Op.UNIFORM):
         raise Unsupported(f"unbound {op} {n.attr}")
-    if op == "swizzle":
+    if op == Op.SWIZZLE:
         return args[0][:, list(n.attr)]
-    if op == "index":
+    if op == Op.INDEX:
         base, i = args
         idx = i[:, 0].astype(np.int64)
         if types[0].is_array:
@@ -143,36 +144,36 @@ def _eval(n: Node, values: dict[Node, np.ndarray], bindings: Mapping[Node, np.nd
             return cols[rows, np.clip(idx, 0, types[0].cols - 1)]
         rows = np.arange(idx.shape[0]) if base.shape[0] > 1 else np.zeros_like(idx)
         return base[rows, np.clip(idx, 0, types[0].n - 1)][:, None]
-    if op == "construct":
+    if op == Op.CONSTRUCT:
         return _construct(n.type, args, types, count)
-    if op == "neg":
+    if op == Op.NEG:
         return -args[0]
-    if op == "not":
+    if op == Op.NOT:
         return np.logical_not(args[0])
-    if op == "bitnot":
+    if op == Op.BITNOT:
         return np.invert(args[0])
-    if op == "select":
+    if op == Op.SELECT:
         return np.where(args[0], args[1], args[2])
-    if op == "mul":
+    if op == Op.MUL:
         if types[0].is_matrix or types[1].is_matrix:
             if types[0].is_scalar or types[1].is_scalar:
                 return args[0] * args[1]
             return _matmul(args[0], types[0], args[1], types[1])
         return args[0] * args[1]
-    if op == "div":
+    if op == Op.DIV:
         if n.type.scalar == "float":
             return args[0] / args[1]
         q = np.trunc(args[0].astype(np.float64) / np.where(args[1] == 0, 1, args[1]))
         return q.astype(np.int64).astype(_DTYPE[n.type.scalar])
-    if op == "rem":
+    if op == Op.REM:
         return np.fmod(args[0], np.where(args[1] == 0, 1, args[1])).astype(_DTYPE[n.type.scalar])
-    if op in ("eq", "ne"):
+    if op in (Op.EQ, Op.NE):
         same = np.all(args[0] == args[1], axis=-1, keepdims=True)
-        return same if op == "eq" else ~same
+        return same if op == Op.EQ else ~same
     if op in _BINARY:
         out = _BINARY[op](args[0], args[1])
-        return out.astype(_DTYPE[n.type.scalar]) if op in ("shl", "shr") else out
-    if op == "call" and n.attr in _CALLS:
+        return out.astype(_DTYPE[n.type.scalar]) if op in (Op.SHL, Op.SHR) else out
+    if op == Op.CALL and n.attr in _CALLS:
         out = _CALLS[n.attr](*args)
         return np.asarray(out, dtype=_DTYPE[n.type.scalar])
     raise Unsupported(f"{op} {n.attr!r}")

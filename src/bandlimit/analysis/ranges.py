@@ -14,6 +14,7 @@ from collections.abc import Callable
 
 from bandlimit.ir import Node
 from bandlimit.ir.node import topological
+from bandlimit.ir.ops import Op
 
 Interval = tuple[float, float]
 FULL: Interval = (-math.inf, math.inf)
@@ -82,28 +83,28 @@ _MONOTONE: dict[str, Callable[[float], float]] = {"floor": math.floor, "ceil": m
 
 def _range(n: Node, r: list[Interval]) -> Interval:
     op = n.op
-    if op == "const":
+    if op == Op.CONST:
         return _const(n)
-    if op in ("swizzle", "index"):
+    if op in (Op.SWIZZLE, Op.INDEX):
         return r[0]
-    if op == "construct":
+    if op == Op.CONSTRUCT:
         # int/bool parts convert to floats of unknown range; one full part makes the hull full
         return _hull(*r) if all(a.type.scalar == "float" for a in n.args) else FULL
-    if op == "neg":
+    if op == Op.NEG:
         return (-r[0][1], -r[0][0])
-    if op == "add":
+    if op == Op.ADD:
         return (r[0][0] + r[1][0], r[0][1] + r[1][1])
-    if op == "sub":
+    if op == Op.SUB:
         return (r[0][0] - r[1][1], r[0][1] - r[1][0])
-    if op == "mul" and n.args[0] == n.args[1] and n.type.scalar == "float" and not n.type.is_matrix:
+    if op == Op.MUL and n.args[0] == n.args[1] and n.type.scalar == "float" and not n.type.is_matrix:
         return _square(r[0])
-    if op == "mul" and not any(a.type.is_matrix for a in n.args):
+    if op == Op.MUL and not any(a.type.is_matrix for a in n.args):
         return _mul(r[0], r[1])
-    if op == "div" and (r[1][0] > 0.0 or r[1][1] < 0.0):
+    if op == Op.DIV and (r[1][0] > 0.0 or r[1][1] < 0.0):
         return _mul(r[0], (1.0 / r[1][1], 1.0 / r[1][0]))
-    if op == "select":
+    if op == Op.SELECT:
         return _hull(r[1], r[2])
-    if op == "call":
+    if op == Op.CALL:
         return _call(n.attr, r, n)
     return FULL
 
@@ -112,7 +113,7 @@ def value_ranges(root: Node) -> dict[Node, Interval]:
     """The interval of every float node under `root` (others get FULL)."""
     table: dict[Node, Interval] = {}
     for n in topological(root):
-        if n.type.scalar != "float" or n.op in ("input", "uniform"):
+        if n.type.scalar != "float" or n.op in (Op.INPUT, Op.UNIFORM):
             table[n] = FULL
             continue
         lo, hi = _range(n, [table[a] for a in n.args])

@@ -48,15 +48,15 @@ from bandlimit.ir.build import (
 )
 from bandlimit.ir.dump import dump, dump_node
 from bandlimit.ir.node import Node, rebuild, topological, use_counts
-from bandlimit.ir.ops import IRTypeError, infer_type
+from bandlimit.ir.ops import IRTypeError, Op, infer_type
 from bandlimit.ir.program import Entry, Program, Uniform
 from bandlimit.ir.types import BOOL, FLOAT, INT, SAMPLER2D, UINT, VEC2, VEC3, VEC4, Type, parse_type_name
 from bandlimit.ir.verify import IRVerifyError, verify
 
 __all__ = [
     "BOOL", "FLOAT", "INT", "SAMPLER2D", "UINT", "VEC2", "VEC3", "VEC4", "Entry", "IRTypeError",
-    "IRVerifyError", "Node", "Program", "Type", "Uniform", "add", "bconst", "binary", "call",
+    "IRVerifyError", "Node", "Op", "Program", "Type", "Uniform", "add", "bconst", "binary", "call",
     "component", "const", "construct", "div", "dump", "dump_node", "fconst", "helper", "iconst",
-    "index", "infer_type", "input_", "mul", "neg", "parse_type_name", "rebuild", "select", "splat_value", "sub",
-    "swizzle", "topological", "unary", "uniform", "use_counts", "verify",
+    "index", "infer_type", "input_", "mul", "neg", "parse_type_name", "rebuild", "select",
+    "splat_value", "sub", "swizzle", "topological", "unary", "uniform", "use_counts", "verify",
 ]

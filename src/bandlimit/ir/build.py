@@ -13,7 +13,15 @@ from typing import Any
 
 from bandlimit.ir.fold import fold, normalize
 from bandlimit.ir.node import Node
-from bandlimit.ir.ops import ARITH_OPS, BIT_OPS, COMPARE_OPS, EQUALITY_OPS, LOGIC_OPS, infer_type
+from bandlimit.ir.ops import (
+    ARITH_OPS,
+    BIT_OPS,
+    COMPARE_OPS,
+    EQUALITY_OPS,
+    LOGIC_OPS,
+    Op,
+    infer_type,
+)
 from bandlimit.ir.types import BOOL, FLOAT, INT, Type
 
 BINARY_OPS = ARITH_OPS | BIT_OPS | COMPARE_OPS | EQUALITY_OPS | LOGIC_OPS
@@ -31,7 +39,7 @@ def const(value: Any, ty: Type) -> Node:
 
 def splat_value(n: Node) -> float | None:
     """The value of a float constant whose components are all equal (`vec3(0.5)`, `2.0`); else None."""
-    if n.op != "const" or n.type.scalar != "float" or n.type.is_array or not n.attr:
+    if n.op != Op.CONST or n.type.scalar != "float" or n.type.is_array or not n.attr:
         return None
     first = float(n.attr[0])
     return first if all(float(v) == first for v in n.attr) else None
@@ -58,7 +66,7 @@ def uniform(name: str, ty: Type) -> Node:
 
 
 def _folded(op: str, ty: Type, args: tuple[Node, ...], attr: Any = None) -> Node:
-    if args and all(a.op == "const" for a in args):
+    if args and all(a.op == Op.CONST for a in args):
         value = fold(op, ty, [(a.attr, a.type) for a in args], attr)
         if value is not None:
             return Node("const", ty, (), value)
@@ -98,7 +106,7 @@ def select(cond: Node, a: Node, b: Node) -> Node:
     ty = infer_type("select", (cond.type, a.type, b.type))
     if a is b:
         return a
-    if cond.op == "const":
+    if cond.op == Op.CONST:
         return a if cond.attr[0] else b
     return Node("select", ty, (cond, a, b))
 
@@ -106,12 +114,12 @@ def select(cond: Node, a: Node, b: Node) -> Node:
 def swizzle(a: Node, indices: Sequence[int]) -> Node:
     idx = tuple(indices)
     ty = infer_type("swizzle", (a.type,), idx)
-    if a.op == "swizzle":
+    if a.op == Op.SWIZZLE:
         return swizzle(a.args[0], tuple(a.attr[i] for i in idx))
     if idx == tuple(range(a.type.n)):
         return a
     # one scalar per component (a broadcast `vec3(x)` has a single argument)
-    if (a.op == "construct" and a.type.is_vector and len(a.args) == a.type.n
+    if (a.op == Op.CONSTRUCT and a.type.is_vector and len(a.args) == a.type.n
             and all(arg.type.is_scalar for arg in a.args)):
         picked = [a.args[i] for i in idx]
         return picked[0] if len(picked) == 1 else construct(ty, picked)
@@ -125,9 +133,9 @@ def component(a: Node, i: int) -> Node:
 
 def index(a: Node, i: Node) -> Node:
     ty = infer_type("index", (a.type, i.type))
-    if i.op == "const" and a.type.is_vector:
+    if i.op == Op.CONST and a.type.is_vector:
         return swizzle(a, (int(i.attr[0]),))
-    if i.op == "const" and a.op == "construct" and len(a.args) == (a.type.length or a.type.cols):
+    if i.op == Op.CONST and a.op == Op.CONSTRUCT and len(a.args) == (a.type.length or a.type.cols):
         k = int(i.attr[0])
         if 0 <= k < len(a.args) and a.args[k].type == ty:
             return a.args[k]

@@ -5,15 +5,16 @@ from __future__ import annotations
 from collections.abc import Mapping
 
 from bandlimit.ir.node import Node, topological
+from bandlimit.ir.ops import Op
 from bandlimit.ir.program import Program
 
 
 def _attr_text(node: Node) -> str:
     if node.attr is None:
         return ""
-    if node.op == "const":
+    if node.op == Op.CONST:
         return " " + ", ".join(repr(v) for v in node.attr)
-    if node.op == "swizzle":
+    if node.op == Op.SWIZZLE:
         return " ." + "".join("xyzw"[i] for i in node.attr)
     return f" {node.attr}"
 

@@ -11,6 +11,7 @@ from typing import Any
 
 import numpy as np
 
+from bandlimit.ir.ops import Op
 from bandlimit.ir.types import Type
 
 _DTYPE = {"float": np.float32, "int": np.int32, "uint": np.uint32, "bool": np.bool_}
@@ -63,35 +64,35 @@ def _construct(ty: Type, args: list[tuple[np.ndarray, Type]]) -> np.ndarray:
 
 
 def _binary(op: str, a: np.ndarray, at: Type, b: np.ndarray, bt: Type, ty: Type) -> np.ndarray | None:
-    if op == "mul" and (at.is_matrix or bt.is_matrix) and not (at.is_scalar or bt.is_scalar):
+    if op == Op.MUL and (at.is_matrix or bt.is_matrix) and not (at.is_scalar or bt.is_scalar):
         # GLSL matrices are column-major: column j is m[j*rows:(j+1)*rows].
         ma = a.reshape(at.cols, at.n).T if at.is_matrix else a.reshape(1, -1)
         mb = b.reshape(bt.cols, bt.n).T if bt.is_matrix else b.reshape(-1, 1)
         return (ma @ mb).T.reshape(-1).astype(np.float32)
     with np.errstate(all="ignore"):
-        if op == "add":
+        if op == Op.ADD:
             return a + b
-        if op == "sub":
+        if op == Op.SUB:
             return a - b
-        if op == "mul":
+        if op == Op.MUL:
             return a * b
-        if op == "div":
+        if op == Op.DIV:
             if ty.scalar in ("int", "uint"):
                 if np.any(b == 0):
                     return None
                 q = np.trunc(a.astype(np.float64) / b.astype(np.float64))
                 return q.astype(np.int64).astype(_DTYPE[ty.scalar])
             return a / b
-        if op == "rem":
+        if op == Op.REM:
             if np.any(b == 0):
                 return None
             return np.fmod(a, b)
-        if op in ("bitand", "bitor", "bitxor"):
+        if op in (Op.BITAND, Op.BITOR, Op.BITXOR):
             fn = {"bitand": np.bitwise_and, "bitor": np.bitwise_or, "bitxor": np.bitwise_xor}[op]
             return fn(a, b)
-        if op == "shl":
+        if op == Op.SHL:
             return np.left_shift(a, b.astype(a.dtype))
-        if op == "shr":
+        if op == Op.SHR:
             return np.right_shift(a, b.astype(a.dtype))
     return None
 
@@ -103,11 +104,11 @@ def fold(op: str, ty: Type, args: list[tuple[Value, Type]], attr: Any) -> Value 
     """The value of `op` over constant arguments, or None where it is not folded."""
     arrs = [(as_array(v, t), t) for v, t in args]
     out: np.ndarray | None
-    if op == "construct":
+    if op == Op.CONSTRUCT:
         out = _construct(ty, arrs)
-    elif op == "swizzle":
+    elif op == Op.SWIZZLE:
         out = arrs[0][0][list(attr)]
-    elif op == "index":
+    elif op == Op.INDEX:
         (base, bt), (idx, _) = arrs
         i = int(idx[0])
         count = bt.length or bt.cols if (bt.length or bt.cols > 1) else bt.n
@@ -115,30 +116,30 @@ def fold(op: str, ty: Type, args: list[tuple[Value, Type]], attr: Any) -> Value 
             return None
         size = ty.components
         out = base[i * size : (i + 1) * size]
-    elif op == "neg":
+    elif op == Op.NEG:
         with np.errstate(all="ignore"):
             out = -arrs[0][0]
-    elif op == "not":
+    elif op == Op.NOT:
         out = ~arrs[0][0]
-    elif op == "bitnot":
+    elif op == Op.BITNOT:
         out = np.invert(arrs[0][0])
-    elif op in ("lt", "le", "gt", "ge", "eq", "ne"):
+    elif op in (Op.LT, Op.LE, Op.GT, Op.GE, Op.EQ, Op.NE):
         a, b = arrs[0][0], arrs[1][0]
-        if op == "eq":
+        if op == Op.EQ:
             out = np.array([bool(np.all(a == b))])
-        elif op == "ne":
+        elif op == Op.NE:
             out = np.array([bool(np.any(a != b))])
         else:
             fn = {"lt": np.less, "le": np.less_equal, "gt": np.greater, "ge": np.greater_equal}[op]
             out = fn(a, b)
-    elif op in ("and", "or", "xor"):
+    elif op in (Op.AND, Op.OR, Op.XOR):
         a, b = bool(arrs[0][0][0]), bool(arrs[1][0][0])
         out = np.array([{"and": a and b, "or": a or b, "xor": a != b}[op]])
-    elif op == "select":
+    elif op == Op.SELECT:
         out = arrs[1][0] if bool(arrs[0][0][0]) else arrs[2][0]
-    elif op == "call" and attr in _EXACT_CALLS and ty.scalar in ("float", "int"):
+    elif op == Op.CALL and attr in _EXACT_CALLS and ty.scalar in ("float", "int"):
         out = _EXACT_CALLS[attr](arrs[0][0])
-    elif op in ("add", "sub", "mul", "div", "rem", "bitand", "bitor", "bitxor", "shl", "shr"):
+    elif op in (Op.ADD, Op.SUB, Op.MUL, Op.DIV, Op.REM, Op.BITAND, Op.BITOR, Op.BITXOR, Op.SHL, Op.SHR):
         (a, at), (b, bt) = arrs
         out = _binary(op, a, at, b, bt, ty)
     else:

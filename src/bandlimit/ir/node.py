@@ -14,6 +14,8 @@ import weakref
 from collections.abc import Callable, Container, Iterator
 from typing import Any
 
+from bandlimit.ir.ops import Op
+from bandlimit.ir.ops import ALL_OPS
 from bandlimit.ir.types import Type
 
 
@@ -62,6 +64,8 @@ class Node:
         ref = _interned.get(key)
         node = ref() if ref is not None else None
         if node is None:
+            if op not in ALL_OPS:  # checked once per distinct node: a typo'd op fails here
+                raise ValueError(f"unknown IR op {op!r} (the ops are the members of ir.ops.Op)")
             node = object.__new__(cls)
             object.__setattr__(node, "op", op)
             object.__setattr__(node, "type", type)
@@ -84,7 +88,7 @@ class Node:
 
     @property
     def is_const(self) -> bool:
-        return self.op == "const"
+        return self.op == Op.CONST
 
 
 def topological(roots: Node | tuple[Node, ...] | list[Node]) -> list[Node]:

@@ -7,20 +7,62 @@
 
 from __future__ import annotations
 
+from enum import StrEnum
+
 from bandlimit.ir.builtins import resolve_builtin
 from bandlimit.ir.types import BOOL, Type
 
-LEAF_OPS = frozenset({"const", "input", "uniform"})
-UNARY_OPS = frozenset({"neg", "not", "bitnot"})
-ARITH_OPS = frozenset({"add", "sub", "mul", "div", "rem"})
-COMPARE_OPS = frozenset({"lt", "le", "gt", "ge"})
-EQUALITY_OPS = frozenset({"eq", "ne"})
-LOGIC_OPS = frozenset({"and", "or", "xor"})
-BIT_OPS = frozenset({"bitand", "bitor", "bitxor", "shl", "shr"})
-OTHER_OPS = frozenset({"construct", "swizzle", "index", "select", "call", "helper"})
+
+class Op(StrEnum):
+    """Every IR op. Members equal (and hash like) their names, so a node built with the string
+    `"mul"` is the node built with `Op.MUL`; compare with members so a typo fails mypy and raises
+    at first execution instead of silently never matching."""
+
+    CONST = "const"
+    INPUT = "input"
+    UNIFORM = "uniform"
+    NEG = "neg"
+    NOT = "not"
+    BITNOT = "bitnot"
+    ADD = "add"
+    SUB = "sub"
+    MUL = "mul"
+    DIV = "div"
+    REM = "rem"
+    LT = "lt"
+    LE = "le"
+    GT = "gt"
+    GE = "ge"
+    EQ = "eq"
+    NE = "ne"
+    AND = "and"
+    OR = "or"
+    XOR = "xor"
+    BITAND = "bitand"
+    BITOR = "bitor"
+    BITXOR = "bitxor"
+    SHL = "shl"
+    SHR = "shr"
+    CONSTRUCT = "construct"
+    SWIZZLE = "swizzle"
+    INDEX = "index"
+    SELECT = "select"
+    CALL = "call"
+    HELPER = "helper"
+
+
+LEAF_OPS = frozenset({Op.CONST, Op.INPUT, Op.UNIFORM})
+UNARY_OPS = frozenset({Op.NEG, Op.NOT, Op.BITNOT})
+ARITH_OPS = frozenset({Op.ADD, Op.SUB, Op.MUL, Op.DIV, Op.REM})
+COMPARE_OPS = frozenset({Op.LT, Op.LE, Op.GT, Op.GE})
+EQUALITY_OPS = frozenset({Op.EQ, Op.NE})
+LOGIC_OPS = frozenset({Op.AND, Op.OR, Op.XOR})
+BIT_OPS = frozenset({Op.BITAND, Op.BITOR, Op.BITXOR, Op.SHL, Op.SHR})
+OTHER_OPS = frozenset({Op.CONSTRUCT, Op.SWIZZLE, Op.INDEX, Op.SELECT, Op.CALL, Op.HELPER})
 ALL_OPS = (
     LEAF_OPS | UNARY_OPS | ARITH_OPS | COMPARE_OPS | EQUALITY_OPS | LOGIC_OPS | BIT_OPS | OTHER_OPS
 )
+assert ALL_OPS == frozenset(Op), "every Op member belongs to exactly one of the sets above"
 
 # The GLSL operator that spells each unary and binary op (the back end and dumps use it).
 OPERATOR: dict[str, str] = {
@@ -43,9 +85,9 @@ def _arith_type(op: str, a: Type, b: Type) -> Type:
         raise IRTypeError(
             f"operator '{OPERATOR[op]}' mixes {a} and {b}; convert one, e.g. float(i)"
         )
-    if op == "rem" and a.scalar == "float":
+    if op == Op.REM and a.scalar == "float":
         raise IRTypeError("operator '%' needs integers; use mod(x, y) for floats")
-    if op == "mul" and (a.is_matrix or b.is_matrix) and not (a.is_scalar or b.is_scalar):
+    if op == Op.MUL and (a.is_matrix or b.is_matrix) and not (a.is_scalar or b.is_scalar):
         if a.is_matrix and b.is_matrix:
             if a.cols != b.n:
                 raise IRTypeError(f"cannot multiply {a} by {b}")
@@ -71,11 +113,11 @@ def infer_type(op: str, args: tuple[Type, ...], attr: object = None) -> Type:
     and `helper` nodes carry their type explicitly and are checked elsewhere)."""
     if op in UNARY_OPS:
         (a,) = args
-        if op == "neg" and not a.is_numeric:
+        if op == Op.NEG and not a.is_numeric:
             raise IRTypeError(f"unary '-' needs a number, got {a}")
-        if op == "not" and a != BOOL:
+        if op == Op.NOT and a != BOOL:
             raise IRTypeError(f"'!' needs a bool, got {a}; use not() for bool vectors")
-        if op == "bitnot" and a.scalar not in ("int", "uint"):
+        if op == Op.BITNOT and a.scalar not in ("int", "uint"):
             raise IRTypeError(f"'~' needs an integer, got {a}")
         return a
     if op in ARITH_OPS:
@@ -102,32 +144,32 @@ def infer_type(op: str, args: tuple[Type, ...], attr: object = None) -> Type:
         a, b = args
         if a.scalar not in ("int", "uint") or b.scalar not in ("int", "uint"):
             raise IRTypeError(f"'{OPERATOR[op]}' needs integers, got {a} and {b}")
-        if op in ("shl", "shr"):
+        if op in (Op.SHL, Op.SHR):
             return a
         if a.scalar != b.scalar:
             raise IRTypeError(f"'{OPERATOR[op]}' mixes {a} and {b}")
         return a if a == b or b.is_scalar else b if a.is_scalar else _arith_type("add", a, b)
-    if op == "select":
+    if op == Op.SELECT:
         c, a, b = args
         if c != BOOL:
             raise IRTypeError(f"a condition must be a bool, got {c}")
         if a != b:
             raise IRTypeError(f"both branches must have one type, got {a} and {b}")
         return a
-    if op == "swizzle":
+    if op == Op.SWIZZLE:
         (a,) = args
         assert isinstance(attr, tuple)
         if not (a.is_vector or a.is_scalar) or any(i >= a.n for i in attr) or not 1 <= len(attr) <= 4:
             raise IRTypeError(f"no such components of {a}")
         return Type(a.scalar, len(attr))
-    if op == "index":
+    if op == Op.INDEX:
         a, i = args
         if i.scalar not in ("int", "uint") or not i.is_scalar:
             raise IRTypeError(f"an index must be an integer, got {i}")
         if not (a.is_array or a.is_matrix or a.is_vector):
             raise IRTypeError(f"cannot index a {a}")
         return a.element
-    if op == "call":
+    if op == Op.CALL:
         assert isinstance(attr, str)
         result = resolve_builtin(attr, args)
         if result is None:

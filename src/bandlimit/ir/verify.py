@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from bandlimit.ir.node import Node, topological
-from bandlimit.ir.ops import ALL_OPS, LEAF_OPS, IRTypeError, infer_type
+from bandlimit.ir.ops import ALL_OPS, LEAF_OPS, IRTypeError, Op, infer_type
 from bandlimit.ir.program import Program
 
 
@@ -17,13 +17,13 @@ def verify_node(node: Node) -> None:
     if node.op in LEAF_OPS:
         if node.args:
             raise IRVerifyError(f"{node.op} node with arguments")
-        if node.op == "const":
+        if node.op == Op.CONST:
             if not isinstance(node.attr, tuple) or len(node.attr) != node.type.components:
                 raise IRVerifyError(f"constant {node.attr!r} does not fit {node.type}")
         elif not isinstance(node.attr, str) or not node.attr:
             raise IRVerifyError(f"{node.op} node without a name")
         return
-    if node.op == "construct":
+    if node.op == Op.CONSTRUCT:
         have = sum(a.type.components for a in node.args)
         need = node.type.components
         single = len(node.args) == 1 and (node.args[0].type.is_scalar
@@ -31,7 +31,7 @@ def verify_node(node: Node) -> None:
         if not node.args or (have < need and not single):
             raise IRVerifyError(f"constructor of {node.type} from {have} components")
         return
-    if node.op == "helper":
+    if node.op == Op.HELPER:
         if not isinstance(node.attr, str) or not node.attr.startswith("bl_"):
             raise IRVerifyError(f"helper {node.attr!r} is not a bl_ helper")
         return

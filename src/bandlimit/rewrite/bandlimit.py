@@ -37,6 +37,7 @@ from bandlimit.analysis.footprint import Footprint, ScreenInputs
 from bandlimit.analysis.lattice import NoiseStats
 from bandlimit.ir import Node
 from bandlimit.ir.node import topological
+from bandlimit.ir.ops import Op
 from bandlimit.ir.program import InlinedCall
 from bandlimit.rewrite.analyses import Analyses, analyse
 from bandlimit.rewrite.moments import MOMENT_RULES, Moments
@@ -118,7 +119,7 @@ class BandLimiter:
         w = self.moments.spread(original) if self.moments is not None else None
         w = self.footprint.width(original) if w is None else w
         coef = self.switches.coefficient(site)
-        return w if coef.op == "const" and coef.attr == (1.0,) else ir.mul(w, coef)
+        return w if coef.op == Op.CONST and coef.attr == (1.0,) else ir.mul(w, coef)
 
     def helper(self, rule: str, ty: ir.Type, args: Sequence[Node], w: Node, smoothed: Node) -> Node:
         name = helper_name(rule, self.options.fract)
@@ -165,7 +166,7 @@ class BandLimiter:
                 self.new[n] = plain
                 continue
             on = self.switches.on(site)
-            if on.op == "const" and not on.attr[0]:
+            if on.op == Op.CONST and not on.attr[0]:
                 self.new[n] = plain
                 continue
             limited = self._bounded(site, n, self._site(site, n, plain))
@@ -178,7 +179,7 @@ class BandLimiter:
     def _bounded(self, site: Site, n: Node, limited: Node) -> Node:
         """Clamp a site's band-limited value to the range of the node it replaces: a Gaussian
         average of a bounded function is bounded by it, whatever the model of its argument."""
-        if isinstance(site.matched, Matched) and site.matched.rule.self_bounded or limited.op == "const":
+        if isinstance(site.matched, Matched) and site.matched.rule.self_bounded or limited.op == Op.CONST:
             return limited
         lo, hi = self.analyses.ranges.get(n, (-math.inf, math.inf))
         if math.isfinite(lo) and math.isfinite(hi):
@@ -241,13 +242,13 @@ class BandLimiter:
     def _probability(self, site: Site, cond: Node) -> Node:
         """The band-limited probability that a condition of float comparisons holds."""
         one = ir.fconst(1.0)
-        if cond.op in ("and", "or"):
+        if cond.op in (Op.AND, Op.OR):
             p, q = (self._probability(site, c) for c in cond.args)
             pq = ir.mul(p, q)
-            return pq if cond.op == "and" else ir.sub(ir.add(p, q), pq)
-        if cond.op == "not":
+            return pq if cond.op == Op.AND else ir.sub(ir.add(p, q), pq)
+        if cond.op == Op.NOT:
             return ir.sub(one, self._probability(site, cond.args[0]))
-        lo, hi = cond.args if cond.op in ("lt", "le") else reversed(cond.args)
+        lo, hi = cond.args if cond.op in (Op.LT, Op.LE) else reversed(cond.args)
         lo_new, hi_new = self.new[lo], self.new[hi]  # P(lo < hi) = step(lo, hi)
         return self.helper("step", ir.FLOAT, [lo_new, hi_new], self.width(ir.sub(hi, lo), site),
                            ir.sub(hi_new, lo_new))
@@ -283,12 +284,12 @@ def band_limit(root: Node, point: Node, options: RewriteOptions, switches: Switc
     result = limiter.run()
     uniforms = [switches.on_array, switches.coef_array] if isinstance(switches, UniformSwitches) else []
     live_nodes = set(topological(result))
-    used = {n.attr for n in live_nodes if n.op == "helper"}  # patterns drop inner helpers
+    used = {n.attr for n in live_nodes if n.op == Op.HELPER}  # patterns drop inner helpers
     live = {n: note for n, note in limiter.notes.items() if n in live_nodes}
     new_names: dict[Node, str] = {}
     for old, name in (names or {}).items():
         new = limiter.new.get(old)
-        if new is not None and new in live_nodes and new.op not in ("const", "input", "uniform"):
+        if new is not None and new in live_nodes and new.op not in (Op.CONST, Op.INPUT, Op.UNIFORM):
             new_names.setdefault(new, name)
     return Rewritten(result, analyses.screen, analyses.sites, used, live, uniforms, new_names,
                      limiter.applied)

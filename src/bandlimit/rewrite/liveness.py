@@ -26,6 +26,7 @@ from dataclasses import dataclass
 
 from bandlimit.analysis.candidates import Site
 from bandlimit.ir import Node, topological
+from bandlimit.ir.ops import Op
 from bandlimit.rewrite.bandlimit import UniformSwitches
 
 Genome = Sequence[bool]
@@ -87,7 +88,7 @@ class SiteLiveness:
                 coefficients.add(self.reads[n])
             elif n in self.gates:  # a switch inside a condition the genome does not decide
                 switches.add(self.gates[n])
-            elif n.op == "select" and (decided := self._decide(n.args[0], genome)) is not None:
+            elif n.op == Op.SELECT and (decided := self._decide(n.args[0], genome)) is not None:
                 value, read = decided
                 switches |= read
                 stack.append(n.args[1] if value else n.args[2])
@@ -101,13 +102,13 @@ class SiteLiveness:
         if cond in self.gates:
             i = self.gates[cond]
             return bool(genome[i]), frozenset({i})
-        if cond.op not in ("and", "or", "not"):
+        if cond.op not in (Op.AND, Op.OR, Op.NOT):
             return None
         parts = [self._decide(a, genome) for a in cond.args]
         if any(p is None for p in parts):
             return None
         values = [p[0] for p in parts if p is not None]
         read = frozenset().union(*(p[1] for p in parts if p is not None))
-        if cond.op == "not":
+        if cond.op == Op.NOT:
             return not values[0], read
-        return (all(values) if cond.op == "and" else any(values)), read
+        return (all(values) if cond.op == Op.AND else any(values)), read

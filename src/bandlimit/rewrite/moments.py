@@ -35,6 +35,7 @@ from collections.abc import Sequence
 
 import bandlimit.ir as ir
 from bandlimit.ir import Node
+from bandlimit.ir.ops import Op
 from bandlimit.rewrite.context import RewriteContext
 from bandlimit.rewrite.polynomials import MAX_DEGREE, FractPolynomials, Poly
 
@@ -108,18 +109,18 @@ class Moments:
                                    ir.const(0.0, n.type)])
         if n.type.scalar != "float" or n.type.is_array or n.type.is_matrix:
             return None
-        if n.op == "neg":
+        if n.op == Op.NEG:
             return self.variance(n.args[0])
-        if n.op in ("add", "sub") and len(n.args) == 2:
+        if n.op in (Op.ADD, Op.SUB) and len(n.args) == 2:
             parts = [self.variance(a) for a in n.args]
             if all(p is None for p in parts):
                 return None
             terms = [p if p is not None else self._first_order(a, n.type)
                      for p, a in zip(parts, n.args, strict=True) if p is not None or self.lim.varies(a)]
             return _linear([(1.0, t) for t in terms])
-        if n.op in ("mul", "div") and len(n.args) == 2:
+        if n.op in (Op.MUL, Op.DIV) and len(n.args) == 2:
             return self._scaled_or_square(n)
-        if n.op == "call" and n.attr == "sqrt":
+        if n.op == Op.CALL and n.attr == "sqrt":
             return self._sqrt(n.args[0])
         return None
 
@@ -135,18 +136,18 @@ class Moments:
 
     def _scaled_or_square(self, n: Node) -> Node | None:
         a, b = n.args
-        if n.op == "mul" and a == b:
+        if n.op == Op.MUL and a == b:
             v = self.variance(a)
             if v is None:
                 return None
             m = self.lim.rewritten(a)
             four = ir.mul(ir.fconst(4.0), ir.mul(ir.mul(m, m), v))
             return ir.add(four, ir.mul(ir.fconst(2.0), ir.mul(v, v)))
-        for x, c in ((a, b), (b, a)) if n.op == "mul" else ((a, b),):
+        for x, c in ((a, b), (b, a)) if n.op == Op.MUL else ((a, b),):
             value = ir.splat_value(c)
             v = self.variance(x) if value is not None and x.type == n.type else None
             if v is not None and value is not None:
-                scale = value if n.op == "mul" else 1.0 / value if value != 0.0 else None
+                scale = value if n.op == Op.MUL else 1.0 / value if value != 0.0 else None
                 return None if scale is None else ir.mul(v, ir.fconst(scale * scale))
         return None
 

@@ -26,6 +26,7 @@ from dataclasses import dataclass
 import bandlimit.ir as ir
 from bandlimit.analysis.candidates import Site
 from bandlimit.ir import Node
+from bandlimit.ir.ops import Op
 from bandlimit.rewrite.context import RewriteContext
 
 Varies = Callable[[Node], bool]
@@ -52,7 +53,7 @@ class Pattern:
 
 
 def _fract_arg(node: Node) -> Node | None:
-    return node.args[0] if node.op == "call" and node.attr == "fract" else None
+    return node.args[0] if node.op == Op.CALL and node.attr == "fract" else None
 
 
 # -- step(fract(u), c) and step(c, fract(u)) ---------------------------------------------------
@@ -80,7 +81,7 @@ def _build_upper(ctx: RewriteContext, site: Site, n: Node, m: PatternMatch) -> N
 # -- abs(fract(u) − 0.5) -------------------------------------------------------------------------
 def _match_triangle(n: Node, varies: Varies, site_at: SiteAt) -> PatternMatch | None:
     (arg,) = n.args
-    if arg.op != "sub" or ir.splat_value(arg.args[1]) != 0.5:
+    if arg.op != Op.SUB or ir.splat_value(arg.args[1]) != 0.5:
         return None
     u = _fract_arg(arg.args[0])
     inner = site_at(arg.args[0], "fract") if u is not None else None
@@ -98,7 +99,7 @@ def _build_triangle(ctx: RewriteContext, site: Site, n: Node, m: PatternMatch) -
 # -- mod(floor(a) + floor(b), 2) -----------------------------------------------------------------
 def _match_checker(n: Node, varies: Varies, site_at: SiteAt) -> PatternMatch | None:
     x, c = n.args
-    if x.op != "add" or not (c.op == "const" and c.attr == (2.0,)) or n.type != ir.FLOAT:
+    if x.op != Op.ADD or not (c.op == Op.CONST and c.attr == (2.0,)) or n.type != ir.FLOAT:
         return None
     fa, fb = x.args
     sa, sb = site_at(fa, "floor"), site_at(fb, "floor")
@@ -153,6 +154,6 @@ def build_pattern(ctx: RewriteContext, site: Site, n: Node, m: PatternMatch) -> 
     on = ctx.switches.on(m.inner[0])
     for other in m.inner[1:]:
         on = ir.binary("and", on, ctx.switches.on(other))
-    if on.op == "const":
+    if on.op == Op.CONST:
         return value if on.attr[0] else None
     return ir.select(on, value, ctx.composed(site, n))

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 import bandlimit.ir as ir
 from bandlimit.ir import Node
+from bandlimit.ir.ops import Op
 
 MAX_DEGREE = 4  # E[fract^k] for k ≤ 4: the components of bl_fract_moments
 
@@ -78,15 +79,15 @@ class FractPolynomials:
     def _poly_of(self, n: Node) -> Poly | None:
         if n.type.scalar != "float" or n.type.is_array or n.type.is_matrix:
             return None
-        if n.op == "call" and n.attr == "fract":
+        if n.op == Op.CALL and n.attr == "fract":
             return Poly(n.args[0], (0.0, 1.0)) if n in self.fract_sites else None
-        if n.op == "swizzle":
+        if n.op == Op.SWIZZLE:
             inner = self.poly(n.args[0])
             return None if inner is None else Poly(ir.swizzle(inner.source, n.attr), inner.coeffs)
-        if n.op == "neg":
+        if n.op == Op.NEG:
             inner = self.poly(n.args[0])
             return None if inner is None else inner.scaled(-1.0)
-        if n.op in ("add", "sub", "mul", "div") and len(n.args) == 2:
+        if n.op in (Op.ADD, Op.SUB, Op.MUL, Op.DIV) and len(n.args) == 2:
             return self._binary(n)
         return None
 
@@ -99,20 +100,20 @@ class FractPolynomials:
         a, b = n.args
         pa, pb = self.poly(a), self.poly(b)
         ca, cb = ir.splat_value(a), ir.splat_value(b)
-        if n.op == "div":
+        if n.op == Op.DIV:
             return pa.scaled(1.0 / cb) if pa is not None and cb not in (None, 0.0) else None
         if pa is not None and pb is not None:
             if pa.source != pb.source:
                 return None
-            if n.op == "mul":
+            if n.op == Op.MUL:
                 return pa.times(pb) if pa.degree + pb.degree <= MAX_DEGREE else None
-            return pa.plus(pb, 1.0 if n.op == "add" else -1.0)
+            return pa.plus(pb, 1.0 if n.op == Op.ADD else -1.0)
         poly, const = (pa, cb) if pa is not None else (pb, ca)
         if poly is None or const is None:
             return None
-        if n.op == "mul":
+        if n.op == Op.MUL:
             return poly.scaled(const)
-        if n.op == "add":
+        if n.op == Op.ADD:
             return poly.shifted(const)
         # a − b with one constant side: p − c, or c − p
         return poly.shifted(-const) if pa is not None else poly.scaled(-1.0).shifted(const)

@@ -37,11 +37,20 @@ from types import MappingProxyType
 import numpy as np
 
 from bandlimit.ir import Node
+from bandlimit.ir.ops import Op
 from bandlimit.rewrite import closed_forms as cf
 from bandlimit.rewrite import originals as og
 from bandlimit.rewrite import periodic_forms as pf
 from bandlimit.rewrite.rule import (
-    SMOOTH, UNIT, Breaks, CallMatch, Kernel, Matched, NumpyFn, Rule, Varies,
+    SMOOTH,
+    UNIT,
+    Breaks,
+    CallMatch,
+    Kernel,
+    Matched,
+    NumpyFn,
+    Rule,
+    Varies,
 )
 
 __all__ = ["DEFAULT_FRACT", "RULES", "RULES_BY_NAME", "Breaks", "CallMatch", "Matched", "Rule",
@@ -238,7 +247,7 @@ def helpers() -> tuple[str, ...]:
 
 def match_call(node: Node, varies: Varies, table1_only: bool = False) -> Matched | None:
     """The first rule that band-limits this call node (what the site carries), or None."""
-    if node.op != "call" or node.type.scalar != "float":
+    if node.op != Op.CALL or node.type.scalar != "float":
         return None
     for r in _MATCHING:
         if r.builtin != node.attr or (table1_only and not r.table1):

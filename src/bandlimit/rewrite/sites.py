@@ -28,10 +28,16 @@ from bandlimit.analysis.dependence import input_dependence
 from bandlimit.analysis.footprint import Footprint, JacobianFootprint, ScreenInputs
 from bandlimit.analysis.gabor import GaborKernel, gabor_kernels
 from bandlimit.analysis.lattice import (
-    LatticeNoise, cell_indices, hash_nodes, hashed_nodes, interior, lattice_noises,
+    LatticeNoise,
+    cell_indices,
+    hash_nodes,
+    hashed_nodes,
+    interior,
+    lattice_noises,
 )
 from bandlimit.ir import Node
 from bandlimit.ir.node import topological
+from bandlimit.ir.ops import Op
 from bandlimit.ir.program import InlinedCall
 from bandlimit.rewrite.options import RewriteOptions
 from bandlimit.rewrite.patterns import match_pattern
@@ -51,7 +57,7 @@ class SiteTable:
 
 
 def is_texture_site(node: Node, varies: Varies) -> bool:
-    return (node.op == "call" and node.attr == "texture" and len(node.args) == 2
+    return (node.op == Op.CALL and node.attr == "texture" and len(node.args) == 2
             and node.args[0].type.scalar == "sampler2D" and varies(node.args[1]))
 
 
@@ -131,11 +137,11 @@ def _with_patterns(sites: list[Site], varies: Varies) -> list[Site]:
 
 
 def _comparison_differences(cond: Node) -> list[Node]:
-    if cond.op in ("and", "or"):
+    if cond.op in (Op.AND, Op.OR):
         return _comparison_differences(cond.args[0]) + _comparison_differences(cond.args[1])
-    if cond.op == "not":
+    if cond.op == Op.NOT:
         return _comparison_differences(cond.args[0])
-    lo, hi = cond.args if cond.op in ("lt", "le") else reversed(cond.args)
+    lo, hi = cond.args if cond.op in (Op.LT, Op.LE) else reversed(cond.args)
     return [ir.sub(hi, lo)]
 
 

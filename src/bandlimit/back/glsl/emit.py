@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from bandlimit.back.glsl.expressions import Expr, expression, literal, name_expr
 from bandlimit.back.glsl.namer import Namer
 from bandlimit.ir.node import Node, topological, use_counts
+from bandlimit.ir.ops import Op
 from bandlimit.ir.types import Type
 
 INLINE_LIMIT = 72  # characters of inlined text before a sub-expression gets its own line
@@ -67,11 +68,11 @@ def emit_body(roots: Sequence[Node], params: Mapping[Node, str],
     for node in topological(list(roots)):
         if node in params:
             text[node] = name_expr(params[node])
-        elif node.op == "input":
+        elif node.op == Op.INPUT:
             raise ValueError(f"input {node.attr!r} has no parameter to read it from")
-        elif node.op == "uniform":
+        elif node.op == Op.UNIFORM:
             text[node] = Expr(node.attr)
-        elif node.op == "const":
+        elif node.op == Op.CONST:
             value = literal(node.attr, node.type)
             if node.type.is_array:
                 # `uintBitsToFloat` (how inf/NaN are spelled) is no constant expression.
@@ -84,7 +85,7 @@ def emit_body(roots: Sequence[Node], params: Mapping[Node, str],
                 wanted = node in notes
             else:
                 # `p.x` or `-a` is as cheap to repeat as to name; anything larger is shared.
-                cheap = node.op in ("swizzle", "neg", "index") and all(
+                cheap = node.op in (Op.SWIZZLE, Op.NEG, Op.INDEX) and all(
                     text[a].is_atom for a in node.args)
                 wanted = ((uses[node] > 1 and not cheap) or node in names or node in notes
                           or node.type.is_array or len(expr.text) > INLINE_LIMIT)

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from bandlimit.ir.node import Node
-from bandlimit.ir.ops import OPERATOR
+from bandlimit.ir.ops import OPERATOR, Op
 from bandlimit.ir.types import Type
 
 # GLSL precedence levels, higher binds tighter (GLSL 3.30 spec §5.1).
@@ -155,11 +155,11 @@ def expression(node: Node, args: Sequence[Expr]) -> Expr:
         left = _operand(args[0], prec, op, right=False)
         right = _operand(args[1], prec + 1, op, right=True)
         return Expr(f"{left} {OPERATOR[op]} {right}", prec, op)
-    if op in ("neg", "not", "bitnot"):
+    if op in (Op.NEG, Op.NOT, Op.BITNOT):
         a = args[0]
         inner = f"({a.text})" if a.prec < UNARY or a.text.startswith(("-", "!", "~")) else a.text
         return Expr(OPERATOR[op] + inner, UNARY, op)
-    if op == "swizzle":
+    if op == Op.SWIZZLE:
         if node.args[0].type.is_scalar:  # `x.xxx` needs GLSL 4.20; a constructor says the same
             return Expr(f"{node.type.glsl}({args[0].text})")
         base, picked = args[0].text, tuple(node.attr)
@@ -171,16 +171,16 @@ def expression(node: Node, args: Sequence[Expr]) -> Expr:
         fields = "".join("xyzw"[i] for i in picked)
         simple = base.isidentifier()
         return Expr(f"{base}.{fields}", POSTFIX, None, (base, picked) if simple else None)
-    if op == "index":
+    if op == Op.INDEX:
         return Expr(f"{_wrap(args[0], POSTFIX)}[{args[1].text}]", POSTFIX)
-    if op == "select":
+    if op == Op.SELECT:
         cond = _wrap(args[0], TERNARY + 1)
         if args[0].op in _LOGIC_OPS:  # `(a || b) ? x : y` reads as intended
             cond = f"({cond})"
         a, b = (_wrap(x, TERNARY + 1) for x in args[1:])
         return Expr(f"{cond} ? {a} : {b}", TERNARY, op)
-    if op == "construct":
+    if op == Op.CONSTRUCT:
         return Expr(f"{node.type.glsl}({_args(args)})")
-    if op in ("call", "helper"):
+    if op in (Op.CALL, Op.HELPER):
         return Expr(f"{node.attr}({_args(args)})")
     raise ValueError(f"cannot emit op {op!r}")

@@ -14,7 +14,7 @@ from __future__ import annotations
 from bandlimit.front.glsl.scope import FALSE, TRUE, land, lor
 from bandlimit.ir import Node, call, construct, index, select, swizzle
 from bandlimit.ir.build import BINARY_OPS, binary, unary
-from bandlimit.ir.ops import UNARY_OPS
+from bandlimit.ir.ops import UNARY_OPS, Op
 
 _LEAVES = ("const", "input", "uniform")
 
@@ -30,15 +30,15 @@ def _rebuilt(node: Node, args: tuple[Node, ...]) -> Node:
         return unary(op, args[0])
     if op in BINARY_OPS:
         return binary(op, args[0], args[1])
-    if op == "select":
+    if op == Op.SELECT:
         return select(*args)
-    if op == "swizzle":
+    if op == Op.SWIZZLE:
         return swizzle(args[0], node.attr)
-    if op == "construct":
+    if op == Op.CONSTRUCT:
         return construct(node.type, args)
-    if op == "index":
+    if op == Op.INDEX:
         return index(args[0], args[1])
-    if op == "call":
+    if op == Op.CALL:
         return call(node.attr, args)
     return Node(op, node.type, args, node.attr)
 
@@ -52,7 +52,7 @@ class ExitFolder:
         self.constants: dict[Node, Node] = {}
 
     def assume_false(self, flag: Node) -> None:
-        if flag.op != "const":
+        if flag.op != Op.CONST:
             self.flags.add(flag)
 
     def fold(self, node: Node, budget: int = 256) -> Node:
@@ -72,14 +72,14 @@ class ExitFolder:
             visits += 1
             if visits > budget:
                 raise _OverBudget
-            if n.op == "select":
+            if n.op == Op.SELECT:
                 c = go(n.args[0])
-                out = go(n.args[1] if c.attr[0] else n.args[2]) if c.op == "const" else \
+                out = go(n.args[1] if c.attr[0] else n.args[2]) if c.op == Op.CONST else \
                     _rebuilt(n, (c, go(n.args[1]), go(n.args[2])))
-            elif n.op in ("and", "or"):
+            elif n.op in (Op.AND, Op.OR):
                 a = go(n.args[0])
-                decisive = n.op == "or"  # or: true decides; and: false decides
-                if a.op == "const" and bool(a.attr[0]) == decisive:
+                decisive = n.op == Op.OR  # or: true decides; and: false decides
+                if a.op == Op.CONST and bool(a.attr[0]) == decisive:
                     out = TRUE if decisive else FALSE
                 else:
                     b = go(n.args[1])
@@ -88,7 +88,7 @@ class ExitFolder:
                 args = tuple(go(a) for a in n.args)
                 out = n if args == n.args else _rebuilt(n, args)
             memo[n] = out
-            if out.op == "const":
+            if out.op == Op.CONST:
                 self.constants[n] = out
             return out
 

@@ -11,15 +11,28 @@ import re
 from collections.abc import Container
 from dataclasses import dataclass
 
+from bandlimit.front.glsl.parse import TSNode
 from bandlimit.front.glsl.scope import Frame, Var, is_false, is_true, land, lnot, lor
 from bandlimit.front.glsl.typenames import LowerContext, named_children, text
-from bandlimit.front.glsl.parse import TSNode
 from bandlimit.front.glsl.values import (
-    ArrayT, ArrayVal, FType, StructT, StructVal, Value, can_convert, common_scalar, converted,
-    equal_values, index_value, select_value, type_of, zero,
+    ArrayT,
+    ArrayVal,
+    FType,
+    StructT,
+    StructVal,
+    Value,
+    can_convert,
+    common_scalar,
+    converted,
+    equal_values,
+    index_value,
+    select_value,
+    type_of,
+    zero,
 )
 from bandlimit.ir import BOOL, INT, IRTypeError, Node, Type, component, const, construct, swizzle
 from bandlimit.ir.build import binary, unary
+from bandlimit.ir.ops import Op
 
 BINARY = {
     "+": "add", "-": "sub", "*": "mul", "/": "div", "%": "rem",
@@ -97,7 +110,7 @@ class ExprLowerer(LowerContext):
         """The checks and span bookkeeping of every lowered expression."""
         if value is None:
             raise self.error(node, "a void function call has no value", EXPR_HINT)
-        if isinstance(value, Node) and value.op not in ("const", "input", "uniform") \
+        if isinstance(value, Node) and value.op not in (Op.CONST, Op.INPUT, Op.UNIFORM) \
                 and value not in self.spans:
             self.spans[value] = self.span(node)
         return value
@@ -118,7 +131,7 @@ class ExprLowerer(LowerContext):
 
     def const_int(self, node: TSNode) -> int:
         value = self.expr(node)
-        if not (isinstance(value, Node) and value.op == "const" and value.type in (INT, Type("uint"))):
+        if not (isinstance(value, Node) and value.op == Op.CONST and value.type in (INT, Type("uint"))):
             raise self.error(node, "expected a constant integer expression",
                              "array sizes must be integer literals or const int variables")
         return int(value.attr[0])
@@ -206,7 +219,7 @@ class ExprLowerer(LowerContext):
         op = BINARY.get(op_text)
         if op is None:
             raise self.error(node, f"unsupported operator '{op_text}'", EXPR_HINT)
-        if op not in ("shl", "shr") and a.type.scalar != b.type.scalar and a.type.scalar != "bool" \
+        if op not in (Op.SHL, Op.SHR) and a.type.scalar != b.type.scalar and a.type.scalar != "bool" \
                 and b.type.scalar != "bool":
             target = common_scalar(a.type, b.type)
             a, b = converted(a, target), converted(b, target)
@@ -235,7 +248,7 @@ class ExprLowerer(LowerContext):
         right, op = node.child_by_field_name("right"), node.child_by_field_name("operator")
         assert right is not None and op is not None
         op_text = text(op)
-        if op_text in ("&&", "||") and isinstance(a, Node) and a.op == "const" and a.type == BOOL:
+        if op_text in ("&&", "||") and isinstance(a, Node) and a.op == Op.CONST and a.type == BOOL:
             # constant short circuit: the right side is not evaluated
             if bool(a.attr[0]) == (op_text == "||"):
                 return a
@@ -320,7 +333,7 @@ class ExprLowerer(LowerContext):
             count = t.length or (t.cols if t.is_matrix else t.n)
         else:
             raise self.error(node, f"cannot index a {t}", "arrays, vectors and matrices can be indexed")
-        if idx.op == "const" and not 0 <= int(idx.attr[0]) < count:
+        if idx.op == Op.CONST and not 0 <= int(idx.attr[0]) < count:
             raise self.error(node, f"index {idx.attr[0]} is out of range for a {t}",
                              f"indices run from 0 to {count - 1}")
         return index_value(value, idx)
@@ -362,7 +375,7 @@ class ExprLowerer(LowerContext):
             base = self.lvalue(arg)
             i = self.plain(idx)
             self.element(self.read(base), i, idx)
-            if i.op != "const":
+            if i.op != Op.CONST:
                 raise self.error(idx, "assignment at a computed index is not supported",
                                  "array and vector writes need an index that is constant after loop "
                                  "unrolling (e.g. a loop counter); reads may use any index")

@@ -13,14 +13,30 @@ from collections.abc import Iterator
 from dataclasses import dataclass, replace
 
 from bandlimit.front.glsl.calls import CallLowerer, FuncDef
-from bandlimit.front.glsl.lower_expr import has_effects
 from bandlimit.front.glsl.loopexit import ExitFolder
+from bandlimit.front.glsl.lower_expr import has_effects
 from bandlimit.front.glsl.parse import TSNode
-from bandlimit.front.glsl.scope import BRK, CONT, FALSE, NOCASE, RET, RETVAL, TRUE, Frame, Scope, Var, \
-    is_false, is_true, land, lnot, lor
+from bandlimit.front.glsl.scope import (
+    BRK,
+    CONT,
+    FALSE,
+    NOCASE,
+    RET,
+    RETVAL,
+    TRUE,
+    Frame,
+    Scope,
+    Var,
+    is_false,
+    is_true,
+    land,
+    lnot,
+    lor,
+)
 from bandlimit.front.glsl.typenames import named_children, text
 from bandlimit.front.glsl.values import FType, StructVal, Value, zero
 from bandlimit.ir import BOOL, INT, SAMPLER2D, UINT, Node
+from bandlimit.ir.ops import Op
 
 MAX_ITERATIONS = 4096  # per loop
 MAX_TOTAL_ITERATIONS = 1 << 16  # over the whole shader (nested loops, inlined calls)
@@ -72,7 +88,7 @@ class StmtLowerer(CallLowerer):
 
     def name_value(self, name: str, value: Value | None) -> None:
         if isinstance(value, Node):
-            if value.op not in ("const", "input", "uniform"):
+            if value.op not in (Op.CONST, Op.INPUT, Op.UNIFORM):
                 self.names.setdefault(value, name)
         elif isinstance(value, StructVal):
             for (fname, _), fv in zip(value.type.fields, value.fields):
@@ -301,7 +317,7 @@ class StmtLowerer(CallLowerer):
                 if count > 0 or node.type != "do_statement":
                     if cond_node is not None:
                         cond = self.condition(cond_node)
-                        if cond.op != "const":
+                        if cond.op != Op.CONST:
                             cond = exits.fold(cond)
                         if is_false(cond):
                             break
@@ -352,7 +368,7 @@ class StmtLowerer(CallLowerer):
         constant conjunct (`i < 64 && d > eps`), or a break/return in the body."""
         if _contains(body, ("break_statement", "return_statement")) or has_effects(cond_node, self.functions):
             return True
-        return any(self.condition(c).op == "const" for c in _conjuncts(cond_node))
+        return any(self.condition(c).op == Op.CONST for c in _conjuncts(cond_node))
 
     # -- functions ----------------------------------------------------------------------
 
@@ -423,8 +439,8 @@ def _constant_state(frame: Frame, exits: ExitFolder) -> dict[tuple[int, str], No
         for name, var in scope.items():
             v = var.value
             if isinstance(v, Node):
-                if v.op != "const":
+                if v.op != Op.CONST:
                     v = exits.fold(v, budget=64)
-                if v.op == "const":
+                if v.op == Op.CONST:
                     out[(k, name)] = v
     return out

@@ -14,9 +14,10 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 from typing import Literal
 
+from bandlimit.front.glsl.values import FType, Value, select_value
 from bandlimit.ir import BOOL, Node, bconst
 from bandlimit.ir.build import binary, unary
-from bandlimit.front.glsl.values import FType, Value, select_value
+from bandlimit.ir.ops import Op
 
 VarKind = Literal["var", "const", "uniform", "input", "readonly"]
 
@@ -37,23 +38,23 @@ Scope = dict[str, Var]
 
 def land(a: Node, b: Node) -> Node:
     """`a && b` with constant operands simplified away."""
-    if a.op == "const":
+    if a.op == Op.CONST:
         return b if a.attr[0] else FALSE
-    if b.op == "const":
+    if b.op == Op.CONST:
         return a if b.attr[0] else FALSE
     return a if a is b else binary("and", a, b)
 
 
 def lor(a: Node, b: Node) -> Node:
-    if a.op == "const":
+    if a.op == Op.CONST:
         return TRUE if a.attr[0] else b
-    if b.op == "const":
+    if b.op == Op.CONST:
         return TRUE if b.attr[0] else a
     return a if a is b else binary("or", a, b)
 
 
 def lnot(a: Node) -> Node:
-    if a.op == "not":
+    if a.op == Op.NOT:
         return a.args[0]
     return unary("not", a)
 
@@ -92,7 +93,7 @@ class Frame:
                 var = scope.get(flag)
                 if var is not None and var is not ignore:
                     assert isinstance(var.value, Node)
-                    if var.value.op != "const" or var.value.attr[0]:
+                    if var.value.op != Op.CONST or var.value.attr[0]:
                         out = land(out, lnot(var.value))
         return out
 
@@ -119,7 +120,7 @@ class Frame:
         pred = TRUE if any(scope is s for s in self.unmasked) else self.local_active()
         if scope is self.scopes[0]:
             pred = land(self.outer_active, pred)
-        if var.value is not None and not (pred.op == "const" and pred.attr[0]):
+        if var.value is not None and not (pred.op == Op.CONST and pred.attr[0]):
             value = select_value(pred, value, var.value)
         scope[name] = replace(var, value=value)
 
@@ -151,8 +152,8 @@ class Frame:
 
 
 def is_true(node: Node) -> bool:
-    return node.op == "const" and node.type == BOOL and bool(node.attr[0])
+    return node.op == Op.CONST and node.type == BOOL and bool(node.attr[0])
 
 
 def is_false(node: Node) -> bool:
-    return node.op == "const" and node.type == BOOL and not node.attr[0]
+    return node.op == Op.CONST and node.type == BOOL and not node.attr[0]

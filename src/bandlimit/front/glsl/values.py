@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 from bandlimit.ir import BOOL, Node, Type, bconst, const, construct, index, select, unary
 from bandlimit.ir.build import binary
+from bandlimit.ir.ops import Op
 
 _RANK = {"bool": 0, "int": 1, "uint": 2, "float": 3}
 
@@ -109,15 +110,15 @@ def select_value(cond: Node, a: Value, b: Value) -> Value:
     if isinstance(a, ArrayVal) and isinstance(b, ArrayVal):
         return ArrayVal(a.type, tuple(select_value(cond, x, y) for x, y in zip(a.elems, b.elems)))
     assert isinstance(a, Node) and isinstance(b, Node)
-    if a.type == BOOL and a.op == "const" and b.op == "const":
+    if a.type == BOOL and a.op == Op.CONST and b.op == Op.CONST:
         # select(c, true, false) is c itself: keeps merged flags small
         if a.attr[0] and not b.attr[0]:
             return cond
         if b.attr[0] and not a.attr[0]:
             return unary("not", cond)
-    if a.type == BOOL and (b.op == "const" and not b.attr[0]):
+    if a.type == BOOL and (b.op == Op.CONST and not b.attr[0]):
         return binary("and", cond, a)  # c ? a : false
-    if a.type == BOOL and (a.op == "const" and a.attr[0]):
+    if a.type == BOOL and (a.op == Op.CONST and a.attr[0]):
         return binary("or", cond, b)  # c ? true : b
     return select(cond, a, b)
 
@@ -125,7 +126,7 @@ def select_value(cond: Node, a: Value, b: Value) -> Value:
 def index_value(value: Value, i: Node) -> Value:
     """`value[i]` for a computed index `i` of an array (any element type), matrix or vector."""
     if isinstance(value, ArrayVal):
-        if i.op == "const":
+        if i.op == Op.CONST:
             return value.elems[int(i.attr[0])]
         return gather(value, i)
     return index(value, i)
@@ -151,7 +152,7 @@ def equal_values(a: Value, b: Value) -> Node:
     out: Node = bconst(True)
     for x, y in zip(parts_a, parts_b):
         e = equal_values(x, y)
-        out = e if out.op == "const" and out.attr[0] else binary("and", out, e)
+        out = e if out.op == Op.CONST and out.attr[0] else binary("and", out, e)
     return out
 
 
