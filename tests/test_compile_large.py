@@ -170,3 +170,20 @@ def test_deeply_nested_sources_lower_without_recursion_errors() -> None:
     for expr in (nested, calls, " + ".join(["(p.x + (p.y + (p.x * 2.0)))"] * 600)):
         program = parse_shader(f"vec3 shade(vec2 p) {{ return vec3({expr}); }}")
         assert program.result.type.n == 3
+
+
+def test_a_2000_operand_and_chain_compiles() -> None:
+    """`c_0 && c_1 && ...` nests 2000 deep: the condition walks (smooth_condition, the site
+    table's comparison differences, the rewrite's probability) used to recurse once per operand
+    and raised RecursionError past ~1000; glslang accepts 20 000."""
+    n = 2000
+    cond = " && ".join(f"p.x > {0.0005 * i:.4f}" for i in range(n))
+    text = f"vec3 shade(vec2 p) {{\n    float s = ({cond}) ? 1.0 : 0.0;\n    return vec3(s);\n}}\n"
+    result = compile_shader(text, "and.glsl")
+    assert [s.kind for s in result.sites] == ["select"]
+    assert result.sites[0].chosen
+    body = result.glsl[result.glsl.index("vec3 shade_bl"):]
+    thresholds = [float(m) for m in re.findall(r"\bbl_step\(([0-9.e-]+), p\.x", body)]
+    # one step per comparison, left to right as the recursion produced them
+    assert thresholds == [float(f"{0.0005 * i:.4f}") for i in range(n)]
+    assert errors(_explicit_footprint(result.glsl)) == []

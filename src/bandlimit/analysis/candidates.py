@@ -32,7 +32,7 @@ SiteKind = Literal["call", "product", "select", "texture", "gabor", "noise"]
 # The built-ins of the paper's Table 1 (`bandlimit check` counts these and squares).
 TABLE1_CALLS = frozenset({"fract", "abs", "floor", "ceil", "cos", "sin", "clamp", "step", "trunc"})
 
-COMPARISONS = frozenset({"lt", "le", "gt", "ge"})
+COMPARISONS = frozenset({Op.LT, Op.LE, Op.GT, Op.GE})
 
 
 class SiteRule(Protocol):
@@ -62,15 +62,23 @@ class Site:
         return f"site {self.index}: {self.rule}{where}"
 
 
+def condition_leaves(cond: Node) -> list[Node]:
+    """The operands of a bool condition's && || ! tree, left to right (iteratively: glslang
+    accepts chains of thousands of operands, deeper than Python's recursion limit)."""
+    leaves, stack = [], [cond]
+    while stack:
+        n = stack.pop()
+        if n.op in (Op.AND, Op.OR, Op.NOT):
+            stack.extend(reversed(n.args))
+        else:
+            leaves.append(n)
+    return leaves
+
+
 def smooth_condition(cond: Node, varying: Mapping[Node, frozenset[int]]) -> bool:
     """True when a bool condition is built from comparisons of floats (with && || !) and varies."""
-    if cond.op in COMPARISONS:
-        return cond.args[0].type.scalar == "float" and bool(varying[cond])
-    if cond.op in (Op.AND, Op.OR):
-        return smooth_condition(cond.args[0], varying) and smooth_condition(cond.args[1], varying)
-    if cond.op == Op.NOT:
-        return smooth_condition(cond.args[0], varying)
-    return False
+    return all(c.op in COMPARISONS and c.args[0].type.scalar == "float" and bool(varying[c])
+               for c in condition_leaves(cond))
 
 
 Varies = Callable[[Node], bool]

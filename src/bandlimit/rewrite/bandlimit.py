@@ -240,14 +240,30 @@ class BandLimiter:
         return ir.add(b, ir.mul(ir.sub(a, b), weight))
 
     def _probability(self, site: Site, cond: Node) -> Node:
-        """The band-limited probability that a condition of float comparisons holds."""
+        """The band-limited probability that a condition of float comparisons holds (a
+        post-order walk with an explicit stack, left operand first, as the recursion would:
+        a chain of thousands of && is deeper than Python's recursion limit)."""
         one = ir.fconst(1.0)
-        if cond.op in (Op.AND, Op.OR):
-            p, q = (self._probability(site, c) for c in cond.args)
-            pq = ir.mul(p, q)
-            return pq if cond.op == Op.AND else ir.sub(ir.add(p, q), pq)
-        if cond.op == Op.NOT:
-            return ir.sub(one, self._probability(site, cond.args[0]))
+        done: list[Node] = []  # the probabilities of the finished operands, in order
+        stack: list[tuple[Node, bool]] = [(cond, False)]
+        while stack:
+            c, expanded = stack.pop()
+            if c.op in (Op.AND, Op.OR, Op.NOT) and not expanded:
+                stack.append((c, True))
+                stack.extend((a, False) for a in reversed(c.args))
+            elif c.op == Op.NOT:
+                done.append(ir.sub(one, done.pop()))
+            elif c.op in (Op.AND, Op.OR):
+                q = done.pop()
+                p = done.pop()
+                pq = ir.mul(p, q)
+                done.append(pq if c.op == Op.AND else ir.sub(ir.add(p, q), pq))
+            else:
+                done.append(self._step_probability(site, c))
+        (p,) = done
+        return p
+
+    def _step_probability(self, site: Site, cond: Node) -> Node:
         lo, hi = cond.args if cond.op in (Op.LT, Op.LE) else reversed(cond.args)
         lo_new, hi_new = self.new[lo], self.new[hi]  # P(lo < hi) = step(lo, hi)
         return self.helper("step", ir.FLOAT, [lo_new, hi_new], self.width(ir.sub(hi, lo), site),

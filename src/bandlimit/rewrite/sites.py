@@ -23,7 +23,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
 
 import bandlimit.ir as ir
-from bandlimit.analysis.candidates import Site, SiteKind, candidate_sites
+from bandlimit.analysis.candidates import Site, SiteKind, candidate_sites, condition_leaves
 from bandlimit.analysis.dependence import input_dependence
 from bandlimit.analysis.footprint import Footprint, JacobianFootprint, ScreenInputs
 from bandlimit.analysis.gabor import GaborKernel, gabor_kernels
@@ -137,12 +137,11 @@ def _with_patterns(sites: list[Site], varies: Varies) -> list[Site]:
 
 
 def _comparison_differences(cond: Node) -> list[Node]:
-    if cond.op in (Op.AND, Op.OR):
-        return _comparison_differences(cond.args[0]) + _comparison_differences(cond.args[1])
-    if cond.op == Op.NOT:
-        return _comparison_differences(cond.args[0])
-    lo, hi = cond.args if cond.op in (Op.LT, Op.LE) else reversed(cond.args)
-    return [ir.sub(hi, lo)]
+    out = []
+    for c in condition_leaves(cond):
+        lo, hi = c.args if c.op in (Op.LT, Op.LE) else reversed(c.args)
+        out.append(ir.sub(hi, lo))
+    return out
 
 
 def _has_footprint(site: Site, footprint: Footprint) -> bool:
