@@ -86,7 +86,8 @@ class Result:
 
     @property
     def report(self) -> str:
-        lines = [f"{len(self.sites)} candidate sites, {sum(s.chosen for s in self.sites)} replaced; "
+        lines = [f"{len(self.sites)} candidate sites, "
+                 f"{sum(s.chosen for s in self.sites)} replaced; "
                  f"output {'exactly band-limited' if self.exact else 'approximately band-limited'}"]
         for s in self.sites:
             where = f"line {s.line}" if s.line else "-"
@@ -109,7 +110,8 @@ def chosen_indices(selection: SiteSelection, sites: Sequence[Site]) -> tuple[int
     if bad:
         raise BandlimitError([Diagnostic(
             f"no candidate site {bad[0]}: the shader has {len(sites)} (0..{len(sites) - 1})",
-            path="--sites", hint="`bandlimit check` lists the sites; use all, none or a list like 0,2,5")])
+            path="--sites",
+            hint="`bandlimit check` lists the sites; use all, none or a list like 0,2,5")])
     return tuple(sorted(set(selection)))
 
 
@@ -167,7 +169,8 @@ def site_exactness(program: Program, rewritten: Rewritten, chosen: Sequence[int]
         return applied[site.node][1] if site.node in applied else site.node
 
     dependence = analyses.dependence if analyses is not None else None
-    return exact_nodes(program.result, program.input, chosen_sites, exact_rule, smoothed, dependence)
+    return exact_nodes(program.result, program.input, chosen_sites, exact_rule, smoothed,
+                       dependence)
 
 
 def compile_shader(source: str, path: str = "<input>", options: CompileOptions = CompileOptions(),
@@ -203,12 +206,14 @@ def dump_sites(program: Program, analyses: Analyses) -> str:
         where = f"line {lines[site.node]}" if site.node in lines else "-"
         matched = site.matched if isinstance(site.matched, Matched) else None
         pattern = f" pattern={matched.pattern.pattern.name}" if matched and matched.pattern else ""
-        if site.kind in ("product", "select"):  # no argument of their own: w is per factor/comparison
+        if site.kind in ("product",
+                         "select"):  # no argument of their own: w is per factor/comparison
             smooths = ""
         else:
             arg = site_argument(site, analyses.table)
             smooths = f" smooths {arg.op}:{arg.type}"
-        out.append(f"[{site.index}] {site.kind:<7} {site.rule:<11} {where:<8}{smooths}{pattern}".rstrip() + "\n")
+        out.append(f"[{site.index}] {site.kind:<7} {site.rule:<11} "
+                   f"{where:<8}{smooths}{pattern}".rstrip() + "\n")
     return "".join(out)
 
 

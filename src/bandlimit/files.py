@@ -15,7 +15,8 @@ from pathlib import Path
 from bandlimit.diagnostics import BandlimitError, Diagnostic
 
 
-def check_output_path(output: str | os.PathLike[str], inputs: Iterable[str | os.PathLike[str]] = ()) -> Path:
+def check_output_path(output: str | os.PathLike[str],
+                      inputs: Iterable[str | os.PathLike[str]] = ()) -> Path:
     """Refuse an output path that is one of the inputs or a directory."""
     out = Path(output)
     for inp in inputs:

@@ -50,7 +50,8 @@ def validate(source: str, stage: str = "frag") -> list[GlslangMessage]:
         m = _MESSAGE.match(raw.strip())
         if m and "compilation terminated" not in m.group(4):
             messages.append(
-                GlslangMessage(m.group(1), int(m.group(2) or 0), int(m.group(3)), m.group(4).strip())
+                GlslangMessage(m.group(1), int(m.group(2) or 0), int(m.group(3)),
+                               m.group(4).strip())
             )
     if proc.returncode != 0 and not any(msg.severity == "ERROR" for msg in messages):
         messages.append(GlslangMessage("ERROR", 0, 0, (proc.stdout + proc.stderr).strip()))

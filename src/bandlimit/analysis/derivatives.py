@@ -149,7 +149,8 @@ def _div(_: Derivatives, n: Node, ds: list[Node | None]) -> Node | None:
 def _select(_: Derivatives, n: Node, ds: list[Node | None]) -> Node | None:
     _, da, db = ds
     a, b = n.args[1], n.args[2]
-    return ir.select(n.args[0], da if da is not None else zero_like(a), db if db is not None else zero_like(b))
+    return ir.select(n.args[0], da if da is not None else zero_like(a),
+                     db if db is not None else zero_like(b))
 
 
 _RULES: dict[str, Rule] = {
@@ -221,7 +222,8 @@ def _lt(a: Node, b: Node) -> Node:
     return ir.binary("lt", a, b)
 
 
-def _pick(cond_fn: Callable[[Node, Node], Node], a: Node, b: Node, da: Node, db: Node, ty: ir.Type) -> Node:
+def _pick(cond_fn: Callable[[Node, Node], Node], a: Node, b: Node, da: Node, db: Node,
+          ty: ir.Type) -> Node:
     """Componentwise select of da/db by a scalar comparison per component."""
     if ty.is_scalar:
         return ir.select(cond_fn(a, b), da, db)

@@ -96,14 +96,16 @@ def add_shader(p: argparse.ArgumentParser, example: str = "checker2") -> None:
 
 
 def add_entry(p: argparse.ArgumentParser, whose: str = "the ") -> None:
-    p.add_argument("--entry", help=f"{whose}entry-point function (default: shade, mainImage or main)")
+    p.add_argument("--entry",
+                   help=f"{whose}entry-point function (default: shade, mainImage or main)")
 
 
 def add_target(p: argparse.ArgumentParser, what: str = "GLSL dialect") -> None:
     from bandlimit.back.glsl import Target
 
     choices = get_args(Target)
-    p.add_argument("--target", choices=choices, default=choices[0], help=f"{what} (default {choices[0]})")
+    p.add_argument("--target", choices=choices, default=choices[0],
+                   help=f"{what} (default {choices[0]})")
 
 
 def add_resolution(p: argparse.ArgumentParser, what: str = "image width and height") -> None:
@@ -122,14 +124,17 @@ def add_sigma(p: argparse.ArgumentParser) -> None:
 
 
 def add_view(p: argparse.ArgumentParser, what: str) -> None:
-    p.add_argument("--view", type=int, default=0, help=f"{what}: 0-4 training or 5-9 validation (default 0)")
+    p.add_argument("--view", type=int, default=0,
+                   help=f"{what}: 0-4 training or 5-9 validation (default 0)")
 
 
 def add_render_inputs(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--uniform", type=assignment, action="append", default=[], metavar="NAME=V[,V..]",
+    p.add_argument("--uniform", type=assignment, action="append", default=[],
+                   metavar="NAME=V[,V..]",
                    help="a uniform's value (repeatable; Shadertoy inputs default to a still frame)")
     p.add_argument("--texture", type=assignment, action="append", default=[], metavar="NAME=IMAGE",
-                   help="an image file for a sampler2D (repeatable; mipmapped, trilinear, repeating)")
+                   help="an image file for a sampler2D (repeatable; mipmapped, "
+                        "trilinear, repeating)")
 
 
 def render_inputs(args: argparse.Namespace) -> dict[str, object]:

@@ -37,7 +37,8 @@ def run_check(args: argparse.Namespace, out: Console) -> int:
 
 
 def add_check(sub: Subparsers) -> None:
-    p = sub.add_parser("check", help="parse and type-check a shader; report its entry point and sites",
+    p = sub.add_parser("check",
+                       help="parse and type-check a shader; report its entry point and sites",
                        description="Parse, validate and lower SHADER; print its entry point, "
                        "functions, IR size and candidate sites, or the diagnostics (exit 2).")
     add_shader(p)
@@ -53,7 +54,8 @@ def parse_sites(text: str) -> str | tuple[int, ...]:
     try:
         return tuple(int(part) for part in text.split(",") if part.strip())
     except ValueError:
-        raise argparse.ArgumentTypeError(f"--sites takes all, none or indices like 0,2,5; got {text!r}")
+        raise argparse.ArgumentTypeError("--sites takes all, none or indices like "
+                                         f"0,2,5; got {text!r}")
 
 
 def run_compile(args: argparse.Namespace, out: Console) -> int:
@@ -86,21 +88,25 @@ def run_compile(args: argparse.Namespace, out: Console) -> int:
 
 def add_compile(sub: Subparsers) -> None:
     p = sub.add_parser("compile", help="band-limit a shader: replace candidate sites (no search)",
-                       description="Write the band-limited version of SHADER: `shade_bl(p, dpdx, dpdy)`, "
+                       description="Write the band-limited version of SHADER: "
+                                   "`shade_bl(p, dpdx, dpdy)`, "
                        "`shade_bl(p)` (or the Shadertoy / main() entry point of the input).")
     add_shader(p)
     p.add_argument("-o", "--output", required=True, help="the band-limited GLSL file to write")
     add_entry(p)
     p.add_argument("--footprint", choices=["jacobian", "paper"], default="jacobian",
-                   help="footprint model: forward-mode derivatives (default) or the paper's axis-aligned widths")
+                   help="footprint model: forward-mode derivatives (default) or the paper's "
+                        "axis-aligned widths")
     p.add_argument("--fract", choices=["fourier", "box", "tent"], default=None,
                    help="fract variant (default: the rule table's default)")
     p.add_argument("--sites", type=parse_sites, default="all",
-                   help="which candidate sites to replace: all (default), none, or a list like 0,2,5")
+                   help="which candidate sites to replace: all (default), none, or a "
+                        "list like 0,2,5")
     add_sigma(p)
     add_target(p)
     p.add_argument("--no-verify", action="store_true",
-                   help="skip verification (a quick render that switches off sites that make it worse)")
+                   help="skip verification (a quick render that switches off sites "
+                        "that make it worse)")
     p.add_argument("--json", action="store_true", help="print the report as one JSON object")
     p.add_argument("--dump", choices=STAGES, default=None,
                    help="print a pipeline stage (candidate sites, their footprints, the input IR, "

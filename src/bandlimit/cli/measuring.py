@@ -14,7 +14,8 @@ from rich.console import Console
 
 from bandlimit import defaults
 from bandlimit.cli.arguments import (
-    Subparsers, add_entry, add_ground_truth_spp, add_render_inputs, add_resolution, add_shader, add_sigma,
+    Subparsers, add_entry, add_ground_truth_spp, add_render_inputs, add_resolution, add_shader,
+    add_sigma,
     add_view, argument_error, positive, render_inputs, resolve_shader_path,
 )
 
@@ -49,13 +50,16 @@ def run_render(args: argparse.Namespace, out: Console) -> int:
 
 
 def add_render(sub: Subparsers) -> None:
-    p = sub.add_parser("render", help="render a shader on the evaluation plane (reference or baseline image)",
-                       description="Render SHADER (any entry point, or a compiled shade_bl file) on one "
+    p = sub.add_parser("render",
+                       help="render a shader on the evaluation plane (reference or baseline image)",
+                       description="Render SHADER (any entry point, or a compiled "
+                                   "shade_bl file) on one "
                        "view of the evaluation scene and write a PNG. Gaussian renders are cached.")
     add_shader(p)
     p.add_argument("-o", "--output", required=True, help="the PNG to write")
     p.add_argument("--spp", type=positive, default=1,
-                   help="samples per pixel: 1 = the pixel centre, N = N Gaussian samples (default 1)")
+                   help="samples per pixel: 1 = the pixel centre, N = N Gaussian "
+                        "samples (default 1)")
     p.add_argument("--stratified", action="store_true",
                    help="stratified Gaussian samples (a square --spp) instead of independent ones")
     add_view(p, "the view")
@@ -94,7 +98,8 @@ def run_eval(args: argparse.Namespace, out: Console) -> int:
     return print_evaluation(args, out, result, original)
 
 
-def print_evaluation(args: argparse.Namespace, out: Console, result: EvalResult, original: Path) -> int:
+def print_evaluation(args: argparse.Namespace, out: Console, result: EvalResult,
+                     original: Path) -> int:
     import json
 
     from rich.table import Table
@@ -122,22 +127,29 @@ def print_evaluation(args: argparse.Namespace, out: Console, result: EvalResult,
 
 def add_eval(sub: Subparsers) -> None:
     spp = defaults.BASELINE_SPP
-    p = sub.add_parser("eval", help="L2 error and run time of the baselines (and a compiled shader) vs ground truth",
+    p = sub.add_parser("eval",
+                       help="L2 error and run time of the baselines (and a compiled shader) "
+                            "vs ground truth",
                        description=f"Render ORIGINAL's ground truth and baselines (1 spp, {spp} "
-                       f"Gaussian spp, {spp} stratified spp) and, if given, CANDIDATE (a `bandlimit "
-                       "compile` output) on the evaluation scene; print L2 error, PSNR and run time "
+                       f"Gaussian spp, {spp} stratified spp) and, if given, "
+                       "CANDIDATE (a `bandlimit "
+                       "compile` output) on the evaluation scene; print L2 error, "
+                       "PSNR and run time "
                        "per method.")
     p.add_argument("original", help="the original shader: a GLSL file or a built-in name")
-    p.add_argument("candidate", nargs="?", help="its band-limited version (defines shade_bl(p, dpdx, dpdy))")
+    p.add_argument("candidate", nargs="?",
+                   help="its band-limited version (defines shade_bl(p, dpdx, dpdy))")
     p.add_argument("--views", choices=["train", "validation", "all"], default="train",
                    help="which views to score (default train)")
     add_resolution(p)
     add_ground_truth_spp(p)
     p.add_argument("--frames", type=positive, default=defaults.TIMING_FRAMES,
                    help=f"timed frames per method (default {defaults.TIMING_FRAMES})")
-    p.add_argument("--images", metavar="DIR", help="also write each method's images and error heat maps")
+    p.add_argument("--images", metavar="DIR",
+                   help="also write each method's images and error heat maps")
     p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
-    p.add_argument("--results", metavar="DIR", help="also measure supersampling at 1-64 spp and write "
+    p.add_argument("--results", metavar="DIR",
+                   help="also measure supersampling at 1-64 spp and write "
                    "a result directory (results.json, images) for `bandlimit report`")
     add_entry(p, whose="the original's ")
     add_render_inputs(p)
@@ -154,13 +166,16 @@ def run_report(args: argparse.Namespace, out: Console) -> int:
 
 def add_report(sub: Subparsers) -> None:
     p = sub.add_parser("report", help="write a self-contained HTML report of a result directory",
-                       description="Write one HTML file (images inline, no network) from RESULT_DIR: "
+                       description="Write one HTML file (images inline, no network) "
+                                   "from RESULT_DIR: "
                        "a result directory (results.json, written by `eval --results`, `tune`, "
                        "`bench`) or a directory of them, one per shader.")
-    p.add_argument("results", metavar="RESULT_DIR", help="a result directory, or a directory of them")
+    p.add_argument("results", metavar="RESULT_DIR",
+                   help="a result directory, or a directory of them")
     p.add_argument("-o", "--output", required=True, help="the HTML file to write")
     p.add_argument("--title", help="the page title (default: the shader names)")
-    p.add_argument("--views", type=positive, default=1, help="how many views to show per shader (default 1)")
+    p.add_argument("--views", type=positive, default=1,
+                   help="how many views to show per shader (default 1)")
     p.set_defaults(func=run_report)
 
 
@@ -181,8 +196,11 @@ def run_view(args: argparse.Namespace, out: Console) -> int:
 
 
 def add_view_command(sub: Subparsers) -> None:
-    p = sub.add_parser("view", help="write a live WebGL2 page: original, ours and supersampling side by side",
-                       description="Write one self-contained WebGL2 page (no network) that draws SHADER at "
+    p = sub.add_parser("view",
+                       help="write a live WebGL2 page: original, ours and "
+                            "supersampling side by side",
+                       description="Write one self-contained WebGL2 page (no network) that "
+                                   "draws SHADER at "
                        "1 spp, its band-limited version and N-spp supersampling on the evaluation "
                        "plane, with one shared camera (drag, wheel, play) and frame times.")
     add_shader(p)

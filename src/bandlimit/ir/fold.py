@@ -63,7 +63,8 @@ def _construct(ty: Type, args: list[tuple[np.ndarray, Type]]) -> np.ndarray:
     return flat[: ty.components]
 
 
-def _binary(op: str, a: np.ndarray, at: Type, b: np.ndarray, bt: Type, ty: Type) -> np.ndarray | None:
+def _binary(op: str, a: np.ndarray, at: Type, b: np.ndarray, bt: Type,
+            ty: Type) -> np.ndarray | None:
     if op == Op.MUL and (at.is_matrix or bt.is_matrix) and not (at.is_scalar or bt.is_scalar):
         # GLSL matrices are column-major: column j is m[j*rows:(j+1)*rows].
         ma = a.reshape(at.cols, at.n).T if at.is_matrix else a.reshape(1, -1)
@@ -139,7 +140,8 @@ def fold(op: str, ty: Type, args: list[tuple[Value, Type]], attr: Any) -> Value 
         out = arrs[1][0] if bool(arrs[0][0][0]) else arrs[2][0]
     elif op == Op.CALL and attr in _EXACT_CALLS and ty.scalar in ("float", "int"):
         out = _EXACT_CALLS[attr](arrs[0][0])
-    elif op in (Op.ADD, Op.SUB, Op.MUL, Op.DIV, Op.REM, Op.BITAND, Op.BITOR, Op.BITXOR, Op.SHL, Op.SHR):
+    elif op in (Op.ADD, Op.SUB, Op.MUL, Op.DIV, Op.REM, Op.BITAND, Op.BITOR, Op.BITXOR, Op.SHL,
+                Op.SHR):
         (a, at), (b, bt) = arrs
         out = _binary(op, a, at, b, bt, ty)
     else:

@@ -48,7 +48,8 @@ def verify(program_or_node: Program | Node) -> None:
     if isinstance(program_or_node, Program):
         prog = program_or_node
         if prog.result.type != prog.entry.result_type:
-            raise IRVerifyError(f"result is {prog.result.type}, entry returns {prog.entry.result_type}")
+            raise IRVerifyError(f"result is {prog.result.type}, entry returns "
+                                f"{prog.entry.result_type}")
         root = prog.result
     else:
         root = program_or_node

@@ -20,7 +20,8 @@ from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
 from bandlimit.defaults import (
-    BASELINE_SEED, BASELINE_SPP, GROUND_TRUTH_SEED, GROUND_TRUTH_SPP, RESOLUTION, SIGMA, TIMING_FRAMES,
+    BASELINE_SEED, BASELINE_SPP, GROUND_TRUTH_SEED, GROUND_TRUTH_SPP, RESOLUTION, SIGMA,
+    TIMING_FRAMES,
     TIMING_RESOLUTION,
 )
 from bandlimit.render.context import device_name, gl_context
@@ -56,7 +57,8 @@ class EvalResult:
     harness_ms: float = 0.0
     timing_resolution: int = 0  # the frames were timed at this width and height
     # name -> one image per view, (height, width, 3), row 0 at the bottom; with keep_images
-    images: Mapping[str, tuple[np.ndarray, ...]] = field(default_factory=dict, compare=False, repr=False)
+    images: Mapping[str, tuple[np.ndarray, ...]] = field(default_factory=dict, compare=False,
+                                                         repr=False)
 
     def time_ratio(self, method: str, baseline: str) -> float:
         return self.methods[method].ms / self.methods[baseline].ms
@@ -105,7 +107,8 @@ def _setup(original: str, candidate: str | None, size: tuple[int, int], spp: int
         if k > 1 and f"{k}spp" not in samplings:
             renderers[f"{k}spp"], samplings[f"{k}spp"] = base, Sampling("gaussian", k, seed, sigma)
     if candidate is not None:
-        renderers[CANDIDATE] = Renderer(candidate, size, uniforms=uniforms, textures=textures, ctx=ctx)
+        renderers[CANDIDATE] = Renderer(candidate, size, uniforms=uniforms, textures=textures,
+                                        ctx=ctx)
         samplings[CANDIDATE] = Sampling()
     return _Setup(ctx, base, renderers, samplings)
 
@@ -189,7 +192,8 @@ def _advancer(bars: Progress | None, description: str, total: int) -> Callable[.
     return lambda n=1: bars.advance(task, n)
 
 
-def _render(renderer: Renderer, view: View, sampling: Sampling, step: Callable[..., None]) -> np.ndarray:
+def _render(renderer: Renderer, view: View, sampling: Sampling,
+            step: Callable[..., None]) -> np.ndarray:
     image = renderer.render(view, sampling)
     step()
     return image

@@ -127,7 +127,8 @@ class GroundTruthCache:
         return image, False
 
 
-def ground_truth(renderer: Renderer, view: View, spp: int = GROUND_TRUTH_SPP, seed: int = GROUND_TRUTH_SEED,
+def ground_truth(renderer: Renderer, view: View, spp: int = GROUND_TRUTH_SPP,
+                 seed: int = GROUND_TRUTH_SEED,
                  sigma: float = SIGMA, cache: GroundTruthCache | None = None,
                  on_chunk: Callable[[int], None] | None = None) -> np.ndarray:
     """One view of `renderer`'s shader with `spp` Gaussian samples per pixel, from the cache

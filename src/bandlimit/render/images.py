@@ -65,15 +65,18 @@ def read_image(path: str | os.PathLike[str]) -> np.ndarray:
 def heat_colors(values: np.ndarray, vmax: float = DEFAULT_HEAT_MAX) -> np.ndarray:
     """False colours for non-negative values: (..., 3) float in [0, 1], `vmax` and above brightest."""
     x = np.clip(np.asarray(values, dtype=np.float64) / vmax, 0.0, 1.0)
-    return np.stack([np.interp(x, _HEAT_STOPS[:, 0], _HEAT_STOPS[:, c]) for c in (1, 2, 3)], axis=-1)
+    return np.stack([np.interp(x, _HEAT_STOPS[:, 0], _HEAT_STOPS[:, c]) for c in (1, 2, 3)],
+                    axis=-1)
 
 
-def error_heat_map(image: np.ndarray, reference: np.ndarray, vmax: float = DEFAULT_HEAT_MAX) -> np.ndarray:
+def error_heat_map(image: np.ndarray, reference: np.ndarray,
+                   vmax: float = DEFAULT_HEAT_MAX) -> np.ndarray:
     """The per-pixel RGB error of `image` against `reference` in false colour (same row order)."""
     return heat_colors(pixel_error(image, reference), vmax)
 
 
-def write_method_images(directory: str | os.PathLike[str], images: Mapping[str, Sequence[np.ndarray]],
+def write_method_images(directory: str | os.PathLike[str],
+                        images: Mapping[str, Sequence[np.ndarray]],
                         reference: str = "ground_truth", vmax: float = DEFAULT_HEAT_MAX,
                         inputs: Iterable[str | os.PathLike[str]] = ()) -> list[Path]:
     """`NAME_viewK.png` for every method and view, and `NAME_error_viewK.png` heat maps of

@@ -237,7 +237,8 @@ class Renderer:
         if self._block is None:
             self._block = self._ctx.buffer(reserve=16 * self.capacity)
         step = max(1, min(samples_per_draw, self.capacity // sampling.sets))
-        chunks = [(min(step, sampling.count - i), np.ascontiguousarray(table[:, i:i + step]).tobytes())
+        chunks = [(min(step, sampling.count - i),
+                   np.ascontiguousarray(table[:, i:i + step]).tobytes())
                   for i in range(0, sampling.count, step)]
         uniforms = {**user, "blr_sets": sampling.sets, "blr_salt": hash_salt(sampling)}
         return Frame(program, self._target, view, uniforms, chunks, self._block)

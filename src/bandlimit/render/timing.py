@@ -29,7 +29,8 @@ class Timing:
     clock: Literal["wall", "gpu"]
 
 
-def time_methods(runs: Mapping[str, Callable[[], None]], frames: int = TIMING_FRAMES, warmup: int = 3,
+def time_methods(runs: Mapping[str, Callable[[], None]], frames: int = TIMING_FRAMES,
+                 warmup: int = 3,
                  ctx: moderngl.Context | None = None,
                  on_frame: Callable[[], None] | None = None) -> dict[str, Timing]:
     """Each `run()` issues the draws of one frame of a method; `warmup` untimed frames each,
@@ -53,7 +54,8 @@ def time_methods(runs: Mapping[str, Callable[[], None]], frames: int = TIMING_FR
     return {name: Timing(statistics.median(ms), tuple(ms), clock) for name, ms in samples.items()}
 
 
-def _frame_ms(run: Callable[[], None], ctx: moderngl.Context, query: moderngl.Query | None) -> float:
+def _frame_ms(run: Callable[[], None], ctx: moderngl.Context,
+              query: moderngl.Query | None) -> float:
     if query is None:
         start = time.perf_counter()
         run()

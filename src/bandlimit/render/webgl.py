@@ -19,7 +19,8 @@ import numpy as np
 
 from bandlimit.back.glsl import version_header
 from bandlimit.render.sampling import (
-    CENTER_MAIN, MAX_SAMPLES_PER_DRAW, SAMPLES_DECLS, SAMPLES_MAIN, Sampling, hash_salt, sample_table,
+    CENTER_MAIN, MAX_SAMPLES_PER_DRAW, SAMPLES_DECLS, SAMPLES_MAIN, Sampling, hash_salt,
+    sample_table,
 )
 from bandlimit.render.scene import SCENE, SCENE_VERSION, Scene, View
 from bandlimit.render.wrapper import fragment_program
@@ -38,7 +39,8 @@ void main() {
 # The renderer's sample loop accumulates (Σ w·rgb, Σ w) over additive draws; a pane takes all
 # its samples in one draw and divides at once.
 _SAMPLES_PANE_MAIN = ("\n#define main blr_accumulate\n" + SAMPLES_MAIN + "#undef main\n"
-                      "void main() { blr_accumulate(); blr_color = vec4(blr_color.rgb / blr_color.a, 1.0); }\n")
+                      "void main() { blr_accumulate(); blr_color = vec4(blr_color.rgb / "
+                      "blr_color.a, 1.0); }\n")
 
 
 def es_fragment(source: str, main: str, decls: str = "") -> str:
@@ -88,7 +90,8 @@ def sample_tables(choices: Sequence[int], seed: int = 0) -> dict[str, Any]:
     tables = {}
     for n in choices:
         if n > min(TABLE_CAPACITY, MAX_SAMPLES_PER_DRAW):
-            raise ValueError(f"a pane takes at most {min(TABLE_CAPACITY, MAX_SAMPLES_PER_DRAW)} samples")
+            raise ValueError("a pane takes at most "
+                             f"{min(TABLE_CAPACITY, MAX_SAMPLES_PER_DRAW)} samples")
         sampling = Sampling("gaussian", n, seed)
         table = sample_table(sampling)[: max(1, TABLE_CAPACITY // n)]
         tables[str(n)] = {"sets": int(table.shape[0]), "salt": hash_salt(sampling),

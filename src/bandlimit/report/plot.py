@@ -71,7 +71,8 @@ def error_time_plot(results: ShaderResults, dpi: int = 110) -> bytes:
                         fontsize=8, color="#3465a4")
     ours = results.methods.get(OURS)
     if ours is not None:
-        ax.plot([ours.ms], [ours.l2], "*", markersize=15, color="#cc0000", label="band-limited (ours)")
+        ax.plot([ours.ms], [ours.l2], "*", markersize=15, color="#cc0000",
+                label="band-limited (ours)")
         ax.axvline(ours.ms, color="#cc0000", linewidth=0.8, alpha=0.4)
         same = equal_time(results)
         if same is not None:

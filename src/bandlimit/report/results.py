@@ -148,7 +148,8 @@ def result_directories(path: str | os.PathLike[str]) -> list[Path]:
         raise BandlimitError([Diagnostic(
             f"no {RESULTS_FILE} here or in a subdirectory" if root.is_dir() else "no such directory",
             path=str(root),
-            hint="write a result directory with `bandlimit eval ORIGINAL CANDIDATE --results DIR`")])
+            hint="write a result directory with `bandlimit eval ORIGINAL "
+                 "CANDIDATE --results DIR`")])
     return found
 
 

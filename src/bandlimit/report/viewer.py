@@ -88,7 +88,8 @@ def _texture_table(textures: Mapping[str, np.ndarray]) -> dict[str, Any]:
     for name, image in textures.items():
         rgba = np.asarray(image)
         if rgba.ndim != 3 or rgba.shape[2] != 4:
-            raise ValueError(f"a texture must be an (height, width, 4) RGBA array, not {rgba.shape}")
+            raise ValueError("a texture must be an (height, width, 4) RGBA array, "
+                             f"not {rgba.shape}")
         if rgba.dtype != np.uint8:
             rgba = np.rint(np.clip(rgba, 0.0, 1.0) * 255.0).astype(np.uint8)
         # rows bottom to top: texture coordinate y = 0 is the image's bottom row, as the renderer
@@ -101,7 +102,8 @@ def viewer_page(original: str, candidate: str, *, title: str,
                 options: ViewerOptions = ViewerOptions(), candidate_path: str = "<compiled>") -> str:
     """The complete page for `original` (shade form) and `candidate` (defines shade_bl)."""
     if options.spp not in SPP_CHOICES:
-        raise BandlimitError([Diagnostic(f"--spp must be one of {', '.join(map(str, SPP_CHOICES))}, "
+        raise BandlimitError([Diagnostic("--spp must be one of "
+                                         f"{', '.join(map(str, SPP_CHOICES))}, "
                                          f"not {options.spp}", path="<arguments>")])
     views = SCENE.views("all")
     if not 0 <= options.view < len(views):

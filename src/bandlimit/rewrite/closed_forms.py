@@ -248,7 +248,8 @@ def smoothstep(e0: npt.ArrayLike, e1: npt.ArrayLike, x: npt.ArrayLike, w: npt.Ar
     return np.where(s > _SMOOTHSTEP_EXPANSION_SIGMA, expansion, exact)
 
 
-def smoothstep_dx(e0: npt.ArrayLike, e1: npt.ArrayLike, x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
+def smoothstep_dx(e0: npt.ArrayLike, e1: npt.ArrayLike, x: npt.ArrayLike,
+                  w: npt.ArrayLike) -> Array:
     d, sgn, m, s, zeta, r2, w = _smoothstep_frame(e0, e1, x, w)
     m0, m1, m2, _, _ = _window_moments(m, s)
     ey1 = m * m0 + s * m1

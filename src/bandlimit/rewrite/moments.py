@@ -65,7 +65,9 @@ class Moments:
     def power_mean(self, source: Node, k: int, w: Node) -> Node:
         """E[fract(X)^k], X ~ N(u, w²), for the original argument `source` (componentwise)."""
         return ir.swizzle(self.powers(source, w), (k - 1,)) if source.type == ir.FLOAT else \
-            ir.construct(source.type, [ir.swizzle(self.powers(ir.component(source, c), ir.component(w, c)), (k - 1,))
+            ir.construct(source.type,
+                         [ir.swizzle(self.powers(ir.component(source, c), ir.component(w, c)),
+                                     (k - 1,))
                                        for c in range(source.type.n)])
 
     def powers(self, source: Node, w: Node) -> Node:

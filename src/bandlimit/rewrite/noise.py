@@ -69,7 +69,8 @@ def _slopes(lim: RewriteContext, site: Site, d: Node) -> tuple[Node, Node]:
 def gabor_kernel(lim: RewriteContext, site: Site, kernel: GaborKernel) -> Node:
     """K · bl_gabor(d, α, k, φ, jx, jy)."""
     jx, jy = _slopes(lim, site, kernel.d)
-    value = ir.helper("bl_gabor", ir.FLOAT, [kernel.d, kernel.alpha, kernel.k, kernel.phase, jx, jy])
+    value = ir.helper("bl_gabor", ir.FLOAT,
+                      [kernel.d, kernel.alpha, kernel.k, kernel.phase, jx, jy])
     for factor in kernel.factors:
         value = ir.mul(factor, value)
     return value

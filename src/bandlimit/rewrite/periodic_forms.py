@@ -147,7 +147,8 @@ def fract_fourier(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
     total = np.zeros_like(u)
     for n in range(1, int(terms.max(initial=0.0)) + 1):
         on = terms >= n
-        total += np.where(on, np.exp(-2.0 * (np.pi * n * w) ** 2) * np.sin(2.0 * np.pi * n * u) / (np.pi * n), 0.0)
+        total += np.where(on,
+                          np.exp(-2.0 * (np.pi * n * w) ** 2) * np.sin(2.0 * np.pi * n * u) / (np.pi * n), 0.0)
     return np.where(terms == 0.0, u, 0.5 - total)
 
 
@@ -157,7 +158,8 @@ def fract_fourier_dx(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
     total = np.zeros_like(u)
     for n in range(1, int(terms.max(initial=0.0)) + 1):
         on = terms >= n
-        total += np.where(on, np.exp(-2.0 * (np.pi * n * w) ** 2) * np.cos(2.0 * np.pi * n * u), 0.0)
+        total += np.where(on, np.exp(-2.0 * (np.pi * n * w) ** 2) * np.cos(2.0 * np.pi * n * u),
+                          0.0)
     return np.where(terms == 0.0, 1.0, -2.0 * total)
 
 

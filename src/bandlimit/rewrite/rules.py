@@ -122,7 +122,8 @@ RULES: tuple[Rule, ...] = (
           "F(y) = (floor(y) + fract(y)²)/2", original=og.fract, call=_FRACT,
           pattern="fract(x)", exact=False, kernel="box", table1=True, variant_of="fract",
           cost=1.9, bounded=True, breaks=_unit),
-    _rule("fract_tent", "x", "fract3: the tent of half-width h = √6·w, (G(x+h) − 2G(x) + G(x−h))/h², "
+    _rule("fract_tent", "x",
+          "fract3: the tent of half-width h = √6·w, (G(x+h) − 2G(x) + G(x−h))/h², "
           "G(y) = (3y² + 2f³ − 3f² + f − y)/12, f = fract(y)", original=og.fract, call=_FRACT,
           pattern="fract(x)", exact=False, kernel="tent", table1=True, variant_of="fract",
           cost=5.0, bounded=True, breaks=_unit),
@@ -154,13 +155,15 @@ RULES: tuple[Rule, ...] = (
     _rule("round", "x", "floor̂(x + ½, w)", ref="round_", original=og.round_,
           call=CallMatch("round"), pattern="round(x)", cost=16.0,
           breaks=lambda: Breaks((0.5,), 1.0)),
-    _rule("mod", "x, c", "c·fract̂(x/c, w/|c|)", original=og.mod, call=CallMatch("mod", uniform=(1,)),
+    _rule("mod", "x, c", "c·fract̂(x/c, w/|c|)", original=og.mod,
+          call=CallMatch("mod", uniform=(1,)),
           pattern="mod(x, c)", samples=((1.0,), (2.5,), (0.3,), (-1.5,)), cost=16.0,
           breaks=lambda c: Breaks((0.0,), abs(c))),
     _rule("sign", "x", "erf(x/(w√2)) = 2Φ(x/w) − 1", original=np.sign, call=CallMatch("sign"),
           pattern="sign(x)", cost=5.4, bounded=True, breaks=_at_zero),
     _rule("clamp", "x, lo, hi", "lo + relu(x − lo) − relu(x − hi), relu(y) = y·Φ(y/w) + w·φ(y/w); "
-          "as clamp(x, lo, hi) + kink(x − lo) − kink(x − hi), and a midpoint expansion for w ≫ hi − lo",
+          "as clamp(x, lo, hi) + kink(x − lo) − kink(x − hi), and a midpoint expansion "
+          "for w ≫ hi − lo",
           original=og.clamp, call=CallMatch("clamp", uniform=(1, 2)), pattern="clamp(x, lo, hi)",
           samples=((0.0, 1.0), (-0.5, 0.7), (-3.0, 2.0), (1.0, 1.01)), cost=18.0, bounded=True,
           breaks=_at),
@@ -171,7 +174,8 @@ RULES: tuple[Rule, ...] = (
           call=CallMatch("max", uniform=(1,), commutes=True), pattern="max(x, c)",
           samples=((-1.0,), (0.0,), (2.5,)), cost=6.8, breaks=_at),
     _rule("smoothstep", "e0, e1, x", "t = (x − e0)/(e1 − e0) ~ N(m, s²), s = w/|e1 − e0|: "
-          "P(t ≥ 1) + 3E[t²; 0 ≤ t < 1] − 2E[t³; 0 ≤ t < 1] from truncated normal moments; a centred "
+          "P(t ≥ 1) + 3E[t²; 0 ≤ t < 1] − 2E[t³; 0 ≤ t < 1] from truncated normal "
+          "moments; a centred "
           "step plus odd-moment corrections for s ≫ 1", smooth_arg=2, original=og.smoothstep,
           call=CallMatch("smoothstep", smooth=2, uniform=(0, 1)), pattern="smoothstep(e0, e1, x)",
           samples=((0.0, 1.0), (-0.5, 1.5), (2.0, -1.0), (0.3, 0.31)), cost=20.0, bounded=True,
@@ -211,13 +215,16 @@ RULES: tuple[Rule, ...] = (
           breaks=_unit),
     # fract³ and fract⁴: with fract and fract², the moments E[fract^k] of the variance model
     _rule("fract_cube", "x", "fract(x)³: near the centred u, E[X³] = u³ + 3uw² minus the truncated "
-          "moments of D(y) = 3y² + 3y + 1 above the jump at 1, plus those below the jumps at 0 and −1; "
+          "moments of D(y) = 3y² + 3y + 1 above the jump at 1, plus those below the "
+          "jumps at 0 and −1; "
           "1/4 + Σ_{n≤3} e^{−2π²n²w²}(A_n cos 2πnx + B_n sin 2πnx), (A_n, B_n) = 2(Re, −Im) "
           "∫_0^1 t³e^{−2πint} dt, above", original=og.fract_cube,
           pattern="fract(x) * fract(x) * fract(x)", cost=20.0, breaks=_unit),
     _rule("fract_pow4", "x", "fract(x)⁴: near the centred u, E[X⁴] = u⁴ + 6u²w² + 3w⁴ minus the "
-          "truncated moments of D(y) = 4y³ + 6y² + 4y + 1 above the jump at 1, plus those below the "
-          "jumps at 0 and −1; 1/5 + Σ_{n≤3} e^{−2π²n²w²}(A_n cos 2πnx + B_n sin 2πnx), (A_n, B_n) = "
+          "truncated moments of D(y) = 4y³ + 6y² + 4y + 1 above the jump at 1, plus "
+          "those below the "
+          "jumps at 0 and −1; 1/5 + Σ_{n≤3} e^{−2π²n²w²}(A_n cos 2πnx + B_n sin "
+          "2πnx), (A_n, B_n) = "
           "2(Re, −Im) ∫_0^1 t⁴e^{−2πint} dt, above", original=og.fract_pow4,
           pattern="fract(x) * fract(x) * fract(x) * fract(x)", cost=21.0, breaks=_unit),
 )

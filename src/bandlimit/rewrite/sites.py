@@ -95,14 +95,16 @@ def site_table(root: Node, point: Node, options: RewriteOptions,
     sites = candidate_sites(root, point, call_site, kinds, dependence)
     if options.footprint == "paper":
         # Table 1's x² row: squares are sites under the paper's model too.
-        sites += [s for s in candidate_sites(root, point, lambda n, v: None, ["product"], dependence)
+        sites += [s for s in candidate_sites(root, point, lambda n, v: None, ["product"],
+                                             dependence)
                   if s.rule == "square"]
     sites = [Site(s.index, s.node, "texture", s.rule) if s.rule == "texture" else s for s in sites]
 
     gabor = {k.node: k for k in gabor_kernels(root, point)} if options.gabor else {}
     noise: dict[Node, LatticeNoise] = {}
     if options.noise and calls:
-        noise = {f.node: f for f in lattice_noises(root, point, calls, lambda n: bool(dependence[n]),
+        noise = {f.node: f for f in lattice_noises(root, point, calls,
+                                                   lambda n: bool(dependence[n]),
                                                    exclude=gabor)}
     special = set(gabor) | set(noise)
     inside = interior(root, special) if special else frozenset()

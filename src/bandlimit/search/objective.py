@@ -88,7 +88,8 @@ class Objective:
             self.on_render(elapsed)
         return Evaluation(float(np.mean(per_view)), per_view)
 
-    def __call__(self, genome: Sequence[bool], coefficients: Mapping[int, float] | None = None) -> float:
+    def __call__(self, genome: Sequence[bool],
+                 coefficients: Mapping[int, float] | None = None) -> float:
         return self.evaluate(genome, coefficients).error
 
     def images(self, genome: Sequence[bool], coefficients: Mapping[int, float] | None = None

@@ -70,7 +70,8 @@ class TuneOptions:
 
     def __post_init__(self) -> None:
         if self.gt_seed == BASELINE_SEED:
-            raise ValueError(f"the ground truth's seed must differ from the baseline's ({BASELINE_SEED})")
+            raise ValueError("the ground truth's seed must differ from the baseline's "
+                             f"({BASELINE_SEED})")
         if min(self.resolution, self.gt_spp, self.baseline_spp) < 1:
             raise ValueError("resolution and sample counts must be positive")
         if self.budget_s is not None and self.budget_s < 0:
@@ -119,7 +120,8 @@ class _Clock:
         self._mark = now
 
     def left(self, reserve: float = 0.0) -> float | None:
-        return None if self.deadline is None else max(0.0, self.deadline - time.monotonic() - reserve)
+        return None if self.deadline is None else max(0.0,
+                                                      self.deadline - time.monotonic() - reserve)
 
 
 def _round(c: float) -> float:

@@ -32,7 +32,8 @@ def emit_bandlimited(program: Program, result: Node, dpdx: Node, dpdy: Node, *,
     kind = options.as_kind or program.entry.kind
     fixed = ("shade_bl", "mainImage_bl", "mainImage", "main")
     namer = global_namer(program, helpers, [u.attr for u in extra_uniforms] + list(fixed))
-    sections = head_sections(program, options, [declaration(u.type, u.attr) for u in extra_uniforms])
+    sections = head_sections(program, options,
+                             [declaration(u.type, u.attr) for u in extra_uniforms])
     if header:  # after `#version`, which must come first
         sections.insert(1 if sections and sections[0].startswith("#version") else 0, header)
     out_name = None

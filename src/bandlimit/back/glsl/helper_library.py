@@ -69,7 +69,8 @@ class HelperFile:
         for ty in TYPES:
             params = [ty] if ty == "float" or not self.uses_param else [ty, "float"]
             for param in params:
-                parts.append(self.instantiate(ty, param, keep_comments=ty == "float" and param == ty))
+                parts.append(self.instantiate(ty, param,
+                                              keep_comments=ty == "float" and param == ty))
         return "\n".join(parts)
 
 

@@ -84,7 +84,8 @@ def global_namer(program: Program, preamble: str = "", extra: Iterable[str] = ()
     return namer
 
 
-def head_sections(program: Program, options: EmitOptions, extra_uniforms: Iterable[str] = ()) -> list[str]:
+def head_sections(program: Program, options: EmitOptions,
+                  extra_uniforms: Iterable[str] = ()) -> list[str]:
     """The `#version` header (complete `main` shaders, or inputs that had one) and the uniform
     declarations; `extra_uniforms` are further `uniform` declarations (without the keyword)."""
     kind = options.as_kind or program.entry.kind

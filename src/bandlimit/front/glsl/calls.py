@@ -64,7 +64,8 @@ class CallLowerer(ExprLowerer):
     functions: dict[str, list[FuncDef]]  # type: ignore[assignment]
     prototypes: set[str]
 
-    def inline(self, fn: FuncDef, args: list[Value | None], node: TSNode) -> tuple[Value | None, list[Value]]:
+    def inline(self, fn: FuncDef, args: list[Value | None],
+               node: TSNode) -> tuple[Value | None, list[Value]]:
         """Run `fn` on `args` (None for `out` parameters); its result and final parameter values."""
         raise NotImplementedError
 
@@ -81,7 +82,8 @@ class CallLowerer(ExprLowerer):
                 args = [self.expr(a) for a in arg_nodes]
                 t = ArrayT(self.structs[text(base)], self.const_int(size))
                 return self.construct_value(t, args, arg_nodes, node)
-            raise self.error(fn_node, "this expression cannot be called", "call a function or a constructor")
+            raise self.error(fn_node, "this expression cannot be called",
+                             "call a function or a constructor")
         if fn_node.type == "type_specifier" and text(fn_node) in RENAMED:
             # `texture2D` is also a Vulkan GLSL type name; here it is GLSL 100's texture()
             return self._builtin(RENAMED[text(fn_node)], text(fn_node), fn_node, arg_nodes)
@@ -94,7 +96,9 @@ class CallLowerer(ExprLowerer):
                                             [c for c in fn_node.children if c.type == "array_specifier"], sizes)
             else:
                 base = self.base_type_no_arrays(fn_node)
-                t = self.with_arrays(base, [c for c in fn_node.children if c.type == "array_specifier"], sizes)
+                t = self.with_arrays(base,
+                                     [c for c in fn_node.children if c.type == "array_specifier"],
+                                     sizes)
             return self.construct_value(t, args, arg_nodes, node)
         name = text(fn_node)
         if name in self.structs and name not in self.functions:
@@ -130,13 +134,15 @@ class CallLowerer(ExprLowerer):
         arg, field = fn_node.child_by_field_name("argument"), fn_node.child_by_field_name("field")
         assert arg is not None and field is not None
         if text(field) != "length" or arg_nodes:
-            raise self.error(field, f"unknown method '{text(field)}'", "only .length() is supported")
+            raise self.error(field, f"unknown method '{text(field)}'",
+                             "only .length() is supported")
         t = type_of(self.expr(arg))
         if isinstance(t, ArrayT):
             return const(t.length, INT)
         if isinstance(t, Type) and (t.is_vector or t.is_matrix or t.is_array):
             return const(t.length or (t.cols if t.is_matrix else t.n), INT)
-        raise self.error(fn_node, f"a {t} has no length()", "arrays, vectors and matrices have .length()")
+        raise self.error(fn_node, f"a {t} has no length()",
+                         "arrays, vectors and matrices have .length()")
 
     def _builtin(self, name: str, spelled: str, fn_node: TSNode, arg_nodes: list[TSNode]) -> Node:
         args = [self.plain(a) for a in arg_nodes]
@@ -154,14 +160,16 @@ class CallLowerer(ExprLowerer):
 
     def _modf(self, arg_nodes: list[TSNode], node: TSNode) -> Node:
         if len(arg_nodes) != 2:
-            raise self.error(node, "modf takes 2 arguments", "modf(x, out whole) returns the fraction")
+            raise self.error(node, "modf takes 2 arguments",
+                             "modf(x, out whole) returns the fraction")
         x = self.plain(arg_nodes[0])
         lv = self.lvalue(arg_nodes[1])
         whole = call("trunc", [x])
         self.write(lv, whole, arg_nodes[1])
         return sub(x, whole)
 
-    def _user_call(self, name: str, fn_node: TSNode, arg_nodes: list[TSNode], node: TSNode) -> Value | None:
+    def _user_call(self, name: str, fn_node: TSNode, arg_nodes: list[TSNode],
+                   node: TSNode) -> Value | None:
         args = [self.expr(a) for a in arg_nodes]
         fn = self._resolve(name, [type_of(a) for a in args], fn_node)
         inputs: list[Value | None] = []

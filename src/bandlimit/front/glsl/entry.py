@@ -122,12 +122,15 @@ def find_entry(pp: Preprocessed, root: TSNode, entry: str | None = None) -> tupl
         at = sigs[0].name_node if sigs else None
         raise BandlimitError([Diagnostic(f"no function named '{entry}' (the requested entry point)",
                                          _span_or_start(pp, at), ENTRY_HINT + (
-                                             f"; defined functions: {', '.join(s.name for s in sigs)}"
+                                             "; defined functions: "
+                                             f"{', '.join(s.name for s in sigs)}"
                                              if sigs else ""))])
     at = sigs[-1].name_node if sigs else None
-    raise BandlimitError([Diagnostic("no entry point: expected a function named shade, mainImage or main",
+    raise BandlimitError([Diagnostic("no entry point: expected a function named shade, "
+                                     "mainImage or main",
                                      _span_or_start(pp, at), ENTRY_HINT + (
-                                         "; or pick one of the functions with --entry NAME" if sigs else ""))])
+                                         "; or pick one of the functions "
+                                         "with --entry NAME" if sigs else ""))])
 
 
 def _span_or_start(pp: Preprocessed, node: TSNode | None) -> Span:
@@ -150,12 +153,14 @@ def _entry(pp: Preprocessed, root: TSNode, sig: Signature, kind: str) -> Entry:
     outs = output_declarations(root)
     if len(outs) > 1:
         raise BandlimitError([Diagnostic("more than one output variable is not supported",
-                                         span_of(pp, outs[1][2]), "declare one `out vec4` colour output")])
+                                         span_of(pp, outs[1][2]),
+                                         "declare one `out vec4` colour output")])
     if outs:
         tname, name, node = outs[0]
         if tname != "vec4":
             raise BandlimitError([Diagnostic(f"the output '{name}' must be a vec4, not {tname}",
-                                             span_of(pp, node), "declare it as `out vec4 " + name + ";`")])
+                                             span_of(pp, node),
+                                             "declare it as `out vec4 " + name + ";`")])
         return Entry("main", sig.name, "gl_FragCoord", VEC4, out_name=name)
     return Entry("main", sig.name, "gl_FragCoord", VEC4, out_name="gl_FragColor")
 

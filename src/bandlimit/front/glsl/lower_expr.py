@@ -103,7 +103,8 @@ class ExprLowerer(LowerContext):
     def expr(self, node: TSNode) -> Value:
         method = getattr(self, "_x_" + node.type, None)
         if method is None:
-            raise self.error(node, f"unsupported expression ({node.type.replace('_', ' ')})", EXPR_HINT)
+            raise self.error(node, f"unsupported expression ({node.type.replace('_', ' ')})",
+                             EXPR_HINT)
         return self._finish(node, method(node))
 
     def _finish(self, node: TSNode, value: Value | None) -> Value:
@@ -119,7 +120,8 @@ class ExprLowerer(LowerContext):
         """An expression whose value is a scalar, vector or matrix."""
         value = self.expr(node)
         if not isinstance(value, Node):
-            raise self.error(node, f"expected a scalar, vector or matrix, got {type_of(value)}", EXPR_HINT)
+            raise self.error(node, f"expected a scalar, vector or matrix, got {type_of(value)}",
+                             EXPR_HINT)
         return value
 
     def condition(self, node: TSNode) -> Node:
@@ -158,17 +160,20 @@ class ExprLowerer(LowerContext):
     def _literal(self, lit: str, node: TSNode) -> Node:
         low = lit.lower()
         if low.endswith(("lf",)):
-            raise self.error(node, "double-precision literals are not supported", "drop the 'lf' suffix")
+            raise self.error(node, "double-precision literals are not supported",
+                             "drop the 'lf' suffix")
         if low.startswith("0x"):
             unsigned = low.endswith("u")
             digits = low[2:-1] if unsigned else low[2:]
             return const(int(digits, 16), Type("uint") if unsigned else INT)
         body = lit[:-1] if low.endswith(("f", "u")) else lit
         if low.endswith("u"):
-            return const(int(body, 8) if body.startswith("0") and len(body) > 1 else int(body), Type("uint"))
+            return const(int(body, 8) if body.startswith("0") and len(body) > 1 else int(body),
+                         Type("uint"))
         if low.endswith("f") or "." in body or "e" in body.lower():
             if not _FLOAT_LIT.match(body):
-                raise self.error(node, f"bad number '{lit}'", "write floats as 1.0, .5, 1e3 or 2.0f")
+                raise self.error(node, f"bad number '{lit}'",
+                                 "write floats as 1.0, .5, 1e3 or 2.0f")
             return const(float(body), Type("float"))
         if not body.isdigit():
             raise self.error(node, f"bad number '{lit}'", "write integers as 12, 0x1F or 12u")
@@ -196,7 +201,8 @@ class ExprLowerer(LowerContext):
         """Lower an expression for its side effects (void calls allowed)."""
         method = getattr(self, "_x_" + node.type, None)
         if method is None:
-            raise self.error(node, f"unsupported expression ({node.type.replace('_', ' ')})", EXPR_HINT)
+            raise self.error(node, f"unsupported expression ({node.type.replace('_', ' ')})",
+                             EXPR_HINT)
         method(node)
 
     # -- operators ----------------------------------------------------------------------
@@ -214,7 +220,9 @@ class ExprLowerer(LowerContext):
         if op_text in ("&&", "||"):
             for v in (a, b):
                 if v.type != BOOL:
-                    raise self.error(node, f"'{op_text}' needs two bools, got {a.type} and {b.type}", EXPR_HINT)
+                    raise self.error(node,
+                                     f"'{op_text}' needs two bools, got {a.type} and {b.type}",
+                                     EXPR_HINT)
             return land(a, b) if op_text == "&&" else lor(a, b)
         op = BINARY.get(op_text)
         if op is None:
@@ -295,7 +303,8 @@ class ExprLowerer(LowerContext):
             elif can_convert(tb, ta):
                 b = self.convert(b, ta, b_node)
             else:
-                raise self.error(node, f"both sides of '?:' must have one type, got {ta} and {tb}", EXPR_HINT)
+                raise self.error(node, f"both sides of '?:' must have one type, got {ta} and {tb}",
+                                 EXPR_HINT)
         return select_value(cond, a, b)
 
     # -- access -------------------------------------------------------------------------
@@ -332,7 +341,8 @@ class ExprLowerer(LowerContext):
         elif isinstance(t, Type) and (t.is_matrix or t.is_vector or t.is_array):
             count = t.length or (t.cols if t.is_matrix else t.n)
         else:
-            raise self.error(node, f"cannot index a {t}", "arrays, vectors and matrices can be indexed")
+            raise self.error(node, f"cannot index a {t}",
+                             "arrays, vectors and matrices can be indexed")
         if idx.op == Op.CONST and not 0 <= int(idx.attr[0]) < count:
             raise self.error(node, f"index {idx.attr[0]} is out of range for a {t}",
                              f"indices run from 0 to {count - 1}")
@@ -353,7 +363,8 @@ class ExprLowerer(LowerContext):
             name = text(node)
             var = self.read_var(name, node)
             if var.kind != "var":
-                what = {"const": "a const variable", "uniform": "a uniform", "input": "a shader input",
+                what = {"const": "a const variable", "uniform": "a uniform",
+                        "input": "a shader input",
                         "readonly": "a const parameter"}[var.kind]
                 raise self.error(node, f"cannot assign to '{name}': it is {what}",
                                  "assign to a local copy instead, e.g. float t = x; t += 1.0;")
@@ -366,7 +377,9 @@ class ExprLowerer(LowerContext):
             base = self.lvalue(arg)
             _, step = self.field_of(self.read(base), text(field), field)
             if step[0] == "swizzle" and len(set(step[1])) != len(step[1]):  # type: ignore[arg-type]
-                raise self.error(field, f"cannot assign to swizzle .{text(field)} with repeated components",
+                raise self.error(field,
+                                 f"cannot assign to swizzle .{text(field)} with "
+                                 "repeated components",
                                  "each component may appear once on the left of '='")
             return LValue(base.name, base.steps + (step,), node)
         if node.type == "subscript_expression":
@@ -377,7 +390,8 @@ class ExprLowerer(LowerContext):
             self.element(self.read(base), i, idx)
             if i.op != Op.CONST:
                 raise self.error(idx, "assignment at a computed index is not supported",
-                                 "array and vector writes need an index that is constant after loop "
+                                 "array and vector writes need an index that is "
+                                 "constant after loop "
                                  "unrolling (e.g. a loop counter); reads may use any index")
             return LValue(base.name, base.steps + (("index", int(i.attr[0])),), node)
         raise self.error(node, "this expression cannot be assigned to",
@@ -462,10 +476,12 @@ class ExprLowerer(LowerContext):
 
     # -- constructors -------------------------------------------------------------------
 
-    def construct_value(self, t: FType, args: list[Value], arg_nodes: list[TSNode], node: TSNode) -> Value:
+    def construct_value(self, t: FType, args: list[Value], arg_nodes: list[TSNode],
+                        node: TSNode) -> Value:
         if isinstance(t, StructT):
             if len(args) != len(t.fields):
-                raise self.error(node, f"struct {t.name} has {len(t.fields)} fields, got {len(args)} "
+                raise self.error(node,
+                                 f"struct {t.name} has {len(t.fields)} fields, got {len(args)} "
                                  "values", f"pass one value per field: {t.name}("
                                  f"{', '.join(n for n, _ in t.fields)})")
             return StructVal(t, tuple(self.convert(a, ft, an, f"field '{fn}'")
@@ -473,7 +489,8 @@ class ExprLowerer(LowerContext):
         if isinstance(t, ArrayT):
             if len(args) != t.length:
                 raise self.error(node, f"{t} needs {t.length} elements, got {len(args)}", EXPR_HINT)
-            return ArrayVal(t, tuple(self.convert(a, t.elem, an, "element") for a, an in zip(args, arg_nodes)))
+            return ArrayVal(t,
+                            tuple(self.convert(a, t.elem, an, "element") for a, an in zip(args, arg_nodes)))
         plain_args = []
         for a, an in zip(args, arg_nodes):
             if not isinstance(a, Node) or not (a.type.is_numeric or a.type.scalar == "bool") or a.type.is_array:
@@ -486,12 +503,14 @@ class ExprLowerer(LowerContext):
                                            (t.is_matrix and plain_args[0].type.is_matrix))
         if not single:
             if have < t.components:
-                raise self.error(node, f"{t} needs {t.components} components, got {have}", EXPR_HINT)
+                raise self.error(node, f"{t} needs {t.components} components, got {have}",
+                                 EXPR_HINT)
             if have - plain_args[-1].type.components >= t.components:
                 raise self.error(node, f"too many arguments to {t}: {have} components for "
                                  f"{t.components}", EXPR_HINT)
         if t.is_matrix and any(a.type.is_matrix for a in plain_args) and not single:
-            raise self.error(node, f"a matrix argument must be the only argument of {t}()", EXPR_HINT)
+            raise self.error(node, f"a matrix argument must be the only argument of {t}()",
+                             EXPR_HINT)
         if t.is_matrix and single and plain_args[0].type.is_matrix and plain_args[0].type != t:
             return construct(t, _resized_columns(plain_args[0], t))
         return construct(t, plain_args)
@@ -512,5 +531,6 @@ def _resized_columns(m: Node, t: Type) -> list[Node]:
                 fill = [const(1.0 if r == c else 0.0, Type("float")) for r in range(src.n, t.n)]
                 cols.append(construct(Type("float", t.n), [col, *fill]))
         else:
-            cols.append(const(tuple(1.0 if r == c else 0.0 for r in range(t.n)), Type("float", t.n)))
+            cols.append(const(tuple(1.0 if r == c else 0.0 for r in range(t.n)),
+                              Type("float", t.n)))
     return cols

@@ -42,7 +42,8 @@ MAX_ITERATIONS = 4096  # per loop
 MAX_TOTAL_ITERATIONS = 1 << 16  # over the whole shader (nested loops, inlined calls)
 MAX_CALL_DEPTH = 64
 LOOP_HINT = ("loops are unrolled: give each a compile-time bound of at most "
-             f"{MAX_ITERATIONS} iterations, e.g. for (int i = 0; i < 64; i++) {{ if (done) break; }}")
+             f"{MAX_ITERATIONS} iterations, e.g. for (int i = 0; i < 64; i++) "
+             f"{{ if (done) break; }}")
 STMT_HINT = ("supported statements: declarations, expressions, if/else, for/while/do loops with "
              "constant bounds, break, continue, return")
 UNIFORM_HINT = ("uniforms may be float, int, uint, bool, vectors, matrices or sampler2D; "
@@ -204,7 +205,8 @@ class StmtLowerer(CallLowerer):
             raise self.error(node, "unsupported declaration", STMT_HINT)
         for d in self.declarators(dl):
             self.reject_qualifiers(d, "local",
-                                   "locals may be const; uniforms and outputs are declared globally")
+                                   "locals may be const; uniforms and outputs are "
+                                   "declared globally")
             t, value = self.variable(d)
             self.declare(d.name, t, value, "const" if "const" in d.quals else "var", d.name_node)
 
@@ -248,7 +250,8 @@ class StmtLowerer(CallLowerer):
         ret_var = found[1]
         values = named_children(node)
         if ret_var.type is None and values:
-            raise self.error(values[0], f"'{self.frame.name}' returns void; it cannot return a value",
+            raise self.error(values[0],
+                             f"'{self.frame.name}' returns void; it cannot return a value",
                              "drop the value, or declare the function with a return type")
         if ret_var.type is not None:
             if not values:
@@ -265,14 +268,17 @@ class StmtLowerer(CallLowerer):
         assert sel_node is not None
         sel = self.plain(sel_node)
         if sel.type not in (INT, UINT):
-            raise self.error(sel_node, f"a switch selector must be an int or uint, got {sel.type}", STMT_HINT)
+            raise self.error(sel_node, f"a switch selector must be an int or uint, got {sel.type}",
+                             STMT_HINT)
         lists = [c for c in node.children if c.type == "statement_list"]
         items = [c for c in lists[0].children if c.is_named and c.type != "comment"] if lists else []
         matches = []
         for item in items:
             value = item.child_by_field_name("value") if item.type == "case_label" else None
             if value is not None:
-                matches.append(self.binary_op("==", sel, self.convert(self.plain(value), sel.type, value), value))
+                matches.append(self.binary_op("==", sel,
+                                              self.convert(self.plain(value), sel.type, value),
+                                              value))
         any_case = FALSE
         for m in matches:
             any_case = lor(any_case, m)  # type: ignore[arg-type]
@@ -286,7 +292,8 @@ class StmtLowerer(CallLowerer):
                     hit = matches[k] if is_case else lnot(any_case)
                     k += is_case
                     nocase = scope[NOCASE].value
-                    scope[NOCASE] = replace(scope[NOCASE], value=land(nocase, lnot(hit)))  # type: ignore[arg-type]
+                    scope[NOCASE] = replace(scope[NOCASE],
+                                            value=land(nocase, lnot(hit)))  # type: ignore[arg-type]
                 elif not is_false(self.frame.local_active()):
                     self.statement(item)
         finally:
@@ -323,7 +330,8 @@ class StmtLowerer(CallLowerer):
                             break
                         if not is_true(cond):  # a data-dependent exit masks the rest
                             if count == 0 and not self._has_bound(cond_node, body):
-                                raise self.error(cond_node, "loop bound is not a compile-time constant",
+                                raise self.error(cond_node,
+                                                 "loop bound is not a compile-time constant",
                                                  LOOP_HINT)
                             frame.raise_flag(BRK, lnot(cond))
                         else:
@@ -350,7 +358,8 @@ class StmtLowerer(CallLowerer):
         finally:
             frame.scopes.pop()
 
-    def _check_iterations(self, node: TSNode, cond_node: TSNode | None, count: int, ever_const: bool) -> None:
+    def _check_iterations(self, node: TSNode, cond_node: TSNode | None, count: int,
+                          ever_const: bool) -> None:
         """Count one more iteration of loop `node` (its `count`th) against both limits."""
         self.total_iterations += 1
         if count > MAX_ITERATIONS:
@@ -372,7 +381,8 @@ class StmtLowerer(CallLowerer):
 
     # -- functions ----------------------------------------------------------------------
 
-    def inline(self, fn: FuncDef, args: list[Value | None], node: TSNode) -> tuple[Value | None, list[Value]]:
+    def inline(self, fn: FuncDef, args: list[Value | None],
+               node: TSNode) -> tuple[Value | None, list[Value]]:
         if fn.name in self.call_stack:
             chain = " -> ".join(self.call_stack[self.call_stack.index(fn.name):] + [fn.name])
             raise self.error(node, f"recursive call of '{fn.name}' ({chain})",

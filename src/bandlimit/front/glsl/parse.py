@@ -62,7 +62,8 @@ def syntax_errors(pp: Preprocessed, tree: tree_sitter.Tree) -> list[Diagnostic]:
                 out.append(Diagnostic("syntax error: unexpected end of file",
                                       span_of(pp, bad), SYNTAX_HINT))
             else:
-                out.append(Diagnostic(f"syntax error: unexpected '{text}'", span_of(pp, tok), SYNTAX_HINT))
+                out.append(Diagnostic(f"syntax error: unexpected '{text}'", span_of(pp, tok),
+                                      SYNTAX_HINT))
         if len(out) >= 3:
             break
     return out

@@ -81,7 +81,8 @@ def _line_starts(text: str) -> tuple[int, ...]:
     return tuple(starts)
 
 
-def strip_comments(source: SourceFile, line_starts: tuple[int, ...], check_ascii: bool = True) -> str:
+def strip_comments(source: SourceFile, line_starts: tuple[int, ...],
+                   check_ascii: bool = True) -> str:
     """Comments as spaces (newlines kept); non-ASCII outside comments is a diagnostic."""
     text = source.text
     out = []
@@ -94,8 +95,10 @@ def strip_comments(source: SourceFile, line_starts: tuple[int, ...], check_ascii
             line = bisect.bisect_right(line_starts, k)
             col = k - line_starts[line - 1] + 1
             raise BandlimitError([Diagnostic(
-                f"non-ASCII character {text[k]!r} outside a comment", Span(source, line, col, line, col + 1),
-                hint="GLSL source uses ASCII characters; non-ASCII text is allowed in comments only")])
+                f"non-ASCII character {text[k]!r} outside a comment",
+                Span(source, line, col, line, col + 1),
+                hint="GLSL source uses ASCII characters; non-ASCII text is allowed "
+                     "in comments only")])
         out.append(code)
         if j >= n:
             break
@@ -258,7 +261,8 @@ def preprocess(source: SourceFile) -> Preprocessed:
     def error(message: str, offset: int, hint: str = _HINT, width: int = 1) -> BandlimitError:
         line = bisect.bisect_right(line_starts, offset)
         col = offset - line_starts[line - 1] + 1
-        return BandlimitError([Diagnostic(message, Span(source, line, col, line, col + width), hint)])
+        return BandlimitError([Diagnostic(message, Span(source, line, col, line, col + width),
+                                          hint)])
 
     # conditional stack: (parent active, this branch active, a branch was taken, #else seen)
     stack: list[list[bool]] = []
@@ -305,7 +309,8 @@ def preprocess(source: SourceFile) -> Preprocessed:
         i += 1
     flush(len(lines))
     if stack:
-        raise error("#if without #endif", line_starts[len(lines) - 1], "close every #if/#ifdef with #endif")
+        raise error("#if without #endif", line_starts[len(lines) - 1],
+                    "close every #if/#ifdef with #endif")
     return Preprocessed(source, "".join(chunks), version, es, tuple(outs), tuple(srcs), tuple(lits),
                         line_starts)
 
@@ -362,7 +367,8 @@ def _directive(name: str, body: str, at: int, line: int, version_line: int, acti
 _DEFINE = re.compile(r"\s*([A-Za-z_]\w*)(\([^)]*\))?(.*)$", re.S)
 
 
-def _define(body: str, at: int, macros: dict[str, Macro], error: Callable[..., BandlimitError]) -> None:
+def _define(body: str, at: int, macros: dict[str, Macro],
+            error: Callable[..., BandlimitError]) -> None:
     m = _DEFINE.match(body)
     if m is None:
         raise error("#define needs a macro name", at)
@@ -384,8 +390,10 @@ def _define(body: str, at: int, macros: dict[str, Macro], error: Callable[..., B
 _DEFINED = re.compile(r"\bdefined\s*(?:\(\s*([A-Za-z_]\w*)\s*\)|([A-Za-z_]\w*))")
 
 
-def _condition(body: str, at: int, expander: _Expander, error: Callable[..., BandlimitError]) -> bool:
-    text = _DEFINED.sub(lambda m: "1" if (m.group(1) or m.group(2)) in expander.macros else "0", body)
+def _condition(body: str, at: int, expander: _Expander,
+               error: Callable[..., BandlimitError]) -> bool:
+    text = _DEFINED.sub(lambda m: "1" if (m.group(1) or m.group(2)) in expander.macros else "0",
+                        body)
     text = expander.expand_text(text, frozenset())
     text = re.sub(r"\b[A-Za-z_]\w*\b", "0", text)  # C: undefined names are 0
     try:

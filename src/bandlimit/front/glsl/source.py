@@ -57,7 +57,8 @@ def _decode(raw: bytes, path: str) -> str:
             nul = raw.index(b"\0")
             raise _at(path, shown, len(raw[:nul].decode("utf-8", "replace")), _BINARY,
                       f"expected {_SUPPORTED}") from None
-        raise _at(path, shown, len(good), f"the file is not valid UTF-8 (byte 0x{raw[exc.start]:02x})",
+        raise _at(path, shown, len(good),
+                  f"the file is not valid UTF-8 (byte 0x{raw[exc.start]:02x})",
                   "save the shader as UTF-8 text") from None
     return text[1:] if text.startswith("\ufeff") else text  # drop a byte-order mark
 

@@ -86,7 +86,8 @@ class LowerContext:
             size_nodes = named_children(spec)
             if not size_nodes:
                 if sizes is None or k >= len(sizes):
-                    raise self.error(spec, "an array needs a size here", "write the size, e.g. float a[4]")
+                    raise self.error(spec, "an array needs a size here",
+                                     "write the size, e.g. float a[4]")
                 n = sizes[k]
             else:
                 n = self.const_int(size_nodes[0])
@@ -122,7 +123,8 @@ class LowerContext:
                 for f in named_children(fd):
                     fname = f.child_by_field_name("name")
                     assert fname is not None
-                    ftype = self.with_arrays(base, [c for c in f.children if c.type == "array_specifier"])
+                    ftype = self.with_arrays(base,
+                                             [c for c in f.children if c.type == "array_specifier"])
                     if ftype == Type("sampler2D"):
                         raise self.error(f, "samplers inside structs are not supported", TYPES_HINT)
                     fields.append((text(fname), ftype))

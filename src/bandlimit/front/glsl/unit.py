@@ -35,7 +35,8 @@ class ShaderLowerer(StmtLowerer):
         self.uniforms: list[Uniform] = []
         self.implicit: set[str] = set()
         if entry.kind == "main":
-            self.globals["gl_FragCoord"] = Var("gl_FragCoord", VEC4, input_("gl_FragCoord", VEC4), "input")
+            self.globals["gl_FragCoord"] = Var("gl_FragCoord", VEC4, input_("gl_FragCoord", VEC4),
+                                               "input")
 
     # -- variables ----------------------------------------------------------------------
 
@@ -95,7 +96,8 @@ class ShaderLowerer(StmtLowerer):
                 continue
             assert type_node is not None
             quals = self.qualifiers(p)
-            t = self.with_arrays(self.base_type(type_node), [c for c in p.children if c.type == "array_specifier"])
+            t = self.with_arrays(self.base_type(type_node),
+                                 [c for c in p.children if c.type == "array_specifier"])
             qual = next((q for q in quals if q in ("in", "out", "inout")), "in")
             params.append(Param(text(pname) if pname is not None else f"_arg{len(params)}", t, qual,
                                 "const" in quals))
@@ -111,7 +113,8 @@ class ShaderLowerer(StmtLowerer):
 
     def _global_declaration(self, node: TSNode) -> None:
         if any(c.type == "field_declaration_list" for c in node.children):
-            raise self.error(node, "interface blocks (uniform or buffer blocks) are not supported", UNIFORM_HINT)
+            raise self.error(node, "interface blocks (uniform or buffer blocks) are not supported",
+                             UNIFORM_HINT)
         dl = next((c for c in node.children if c.type == "declarator_list"), None)
         if dl is None:  # a precision statement or a function prototype
             proto = next((c for c in node.children if c.type == "function_declarator"), None)
@@ -143,7 +146,8 @@ class ShaderLowerer(StmtLowerer):
     def _uniform(self, name: str, t: FType, node: TSNode) -> None:
         if isinstance(t, (ArrayT, StructT)):
             kind = "arrays" if isinstance(t, ArrayT) else "structs"
-            raise self.error(node, f"uniform {kind} are not supported ('{name}' is a {t})", UNIFORM_HINT)
+            raise self.error(node, f"uniform {kind} are not supported ('{name}' is a {t})",
+                             UNIFORM_HINT)
         self.globals[name] = Var(name, t, uniform(name, t), "uniform")
         self.uniforms.append(Uniform(name, t, True))
 

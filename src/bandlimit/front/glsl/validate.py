@@ -38,7 +38,8 @@ _HINTS = (
     ("too many arguments", "give a constructor as many components as its type has"),
     ("wrong operand types", "both operands need matching types; convert one, e.g. float(i)"),
     ("syntax error", "check the statement just before this point"),
-    ("only allowed in loops", "continue belongs inside a for/while/do loop; break inside a loop or switch"),
+    ("only allowed in loops",
+     "continue belongs inside a for/while/do loop; break inside a loop or switch"),
     ("only allowed in switch and loops", "break belongs inside a for/while/do loop or a switch"),
 )
 
@@ -115,7 +116,8 @@ def wrap_user_source(text: str, entry: Entry, coord_expr: str | None = None,
         tail += [f"#line {first} 1", "#undef main"]
         coord = coord_expr or "gl_FragCoord.xy"
         if entry.kind == "shade":
-            tail.append(f"void main() {{ {out_var} = {_result_to_vec4(entry, f'{entry.name}({coord})')}; }}")
+            tail.append("void main() "
+                        f"{{ {out_var} = {_result_to_vec4(entry, f'{entry.name}({coord})')}; }}")
         elif entry.kind == "mainImage":
             tail.append(f"void main() {{ vec4 _bl_c = vec4(0.0); {entry.name}(_bl_c, {coord}); "
                         f"{out_var} = _bl_c; }}")
@@ -135,7 +137,8 @@ def _find(line_text: str, token: str) -> tuple[int, int] | None:
     return (m.start() + 1, m.end() + 1) if m else None
 
 
-def message_diagnostic(msg: GlslangMessage, pp: Preprocessed, entry_span: Span, version: str) -> Diagnostic:
+def message_diagnostic(msg: GlslangMessage, pp: Preprocessed, entry_span: Span,
+                       version: str) -> Diagnostic:
     """A glslang error as a diagnostic on the user's line and the token it quotes."""
     m = _QUOTED.match(msg.text)
     token, detail = (m.group(1), m.group(2)) if m else ("", msg.text)
@@ -145,7 +148,8 @@ def message_diagnostic(msg: GlslangMessage, pp: Preprocessed, entry_span: Span, 
     lines = pp.source.text.split("\n")
     if msg.source == 0 and 1 <= msg.line <= len(lines):
         line = lines[msg.line - 1].rstrip("\r")
-        found = _find(line, token) or _find(line, detail.rsplit(": ", 1)[-1] if ": " in detail else "")
+        found = _find(line, token) or _find(line,
+                                            detail.rsplit(": ", 1)[-1] if ": " in detail else "")
         if found is None:  # glslang names an internal operation ('assign'): point at the line
             col = len(line) - len(line.lstrip()) + 1
             found = (col, col + 1)
@@ -212,7 +216,8 @@ def refine_syntax_errors(pp: Preprocessed, found: list[Diagnostic]) -> list[Diag
     if ts is not None and ts.line == line_no and (not cols or ts.col in cols):
         col = ts.col
     elif cols:
-        col = min(cols, key=lambda c: abs(c - ts.col) if ts is not None and ts.line == line_no else c)
+        col = min(cols,
+                  key=lambda c: abs(c - ts.col) if ts is not None and ts.line == line_no else c)
     else:
         return found
     shown = tok if tok else m.group(1).strip().lower()

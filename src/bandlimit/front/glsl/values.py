@@ -106,7 +106,8 @@ def select_value(cond: Node, a: Value, b: Value) -> Value:
     if a is b:
         return a
     if isinstance(a, StructVal) and isinstance(b, StructVal):
-        return StructVal(a.type, tuple(select_value(cond, x, y) for x, y in zip(a.fields, b.fields)))
+        return StructVal(a.type,
+                         tuple(select_value(cond, x, y) for x, y in zip(a.fields, b.fields)))
     if isinstance(a, ArrayVal) and isinstance(b, ArrayVal):
         return ArrayVal(a.type, tuple(select_value(cond, x, y) for x, y in zip(a.elems, b.elems)))
     assert isinstance(a, Node) and isinstance(b, Node)
@@ -136,7 +137,8 @@ def gather(arr: ArrayVal, i: Node) -> Value:
     elem_t = arr.type.elem
     if isinstance(elem_t, StructT):
         return StructVal(elem_t, tuple(
-            gather(ArrayVal(ArrayT(ft, arr.type.length), tuple(e.fields[k] for e in arr.elems)), i)  # type: ignore[union-attr]
+            gather(ArrayVal(ArrayT(ft, arr.type.length), tuple(e.fields[k] for e in arr.elems)),
+                   i)  # type: ignore[union-attr]
             for k, (_, ft) in enumerate(elem_t.fields)))
     if isinstance(elem_t, ArrayT):
         raise TypeError("arrays of arrays are not supported")
