@@ -42,4 +42,5 @@ def generated_texture(name: str) -> np.ndarray:
 
 def textures_for(shader: str) -> dict[str, np.ndarray]:
     """The sampler images a built-in shader needs (empty for most)."""
-    return {sampler: generated_texture(tex) for sampler, tex in SHADER_TEXTURES.get(shader, {}).items()}
+    return {sampler: generated_texture(tex)
+            for sampler, tex in SHADER_TEXTURES.get(shader, {}).items()}

@@ -106,7 +106,8 @@ def candidate_sites(root: Node, point: Node | None = None, call_site: CallSite =
         inputs = [n for n in nodes if n.op == Op.INPUT]
         point = inputs[0] if inputs else None
     if varying is None:
-        varying = input_dependence(root, point) if point is not None else {n: frozenset() for n in nodes}
+        varying = (input_dependence(root, point) if point is not None
+                   else {n: frozenset() for n in nodes})
     varies: Varies = lambda n: bool(varying[n])  # noqa: E731
     sites: list[Site] = []
 

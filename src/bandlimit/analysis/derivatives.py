@@ -1,12 +1,13 @@
 """Forward-mode screen-space derivatives of IR nodes, as IR nodes (dual numbers).
 
 `Derivatives(seed)` differentiates along one screen axis: `seed` maps each input node to its
-derivative along that axis (`dpdx` or `dpdy`), or to None for a node held constant. `of(node)` returns d node / d axis, or None when it
-is identically zero. Discontinuous built-ins propagate the slope of their smooth envelope
-(DESIGN §3): `floor ceil round trunc fract mod` have slope 1, `step` and `sign` take the average
-of their inputs' derivatives, so that a footprint keeps flowing through them. Only float-typed
-nodes have derivatives; integers and bools are piecewise constant, and so are hash outputs
-(`fract(x * 43758.5453)`, `lattice.hash_input`): their slope is noise, not a footprint.
+derivative along that axis (`dpdx` or `dpdy`), or to None for a node held constant.
+`of(node)` returns d node / d axis, or None when it is identically zero. Discontinuous built-ins
+propagate the slope of their smooth envelope (DESIGN §3): `floor ceil round trunc fract mod` have
+slope 1, `step` and `sign` take the average of their inputs' derivatives, so that a footprint keeps
+flowing through them. Only float-typed nodes have derivatives; integers and bools are piecewise
+constant, and so are hash outputs (`fract(x * 43758.5453)`, `lattice.hash_input`): their slope is
+noise, not a footprint.
 """
 
 from __future__ import annotations
@@ -126,7 +127,8 @@ def _zeros(n: Node, ds: list[Node | None]) -> list[Node]:
 
 
 def _construct(_: Derivatives, n: Node, ds: list[Node | None]) -> Node | None:
-    parts = [d if d is not None else ir.const(0.0, a.type.with_scalar("float")) for a, d in zip(n.args, ds)]
+    parts = [d if d is not None else ir.const(0.0, a.type.with_scalar("float"))
+             for a, d in zip(n.args, ds)]
     if any(a.type.scalar != "float" for a in n.args):
         # int/bool parts are piecewise constant: their derivative is zero of the same shape.
         parts = [p if a.type.scalar == "float" else ir.const(0.0, a.type.with_scalar("float"))
@@ -136,7 +138,8 @@ def _construct(_: Derivatives, n: Node, ds: list[Node | None]) -> Node | None:
 
 def _mul(_: Derivatives, n: Node, ds: list[Node | None]) -> Node | None:
     (a, b), (da, db) = n.args, ds
-    return _sum([ir.mul(da, b) if da is not None else None, ir.mul(a, db) if db is not None else None], n.type)
+    return _sum([ir.mul(da, b) if da is not None else None,
+                 ir.mul(a, db) if db is not None else None], n.type)
 
 
 def _div(_: Derivatives, n: Node, ds: list[Node | None]) -> Node | None:

@@ -69,7 +69,8 @@ def exact_nodes(root: Node, point: Node, chosen: Mapping[Node, Site],
         elif n.op in (Op.MUL, Op.DIV):
             a, b = n.args
             scaling = not deps[b] or (n.op == Op.MUL and not deps[a])
-            exact[n] = exact[a] and exact[b] and (scaling or (n.op == Op.MUL and not deps[a] & deps[b]))
+            exact[n] = exact[a] and exact[b] and (scaling
+                                                  or (n.op == Op.MUL and not deps[a] & deps[b]))
         else:
             exact[n] = False
     return exact

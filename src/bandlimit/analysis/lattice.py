@@ -34,7 +34,8 @@ HASH_CALLS = frozenset({"fract", "sin", "cos"})
 
 
 def _big_constant(n: Node) -> bool:
-    return n.op == Op.CONST and n.type.scalar == "float" and any(abs(v) >= HASH_MULTIPLIER for v in n.attr)
+    return (n.op == Op.CONST and n.type.scalar == "float"
+            and any(abs(v) >= HASH_MULTIPLIER for v in n.attr))
 
 
 def hash_input(n: Node) -> Node | None:
@@ -174,7 +175,8 @@ def _lattice_of(node: Node, point: Node, floors: list[Node],
 
 
 def lattice_noises(root: Node, point: Node, calls: Mapping[Node, InlinedCall],
-                   varies: Callable[[Node], bool], exclude: Collection[Node] = ()) -> list[LatticeNoise]:
+                   varies: Callable[[Node], bool],
+                   exclude: Collection[Node] = ()) -> list[LatticeNoise]:
     """The outermost inlined calls under `root` that are lattice noise — noise values whose
     value is a smooth interpolation over hashed cells (value, Perlin, Gabor noise, ...);
     calls whose value contains a node of `exclude` (e.g. Gabor kernels, which have exact

@@ -75,7 +75,8 @@ def _matmul(a: np.ndarray, ta: Type, b: np.ndarray, tb: Type) -> np.ndarray:
 def _construct(ty: Type, parts: list[np.ndarray], types: list[Type], count: int) -> np.ndarray:
     dtype = _DTYPE[ty.scalar]
     if ty.is_array:
-        return np.stack([np.broadcast_to(p, (count, p.shape[-1])) for p in parts], axis=1).astype(dtype)
+        stacked = np.stack([np.broadcast_to(p, (count, p.shape[-1])) for p in parts], axis=1)
+        return stacked.astype(dtype)
     if len(parts) == 1 and types[0].components == 1:  # broadcast a scalar
         return np.repeat(parts[0].astype(dtype), ty.components, axis=1)
     if len(parts) == 1 and types[0].is_matrix and ty.is_matrix:
@@ -118,7 +119,8 @@ def _above(root: Node, bound: Mapping[Node, np.ndarray]) -> list[Node]:
 def _eval(n: Node, values: dict[Node, np.ndarray], bindings: Mapping[Node, np.ndarray],
           count: int) -> np.ndarray:
     if n in bindings:
-        return np.asarray(bindings[n], dtype=_DTYPE.get(n.type.scalar, np.float32)).reshape(count, -1)
+        bound = np.asarray(bindings[n], dtype=_DTYPE.get(n.type.scalar, np.float32))
+        return bound.reshape(count, -1)
     args = [values[a] for a in n.args]
     types = [a.type for a in n.args]
     op = n.op

@@ -21,7 +21,8 @@ FULL: Interval = (-math.inf, math.inf)
 
 
 def _mul(a: Interval, b: Interval) -> Interval:
-    products = [x * y for x in a for y in b if not (math.isinf(x) and y == 0 or math.isinf(y) and x == 0)]
+    products = [x * y for x in a for y in b
+                if not (math.isinf(x) and y == 0 or math.isinf(y) and x == 0)]
     if not products or any(math.isnan(p) for p in products):
         return FULL
     return (min(products), max(products))
@@ -96,7 +97,8 @@ def _range(n: Node, r: list[Interval]) -> Interval:
         return (r[0][0] + r[1][0], r[0][1] + r[1][1])
     if op == Op.SUB:
         return (r[0][0] - r[1][1], r[0][1] - r[1][0])
-    if op == Op.MUL and n.args[0] == n.args[1] and n.type.scalar == "float" and not n.type.is_matrix:
+    if (op == Op.MUL and n.args[0] == n.args[1] and n.type.scalar == "float"
+            and not n.type.is_matrix):
         return _square(r[0])
     if op == Op.MUL and not any(a.type.is_matrix for a in n.args):
         return _mul(r[0], r[1])

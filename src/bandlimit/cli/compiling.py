@@ -11,7 +11,13 @@ import argparse
 from rich.console import Console
 
 from bandlimit.cli.arguments import (
-    Subparsers, add_entry, add_shader, add_sigma, add_target, print_warnings, resolve_shader_path,
+    Subparsers,
+    add_entry,
+    add_shader,
+    add_sigma,
+    add_target,
+    print_warnings,
+    resolve_shader_path,
 )
 from bandlimit.stages import STAGES
 
@@ -55,7 +61,7 @@ def parse_sites(text: str) -> str | tuple[int, ...]:
         return tuple(int(part) for part in text.split(",") if part.strip())
     except ValueError:
         raise argparse.ArgumentTypeError("--sites takes all, none or indices like "
-                                         f"0,2,5; got {text!r}")
+                                         f"0,2,5; got {text!r}") from None
 
 
 def run_compile(args: argparse.Namespace, out: Console) -> int:

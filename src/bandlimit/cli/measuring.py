@@ -14,9 +14,18 @@ from rich.console import Console
 
 from bandlimit import defaults
 from bandlimit.cli.arguments import (
-    Subparsers, add_entry, add_ground_truth_spp, add_render_inputs, add_resolution, add_shader,
+    Subparsers,
+    add_entry,
+    add_ground_truth_spp,
+    add_render_inputs,
+    add_resolution,
+    add_shader,
     add_sigma,
-    add_view, argument_error, positive, render_inputs, resolve_shader_path,
+    add_view,
+    argument_error,
+    positive,
+    render_inputs,
+    resolve_shader_path,
 )
 
 if TYPE_CHECKING:

@@ -43,14 +43,44 @@ convolution (σ = 1 pixel, mapped through the input's Jacobian) of the original 
 """
 
 from bandlimit.ir.build import (
-    add, bconst, binary, call, component, const, construct, div, fconst, helper, iconst, index,
-    input_, mul, neg, select, splat_value, sub, swizzle, unary, uniform,
+    add,
+    bconst,
+    binary,
+    call,
+    component,
+    const,
+    construct,
+    div,
+    fconst,
+    helper,
+    iconst,
+    index,
+    input_,
+    mul,
+    neg,
+    select,
+    splat_value,
+    sub,
+    swizzle,
+    unary,
+    uniform,
 )
 from bandlimit.ir.dump import dump, dump_node
 from bandlimit.ir.node import Node, rebuild, topological, use_counts
 from bandlimit.ir.ops import IRTypeError, Op, infer_type
 from bandlimit.ir.program import Entry, Program, Uniform
-from bandlimit.ir.types import BOOL, FLOAT, INT, SAMPLER2D, UINT, VEC2, VEC3, VEC4, Type, parse_type_name
+from bandlimit.ir.types import (
+    BOOL,
+    FLOAT,
+    INT,
+    SAMPLER2D,
+    UINT,
+    VEC2,
+    VEC3,
+    VEC4,
+    Type,
+    parse_type_name,
+)
 from bandlimit.ir.verify import IRVerifyError, verify
 
 __all__ = [

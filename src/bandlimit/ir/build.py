@@ -38,7 +38,8 @@ def const(value: Any, ty: Type) -> Node:
 
 
 def splat_value(n: Node) -> float | None:
-    """The value of a float constant whose components are all equal (`vec3(0.5)`, `2.0`); else None."""
+    """The value of a float constant whose components are all equal (`vec3(0.5)`, `2.0`);
+    else None."""
     if n.op != Op.CONST or n.type.scalar != "float" or n.type.is_array or not n.attr:
         return None
     first = float(n.attr[0])

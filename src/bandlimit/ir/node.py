@@ -14,8 +14,7 @@ import weakref
 from collections.abc import Callable, Container, Iterator
 from typing import Any
 
-from bandlimit.ir.ops import Op
-from bandlimit.ir.ops import ALL_OPS
+from bandlimit.ir.ops import ALL_OPS, Op
 from bandlimit.ir.types import Type
 
 
@@ -37,7 +36,8 @@ def _forget(ref: _InternRef) -> None:
 
 
 def _attr_key(attr: Any) -> Any:
-    """A hashable key that tells apart values Python equates (0.0 and -0.0, 1 and 1.0, True and 1)."""
+    """A hashable key that tells apart values Python equates (0.0 and -0.0, 1 and 1.0, True
+    and 1)."""
     if isinstance(attr, tuple):
         return tuple(_attr_key(a) for a in attr)
     if isinstance(attr, bool):

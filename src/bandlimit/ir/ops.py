@@ -159,7 +159,8 @@ def infer_type(op: str, args: tuple[Type, ...], attr: object = None) -> Type:
     if op == Op.SWIZZLE:
         (a,) = args
         assert isinstance(attr, tuple)
-        if not (a.is_vector or a.is_scalar) or any(i >= a.n for i in attr) or not 1 <= len(attr) <= 4:
+        if (not (a.is_vector or a.is_scalar) or any(i >= a.n for i in attr)
+                or not 1 <= len(attr) <= 4):
             raise IRTypeError(f"no such components of {a}")
         return Type(a.scalar, len(attr))
     if op == Op.INDEX:

@@ -20,7 +20,12 @@ from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
 from bandlimit.defaults import (
-    BASELINE_SEED, BASELINE_SPP, GROUND_TRUTH_SEED, GROUND_TRUTH_SPP, RESOLUTION, SIGMA,
+    BASELINE_SEED,
+    BASELINE_SPP,
+    GROUND_TRUTH_SEED,
+    GROUND_TRUTH_SPP,
+    RESOLUTION,
+    SIGMA,
     TIMING_FRAMES,
     TIMING_RESOLUTION,
 )
@@ -160,7 +165,8 @@ def evaluate(original: str, candidate: str | None = None, *, views: ViewSet = "t
     timing_size = timing_resolution or resolution
     with _progress(progress) as bars:
         step = _advancer(bars, "ground truth", 2 * len(chosen) * gt_spp)
-        truth = [tuple(ground_truth(setup.original, v, gt_spp, s, sigma, cache, step) for v in chosen)
+        truth = [tuple(ground_truth(setup.original, v, gt_spp, s, sigma, cache, step)
+                       for v in chosen)
                  for s in (gt_seed, gt_seed + 1)]
         step = _advancer(bars, "methods", len(setup.samplings) * len(chosen))
         images = {name: tuple(_render(setup.renderers[name], v, sampling, step) for v in chosen)

@@ -63,7 +63,8 @@ def read_image(path: str | os.PathLike[str]) -> np.ndarray:
 
 
 def heat_colors(values: np.ndarray, vmax: float = DEFAULT_HEAT_MAX) -> np.ndarray:
-    """False colours for non-negative values: (..., 3) float in [0, 1], `vmax` and above brightest."""
+    """False colours for non-negative values: (..., 3) float in [0, 1], `vmax` and above
+    brightest."""
     x = np.clip(np.asarray(values, dtype=np.float64) / vmax, 0.0, 1.0)
     return np.stack([np.interp(x, _HEAT_STOPS[:, 0], _HEAT_STOPS[:, c]) for c in (1, 2, 3)],
                     axis=-1)

@@ -41,13 +41,15 @@ class QuadProgram:
             if name in self.program:
                 member = self.program[name]
                 if isinstance(value, np.ndarray):
-                    member.write(value.astype("f4" if value.dtype.kind == "f" else value.dtype).tobytes())
+                    dtype = "f4" if value.dtype.kind == "f" else value.dtype
+                    member.write(value.astype(dtype).tobytes())
                 else:
                     member.value = value  # type: ignore[union-attr]
 
 
 def compile_quad(fragment_source: str, ctx: moderngl.Context | None = None) -> QuadProgram:
-    """Compile `fragment_source` (a complete `#version 330` fragment shader) for full-screen draws."""
+    """Compile `fragment_source` (a complete `#version 330` fragment shader) for full-screen
+    draws."""
     ctx = ctx or gl_context()
     try:
         program = ctx.program(vertex_shader=VERTEX_SHADER, fragment_shader=fragment_source)

@@ -200,7 +200,8 @@ class Renderer:
                  textures: Mapping[str, np.ndarray] | None = None,
                  ctx: moderngl.Context | None = None) -> None:
         self.source = source
-        self.width, self.height = (resolution, resolution) if isinstance(resolution, int) else resolution
+        self.width, self.height = ((resolution, resolution) if isinstance(resolution, int)
+                                   else resolution)
         self.uniforms = dict(uniforms or {})
         self.textures = dict(textures or {})
         self._ctx = ctx or gl_context()
@@ -216,7 +217,8 @@ class Renderer:
             if kind == "center":
                 main, decls = CENTER_MAIN, ""
             else:
-                main, decls = SAMPLES_MAIN, SAMPLES_DECLS.replace("BLR_CAPACITY", str(self.capacity))
+                main = SAMPLES_MAIN
+                decls = SAMPLES_DECLS.replace("BLR_CAPACITY", str(self.capacity))
             program = wrap(self.source, main, decls, self.textures, ctx=self._ctx)
             if kind != "center":
                 program.quad.program["blr_samples"].binding = 0

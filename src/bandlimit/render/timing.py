@@ -22,6 +22,7 @@ import moderngl
 from bandlimit.defaults import TIMING_FRAMES
 from bandlimit.render.context import gl_context, is_software
 
+
 @dataclass(frozen=True)
 class Timing:
     median_ms: float

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import base64
 import re
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from dataclasses import asdict
 from typing import Any
 
@@ -19,7 +19,12 @@ import numpy as np
 
 from bandlimit.back.glsl import version_header
 from bandlimit.render.sampling import (
-    CENTER_MAIN, MAX_SAMPLES_PER_DRAW, SAMPLES_DECLS, SAMPLES_MAIN, Sampling, hash_salt,
+    CENTER_MAIN,
+    MAX_SAMPLES_PER_DRAW,
+    SAMPLES_DECLS,
+    SAMPLES_MAIN,
+    Sampling,
+    hash_salt,
     sample_table,
 )
 from bandlimit.render.scene import SCENE, SCENE_VERSION, Scene, View
@@ -55,8 +60,8 @@ def es_fragment(source: str, main: str, decls: str = "") -> str:
 # A compiled plain fragment shader keeps its `out vec4 NAME;`: GLSL ES wants a location on
 # every output once there are two, so beside the wrapper's own output it becomes a plain
 # global (the renamed main() that writes it is never called).
-_OUTPUT = re.compile(r"^([ \t]*)(?:layout\s*\([^)]*\)\s*)?out\s+((?:(?:highp|mediump|lowp)\s+)?vec4\s+\w+\s*;)",
-                     re.MULTILINE)
+_OUTPUT = re.compile(r"^([ \t]*)(?:layout\s*\([^)]*\)\s*)?out\s+"
+                     r"((?:(?:highp|mediump|lowp)\s+)?vec4\s+\w+\s*;)", re.MULTILINE)
 
 
 def demote_outputs(source: str) -> str:

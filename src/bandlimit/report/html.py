@@ -76,7 +76,8 @@ def _figures(results: ShaderResults, views: int) -> str:
             parts = [_img(images[k], f"{label}, view {k}")]
             if k < len(errors):
                 parts.append(_img(errors[k], f"error of {label}, view {k}", "heat"))
-            caption = f"<b>{escape(label)}</b>" + (f"L2 {l2:.4f}" if l2 is not None else "reference")
+            caption = f"<b>{escape(label)}</b>" + (f"L2 {l2:.4f}" if l2 is not None
+                                                   else "reference")
             cells.append(f"<figure>{''.join(parts)}<figcaption>{caption}</figcaption></figure>")
         rows.append(f'<p class="meta">view {k}</p><div class="grid">{"".join(cells)}</div>')
     return "\n".join(rows)
@@ -134,7 +135,8 @@ def shader_section(results: ShaderResults, views: int = 1) -> str:
 def report_html(shaders: Sequence[ShaderResults], title: str = "bandlimit report",
                 views: int = 1) -> str:
     """The report page for `shaders`, showing the first `views` views of each."""
-    template = Template(resources.files("bandlimit.report").joinpath("report.html").read_text("utf-8"))
+    page = resources.files("bandlimit.report").joinpath("report.html")
+    template = Template(page.read_text("utf-8"))
     names = ", ".join(escape(s.name) for s in shaders)
     summary = (f"bandlimit {__version__}: {len(shaders)} shader{'s' if len(shaders) != 1 else ''} "
                f"({names}). L2 is the mean per-pixel RGB distance to the ground truth, averaged "

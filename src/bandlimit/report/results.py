@@ -146,7 +146,8 @@ def result_directories(path: str | os.PathLike[str]) -> list[Path]:
     found = sorted(p.parent for p in root.glob(f"*/{RESULTS_FILE}")) if root.is_dir() else []
     if not found:
         raise BandlimitError([Diagnostic(
-            f"no {RESULTS_FILE} here or in a subdirectory" if root.is_dir() else "no such directory",
+            f"no {RESULTS_FILE} here or in a subdirectory" if root.is_dir()
+            else "no such directory",
             path=str(root),
             hint="write a result directory with `bandlimit eval ORIGINAL "
                  "CANDIDATE --results DIR`")])

@@ -29,15 +29,20 @@ from typing import Any
 
 import numpy as np
 
+from bandlimit.defaults import BASELINE_SPP
 from bandlimit.diagnostics import BandlimitError, Diagnostic, SourceFile, Span
 from bandlimit.files import write_atomic
 from bandlimit.glslang import errors
-from bandlimit.defaults import BASELINE_SPP
 from bandlimit.render.quad import UniformValue
 from bandlimit.render.scene import SCENE
+
 # the renderer's own programs and sample tables, so the page draws exactly what the renderer draws
 from bandlimit.render.webgl import (
-    TABLE_CAPACITY, VERTEX_SHADER, demote_outputs, pane_programs, sample_tables, scene_constants,
+    TABLE_CAPACITY,
+    VERTEX_SHADER,
+    pane_programs,
+    sample_tables,
+    scene_constants,
 )
 from bandlimit.render.wrapper import shadertoy_uniforms
 
@@ -93,13 +98,14 @@ def _texture_table(textures: Mapping[str, np.ndarray]) -> dict[str, Any]:
         if rgba.dtype != np.uint8:
             rgba = np.rint(np.clip(rgba, 0.0, 1.0) * 255.0).astype(np.uint8)
         # rows bottom to top: texture coordinate y = 0 is the image's bottom row, as the renderer
-        out[name] = {"width": int(rgba.shape[1]), "height": int(rgba.shape[0]),
-                     "data": base64.b64encode(np.ascontiguousarray(rgba[::-1]).tobytes()).decode("ascii")}
+        data = base64.b64encode(np.ascontiguousarray(rgba[::-1]).tobytes()).decode("ascii")
+        out[name] = {"width": int(rgba.shape[1]), "height": int(rgba.shape[0]), "data": data}
     return out
 
 
 def viewer_page(original: str, candidate: str, *, title: str,
-                options: ViewerOptions = ViewerOptions(), candidate_path: str = "<compiled>") -> str:
+                options: ViewerOptions = ViewerOptions(),
+                candidate_path: str = "<compiled>") -> str:
     """The complete page for `original` (shade form) and `candidate` (defines shade_bl)."""
     if options.spp not in SPP_CHOICES:
         raise BandlimitError([Diagnostic("--spp must be one of "

@@ -179,7 +179,8 @@ class BandLimiter:
     def _bounded(self, site: Site, n: Node, limited: Node) -> Node:
         """Clamp a site's band-limited value to the range of the node it replaces: a Gaussian
         average of a bounded function is bounded by it, whatever the model of its argument."""
-        if isinstance(site.matched, Matched) and site.matched.rule.self_bounded or limited.op == Op.CONST:
+        if (isinstance(site.matched, Matched) and site.matched.rule.self_bounded
+                or limited.op == Op.CONST):
             return limited
         lo, hi = self.analyses.ranges.get(n, (-math.inf, math.inf))
         if math.isfinite(lo) and math.isfinite(hi):
@@ -298,7 +299,8 @@ def band_limit(root: Node, point: Node, options: RewriteOptions, switches: Switc
     assert analyses.root is root and analyses.options == options, "analyses of another rewrite"
     limiter = BandLimiter(analyses, switches, lines)
     result = limiter.run()
-    uniforms = [switches.on_array, switches.coef_array] if isinstance(switches, UniformSwitches) else []
+    uniforms = ([switches.on_array, switches.coef_array]
+                if isinstance(switches, UniformSwitches) else [])
     live_nodes = set(topological(result))
     used = {n.attr for n in live_nodes if n.op == Op.HELPER}  # patterns drop inner helpers
     live = {n: note for n, note in limiter.notes.items() if n in live_nodes}

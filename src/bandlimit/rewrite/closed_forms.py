@@ -183,7 +183,8 @@ def clamp(x: npt.ArrayLike, lo: npt.ArrayLike, hi: npt.ArrayLike, w: npt.ArrayLi
     z = (x - 0.5 * (lo + hi)) / ws
     phi = normpdf(z)
     r2 = (span / ws) ** 2
-    expansion = lo + span * (normcdf(z) - r2 * z * phi / 24.0 - r2 * r2 * (z**3 - 3.0 * z) * phi / 1920.0)
+    expansion = lo + span * (normcdf(z) - r2 * z * phi / 24.0
+                             - r2 * r2 * (z**3 - 3.0 * z) * phi / 1920.0)
     return np.where(w > _CLAMP_EXPANSION_RATIO * span, expansion, plain)
 
 
@@ -206,7 +207,8 @@ def saturate_dx(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
 SMOOTHSTEP_MU1 = -1.0 / 40.0
 SMOOTHSTEP_MU3 = -3.0 / 2240.0
 SMOOTHSTEP_MU5 = -1.0 / 8064.0
-_SMOOTHSTEP_EXPANSION_SIGMA = 10.0  # σ = w/|e1 − e0| beyond which the expansion is used (the two agree to 1e-11 there)
+# σ = w/|e1 − e0| beyond which the expansion is used (the two agree to 1e-11 there)
+_SMOOTHSTEP_EXPANSION_SIGMA = 10.0
 
 
 def _window_moments(m: Array, s: Array) -> tuple[Array, Array, Array, Array, Array]:
@@ -243,7 +245,8 @@ def smoothstep(e0: npt.ArrayLike, e1: npt.ArrayLike, x: npt.ArrayLike, w: npt.Ar
     exact = above + 3.0 * ey2 - 2.0 * ey3
     phi = normpdf(zeta)
     he3, he5 = zeta**3 - 3.0 * zeta, zeta**5 - 10.0 * zeta**3 + 15.0 * zeta
-    expansion = normcdf(zeta) + phi * (SMOOTHSTEP_MU1 * zeta * r2 + SMOOTHSTEP_MU3 / 6.0 * he3 * r2**2
+    expansion = normcdf(zeta) + phi * (SMOOTHSTEP_MU1 * zeta * r2
+                                       + SMOOTHSTEP_MU3 / 6.0 * he3 * r2**2
                                        + SMOOTHSTEP_MU5 / 120.0 * he5 * r2**3)
     return np.where(s > _SMOOTHSTEP_EXPANSION_SIGMA, expansion, exact)
 
@@ -258,7 +261,8 @@ def smoothstep_dx(e0: npt.ArrayLike, e1: npt.ArrayLike, x: npt.ArrayLike,
     z2 = zeta * zeta
     he2, he4 = z2 - 1.0, z2 * z2 - 6.0 * z2 + 3.0
     he6 = z2**3 - 15.0 * z2 * z2 + 45.0 * z2 - 15.0
-    series = 1.0 - SMOOTHSTEP_MU1 * he2 * r2 - SMOOTHSTEP_MU3 / 6.0 * he4 * r2**2 - SMOOTHSTEP_MU5 / 120.0 * he6 * r2**3
+    series = (1.0 - SMOOTHSTEP_MU1 * he2 * r2 - SMOOTHSTEP_MU3 / 6.0 * he4 * r2**2
+              - SMOOTHSTEP_MU5 / 120.0 * he6 * r2**3)
     expansion = sgn * density(x - 0.5 * (f64(e0) + f64(e1)), w) * series
     return np.where(s > _SMOOTHSTEP_EXPANSION_SIGMA, expansion, exact)
 

@@ -19,7 +19,8 @@ Array = npt.NDArray[np.float64]
 def gabor_original(d: npt.ArrayLike, alpha: npt.ArrayLike, k: npt.ArrayLike,
                    phase: npt.ArrayLike) -> Array:
     d, k = np.asarray(d, dtype=np.float64), np.asarray(k, dtype=np.float64)
-    return np.exp(-np.asarray(alpha) * np.sum(d * d, axis=-1)) * np.cos(np.sum(k * d, axis=-1) + phase)
+    envelope = np.exp(-np.asarray(alpha) * np.sum(d * d, axis=-1))
+    return envelope * np.cos(np.sum(k * d, axis=-1) + phase)
 
 
 def gabor(mu: npt.ArrayLike, alpha: npt.ArrayLike, k: npt.ArrayLike, phase: npt.ArrayLike,

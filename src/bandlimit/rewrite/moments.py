@@ -88,7 +88,8 @@ class Moments:
     def mean(self, poly: Poly) -> Node:
         """Σ c_k E[f^k] over the footprint of the fract's argument."""
         w = self.lim.footprint.width(poly.source)
-        terms = [(c, self.power_mean(poly.source, k, w)) for k, c in enumerate(poly.coeffs) if k and c]
+        terms = [(c, self.power_mean(poly.source, k, w))
+                 for k, c in enumerate(poly.coeffs) if k and c]
         if poly.coeffs[0] or not terms:
             terms.append((poly.coeffs[0], ir.const(1.0, poly.source.type)))
         return _linear(terms)
@@ -118,7 +119,8 @@ class Moments:
             if all(p is None for p in parts):
                 return None
             terms = [p if p is not None else self._first_order(a, n.type)
-                     for p, a in zip(parts, n.args, strict=True) if p is not None or self.lim.varies(a)]
+                     for p, a in zip(parts, n.args, strict=True)
+                     if p is not None or self.lim.varies(a)]
             return _linear([(1.0, t) for t in terms])
         if n.op in (Op.MUL, Op.DIV) and len(n.args) == 2:
             return self._scaled_or_square(n)

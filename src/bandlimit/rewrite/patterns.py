@@ -6,12 +6,14 @@ finds rides on the site (`Matched.pattern`). The builder runs in the rewrite of 
 and the pattern's form is used only where its inner sites are chosen too (otherwise the general
 rule composes over whatever the inner site became):
 
-| pattern                         | meaning                              | form                  |
-|---------------------------------|--------------------------------------|-----------------------|
-| `step(fract(u), c)`             | 1 where `fract(u) <= c`: pulse train | `bl_pulsetrain(u, c, w)` |
-| `step(c, fract(u))`             | 1 where `fract(u) >= c`              | `1 − bl_pulsetrain(u, c, w)` |
-| `abs(fract(u) − 0.5)`           | triangle wave                        | `bl_triangle(u, w)`   |
-| `mod(floor(a) + floor(b), 2)`   | checker                              | `(1 − s(a)s(b))/2`, s = 2·pulsetrain(·/2, ½) − 1, plus Cov |
+| pattern                       | meaning                           | form                         |
+|-------------------------------|-----------------------------------|------------------------------|
+| `step(fract(u), c)`           | 1 where `fract(u) <= c`: pulses   | `bl_pulsetrain(u, c, w)`     |
+| `step(c, fract(u))`           | 1 where `fract(u) >= c`           | `1 − bl_pulsetrain(u, c, w)` |
+| `abs(fract(u) − 0.5)`         | triangle wave                     | `bl_triangle(u, w)`          |
+| `mod(floor(a) + floor(b), 2)` | checker                           | `(1 − s(a)s(b))/2` (below)   |
+
+(the checker's s = 2·pulsetrain(·/2, ½) − 1, plus the covariance term Cov)
 
 `c` must be uniform over the image and `w` is the footprint of `u`. Naively composing
 `bl_step(bl_fract(u))` blurs the pulse's edges by the *fract's* width, not u's, and

@@ -17,7 +17,17 @@ import numpy as np
 import numpy.typing as npt
 
 from bandlimit.rewrite.closed_forms import (
-    TINY, Array, abs_, abs_dx, density, f64, normcdf, normpdf, step, step_dx, zscore,
+    TINY,
+    Array,
+    abs_,
+    abs_dx,
+    density,
+    f64,
+    normcdf,
+    normpdf,
+    step,
+    step_dx,
+    zscore,
 )
 
 _SWITCH_W = 0.25  # spatial sums below, Fourier series above (both exact there)
@@ -148,7 +158,8 @@ def fract_fourier(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
     for n in range(1, int(terms.max(initial=0.0)) + 1):
         on = terms >= n
         total += np.where(on,
-                          np.exp(-2.0 * (np.pi * n * w) ** 2) * np.sin(2.0 * np.pi * n * u) / (np.pi * n), 0.0)
+                          np.exp(-2.0 * (np.pi * n * w) ** 2) * np.sin(2.0 * np.pi * n * u)
+                          / (np.pi * n), 0.0)
     return np.where(terms == 0.0, u, 0.5 - total)
 
 
@@ -215,7 +226,8 @@ def fract_tent(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
     h = TENT_HALF_WIDTH * w
     narrow = u + 1.0 - _tent_cdf(zscore(u, h))
     hs = np.maximum(h, TINY)
-    wide = (_fract_integral2(u + hs) - 2.0 * _fract_integral2(u) + _fract_integral2(u - hs)) / (hs * hs)
+    wide = ((_fract_integral2(u + hs) - 2.0 * _fract_integral2(u) + _fract_integral2(u - hs))
+            / (hs * hs))
     return np.where(h <= 0.5, narrow, wide)
 
 
@@ -224,7 +236,8 @@ def fract_tent_dx(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
     h = TENT_HALF_WIDTH * w
     hs = np.maximum(h, TINY)
     narrow = 1.0 - np.maximum(1.0 - np.abs(zscore(u, h)), 0.0) / hs
-    wide = (_fract_integral(u + hs) - 2.0 * _fract_integral(u) + _fract_integral(u - hs)) / (hs * hs)
+    wide = ((_fract_integral(u + hs) - 2.0 * _fract_integral(u) + _fract_integral(u - hs))
+            / (hs * hs))
     return np.where(h <= 0.5, narrow, wide)
 
 

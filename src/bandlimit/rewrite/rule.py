@@ -80,7 +80,8 @@ class CallMatch:
             first = 0 if varies(args[0]) else 1
             return first, (first, 1 - first)
         if self.edge is not None:
-            return (self.smooth, order) if varies(args[self.smooth]) or varies(args[self.edge]) else None
+            moving = varies(args[self.smooth]) or varies(args[self.edge])
+            return (self.smooth, order) if moving else None
         if not varies(args[self.smooth]) or any(varies(args[i]) for i in self.uniform):
             return None
         if any(ir.splat_value(args[i]) != value for i, value in self.consts):

@@ -230,7 +230,8 @@ RULES: tuple[Rule, ...] = (
 )
 
 RULES_BY_NAME: Mapping[str, Rule] = MappingProxyType({r.name: r for r in RULES})
-DEFAULT_FRACT = "fract"  # the exact theta-series fract: the best accuracy at a cost between fract2 and fract1
+# the exact theta-series fract: the best accuracy at a cost between fract2 and fract1
+DEFAULT_FRACT = "fract"
 _MATCHING = tuple(r for r in RULES if r.call is not None and r.variant_of is None)
 
 

@@ -109,7 +109,8 @@ def site_table(root: Node, point: Node, options: RewriteOptions,
     special = set(gabor) | set(noise)
     inside = interior(root, special) if special else frozenset()
     hashed = hashed_nodes(root) | hash_nodes(root) if options.hashes else frozenset()
-    kept = [s for s in sites if s.node not in special and s.node not in inside and s.node not in hashed]
+    kept = [s for s in sites if s.node not in special and s.node not in inside
+            and s.node not in hashed]
     if options.footprint == "jacobian":
         kept = [s for s in kept if _has_footprint(s, footprint)]
     kept += [Site(0, n, "gabor", "gabor") for n in gabor if n not in inside]
@@ -133,8 +134,10 @@ def _with_patterns(sites: list[Site], varies: Varies) -> list[Site]:
 
     out = []
     for s in sites:
-        found = match_pattern(s.rule, s.node, varies, site_at) if isinstance(s.matched, Matched) else None
-        out.append(replace(s, matched=replace(s.matched, pattern=found)) if found is not None else s)
+        found = (match_pattern(s.rule, s.node, varies, site_at)
+                 if isinstance(s.matched, Matched) else None)
+        out.append(replace(s, matched=replace(s.matched, pattern=found)) if found is not None
+                   else s)
     return out
 
 

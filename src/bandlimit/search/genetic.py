@@ -113,7 +113,8 @@ def _tournament(rng: np.random.Generator, pop: list[Genome], errors: list[float]
 
 def _evolve(n: int, fit: CachedFitness, opts: GeneticOptions, rng: np.random.Generator,
             log: SearchLog, restart: int, step: Callable[[], None]) -> None:
-    pop: list[Genome] = [tuple(bool(b) for b in rng.integers(0, 2, size=n)) for _ in range(opts.population)]
+    pop: list[Genome] = [tuple(bool(b) for b in rng.integers(0, 2, size=n))
+                         for _ in range(opts.population)]
     if restart == 0:
         pop[0], pop[-1] = (True,) * n, (False,) * n
     mutation = 1.0 / n
@@ -149,7 +150,8 @@ def _exhaustive_fits(n: int, limit: int, fit: CachedFitness, start: float) -> bo
 
 def genetic_search(n_sites: int, fitness: Callable[[Genome], float],
                    options: GeneticOptions = GeneticOptions(),
-                   max_exhaustive: int | None = None, on_step: StepHook | None = None) -> GeneticResult:
+                   max_exhaustive: int | None = None,
+                   on_step: StepHook | None = None) -> GeneticResult:
     """Minimize `fitness` over genomes of `n_sites` bits. `on_step(done, total)` reports
     progress: once with done = 0 when the plan (exhaustive or not) is known, then per genome
     enumerated or generation evolved."""

@@ -41,7 +41,11 @@ from bandlimit.render.scene import SCENE, Scene, View
 from bandlimit.rewrite.bandlimit import RewriteOptions
 from bandlimit.rewrite.liveness import SiteLiveness
 from bandlimit.search.genetic import (
-    Genome, GeneticOptions, GeneticResult, SearchLog, genetic_search,
+    GeneticOptions,
+    GeneticResult,
+    Genome,
+    SearchLog,
+    genetic_search,
 )
 from bandlimit.search.objective import Objective
 from bandlimit.search.progress import TuneProgress

@@ -15,7 +15,12 @@ from collections.abc import Mapping, Sequence
 
 from bandlimit.back.glsl.emit import declaration, emit_function
 from bandlimit.back.glsl.program import (
-    EmitOptions, as_vec4, global_namer, head_sections, output_name, spatial_input,
+    EmitOptions,
+    as_vec4,
+    global_namer,
+    head_sections,
+    output_name,
+    spatial_input,
 )
 from bandlimit.ir.node import Node
 from bandlimit.ir.program import Program
@@ -65,7 +70,8 @@ def _entry(kind: str, ret: str, program: Program, out_name: str | None) -> str:
         return (f"{ret} shade_bl(vec2 p) {{\n"
                 f"    return shade_bl(p, dFdx(p), dFdy(p));\n}}\n")
     if kind == "mainImage":
-        color = program.entry.out_name if program.entry.kind == "mainImage" and program.entry.out_name else "fragColor"
+        color = (program.entry.out_name if program.entry.kind == "mainImage"
+                 and program.entry.out_name else "fragColor")
         coord = program.entry.param if program.entry.kind == "mainImage" else "fragCoord"
         value = _color(ret, f"shade_bl({coord}, {ix}, {iy})")
         return (f"void mainImage_bl(out vec4 {color}, in vec2 {coord}) {{\n"

@@ -107,6 +107,7 @@ def emit_function(signature: str, params: Mapping[Node, str], result: Node,
         if bound.isidentifier():
             namer.reserve(bound)
     body = emit_body([result], params, names, notes, namer)
-    final = f"{assign_to} = {body.values[0].text};" if assign_to else f"return {body.values[0].text};"
+    final = (f"{assign_to} = {body.values[0].text};" if assign_to
+             else f"return {body.values[0].text};")
     inner = "".join(f"{INDENT}{line}\n" for line in (*prologue, *body.statements, final))
     return f"{signature} {{\n{inner}}}\n"

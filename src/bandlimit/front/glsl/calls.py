@@ -77,7 +77,8 @@ class CallLowerer(ExprLowerer):
         if fn_node.type == "field_expression":
             return self._method(fn_node, arg_nodes, node)
         if fn_node.type == "subscript_expression":  # `S[2](a, b)`: an array of structs
-            base, size = fn_node.child_by_field_name("argument"), fn_node.child_by_field_name("index")
+            base = fn_node.child_by_field_name("argument")
+            size = fn_node.child_by_field_name("index")
             if base is not None and size is not None and text(base) in self.structs:
                 args = [self.expr(a) for a in arg_nodes]
                 t = ArrayT(self.structs[text(base)], self.const_int(size))
@@ -91,14 +92,11 @@ class CallLowerer(ExprLowerer):
             args = [self.expr(a) for a in arg_nodes]
             sizes = [len(args)]
             first = fn_node.children[0]
+            arrays = [c for c in fn_node.children if c.type == "array_specifier"]
             if first.type == "type_identifier" and text(first) in self.structs:
-                t: FType = self.with_arrays(self.structs[text(first)],
-                                            [c for c in fn_node.children if c.type == "array_specifier"], sizes)
+                t: FType = self.with_arrays(self.structs[text(first)], arrays, sizes)
             else:
-                base = self.base_type_no_arrays(fn_node)
-                t = self.with_arrays(base,
-                                     [c for c in fn_node.children if c.type == "array_specifier"],
-                                     sizes)
+                t = self.with_arrays(self.base_type_no_arrays(fn_node), arrays, sizes)
             return self.construct_value(t, args, arg_nodes, node)
         name = text(fn_node)
         if name in self.structs and name not in self.functions:
@@ -150,7 +148,8 @@ class CallLowerer(ExprLowerer):
         if resolve_builtin(name, types) is None and any(t.scalar == "float" for t in types):
             # GLSL 330's implicit int -> float conversion, e.g. pow(x, 2)
             args = [self.convert(a, a.type.with_scalar("float"), an)
-                    if a.type.scalar in ("int", "uint") and name not in ("texelFetch", "textureSize")
+                    if a.type.scalar in ("int", "uint")
+                    and name not in ("texelFetch", "textureSize")
                     else a for a, an in zip(args, arg_nodes)]
             types = tuple(a.type for a in args)
         if resolve_builtin(name, types) is None:
@@ -176,12 +175,13 @@ class CallLowerer(ExprLowerer):
         lvalues: list[LValue | None] = []
         for p, a, an in zip(fn.params, args, arg_nodes):
             lvalues.append(self.lvalue(an) if p.qual != "in" else None)
-            inputs.append(None if p.qual == "out" else self.convert(a, p.type, an, f"argument '{p.name}'"))
+            inputs.append(None if p.qual == "out"
+                          else self.convert(a, p.type, an, f"argument '{p.name}'"))
         result, finals = self.inline(fn, inputs, node)
         if isinstance(result, Node):
             self.calls.setdefault(result, InlinedCall(
                 name, tuple(a if isinstance(a, Node) else None for a in inputs)))
-        for p, lv, an, final in zip(fn.params, lvalues, arg_nodes, finals):
+        for lv, an, final in zip(lvalues, arg_nodes, finals):
             if lv is not None:
                 self.write(lv, final, an)
         return result
@@ -193,7 +193,8 @@ class CallLowerer(ExprLowerer):
             return exact[0]
         for f in candidates:
             if len(f.params) == len(types) and all(
-                    can_convert(t, p.type) if p.qual == "in" else t == p.type or can_convert(t, p.type)
+                    can_convert(t, p.type) if p.qual == "in"
+                    else t == p.type or can_convert(t, p.type)
                     for p, t in zip(f.params, types)):
                 return f
         sig = ", ".join(str(t) for t in types)

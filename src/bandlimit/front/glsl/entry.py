@@ -95,7 +95,8 @@ def output_declarations(root: TSNode) -> list[tuple[str, str, TSNode]]:
                 type_node = next((c for c in d.children if c.type == "type"), None)
                 if type_node is not None:
                     type_name = _type_name(type_node)
-                    is_out = any(text(q) == "out" for c in type_node.children if c.type == "type_qualifier"
+                    is_out = any(text(q) == "out" for c in type_node.children
+                                 if c.type == "type_qualifier"
                                  for q in c.children if q.type == "storage_qualifier")
                 name = d.child_by_field_name("name")
                 if is_out and name is not None:

@@ -133,7 +133,8 @@ class ExprLowerer(LowerContext):
 
     def const_int(self, node: TSNode) -> int:
         value = self.expr(node)
-        if not (isinstance(value, Node) and value.op == Op.CONST and value.type in (INT, Type("uint"))):
+        if not (isinstance(value, Node) and value.op == Op.CONST
+                and value.type in (INT, Type("uint"))):
             raise self.error(node, "expected a constant integer expression",
                              "array sizes must be integer literals or const int variables")
         return int(value.attr[0])
@@ -227,8 +228,8 @@ class ExprLowerer(LowerContext):
         op = BINARY.get(op_text)
         if op is None:
             raise self.error(node, f"unsupported operator '{op_text}'", EXPR_HINT)
-        if op not in (Op.SHL, Op.SHR) and a.type.scalar != b.type.scalar and a.type.scalar != "bool" \
-                and b.type.scalar != "bool":
+        if (op not in (Op.SHL, Op.SHR) and a.type.scalar != b.type.scalar
+                and a.type.scalar != "bool" and b.type.scalar != "bool"):
             target = common_scalar(a.type, b.type)
             a, b = converted(a, target), converted(b, target)
         try:
@@ -280,7 +281,8 @@ class ExprLowerer(LowerContext):
             raise self.error(node, str(exc), EXPR_HINT) from None
 
     def _x_conditional_expression(self, node: TSNode) -> Value:
-        c_node, a_node, b_node = (node.child_by_field_name(f) for f in ("condition", "consequence", "alternative"))
+        c_node, a_node, b_node = (node.child_by_field_name(f)
+                                  for f in ("condition", "consequence", "alternative"))
         assert c_node is not None and a_node is not None and b_node is not None
         cond = self.condition(c_node)
         if is_true(cond):
@@ -321,7 +323,8 @@ class ExprLowerer(LowerContext):
             idx = swizzle_indices(field, value.type.n)
             if idx is not None:
                 if value.type.is_scalar:  # GLSL 4.20 scalar swizzles, e.g. x.xxx
-                    return (value if len(idx) == 1 else construct(value.type.with_n(len(idx)), [value])), \
+                    return (value if len(idx) == 1
+                            else construct(value.type.with_n(len(idx)), [value])), \
                         ("swizzle", idx)
                 return swizzle(value, idx), ("swizzle", idx)
         raise self.error(node, f"no field '{field}' on a {type_of(value)}",
@@ -490,10 +493,12 @@ class ExprLowerer(LowerContext):
             if len(args) != t.length:
                 raise self.error(node, f"{t} needs {t.length} elements, got {len(args)}", EXPR_HINT)
             return ArrayVal(t,
-                            tuple(self.convert(a, t.elem, an, "element") for a, an in zip(args, arg_nodes)))
+                            tuple(self.convert(a, t.elem, an, "element")
+                                  for a, an in zip(args, arg_nodes)))
         plain_args = []
         for a, an in zip(args, arg_nodes):
-            if not isinstance(a, Node) or not (a.type.is_numeric or a.type.scalar == "bool") or a.type.is_array:
+            if (not isinstance(a, Node) or not (a.type.is_numeric or a.type.scalar == "bool")
+                    or a.type.is_array):
                 raise self.error(an, f"cannot build a {t} from a {type_of(a)}", EXPR_HINT)
             plain_args.append(a)
         if not plain_args:

@@ -271,7 +271,8 @@ class StmtLowerer(CallLowerer):
             raise self.error(sel_node, f"a switch selector must be an int or uint, got {sel.type}",
                              STMT_HINT)
         lists = [c for c in node.children if c.type == "statement_list"]
-        items = [c for c in lists[0].children if c.is_named and c.type != "comment"] if lists else []
+        items = ([c for c in lists[0].children if c.is_named and c.type != "comment"]
+                 if lists else [])
         matches = []
         for item in items:
             value = item.child_by_field_name("value") if item.type == "case_label" else None
@@ -375,7 +376,8 @@ class StmtLowerer(CallLowerer):
     def _has_bound(self, cond_node: TSNode, body: TSNode) -> bool:
         """Whether a loop whose condition is dynamic can still have a compile-time bound: a
         constant conjunct (`i < 64 && d > eps`), or a break/return in the body."""
-        if _contains(body, ("break_statement", "return_statement")) or has_effects(cond_node, self.functions):
+        if (_contains(body, ("break_statement", "return_statement"))
+                or has_effects(cond_node, self.functions)):
             return True
         return any(self.condition(c).op == Op.CONST for c in _conjuncts(cond_node))
 
@@ -395,7 +397,8 @@ class StmtLowerer(CallLowerer):
         params[RET] = Var(RET, BOOL, FALSE)
         params[RETVAL] = Var(RETVAL, fn.ret, None)  # type: ignore[arg-type]
         caller = self.frame
-        outer = land(caller.outer_active, caller.local_active()) if caller.scopes[1:] else caller.outer_active
+        outer = (land(caller.outer_active, caller.local_active()) if caller.scopes[1:]
+                 else caller.outer_active)
         self.frame = Frame(fn.name, [caller.scopes[0], params], outer)
         self.call_stack.append(fn.name)
         try:

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import re
 
-_TOK = re.compile(r"\s*(?:(0[xX][0-9a-fA-F]+|\d+)[uUlL]*|(\|\||&&|==|!=|<=|>=|<<|>>|[-+*/%()!~<>&|^?:]))")
+_TOK = re.compile(r"\s*(?:(0[xX][0-9a-fA-F]+|\d+)[uUlL]*"
+                  r"|(\|\||&&|==|!=|<=|>=|<<|>>|[-+*/%()!~<>&|^?:]))")
 
 # binary operators by precedence level, loosest first
 _LEVELS: tuple[tuple[str, ...], ...] = (
@@ -27,7 +28,8 @@ def _tokens(text: str) -> list[int | str]:
             raise PPExprError(f"unexpected {text[pos:].strip()[:10]!r}")
         if m.group(1):
             lit = m.group(1)
-            out.append(int(lit, 16) if lit[:2].lower() == "0x" else int(lit, 8) if lit.startswith("0") and len(lit) > 1 else int(lit))
+            out.append(int(lit, 16) if lit[:2].lower() == "0x" else int(lit, 8)
+                       if lit.startswith("0") and len(lit) > 1 else int(lit))
         else:
             out.append(m.group(2))
         pos = m.end()

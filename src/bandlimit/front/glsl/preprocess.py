@@ -20,8 +20,8 @@ from dataclasses import dataclass
 from bandlimit.diagnostics import BandlimitError, Diagnostic, SourceFile, Span
 from bandlimit.front.glsl.ppexpr import PPExprError, evaluate
 
-_TOKEN = re.compile(r"(?P<id>[A-Za-z_]\w*)|(?P<num>\.?\d(?:[eEpP][+-]|[\w.])*)|(?P<ws>\s+)|(?P<op>.)",
-                    re.S)
+_TOKEN = re.compile(r"(?P<id>[A-Za-z_]\w*)|(?P<num>\.?\d(?:[eEpP][+-]|[\w.])*)"
+                    r"|(?P<ws>\s+)|(?P<op>.)", re.S)
 _DIRECTIVE = re.compile(r"^[ \t]*#[ \t]*(\w*)(.*)$", re.S)
 _ES100_HINTS = re.compile(r"\b(?:gl_FragColor|gl_FragData|texture2D|varying)\b")
 ES_VERSIONS = ("100", "300 es", "310 es", "320 es")

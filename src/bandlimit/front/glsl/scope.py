@@ -2,11 +2,11 @@
 
 Locals are SSA values: a variable maps to its current value and an assignment replaces it.
 Control flow that cannot be decided at compile time is carried by flags stored as ordinary
-variables (`$ret` and `$retval` in the function's scope, `$brk`/`$cont` in a loop's scope, `$brk` and
-`$nocase` (no case label matched yet) in a switch's scope), so
-the snapshot and merge of an `if` treat them like any user variable. A statement runs under
-the *active* predicate (not returned, broken or continued); writes under a predicate that is
-not constant become `select(active, new, old)`.
+variables (`$ret` and `$retval` in the function's scope, `$brk`/`$cont` in a loop's scope,
+`$brk` and `$nocase` (no case label matched yet) in a switch's scope), so the snapshot and merge of
+an `if` treat them like any user variable. A statement runs under the *active* predicate (not
+returned, broken or continued); writes under a predicate that is not constant become
+`select(active, new, old)`.
 """
 
 from __future__ import annotations

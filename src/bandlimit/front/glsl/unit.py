@@ -18,7 +18,8 @@ from bandlimit.shadertoy import INPUTS
 # Shadertoy's inputs as IR types, from the one table the renderer also reads; the lowering has
 # no uniform arrays, so `iChannelResolution[4]` stays undeclared (an unknown identifier).
 SHADERTOY_UNIFORMS: dict[str, Type] = {
-    name: t for name, i in INPUTS.items() if not i.array and (t := parse_type_name(i.glsl_type)) is not None}
+    name: t for name, i in INPUTS.items()
+    if not i.array and (t := parse_type_name(i.glsl_type)) is not None}
 STORAGE = ("uniform", "in", "out", "varying", "attribute", "buffer", "shared", "inout")
 
 
@@ -101,7 +102,8 @@ class ShaderLowerer(StmtLowerer):
             qual = next((q for q in quals if q in ("in", "out", "inout")), "in")
             params.append(Param(text(pname) if pname is not None else f"_arg{len(params)}", t, qual,
                                 "const" in quals))
-        body = node.child_by_field_name("body") or next(c for c in node.children if c.type == "compound_statement")
+        body = node.child_by_field_name("body") or next(
+            c for c in node.children if c.type == "compound_statement")
         fn = FuncDef(name, tuple(params), ret, body, node)
         overloads = self.functions.setdefault(name, [])
         if any([p.type for p in f.params] == [p.type for p in params] for f in overloads):

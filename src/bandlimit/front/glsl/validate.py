@@ -12,14 +12,20 @@ import re
 from collections.abc import Iterable
 
 from bandlimit.diagnostics import BandlimitError, Diagnostic, Span
-from bandlimit.front.glsl.preprocess import ES_VERSIONS, Preprocessed, detect_dialect, strip_comments
+from bandlimit.front.glsl.preprocess import (
+    ES_VERSIONS,
+    Preprocessed,
+    detect_dialect,
+    strip_comments,
+)
 from bandlimit.front.glsl.unit import SHADERTOY_UNIFORMS
-from bandlimit.glslang import GlslangMissing, GlslangMessage, validate
+from bandlimit.glslang import GlslangMessage, GlslangMissing, validate
 from bandlimit.ir import Entry
 
 _TARGETS = {"glsl330": "330", "es300": "300 es"}
 _QUOTED = re.compile(r"^'(.*?)' :\s*(.*)$")
-_QUALIFIER_NOISE = re.compile(r"' ?(?:(?:temp|const|global|uniform|in|out|inout|highp|mediump|lowp|smooth|flat)\s+)+")
+_QUALIFIER_NOISE = re.compile(
+    r"' ?(?:(?:temp|const|global|uniform|in|out|inout|highp|mediump|lowp|smooth|flat)\s+)+")
 
 
 # a hint per kind of glslang error: what the user can write instead
@@ -188,7 +194,8 @@ _SYNTAX = re.compile(r"syntax error, unexpected ([^,]+?)(?:, expecting (.+))?$")
 def _token_text(kind: str) -> str | None:
     if kind in _TOKEN_TEXT:
         return _TOKEN_TEXT[kind]
-    if re.fullmatch(r"[A-Z][A-Z0-9]*", kind) and not kind.endswith("CONSTANT") and kind != "IDENTIFIER":
+    if (re.fullmatch(r"[A-Z][A-Z0-9]*", kind) and not kind.endswith("CONSTANT")
+            and kind != "IDENTIFIER"):
         return kind.lower()  # keywords: RETURN -> return, FLOAT -> float
     return None
 
@@ -203,7 +210,8 @@ def refine_syntax_errors(pp: Preprocessed, found: list[Diagnostic]) -> list[Diag
         msgs = validate(text)
     except GlslangMissing:
         return found
-    m = next((_SYNTAX.search(x.text) for x in msgs if x.severity == "ERROR" and _SYNTAX.search(x.text)
+    m = next((_SYNTAX.search(x.text) for x in msgs if x.severity == "ERROR"
+              and _SYNTAX.search(x.text)
               and x.source == 0), None)
     line_no = next((x.line for x in msgs if x.severity == "ERROR" and _SYNTAX.search(x.text)), 0)
     lines = pp.source.text.split("\n")
