@@ -150,7 +150,7 @@ def _div(_: Derivatives, n: Node, ds: list[Node | None]) -> Node | None:
 
 
 def _select(_: Derivatives, n: Node, ds: list[Node | None]) -> Node | None:
-    _, da, db = ds
+    da, db = ds[1], ds[2]
     a, b = n.args[1], n.args[2]
     return ir.select(n.args[0], da if da is not None else zero_like(a),
                      db if db is not None else zero_like(b))

@@ -139,7 +139,9 @@ class PaperFootprint:
         if all(s is None for s in ss):
             return None
         if n.op in (Op.SWIZZLE, Op.INDEX):
-            return ir.swizzle(ss[0], n.attr) if n.op == Op.SWIZZLE else ir.index(ss[0], n.args[1])
+            s0 = ss[0]  # not None: the only float argument (an index is an integer)
+            assert s0 is not None
+            return ir.swizzle(s0, n.attr) if n.op == Op.SWIZZLE else ir.index(s0, n.args[1])
         if n.op == Op.CONSTRUCT:
             parts = [s if s is not None else ir.const(0.0, a.type.with_scalar("float"))
                      for a, s in zip(n.args, ss)]
@@ -154,6 +156,7 @@ class PaperFootprint:
             if sa is not None and sb is not None:
                 return _widen(ir.mul(sa, sb) if n.op == Op.MUL else ir.div(sa, sb), n.type)
             if sb is None:  # a·c or a/c: scale by |c|
+                assert sa is not None  # not both None (checked above)
                 c = ir.call("abs", [b])
                 return _widen(ir.mul(sa, c) if n.op == Op.MUL else ir.div(sa, c), n.type)
             if n.op == Op.MUL:

@@ -142,10 +142,10 @@ def _affine(e: Node, d: Node, cell: _Cell) -> tuple[Node | None, Node] | None:
         op = ir.mul if e.op == Op.MUL else ir.div
         return (op(k, b) if k is not None else None), op(phi, b)
     if e.op in (Op.ADD, Op.SUB):
-        parts = [_affine(a, d, cell) for a in e.args]
-        if parts[0] is None or parts[1] is None:
+        first, second = (_affine(a, d, cell) for a in e.args)
+        if first is None or second is None:
             return None
-        (k1, p1), (k2, p2) = parts
+        (k1, p1), (k2, p2) = first, second
         if e.op == Op.SUB:
             k2, p2 = (ir.neg(k2) if k2 is not None else None), ir.neg(p2)
         k = k1 if k2 is None else k2 if k1 is None else ir.add(k1, k2)
@@ -167,9 +167,11 @@ def _kernel(n: Node, cell: _Cell) -> GaborKernel | None:
         return None
     d, alpha = env
     lin = _affine(waves[0].args[0], d, cell)
-    if lin is None or lin[0] is None:
+    if lin is None:
         return None
     k, phase = lin
+    if k is None:
+        return None
     if waves[0].attr == "sin":  # sin(x) = cos(x − π/2)
         phase = ir.sub(phase, ir.fconst(math.pi / 2))
     return GaborKernel(n, d, alpha, k, phase, tuple(rest))

@@ -32,6 +32,10 @@ def _smoothstep(a: np.ndarray, b: np.ndarray, x: np.ndarray) -> np.ndarray:
     return t * t * (3.0 - 2.0 * t)
 
 
+def _mix(a: np.ndarray, b: np.ndarray, t: np.ndarray) -> np.ndarray:
+    return np.where(t, b, a) if t.dtype == np.bool_ else a + (b - a) * t
+
+
 def _sum(a: np.ndarray) -> np.ndarray:
     return np.sum(a, axis=-1, keepdims=True)
 
@@ -42,7 +46,7 @@ _CALLS: dict[str, Callable[..., np.ndarray]] = {
     "sign": np.sign, "floor": np.floor, "ceil": np.ceil, "trunc": np.trunc, "round": np.round,
     "fract": lambda x: x - np.floor(x), "mod": lambda x, y: x - y * np.floor(x / y),
     "min": np.minimum, "max": np.maximum, "clamp": lambda x, a, b: np.minimum(np.maximum(x, a), b),
-    "mix": lambda a, b, t: np.where(t, b, a) if t.dtype == np.bool_ else a + (b - a) * t,
+    "mix": _mix,
     "step": lambda e, x: (x >= e).astype(np.float32), "smoothstep": _smoothstep, "pow": np.power,
     "dot": lambda a, b: _sum(a * b), "length": lambda a: np.sqrt(_sum(a * a)),
     "distance": lambda a, b: np.sqrt(_sum((a - b) ** 2)),
@@ -119,14 +123,14 @@ def _above(root: Node, bound: Mapping[Node, np.ndarray]) -> list[Node]:
 def _eval(n: Node, values: dict[Node, np.ndarray], bindings: Mapping[Node, np.ndarray],
           count: int) -> np.ndarray:
     if n in bindings:
-        bound = np.asarray(bindings[n], dtype=_DTYPE.get(n.type.scalar, np.float32))
+        bound: np.ndarray = np.asarray(bindings[n], dtype=_DTYPE.get(n.type.scalar, np.float32))
         return bound.reshape(count, -1)
     args = [values[a] for a in n.args]
     types = [a.type for a in n.args]
     op = n.op
     if op == Op.CONST:
         dtype = _DTYPE[n.type.scalar]
-        arr = np.array(n.attr, dtype=dtype)
+        arr: np.ndarray = np.array(n.attr, dtype=dtype)
         if n.type.is_array:
             return arr.reshape(1, n.type.length, -1)
         return arr.reshape(1, -1)

@@ -16,7 +16,7 @@ from rich.console import Console
 from bandlimit import defaults
 from bandlimit.diagnostics import BandlimitError, Diagnostic
 
-Subparsers = argparse._SubParsersAction  # type: ignore[type-arg]
+Subparsers = argparse._SubParsersAction
 
 
 def resolve_shader_path(name: str) -> Path:

@@ -30,6 +30,7 @@ from bandlimit.cli.arguments import (
 
 if TYPE_CHECKING:
     from bandlimit.render.evaluate import EvalResult
+    from bandlimit.render.sampling import SamplingKind
 
 
 def run_render(args: argparse.Namespace, out: Console) -> int:
@@ -46,7 +47,8 @@ def run_render(args: argparse.Namespace, out: Console) -> int:
     if not 0 <= args.view < len(views):
         raise argument_error(f"--view must be 0..{len(views) - 1} (0-4 train, 5-9 validation), "
                              f"not {args.view}")
-    kind = "center" if args.spp == 1 else ("stratified" if args.stratified else "gaussian")
+    kind: SamplingKind = ("center" if args.spp == 1
+                          else "stratified" if args.stratified else "gaussian")
     try:
         sampling = Sampling(kind, args.spp, args.seed, args.sigma)
     except ValueError as exc:
@@ -98,10 +100,10 @@ def run_eval(args: argparse.Namespace, out: Console) -> int:
                "frames": args.frames, **render_inputs(args)}
     if args.results:
         result = write_results(shade, candidate, args.results, name=original.stem, inputs=inputs,
-                               **measure)  # type: ignore[arg-type]
+                               **measure)
     else:
         result = evaluate(shade, candidate, keep_images=bool(args.images),
-                          **measure)  # type: ignore[arg-type]
+                          **measure)
     if args.images:
         write_method_images(args.images, result.images, inputs=inputs)
     return print_evaluation(args, out, result, original)

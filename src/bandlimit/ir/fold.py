@@ -134,8 +134,8 @@ def fold(op: str, ty: Type, args: list[tuple[Value, Type]], attr: Any) -> Value 
             fn = {"lt": np.less, "le": np.less_equal, "gt": np.greater, "ge": np.greater_equal}[op]
             out = fn(a, b)
     elif op in (Op.AND, Op.OR, Op.XOR):
-        a, b = bool(arrs[0][0][0]), bool(arrs[1][0][0])
-        out = np.array([{"and": a and b, "or": a or b, "xor": a != b}[op]])
+        p, q = bool(arrs[0][0][0]), bool(arrs[1][0][0])
+        out = np.array([{"and": p and q, "or": p or q, "xor": p != q}[op]])
     elif op == Op.SELECT:
         out = arrs[1][0] if bool(arrs[0][0][0]) else arrs[2][0]
     elif op == Op.CALL and attr in _EXACT_CALLS and ty.scalar in ("float", "int"):

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import functools
+from typing import Any
 
 import moderngl
 
@@ -18,7 +19,9 @@ _INSTALL_HINT = (
 def gl_context() -> moderngl.Context:
     """A standalone EGL context with at least OpenGL 3.3, made once per process."""
     try:
-        return moderngl.create_standalone_context(backend="egl", require=330)
+        # the stubs type **settings as dict values (they are keyword strings), hence the dict
+        settings: dict[str, Any] = {"backend": "egl"}
+        return moderngl.create_standalone_context(require=330, **settings)
     except Exception as exc:  # moderngl raises bare Exceptions for every EGL failure
         raise BandlimitError(
             [Diagnostic(f"cannot create an OpenGL 3.3 context: {exc}", path="<render>",

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import cast
 
 import moderngl
 import numpy as np
@@ -39,12 +40,13 @@ class QuadProgram:
     def set_uniforms(self, uniforms: Mapping[str, UniformValue]) -> None:
         for name, value in uniforms.items():
             if name in self.program:
-                member = self.program[name]
+                # the stubs' union of member kinds: a name given a value is a plain uniform
+                member = cast(moderngl.Uniform, self.program[name])
                 if isinstance(value, np.ndarray):
                     dtype = "f4" if value.dtype.kind == "f" else value.dtype
                     member.write(value.astype(dtype).tobytes())
                 else:
-                    member.value = value  # type: ignore[union-attr]
+                    member.value = value
 
 
 def compile_quad(fragment_source: str, ctx: moderngl.Context | None = None) -> QuadProgram:
@@ -89,7 +91,7 @@ def draw(quad: QuadProgram, target: FloatTarget, uniforms: Mapping[str, UniformV
     if blend_add:
         ctx.enable(moderngl.BLEND)
         ctx.blend_func = moderngl.ONE, moderngl.ONE
-        ctx.blend_equation = moderngl.FUNC_ADD
+        ctx.blend_equation = moderngl.FUNC_ADD, moderngl.FUNC_ADD  # colour and alpha
     else:
         ctx.disable(moderngl.BLEND)
     quad.vao.render(moderngl.TRIANGLES)

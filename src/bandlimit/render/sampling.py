@@ -23,7 +23,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
-from typing import Literal
+from typing import Literal, cast
 
 import moderngl
 import numpy as np
@@ -178,8 +178,10 @@ def active_arrays(program: WrappedProgram, uniforms: Mapping[str, UniformValue]
     for name, value in uniforms.items():
         if isinstance(value, np.ndarray) and name in program.quad.program:
             member = program.quad.program[name]
+            if not isinstance(member, moderngl.Uniform):
+                continue
             size = int(member.array_length) * int(member.dimension)
-            if isinstance(member, moderngl.Uniform) and value.size > size:
+            if value.size > size:
                 fitted[name] = np.ascontiguousarray(value).reshape(-1)[:size]
     return fitted
 
@@ -221,7 +223,8 @@ class Renderer:
                 decls = SAMPLES_DECLS.replace("BLR_CAPACITY", str(self.capacity))
             program = wrap(self.source, main, decls, self.textures, ctx=self._ctx)
             if kind != "center":
-                program.quad.program["blr_samples"].binding = 0
+                # the stubs' union of member kinds: blr_samples is the sample block
+                cast(moderngl.UniformBlock, program.quad.program["blr_samples"]).binding = 0
             self._programs[kind] = program
         return self._programs[kind]
 

@@ -67,7 +67,7 @@ class View:
         dirdx = right * (2 * tan_half * aspect / width)
         dirdy = up * (2 * tan_half / height)
         eye = (self.origin[0], self.origin[1], self.height)
-        return Camera(eye, tuple(dir0), tuple(dirdx), tuple(dirdy))  # type: ignore[arg-type]
+        return Camera(eye, tuple(dir0), tuple(dirdx), tuple(dirdy))
 
     def horizon_margin(self, width: int, height: int) -> float:
         """Pixels between the image's top edge and the horizon (samples must stay below it)."""

@@ -62,6 +62,7 @@ def _figures(results: ShaderResults, views: int) -> str:
     for k in range(views):
         cells = []
         for name in PANELS:
+            errors: tuple[Path, ...]
             if name == GROUND_TRUTH:
                 images, errors, l2 = results.ground_truth_images, (), None
             elif name in results.methods:

@@ -263,7 +263,7 @@ def smoothstep_dx(e0: npt.ArrayLike, e1: npt.ArrayLike, x: npt.ArrayLike,
     he6 = z2**3 - 15.0 * z2 * z2 + 45.0 * z2 - 15.0
     series = (1.0 - SMOOTHSTEP_MU1 * he2 * r2 - SMOOTHSTEP_MU3 / 6.0 * he4 * r2**2
               - SMOOTHSTEP_MU5 / 120.0 * he6 * r2**3)
-    expansion = sgn * density(x - 0.5 * (f64(e0) + f64(e1)), w) * series
+    expansion = sgn * density(f64(x) - 0.5 * (f64(e0) + f64(e1)), w) * series
     return np.where(s > _SMOOTHSTEP_EXPANSION_SIGMA, expansion, exact)
 
 

@@ -134,10 +134,11 @@ def _with_patterns(sites: list[Site], varies: Varies) -> list[Site]:
 
     out = []
     for s in sites:
-        found = (match_pattern(s.rule, s.node, varies, site_at)
-                 if isinstance(s.matched, Matched) else None)
-        out.append(replace(s, matched=replace(s.matched, pattern=found)) if found is not None
-                   else s)
+        if isinstance(s.matched, Matched):
+            found = match_pattern(s.rule, s.node, varies, site_at)
+            if found is not None:
+                s = replace(s, matched=replace(s.matched, pattern=found))
+        out.append(s)
     return out
 
 

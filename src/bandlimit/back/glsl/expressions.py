@@ -164,8 +164,8 @@ def expression(node: Node, args: Sequence[Expr]) -> Expr:
             return Expr(f"{node.type.glsl}({args[0].text})")
         base, picked = args[0].text, tuple(node.attr)
         if args[0].swizzled is not None:
-            base, inner = args[0].swizzled
-            picked = tuple(inner[i] for i in picked)
+            base, inner_picked = args[0].swizzled
+            picked = tuple(inner_picked[i] for i in picked)
         elif args[0].prec < POSTFIX:
             base = f"({base})"
         fields = "".join("xyzw"[i] for i in picked)
@@ -177,8 +177,8 @@ def expression(node: Node, args: Sequence[Expr]) -> Expr:
         cond = _wrap(args[0], TERNARY + 1)
         if args[0].op in _LOGIC_OPS:  # `(a || b) ? x : y` reads as intended
             cond = f"({cond})"
-        a, b = (_wrap(x, TERNARY + 1) for x in args[1:])
-        return Expr(f"{cond} ? {a} : {b}", TERNARY, op)
+        yes, no = (_wrap(x, TERNARY + 1) for x in args[1:])
+        return Expr(f"{cond} ? {yes} : {no}", TERNARY, op)
     if op == Op.CONSTRUCT:
         return Expr(f"{node.type.glsl}({_args(args)})")
     if op in (Op.CALL, Op.HELPER):

@@ -4,6 +4,7 @@ resolved by signature (overloading, GLSL's implicit conversions) and inlined."""
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import cast
 
 from bandlimit.front.glsl.lower_expr import ExprLowerer, LValue
 from bandlimit.front.glsl.parse import TSNode
@@ -61,7 +62,7 @@ class FuncDef:
 
 
 class CallLowerer(ExprLowerer):
-    functions: dict[str, list[FuncDef]]  # type: ignore[assignment]
+    functions: dict[str, list[FuncDef]]
     prototypes: set[str]
 
     def inline(self, fn: FuncDef, args: list[Value | None],
@@ -81,8 +82,8 @@ class CallLowerer(ExprLowerer):
             size = fn_node.child_by_field_name("index")
             if base is not None and size is not None and text(base) in self.structs:
                 args = [self.expr(a) for a in arg_nodes]
-                t = ArrayT(self.structs[text(base)], self.const_int(size))
-                return self.construct_value(t, args, arg_nodes, node)
+                array_t = ArrayT(self.structs[text(base)], self.const_int(size))
+                return self.construct_value(array_t, args, arg_nodes, node)
             raise self.error(fn_node, "this expression cannot be called",
                              "call a function or a constructor")
         if fn_node.type == "type_specifier" and text(fn_node) in RENAMED:
@@ -147,7 +148,8 @@ class CallLowerer(ExprLowerer):
         types = tuple(a.type for a in args)
         if resolve_builtin(name, types) is None and any(t.scalar == "float" for t in types):
             # GLSL 330's implicit int -> float conversion, e.g. pow(x, 2)
-            args = [self.convert(a, a.type.with_scalar("float"), an)
+            # converting a Node to a basic type gives a Node
+            args = [cast(Node, self.convert(a, a.type.with_scalar("float"), an))
                     if a.type.scalar in ("int", "uint")
                     and name not in ("texelFetch", "textureSize")
                     else a for a, an in zip(args, arg_nodes)]

@@ -10,6 +10,7 @@ from __future__ import annotations
 import re
 from collections.abc import Container
 from dataclasses import dataclass
+from typing import cast
 
 from bandlimit.front.glsl.parse import TSNode
 from bandlimit.front.glsl.scope import Frame, Var, is_false, is_true, land, lnot, lor
@@ -30,7 +31,18 @@ from bandlimit.front.glsl.values import (
     type_of,
     zero,
 )
-from bandlimit.ir import BOOL, INT, IRTypeError, Node, Type, component, const, construct, swizzle
+from bandlimit.ir import (
+    BOOL,
+    INT,
+    IRTypeError,
+    Node,
+    Type,
+    component,
+    const,
+    construct,
+    index,
+    swizzle,
+)
 from bandlimit.ir.build import binary, unary
 from bandlimit.ir.ops import Op
 
@@ -379,7 +391,8 @@ class ExprLowerer(LowerContext):
             assert arg is not None and field is not None
             base = self.lvalue(arg)
             _, step = self.field_of(self.read(base), text(field), field)
-            if step[0] == "swizzle" and len(set(step[1])) != len(step[1]):  # type: ignore[arg-type]
+            picked = cast(tuple[int, ...], step[1])  # a swizzle step carries its components
+            if step[0] == "swizzle" and len(set(picked)) != len(picked):
                 raise self.error(field,
                                  f"cannot assign to swizzle .{text(field)} with "
                                  "repeated components",
@@ -432,9 +445,11 @@ class ExprLowerer(LowerContext):
             assert isinstance(base, Node)
             if base.type.is_vector:
                 return self._update(base, (("swizzle", (arg,)),) + rest, new)
-            cols = [index_value(base, const(k, INT)) for k in range(base.type.cols)]
-            cols[arg] = self._update(cols[arg], rest, new)  # type: ignore[call-overload]
-            return construct(base.type, cols)  # type: ignore[arg-type]
+            cols = [index(base, const(k, INT)) for k in range(base.type.cols)]
+            col = self._update(cols[arg], rest, new)
+            assert isinstance(col, Node)  # a matrix column is a vector
+            cols[arg] = col
+            return construct(base.type, cols)
         assert isinstance(base, Node) and isinstance(arg, tuple)
         if base.type.is_scalar:
             return self._update(base, rest, new)

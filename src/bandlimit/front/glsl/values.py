@@ -9,6 +9,7 @@ values of one type element by element, sharing what did not change.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import cast
 
 from bandlimit.ir import BOOL, Node, Type, bconst, const, construct, index, select, unary
 from bandlimit.ir.build import binary
@@ -130,15 +131,16 @@ def index_value(value: Value, i: Node) -> Value:
         if i.op == Op.CONST:
             return value.elems[int(i.attr[0])]
         return gather(value, i)
+    assert isinstance(value, Node), "a struct is not indexable (the lowering checks first)"
     return index(value, i)
 
 
 def gather(arr: ArrayVal, i: Node) -> Value:
     elem_t = arr.type.elem
     if isinstance(elem_t, StructT):
+        rows = [cast(StructVal, e) for e in arr.elems]  # an array of structs holds StructVals
         return StructVal(elem_t, tuple(
-            gather(ArrayVal(ArrayT(ft, arr.type.length), tuple(e.fields[k] for e in arr.elems)),
-                   i)  # type: ignore[union-attr]
+            gather(ArrayVal(ArrayT(ft, arr.type.length), tuple(e.fields[k] for e in rows)), i)
             for k, (_, ft) in enumerate(elem_t.fields)))
     if isinstance(elem_t, ArrayT):
         raise TypeError("arrays of arrays are not supported")
