@@ -6,7 +6,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import cast
 
-from bandlimit.front.glsl.lower_expr import ExprLowerer, LValue
+from bandlimit.front.glsl.assign import AssignLowerer, LValue
 from bandlimit.front.glsl.parse import TSNode
 from bandlimit.front.glsl.typenames import named_children, text
 from bandlimit.front.glsl.values import ArrayT, FType, Value, can_convert, type_of
@@ -61,7 +61,7 @@ class FuncDef:
         return f"{self.ret or 'void'} {self.name}({args})"
 
 
-class CallLowerer(ExprLowerer):
+class CallLowerer(AssignLowerer):
     functions: dict[str, list[FuncDef]]
     prototypes: set[str]
 
