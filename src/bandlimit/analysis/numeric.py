@@ -120,6 +120,18 @@ def _above(root: Node, bound: Mapping[Node, np.ndarray]) -> list[Node]:
     return order
 
 
+def _index(base: np.ndarray, i: np.ndarray, t: Type) -> np.ndarray:
+    """`base[i]` per point, the index clamped (out of range is undefined in GLSL)."""
+    idx = i[:, 0].astype(np.int64)
+    rows = np.arange(idx.shape[0]) if base.shape[0] > 1 else np.zeros_like(idx)
+    if t.is_array:
+        return base[rows, np.clip(idx, 0, t.length - 1)]
+    if t.is_matrix:
+        cols = base.reshape(base.shape[0], t.cols, t.n)
+        return cols[rows, np.clip(idx, 0, t.cols - 1)]
+    return base[rows, np.clip(idx, 0, t.n - 1)][:, None]
+
+
 def _eval(n: Node, values: dict[Node, np.ndarray], bindings: Mapping[Node, np.ndarray],
           count: int) -> np.ndarray:
     if n in bindings:
@@ -139,17 +151,7 @@ def _eval(n: Node, values: dict[Node, np.ndarray], bindings: Mapping[Node, np.nd
     if op == Op.SWIZZLE:
         return args[0][:, list(n.attr)]
     if op == Op.INDEX:
-        base, i = args
-        idx = i[:, 0].astype(np.int64)
-        if types[0].is_array:
-            rows = np.arange(idx.shape[0]) if base.shape[0] > 1 else np.zeros_like(idx)
-            return base[rows, np.clip(idx, 0, types[0].length - 1)]
-        if types[0].is_matrix:
-            cols = base.reshape(base.shape[0], types[0].cols, types[0].n)
-            rows = np.arange(idx.shape[0]) if base.shape[0] > 1 else np.zeros_like(idx)
-            return cols[rows, np.clip(idx, 0, types[0].cols - 1)]
-        rows = np.arange(idx.shape[0]) if base.shape[0] > 1 else np.zeros_like(idx)
-        return base[rows, np.clip(idx, 0, types[0].n - 1)][:, None]
+        return _index(args[0], args[1], types[0])
     if op == Op.CONSTRUCT:
         return _construct(n.type, args, types, count)
     if op == Op.NEG:

@@ -112,43 +112,55 @@ def infer_type(op: str, args: tuple[Type, ...], attr: object = None) -> Type:
     """The result type of `op` over arguments of types `args` (leaf and `construct`, `call`
     and `helper` nodes carry their type explicitly and are checked elsewhere)."""
     if op in UNARY_OPS:
-        (a,) = args
-        if op == Op.NEG and not a.is_numeric:
-            raise IRTypeError(f"unary '-' needs a number, got {a}")
-        if op == Op.NOT and a != BOOL:
-            raise IRTypeError(f"'!' needs a bool, got {a}; use not() for bool vectors")
-        if op == Op.BITNOT and a.scalar not in ("int", "uint"):
-            raise IRTypeError(f"'~' needs an integer, got {a}")
-        return a
+        return _unary_type(op, args)
     if op in ARITH_OPS:
         return _arith_type(op, *args)
-    if op in COMPARE_OPS:
-        a, b = args
-        if not (a.is_scalar and a == b and a.scalar != "bool"):
-            raise IRTypeError(
-                f"'{OPERATOR[op]}' compares two scalars of one type, got {a} and {b}; "
-                "use lessThan() etc. for vectors"
-            )
-        return BOOL
-    if op in EQUALITY_OPS:
-        a, b = args
-        if a != b:
-            raise IRTypeError(f"'{OPERATOR[op]}' compares values of one type, got {a} and {b}")
-        return BOOL
-    if op in LOGIC_OPS:
-        a, b = args
-        if a != BOOL or b != BOOL:
-            raise IRTypeError(f"'{OPERATOR[op]}' needs two bools, got {a} and {b}")
-        return BOOL
+    if op in COMPARE_OPS or op in EQUALITY_OPS or op in LOGIC_OPS:
+        return _relation_type(op, args)
     if op in BIT_OPS:
-        a, b = args
-        if a.scalar not in ("int", "uint") or b.scalar not in ("int", "uint"):
-            raise IRTypeError(f"'{OPERATOR[op]}' needs integers, got {a} and {b}")
-        if op in (Op.SHL, Op.SHR):
-            return a
-        if a.scalar != b.scalar:
-            raise IRTypeError(f"'{OPERATOR[op]}' mixes {a} and {b}")
-        return a if a == b or b.is_scalar else b if a.is_scalar else _arith_type("add", a, b)
+        return _bit_type(op, args)
+    return _structural_type(op, args, attr)
+
+
+def _unary_type(op: str, args: tuple[Type, ...]) -> Type:
+    (a,) = args
+    if op == Op.NEG and not a.is_numeric:
+        raise IRTypeError(f"unary '-' needs a number, got {a}")
+    if op == Op.NOT and a != BOOL:
+        raise IRTypeError(f"'!' needs a bool, got {a}; use not() for bool vectors")
+    if op == Op.BITNOT and a.scalar not in ("int", "uint"):
+        raise IRTypeError(f"'~' needs an integer, got {a}")
+    return a
+
+
+def _relation_type(op: str, args: tuple[Type, ...]) -> Type:
+    """Comparisons, equality and the logic ops: all give a bool."""
+    a, b = args
+    if op in COMPARE_OPS and not (a.is_scalar and a == b and a.scalar != "bool"):
+        raise IRTypeError(
+            f"'{OPERATOR[op]}' compares two scalars of one type, got {a} and {b}; "
+            "use lessThan() etc. for vectors"
+        )
+    if op in EQUALITY_OPS and a != b:
+        raise IRTypeError(f"'{OPERATOR[op]}' compares values of one type, got {a} and {b}")
+    if op in LOGIC_OPS and (a != BOOL or b != BOOL):
+        raise IRTypeError(f"'{OPERATOR[op]}' needs two bools, got {a} and {b}")
+    return BOOL
+
+
+def _bit_type(op: str, args: tuple[Type, ...]) -> Type:
+    a, b = args
+    if a.scalar not in ("int", "uint") or b.scalar not in ("int", "uint"):
+        raise IRTypeError(f"'{OPERATOR[op]}' needs integers, got {a} and {b}")
+    if op in (Op.SHL, Op.SHR):
+        return a
+    if a.scalar != b.scalar:
+        raise IRTypeError(f"'{OPERATOR[op]}' mixes {a} and {b}")
+    return a if a == b or b.is_scalar else b if a.is_scalar else _arith_type("add", a, b)
+
+
+def _structural_type(op: str, args: tuple[Type, ...], attr: object) -> Type:
+    """`select`, `swizzle`, `index` and `call`."""
     if op == Op.SELECT:
         c, a, b = args
         if c != BOOL:

@@ -231,38 +231,54 @@ def detect_dialect(text: str) -> tuple[str | None, bool]:
     return version, es
 
 
-def preprocess(source: SourceFile) -> Preprocessed:
-    line_starts = _line_starts(source.text)
-    stripped = strip_comments(source, line_starts)
-    lines = stripped.split("\n")
-    version, version_line, es = _dialect(stripped)
+def _predefined(version: str | None, es: bool) -> dict[str, Macro]:
+    """The macros GLSL defines before the first line (`__VERSION__`, and `GL_ES` for ES)."""
     number = (version or ("100" if es else "330")).split()[0]
     macros = {"__VERSION__": Macro("__VERSION__", number, None)}
     if es:
         macros["GL_ES"] = Macro("GL_ES", "1", None)
         macros["GL_FRAGMENT_PRECISION_HIGH"] = Macro("GL_FRAGMENT_PRECISION_HIGH", "1", None)
-    expander = _Expander(macros)
+    return macros
 
-    outs: list[int] = []
-    srcs: list[int] = []
-    lits: list[bool] = []
-    chunks: list[str] = []
-    size = 0
 
-    def emit(text: str, src: int, literal: bool) -> None:
-        nonlocal size
+class _Output:
+    """The expanded text in chunks, each with the source offset it came from."""
+
+    def __init__(self) -> None:
+        self.outs: list[int] = []
+        self.srcs: list[int] = []
+        self.lits: list[bool] = []
+        self.chunks: list[str] = []
+        self.size = 0
+
+    def emit(self, text: str, src: int, literal: bool) -> None:
         if text:
-            outs.append(size)
-            srcs.append(src)
-            lits.append(literal)
-            chunks.append(text)
-            size += len(text)
+            self.outs.append(self.size)
+            self.srcs.append(src)
+            self.lits.append(literal)
+            self.chunks.append(text)
+            self.size += len(text)
+
+
+def _error_at(source: SourceFile, line_starts: tuple[int, ...], message: str, offset: int,
+              hint: str = _HINT, width: int = 1) -> BandlimitError:
+    line = bisect.bisect_right(line_starts, offset)
+    col = offset - line_starts[line - 1] + 1
+    return BandlimitError([Diagnostic(message, Span(source, line, col, line, col + width), hint)])
+
+
+def preprocess(source: SourceFile) -> Preprocessed:
+    line_starts = _line_starts(source.text)
+    stripped = strip_comments(source, line_starts)
+    lines = stripped.split("\n")
+    version, version_line, es = _dialect(stripped)
+    macros = _predefined(version, es)
+    expander = _Expander(macros)
+    out = _Output()
+    emit = out.emit
 
     def error(message: str, offset: int, hint: str = _HINT, width: int = 1) -> BandlimitError:
-        line = bisect.bisect_right(line_starts, offset)
-        col = offset - line_starts[line - 1] + 1
-        return BandlimitError([Diagnostic(message, Span(source, line, col, line, col + width),
-                                          hint)])
+        return _error_at(source, line_starts, message, offset, hint, width)
 
     # conditional stack: (parent active, this branch active, a branch was taken, #else seen)
     stack: list[list[bool]] = []
@@ -274,8 +290,7 @@ def preprocess(source: SourceFile) -> Preprocessed:
         nonlocal run_start
         if run_start is not None:
             text = "\n".join(lines[run_start:upto])
-            expander.expand(text, line_starts[run_start], frozenset(), emit,
-                            lambda msg, off: error(msg, off))
+            expander.expand(text, line_starts[run_start], frozenset(), emit, error)
             if upto < len(lines):
                 emit("\n", line_starts[upto] - 1, True)
             run_start = None
@@ -303,16 +318,15 @@ def preprocess(source: SourceFile) -> Preprocessed:
         at = line_starts[first] + line.index("#")
         _directive(name, body, at, first, version_line, active, stack, macros, expander, error)
         active = all(frame[1] for frame in stack)
-        for k in range(first, i + 1):
-            if k + 1 < len(lines):
-                emit("\n", line_starts[k + 1] - 1, True)
+        for k in range(first, min(i + 1, len(lines) - 1)):  # the directive's lines stay lines
+            emit("\n", line_starts[k + 1] - 1, True)
         i += 1
     flush(len(lines))
     if stack:
         raise error("#if without #endif", line_starts[len(lines) - 1],
                     "close every #if/#ifdef with #endif")
-    return Preprocessed(source, "".join(chunks), version, es, tuple(outs), tuple(srcs), tuple(lits),
-                        line_starts)
+    return Preprocessed(source, "".join(out.chunks), version, es, tuple(out.outs),
+                        tuple(out.srcs), tuple(out.lits), line_starts)
 
 
 def _directive(name: str, body: str, at: int, line: int, version_line: int, active: bool,
