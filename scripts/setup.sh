@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what bandlimit needs on Debian 12, only where it is missing:
-# the Debian packages (as root) and a virtual environment at .venv with the pinned dependencies.
+# the Debian packages (as root) and a virtual environment at .venv with the pinned dependencies
+# (the `test` extra brings pytest and the pinned linters .ci/run uses: ruff==0.17.5, mypy==2.4.1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 debs=(libegl1 libegl-mesa0 libgl1-mesa-dri glslang-tools python3-venv chromium)

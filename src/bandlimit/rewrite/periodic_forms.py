@@ -12,6 +12,7 @@ three approximations (Table 1's fract1–fract3), with the kernels moment-matche
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 
 import numpy as np
 import numpy.typing as npt
@@ -150,27 +151,27 @@ def fourier_terms(w: npt.ArrayLike) -> Array:
     return np.where(need > FOURIER_MAX_TERMS, 0.0, np.maximum(need, 1.0))
 
 
-def fract_fourier(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
-    """½ − Σ_{n≤N} e^{−2π²n²w²} sin(2πnx)/(πn), N = ⌈0.45/w⌉; fract(x) where N would pass 512."""
+def _damped_harmonics(x: npt.ArrayLike, w: npt.ArrayLike,
+                      term: Callable[[int, Array, Array], Array]) -> tuple[Array, Array, Array]:
+    """u = x mod 1, the term count N of `fourier_terms` and Σ_{n≤N} term(n, u, e^{−2π²n²w²})."""
     u, w = np.broadcast_arrays(_reduce(x), f64(w))
     terms = fourier_terms(w)
     total = np.zeros_like(u)
     for n in range(1, int(terms.max(initial=0.0)) + 1):
         on = terms >= n
-        total += np.where(on,
-                          np.exp(-2.0 * (np.pi * n * w) ** 2) * np.sin(2.0 * np.pi * n * u)
-                          / (np.pi * n), 0.0)
+        total += np.where(on, term(n, u, np.exp(-2.0 * (np.pi * n * w) ** 2)), 0.0)
+    return u, terms, total
+
+
+def fract_fourier(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
+    """½ − Σ_{n≤N} e^{−2π²n²w²} sin(2πnx)/(πn), N = ⌈0.45/w⌉; fract(x) where N would pass 512."""
+    u, terms, total = _damped_harmonics(
+        x, w, lambda n, u, damp: damp * np.sin(2.0 * np.pi * n * u) / (np.pi * n))
     return np.where(terms == 0.0, u, 0.5 - total)
 
 
 def fract_fourier_dx(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
-    u, w = np.broadcast_arrays(_reduce(x), f64(w))
-    terms = fourier_terms(w)
-    total = np.zeros_like(u)
-    for n in range(1, int(terms.max(initial=0.0)) + 1):
-        on = terms >= n
-        total += np.where(on, np.exp(-2.0 * (np.pi * n * w) ** 2) * np.cos(2.0 * np.pi * n * u),
-                          0.0)
+    _, terms, total = _damped_harmonics(x, w, lambda n, u, damp: damp * np.cos(2.0 * np.pi * n * u))
     return np.where(terms == 0.0, 1.0, -2.0 * total)
 
 

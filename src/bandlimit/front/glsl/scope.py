@@ -38,19 +38,20 @@ Scope = dict[str, Var]
 
 def land(a: Node, b: Node) -> Node:
     """`a && b` with constant operands simplified away."""
-    if a.op == Op.CONST:
-        return b if a.attr[0] else FALSE
-    if b.op == Op.CONST:
-        return a if b.attr[0] else FALSE
-    return a if a is b else binary("and", a, b)
+    return _logic("and", a, b)
 
 
 def lor(a: Node, b: Node) -> Node:
-    if a.op == Op.CONST:
-        return TRUE if a.attr[0] else b
-    if b.op == Op.CONST:
-        return TRUE if b.attr[0] else a
-    return a if a is b else binary("or", a, b)
+    """`a || b` with constant operands simplified away."""
+    return _logic("or", a, b)
+
+
+def _logic(op: str, a: Node, b: Node) -> Node:
+    identity = op == Op.AND  # true is the identity of && and absorbs ||; false the reverse
+    for const, other in ((a, b), (b, a)):
+        if const.op == Op.CONST:
+            return other if bool(const.attr[0]) == identity else (FALSE if identity else TRUE)
+    return a if a is b else binary(op, a, b)
 
 
 def lnot(a: Node) -> Node:
