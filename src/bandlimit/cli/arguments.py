@@ -133,8 +133,8 @@ def add_render_inputs(p: argparse.ArgumentParser) -> None:
                    metavar="NAME=V[,V..]",
                    help="a uniform's value (repeatable; Shadertoy inputs default to a still frame)")
     p.add_argument("--texture", type=assignment, action="append", default=[], metavar="NAME=IMAGE",
-                   help="an image file for a sampler2D (repeatable; mipmapped, "
-                        "trilinear, repeating)")
+                   help="an image file for a sampler2D (repeatable; mipmapped, trilinear, "
+                        "repeating)")
 
 
 def render_inputs(args: argparse.Namespace) -> dict[str, object]:

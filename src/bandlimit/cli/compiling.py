@@ -95,8 +95,8 @@ def run_compile(args: argparse.Namespace, out: Console) -> int:
 def add_compile(sub: Subparsers) -> None:
     p = sub.add_parser("compile", help="band-limit a shader: replace candidate sites (no search)",
                        description="Write the band-limited version of SHADER: "
-                                   "`shade_bl(p, dpdx, dpdy)`, "
-                       "`shade_bl(p)` (or the Shadertoy / main() entry point of the input).")
+                                   "`shade_bl(p, dpdx, dpdy)`, `shade_bl(p)` (or the Shadertoy "
+                                   "/ main() entry point of the input).")
     add_shader(p)
     p.add_argument("-o", "--output", required=True, help="the band-limited GLSL file to write")
     add_entry(p)

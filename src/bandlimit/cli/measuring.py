@@ -63,9 +63,9 @@ def run_render(args: argparse.Namespace, out: Console) -> int:
 def add_render(sub: Subparsers) -> None:
     p = sub.add_parser("render",
                        help="render a shader on the evaluation plane (reference or baseline image)",
-                       description="Render SHADER (any entry point, or a compiled "
-                                   "shade_bl file) on one "
-                       "view of the evaluation scene and write a PNG. Gaussian renders are cached.")
+                       description="Render SHADER (any entry point, or a compiled shade_bl "
+                                   "file) on one view of the evaluation scene and write a PNG. "
+                                   "Gaussian renders are cached.")
     add_shader(p)
     p.add_argument("-o", "--output", required=True, help="the PNG to write")
     p.add_argument("--spp", type=positive, default=1,
@@ -142,11 +142,9 @@ def add_eval(sub: Subparsers) -> None:
                        help="L2 error and run time of the baselines (and a compiled shader) "
                             "vs ground truth",
                        description=f"Render ORIGINAL's ground truth and baselines (1 spp, {spp} "
-                       f"Gaussian spp, {spp} stratified spp) and, if given, "
-                       "CANDIDATE (a `bandlimit "
-                       "compile` output) on the evaluation scene; print L2 error, "
-                       "PSNR and run time "
-                       "per method.")
+                                   f"Gaussian spp, {spp} stratified spp) and, if given, "
+                                   "CANDIDATE (a `bandlimit compile` output) on the evaluation "
+                                   "scene; print L2 error, PSNR and run time per method.")
     p.add_argument("original", help="the original shader: a GLSL file or a built-in name")
     p.add_argument("candidate", nargs="?",
                    help="its band-limited version (defines shade_bl(p, dpdx, dpdy))")
@@ -177,10 +175,10 @@ def run_report(args: argparse.Namespace, out: Console) -> int:
 
 def add_report(sub: Subparsers) -> None:
     p = sub.add_parser("report", help="write a self-contained HTML report of a result directory",
-                       description="Write one HTML file (images inline, no network) "
-                                   "from RESULT_DIR: "
-                       "a result directory (results.json, written by `eval --results`, `tune`, "
-                       "`bench`) or a directory of them, one per shader.")
+                       description="Write one HTML file (images inline, no network) from "
+                                   "RESULT_DIR: a result directory (results.json, written by "
+                                   "`eval --results`, `tune`, `bench`) or a directory of them, "
+                                   "one per shader.")
     p.add_argument("results", metavar="RESULT_DIR",
                    help="a result directory, or a directory of them")
     p.add_argument("-o", "--output", required=True, help="the HTML file to write")
@@ -211,9 +209,9 @@ def add_view_command(sub: Subparsers) -> None:
                        help="write a live WebGL2 page: original, ours and "
                             "supersampling side by side",
                        description="Write one self-contained WebGL2 page (no network) that "
-                                   "draws SHADER at "
-                       "1 spp, its band-limited version and N-spp supersampling on the evaluation "
-                       "plane, with one shared camera (drag, wheel, play) and frame times.")
+                                   "draws SHADER at 1 spp, its band-limited version and N-spp "
+                                   "supersampling on the evaluation plane, with one shared "
+                                   "camera (drag, wheel, play) and frame times.")
     add_shader(p)
     p.add_argument("--tuned", metavar="OUT.glsl",
                    help="draw this band-limited file (a `compile` or `tune` output) as ours, "

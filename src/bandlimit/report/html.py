@@ -117,9 +117,8 @@ def _equal_time_note(results: ShaderResults) -> str:
 def shader_section(results: ShaderResults, views: int = 1) -> str:
     meta = "".join(f"; {escape(str(k))} {escape(str(v))}" for k, v in results.meta.items())
     info = (f"{escape(results.device)}; {results.resolution}&sup2;; {escape(results.views)} views; "
-            f"ground truth {results.gt_spp} spp, noise floor {results.noise_floor:.4f}; "
-            f"frames timed at {results.timing_resolution}&sup2;, "
-            f"{escape(results.clock)} clock{meta}")
+            f"ground truth {results.gt_spp} spp, noise floor {results.noise_floor:.4f}; frames "
+            f"timed at {results.timing_resolution}&sup2;, {escape(results.clock)} clock{meta}")
     parts = [f'<h2 id="{escape(results.name)}">{escape(results.name)}</h2>',
              f'<p class="meta">{info}</p>', _figures(results, views), _heat_legend(),
              _table(results), _equal_time_note(results),

@@ -221,11 +221,9 @@ RULES: tuple[Rule, ...] = (
           "∫_0^1 t³e^{−2πint} dt, above", original=og.fract_cube,
           pattern="fract(x) * fract(x) * fract(x)", cost=20.0, breaks=_unit),
     _rule("fract_pow4", "x", "fract(x)⁴: near the centred u, E[X⁴] = u⁴ + 6u²w² + 3w⁴ minus the "
-          "truncated moments of D(y) = 4y³ + 6y² + 4y + 1 above the jump at 1, plus "
-          "those below the "
-          "jumps at 0 and −1; 1/5 + Σ_{n≤3} e^{−2π²n²w²}(A_n cos 2πnx + B_n sin "
-          "2πnx), (A_n, B_n) = "
-          "2(Re, −Im) ∫_0^1 t⁴e^{−2πint} dt, above", original=og.fract_pow4,
+          "truncated moments of D(y) = 4y³ + 6y² + 4y + 1 above the jump at 1, plus those below "
+          "the jumps at 0 and −1; 1/5 + Σ_{n≤3} e^{−2π²n²w²}(A_n cos 2πnx + B_n sin 2πnx), (A_n, "
+          "B_n) = 2(Re, −Im) ∫_0^1 t⁴e^{−2πint} dt, above", original=og.fract_pow4,
           pattern="fract(x) * fract(x) * fract(x) * fract(x)", cost=21.0, breaks=_unit),
 )
 

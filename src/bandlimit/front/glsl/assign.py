@@ -59,9 +59,8 @@ class AssignLowerer(ExprLowerer):
             self.element(self.read(base), i, idx)
             if i.op != Op.CONST:
                 raise self.error(idx, "assignment at a computed index is not supported",
-                                 "array and vector writes need an index that is "
-                                 "constant after loop "
-                                 "unrolling (e.g. a loop counter); reads may use any index")
+                                 "array and vector writes need an index that is constant after "
+                                 "loop unrolling (e.g. a loop counter); reads may use any index")
             return LValue(base.name, base.steps + (("index", int(i.attr[0])),), node)
         raise self.error(node, "this expression cannot be assigned to",
                          "assign to a variable, a field, a swizzle or an element")

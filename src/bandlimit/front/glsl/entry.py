@@ -121,11 +121,9 @@ def find_entry(pp: Preprocessed, root: TSNode, entry: str | None = None) -> tupl
         return _entry(pp, root, sig, kind), sig
     if entry:
         at = sigs[0].name_node if sigs else None
+        defined = f"; defined functions: {', '.join(s.name for s in sigs)}" if sigs else ""
         raise BandlimitError([Diagnostic(f"no function named '{entry}' (the requested entry point)",
-                                         _span_or_start(pp, at), ENTRY_HINT + (
-                                             "; defined functions: "
-                                             f"{', '.join(s.name for s in sigs)}"
-                                             if sigs else ""))])
+                                         _span_or_start(pp, at), ENTRY_HINT + defined)])
     at = sigs[-1].name_node if sigs else None
     raise BandlimitError([Diagnostic("no entry point: expected a function named shade, "
                                      "mainImage or main",

@@ -41,9 +41,8 @@ from bandlimit.ir.ops import Op
 MAX_ITERATIONS = 4096  # per loop
 MAX_TOTAL_ITERATIONS = 1 << 16  # over the whole shader (nested loops, inlined calls)
 MAX_CALL_DEPTH = 64
-LOOP_HINT = ("loops are unrolled: give each a compile-time bound of at most "
-             f"{MAX_ITERATIONS} iterations, e.g. for (int i = 0; i < 64; i++) "
-             f"{{ if (done) break; }}")
+LOOP_HINT = (f"loops are unrolled: give each a compile-time bound of at most {MAX_ITERATIONS} "
+             f"iterations, e.g. for (int i = 0; i < 64; i++) {{ if (done) break; }}")
 STMT_HINT = ("supported statements: declarations, expressions, if/else, for/while/do loops with "
              "constant bounds, break, continue, return")
 UNIFORM_HINT = ("uniforms may be float, int, uint, bool, vectors, matrices or sampler2D; "
