@@ -24,6 +24,7 @@ from typing import Literal, Protocol
 from bandlimit.analysis.dependence import input_dependence
 from bandlimit.ir import Node
 from bandlimit.ir.node import topological
+from bandlimit.ir.ops import Op
 
 # the rewrite adds "texture", "gabor" and "noise" sites (rewrite/sites.py)
 SiteKind = Literal["call", "product", "select", "texture", "gabor", "noise"]
@@ -31,7 +32,7 @@ SiteKind = Literal["call", "product", "select", "texture", "gabor", "noise"]
 # The built-ins of the paper's Table 1 (`bandlimit check` counts these and squares).
 TABLE1_CALLS = frozenset({"fract", "abs", "floor", "ceil", "cos", "sin", "clamp", "step", "trunc"})
 
-COMPARISONS = frozenset({"lt", "le", "gt", "ge"})
+COMPARISONS = frozenset({Op.LT, Op.LE, Op.GT, Op.GE})
 
 
 class SiteRule(Protocol):
@@ -61,15 +62,23 @@ class Site:
         return f"site {self.index}: {self.rule}{where}"
 
 
+def condition_leaves(cond: Node) -> list[Node]:
+    """The operands of a bool condition's && || ! tree, left to right (iteratively: glslang
+    accepts chains of thousands of operands, deeper than Python's recursion limit)."""
+    leaves, stack = [], [cond]
+    while stack:
+        n = stack.pop()
+        if n.op in (Op.AND, Op.OR, Op.NOT):
+            stack.extend(reversed(n.args))
+        else:
+            leaves.append(n)
+    return leaves
+
+
 def smooth_condition(cond: Node, varying: Mapping[Node, frozenset[int]]) -> bool:
     """True when a bool condition is built from comparisons of floats (with && || !) and varies."""
-    if cond.op in COMPARISONS:
-        return cond.args[0].type.scalar == "float" and bool(varying[cond])
-    if cond.op in ("and", "or"):
-        return smooth_condition(cond.args[0], varying) and smooth_condition(cond.args[1], varying)
-    if cond.op == "not":
-        return smooth_condition(cond.args[0], varying)
-    return False
+    return all(c.op in COMPARISONS and c.args[0].type.scalar == "float" and bool(varying[c])
+               for c in condition_leaves(cond))
 
 
 Varies = Callable[[Node], bool]
@@ -78,7 +87,7 @@ CallSite = Callable[[Node, Varies], "SiteRule | None"]
 
 def table1_call(node: Node, varies: Varies) -> SiteRule | None:
     """A call of a Table 1 built-in on a varying argument (what `bandlimit check` counts)."""
-    if node.op != "call" or node.attr not in TABLE1_CALLS or node.type.scalar != "float":
+    if node.op != Op.CALL or node.attr not in TABLE1_CALLS or node.type.scalar != "float":
         return None
     return BuiltinCall(node.attr) if any(varies(a) for a in node.args) else None
 
@@ -94,10 +103,11 @@ def candidate_sites(root: Node, point: Node | None = None, call_site: CallSite =
     """
     nodes = topological(root)
     if point is None:
-        inputs = [n for n in nodes if n.op == "input"]
+        inputs = [n for n in nodes if n.op == Op.INPUT]
         point = inputs[0] if inputs else None
     if varying is None:
-        varying = input_dependence(root, point) if point is not None else {n: frozenset() for n in nodes}
+        varying = (input_dependence(root, point) if point is not None
+                   else {n: frozenset() for n in nodes})
     varies: Varies = lambda n: bool(varying[n])  # noqa: E731
     sites: list[Site] = []
 
@@ -105,14 +115,14 @@ def candidate_sites(root: Node, point: Node | None = None, call_site: CallSite =
         sites.append(Site(len(sites), node, kind, rule, matched))
 
     for n in nodes:
-        matched = call_site(n, varies) if n.op == "call" and "call" in kinds else None
+        matched = call_site(n, varies) if n.op == Op.CALL and "call" in kinds else None
         if matched is not None:
             add(n, "call", matched.name, matched)
-        elif (n.op == "mul" and "product" in kinds and n.type.scalar == "float"
+        elif (n.op == Op.MUL and "product" in kinds and n.type.scalar == "float"
               and not n.type.is_matrix and all(not a.type.is_matrix for a in n.args)
               and all(varying[a] for a in n.args)):
             add(n, "product", "square" if n.args[0] is n.args[1] else "product")
-        elif (n.op == "select" and "select" in kinds and n.type.scalar == "float"
+        elif (n.op == Op.SELECT and "select" in kinds and n.type.scalar == "float"
               and smooth_condition(n.args[0], varying)):
             add(n, "select", "select")
     return sites

@@ -1,12 +1,13 @@
 """Forward-mode screen-space derivatives of IR nodes, as IR nodes (dual numbers).
 
 `Derivatives(seed)` differentiates along one screen axis: `seed` maps each input node to its
-derivative along that axis (`dpdx` or `dpdy`), or to None for a node held constant. `of(node)` returns d node / d axis, or None when it
-is identically zero. Discontinuous built-ins propagate the slope of their smooth envelope
-(DESIGN §3): `floor ceil round trunc fract mod` have slope 1, `step` and `sign` take the average
-of their inputs' derivatives, so that a footprint keeps flowing through them. Only float-typed
-nodes have derivatives; integers and bools are piecewise constant, and so are hash outputs
-(`fract(x * 43758.5453)`, `lattice.hash_input`): their slope is noise, not a footprint.
+derivative along that axis (`dpdx` or `dpdy`), or to None for a node held constant.
+`of(node)` returns d node / d axis, or None when it is identically zero. Discontinuous built-ins
+propagate the slope of their smooth envelope (DESIGN §3): `floor ceil round trunc fract mod` have
+slope 1, `step` and `sign` take the average of their inputs' derivatives, so that a footprint keeps
+flowing through them. Only float-typed nodes have derivatives; integers and bools are piecewise
+constant, and so are hash outputs (`fract(x * 43758.5453)`, `lattice.hash_input`): their slope is
+noise, not a footprint.
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ import bandlimit.ir as ir
 from bandlimit.analysis.lattice import hash_input
 from bandlimit.ir import Node
 from bandlimit.ir.node import unvisited
+from bandlimit.ir.ops import Op
 
 Rule = Callable[["Derivatives", Node, list["Node | None"]], "Node | None"]
 
@@ -88,18 +90,18 @@ class Derivatives:
         return self.memo[root]
 
     def _differentiate(self, n: Node) -> Node | None:
-        if n.type.scalar != "float" or n.op in ("const", "uniform", "input"):
+        if n.type.scalar != "float" or n.op in (Op.CONST, Op.UNIFORM, Op.INPUT):
             return None
-        if n.op == "helper":
+        if n.op == Op.HELPER:
             recipe = self.helper_chain(n) if self.helper_chain else None
             if recipe is None:
                 return None
             factor, inner = recipe
             d_inner = self.of(inner)
             return ir.mul(factor, d_inner) if d_inner is not None else None
-        if not self.envelope and n.op == "call" and n.attr in PIECEWISE_CONSTANT:
+        if not self.envelope and n.op == Op.CALL and n.attr in PIECEWISE_CONSTANT:
             return None
-        if n.op == "call" and hash_input(n) is not None:
+        if n.op == Op.CALL and hash_input(n) is not None:
             return None
         if self.envelope and _is_fract_idiom(n):
             return self.of(n.args[0])  # x − floor(x) is fract(x): slope 1, not 1 − 1
@@ -109,14 +111,14 @@ class Derivatives:
         rule = _RULES.get(n.op)
         if rule is not None:
             return rule(self, n, ds)
-        if n.op == "call":
+        if n.op == Op.CALL:
             return _call(n, ds)
         return None
 
 
 def _is_fract_idiom(n: Node) -> bool:
-    a, b = (n.args + (None, None))[:2] if n.op == "sub" else (None, None)
-    return (a is not None and b is not None and b.op == "call" and b.attr == "floor"
+    a, b = (n.args + (None, None))[:2] if n.op == Op.SUB else (None, None)
+    return (a is not None and b is not None and b.op == Op.CALL and b.attr == "floor"
             and b.args[0] is a)
 
 
@@ -125,7 +127,8 @@ def _zeros(n: Node, ds: list[Node | None]) -> list[Node]:
 
 
 def _construct(_: Derivatives, n: Node, ds: list[Node | None]) -> Node | None:
-    parts = [d if d is not None else ir.const(0.0, a.type.with_scalar("float")) for a, d in zip(n.args, ds)]
+    parts = [d if d is not None else ir.const(0.0, a.type.with_scalar("float"))
+             for a, d in zip(n.args, ds)]
     if any(a.type.scalar != "float" for a in n.args):
         # int/bool parts are piecewise constant: their derivative is zero of the same shape.
         parts = [p if a.type.scalar == "float" else ir.const(0.0, a.type.with_scalar("float"))
@@ -135,7 +138,8 @@ def _construct(_: Derivatives, n: Node, ds: list[Node | None]) -> Node | None:
 
 def _mul(_: Derivatives, n: Node, ds: list[Node | None]) -> Node | None:
     (a, b), (da, db) = n.args, ds
-    return _sum([ir.mul(da, b) if da is not None else None, ir.mul(a, db) if db is not None else None], n.type)
+    return _sum([ir.mul(da, b) if da is not None else None,
+                 ir.mul(a, db) if db is not None else None], n.type)
 
 
 def _div(_: Derivatives, n: Node, ds: list[Node | None]) -> Node | None:
@@ -146,9 +150,10 @@ def _div(_: Derivatives, n: Node, ds: list[Node | None]) -> Node | None:
 
 
 def _select(_: Derivatives, n: Node, ds: list[Node | None]) -> Node | None:
-    _, da, db = ds
+    da, db = ds[1], ds[2]
     a, b = n.args[1], n.args[2]
-    return ir.select(n.args[0], da if da is not None else zero_like(a), db if db is not None else zero_like(b))
+    return ir.select(n.args[0], da if da is not None else zero_like(a),
+                     db if db is not None else zero_like(b))
 
 
 _RULES: dict[str, Rule] = {
@@ -220,7 +225,8 @@ def _lt(a: Node, b: Node) -> Node:
     return ir.binary("lt", a, b)
 
 
-def _pick(cond_fn: Callable[[Node, Node], Node], a: Node, b: Node, da: Node, db: Node, ty: ir.Type) -> Node:
+def _pick(cond_fn: Callable[[Node, Node], Node], a: Node, b: Node, da: Node, db: Node,
+          ty: ir.Type) -> Node:
     """Componentwise select of da/db by a scalar comparison per component."""
     if ty.is_scalar:
         return ir.select(cond_fn(a, b), da, db)
@@ -270,7 +276,7 @@ def _pow(n: Node, d: list[Node]) -> Node:
     a, b = n.args
     da, db = d
     first = ir.mul(ir.mul(b, ir.call("pow", [a, ir.sub(b, _f(1.0, b))])), da)
-    if db.op == "const" and not any(db.attr):
+    if db.op == Op.CONST and not any(db.attr):
         return first
     return ir.add(first, ir.mul(ir.mul(ir.call("log", [a]), n), db))
 

@@ -17,6 +17,7 @@ from collections.abc import Callable, Mapping
 import numpy as np
 
 from bandlimit.ir import Node
+from bandlimit.ir.ops import Op
 from bandlimit.ir.types import Type
 
 _DTYPE = {"float": np.float32, "int": np.int32, "uint": np.uint32, "bool": np.bool_}
@@ -31,6 +32,10 @@ def _smoothstep(a: np.ndarray, b: np.ndarray, x: np.ndarray) -> np.ndarray:
     return t * t * (3.0 - 2.0 * t)
 
 
+def _mix(a: np.ndarray, b: np.ndarray, t: np.ndarray) -> np.ndarray:
+    return np.where(t, b, a) if t.dtype == np.bool_ else a + (b - a) * t
+
+
 def _sum(a: np.ndarray) -> np.ndarray:
     return np.sum(a, axis=-1, keepdims=True)
 
@@ -41,7 +46,7 @@ _CALLS: dict[str, Callable[..., np.ndarray]] = {
     "sign": np.sign, "floor": np.floor, "ceil": np.ceil, "trunc": np.trunc, "round": np.round,
     "fract": lambda x: x - np.floor(x), "mod": lambda x, y: x - y * np.floor(x / y),
     "min": np.minimum, "max": np.maximum, "clamp": lambda x, a, b: np.minimum(np.maximum(x, a), b),
-    "mix": lambda a, b, t: np.where(t, b, a) if t.dtype == np.bool_ else a + (b - a) * t,
+    "mix": _mix,
     "step": lambda e, x: (x >= e).astype(np.float32), "smoothstep": _smoothstep, "pow": np.power,
     "dot": lambda a, b: _sum(a * b), "length": lambda a: np.sqrt(_sum(a * a)),
     "distance": lambda a, b: np.sqrt(_sum((a - b) ** 2)),
@@ -74,7 +79,8 @@ def _matmul(a: np.ndarray, ta: Type, b: np.ndarray, tb: Type) -> np.ndarray:
 def _construct(ty: Type, parts: list[np.ndarray], types: list[Type], count: int) -> np.ndarray:
     dtype = _DTYPE[ty.scalar]
     if ty.is_array:
-        return np.stack([np.broadcast_to(p, (count, p.shape[-1])) for p in parts], axis=1).astype(dtype)
+        stacked = np.stack([np.broadcast_to(p, (count, p.shape[-1])) for p in parts], axis=1)
+        return stacked.astype(dtype)
     if len(parts) == 1 and types[0].components == 1:  # broadcast a scalar
         return np.repeat(parts[0].astype(dtype), ty.components, axis=1)
     if len(parts) == 1 and types[0].is_matrix and ty.is_matrix:
@@ -114,65 +120,68 @@ def _above(root: Node, bound: Mapping[Node, np.ndarray]) -> list[Node]:
     return order
 
 
+def _index(base: np.ndarray, i: np.ndarray, t: Type) -> np.ndarray:
+    """`base[i]` per point, the index clamped (out of range is undefined in GLSL)."""
+    idx = i[:, 0].astype(np.int64)
+    rows = np.arange(idx.shape[0]) if base.shape[0] > 1 else np.zeros_like(idx)
+    if t.is_array:
+        return base[rows, np.clip(idx, 0, t.length - 1)]
+    if t.is_matrix:
+        cols = base.reshape(base.shape[0], t.cols, t.n)
+        return cols[rows, np.clip(idx, 0, t.cols - 1)]
+    return base[rows, np.clip(idx, 0, t.n - 1)][:, None]
+
+
 def _eval(n: Node, values: dict[Node, np.ndarray], bindings: Mapping[Node, np.ndarray],
           count: int) -> np.ndarray:
     if n in bindings:
-        return np.asarray(bindings[n], dtype=_DTYPE.get(n.type.scalar, np.float32)).reshape(count, -1)
+        bound: np.ndarray = np.asarray(bindings[n], dtype=_DTYPE.get(n.type.scalar, np.float32))
+        return bound.reshape(count, -1)
     args = [values[a] for a in n.args]
     types = [a.type for a in n.args]
     op = n.op
-    if op == "const":
+    if op == Op.CONST:
         dtype = _DTYPE[n.type.scalar]
-        arr = np.array(n.attr, dtype=dtype)
+        arr: np.ndarray = np.array(n.attr, dtype=dtype)
         if n.type.is_array:
             return arr.reshape(1, n.type.length, -1)
         return arr.reshape(1, -1)
-    if op in ("input", "uniform"):
+    if op in (Op.INPUT, Op.UNIFORM):
         raise Unsupported(f"unbound {op} {n.attr}")
-    if op == "swizzle":
+    if op == Op.SWIZZLE:
         return args[0][:, list(n.attr)]
-    if op == "index":
-        base, i = args
-        idx = i[:, 0].astype(np.int64)
-        if types[0].is_array:
-            rows = np.arange(idx.shape[0]) if base.shape[0] > 1 else np.zeros_like(idx)
-            return base[rows, np.clip(idx, 0, types[0].length - 1)]
-        if types[0].is_matrix:
-            cols = base.reshape(base.shape[0], types[0].cols, types[0].n)
-            rows = np.arange(idx.shape[0]) if base.shape[0] > 1 else np.zeros_like(idx)
-            return cols[rows, np.clip(idx, 0, types[0].cols - 1)]
-        rows = np.arange(idx.shape[0]) if base.shape[0] > 1 else np.zeros_like(idx)
-        return base[rows, np.clip(idx, 0, types[0].n - 1)][:, None]
-    if op == "construct":
+    if op == Op.INDEX:
+        return _index(args[0], args[1], types[0])
+    if op == Op.CONSTRUCT:
         return _construct(n.type, args, types, count)
-    if op == "neg":
+    if op == Op.NEG:
         return -args[0]
-    if op == "not":
+    if op == Op.NOT:
         return np.logical_not(args[0])
-    if op == "bitnot":
+    if op == Op.BITNOT:
         return np.invert(args[0])
-    if op == "select":
+    if op == Op.SELECT:
         return np.where(args[0], args[1], args[2])
-    if op == "mul":
+    if op == Op.MUL:
         if types[0].is_matrix or types[1].is_matrix:
             if types[0].is_scalar or types[1].is_scalar:
                 return args[0] * args[1]
             return _matmul(args[0], types[0], args[1], types[1])
         return args[0] * args[1]
-    if op == "div":
+    if op == Op.DIV:
         if n.type.scalar == "float":
             return args[0] / args[1]
         q = np.trunc(args[0].astype(np.float64) / np.where(args[1] == 0, 1, args[1]))
         return q.astype(np.int64).astype(_DTYPE[n.type.scalar])
-    if op == "rem":
+    if op == Op.REM:
         return np.fmod(args[0], np.where(args[1] == 0, 1, args[1])).astype(_DTYPE[n.type.scalar])
-    if op in ("eq", "ne"):
+    if op in (Op.EQ, Op.NE):
         same = np.all(args[0] == args[1], axis=-1, keepdims=True)
-        return same if op == "eq" else ~same
+        return same if op == Op.EQ else ~same
     if op in _BINARY:
         out = _BINARY[op](args[0], args[1])
-        return out.astype(_DTYPE[n.type.scalar]) if op in ("shl", "shr") else out
-    if op == "call" and n.attr in _CALLS:
+        return out.astype(_DTYPE[n.type.scalar]) if op in (Op.SHL, Op.SHR) else out
+    if op == Op.CALL and n.attr in _CALLS:
         out = _CALLS[n.attr](*args)
         return np.asarray(out, dtype=_DTYPE[n.type.scalar])
     raise Unsupported(f"{op} {n.attr!r}")

@@ -23,7 +23,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
-from typing import Literal
+from typing import Literal, cast
 
 import moderngl
 import numpy as np
@@ -178,8 +178,10 @@ def active_arrays(program: WrappedProgram, uniforms: Mapping[str, UniformValue]
     for name, value in uniforms.items():
         if isinstance(value, np.ndarray) and name in program.quad.program:
             member = program.quad.program[name]
+            if not isinstance(member, moderngl.Uniform):
+                continue
             size = int(member.array_length) * int(member.dimension)
-            if isinstance(member, moderngl.Uniform) and value.size > size:
+            if value.size > size:
                 fitted[name] = np.ascontiguousarray(value).reshape(-1)[:size]
     return fitted
 
@@ -200,7 +202,8 @@ class Renderer:
                  textures: Mapping[str, np.ndarray] | None = None,
                  ctx: moderngl.Context | None = None) -> None:
         self.source = source
-        self.width, self.height = (resolution, resolution) if isinstance(resolution, int) else resolution
+        self.width, self.height = ((resolution, resolution) if isinstance(resolution, int)
+                                   else resolution)
         self.uniforms = dict(uniforms or {})
         self.textures = dict(textures or {})
         self._ctx = ctx or gl_context()
@@ -216,10 +219,12 @@ class Renderer:
             if kind == "center":
                 main, decls = CENTER_MAIN, ""
             else:
-                main, decls = SAMPLES_MAIN, SAMPLES_DECLS.replace("BLR_CAPACITY", str(self.capacity))
+                main = SAMPLES_MAIN
+                decls = SAMPLES_DECLS.replace("BLR_CAPACITY", str(self.capacity))
             program = wrap(self.source, main, decls, self.textures, ctx=self._ctx)
             if kind != "center":
-                program.quad.program["blr_samples"].binding = 0
+                # the stubs' union of member kinds: blr_samples is the sample block
+                cast(moderngl.UniformBlock, program.quad.program["blr_samples"]).binding = 0
             self._programs[kind] = program
         return self._programs[kind]
 
@@ -237,7 +242,8 @@ class Renderer:
         if self._block is None:
             self._block = self._ctx.buffer(reserve=16 * self.capacity)
         step = max(1, min(samples_per_draw, self.capacity // sampling.sets))
-        chunks = [(min(step, sampling.count - i), np.ascontiguousarray(table[:, i:i + step]).tobytes())
+        chunks = [(min(step, sampling.count - i),
+                   np.ascontiguousarray(table[:, i:i + step]).tobytes())
                   for i in range(0, sampling.count, step)]
         uniforms = {**user, "blr_sets": sampling.sets, "blr_salt": hash_salt(sampling)}
         return Frame(program, self._target, view, uniforms, chunks, self._block)

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import base64
 import re
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from dataclasses import asdict
 from typing import Any
 
@@ -19,7 +19,13 @@ import numpy as np
 
 from bandlimit.back.glsl import version_header
 from bandlimit.render.sampling import (
-    CENTER_MAIN, MAX_SAMPLES_PER_DRAW, SAMPLES_DECLS, SAMPLES_MAIN, Sampling, hash_salt, sample_table,
+    CENTER_MAIN,
+    MAX_SAMPLES_PER_DRAW,
+    SAMPLES_DECLS,
+    SAMPLES_MAIN,
+    Sampling,
+    hash_salt,
+    sample_table,
 )
 from bandlimit.render.scene import SCENE, SCENE_VERSION, Scene, View
 from bandlimit.render.wrapper import fragment_program
@@ -38,7 +44,8 @@ void main() {
 # The renderer's sample loop accumulates (Σ w·rgb, Σ w) over additive draws; a pane takes all
 # its samples in one draw and divides at once.
 _SAMPLES_PANE_MAIN = ("\n#define main blr_accumulate\n" + SAMPLES_MAIN + "#undef main\n"
-                      "void main() { blr_accumulate(); blr_color = vec4(blr_color.rgb / blr_color.a, 1.0); }\n")
+                      "void main() { blr_accumulate(); blr_color = vec4(blr_color.rgb / "
+                      "blr_color.a, 1.0); }\n")
 
 
 def es_fragment(source: str, main: str, decls: str = "") -> str:
@@ -53,8 +60,8 @@ def es_fragment(source: str, main: str, decls: str = "") -> str:
 # A compiled plain fragment shader keeps its `out vec4 NAME;`: GLSL ES wants a location on
 # every output once there are two, so beside the wrapper's own output it becomes a plain
 # global (the renamed main() that writes it is never called).
-_OUTPUT = re.compile(r"^([ \t]*)(?:layout\s*\([^)]*\)\s*)?out\s+((?:(?:highp|mediump|lowp)\s+)?vec4\s+\w+\s*;)",
-                     re.MULTILINE)
+_OUTPUT = re.compile(r"^([ \t]*)(?:layout\s*\([^)]*\)\s*)?out\s+"
+                     r"((?:(?:highp|mediump|lowp)\s+)?vec4\s+\w+\s*;)", re.MULTILINE)
 
 
 def demote_outputs(source: str) -> str:
@@ -88,7 +95,8 @@ def sample_tables(choices: Sequence[int], seed: int = 0) -> dict[str, Any]:
     tables = {}
     for n in choices:
         if n > min(TABLE_CAPACITY, MAX_SAMPLES_PER_DRAW):
-            raise ValueError(f"a pane takes at most {min(TABLE_CAPACITY, MAX_SAMPLES_PER_DRAW)} samples")
+            raise ValueError("a pane takes at most "
+                             f"{min(TABLE_CAPACITY, MAX_SAMPLES_PER_DRAW)} samples")
         sampling = Sampling("gaussian", n, seed)
         table = sample_table(sampling)[: max(1, TABLE_CAPACITY // n)]
         tables[str(n)] = {"sets": int(table.shape[0]), "salt": hash_salt(sampling),

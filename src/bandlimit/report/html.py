@@ -62,6 +62,7 @@ def _figures(results: ShaderResults, views: int) -> str:
     for k in range(views):
         cells = []
         for name in PANELS:
+            errors: tuple[Path, ...]
             if name == GROUND_TRUTH:
                 images, errors, l2 = results.ground_truth_images, (), None
             elif name in results.methods:
@@ -76,7 +77,8 @@ def _figures(results: ShaderResults, views: int) -> str:
             parts = [_img(images[k], f"{label}, view {k}")]
             if k < len(errors):
                 parts.append(_img(errors[k], f"error of {label}, view {k}", "heat"))
-            caption = f"<b>{escape(label)}</b>" + (f"L2 {l2:.4f}" if l2 is not None else "reference")
+            caption = f"<b>{escape(label)}</b>" + (f"L2 {l2:.4f}" if l2 is not None
+                                                   else "reference")
             cells.append(f"<figure>{''.join(parts)}<figcaption>{caption}</figcaption></figure>")
         rows.append(f'<p class="meta">view {k}</p><div class="grid">{"".join(cells)}</div>')
     return "\n".join(rows)
@@ -115,8 +117,8 @@ def _equal_time_note(results: ShaderResults) -> str:
 def shader_section(results: ShaderResults, views: int = 1) -> str:
     meta = "".join(f"; {escape(str(k))} {escape(str(v))}" for k, v in results.meta.items())
     info = (f"{escape(results.device)}; {results.resolution}&sup2;; {escape(results.views)} views; "
-            f"ground truth {results.gt_spp} spp, noise floor {results.noise_floor:.4f}; "
-            f"frames timed at {results.timing_resolution}&sup2;, {escape(results.clock)} clock{meta}")
+            f"ground truth {results.gt_spp} spp, noise floor {results.noise_floor:.4f}; frames "
+            f"timed at {results.timing_resolution}&sup2;, {escape(results.clock)} clock{meta}")
     parts = [f'<h2 id="{escape(results.name)}">{escape(results.name)}</h2>',
              f'<p class="meta">{info}</p>', _figures(results, views), _heat_legend(),
              _table(results), _equal_time_note(results),
@@ -133,7 +135,8 @@ def shader_section(results: ShaderResults, views: int = 1) -> str:
 def report_html(shaders: Sequence[ShaderResults], title: str = "bandlimit report",
                 views: int = 1) -> str:
     """The report page for `shaders`, showing the first `views` views of each."""
-    template = Template(resources.files("bandlimit.report").joinpath("report.html").read_text("utf-8"))
+    page = resources.files("bandlimit.report").joinpath("report.html")
+    template = Template(page.read_text("utf-8"))
     names = ", ".join(escape(s.name) for s in shaders)
     summary = (f"bandlimit {__version__}: {len(shaders)} shader{'s' if len(shaders) != 1 else ''} "
                f"({names}). L2 is the mean per-pixel RGB distance to the ground truth, averaged "

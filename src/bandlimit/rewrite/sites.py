@@ -23,15 +23,21 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
 
 import bandlimit.ir as ir
-from bandlimit.analysis.candidates import Site, SiteKind, candidate_sites
+from bandlimit.analysis.candidates import Site, SiteKind, candidate_sites, condition_leaves
 from bandlimit.analysis.dependence import input_dependence
 from bandlimit.analysis.footprint import Footprint, JacobianFootprint, ScreenInputs
 from bandlimit.analysis.gabor import GaborKernel, gabor_kernels
 from bandlimit.analysis.lattice import (
-    LatticeNoise, cell_indices, hash_nodes, hashed_nodes, interior, lattice_noises,
+    LatticeNoise,
+    cell_indices,
+    hash_nodes,
+    hashed_nodes,
+    interior,
+    lattice_noises,
 )
 from bandlimit.ir import Node
 from bandlimit.ir.node import topological
+from bandlimit.ir.ops import Op
 from bandlimit.ir.program import InlinedCall
 from bandlimit.rewrite.options import RewriteOptions
 from bandlimit.rewrite.patterns import match_pattern
@@ -51,7 +57,7 @@ class SiteTable:
 
 
 def is_texture_site(node: Node, varies: Varies) -> bool:
-    return (node.op == "call" and node.attr == "texture" and len(node.args) == 2
+    return (node.op == Op.CALL and node.attr == "texture" and len(node.args) == 2
             and node.args[0].type.scalar == "sampler2D" and varies(node.args[1]))
 
 
@@ -89,19 +95,22 @@ def site_table(root: Node, point: Node, options: RewriteOptions,
     sites = candidate_sites(root, point, call_site, kinds, dependence)
     if options.footprint == "paper":
         # Table 1's x² row: squares are sites under the paper's model too.
-        sites += [s for s in candidate_sites(root, point, lambda n, v: None, ["product"], dependence)
+        sites += [s for s in candidate_sites(root, point, lambda n, v: None, ["product"],
+                                             dependence)
                   if s.rule == "square"]
     sites = [Site(s.index, s.node, "texture", s.rule) if s.rule == "texture" else s for s in sites]
 
     gabor = {k.node: k for k in gabor_kernels(root, point)} if options.gabor else {}
     noise: dict[Node, LatticeNoise] = {}
     if options.noise and calls:
-        noise = {f.node: f for f in lattice_noises(root, point, calls, lambda n: bool(dependence[n]),
+        noise = {f.node: f for f in lattice_noises(root, point, calls,
+                                                   lambda n: bool(dependence[n]),
                                                    exclude=gabor)}
     special = set(gabor) | set(noise)
     inside = interior(root, special) if special else frozenset()
     hashed = hashed_nodes(root) | hash_nodes(root) if options.hashes else frozenset()
-    kept = [s for s in sites if s.node not in special and s.node not in inside and s.node not in hashed]
+    kept = [s for s in sites if s.node not in special and s.node not in inside
+            and s.node not in hashed]
     if options.footprint == "jacobian":
         kept = [s for s in kept if _has_footprint(s, footprint)]
     kept += [Site(0, n, "gabor", "gabor") for n in gabor if n not in inside]
@@ -125,18 +134,20 @@ def _with_patterns(sites: list[Site], varies: Varies) -> list[Site]:
 
     out = []
     for s in sites:
-        found = match_pattern(s.rule, s.node, varies, site_at) if isinstance(s.matched, Matched) else None
-        out.append(replace(s, matched=replace(s.matched, pattern=found)) if found is not None else s)
+        if isinstance(s.matched, Matched):
+            found = match_pattern(s.rule, s.node, varies, site_at)
+            if found is not None:
+                s = replace(s, matched=replace(s.matched, pattern=found))
+        out.append(s)
     return out
 
 
 def _comparison_differences(cond: Node) -> list[Node]:
-    if cond.op in ("and", "or"):
-        return _comparison_differences(cond.args[0]) + _comparison_differences(cond.args[1])
-    if cond.op == "not":
-        return _comparison_differences(cond.args[0])
-    lo, hi = cond.args if cond.op in ("lt", "le") else reversed(cond.args)
-    return [ir.sub(hi, lo)]
+    out = []
+    for c in condition_leaves(cond):
+        lo, hi = c.args if c.op in (Op.LT, Op.LE) else reversed(c.args)
+        out.append(ir.sub(hi, lo))
+    return out
 
 
 def _has_footprint(site: Site, footprint: Footprint) -> bool:

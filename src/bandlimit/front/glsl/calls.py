@@ -4,8 +4,9 @@ resolved by signature (overloading, GLSL's implicit conversions) and inlined."""
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import cast
 
-from bandlimit.front.glsl.lower_expr import ExprLowerer, LValue
+from bandlimit.front.glsl.assign import AssignLowerer, LValue
 from bandlimit.front.glsl.parse import TSNode
 from bandlimit.front.glsl.typenames import named_children, text
 from bandlimit.front.glsl.values import ArrayT, FType, Value, can_convert, type_of
@@ -60,11 +61,12 @@ class FuncDef:
         return f"{self.ret or 'void'} {self.name}({args})"
 
 
-class CallLowerer(ExprLowerer):
-    functions: dict[str, list[FuncDef]]  # type: ignore[assignment]
+class CallLowerer(AssignLowerer):
+    functions: dict[str, list[FuncDef]]
     prototypes: set[str]
 
-    def inline(self, fn: FuncDef, args: list[Value | None], node: TSNode) -> tuple[Value | None, list[Value]]:
+    def inline(self, fn: FuncDef, args: list[Value | None],
+               node: TSNode) -> tuple[Value | None, list[Value]]:
         """Run `fn` on `args` (None for `out` parameters); its result and final parameter values."""
         raise NotImplementedError
 
@@ -76,12 +78,14 @@ class CallLowerer(ExprLowerer):
         if fn_node.type == "field_expression":
             return self._method(fn_node, arg_nodes, node)
         if fn_node.type == "subscript_expression":  # `S[2](a, b)`: an array of structs
-            base, size = fn_node.child_by_field_name("argument"), fn_node.child_by_field_name("index")
+            base = fn_node.child_by_field_name("argument")
+            size = fn_node.child_by_field_name("index")
             if base is not None and size is not None and text(base) in self.structs:
                 args = [self.expr(a) for a in arg_nodes]
-                t = ArrayT(self.structs[text(base)], self.const_int(size))
-                return self.construct_value(t, args, arg_nodes, node)
-            raise self.error(fn_node, "this expression cannot be called", "call a function or a constructor")
+                array_t = ArrayT(self.structs[text(base)], self.const_int(size))
+                return self.construct_value(array_t, args, arg_nodes, node)
+            raise self.error(fn_node, "this expression cannot be called",
+                             "call a function or a constructor")
         if fn_node.type == "type_specifier" and text(fn_node) in RENAMED:
             # `texture2D` is also a Vulkan GLSL type name; here it is GLSL 100's texture()
             return self._builtin(RENAMED[text(fn_node)], text(fn_node), fn_node, arg_nodes)
@@ -89,12 +93,11 @@ class CallLowerer(ExprLowerer):
             args = [self.expr(a) for a in arg_nodes]
             sizes = [len(args)]
             first = fn_node.children[0]
+            arrays = [c for c in fn_node.children if c.type == "array_specifier"]
             if first.type == "type_identifier" and text(first) in self.structs:
-                t: FType = self.with_arrays(self.structs[text(first)],
-                                            [c for c in fn_node.children if c.type == "array_specifier"], sizes)
+                t: FType = self.with_arrays(self.structs[text(first)], arrays, sizes)
             else:
-                base = self.base_type_no_arrays(fn_node)
-                t = self.with_arrays(base, [c for c in fn_node.children if c.type == "array_specifier"], sizes)
+                t = self.with_arrays(self.base_type_no_arrays(fn_node), arrays, sizes)
             return self.construct_value(t, args, arg_nodes, node)
         name = text(fn_node)
         if name in self.structs and name not in self.functions:
@@ -130,21 +133,25 @@ class CallLowerer(ExprLowerer):
         arg, field = fn_node.child_by_field_name("argument"), fn_node.child_by_field_name("field")
         assert arg is not None and field is not None
         if text(field) != "length" or arg_nodes:
-            raise self.error(field, f"unknown method '{text(field)}'", "only .length() is supported")
+            raise self.error(field, f"unknown method '{text(field)}'",
+                             "only .length() is supported")
         t = type_of(self.expr(arg))
         if isinstance(t, ArrayT):
             return const(t.length, INT)
         if isinstance(t, Type) and (t.is_vector or t.is_matrix or t.is_array):
             return const(t.length or (t.cols if t.is_matrix else t.n), INT)
-        raise self.error(fn_node, f"a {t} has no length()", "arrays, vectors and matrices have .length()")
+        raise self.error(fn_node, f"a {t} has no length()",
+                         "arrays, vectors and matrices have .length()")
 
     def _builtin(self, name: str, spelled: str, fn_node: TSNode, arg_nodes: list[TSNode]) -> Node:
         args = [self.plain(a) for a in arg_nodes]
         types = tuple(a.type for a in args)
         if resolve_builtin(name, types) is None and any(t.scalar == "float" for t in types):
             # GLSL 330's implicit int -> float conversion, e.g. pow(x, 2)
-            args = [self.convert(a, a.type.with_scalar("float"), an)
-                    if a.type.scalar in ("int", "uint") and name not in ("texelFetch", "textureSize")
+            # converting a Node to a basic type gives a Node
+            args = [cast(Node, self.convert(a, a.type.with_scalar("float"), an))
+                    if a.type.scalar in ("int", "uint")
+                    and name not in ("texelFetch", "textureSize")
                     else a for a, an in zip(args, arg_nodes)]
             types = tuple(a.type for a in args)
         if resolve_builtin(name, types) is None:
@@ -154,26 +161,29 @@ class CallLowerer(ExprLowerer):
 
     def _modf(self, arg_nodes: list[TSNode], node: TSNode) -> Node:
         if len(arg_nodes) != 2:
-            raise self.error(node, "modf takes 2 arguments", "modf(x, out whole) returns the fraction")
+            raise self.error(node, "modf takes 2 arguments",
+                             "modf(x, out whole) returns the fraction")
         x = self.plain(arg_nodes[0])
         lv = self.lvalue(arg_nodes[1])
         whole = call("trunc", [x])
         self.write(lv, whole, arg_nodes[1])
         return sub(x, whole)
 
-    def _user_call(self, name: str, fn_node: TSNode, arg_nodes: list[TSNode], node: TSNode) -> Value | None:
+    def _user_call(self, name: str, fn_node: TSNode, arg_nodes: list[TSNode],
+                   node: TSNode) -> Value | None:
         args = [self.expr(a) for a in arg_nodes]
         fn = self._resolve(name, [type_of(a) for a in args], fn_node)
         inputs: list[Value | None] = []
         lvalues: list[LValue | None] = []
         for p, a, an in zip(fn.params, args, arg_nodes):
             lvalues.append(self.lvalue(an) if p.qual != "in" else None)
-            inputs.append(None if p.qual == "out" else self.convert(a, p.type, an, f"argument '{p.name}'"))
+            inputs.append(None if p.qual == "out"
+                          else self.convert(a, p.type, an, f"argument '{p.name}'"))
         result, finals = self.inline(fn, inputs, node)
         if isinstance(result, Node):
             self.calls.setdefault(result, InlinedCall(
                 name, tuple(a if isinstance(a, Node) else None for a in inputs)))
-        for p, lv, an, final in zip(fn.params, lvalues, arg_nodes, finals):
+        for lv, an, final in zip(lvalues, arg_nodes, finals):
             if lv is not None:
                 self.write(lv, final, an)
         return result
@@ -185,7 +195,8 @@ class CallLowerer(ExprLowerer):
             return exact[0]
         for f in candidates:
             if len(f.params) == len(types) and all(
-                    can_convert(t, p.type) if p.qual == "in" else t == p.type or can_convert(t, p.type)
+                    can_convert(t, p.type) if p.qual == "in"
+                    else t == p.type or can_convert(t, p.type)
                     for p, t in zip(f.params, types)):
                 return f
         sig = ", ".join(str(t) for t in types)

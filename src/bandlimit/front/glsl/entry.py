@@ -95,7 +95,8 @@ def output_declarations(root: TSNode) -> list[tuple[str, str, TSNode]]:
                 type_node = next((c for c in d.children if c.type == "type"), None)
                 if type_node is not None:
                     type_name = _type_name(type_node)
-                    is_out = any(text(q) == "out" for c in type_node.children if c.type == "type_qualifier"
+                    is_out = any(text(q) == "out" for c in type_node.children
+                                 if c.type == "type_qualifier"
                                  for q in c.children if q.type == "storage_qualifier")
                 name = d.child_by_field_name("name")
                 if is_out and name is not None:
@@ -120,14 +121,15 @@ def find_entry(pp: Preprocessed, root: TSNode, entry: str | None = None) -> tupl
         return _entry(pp, root, sig, kind), sig
     if entry:
         at = sigs[0].name_node if sigs else None
+        defined = f"; defined functions: {', '.join(s.name for s in sigs)}" if sigs else ""
         raise BandlimitError([Diagnostic(f"no function named '{entry}' (the requested entry point)",
-                                         _span_or_start(pp, at), ENTRY_HINT + (
-                                             f"; defined functions: {', '.join(s.name for s in sigs)}"
-                                             if sigs else ""))])
+                                         _span_or_start(pp, at), ENTRY_HINT + defined)])
     at = sigs[-1].name_node if sigs else None
-    raise BandlimitError([Diagnostic("no entry point: expected a function named shade, mainImage or main",
+    raise BandlimitError([Diagnostic("no entry point: expected a function named shade, "
+                                     "mainImage or main",
                                      _span_or_start(pp, at), ENTRY_HINT + (
-                                         "; or pick one of the functions with --entry NAME" if sigs else ""))])
+                                         "; or pick one of the functions "
+                                         "with --entry NAME" if sigs else ""))])
 
 
 def _span_or_start(pp: Preprocessed, node: TSNode | None) -> Span:
@@ -150,12 +152,14 @@ def _entry(pp: Preprocessed, root: TSNode, sig: Signature, kind: str) -> Entry:
     outs = output_declarations(root)
     if len(outs) > 1:
         raise BandlimitError([Diagnostic("more than one output variable is not supported",
-                                         span_of(pp, outs[1][2]), "declare one `out vec4` colour output")])
+                                         span_of(pp, outs[1][2]),
+                                         "declare one `out vec4` colour output")])
     if outs:
         tname, name, node = outs[0]
         if tname != "vec4":
             raise BandlimitError([Diagnostic(f"the output '{name}' must be a vec4, not {tname}",
-                                             span_of(pp, node), "declare it as `out vec4 " + name + ";`")])
+                                             span_of(pp, node),
+                                             "declare it as `out vec4 " + name + ";`")])
         return Entry("main", sig.name, "gl_FragCoord", VEC4, out_name=name)
     return Entry("main", sig.name, "gl_FragCoord", VEC4, out_name="gl_FragColor")
 

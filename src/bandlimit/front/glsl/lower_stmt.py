@@ -13,20 +13,36 @@ from collections.abc import Iterator
 from dataclasses import dataclass, replace
 
 from bandlimit.front.glsl.calls import CallLowerer, FuncDef
-from bandlimit.front.glsl.lower_expr import has_effects
 from bandlimit.front.glsl.loopexit import ExitFolder
+from bandlimit.front.glsl.lower_expr import has_effects
 from bandlimit.front.glsl.parse import TSNode
-from bandlimit.front.glsl.scope import BRK, CONT, FALSE, NOCASE, RET, RETVAL, TRUE, Frame, Scope, Var, \
-    is_false, is_true, land, lnot, lor
+from bandlimit.front.glsl.scope import (
+    BRK,
+    CONT,
+    FALSE,
+    NOCASE,
+    RET,
+    RETVAL,
+    TRUE,
+    Frame,
+    Scope,
+    Var,
+    is_false,
+    is_true,
+    land,
+    lnot,
+    lor,
+)
 from bandlimit.front.glsl.typenames import named_children, text
 from bandlimit.front.glsl.values import FType, StructVal, Value, zero
 from bandlimit.ir import BOOL, INT, SAMPLER2D, UINT, Node
+from bandlimit.ir.ops import Op
 
 MAX_ITERATIONS = 4096  # per loop
 MAX_TOTAL_ITERATIONS = 1 << 16  # over the whole shader (nested loops, inlined calls)
 MAX_CALL_DEPTH = 64
-LOOP_HINT = ("loops are unrolled: give each a compile-time bound of at most "
-             f"{MAX_ITERATIONS} iterations, e.g. for (int i = 0; i < 64; i++) {{ if (done) break; }}")
+LOOP_HINT = (f"loops are unrolled: give each a compile-time bound of at most {MAX_ITERATIONS} "
+             f"iterations, e.g. for (int i = 0; i < 64; i++) {{ if (done) break; }}")
 STMT_HINT = ("supported statements: declarations, expressions, if/else, for/while/do loops with "
              "constant bounds, break, continue, return")
 UNIFORM_HINT = ("uniforms may be float, int, uint, bool, vectors, matrices or sampler2D; "
@@ -72,7 +88,7 @@ class StmtLowerer(CallLowerer):
 
     def name_value(self, name: str, value: Value | None) -> None:
         if isinstance(value, Node):
-            if value.op not in ("const", "input", "uniform"):
+            if value.op not in (Op.CONST, Op.INPUT, Op.UNIFORM):
                 self.names.setdefault(value, name)
         elif isinstance(value, StructVal):
             for (fname, _), fv in zip(value.type.fields, value.fields):
@@ -188,7 +204,8 @@ class StmtLowerer(CallLowerer):
             raise self.error(node, "unsupported declaration", STMT_HINT)
         for d in self.declarators(dl):
             self.reject_qualifiers(d, "local",
-                                   "locals may be const; uniforms and outputs are declared globally")
+                                   "locals may be const; uniforms and outputs are "
+                                   "declared globally")
             t, value = self.variable(d)
             self.declare(d.name, t, value, "const" if "const" in d.quals else "var", d.name_node)
 
@@ -232,7 +249,8 @@ class StmtLowerer(CallLowerer):
         ret_var = found[1]
         values = named_children(node)
         if ret_var.type is None and values:
-            raise self.error(values[0], f"'{self.frame.name}' returns void; it cannot return a value",
+            raise self.error(values[0],
+                             f"'{self.frame.name}' returns void; it cannot return a value",
                              "drop the value, or declare the function with a return type")
         if ret_var.type is not None:
             if not values:
@@ -249,14 +267,18 @@ class StmtLowerer(CallLowerer):
         assert sel_node is not None
         sel = self.plain(sel_node)
         if sel.type not in (INT, UINT):
-            raise self.error(sel_node, f"a switch selector must be an int or uint, got {sel.type}", STMT_HINT)
+            raise self.error(sel_node, f"a switch selector must be an int or uint, got {sel.type}",
+                             STMT_HINT)
         lists = [c for c in node.children if c.type == "statement_list"]
-        items = [c for c in lists[0].children if c.is_named and c.type != "comment"] if lists else []
+        items = ([c for c in lists[0].children if c.is_named and c.type != "comment"]
+                 if lists else [])
         matches = []
         for item in items:
             value = item.child_by_field_name("value") if item.type == "case_label" else None
             if value is not None:
-                matches.append(self.binary_op("==", sel, self.convert(self.plain(value), sel.type, value), value))
+                matches.append(self.binary_op("==", sel,
+                                              self.convert(self.plain(value), sel.type, value),
+                                              value))
         any_case = FALSE
         for m in matches:
             any_case = lor(any_case, m)  # type: ignore[arg-type]
@@ -270,7 +292,8 @@ class StmtLowerer(CallLowerer):
                     hit = matches[k] if is_case else lnot(any_case)
                     k += is_case
                     nocase = scope[NOCASE].value
-                    scope[NOCASE] = replace(scope[NOCASE], value=land(nocase, lnot(hit)))  # type: ignore[arg-type]
+                    scope[NOCASE] = replace(scope[NOCASE],
+                                            value=land(nocase, lnot(hit)))  # type: ignore[arg-type]
                 elif not is_false(self.frame.local_active()):
                     self.statement(item)
         finally:
@@ -301,13 +324,14 @@ class StmtLowerer(CallLowerer):
                 if count > 0 or node.type != "do_statement":
                     if cond_node is not None:
                         cond = self.condition(cond_node)
-                        if cond.op != "const":
+                        if cond.op != Op.CONST:
                             cond = exits.fold(cond)
                         if is_false(cond):
                             break
                         if not is_true(cond):  # a data-dependent exit masks the rest
                             if count == 0 and not self._has_bound(cond_node, body):
-                                raise self.error(cond_node, "loop bound is not a compile-time constant",
+                                raise self.error(cond_node,
+                                                 "loop bound is not a compile-time constant",
                                                  LOOP_HINT)
                             frame.raise_flag(BRK, lnot(cond))
                         else:
@@ -334,7 +358,8 @@ class StmtLowerer(CallLowerer):
         finally:
             frame.scopes.pop()
 
-    def _check_iterations(self, node: TSNode, cond_node: TSNode | None, count: int, ever_const: bool) -> None:
+    def _check_iterations(self, node: TSNode, cond_node: TSNode | None, count: int,
+                          ever_const: bool) -> None:
         """Count one more iteration of loop `node` (its `count`th) against both limits."""
         self.total_iterations += 1
         if count > MAX_ITERATIONS:
@@ -350,13 +375,15 @@ class StmtLowerer(CallLowerer):
     def _has_bound(self, cond_node: TSNode, body: TSNode) -> bool:
         """Whether a loop whose condition is dynamic can still have a compile-time bound: a
         constant conjunct (`i < 64 && d > eps`), or a break/return in the body."""
-        if _contains(body, ("break_statement", "return_statement")) or has_effects(cond_node, self.functions):
+        if (_contains(body, ("break_statement", "return_statement"))
+                or has_effects(cond_node, self.functions)):
             return True
-        return any(self.condition(c).op == "const" for c in _conjuncts(cond_node))
+        return any(self.condition(c).op == Op.CONST for c in _conjuncts(cond_node))
 
     # -- functions ----------------------------------------------------------------------
 
-    def inline(self, fn: FuncDef, args: list[Value | None], node: TSNode) -> tuple[Value | None, list[Value]]:
+    def inline(self, fn: FuncDef, args: list[Value | None],
+               node: TSNode) -> tuple[Value | None, list[Value]]:
         if fn.name in self.call_stack:
             chain = " -> ".join(self.call_stack[self.call_stack.index(fn.name):] + [fn.name])
             raise self.error(node, f"recursive call of '{fn.name}' ({chain})",
@@ -369,7 +396,8 @@ class StmtLowerer(CallLowerer):
         params[RET] = Var(RET, BOOL, FALSE)
         params[RETVAL] = Var(RETVAL, fn.ret, None)  # type: ignore[arg-type]
         caller = self.frame
-        outer = land(caller.outer_active, caller.local_active()) if caller.scopes[1:] else caller.outer_active
+        outer = (land(caller.outer_active, caller.local_active()) if caller.scopes[1:]
+                 else caller.outer_active)
         self.frame = Frame(fn.name, [caller.scopes[0], params], outer)
         self.call_stack.append(fn.name)
         try:
@@ -423,8 +451,8 @@ def _constant_state(frame: Frame, exits: ExitFolder) -> dict[tuple[int, str], No
         for name, var in scope.items():
             v = var.value
             if isinstance(v, Node):
-                if v.op != "const":
+                if v.op != Op.CONST:
                     v = exits.fold(v, budget=64)
-                if v.op == "const":
+                if v.op == Op.CONST:
                     out[(k, name)] = v
     return out

@@ -20,8 +20,8 @@ from dataclasses import dataclass
 from bandlimit.diagnostics import BandlimitError, Diagnostic, SourceFile, Span
 from bandlimit.front.glsl.ppexpr import PPExprError, evaluate
 
-_TOKEN = re.compile(r"(?P<id>[A-Za-z_]\w*)|(?P<num>\.?\d(?:[eEpP][+-]|[\w.])*)|(?P<ws>\s+)|(?P<op>.)",
-                    re.S)
+_TOKEN = re.compile(r"(?P<id>[A-Za-z_]\w*)|(?P<num>\.?\d(?:[eEpP][+-]|[\w.])*)"
+                    r"|(?P<ws>\s+)|(?P<op>.)", re.S)
 _DIRECTIVE = re.compile(r"^[ \t]*#[ \t]*(\w*)(.*)$", re.S)
 _ES100_HINTS = re.compile(r"\b(?:gl_FragColor|gl_FragData|texture2D|varying)\b")
 ES_VERSIONS = ("100", "300 es", "310 es", "320 es")
@@ -81,7 +81,8 @@ def _line_starts(text: str) -> tuple[int, ...]:
     return tuple(starts)
 
 
-def strip_comments(source: SourceFile, line_starts: tuple[int, ...], check_ascii: bool = True) -> str:
+def strip_comments(source: SourceFile, line_starts: tuple[int, ...],
+                   check_ascii: bool = True) -> str:
     """Comments as spaces (newlines kept); non-ASCII outside comments is a diagnostic."""
     text = source.text
     out = []
@@ -94,8 +95,10 @@ def strip_comments(source: SourceFile, line_starts: tuple[int, ...], check_ascii
             line = bisect.bisect_right(line_starts, k)
             col = k - line_starts[line - 1] + 1
             raise BandlimitError([Diagnostic(
-                f"non-ASCII character {text[k]!r} outside a comment", Span(source, line, col, line, col + 1),
-                hint="GLSL source uses ASCII characters; non-ASCII text is allowed in comments only")])
+                f"non-ASCII character {text[k]!r} outside a comment",
+                Span(source, line, col, line, col + 1),
+                hint="GLSL source uses ASCII characters; non-ASCII text is allowed "
+                     "in comments only")])
         out.append(code)
         if j >= n:
             break
@@ -228,37 +231,54 @@ def detect_dialect(text: str) -> tuple[str | None, bool]:
     return version, es
 
 
-def preprocess(source: SourceFile) -> Preprocessed:
-    line_starts = _line_starts(source.text)
-    stripped = strip_comments(source, line_starts)
-    lines = stripped.split("\n")
-    version, version_line, es = _dialect(stripped)
+def _predefined(version: str | None, es: bool) -> dict[str, Macro]:
+    """The macros GLSL defines before the first line (`__VERSION__`, and `GL_ES` for ES)."""
     number = (version or ("100" if es else "330")).split()[0]
     macros = {"__VERSION__": Macro("__VERSION__", number, None)}
     if es:
         macros["GL_ES"] = Macro("GL_ES", "1", None)
         macros["GL_FRAGMENT_PRECISION_HIGH"] = Macro("GL_FRAGMENT_PRECISION_HIGH", "1", None)
-    expander = _Expander(macros)
+    return macros
 
-    outs: list[int] = []
-    srcs: list[int] = []
-    lits: list[bool] = []
-    chunks: list[str] = []
-    size = 0
 
-    def emit(text: str, src: int, literal: bool) -> None:
-        nonlocal size
+class _Output:
+    """The expanded text in chunks, each with the source offset it came from."""
+
+    def __init__(self) -> None:
+        self.outs: list[int] = []
+        self.srcs: list[int] = []
+        self.lits: list[bool] = []
+        self.chunks: list[str] = []
+        self.size = 0
+
+    def emit(self, text: str, src: int, literal: bool) -> None:
         if text:
-            outs.append(size)
-            srcs.append(src)
-            lits.append(literal)
-            chunks.append(text)
-            size += len(text)
+            self.outs.append(self.size)
+            self.srcs.append(src)
+            self.lits.append(literal)
+            self.chunks.append(text)
+            self.size += len(text)
+
+
+def _error_at(source: SourceFile, line_starts: tuple[int, ...], message: str, offset: int,
+              hint: str = _HINT, width: int = 1) -> BandlimitError:
+    line = bisect.bisect_right(line_starts, offset)
+    col = offset - line_starts[line - 1] + 1
+    return BandlimitError([Diagnostic(message, Span(source, line, col, line, col + width), hint)])
+
+
+def preprocess(source: SourceFile) -> Preprocessed:
+    line_starts = _line_starts(source.text)
+    stripped = strip_comments(source, line_starts)
+    lines = stripped.split("\n")
+    version, version_line, es = _dialect(stripped)
+    macros = _predefined(version, es)
+    expander = _Expander(macros)
+    out = _Output()
+    emit = out.emit
 
     def error(message: str, offset: int, hint: str = _HINT, width: int = 1) -> BandlimitError:
-        line = bisect.bisect_right(line_starts, offset)
-        col = offset - line_starts[line - 1] + 1
-        return BandlimitError([Diagnostic(message, Span(source, line, col, line, col + width), hint)])
+        return _error_at(source, line_starts, message, offset, hint, width)
 
     # conditional stack: (parent active, this branch active, a branch was taken, #else seen)
     stack: list[list[bool]] = []
@@ -270,8 +290,7 @@ def preprocess(source: SourceFile) -> Preprocessed:
         nonlocal run_start
         if run_start is not None:
             text = "\n".join(lines[run_start:upto])
-            expander.expand(text, line_starts[run_start], frozenset(), emit,
-                            lambda msg, off: error(msg, off))
+            expander.expand(text, line_starts[run_start], frozenset(), emit, error)
             if upto < len(lines):
                 emit("\n", line_starts[upto] - 1, True)
             run_start = None
@@ -299,15 +318,15 @@ def preprocess(source: SourceFile) -> Preprocessed:
         at = line_starts[first] + line.index("#")
         _directive(name, body, at, first, version_line, active, stack, macros, expander, error)
         active = all(frame[1] for frame in stack)
-        for k in range(first, i + 1):
-            if k + 1 < len(lines):
-                emit("\n", line_starts[k + 1] - 1, True)
+        for k in range(first, min(i + 1, len(lines) - 1)):  # the directive's lines stay lines
+            emit("\n", line_starts[k + 1] - 1, True)
         i += 1
     flush(len(lines))
     if stack:
-        raise error("#if without #endif", line_starts[len(lines) - 1], "close every #if/#ifdef with #endif")
-    return Preprocessed(source, "".join(chunks), version, es, tuple(outs), tuple(srcs), tuple(lits),
-                        line_starts)
+        raise error("#if without #endif", line_starts[len(lines) - 1],
+                    "close every #if/#ifdef with #endif")
+    return Preprocessed(source, "".join(out.chunks), version, es, tuple(out.outs),
+                        tuple(out.srcs), tuple(out.lits), line_starts)
 
 
 def _directive(name: str, body: str, at: int, line: int, version_line: int, active: bool,
@@ -362,7 +381,8 @@ def _directive(name: str, body: str, at: int, line: int, version_line: int, acti
 _DEFINE = re.compile(r"\s*([A-Za-z_]\w*)(\([^)]*\))?(.*)$", re.S)
 
 
-def _define(body: str, at: int, macros: dict[str, Macro], error: Callable[..., BandlimitError]) -> None:
+def _define(body: str, at: int, macros: dict[str, Macro],
+            error: Callable[..., BandlimitError]) -> None:
     m = _DEFINE.match(body)
     if m is None:
         raise error("#define needs a macro name", at)
@@ -384,8 +404,10 @@ def _define(body: str, at: int, macros: dict[str, Macro], error: Callable[..., B
 _DEFINED = re.compile(r"\bdefined\s*(?:\(\s*([A-Za-z_]\w*)\s*\)|([A-Za-z_]\w*))")
 
 
-def _condition(body: str, at: int, expander: _Expander, error: Callable[..., BandlimitError]) -> bool:
-    text = _DEFINED.sub(lambda m: "1" if (m.group(1) or m.group(2)) in expander.macros else "0", body)
+def _condition(body: str, at: int, expander: _Expander,
+               error: Callable[..., BandlimitError]) -> bool:
+    text = _DEFINED.sub(lambda m: "1" if (m.group(1) or m.group(2)) in expander.macros else "0",
+                        body)
     text = expander.expand_text(text, frozenset())
     text = re.sub(r"\b[A-Za-z_]\w*\b", "0", text)  # C: undefined names are 0
     try:

@@ -12,14 +12,20 @@ import re
 from collections.abc import Iterable
 
 from bandlimit.diagnostics import BandlimitError, Diagnostic, Span
-from bandlimit.front.glsl.preprocess import ES_VERSIONS, Preprocessed, detect_dialect, strip_comments
+from bandlimit.front.glsl.preprocess import (
+    ES_VERSIONS,
+    Preprocessed,
+    detect_dialect,
+    strip_comments,
+)
 from bandlimit.front.glsl.unit import SHADERTOY_UNIFORMS
-from bandlimit.glslang import GlslangMissing, GlslangMessage, validate
+from bandlimit.glslang import GlslangMessage, GlslangMissing, validate
 from bandlimit.ir import Entry
 
 _TARGETS = {"glsl330": "330", "es300": "300 es"}
 _QUOTED = re.compile(r"^'(.*?)' :\s*(.*)$")
-_QUALIFIER_NOISE = re.compile(r"' ?(?:(?:temp|const|global|uniform|in|out|inout|highp|mediump|lowp|smooth|flat)\s+)+")
+_QUALIFIER_NOISE = re.compile(
+    r"' ?(?:(?:temp|const|global|uniform|in|out|inout|highp|mediump|lowp|smooth|flat)\s+)+")
 
 
 # a hint per kind of glslang error: what the user can write instead
@@ -38,7 +44,8 @@ _HINTS = (
     ("too many arguments", "give a constructor as many components as its type has"),
     ("wrong operand types", "both operands need matching types; convert one, e.g. float(i)"),
     ("syntax error", "check the statement just before this point"),
-    ("only allowed in loops", "continue belongs inside a for/while/do loop; break inside a loop or switch"),
+    ("only allowed in loops",
+     "continue belongs inside a for/while/do loop; break inside a loop or switch"),
     ("only allowed in switch and loops", "break belongs inside a for/while/do loop or a switch"),
 )
 
@@ -115,7 +122,8 @@ def wrap_user_source(text: str, entry: Entry, coord_expr: str | None = None,
         tail += [f"#line {first} 1", "#undef main"]
         coord = coord_expr or "gl_FragCoord.xy"
         if entry.kind == "shade":
-            tail.append(f"void main() {{ {out_var} = {_result_to_vec4(entry, f'{entry.name}({coord})')}; }}")
+            tail.append("void main() "
+                        f"{{ {out_var} = {_result_to_vec4(entry, f'{entry.name}({coord})')}; }}")
         elif entry.kind == "mainImage":
             tail.append(f"void main() {{ vec4 _bl_c = vec4(0.0); {entry.name}(_bl_c, {coord}); "
                         f"{out_var} = _bl_c; }}")
@@ -135,7 +143,8 @@ def _find(line_text: str, token: str) -> tuple[int, int] | None:
     return (m.start() + 1, m.end() + 1) if m else None
 
 
-def message_diagnostic(msg: GlslangMessage, pp: Preprocessed, entry_span: Span, version: str) -> Diagnostic:
+def message_diagnostic(msg: GlslangMessage, pp: Preprocessed, entry_span: Span,
+                       version: str) -> Diagnostic:
     """A glslang error as a diagnostic on the user's line and the token it quotes."""
     m = _QUOTED.match(msg.text)
     token, detail = (m.group(1), m.group(2)) if m else ("", msg.text)
@@ -145,7 +154,8 @@ def message_diagnostic(msg: GlslangMessage, pp: Preprocessed, entry_span: Span, 
     lines = pp.source.text.split("\n")
     if msg.source == 0 and 1 <= msg.line <= len(lines):
         line = lines[msg.line - 1].rstrip("\r")
-        found = _find(line, token) or _find(line, detail.rsplit(": ", 1)[-1] if ": " in detail else "")
+        found = _find(line, token) or _find(line,
+                                            detail.rsplit(": ", 1)[-1] if ": " in detail else "")
         if found is None:  # glslang names an internal operation ('assign'): point at the line
             col = len(line) - len(line.lstrip()) + 1
             found = (col, col + 1)
@@ -184,7 +194,8 @@ _SYNTAX = re.compile(r"syntax error, unexpected ([^,]+?)(?:, expecting (.+))?$")
 def _token_text(kind: str) -> str | None:
     if kind in _TOKEN_TEXT:
         return _TOKEN_TEXT[kind]
-    if re.fullmatch(r"[A-Z][A-Z0-9]*", kind) and not kind.endswith("CONSTANT") and kind != "IDENTIFIER":
+    if (re.fullmatch(r"[A-Z][A-Z0-9]*", kind) and not kind.endswith("CONSTANT")
+            and kind != "IDENTIFIER"):
         return kind.lower()  # keywords: RETURN -> return, FLOAT -> float
     return None
 
@@ -199,7 +210,8 @@ def refine_syntax_errors(pp: Preprocessed, found: list[Diagnostic]) -> list[Diag
         msgs = validate(text)
     except GlslangMissing:
         return found
-    m = next((_SYNTAX.search(x.text) for x in msgs if x.severity == "ERROR" and _SYNTAX.search(x.text)
+    m = next((_SYNTAX.search(x.text) for x in msgs if x.severity == "ERROR"
+              and _SYNTAX.search(x.text)
               and x.source == 0), None)
     line_no = next((x.line for x in msgs if x.severity == "ERROR" and _SYNTAX.search(x.text)), 0)
     lines = pp.source.text.split("\n")
@@ -212,7 +224,8 @@ def refine_syntax_errors(pp: Preprocessed, found: list[Diagnostic]) -> list[Diag
     if ts is not None and ts.line == line_no and (not cols or ts.col in cols):
         col = ts.col
     elif cols:
-        col = min(cols, key=lambda c: abs(c - ts.col) if ts is not None and ts.line == line_no else c)
+        col = min(cols,
+                  key=lambda c: abs(c - ts.col) if ts is not None and ts.line == line_no else c)
     else:
         return found
     shown = tok if tok else m.group(1).strip().lower()

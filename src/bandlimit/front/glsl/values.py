@@ -9,9 +9,11 @@ values of one type element by element, sharing what did not change.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import cast
 
 from bandlimit.ir import BOOL, Node, Type, bconst, const, construct, index, select, unary
 from bandlimit.ir.build import binary
+from bandlimit.ir.ops import Op
 
 _RANK = {"bool": 0, "int": 1, "uint": 2, "float": 3}
 
@@ -105,19 +107,20 @@ def select_value(cond: Node, a: Value, b: Value) -> Value:
     if a is b:
         return a
     if isinstance(a, StructVal) and isinstance(b, StructVal):
-        return StructVal(a.type, tuple(select_value(cond, x, y) for x, y in zip(a.fields, b.fields)))
+        return StructVal(a.type,
+                         tuple(select_value(cond, x, y) for x, y in zip(a.fields, b.fields)))
     if isinstance(a, ArrayVal) and isinstance(b, ArrayVal):
         return ArrayVal(a.type, tuple(select_value(cond, x, y) for x, y in zip(a.elems, b.elems)))
     assert isinstance(a, Node) and isinstance(b, Node)
-    if a.type == BOOL and a.op == "const" and b.op == "const":
+    if a.type == BOOL and a.op == Op.CONST and b.op == Op.CONST:
         # select(c, true, false) is c itself: keeps merged flags small
         if a.attr[0] and not b.attr[0]:
             return cond
         if b.attr[0] and not a.attr[0]:
             return unary("not", cond)
-    if a.type == BOOL and (b.op == "const" and not b.attr[0]):
+    if a.type == BOOL and (b.op == Op.CONST and not b.attr[0]):
         return binary("and", cond, a)  # c ? a : false
-    if a.type == BOOL and (a.op == "const" and a.attr[0]):
+    if a.type == BOOL and (a.op == Op.CONST and a.attr[0]):
         return binary("or", cond, b)  # c ? true : b
     return select(cond, a, b)
 
@@ -125,17 +128,19 @@ def select_value(cond: Node, a: Value, b: Value) -> Value:
 def index_value(value: Value, i: Node) -> Value:
     """`value[i]` for a computed index `i` of an array (any element type), matrix or vector."""
     if isinstance(value, ArrayVal):
-        if i.op == "const":
+        if i.op == Op.CONST:
             return value.elems[int(i.attr[0])]
         return gather(value, i)
+    assert isinstance(value, Node), "a struct is not indexable (the lowering checks first)"
     return index(value, i)
 
 
 def gather(arr: ArrayVal, i: Node) -> Value:
     elem_t = arr.type.elem
     if isinstance(elem_t, StructT):
+        rows = [cast(StructVal, e) for e in arr.elems]  # an array of structs holds StructVals
         return StructVal(elem_t, tuple(
-            gather(ArrayVal(ArrayT(ft, arr.type.length), tuple(e.fields[k] for e in arr.elems)), i)  # type: ignore[union-attr]
+            gather(ArrayVal(ArrayT(ft, arr.type.length), tuple(e.fields[k] for e in rows)), i)
             for k, (_, ft) in enumerate(elem_t.fields)))
     if isinstance(elem_t, ArrayT):
         raise TypeError("arrays of arrays are not supported")
@@ -151,7 +156,7 @@ def equal_values(a: Value, b: Value) -> Node:
     out: Node = bconst(True)
     for x, y in zip(parts_a, parts_b):
         e = equal_values(x, y)
-        out = e if out.op == "const" and out.attr[0] else binary("and", out, e)
+        out = e if out.op == Op.CONST and out.attr[0] else binary("and", out, e)
     return out
 
 
