@@ -19,6 +19,20 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from functools import partial
 
+from bandlimit.bench.program_tree import (
+    Node,
+    binary,
+    call,
+    float_text,
+    leaf,
+    literal,
+    program_text,
+)
+
+# the tree's names the reducer and the tests take from here, beside the generator's own
+__all__ = ["RULE_CALLS", "OTHER_CALLS", "Node", "literal", "program_text", "random_program",
+           "random_tree"]
+
 MAX_DEPTH = 3
 _TOKEN = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 # every construct the generator can emit: the coverage test looks for each one's spelling
@@ -26,108 +40,6 @@ RULE_CALLS = ("floor", "fract", "ceil", "trunc", "round", "mod", "abs", "sign", 
               "smoothstep", "clamp", "min", "max", "sin", "cos", "exp", "pow", "mix")
 OTHER_CALLS = ("length", "dot", "distance", "atan", "sqrt", "normalize", "log", "inversesqrt",
                "tanh", "exp2", "asin", "cross")
-
-
-@dataclass(frozen=True)
-class Node:
-    """One node of a generated program. Expressions have a GLSL `type`; `text` is the
-    operator, function, variable, literal or swizzle; statements and declarations use the
-    same record (kind names below), so one tree walk serves printing and reduction."""
-
-    kind: str
-    type: str = ""
-    text: str = ""
-    kids: tuple[Node, ...] = ()
-
-
-def leaf(type_: str, text: str) -> Node:
-    return Node("leaf", type_, text)
-
-
-def call(name: str, type_: str, *args: Node) -> Node:
-    return Node("call", type_, name, args)
-
-
-def binary(op: str, type_: str, a: Node, b: Node) -> Node:
-    return Node("bin", type_, op, (a, b))
-
-
-def literal(type_: str, value: float = 0.0) -> Node:
-    """A constant of `type_` (the reducer's replacement for a sub-tree)."""
-    text = _float_text(value)
-    if type_ == "float":
-        return leaf("float", text)
-    if type_ == "bool":
-        return leaf("bool", "true" if value else "false")
-    return leaf(type_, f"{type_}({text})")
-
-
-def _float_text(x: float) -> str:
-    text = f"{x:.3f}".rstrip("0")
-    return text + "0" if text.endswith(".") else text
-
-
-# ---- printing ------------------------------------------------------------------------------
-
-def expression_text(n: Node) -> str:
-    if n.kind == "leaf":
-        return n.text
-    args = [expression_text(k) for k in n.kids]
-    if n.kind == "call":
-        return f"{n.text}({', '.join(args)})"
-    if n.kind in ("bin", "cmp", "logic"):
-        return f"({args[0]} {n.text} {args[1]})"
-    if n.kind == "neg":
-        return f"(-{args[0]})" if not args[0].startswith("-") else f"(-({args[0]}))"
-    if n.kind == "swz":
-        inner = args[0] if n.kids[0].kind in ("leaf", "call") else f"({args[0]})"
-        return f"{inner}.{n.text}"
-    if n.kind == "sel":
-        return f"({args[0]} ? {args[1]} : {args[2]})"
-    raise ValueError(f"not an expression: {n.kind}")
-
-
-def _statement_lines(n: Node, indent: str) -> list[str]:
-    if n.kind == "block":
-        return [line for s in n.kids for line in _statement_lines(s, indent)]
-    if n.kind in ("decl", "cdecl"):
-        const = "const " if n.kind == "cdecl" else ""
-        return [f"{indent}{const}{n.type} {n.text} = {expression_text(n.kids[0])};"]
-    if n.kind == "declv":
-        return [f"{indent}{n.type} {n.text};"]
-    if n.kind == "assign":
-        return [f"{indent}{n.text} {expression_text(n.kids[0])};"]
-    if n.kind == "expr":
-        return [f"{indent}{expression_text(n.kids[0])};"]
-    if n.kind == "return":
-        return [f"{indent}return {expression_text(n.kids[0])};"]
-    inner = indent + "    "
-    if n.kind == "for":
-        count = expression_text(n.kids[0])
-        head = f"{indent}for (int {n.text} = 0; {n.text} < {count}; {n.text}++) {{"
-        return [head, *_statement_lines(n.kids[1], inner), f"{indent}}}"]
-    if n.kind == "if":
-        lines = [f"{indent}if {expression_text(n.kids[0])} {{", *_statement_lines(n.kids[1], inner)]
-        if n.kids[2].kids:
-            lines += [f"{indent}}} else {{", *_statement_lines(n.kids[2], inner)]
-        return [*lines, f"{indent}}}"]
-    raise ValueError(f"not a statement: {n.kind}")
-
-
-def program_text(program: Node) -> str:
-    """GLSL source of a `program` node: its globals and functions in order."""
-    out: list[str] = []
-    for top in program.kids:
-        if top.kind == "uniform":
-            out.append(f"uniform {top.type} {top.text};")
-        elif top.kind == "cdecl":
-            out.append(f"const {top.type} {top.text} = {expression_text(top.kids[0])};")
-        else:  # func: kids = (params leaf, body block)
-            out.append(f"{top.type} {top.text}({top.kids[0].text}) {{")
-            out += _statement_lines(top.kids[1], "    ")
-            out.append("}")
-        out.append("") if top.kind == "func" else None
-    return "\n".join(out).rstrip() + "\n"
 
 
 # ---- generation ----------------------------------------------------------------------------
@@ -168,7 +80,8 @@ class _Generator:
 
     def lit(self) -> Node:
         nice = self.chance(0.6)
-        return literal("float", self.rng.choice(NICE) if nice else round(self.rng.uniform(-2.0, 4.0), 2))
+        return literal("float",
+                       self.rng.choice(NICE) if nice else round(self.rng.uniform(-2.0, 4.0), 2))
 
     def leaf(self, type_: str) -> Node:
         names = [n for n, t in self.scope if t == type_]
@@ -178,8 +91,10 @@ class _Generator:
         if type_ == "float":
             return self._float_leaf()
         if type_ == "vec2":
-            base = leaf("vec2", self.coord) if self.coord else call("vec2", "vec2", self._float_leaf())
-            return base if self.chance(0.4) else binary("*", "vec2", base, literal("float", self.rng.choice(SCALES)))
+            base = (leaf("vec2", self.coord) if self.coord
+                    else call("vec2", "vec2", self._float_leaf()))
+            return base if self.chance(0.4) else binary("*", "vec2", base,
+                                                        literal("float", self.rng.choice(SCALES)))
         if type_ == "vec3":
             return call("vec3", "vec3", self.leaf("float"))
         raise ValueError(type_)
@@ -211,24 +126,42 @@ class _Generator:
         choices: list[tuple[float, Callable[[], Node]]] = [
             (3, lambda: binary(self.rng.choice("+-*"), "float", f(), f())),
             (2, lambda: binary("*", "float", f(), self.lit())),
-            (1, lambda: binary("/", "float", f(), binary("+", "float", literal("float", 1.0), call("abs", "float", f())))),
+            (1,
+             lambda: binary("/", "float", f(),
+                            binary("+", "float", literal("float", 1.0),
+                                   call("abs", "float", f())))),
             (1, lambda: Node("neg", "float", "", (f(),))),
-            (6, lambda: call(self.rng.choice(("floor", "fract", "ceil", "trunc", "round", "abs", "sign", "sin", "cos")), "float", f())),
-            (1, lambda: call("exp", "float", call("clamp", "float", f(), literal("float", -3.0), literal("float", 3.0)))),
-            (2, lambda: call("mod", "float", f(), self.lit() if self.chance(0.7) else binary("+", "float", literal("float", 1.0), call("abs", "float", f())))),
+            (6,
+             lambda: call(self.rng.choice(("floor", "fract", "ceil", "trunc", "round", "abs",
+                                           "sign", "sin", "cos")), "float", f())),
+            (1,
+             lambda: call("exp", "float",
+                          call("clamp", "float", f(), literal("float", -3.0),
+                               literal("float", 3.0)))),
+            (2,
+             lambda: call("mod", "float", f(),
+                          self.lit() if self.chance(0.7)
+                          else binary("+", "float", literal("float", 1.0),
+                                      call("abs", "float", f())))),
             (2, lambda: call("step", "float", f(), f())),
             (2, self._smoothstep),
             (1, lambda: call("clamp", "float", f(), *self._bounds())),
-            (2, lambda: call(self.rng.choice(("min", "max")), "float", f(), f() if self.chance(0.5) else self.lit())),
-            (1, lambda: call("pow", "float", call(self.rng.choice(("abs", "fract")), "float", f()), literal("float", self.rng.choice((2.0, 3.0, 4.0))))),
-            (2, lambda: call("mix", "float", f(), f(), self.lit_unit() if self.chance(0.5) else f())),
+            (2,
+             lambda: call(self.rng.choice(("min", "max")), "float", f(),
+                          f() if self.chance(0.5) else self.lit())),
+            (1,
+             lambda: call("pow", "float", call(self.rng.choice(("abs", "fract")), "float", f()),
+                          literal("float", self.rng.choice((2.0, 3.0, 4.0))))),
+            (2,
+             lambda: call("mix", "float", f(), f(), self.lit_unit() if self.chance(0.5) else f())),
             (2, lambda: self._geometric(d)),
             (2, lambda: self._other_call(d)),
             (1, lambda: self._hash(d)),
             (1, lambda: Node("sel", "float", "", (self.cond(d), f(), f()))),
             (1, lambda: Node("swz", "float", self.rng.choice(("x", "y")), (self.expr("vec2", d),))),
         ]
-        choices += [(2, partial(self.call_user, sig, d)) for sig in self.functions if sig.result == "float"]
+        choices += [(2, partial(self.call_user, sig, d)) for sig in self.functions if sig.result
+                    == "float"]
         return self._pick(choices)
 
     def _pick(self, choices: list[tuple[float, Callable[[], Node]]]) -> Node:
@@ -259,7 +192,8 @@ class _Generator:
             "atan": lambda: call("atan", "float", x, self.expr("float", d)),
             "sqrt": lambda: call("sqrt", "float", call("abs", "float", x)),
             "log": lambda: call("log", "float", binary("+", "float", one, call("abs", "float", x))),
-            "inversesqrt": lambda: call("inversesqrt", "float", binary("+", "float", one, call("abs", "float", x))),
+            "inversesqrt": lambda: call("inversesqrt", "float",
+                                        binary("+", "float", one, call("abs", "float", x))),
             "exp2": lambda: call("exp2", "float", call("clamp", "float", x, n(-4.0), n(4.0))),
             "asin": lambda: call("asin", "float", call("clamp", "float", x, n(-1.0), one)),
             "tanh": lambda: call("tanh", "float", x),
@@ -270,7 +204,8 @@ class _Generator:
         """The random-per-cell idiom `fract(sin(dot(floor(q), k)) * 43758.5453)`."""
         cell = call("floor", "vec2", self.expr("vec2", d))
         k = leaf("vec2", "vec2(12.9898, 78.233)")
-        return call("fract", "float", binary("*", "float", call("sin", "float", call("dot", "float", cell, k)),
+        return call("fract", "float",
+                    binary("*", "float", call("sin", "float", call("dot", "float", cell, k)),
                                              leaf("float", "43758.5453")))
 
     def cond(self, d: int) -> Node:
@@ -288,21 +223,29 @@ class _Generator:
             (2, lambda: call("vec2", "vec2", f(), f())),
             (3, lambda: binary(self.rng.choice("+-*"), "vec2", v(), v())),
             (2, lambda: binary("*", "vec2", v(), f() if self.chance(0.4) else self.lit())),
-            (3, lambda: call(self.rng.choice(("floor", "fract", "abs", "sin", "cos", "sign")), "vec2", v())),
+            (3,
+             lambda: call(self.rng.choice(("floor", "fract", "abs", "sin", "cos", "sign")), "vec2",
+                          v())),
             (1, lambda: call("mod", "vec2", v(), self.lit())),
             (1, lambda: self._rotate(v())),
             (1, lambda: Node("swz", "vec2", self.rng.choice(SWIZZLES[("vec2", "vec2")]), (v(),))),
-            (1, lambda: Node("swz", "vec2", self.rng.choice(SWIZZLES[("vec3", "vec2")]), (self.expr("vec3", d),))),
-            (1, lambda: call("mix", "vec2", v(), v(), self.lit_unit() if self.chance(0.5) else f())),
+            (1,
+             lambda: Node("swz", "vec2", self.rng.choice(SWIZZLES[("vec3", "vec2")]),
+                          (self.expr("vec3", d),))),
+            (1,
+             lambda: call("mix", "vec2", v(), v(), self.lit_unit() if self.chance(0.5) else f())),
             (1, lambda: call(self.rng.choice(("min", "max")), "vec2", v(), v())),
             (1, lambda: call("clamp", "vec2", v(), *self._bounds())),
             (1, lambda: call("step", "vec2", call("vec2", "vec2", self.lit_unit()), v())),
-            (1, lambda: call("normalize", "vec2", binary("+", "vec2", v(), leaf("vec2", "vec2(0.37, 0.71)")))),
+            (1,
+             lambda: call("normalize", "vec2",
+                          binary("+", "vec2", v(), leaf("vec2", "vec2(0.37, 0.71)")))),
         ])
 
     def _rotate(self, v: Node) -> Node:
-        a = _float_text(self.rng.choice((0.3, 0.5, 0.785, 1.1, 2.0)))
-        return binary("*", "vec2", leaf("mat2", f"mat2(cos({a}), -sin({a}), sin({a}), cos({a}))"), v)
+        a = float_text(self.rng.choice((0.3, 0.5, 0.785, 1.1, 2.0)))
+        return binary("*", "vec2", leaf("mat2", f"mat2(cos({a}), -sin({a}), sin({a}), cos({a}))"),
+                      v)
 
     def _vec3(self, d: int) -> Node:
         v = partial(self.expr, "vec3", d)
@@ -315,10 +258,13 @@ class _Generator:
             (1, lambda: binary("*", "vec3", v(), f())),
             (2, lambda: call(self.rng.choice(("abs", "fract", "floor", "sin")), "vec3", v())),
             (1, lambda: self._palette(f())),
-            (2, lambda: call("mix", "vec3", v(), v(), f() if self.chance(0.5) else self.lit_unit())),
+            (2,
+             lambda: call("mix", "vec3", v(), v(), f() if self.chance(0.5) else self.lit_unit())),
             (1, lambda: call("clamp", "vec3", v(), literal("float", 0.0), literal("float", 1.0))),
             (1, lambda: Node("swz", "vec3", self.rng.choice(SWIZZLES[("vec3", "vec3")]), (v(),))),
-            (1, lambda: Node("swz", "vec3", self.rng.choice(SWIZZLES[("vec2", "vec3")]), (self.expr("vec2", d),))),
+            (1,
+             lambda: Node("swz", "vec3", self.rng.choice(SWIZZLES[("vec2", "vec3")]),
+                          (self.expr("vec2", d),))),
             (1, lambda: call("cross", "vec3", v(), leaf("vec3", "vec3(0.0, 0.0, 1.0)"))),
         ])
 
@@ -326,10 +272,12 @@ class _Generator:
         """Quilez's cosine palette `0.5 + 0.5 * cos(6.28318 * (t + phase))`."""
         phase = leaf("vec3", "vec3(0.0, 0.33, 0.67)")
         arg = binary("*", "vec3", leaf("float", "6.28318"), binary("+", "vec3", t, phase))
-        return binary("+", "vec3", leaf("float", "0.5"), binary("*", "vec3", leaf("float", "0.5"), call("cos", "vec3", arg)))
+        return binary("+", "vec3", leaf("float", "0.5"),
+                      binary("*", "vec3", leaf("float", "0.5"), call("cos", "vec3", arg)))
 
     def call_user(self, sig: Signature, d: int) -> Node:
-        return call(sig.name, sig.result, *(self.expr(t, max(d, MAX_DEPTH - 1)) for _, t in sig.params))
+        return call(sig.name, sig.result,
+                    *(self.expr(t, max(d, MAX_DEPTH - 1)) for _, t in sig.params))
 
     # -- statements
     def declare(self, type_: str, stem: str) -> Node:
@@ -384,7 +332,8 @@ class _Generator:
         then = Node("block", kids=(Node("assign", t, f"{name} =", (self.expr(t, 1),)),))
         other = (Node("assign", t, f"{name} =", (self.expr(t, 1),)),) if self.chance(0.6) else ()
         if self.chance(0.3):  # a ?: that merges a value instead of a statement
-            return Node("assign", t, f"{name} =", (Node("sel", t, "", (cond, self.expr(t, 2), self.expr(t, 2))),))
+            return Node("assign", t, f"{name} =",
+                        (Node("sel", t, "", (cond, self.expr(t, 2), self.expr(t, 2))),))
         return Node("if", kids=(cond, then, Node("block", kids=other)))
 
     def _loop(self) -> Node:
@@ -396,7 +345,8 @@ class _Generator:
             self.coord = f"(p * exp2(float({var})))"
         term = self.expr("float", 1)
         if octave:
-            term, self.coord = binary("*", "float", call("exp2", "float", leaf("float", f"-float({var})")), term), "p"
+            fade = call("exp2", "float", leaf("float", f"-float({var})"))
+            term, self.coord = binary("*", "float", fade, term), "p"
         self.loop_vars.pop()
         count = leaf("int", str(self.rng.choice((2, 3, 4))))
         body = Node("block", kids=(Node("assign", "float", f"{acc} +=", (term,)),))
@@ -426,7 +376,8 @@ class _Generator:
         name = f"f{index}"
         saved, self.scope = self.scope, [(n, t) for n, t in self.scope if n.startswith("K")]
         if self.chance(0.5):
-            params: tuple[tuple[str, str], ...] = (("in", "float"), ("", "vec2")) if self.chance(0.5) else (("", "float"),)
+            params: tuple[tuple[str, str], ...] = (
+                (("in", "float"), ("", "vec2")) if self.chance(0.5) else (("", "float"),))
             names = ("x", "q")[:len(params)]
             self.scope += [("x", "float"), ("q", "vec2")][:len(params)]
             self.coord = "q" if len(params) == 2 else None
@@ -439,7 +390,8 @@ class _Generator:
             names = ("q", "r", "c")[:len(params)]
             self.scope.append(("q", "vec2"))
             self.coord = "q"
-            body = [Node("assign", t, f"{n} =", (self.expr(t),)) for (_, t), n in zip(outs, names[1:])]
+            body = [Node("assign", t, f"{n} =", (self.expr(t),))
+                    for (_, t), n in zip(outs, names[1:])]
             sig = Signature(name, params, "void")
         self.scope, self.coord = saved, "p"
         text = ", ".join(f"{q} {t} {n}".strip() for (q, t), n in zip(params, names))
@@ -448,7 +400,8 @@ class _Generator:
 
     def result(self) -> Node:
         """The colour: built from the most recent locals, so few statements are dead."""
-        floats = [leaf("float", n) for n, t in self.scope if t == "float" and n in self.varying][-3:]
+        floats = [leaf("float", n) for n, t in self.scope
+                  if t == "float" and n in self.varying][-3:]
         colours = [leaf("vec3", n) for n, t in self.scope if t == "vec3" and n in self.varying]
         if colours and self.chance(0.5):
             base = colours[-1]
@@ -460,9 +413,11 @@ class _Generator:
         """Map a value into [0, 1] as authors do before writing a colour (or leave it)."""
         half, one = literal("float", 0.5), literal("float", 1.0)
         maps = (lambda: call("fract", "float", x),
-                lambda: binary("+", "float", half, binary("*", "float", half, call("sin", "float", x))),
+                lambda: binary("+", "float", half,
+                               binary("*", "float", half, call("sin", "float", x))),
                 lambda: call("clamp", "float", x, literal("float", 0.0), one),
-                lambda: binary("/", "float", call("abs", "float", x), binary("+", "float", one, call("abs", "float", x))))
+                lambda: binary("/", "float", call("abs", "float", x),
+                               binary("+", "float", one, call("abs", "float", x))))
         r = self.rng.random()
         return maps[int(r / 0.125)]() if r < 0.5 else x
 
@@ -473,7 +428,8 @@ def random_tree(seed: int, statements: int | None = None) -> Node:
     tops: list[Node] = []
     for _ in range(g.rng.choice((0, 1, 1, 2))):
         t, name = g.rng.choice(("float", "vec2")), g.fresh("K")
-        tops.append(Node("cdecl", t, name, (g.lit() if t == "float" else call("vec2", "vec2", g.lit(), g.lit()),)))
+        tops.append(Node("cdecl", t, name,
+                         (g.lit() if t == "float" else call("vec2", "vec2", g.lit(), g.lit()),)))
         g.scope.append((name, t))
     tops += [g.function(i) for i in range(g.rng.choice((0, 1, 1, 2)))]
     shadertoy = g.chance(0.125)
@@ -481,13 +437,17 @@ def random_tree(seed: int, statements: int | None = None) -> Node:
     body: list[Node] = []
     if shadertoy:  # fragCoord is in pixels: scale it to the plane's units as authors do
         scale = literal("float", g.rng.choice((0.05, 0.1, 0.25)))
-        body.append(Node("decl", "vec2", "p", (binary("*", "vec2", leaf("vec2", "fragCoord"), scale),)))
+        body.append(Node("decl", "vec2", "p",
+                         (binary("*", "vec2", leaf("vec2", "fragCoord"), scale),)))
     for _ in range(statements if statements is not None else g.rng.randint(2, 5)):
         body += g.statement()
     colour = g.result()
     if shadertoy:
-        body.append(Node("assign", "vec4", "fragColor =", (call("vec4", "vec4", colour, literal("float", 1.0)),)))
-        entry = Node("func", "void", "mainImage", (leaf("", "out vec4 fragColor, in vec2 fragCoord"), Node("block", kids=tuple(body))))
+        body.append(Node("assign", "vec4", "fragColor =",
+                         (call("vec4", "vec4", colour, literal("float", 1.0)),)))
+        entry = Node("func", "void", "mainImage",
+                     (leaf("", "out vec4 fragColor, in vec2 fragCoord"),
+                      Node("block", kids=tuple(body))))
     else:
         body.append(Node("return", kids=(colour,)))
         entry = Node("func", "vec3", "shade", (leaf("", "vec2 p"), Node("block", kids=tuple(body))))
