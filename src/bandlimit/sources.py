@@ -20,6 +20,19 @@ from bandlimit.diagnostics import BandlimitError, Diagnostic
 
 EntryKind = Literal["shade", "shade_bl"]
 
+# Screen-space shaders (docs/measurement.md, "Screen-space shaders on the plane"): one screen
+# of SCREEN_RESOLUTION² pixels is one unit square of the plane, so `gl_FragCoord.xy /
+# u_resolution` is the plane coordinate p itself. Square, so aspect corrections are identity.
+SCREEN_RESOLUTION = 512.0
+_RESOLUTION_NAMES = re.compile(r"\b(?:u_resolution|iResolution)\b")
+_COMMENTS = re.compile(r"//[^\n]*|/\*.*?\*/", re.DOTALL)
+
+
+def screen_space(source: str) -> bool:
+    """Whether the shader reads its coordinate as screen pixels: it reads glslCanvas'
+    `u_resolution` or Shadertoy's `iResolution` (outside comments), whatever its entry form."""
+    return _RESOLUTION_NAMES.search(_COMMENTS.sub(" ", source)) is not None
+
 
 def entry_kind(source: str) -> EntryKind:
     """`shade_bl` when the text defines the explicit-footprint entry point, else `shade`."""

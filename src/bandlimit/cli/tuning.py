@@ -115,6 +115,10 @@ def run_bench(args: argparse.Namespace, out: Console) -> int:
     from bandlimit.shaders import suite
 
     names = tuple(n.strip() for n in args.shaders.split(",") if n.strip()) if args.shaders else ()
+    if args.suite not in ("a", "b", "all"):
+        return run_corpus_bench(args, out, names)
+    if args.no_tune:
+        raise argument_error("--no-tune applies to --suite corpus or a directory")
     known = suite(args.suite)
     unknown = [n for n in names if n not in known]
     if unknown:
@@ -139,19 +143,48 @@ def run_bench(args: argparse.Namespace, out: Console) -> int:
     return 0
 
 
+def run_corpus_bench(args: argparse.Namespace, out: Console, names: tuple[str, ...]) -> int:
+    """`--suite corpus` or `--suite DIR`: every shader file, verified compile against 1 spp."""
+    import json
+    from dataclasses import replace
+
+    from bandlimit.bench.corpus import CorpusOptions, run_corpus
+    from bandlimit.bench.corpus_table import markdown, to_json
+    from bandlimit.files import write_atomic
+
+    options = CorpusOptions.quick() if args.quick else CorpusOptions()
+    if args.tune_s is not None or args.no_tune:
+        options = replace(options, tune_s=None if args.no_tune else args.tune_s)
+    err = Console(stderr=True, highlight=False)
+    result = run_corpus(args.suite, options, only=names, events=lambda line: err.print(line, markup=False))
+    table = markdown(result)
+    document = json.dumps(to_json(result), indent=1) + "\n"
+    if args.out:
+        write_atomic(Path(args.out) / "table.md", table)
+        write_atomic(Path(args.out) / "bench.json", document)
+    if args.json:
+        write_atomic(args.json, document)
+    out.print(table, markup=False, highlight=False, soft_wrap=True)
+    return 0
+
+
 def add_bench(sub: Subparsers) -> None:
     p = sub.add_parser("bench", help="the paper's Table 2 on the built-in suite: every method, L2 and run time",
                        description="For each shader of the suite: L2 error and frame time of 1 spp, 16 "
                        "Gaussian spp, 16 stratified spp, supersampling at equal time, adhoc, dorn2015 "
                        "(tuned), ours compiled and ours tuned; a markdown table, JSON and figures.")
-    p.add_argument("--suite", choices=["a", "b", "all"], default="a",
-                   help="a: the paper's Table 2 (default); b: Yang & Barnes 2018; all: both")
+    p.add_argument("--suite", default="a", metavar="a|b|all|corpus|DIR",
+                   help="a: the paper's Table 2 (default); b: Yang & Barnes 2018; all: both; "
+                   "corpus: the real-world corpus (tests/corpus/realworld); DIR: every shader "
+                   "file under DIR (verified and unverified compile, tune, against 1 and 16 spp)")
     p.add_argument("--shaders", metavar="A,B", help="only these shaders of the suite")
     p.add_argument("--quick", action="store_true",
-                   help="64² images, 256-spp ground truth, 3-second tunes (a smoke run, minutes)")
+                   help="64² images, 256-spp ground truth, 3-second tunes (a smoke run, minutes); "
+                   "corpus/DIR: 32² images, 64-spp ground truth and verification, no tune")
     p.add_argument("--tune-s", type=float, default=None, metavar="SECONDS",
                    help="tune budget of a 16-site shader (scaled by site count; "
-                   f"default {defaults.BENCH_TUNE_S:g})")
+                   f"default {defaults.BENCH_TUNE_S:g}); corpus/DIR: each shader's budget (default 5)")
+    p.add_argument("--no-tune", action="store_true", help="corpus/DIR: skip the tune")
     p.add_argument("--json", metavar="FILE", help="write the results as JSON")
     p.add_argument("--out", metavar="DIR", help="write table.md, bench.json and one figure per shader")
     p.set_defaults(func=run_bench)

@@ -26,6 +26,7 @@ from bandlimit.files import write_atomic
 from bandlimit.render.quad import UniformValue
 from bandlimit.render.sampling import Renderer, Sampling
 from bandlimit.render.scene import View
+from bandlimit.sources import SCREEN_RESOLUTION, screen_space
 
 FORMAT_VERSION = 1
 _MAGIC = b"BANDLIMIT-GT\n"
@@ -70,6 +71,8 @@ def cache_key(source: str, view: View, sampling: Sampling, resolution: tuple[int
         "uniforms": {k: _uniform_text(v) for k, v in sorted((uniforms or {}).items())},
         "textures": {k: _uniform_text(np.asarray(v)) for k, v in sorted((textures or {}).items())},
     }
+    if screen_space(source):  # the plane mapping changes its pixels (other keys unchanged)
+        fields["screen"] = SCREEN_RESOLUTION
     return CacheKey(json.dumps(fields, sort_keys=True))
 
 

@@ -6,7 +6,9 @@ uniforms, computes `p` per screen position by ray–plane intersection (and, for
 dpdx/dpdy analytically: the Jacobian of the intersection, see `scene`), turns the return
 type into RGB by overloads, and declares Shadertoy's uniforms that the text uses without
 declaring (and sets glslCanvas' u_resolution, u_time, u_mouse where declared); a `main()`
-in the text is renamed out of the way. Every wrapper identifier has the prefix `blr_`, which neither users nor the
+in the text is renamed out of the way. A screen-space shader (one that reads `u_resolution` or
+`iResolution`) gets `p` in pixels of a fixed 512² screen and that screen as its resolution, so
+one screen is one unit of the plane (docs/measurement.md). Every wrapper identifier has the prefix `blr_`, which neither users nor the
 compiler's `bl_` helpers use. The user's text follows `#line 1`, so driver messages point at
 its own lines.
 """
@@ -25,7 +27,7 @@ from bandlimit.diagnostics import BandlimitError, Diagnostic
 from bandlimit.render.quad import QuadProgram, UniformValue, compile_quad
 from bandlimit.render.scene import View
 from bandlimit.shadertoy import CHANNELS, INPUTS, still_frame
-from bandlimit.sources import entry_kind
+from bandlimit.sources import SCREEN_RESOLUTION, entry_kind, screen_space
 
 _SAMPLER_2D = 0x8B5E
 # GL_SAMPLER_1D, _3D, _CUBE, _1D_SHADOW, _2D_SHADOW: reported as unsupported
@@ -69,14 +71,16 @@ void blr_plane_jacobian(vec2 s, out vec2 p, out vec2 dpdx, out vec2 dpdy) {
 """
 
 # blr_eval_ray(d): the shader's colour where ray d meets the plane; the sampling loops step
-# rays rather than screen positions (d is affine in s), which saves work per sample.
+# rays rather than screen positions (d is affine in s), which saves work per sample. A
+# screen-space shader sees p in pixels of a SCREEN_RESOLUTION² screen (`sources.screen_space`):
+# its coordinate and footprint are scaled alike, so every method draws the same picture.
 _EVAL = {
-    "shade": "vec3 blr_eval_ray(vec3 d) { return blr_rgb(shade(blr_plane_ray(d))); }\n",
-    "shade_bl": """vec3 blr_eval_ray(vec3 d) {
+    "shade": "vec3 blr_eval_ray(vec3 d) {{ return blr_rgb(shade({scale}blr_plane_ray(d))); }}\n",
+    "shade_bl": """vec3 blr_eval_ray(vec3 d) {{
     vec2 p, dpdx, dpdy;
     blr_plane_jacobian_ray(d, p, dpdx, dpdy);
-    return blr_rgb(shade_bl(p, dpdx, dpdy));
-}
+    return blr_rgb(shade_bl({scale}p, {scale}dpdx, {scale}dpdy));
+}}
 """,
 }
 
@@ -101,9 +105,11 @@ def implicit_declarations(source: str) -> str:
 def fragment_program(source: str, main: str, decls: str = "") -> str:
     """The complete fragment shader: prelude, `decls`, the user's text, helpers, `main`."""
     user = _VERSION_RE.sub("", source)  # the wrapper's own #version comes first; line count kept
+    scale = f"{SCREEN_RESOLUTION:.1f} * " if screen_space(user) else ""
     # Compiled output may keep the input's own `main()` beside shade_bl: renamed, it is unused.
     return (_PRELUDE + decls + implicit_declarations(user) + "#define main blr_user_main\n"
-            + "#line 1 0\n" + user + "\n#undef main\n" + _POSTLUDE + _EVAL[entry_kind(user)]
+            + "#line 1 0\n" + user + "\n#undef main\n" + _POSTLUDE
+            + _EVAL[entry_kind(user)].format(scale=scale)
             + "vec3 blr_eval(vec2 s) { return blr_eval_ray(blr_ray(s)); }\n" + main)
 
 
@@ -141,11 +147,13 @@ class WrappedProgram:
     quad: QuadProgram
     textures: dict[str, moderngl.Texture]
     first_unit: int  # user textures use units first_unit, first_unit + 1, ...
+    screen: bool = False  # a screen-space shader: the resolution uniforms are the fixed screen's
 
     def bind(self, view: View, width: int, height: int,
              uniforms: Mapping[str, UniformValue] | None = None) -> None:
         """Set camera, Shadertoy defaults and user values (user values win); bind textures."""
-        values: dict[str, UniformValue] = shadertoy_uniforms(width, height)
+        screen = (int(SCREEN_RESOLUTION),) * 2 if self.screen else (width, height)
+        values: dict[str, UniformValue] = shadertoy_uniforms(*screen)
         resolutions = np.zeros((4, 3), dtype=np.float32)
         for unit, (name, tex) in enumerate(self.textures.items(), start=self.first_unit):
             tex.use(location=unit)
@@ -153,7 +161,7 @@ class WrappedProgram:
             if name in CHANNELS:
                 resolutions[CHANNELS.index(name)] = (tex.width, tex.height, 1.0)
         values["iChannelResolution"] = resolutions
-        values.update(self._canvas_defaults(width, height))
+        values.update(self._canvas_defaults(*screen))
         values.update(camera_uniforms(view, width, height))
         self.quad.set_uniforms(values)
         for name, value in (uniforms or {}).items():  # one by one, to name a bad value
@@ -205,4 +213,4 @@ def wrap(source: str, main: str, decls: str = "", textures: Mapping[str, np.ndar
             f"the shader samples {', '.join(missing)} but no texture was given for it",
             path="<render>", hint="give an RGBA image per sampler (CLI: --texture NAME=image.png)")])
     uploaded = {name: upload_texture(quad.program.ctx, image) for name, image in (textures or {}).items()}
-    return WrappedProgram(quad, uploaded, first_unit)
+    return WrappedProgram(quad, uploaded, first_unit, screen_space(_VERSION_RE.sub("", source)))

@@ -1,0 +1,126 @@
+"""The corpus bench's markdown table, summary and JSON document (`bench --suite corpus|DIR`).
+
+The summary's rates are over the measured, non-trivial shaders: a shader whose aliased 1-spp
+L2 is below the ground truth's noise floor has nothing to antialias (its ratios are noise
+over noise) and is listed apart. Failures (diagnostic, crash, render error) are counted and
+named, never silently dropped; a non-finite output ranks as infinitely bad.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict
+from typing import Any
+
+from bandlimit.bench.corpus import METHODS, CorpusResult, CorpusRow
+
+
+def _num(x: float | None) -> str:
+    if x is None or math.isnan(x):
+        return "—"
+    return "inf" if math.isinf(x) else f"{x:.4f}"
+
+
+def _ratio(x: float) -> str:
+    return "NaN/Inf" if math.isinf(x) else f"{x:.2f}"
+
+
+def _decisions(r: CorpusRow) -> str:
+    if r.fell_back:
+        return "fell back to original"
+    if r.verify_note:
+        return r.verify_note
+    return f"dropped {', '.join(map(str, r.dropped))}" if r.dropped else "kept all"
+
+
+def row_cells(r: CorpusRow, methods: tuple[str, ...]) -> list[str]:
+    if not r.measured:
+        return [r.name, r.status, *("—" for _ in methods), "—", "—", "—", "—", r.error.replace("|", "\\|")]
+    nonfinite = ", ".join(f"{m} {n}" for m, n in r.nonfinite.items() if n) or "0"
+    l2 = [("NaN" if math.isnan(r.l2[m]) else _num(r.l2[m])) if m in r.l2 else "—" for m in methods]
+    return [r.name, "ok", *l2, _num(r.noise_floor),
+            _ratio(r.ratio()), _ratio(r.ratio("verified", "16spp")), nonfinite,
+            f"{r.sites} sites; {_decisions(r)}"]
+
+
+def table(result: CorpusResult) -> str:
+    methods = tuple(m for m in METHODS if any(m in r.l2 for r in result.rows)) or METHODS[:4]
+    columns = ["shader", "status", *(f"L2 {m}" for m in methods), "noise floor",
+               "verified / 1spp", "verified / 16spp", "non-finite px", "verification"]
+    lines = ["| " + " | ".join(columns) + " |", "|" + "|".join("---" for _ in columns) + "|"]
+    lines += ["| " + " | ".join(row_cells(r, methods)) + " |" for r in result.rows]
+    return "\n".join(lines)
+
+
+def summary(result: CorpusResult) -> dict[str, Any]:
+    """The rates of issue 13 over the measured, non-trivial shaders."""
+    rows, worse_by = result.rows, result.options.worse
+    failed = [r for r in rows if not r.measured]
+    trivial = [r for r in rows if r.trivial]
+    counted = [r for r in rows if r.measured and not r.trivial]
+    worse = [r for r in counted if not r.ratio() <= worse_by]
+    better16 = [r for r in counted if r.ratio("verified", "16spp") < 1.0]
+    nonfinite = [r for r in rows if r.measured and any(r.nonfinite.get(m, 0) for m in METHODS[2:])]
+    finite = sorted(r.ratio() for r in counted if math.isfinite(r.ratio()))
+    worst = sorted(counted, key=lambda r: r.ratio(), reverse=True)[:10]
+    return {
+        "shaders": len(rows), "measured": len(rows) - len(failed), "counted": len(counted),
+        "failed": {r.name: f"{r.status}: {r.error}" for r in failed},
+        "trivial": [r.name for r in trivial],
+        "worse_than_1spp": {"margin": worse_by, "count": len(worse), "which": [r.name for r in worse]},
+        "better_than_16spp": len(better16),
+        "nonfinite_outputs": {r.name: {m: n for m, n in r.nonfinite.items() if n} for r in nonfinite},
+        "median_ratio_1spp": finite[len(finite) // 2] if finite else None,
+        "worst": [(r.name, r.ratio()) for r in worst],
+        "fell_back": sum(r.fell_back for r in counted),
+        "dropped_sites": sum(len(r.dropped) for r in counted),
+    }
+
+
+def summary_markdown(s: dict[str, Any]) -> str:
+    n = s["counted"]
+    worse = s["worse_than_1spp"]
+    nonfinite = s["nonfinite_outputs"]
+    median = s["median_ratio_1spp"]
+    lines = [
+        f"- shaders: {s['shaders']}; measured {s['measured']}; failed {len(s['failed'])}"
+        + (f" ({', '.join(f'{k} — {v}' for k, v in s['failed'].items())})" if s["failed"] else ""),
+        f"- trivial (1-spp L2 below the noise floor; not counted): {len(s['trivial'])}"
+        + (f" ({', '.join(s['trivial'])})" if s["trivial"] else ""),
+        f"- verified worse than {worse['margin']} × 1 spp: **{worse['count']}** / {n}"
+        + (f" ({', '.join(worse['which'])})" if worse["which"] else ""),
+        f"- verified better than 16 spp: **{s['better_than_16spp']}** / {n}",
+        f"- outputs with non-finite pixels (verified, unverified or tuned): {len(nonfinite)}"
+        + (" (" + "; ".join(f"{k}: " + ", ".join(f"{m} {c}" for m, c in v.items())
+                            for k, v in nonfinite.items()) + ")" if nonfinite else ""),
+        f"- median verified / 1 spp: {'—' if median is None else f'{median:.2f}'}",
+        f"- verification: {s['fell_back']} fell back to the original, {s['dropped_sites']} sites dropped",
+        "- worst 10 (verified / 1 spp): " + (", ".join(f"{k} {_ratio(v)}" for k, v in s["worst"]) or "—"),
+    ]
+    return "\n".join(lines)
+
+
+def markdown(result: CorpusResult) -> str:
+    o = result.options
+    tune = f"tune {o.tune_s:g} s" if o.tune_s is not None else "no tune"
+    head = (f"Corpus bench `{result.suite}` on {result.device}: {o.resolution}² images, {o.views} "
+            f"views, ground truth {o.gt_spp} spp; verification at {o.verify.resolution}², "
+            f"{o.verify.gt_spp} spp; {tune}; total {result.seconds / 60:.1f} min.\n\n")
+    return head + summary_markdown(summary(result)) + "\n\n" + table(result) + "\n"
+
+
+def _finite(x: Any) -> Any:
+    if isinstance(x, float) and not math.isfinite(x):
+        return None
+    if isinstance(x, dict):
+        return {str(k): _finite(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_finite(v) for v in x]
+    return x
+
+
+def to_json(result: CorpusResult) -> dict[str, Any]:
+    rows = [{**asdict(r), "trivial": r.trivial, "ratio_1spp": r.ratio(),
+             "ratio_16spp": r.ratio("verified", "16spp")} for r in result.rows]
+    return _finite({"suite": result.suite, "device": result.device, "seconds": result.seconds,
+                    "options": asdict(result.options), "summary": summary(result), "shaders": rows})
