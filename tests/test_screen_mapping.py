@@ -50,11 +50,11 @@ def _plane_x(view: View) -> np.ndarray:
     return view.plane_points(sx, sy, SIZE, SIZE)[..., 0]
 
 
-def _expected_stripes(view: View) -> tuple[np.ndarray, np.ndarray]:
-    """step(0.5, fract(p.x)) and a mask of pixels away from its edges (a pixel spans less
-    than 0.05 units of p here, so centres 0.05 from an edge are unambiguous)."""
+def _expected_stripes(view: View, margin: float = 0.05) -> tuple[np.ndarray, np.ndarray]:
+    """step(0.5, fract(p.x)) and a mask of pixels `margin` from its edges (a pixel spans
+    about 0.03 units of p in these views, so centres 0.05 from an edge are unambiguous)."""
     f = _plane_x(view) % 1.0
-    clear = np.minimum(np.abs(f - 0.5), np.minimum(f, 1.0 - f)) > 0.05
+    clear = np.minimum(np.abs(f - 0.5), np.minimum(f, 1.0 - f)) > margin
     return (f >= 0.5).astype(np.float32), clear
 
 
@@ -74,13 +74,16 @@ def test_compiled_output_sees_the_same_coordinate_and_footprint(tmp_path: Path) 
     compiled = compile_program(load_shader(path), CompileOptions(as_shade=True)).glsl
     view = View(yaw_deg=90.0, height=4.0, pitch_deg=89.0)
     image = Renderer(compiled, SIZE).render(view, Sampling())[..., 0]
-    expected, clear = _expected_stripes(view)
+    expected, clear = _expected_stripes(view, margin=0.12)  # 4 pixels: beyond the filter
     # magnified (≈ 30 pixels per period): away from edges the band-limited step is the step
     assert np.abs(image[clear] - expected[clear]).max() < 0.1
-    # far away the stripes are minified below a pixel: the band-limited output is their mean
+    # far away the stripes are minified below a pixel: with the footprint scaled like p the
+    # band-limited output is their mean, a flat grey, where the aliased original is not
     far = View(yaw_deg=90.0, height=400.0, pitch_deg=89.0)
     grey = Renderer(compiled, SIZE).render(far, Sampling())[..., 0]
-    assert abs(float(grey.mean()) - 0.5) < 0.05
+    aliased = Renderer(shade_source(path), SIZE).render(far, Sampling())[..., 0]
+    assert abs(float(grey.mean()) - 0.5) < 0.05 and float(grey.std()) < 0.05
+    assert float(aliased.std()) > 0.3
 
 
 def test_which_shaders_are_screen_space() -> None:

@@ -88,8 +88,15 @@ class CorpusRow:
 
     @property
     def trivial(self) -> bool:
-        """Nothing to antialias: the aliased original is within the ground truth's own noise."""
-        return self.measured and self.l2["1spp"] < self.noise_floor
+        """Nothing to antialias: the aliased original is within the ground truth's own noise
+        (a flat image: both 0)."""
+        return self.measured and self.l2["1spp"] <= self.noise_floor
+
+    @property
+    def undefined(self) -> bool:
+        """The original itself renders NaN or Inf somewhere (e.g. `pow` of a negative base once
+        the screen extends past [0, 1]): no ground truth to compare against there."""
+        return self.measured and self.nonfinite.get("1spp", 0) > 0
 
     def ratio(self, method: str = "verified", baseline: str = "1spp") -> float:
         """L2 ratio; a failure or a non-finite output ranks as infinitely bad."""

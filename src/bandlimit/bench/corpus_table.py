@@ -2,7 +2,8 @@
 
 The summary's rates are over the measured, non-trivial shaders: a shader whose aliased 1-spp
 L2 is below the ground truth's noise floor has nothing to antialias (its ratios are noise
-over noise) and is listed apart. Failures (diagnostic, crash, render error) are counted and
+over noise) and is listed apart, and so is one whose original renders NaN or Inf itself (its
+ground truth is undefined there). Failures (diagnostic, crash, render error) are counted and
 named, never silently dropped; a non-finite output ranks as infinitely bad.
 """
 
@@ -57,16 +58,19 @@ def summary(result: CorpusResult) -> dict[str, Any]:
     rows, worse_by = result.rows, result.options.worse
     failed = [r for r in rows if not r.measured]
     trivial = [r for r in rows if r.trivial]
-    counted = [r for r in rows if r.measured and not r.trivial]
+    undefined = [r for r in rows if r.undefined]
+    counted = [r for r in rows if r.measured and not r.trivial and not r.undefined]
     worse = [r for r in counted if not r.ratio() <= worse_by]
     better16 = [r for r in counted if r.ratio("verified", "16spp") < 1.0]
-    nonfinite = [r for r in rows if r.measured and any(r.nonfinite.get(m, 0) for m in METHODS[2:])]
+    nonfinite = [r for r in rows if r.measured and not r.undefined
+                 and any(r.nonfinite.get(m, 0) for m in METHODS[2:])]
     finite = sorted(r.ratio() for r in counted if math.isfinite(r.ratio()))
     worst = sorted(counted, key=lambda r: r.ratio(), reverse=True)[:10]
     return {
         "shaders": len(rows), "measured": len(rows) - len(failed), "counted": len(counted),
         "failed": {r.name: f"{r.status}: {r.error}" for r in failed},
         "trivial": [r.name for r in trivial],
+        "original_nonfinite": {r.name: r.nonfinite["1spp"] for r in undefined},
         "worse_than_1spp": {"margin": worse_by, "count": len(worse), "which": [r.name for r in worse]},
         "better_than_16spp": len(better16),
         "nonfinite_outputs": {r.name: {m: n for m, n in r.nonfinite.items() if n} for r in nonfinite},
@@ -87,10 +91,13 @@ def summary_markdown(s: dict[str, Any]) -> str:
         + (f" ({', '.join(f'{k} — {v}' for k, v in s['failed'].items())})" if s["failed"] else ""),
         f"- trivial (1-spp L2 below the noise floor; not counted): {len(s['trivial'])}"
         + (f" ({', '.join(s['trivial'])})" if s["trivial"] else ""),
+        f"- original itself non-finite (no ground truth there; not counted): "
+        f"{len(s['original_nonfinite'])}" + (" (" + ", ".join(
+            f"{k} {v} px" for k, v in s["original_nonfinite"].items()) + ")" if s["original_nonfinite"] else ""),
         f"- verified worse than {worse['margin']} × 1 spp: **{worse['count']}** / {n}"
         + (f" ({', '.join(worse['which'])})" if worse["which"] else ""),
         f"- verified better than 16 spp: **{s['better_than_16spp']}** / {n}",
-        f"- outputs with non-finite pixels (verified, unverified or tuned): {len(nonfinite)}"
+        f"- outputs with non-finite pixels (verified, unverified or tuned; finite original): {len(nonfinite)}"
         + (" (" + "; ".join(f"{k}: " + ", ".join(f"{m} {c}" for m, c in v.items())
                             for k, v in nonfinite.items()) + ")" if nonfinite else ""),
         f"- median verified / 1 spp: {'—' if median is None else f'{median:.2f}'}",
