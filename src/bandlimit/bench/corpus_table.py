@@ -89,7 +89,7 @@ def summary_markdown(s: dict[str, Any]) -> str:
     lines = [
         f"- shaders: {s['shaders']}; measured {s['measured']}; failed {len(s['failed'])}"
         + (f" ({', '.join(f'{k} — {v}' for k, v in s['failed'].items())})" if s["failed"] else ""),
-        f"- trivial (1-spp L2 below the noise floor; not counted): {len(s['trivial'])}"
+        f"- trivial (1-spp L2 at or below the noise floor; not counted): {len(s['trivial'])}"
         + (f" ({', '.join(s['trivial'])})" if s["trivial"] else ""),
         f"- original itself non-finite (no ground truth there; not counted): "
         f"{len(s['original_nonfinite'])}" + (" (" + ", ".join(
