@@ -47,15 +47,18 @@ def test_rows_statuses_and_filters(tmp_path: Path) -> None:
                         cache=GroundTruthCache(tmp_path / "cache"))
     rows = {r.name: r for r in result.rows}
     assert list(rows) == ["broken", "flat", "sub/stripes", "undefined"]
-    assert rows["broken"].status == "diagnostic" and "broken" not in summary(result)["worse_than_1spp"]["which"]
+    assert rows["broken"].status == "diagnostic"
+    assert "broken" not in summary(result)["worse_than_1spp"]["which"]
     stripes = rows["sub/stripes"]
-    assert stripes.status == "ok" and set(stripes.l2) == {"1spp", "16spp", "verified", "unverified", "tuned"}
+    assert stripes.status == "ok"
+    assert set(stripes.l2) == {"1spp", "16spp", "verified", "unverified", "tuned"}
     assert stripes.l2["1spp"] > stripes.noise_floor and not stripes.trivial  # 3 stripes per unit
     assert stripes.ratio() <= 1.02 and stripes.sites >= 1
     assert rows["flat"].trivial and rows["flat"].l2["1spp"] == 0.0
     assert rows["undefined"].undefined and rows["undefined"].nonfinite["1spp"] > 0
     s = summary(result)
-    assert s["counted"] == 1 and s["trivial"] == ["flat"] and list(s["original_nonfinite"]) == ["undefined"]
+    assert s["counted"] == 1 and s["trivial"] == ["flat"]
+    assert list(s["original_nonfinite"]) == ["undefined"]
     assert list(s["failed"]) == ["broken"] and s["worse_than_1spp"]["count"] == 0
     text = markdown(result)
     assert text.count("\n| ") == 5 and "| broken | diagnostic |" in text
@@ -82,7 +85,8 @@ def test_whole_corpus_quick(tmp_path: Path) -> None:
     """Every file of the corpus, quick form (about 2 minutes on 2 cores)."""
     result = run_corpus("corpus", CorpusOptions.quick())
     assert len(result.rows) == len(shader_files(CORPUS_DIR)) >= 110
-    assert all(r.measured for r in result.rows), [(r.name, r.error) for r in result.rows if not r.measured]
+    failed = [(r.name, r.error) for r in result.rows if not r.measured]
+    assert not failed
     assert not [r.name for r in result.rows if r.nonfinite["verified"]]
     s = summary(result)
     assert set(s["worse_than_1spp"]["which"]) <= KNOWN_WORSE_QUICK

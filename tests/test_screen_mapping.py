@@ -101,7 +101,8 @@ def test_shade_form_is_not_scaled() -> None:
 
 
 def test_resolution_uniform_is_the_fixed_screen(tmp_path: Path) -> None:
-    text = "uniform vec2 u_resolution;\nvoid main() { gl_FragColor = vec4(u_resolution / 1024.0, 0.0, 1.0); }\n"
+    text = ("uniform vec2 u_resolution;\n"
+            "void main() { gl_FragColor = vec4(u_resolution / 1024.0, 0.0, 1.0); }\n")
     image = Renderer(shade_source(_write(tmp_path, "res.frag", text)), SIZE).render(TOP, Sampling())
     assert np.allclose(image[..., :2], SCREEN_RESOLUTION / 1024.0)
 

@@ -42,7 +42,12 @@ from bandlimit.render.quad import ShaderCompileError
 from bandlimit.render.sampling import Renderer, Sampling
 from bandlimit.render.scene import SCENE, ViewSet
 from bandlimit.search.tune import TuneOptions, tune
-from bandlimit.search.verify import VerifiedResult, VerifyOptions, stand_in_textures, verified_compile
+from bandlimit.search.verify import (
+    VerifiedResult,
+    VerifyOptions,
+    stand_in_textures,
+    verified_compile,
+)
 
 # The repository's corpus; `--suite corpus` reads it from a source checkout.
 CORPUS_DIR = Path(__file__).resolve().parents[3] / "tests" / "corpus" / "realworld"
@@ -150,11 +155,12 @@ def _measure(program: Program, options: CorpusOptions, ctx: moderngl.Context,
     size = (options.resolution, options.resolution)
     base = Renderer(original, size, textures=textures, ctx=ctx)
     views = SCENE.views(options.views)
-    truth = [ground_truth(base, v, options.gt_spp, GROUND_TRUTH_SEED, SIGMA, cache) for v in views]
-    other = [ground_truth(base, v, options.gt_spp, GROUND_TRUTH_SEED + 1, SIGMA, cache) for v in views]
+    truth, other = ([ground_truth(base, v, options.gt_spp, seed, SIGMA, cache) for v in views]
+                    for seed in (GROUND_TRUTH_SEED, GROUND_TRUTH_SEED + 1))
     sources, verified = _sources(program, options, textures, cache)
+    sixteen = Sampling("gaussian", BASELINE_SPP, BASELINE_SEED)
     images = {"1spp": [base.render(v, Sampling()) for v in views],
-              "16spp": [base.render(v, Sampling("gaussian", BASELINE_SPP, BASELINE_SEED)) for v in views]}
+              "16spp": [base.render(v, sixteen) for v in views]}
     for method, glsl in sources.items():
         renderer = Renderer(glsl, size, textures=textures, ctx=ctx)
         images[method] = [renderer.render(v, Sampling()) for v in views]
@@ -187,7 +193,8 @@ def measure_file(path: Path, name: str, options: CorpusOptions, *, ctx: moderngl
     except Exception as exc:  # noqa: BLE001 -- a compiler or renderer bug: a row, not an abort
         return CorpusRow(name, "crash", f"{type(exc).__name__}: {_first_line(exc)}",
                          seconds=time.monotonic() - start)
-    return CorpusRow(name, "ok", seconds=time.monotonic() - start, **fields)  # type: ignore[arg-type]
+    seconds = time.monotonic() - start
+    return CorpusRow(name, "ok", seconds=seconds, **fields)  # type: ignore[arg-type]
 
 
 def resolve_suite(suite: str) -> Path:

@@ -36,9 +36,11 @@ def _decisions(r: CorpusRow) -> str:
 
 def row_cells(r: CorpusRow, methods: tuple[str, ...]) -> list[str]:
     if not r.measured:
-        return [r.name, r.status, *("—" for _ in methods), "—", "—", "—", "—", r.error.replace("|", "\\|")]
+        blank = ["—"] * (len(methods) + 4)
+        return [r.name, r.status, *blank, r.error.replace("|", "\\|")]
     nonfinite = ", ".join(f"{m} {n}" for m, n in r.nonfinite.items() if n) or "0"
-    l2 = [("NaN" if math.isnan(r.l2[m]) else _num(r.l2[m])) if m in r.l2 else "—" for m in methods]
+    l2 = [("NaN" if math.isnan(r.l2[m]) else _num(r.l2[m])) if m in r.l2 else "—"
+          for m in methods]
     return [r.name, "ok", *l2, _num(r.noise_floor),
             _ratio(r.ratio()), _ratio(r.ratio("verified", "16spp")), nonfinite,
             f"{r.sites} sites; {_decisions(r)}"]
@@ -71,9 +73,11 @@ def summary(result: CorpusResult) -> dict[str, Any]:
         "failed": {r.name: f"{r.status}: {r.error}" for r in failed},
         "trivial": [r.name for r in trivial],
         "original_nonfinite": {r.name: r.nonfinite["1spp"] for r in undefined},
-        "worse_than_1spp": {"margin": worse_by, "count": len(worse), "which": [r.name for r in worse]},
+        "worse_than_1spp": {"margin": worse_by, "count": len(worse),
+                            "which": [r.name for r in worse]},
         "better_than_16spp": len(better16),
-        "nonfinite_outputs": {r.name: {m: n for m, n in r.nonfinite.items() if n} for r in nonfinite},
+        "nonfinite_outputs": {r.name: {m: n for m, n in r.nonfinite.items() if n}
+                              for r in nonfinite},
         "median_ratio_1spp": finite[len(finite) // 2] if finite else None,
         "worst": [(r.name, r.ratio()) for r in worst],
         "fell_back": sum(r.fell_back for r in counted),
@@ -81,28 +85,32 @@ def summary(result: CorpusResult) -> dict[str, Any]:
     }
 
 
+def _listed(items: list[str]) -> str:
+    return f" ({', '.join(items)})" if items else ""
+
+
 def summary_markdown(s: dict[str, Any]) -> str:
-    n = s["counted"]
-    worse = s["worse_than_1spp"]
-    nonfinite = s["nonfinite_outputs"]
-    median = s["median_ratio_1spp"]
+    n, worse, median = s["counted"], s["worse_than_1spp"], s["median_ratio_1spp"]
+    nonfinite = [f"{k}: " + ", ".join(f"{m} {c}" for m, c in v.items())
+                 for k, v in s["nonfinite_outputs"].items()]
+    undefined = [f"{k} {v} px" for k, v in s["original_nonfinite"].items()]
+    worst = [f"{k} {_ratio(v)}" for k, v in s["worst"]]
     lines = [
         f"- shaders: {s['shaders']}; measured {s['measured']}; failed {len(s['failed'])}"
-        + (f" ({', '.join(f'{k} — {v}' for k, v in s['failed'].items())})" if s["failed"] else ""),
+        + _listed([f"{k} — {v}" for k, v in s["failed"].items()]),
         f"- trivial (1-spp L2 at or below the noise floor; not counted): {len(s['trivial'])}"
-        + (f" ({', '.join(s['trivial'])})" if s["trivial"] else ""),
-        f"- original itself non-finite (no ground truth there; not counted): "
-        f"{len(s['original_nonfinite'])}" + (" (" + ", ".join(
-            f"{k} {v} px" for k, v in s["original_nonfinite"].items()) + ")" if s["original_nonfinite"] else ""),
+        + _listed(s["trivial"]),
+        "- original itself non-finite (no ground truth there; not counted): "
+        f"{len(undefined)}" + _listed(undefined),
         f"- verified worse than {worse['margin']} × 1 spp: **{worse['count']}** / {n}"
-        + (f" ({', '.join(worse['which'])})" if worse["which"] else ""),
+        + _listed(worse["which"]),
         f"- verified better than 16 spp: **{s['better_than_16spp']}** / {n}",
-        f"- outputs with non-finite pixels (verified, unverified or tuned; finite original): {len(nonfinite)}"
-        + (" (" + "; ".join(f"{k}: " + ", ".join(f"{m} {c}" for m, c in v.items())
-                            for k, v in nonfinite.items()) + ")" if nonfinite else ""),
+        "- outputs with non-finite pixels (verified, unverified or tuned; finite original): "
+        f"{len(nonfinite)}" + (f" ({'; '.join(nonfinite)})" if nonfinite else ""),
         f"- median verified / 1 spp: {'—' if median is None else f'{median:.2f}'}",
-        f"- verification: {s['fell_back']} fell back to the original, {s['dropped_sites']} sites dropped",
-        "- worst 10 (verified / 1 spp): " + (", ".join(f"{k} {_ratio(v)}" for k, v in s["worst"]) or "—"),
+        f"- verification: {s['fell_back']} fell back to the original, "
+        f"{s['dropped_sites']} sites dropped",
+        "- worst 10 (verified / 1 spp): " + (", ".join(worst) or "—"),
     ]
     return "\n".join(lines)
 

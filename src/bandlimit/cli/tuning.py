@@ -156,7 +156,8 @@ def run_corpus_bench(args: argparse.Namespace, out: Console, names: tuple[str, .
     if args.tune_s is not None or args.no_tune:
         options = replace(options, tune_s=None if args.no_tune else args.tune_s)
     err = Console(stderr=True, highlight=False)
-    result = run_corpus(args.suite, options, only=names, events=lambda line: err.print(line, markup=False))
+    result = run_corpus(args.suite, options, only=names,
+                        events=lambda line: err.print(line, markup=False))
     table = markdown(result)
     document = json.dumps(to_json(result), indent=1) + "\n"
     if args.out:
@@ -183,7 +184,8 @@ def add_bench(sub: Subparsers) -> None:
                    "corpus/DIR: 32² images, 64-spp ground truth and verification, no tune")
     p.add_argument("--tune-s", type=float, default=None, metavar="SECONDS",
                    help="tune budget of a 16-site shader (scaled by site count; "
-                   f"default {defaults.BENCH_TUNE_S:g}); corpus/DIR: each shader's budget (default 5)")
+                   f"default {defaults.BENCH_TUNE_S:g}); corpus/DIR: each shader's budget "
+                   "(default 5)")
     p.add_argument("--no-tune", action="store_true", help="corpus/DIR: skip the tune")
     p.add_argument("--json", metavar="FILE", help="write the results as JSON")
     p.add_argument("--out", metavar="DIR", help="write table.md, bench.json and one figure per shader")

@@ -8,8 +8,8 @@ type into RGB by overloads, and declares Shadertoy's uniforms that the text uses
 declaring (and sets glslCanvas' u_resolution, u_time, u_mouse where declared); a `main()`
 in the text is renamed out of the way. A screen-space shader (one that reads `u_resolution` or
 `iResolution`) gets `p` in pixels of a fixed 512² screen and that screen as its resolution, so
-one screen is one unit of the plane (docs/measurement.md). Every wrapper identifier has the prefix `blr_`, which neither users nor the
-compiler's `bl_` helpers use. The user's text follows `#line 1`, so driver messages point at
+one screen is one unit of the plane (docs/measurement.md). Every wrapper identifier has the
+prefix `blr_`, which neither users nor the compiler's `bl_` helpers use. The user's text follows `#line 1`, so driver messages point at
 its own lines.
 """
 
