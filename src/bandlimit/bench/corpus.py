@@ -53,6 +53,9 @@ from bandlimit.search.verify import (
 CORPUS_DIR = Path(__file__).resolve().parents[3] / "tests" / "corpus" / "realworld"
 SHADER_SUFFIXES = (".glsl", ".frag", ".fs", ".fsh")
 METHODS = ("1spp", "16spp", "verified", "unverified", "tuned")
+# Below this 1-spp L2 (a quarter of an 8-bit grey level per pixel on average) an image has
+# nothing visible to antialias, even where the two ground truths agree exactly (floor 0).
+TRIVIAL_L2 = 1e-3
 Status = Literal["ok", "diagnostic", "crash", "render error"]
 Events = Callable[[str], None]
 
@@ -93,9 +96,9 @@ class CorpusRow:
 
     @property
     def trivial(self) -> bool:
-        """Nothing to antialias: the aliased original is within the ground truth's own noise
-        (a flat image: both 0)."""
-        return self.measured and self.l2["1spp"] <= self.noise_floor
+        """Nothing to antialias: the aliased original is within the ground truth's own noise,
+        or its L2 is below `TRIVIAL_L2` (a flat image: both are 0)."""
+        return self.measured and self.l2["1spp"] <= max(self.noise_floor, TRIVIAL_L2)
 
     @property
     def undefined(self) -> bool:

@@ -1,7 +1,8 @@
 """The corpus bench's markdown table, summary and JSON document (`bench --suite corpus|DIR`).
 
 The summary's rates are over the measured, non-trivial shaders: a shader whose aliased 1-spp
-L2 is below the ground truth's noise floor has nothing to antialias (its ratios are noise
+L2 is at or below the ground truth's noise floor (or below `corpus.TRIVIAL_L2`, 0.001, where
+two ground truths agree exactly) has nothing to antialias (its ratios are noise
 over noise) and is listed apart, and so is one whose original renders NaN or Inf itself (its
 ground truth is undefined there). Failures (diagnostic, crash, render error) are counted and
 named, never silently dropped; a non-finite output ranks as infinitely bad.
@@ -98,7 +99,7 @@ def summary_markdown(s: dict[str, Any]) -> str:
     lines = [
         f"- shaders: {s['shaders']}; measured {s['measured']}; failed {len(s['failed'])}"
         + _listed([f"{k} — {v}" for k, v in s["failed"].items()]),
-        f"- trivial (1-spp L2 at or below the noise floor; not counted): {len(s['trivial'])}"
+        f"- trivial (1-spp L2 ≤ max(noise floor, 0.001); not counted): {len(s['trivial'])}"
         + _listed(s["trivial"]),
         "- original itself non-finite (no ground truth there; not counted): "
         f"{len(undefined)}" + _listed(undefined),
