@@ -80,7 +80,8 @@ def test_uniforms_and_textures_reach_the_page(tmp_path: Path) -> None:
                         options=ViewerOptions(uniforms={"u_scale": 2.5, "u_tint": (1.0, 0.5, 0.25)}))
     uniforms = page_data(page)["uniforms"]
     assert uniforms["u_scale"] == [2.5] and uniforms["u_tint"] == [1.0, 0.5, 0.25]
-    assert uniforms["iResolution"] == [256.0, 256.0, 1.0] and uniforms["iTime"] == [0.0]
+    # the renderer's fixed screen of screen-space shaders (docs/measurement.md)
+    assert uniforms["iResolution"] == [512.0, 512.0, 1.0] and uniforms["iTime"] == [0.0]
 
     image = np.zeros((2, 3, 4), dtype=np.uint8)
     image[0] = 255  # the top row white

@@ -40,6 +40,7 @@ from bandlimit.render.webgl import (
     TABLE_CAPACITY, VERTEX_SHADER, demote_outputs, pane_programs, sample_tables, scene_constants,
 )
 from bandlimit.render.wrapper import shadertoy_uniforms
+from bandlimit.sources import SCREEN_RESOLUTION
 
 PANES = ("original", "ours", "supersampled")
 SPP_CHOICES = (2, 4, 8, 16, 32, 64)
@@ -75,7 +76,8 @@ def check_programs(programs: Mapping[str, str], candidate: str, candidate_path: 
 def _uniform_table(options: ViewerOptions) -> dict[str, list[float]]:
     """Shadertoy's and glslCanvas' still-frame inputs, then the user's values (which win).
     The page sets each uniform the program declares, cut to its number of components."""
-    size = options.resolution
+    # only screen-space shaders read the resolution: they see the renderer's fixed screen
+    size = int(SCREEN_RESOLUTION)
     values: dict[str, Any] = dict(shadertoy_uniforms(size, size))
     values.update({"u_resolution": (float(size), float(size), 1.0), "u_time": 0.0,
                    "u_mouse": (0.0, 0.0, 0.0, 0.0)})
