@@ -130,7 +130,8 @@ vec3 shade(vec2 p) { return vec3(iResolution.x / 1000.0, iTime + iMouse.x, gain)
 """
     image = Renderer(source, (48, 32), uniforms={"gain": 0.75}).render(VIEW)
     assert image.shape == (32, 48, 3)
-    assert np.allclose(image[..., 0], 0.048) and np.all(image[..., 1] == 0.0)
+    # a shader reading iResolution is screen-space: it sees the fixed 512² screen, not 48×32
+    assert np.allclose(image[..., 0], 0.512) and np.all(image[..., 1] == 0.0)
     assert np.all(image[..., 2] == 0.75)
     later = Renderer(source, (48, 32), uniforms={"gain": 0.0, "iTime": 0.5}).render(VIEW)
     assert np.all(later[..., 1] == 0.5) and np.all(later[..., 2] == 0.0)
