@@ -182,13 +182,14 @@ def test_a_sampler_without_a_texture_is_a_diagnostic() -> None:
         Renderer(source, 8).render(VIEW)
 
 
-def test_glslcanvas_inputs_default_to_the_render_size_and_bad_values_are_diagnostics() -> None:
+def test_glslcanvas_inputs_default_to_the_screen_and_bad_values_are_diagnostics() -> None:
     from bandlimit.diagnostics import BandlimitError
 
     source = """uniform vec2 u_resolution;
 uniform float u_time;
-vec3 shade(vec2 p) { return vec3(u_resolution / 100.0, u_time); }"""
+vec3 shade(vec2 p) { return vec3(u_resolution / 1000.0, u_time); }"""
+    # screen-space: the fixed 512² screen whatever the render's size (docs/measurement.md)
     image = Renderer(source, (40, 20)).render(VIEW)
-    np.testing.assert_allclose(image[0, 0], (0.4, 0.2, 0.0), atol=1e-6)
+    np.testing.assert_allclose(image[0, 0], (0.512, 0.512, 0.0), atol=1e-6)
     with pytest.raises(BandlimitError, match="cannot set uniform u_resolution"):
         Renderer(source, 8, uniforms={"u_resolution": (1.0, 2.0, 3.0)}).render(VIEW)
