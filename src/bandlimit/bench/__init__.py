@@ -12,6 +12,8 @@ JSON, and one figure per shader like the paper's Figure 6.
 - `measure.py`: one shader, every method (`measure_shader`), and the suite (`run_bench`).
 - `table.py`: the markdown table and the JSON document.
 - `figure.py`: the per-shader figure (ground truth, 1 spp, 16 spp, ours, with error maps).
+- `corpus.py`, `corpus_table.py`: `--suite corpus|DIR`, the compiler on shaders it was not
+  written for (verified and unverified compile, tune, against 1 and 16 spp; docs/bench.md).
 """
 
 from bandlimit.bench.configs import CONFIGS, BenchOptions
