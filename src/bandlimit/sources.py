@@ -36,14 +36,16 @@ def screen_space(source: str) -> bool:
 
 def entry_kind(source: str) -> EntryKind:
     """`shade_bl` when the text defines the explicit-footprint entry point, else `shade`."""
-    return "shade_bl" if re.search(r"\bshade_bl\s*\(\s*(highp\s+)?vec2\s+\w+\s*,", source) else "shade"
+    explicit = re.search(r"\bshade_bl\s*\(\s*(highp\s+)?vec2\s+\w+\s*,", source)
+    return "shade_bl" if explicit else "shade"
 
 
 def _read(path: str | os.PathLike[str]) -> str:
     try:
         return Path(path).read_text(encoding="utf-8")
     except UnicodeDecodeError as exc:
-        raise BandlimitError([Diagnostic(f"not a UTF-8 text file ({exc.reason})", path=str(path))]) from exc
+        raise BandlimitError([Diagnostic(f"not a UTF-8 text file ({exc.reason})",
+                                         path=str(path))]) from exc
 
 
 def is_compiled(path: str | os.PathLike[str]) -> bool:
@@ -64,7 +66,8 @@ def compiled_source(path: str | os.PathLike[str]) -> str:
     text = _read(path)
     if entry_kind(text) != "shade_bl":
         raise BandlimitError([Diagnostic(
-            "this is not a band-limited shader: it defines no shade_bl(vec2 p, vec2 dpdx, vec2 dpdy)",
+            "this is not a band-limited shader: it defines no shade_bl(vec2 p, vec2 "
+            "dpdx, vec2 dpdy)",
             path=str(path), hint="write one with `bandlimit compile SHADER -o OUT.glsl`")])
     return text
 

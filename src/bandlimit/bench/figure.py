@@ -35,7 +35,8 @@ def figure_image(name: str, truth: np.ndarray, methods: Mapping[str, np.ndarray]
     return sheet
 
 
-def write_figure(path: Path, name: str, truth: np.ndarray, methods: Mapping[str, np.ndarray]) -> Path:
+def write_figure(path: Path, name: str, truth: np.ndarray,
+                 methods: Mapping[str, np.ndarray]) -> Path:
     buf = io.BytesIO()
     figure_image(name, truth, methods).save(buf, format="PNG")
     return write_atomic(path, buf.getvalue())

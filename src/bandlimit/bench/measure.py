@@ -170,6 +170,17 @@ def _summary(result: TuneResult) -> TuneSummary:
                        result.stopped_early)
 
 
+def _scores(images: Mapping[str, Mapping[str, list[np.ndarray]]],
+            truth: Mapping[str, list[np.ndarray]],
+            ms: Mapping[str, float]) -> dict[str, MethodScore]:
+    """Each method's L2 on both view sets, its training PSNR and its frame time."""
+    methods = {}
+    for method, imgs in images.items():
+        train, validation = (score(imgs[k], truth[k]) for k in ("train", "validation"))
+        methods[method] = MethodScore(train.l2, validation.l2, train.psnr, ms[method])
+    return methods
+
+
 def measure_shader(name: str, options: BenchOptions, *, ctx: moderngl.Context | None = None,
                    cache: GroundTruthCache | None = None, events: Events = lambda s: None,
                    figure_dir: Path | None = None) -> ShaderResult:
@@ -192,7 +203,8 @@ def measure_shader(name: str, options: BenchOptions, *, ctx: moderngl.Context | 
     events(f"{name}: ground truth")
     truth = {k: [ground_truth(base, v, options.gt_spp, GT_SEED, SIGMA, cache) for v in vs]
              for k, vs in views.items()}
-    floor_truth = [ground_truth(base, v, options.gt_spp, FLOOR_SEED, SIGMA, cache) for v in views["train"]]
+    floor_truth = [ground_truth(base, v, options.gt_spp, FLOOR_SEED, SIGMA, cache)
+                   for v in views["train"]]
     sites, tunes, sources = _candidates(name, program, options, textures, cache, events)
 
     events(f"{name}: scoring")
@@ -214,14 +226,12 @@ def measure_shader(name: str, options: BenchOptions, *, ctx: moderngl.Context | 
     ms["equal_time"] = _equal_time_ms(original, sources["ours_tune"], textures, options,
                                       views["train"][0], equal, ms["ours_tune"], ctx)
 
-    methods = {}
-    for method, imgs in images.items():
-        train, validation = (score(imgs[k], truth[k]) for k in ("train", "validation"))
-        methods[method] = MethodScore(train.l2, validation.l2, train.psnr, ms[method])
+    methods = _scores(images, truth, ms)
     figure = None
     if figure_dir is not None and options.figures:
         figure = str(write_figure(figure_dir / f"{name}.png", name, truth["train"][0],
-                                  {m: images[m]["train"][0] for m in ("1spp", "16spp", "ours_tune")}))
+                                  {m: images[m]["train"][0]
+                                   for m in ("1spp", "16spp", "ours_tune")}))
     del images
     return ShaderResult(
         name=name, lines=source_lines(path.read_text(encoding="utf-8")), sites=sites,
@@ -248,8 +258,9 @@ def _candidates(name: str, program: Program, options: BenchOptions,
     return sites, tunes, sources
 
 
-def _timing_renderers(original: str, sources: Mapping[str, str], textures: Mapping[str, np.ndarray],
-                      options: BenchOptions, ctx: moderngl.Context) -> tuple[Renderer, dict[str, Renderer]]:
+def _timing_renderers(original: str, sources: Mapping[str, str],
+                      textures: Mapping[str, np.ndarray], options: BenchOptions,
+                      ctx: moderngl.Context) -> tuple[Renderer, dict[str, Renderer]]:
     size = (options.timing_resolution, options.timing_resolution)
     return (Renderer(original, size, textures=textures, ctx=ctx),
             {m: Renderer(src, size, textures=textures, ctx=ctx) for m, src in sources.items()})
@@ -283,7 +294,8 @@ def _equal_time_ms(original: str, ours: str, textures: Mapping[str, np.ndarray],
 
 
 def run_bench(options: BenchOptions, *, out_dir: Path | None = None,
-              events: Events = lambda s: None, cache: GroundTruthCache | None = None) -> BenchResult:
+              events: Events = lambda s: None,
+              cache: GroundTruthCache | None = None) -> BenchResult:
     """The bench over the options' suite (or its `shaders` subset), in suite order."""
     names = options.shaders or suite(options.suite)
     start = time.monotonic()

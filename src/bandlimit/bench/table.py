@@ -61,7 +61,8 @@ def markdown(result: BenchResult) -> str:
     o = result.options
     head = (f"Device: {result.device} ({result.clock} clock); {o.resolution}² images, 5 training + "
             f"5 validation views, ground truth {o.gt_spp} spp; frame times at "
-            f"{o.timing_resolution}², median of {o.frames}; total {result.seconds / 60:.1f} min.\n\n")
+            f"{o.timing_resolution}², median of {o.frames}; total "
+            f"{result.seconds / 60:.1f} min.\n\n")
     header = [c.replace(" | ", " \\| ") for c in COLUMNS]  # one column holds two values
     lines = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in COLUMNS) + "|"]
     lines += ["| " + " | ".join(row(r)) + " |" for r in result.shaders]
@@ -86,12 +87,14 @@ def shader_json(r: ShaderResult) -> dict[str, Any]:
         "l2_ratio_16spp": {"train": r.l2_ratio("ours_tune"),
                            "validation": r.l2_ratio("ours_tune", views="validation")},
         "paper_ratio": PAPER_RATIO.get(r.name),
-        "time_ratio_16spp": {"raw": r.time_ratio("ours_tune"), "shading": r.shading_ratio("ours_tune")},
+        "time_ratio_16spp": {"raw": r.time_ratio("ours_tune"),
+                             "shading": r.shading_ratio("ours_tune")},
         "harness_ms": r.harness_ms, "noise_floor": r.noise_floor,
         "equal_time_spp": r.equal_time_spp,
         "tunes": {k: {**asdict(v), "coefficients": {str(i): c for i, c in v.coefficients.items()}}
                   for k, v in r.tunes.items()},
-        "paper": dict(zip(("lines", "exprs", "l2_ours", "l2_msaa16", "ms_ours", "ms_msaa16"), paper))
+        "paper": dict(zip(("lines", "exprs", "l2_ours", "l2_msaa16", "ms_ours", "ms_msaa16"),
+                          paper))
         if paper else None,
         "seconds": r.seconds, "figure": r.figure,
     })

@@ -14,8 +14,20 @@ from rich.console import Console
 
 from bandlimit import defaults
 from bandlimit.cli.arguments import (
-    Subparsers, add_entry, add_ground_truth_spp, add_render_inputs, add_resolution, add_shader, add_target,
-    argument_error, nonnegative, positive, print_warnings, render_inputs, resolve_shader_path, seconds,
+    Subparsers,
+    add_entry,
+    add_ground_truth_spp,
+    add_render_inputs,
+    add_resolution,
+    add_shader,
+    add_target,
+    argument_error,
+    nonnegative,
+    positive,
+    print_warnings,
+    render_inputs,
+    resolve_shader_path,
+    seconds,
 )
 from bandlimit.diagnostics import BandlimitError, Diagnostic
 
@@ -26,9 +38,9 @@ if TYPE_CHECKING:
 def run_tune(args: argparse.Namespace, out: Console) -> int:
     from bandlimit.files import check_output_path, write_atomic
     from bandlimit.front.glsl import load_shader
+    from bandlimit.search.genetic import GeneticOptions
     from bandlimit.search.log import write_log
     from bandlimit.search.progress import RichProgress
-    from bandlimit.search.genetic import GeneticOptions
     from bandlimit.search.simplex import SimplexOptions
     from bandlimit.search.tune import TuneOptions, tune
 
@@ -49,7 +61,8 @@ def run_tune(args: argparse.Namespace, out: Console) -> int:
         raise argument_error(str(exc)) from exc
     program = load_shader(path, entry=args.entry)
     with RichProgress() as bars:
-        result = tune(program, options, progress=bars, **render_inputs(args))  # type: ignore[arg-type]
+        result = tune(program, options, progress=bars,
+                      **render_inputs(args))  # type: ignore[arg-type]
     write_atomic(args.output, result.glsl, inputs=[path])
     write_log(log_path, result, str(path), inputs=(path,))
     print_tune(args, out, result, path)
@@ -79,15 +92,19 @@ def print_tune(args: argparse.Namespace, out: Console, result: TuneResult, path:
 
 
 def add_tune(sub: Subparsers) -> None:
-    p = sub.add_parser("tune", help="search which sites to replace and their footprint coefficients",
-                       description="Genetic search over the sites to replace, then Nelder-Mead over "
-                       "their footprint coefficients, against SHADER's ground truth on the training "
-                       "views; scored on the validation views. Writes the specialized band-limited "
-                       "shader and a JSON log. Ctrl-C stops and writes the best result so far.")
+    p = sub.add_parser("tune",
+                       help="search which sites to replace and their footprint coefficients",
+                       description="Genetic search over the sites to replace, then Nelder-Mead "
+                       "over their footprint coefficients, against SHADER's ground truth on the "
+                       "training views; scored on the validation views. Writes the specialized "
+                       "band-limited shader and a JSON log. Ctrl-C stops and writes the best "
+                       "result so far.")
     add_shader(p, example="circles1")
     p.add_argument("-o", "--output", required=True, help="the band-limited GLSL file to write")
-    p.add_argument("--log", metavar="FILE.json", help="the JSON log (default: OUTPUT with .tune.json)")
-    p.add_argument("--budget", type=seconds, metavar="SECONDS", help="wall-clock limit for the whole run")
+    p.add_argument("--log", metavar="FILE.json",
+                   help="the JSON log (default: OUTPUT with .tune.json)")
+    p.add_argument("--budget", type=seconds, metavar="SECONDS",
+                   help="wall-clock limit for the whole run")
     p.add_argument("--seed", type=int, default=0, help="search seed (default 0)")
     p.add_argument("--population", type=positive, default=defaults.POPULATION,
                    help=f"genomes per generation (default {defaults.POPULATION})")
@@ -123,12 +140,15 @@ def run_bench(args: argparse.Namespace, out: Console) -> int:
     unknown = [n for n in names if n not in known]
     if unknown:
         raise BandlimitError([Diagnostic(f"no shader {unknown[0]!r} in suite {args.suite}",
-                                         path="--shaders", hint=f"suite {args.suite}: {', '.join(known)}")])
-    options = BenchOptions.quick(args.suite, names) if args.quick else BenchOptions(suite=args.suite, shaders=names)
+                                         path="--shaders",
+                                         hint=f"suite {args.suite}: {', '.join(known)}")])
+    options = (BenchOptions.quick(args.suite, names) if args.quick
+               else BenchOptions(suite=args.suite, shaders=names))
     if args.tune_s is not None:
         from dataclasses import replace
 
-        options = replace(options, tune_s=args.tune_s, max_tune_s=max(args.tune_s, options.max_tune_s))
+        options = replace(options, tune_s=args.tune_s,
+                          max_tune_s=max(args.tune_s, options.max_tune_s))
     err = Console(stderr=True, highlight=False)
     out_dir = Path(args.out) if args.out else None
     result = run_bench(options, out_dir=out_dir, events=lambda line: err.print(line, markup=False))
@@ -170,9 +190,13 @@ def run_corpus_bench(args: argparse.Namespace, out: Console, names: tuple[str, .
 
 
 def add_bench(sub: Subparsers) -> None:
-    p = sub.add_parser("bench", help="the paper's Table 2 on the built-in suite: every method, L2 and run time",
-                       description="For each shader of the suite: L2 error and frame time of 1 spp, 16 "
-                       "Gaussian spp, 16 stratified spp, supersampling at equal time, adhoc, dorn2015 "
+    p = sub.add_parser("bench",
+                       help="the paper's Table 2 on the built-in suite: every method, "
+                            "L2 and run time",
+                       description="For each shader of the suite: L2 error and frame "
+                                   "time of 1 spp, 16 "
+                       "Gaussian spp, 16 stratified spp, supersampling at equal time, "
+                       "adhoc, dorn2015 "
                        "(tuned), ours compiled and ours tuned; a markdown table, JSON and figures.")
     p.add_argument("--suite", default="a", metavar="a|b|all|corpus|DIR",
                    help="a: the paper's Table 2 (default); b: Yang & Barnes 2018; all: both; "
@@ -188,5 +212,6 @@ def add_bench(sub: Subparsers) -> None:
                    "(default 5)")
     p.add_argument("--no-tune", action="store_true", help="corpus/DIR: skip the tune")
     p.add_argument("--json", metavar="FILE", help="write the results as JSON")
-    p.add_argument("--out", metavar="DIR", help="write table.md, bench.json and one figure per shader")
+    p.add_argument("--out", metavar="DIR",
+                   help="write table.md, bench.json and one figure per shader")
     p.set_defaults(func=run_bench)

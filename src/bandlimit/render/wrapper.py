@@ -9,8 +9,8 @@ declaring (and sets glslCanvas' u_resolution, u_time, u_mouse where declared); a
 in the text is renamed out of the way. A screen-space shader (one that reads `u_resolution` or
 `iResolution`) gets `p` in pixels of a fixed 512² screen and that screen as its resolution, so
 one screen is one unit of the plane (docs/measurement.md). Every wrapper identifier has the
-prefix `blr_`, which neither users nor the compiler's `bl_` helpers use. The user's text follows `#line 1`, so driver messages point at
-its own lines.
+prefix `blr_`, which neither users nor the compiler's `bl_` helpers use. The user's text
+follows `#line 1`, so driver messages point at its own lines.
 """
 
 from __future__ import annotations
@@ -115,7 +115,8 @@ def fragment_program(source: str, main: str, decls: str = "") -> str:
 
 def camera_uniforms(view: View, width: int, height: int) -> dict[str, UniformValue]:
     cam = view.camera(width, height)
-    return {"blr_eye": cam.eye, "blr_dir0": cam.dir0, "blr_dirdx": cam.dirdx, "blr_dirdy": cam.dirdy}
+    return {"blr_eye": cam.eye, "blr_dir0": cam.dir0, "blr_dirdx": cam.dirdx,
+            "blr_dirdy": cam.dirdy}
 
 
 def shadertoy_uniforms(width: int, height: int) -> dict[str, UniformValue]:
@@ -170,12 +171,14 @@ class WrappedProgram:
             except (struct.error, TypeError, ValueError, moderngl.Error) as exc:
                 raise BandlimitError([Diagnostic(
                     f"cannot set uniform {name} to {value!r}: {exc}", path="<render>",
-                    hint="give as many numbers as the uniform has components, integers for int types")]) from exc
+                    hint="give as many numbers as the uniform has components, "
+                         "integers for int types")]) from exc
 
     def _canvas_defaults(self, width: int, height: int) -> dict[str, UniformValue]:
         """glslCanvas / Book of Shaders inputs, where declared: u_resolution (vec2 or vec3),
         u_time = 0, u_mouse = 0."""
-        program, values = self.quad.program, {}
+        program = self.quad.program
+        values: dict[str, UniformValue] = {}
         if "u_resolution" in program:
             dims = getattr(program["u_resolution"], "dimension", 2)
             values["u_resolution"] = (float(width), float(height), 1.0)[:max(2, min(3, dims))]
@@ -183,7 +186,7 @@ class WrappedProgram:
             values["u_time"] = 0.0
         if "u_mouse" in program:
             values["u_mouse"] = (0.0,) * max(2, min(4, getattr(program["u_mouse"], "dimension", 2)))
-        return values  # type: ignore[return-value]
+        return values
 
 
 def samplers(quad: QuadProgram) -> dict[str, bool]:
@@ -191,9 +194,11 @@ def samplers(quad: QuadProgram) -> dict[str, bool]:
     found = {}
     for name in quad.program:
         member = quad.program[name]
-        if (isinstance(member, moderngl.Uniform) and not name.startswith("blr_")
-                and member.gl_type in _OTHER_SAMPLERS | {_SAMPLER_2D}):
-            found[name] = member.gl_type == _SAMPLER_2D
+        if not isinstance(member, moderngl.Uniform) or name.startswith("blr_"):
+            continue
+        gl_type = member.gl_type  # type: ignore[attr-defined]  # moderngl's stubs omit it
+        if gl_type in _OTHER_SAMPLERS | {_SAMPLER_2D}:
+            found[name] = gl_type == _SAMPLER_2D
     return found
 
 
@@ -211,6 +216,8 @@ def wrap(source: str, main: str, decls: str = "", textures: Mapping[str, np.ndar
     if missing:
         raise BandlimitError([Diagnostic(
             f"the shader samples {', '.join(missing)} but no texture was given for it",
-            path="<render>", hint="give an RGBA image per sampler (CLI: --texture NAME=image.png)")])
-    uploaded = {name: upload_texture(quad.program.ctx, image) for name, image in (textures or {}).items()}
+            path="<render>",
+            hint="give an RGBA image per sampler (CLI: --texture NAME=image.png)")])
+    uploaded = {name: upload_texture(quad.program.ctx, image)
+                for name, image in (textures or {}).items()}
     return WrappedProgram(quad, uploaded, first_unit, screen_space(_VERSION_RE.sub("", source)))
