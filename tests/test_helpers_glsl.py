@@ -22,6 +22,7 @@ from scipy import special
 from bandlimit.back.glsl.helper_library import helper_source
 from bandlimit.render.context import gl_context
 from bandlimit.render.quad import FloatTarget, compile_quad, draw
+from bandlimit.rewrite import closed_forms
 from bandlimit.rewrite.rules import RULES, Rule
 
 GRID = 1536  # random samples per helper on x ∈ [−20, 20], w ∈ [1e-3, 10] (log-uniform)
@@ -170,8 +171,10 @@ def tolerance(case: Case, args: np.ndarray, ref: np.ndarray) -> np.ndarray:
 
 def _reference(case: Case, args: np.ndarray) -> np.ndarray:
     a = args.astype(np.float64)
+    # bl_exp caps its width (bl_exp.glsl says why); the rule's reference is the exact convolution
+    reference = closed_forms.exp_capped if case.rule.name == "exp" else case.reference
     with np.errstate(all="ignore"):
-        return case.reference(*[a[:, i] for i in range(a.shape[1])])
+        return reference(*[a[:, i] for i in range(a.shape[1])])
 
 
 @pytest.mark.parametrize("case", CASES, ids=lambda c: c.helper)
@@ -198,7 +201,7 @@ def test_helper_corner_cases(case: Case) -> None:
     ref = _reference(case, args)
     holdable = np.isfinite(ref) & (np.abs(ref) < 1e30)
     if case.rule.name == "exp":
-        holdable &= (args[:, 0] + 0.5 * args[:, -1].astype(np.float64) ** 2) < 80.0  # capped above
+        holdable &= (args[:, 0] + 0.5 * np.minimum(args[:, -1].astype(np.float64), 2.0) ** 2) < 80.0
     w = args[:, -1].astype(np.float64)
     if case.derivative:
         holdable &= w > 1.0  # f̂' of w → 0 is a Dirac comb: only its finiteness is meaningful

@@ -184,8 +184,9 @@ def _call(n: Node, ds: list[Node | None]) -> Node | None:
 
 
 def _positive(x: Node) -> Node:
-    """A divisor that is 0 where the slope of sqrt/length is infinite, kept finite: the
-    footprint there becomes large, never inf (inf·0 would make the whole pixel NaN)."""
+    """A divisor that is 0 where the slope of sqrt/length/asin/acos is infinite, kept finite:
+    the footprint there becomes large, never inf (inf·0 would make the whole pixel NaN; at
+    |x| = 1 of a saturated `asin(clamp(x, -1, 1))` the clamp's slope is 0, so the product is 0)."""
     return ir.call("max", [x, _f(1e-30, x)])
 
 
@@ -207,8 +208,8 @@ _CHAIN: dict[str, Callable[[Node, Node], Node]] = {
     "abs": lambda x, fx: _c("sign", x),
     "radians": lambda x, fx: _f(0.017453292519943295, x),
     "degrees": lambda x, fx: _f(57.29577951308232, x),
-    "asin": lambda x, fx: _c("inversesqrt", ir.sub(_f(1.0, x), ir.mul(x, x))),
-    "acos": lambda x, fx: ir.neg(_c("inversesqrt", ir.sub(_f(1.0, x), ir.mul(x, x)))),
+    "asin": lambda x, fx: _c("inversesqrt", _positive(ir.sub(_f(1.0, x), ir.mul(x, x)))),
+    "acos": lambda x, fx: ir.neg(_c("inversesqrt", _positive(ir.sub(_f(1.0, x), ir.mul(x, x))))),
     "atan": lambda x, fx: ir.div(_f(1.0, x), ir.add(_f(1.0, x), ir.mul(x, x))),
     "sinh": lambda x, fx: _c("cosh", x),
     "cosh": lambda x, fx: _c("sinh", x),

@@ -283,14 +283,23 @@ def cos_dx(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
     return -np.sin(f64(x)) * np.exp(-0.5 * f64(w) ** 2)
 
 
+EXP_WIDTH_CAP = 2.0  # the GLSL helper uses min(w, 2): bl_exp.glsl says why
+
+
 def exp(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
-    """e^{x + w²/2}: the mean of a log-normal."""
+    """e^{x + w²/2}: the mean of a log-normal (the exact convolution; `bl_exp` caps w at
+    `EXP_WIDTH_CAP`, and `exp_capped` is its reference)."""
     with np.errstate(over="ignore"):
         return np.exp(f64(x) + 0.5 * f64(w) ** 2)
 
 
 def exp_dx(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
     return exp(x, w)
+
+
+def exp_capped(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
+    """What `bl_exp` computes: the log-normal mean with the width capped, e^{x + min(w, 2)²/2}."""
+    return exp(x, np.minimum(f64(w), EXP_WIDTH_CAP))
 
 
 def mix(a: npt.ArrayLike, b: npt.ArrayLike, t: npt.ArrayLike, w: npt.ArrayLike) -> Array:

@@ -171,7 +171,7 @@ RULES: tuple[Rule, ...] = (
           call=CallMatch("pow", consts=((1, 3.0),), keep=(0,)), cost=1.3, breaks=_smooth),
     _rule("pow4", "x", "x⁴ + 6x²w² + 3w⁴", original=og.pow4, pattern="x * x * x * x; pow(x, 4.0)",
           call=CallMatch("pow", consts=((1, 4.0),), keep=(0,)), cost=1.2, breaks=_smooth),
-    _rule("exp", "x", "e^{x + w²/2} (exponent capped at 80 in GLSL)", original=np.exp,
+    _rule("exp", "x", "e^{x + w²/2} (GLSL: w capped at 2, exponent at 80)", original=np.exp,
           call=CallMatch("exp"), pattern="exp(x)", cost=1.3, breaks=_smooth),
     _rule("tanh", "x", "Σ_k a_k·erf(c_k·x/√(1 + 2c_k²w²)), k ≤ 5: the exact convolution of the "
           "minimax fit tanh(x) ≈ Σ_k a_k·erf(c_k·x), so within the fit's error 1.4e-6 of E[tanh X]",
