@@ -55,6 +55,17 @@ BASE_RESOLUTION = 256  # the scene's resolution (DESIGN §4): view heights are g
 # yaws (5°, 41°, 67° mod 90) are none of the training or validation yaws.
 VERIFY_VIEWS: tuple[tuple[float, float, float], ...] = (
     (5.0, 21.14, 16.0), (131.0, 40.0, 4.0), (247.0, 25.0, 24.0))
+# (yaw°, pitch°, height), rendered at `wide_resolution` (20²) with the height *not* scaled: every
+# pixel's footprint is 256/20 = 12.8 times what the same view has at 256² (equivalent heights
+# 179, 115 and 256 at 256²). A shader drawn small (a thumbnail, a distant surface) lives there,
+# and there approximations break that the 256²-footprint views never see: a log-normal mean of a
+# clamped argument, a smoothed step whose input's width is larger than its range, a sign of
+# x·y whose linearised width spans zero where the pixel's real footprint does not. 400 pixels
+# cost next to nothing. Two look near a half-axis (the −x axis 12° left of the centre, the −y
+# axis 8° right; the field of view spans ±20°), where patterns built of products of p.x and p.y
+# change sign, one between axes; no yaw (12°, 82°, 48° mod 90) is one of the scene's.
+WIDE_VIEWS: tuple[tuple[float, float, float], ...] = (
+    (192.0, 24.0, 14.0), (262.0, 30.0, 9.0), (48.0, 20.0, 20.0))
 
 
 def verification_views(resolution: int, views: tuple[tuple[float, float, float], ...] = VERIFY_VIEWS
@@ -71,19 +82,36 @@ class VerifyOptions:
     view_set: tuple[tuple[float, float, float], ...] = VERIFY_VIEWS
     gt_spp: int = 256
     gt_seed: int = 1
+    wide_view_set: tuple[tuple[float, float, float], ...] = WIDE_VIEWS
+    wide_resolution: int = 20
     max_units: int = 24  # at most 2 + 4 × 24 candidate sets are rendered
     margin: float = 1.0  # the output must have L2 < margin × the original's 1-spp L2 ...
     view_slack: float = 0.02  # ... and no view's L2 above the original's by 2% of that L2
 
     def __post_init__(self) -> None:
-        if min(self.resolution, self.gt_spp, self.max_units, len(self.view_set)) < 1:
+        if min(self.resolution, self.wide_resolution, self.gt_spp, self.max_units,
+               len(self.view_set)) < 1:
             raise ValueError("resolution, ground-truth spp, max_units and views must be positive")
         if not self.margin > 0 or self.view_slack < 0:
             raise ValueError("the margin must be positive and the view slack not negative")
 
     @property
     def views(self) -> tuple[View, ...]:
+        """The views at `resolution` (footprints as at 256²)."""
         return verification_views(self.resolution, self.view_set)
+
+    @property
+    def wide_views(self) -> tuple[View, ...]:
+        """The views at `wide_resolution`, heights as given (footprints 256/size times wider)."""
+        return tuple(View(yaw_deg=y, pitch_deg=pitch, height=h) for y, pitch, h in self.wide_view_set)
+
+    @property
+    def all_views(self) -> tuple[View, ...]:
+        """Every view in scoring order (a `Score.per_view` index is an index here)."""
+        return self.views + self.wide_views
+
+    def resolution_of(self, k: int) -> int:
+        return self.resolution if k < len(self.view_set) else self.wide_resolution
 
 
 @dataclass(frozen=True)
@@ -172,25 +200,49 @@ def _score(images: tuple[np.ndarray, ...], references: tuple[np.ndarray, ...]) -
     return Score(float(np.mean(l2s)), bad, tuple(l2s))
 
 
+@dataclass(frozen=True)
+class _Group:
+    """The views at one resolution: the original's renderer and the search variant's objective."""
+
+    original: Renderer
+    objective: Objective
+
+
 @dataclass
 class _Bench:
     """The renderers and references of one verification (made once, reused by every set)."""
 
-    original: Renderer
-    objective: Objective
+    groups: tuple[_Group, ...]
     coefficients: Mapping[int, float]
     n_sites: int
     device: str
     reference_nonfinite: int
 
+    @property
+    def references(self) -> tuple[np.ndarray, ...]:
+        return tuple(r for g in self.groups for r in g.objective.references)
+
     def original_score(self) -> Score:
-        return _score(tuple(self.original.render(v) for v in self.objective.views),
-                      self.objective.references)
+        images = tuple(g.original.render(v) for g in self.groups for v in g.objective.views)
+        return _score(images, self.references)
 
     def measure(self, units: frozenset[Unit]) -> Score:
         on = {i for unit in units for i in unit}
         genome = tuple(i in on for i in range(self.n_sites))
-        return _score(self.objective.images(genome, self.coefficients), self.objective.references)
+        images = tuple(im for g in self.groups for im in g.objective.images(genome, self.coefficients))
+        return _score(images, self.references)
+
+
+def _renderers(program: Program, search: Result, size: int, first: View, ctx: moderngl.Context,
+               uniforms: Mapping[str, UniformValue] | None, textures: Mapping[str, np.ndarray]
+               ) -> tuple[Renderer, Renderer]:
+    """The original and the search variant at `size`, both compiled now (errors surface here)."""
+    original = Renderer(emit_program(program, EmitOptions(as_kind="shade")), size,
+                        uniforms=uniforms, textures=textures, ctx=ctx)
+    variant = Renderer(search.glsl, size, uniforms=uniforms, textures=textures, ctx=ctx)
+    original.render(first)
+    variant.render(first)
+    return original, variant
 
 
 def _bench(program: Program, compiled: Result, search: Result, options: VerifyOptions,
@@ -199,23 +251,23 @@ def _bench(program: Program, compiled: Result, search: Result, options: VerifyOp
            timings: dict[str, float]) -> _Bench:
     start = time.perf_counter()
     ctx = context()
-    size = (options.resolution, options.resolution)
-    original = Renderer(emit_program(program, EmitOptions(as_kind="shade")), size,
-                        uniforms=uniforms, textures=textures, ctx=ctx)
-    variant = Renderer(search.glsl, size, uniforms=uniforms, textures=textures, ctx=ctx)
-    views = options.views
-    original.render(views[0])  # compile both programs now (errors surface here, timed as GL)
-    variant.render(views[0])
+    sets = [(options.resolution, options.views), (options.wide_resolution, options.wide_views)]
+    sets = [(size, views) for size, views in sets if views]
+    pairs = [_renderers(program, search, size, views[0], ctx, uniforms, textures)
+             for size, views in sets]
     timings["gl"] = time.perf_counter() - start
     start = time.perf_counter()
-    truth = [ground_truth(original, v, options.gt_spp, options.gt_seed, sigma, cache) for v in views]
+    groups, bad = [], 0
+    for (original, variant), (_, views) in zip(pairs, sets, strict=True):
+        truth = [ground_truth(original, v, options.gt_spp, options.gt_seed, sigma, cache)
+                 for v in views]
+        bad += sum(int(np.count_nonzero(~np.isfinite(t[..., :3]).all(axis=-1))) for t in truth)
+        # a NaN in the reference would make every candidate's L2 NaN: those pixels count as 0
+        truth = [np.nan_to_num(t, nan=0.0, posinf=1.0, neginf=0.0) for t in truth]
+        groups.append(_Group(original, Objective(variant, views, truth)))
     timings["ground_truth"] = time.perf_counter() - start
-    bad = sum(int(np.count_nonzero(~np.isfinite(t[..., :3]).all(axis=-1))) for t in truth)
-    # a NaN in the reference would make every candidate's L2 NaN: those pixels count as 0
-    truth = [np.nan_to_num(t, nan=0.0, posinf=1.0, neginf=0.0) for t in truth]
-    objective = Objective(variant, views, truth)
     chosen = {s.index: s.coefficient for s in compiled.sites if s.chosen}
-    return _Bench(original, objective, chosen, len(compiled.sites), device_name(ctx), bad)
+    return _Bench(tuple(groups), chosen, len(compiled.sites), device_name(ctx), bad)
 
 
 def _output(program: Program, options: CompileOptions, compiled: Result, kept: frozenset[int]
@@ -331,10 +383,10 @@ def _decide(program: Program, options: CompileOptions, compiled: Result, verify:
     timings["verify"] = time.perf_counter() - start - timings["compile"]
     timings["total"] = time.perf_counter() - start
     return VerifiedResult(result, compiled, verdict, site_decisions(compiled, verdict, kept),
-                          _warnings(verdict, verify.views), None, verify, timings)
+                          _warnings(verdict, verify), None, verify, timings)
 
 
-def _warnings(verdict: Verdict, views: tuple[View, ...]) -> tuple[str, ...]:
+def _warnings(verdict: Verdict, verify: VerifyOptions) -> tuple[str, ...]:
     if not verdict.fell_back:
         return ()
     o, c = verdict.original, verdict.compiled
@@ -344,9 +396,10 @@ def _warnings(verdict: Verdict, views: tuple[View, ...]) -> tuple[str, ...]:
         what = f"L2 {c.l2:.4f} against {o.l2:.4f} for the original at 1 spp"
     else:  # better on average, but one view (a scale regime) much worse
         k = int(np.argmax(np.subtract(c.per_view, o.per_view)))
-        v = views[k]
+        v, size = verify.all_views[k], verify.resolution_of(k)
         what = (f"L2 {c.l2:.4f} against {o.l2:.4f} on average, but {c.per_view[k]:.4f} against "
-                f"{o.per_view[k]:.4f} on the view at pitch {v.pitch_deg:g}°, height {v.height:g}")
+                f"{o.per_view[k]:.4f} on the view at pitch {v.pitch_deg:g}°, height {v.height:g} "
+                f"({size}²)")
     return ((f"band-limiting did not improve this shader on the verification views ({what}), nor "
              f"did any subset of its sites on every view: wrote the original (no site replaced)"),)
 
@@ -399,7 +452,8 @@ def verification_report(v: VerifiedResult) -> str:
     if v.verdict is None:
         return f"not verified ({v.skipped})"
     d, o = v.verdict, v.options
-    lines = [(f"verified on {len(o.views)} views at {o.resolution}², {o.gt_spp}-spp ground truth "
+    lines = [(f"verified on {len(o.views)} views at {o.resolution}² and {len(o.wide_views)} at "
+              f"{o.wide_resolution}², {o.gt_spp}-spp ground truth "
               f"({d.device}): {d.renders} renders, {v.timings.get('verify', 0.0):.2f} s"),
              (f"  L2 original 1 spp {_l2(d.original)}, every chosen site {_l2(d.compiled)}, "
               f"output {_l2(d.output)}")]
@@ -439,6 +493,8 @@ def verification_json(v: VerifiedResult, extra: Mapping[str, object]) -> dict[st
         "renders": d.renders if d else 0,
         "device": d.device if d else None,
         "settings": {"resolution": o.resolution, "views": [vw.key() for vw in o.views],
+                     "wide_resolution": o.wide_resolution,
+                     "wide_views": [vw.key() for vw in o.wide_views],
                      "gt_spp": o.gt_spp, "gt_seed": o.gt_seed, "max_units": o.max_units,
                      "margin": o.margin},
         "timings_s": dict(v.timings),
