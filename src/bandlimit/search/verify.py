@@ -57,15 +57,16 @@ VERIFY_VIEWS: tuple[tuple[float, float, float], ...] = (
     (5.0, 21.14, 16.0), (131.0, 40.0, 4.0), (247.0, 25.0, 24.0))
 # (yaw°, pitch°, height), rendered at `wide_resolution` (20²) with the height *not* scaled: every
 # pixel's footprint is 256/20 = 12.8 times what the same view has at 256² (equivalent heights
-# 179, 115 and 256 at 256²). A shader drawn small (a thumbnail, a distant surface) lives there,
-# and there approximations break that the 256²-footprint views never see: a log-normal mean of a
-# clamped argument, a smoothed step whose input's width is larger than its range, a sign of
-# x·y whose linearised width spans zero where the pixel's real footprint does not. 400 pixels
-# cost next to nothing. Two look near a half-axis (the −x axis 12° left of the centre, the −y
-# axis 8° right; the field of view spans ±20°), where patterns built of products of p.x and p.y
-# change sign, one between axes; no yaw (12°, 82°, 48° mod 90) is one of the scene's.
+# 115–307 at 256²). A shader drawn small (a thumbnail, a distant surface) lives there, and there
+# approximations break that the 256²-footprint views never see: a log-normal mean of a clamped
+# argument, a smoothed step whose input's width is larger than its range, a step across a line
+# through the origin whose linearised width spans the line where the pixel's real (perspective,
+# one-sided) footprint does not. Which of those a view meets depends on where the lines and axes
+# fall in it, so six yaws 60° apart (25° mod 60: none of the scene's yaws), with heights and
+# pitches varied; 400 pixels a view cost next to nothing.
 WIDE_VIEWS: tuple[tuple[float, float, float], ...] = (
-    (192.0, 24.0, 14.0), (262.0, 30.0, 9.0), (48.0, 20.0, 20.0))
+    (25.0, 24.0, 14.0), (85.0, 30.0, 9.0), (145.0, 20.0, 20.0),
+    (205.0, 27.0, 11.0), (265.0, 22.0, 17.0), (325.0, 18.0, 24.0))
 
 
 def verification_views(resolution: int, views: tuple[tuple[float, float, float], ...] = VERIFY_VIEWS
