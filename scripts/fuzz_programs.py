@@ -1,13 +1,17 @@
 """Differential testing of `bandlimit compile` on random programs.
 
 Usage: .venv/bin/python scripts/fuzz_programs.py N [--seed S] [--res R] [--gt-spp K]
+                                                 [--views SET:I,...] [--unseen]
                                                  [--out DIR] [--reduce [--budget B]] [--static]
 
 Checks N programs of `bench/programs.random_program` from seed S on (a seed whose original is
 NaN/Inf somewhere on the plane is skipped and the next seed taken; the skips are listed): the
 front end accepts it, the default compile output validates with glslangValidator, and — unless
 `--static` — rendered on the plane scene at R×R (3 views, a K-spp Gaussian ground truth) the
-output is finite and its L2 is at most 1.02 × the aliased 1-spp L2 (+ 1/1024). Prints progress
+output is finite and its L2 is at most 1.02 × the aliased 1-spp L2 (+ 1/1024). `--views`
+names the scene views (`train:0,train:2,validation:1`, the default); `--unseen` is the second
+configuration `fuzzing.UNSEEN` (32², validation views 0, 2, 4), which no verification view
+resembles. Prints progress
 and a summary (the worst 10 with their seeds); writes each failing program to DIR/seed<N>.glsl
 and, with `--reduce`, its reduction to DIR/seed<N>_<stage>_<calls>.glsl (the form kept in
 tests/corpus/fuzz/), and DIR/summary.json.
@@ -26,6 +30,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))
 
 from bandlimit.bench.fuzzing import (
+    UNSEEN,
     FuzzSettings,
     ProgramCheck,
     called_names,
@@ -78,6 +83,14 @@ def reduce_failure(seed: int, check: ProgramCheck, settings: FuzzSettings, out: 
     return path
 
 
+def _views(text: str) -> tuple[tuple[str, int], ...]:
+    pairs = [item.split(":") for item in text.split(",") if item]
+    if not pairs or any(len(p) != 2 or p[0] not in ("train", "validation") or not p[1].isdigit()
+                        for p in pairs):
+        raise argparse.ArgumentTypeError(f"views must be SET:INDEX,... with SET train or validation: {text!r}")
+    return tuple((name, int(index)) for name, index in pairs)
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("count", type=int)
@@ -88,8 +101,12 @@ def main() -> int:
     ap.add_argument("--reduce", action="store_true", help="reduce each failure to a minimal shader")
     ap.add_argument("--budget", type=int, default=600, help="predicate calls per reduction")
     ap.add_argument("--static", action="store_true", help="front end, compile and glslang only")
+    ap.add_argument("--views", type=_views, default=FuzzSettings().views,
+                    help="scene views as SET:INDEX,... (default train:0,train:2,validation:1)")
+    ap.add_argument("--unseen", action="store_true", help="the second configuration (32², validation 0, 2, 4)")
     args = ap.parse_args()
-    settings = FuzzSettings(resolution=args.res, gt_spp=args.gt_spp)
+    settings = (UNSEEN if args.unseen else
+                FuzzSettings(resolution=args.res, gt_spp=args.gt_spp, views=args.views))
     args.out.mkdir(parents=True, exist_ok=True)
     start, results = time.perf_counter(), []
     for seed, check in fuzz_seeds(args.count, args.seed, settings, render=not args.static):
@@ -104,7 +121,8 @@ def main() -> int:
     elapsed = time.perf_counter() - start
     print(summary(results, elapsed), flush=True)
     (args.out / "summary.json").write_text(json.dumps(
-        {"settings": {"res": args.res, "gt_spp": args.gt_spp, "first_seed": args.seed},
+        {"settings": {"res": settings.resolution, "gt_spp": settings.gt_spp, "first_seed": args.seed,
+                      "views": [list(v) for v in settings.views]},
          "results": {str(s): r.to_json() for s, r in results}}, indent=1), encoding="utf-8")
     if args.reduce:
         for seed, check in results:

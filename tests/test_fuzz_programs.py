@@ -1,15 +1,16 @@
 """Random-program differential testing of `compile` (issue 13, deliverable 4).
 
 The generator (`bench/programs.py`) is deterministic and covers the language; every program it
-makes passes the front end and compiles to GLSL that glslang accepts; rendered at 16×16 on the
-plane scene, the default output is finite and no worse than the aliased original at 1 sample
-per pixel (L2 ≤ 1.02 × the 1-spp L2 + 1/1024). The reduced failures the fuzzer found live in
-`tests/corpus/fuzz/` and are checked here too.
+makes passes the front end and compiles (unverified: nothing rendered) to GLSL that glslang
+accepts; the verified output (what `bandlimit compile` writes) validates and, rendered at 16×16
+on the plane scene, is finite and no worse than the aliased original at 1 sample per pixel
+(L2 ≤ 1.02 × the 1-spp L2 + 1/1024); the same holds on a second configuration (32², other
+views) that neither this test nor the verification renders. The reduced failures the fuzzer
+found live in `tests/corpus/fuzz/` and are checked here too.
 """
 
 from __future__ import annotations
 
-import functools
 import os
 import re
 import subprocess
@@ -19,8 +20,8 @@ from pathlib import Path
 import pytest
 
 from bandlimit.bench.fuzzing import (
-    Compiled,
-    ProgramCheck,
+    UNSEEN,
+    FuzzSettings,
     check_program,
     check_static,
     reduce_program,
@@ -37,12 +38,7 @@ from bandlimit.bench.programs import (
 ROOT = Path(__file__).resolve().parents[1]
 REGRESSIONS = sorted((ROOT / "tests" / "corpus" / "fuzz").glob("*.glsl"))
 SEEDS = range(200)
-
-
-@functools.cache
-def _static(source: str) -> tuple[ProgramCheck, Compiled | None]:
-    """Shared by the static and the rendered tests (each program is compiled once)."""
-    return check_static(source)
+UNSEEN_COUNT = 100  # the second configuration's programs (the script runs any number)
 
 
 def test_generator_is_deterministic_across_processes() -> None:
@@ -80,7 +76,7 @@ def test_generator_covers_every_construct_in_200_seeds() -> None:
 def test_every_program_passes_check_and_its_output_validates() -> None:
     bad = {}
     for seed in SEEDS:
-        check, _ = _static(random_program(seed))
+        check, _ = check_static(random_program(seed), verify=False)  # renders nothing
         if check.stage != "ok":
             bad[seed] = f"{check.stage}: {check.message}"
     assert bad == {}
@@ -109,17 +105,20 @@ def _regression_header(path: Path) -> str:
 @pytest.mark.parametrize("path", REGRESSIONS, ids=lambda p: p.stem)
 def test_regression_case_compiles_and_validates(path: Path) -> None:
     assert _regression_header(path).startswith("// fuzz regression: ")
-    check, _ = check_static(path.read_text(encoding="utf-8"))
+    check, _ = check_static(path.read_text(encoding="utf-8"), verify=False)
     assert check.stage == "ok", check.message
 
 
-def _rendered_failures() -> tuple[dict[str, str], list[int]]:
+def _rendered_failures(settings: FuzzSettings = FuzzSettings(), count: int = len(SEEDS)
+                       ) -> tuple[dict[str, str], list[int]]:
+    """Failures of the verified compile (which validates, then renders) on `count` programs
+    and the regression files; the seeds skipped for a non-finite original."""
     failures: dict[str, str] = {}
     skipped: list[int] = []
     checked, seed = 0, 0
-    while checked < len(SEEDS):
+    while checked < count:
         source = random_program(seed)
-        result = check_program(source, static=_static(source))
+        result = check_program(source, settings)
         if result.stage == "original-nonfinite":
             skipped.append(seed)  # regenerated from the next seed, as the fuzz script does
         else:
@@ -128,16 +127,23 @@ def _rendered_failures() -> tuple[dict[str, str], list[int]]:
                 failures[f"seed {seed}"] = f"{result.stage} {result.message}"
         seed += 1
     for path in REGRESSIONS:
-        result = check_program(path.read_text(encoding="utf-8"))
+        result = check_program(path.read_text(encoding="utf-8"), settings)
         if result.failed:
             failures[path.name] = f"{result.stage} {result.message}"
     return failures, skipped
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, reason="verified compile still fails the bar on about 40 of 200 "
-                   "programs at 16x16, footprints far wider than the verification's views")
 def test_rendered_output_is_finite_and_no_worse_than_one_sample() -> None:
     failures, skipped = _rendered_failures()
     assert len(skipped) <= len(SEEDS) // 10, f"too many non-finite originals: {skipped}"
+    assert failures == {}, f"{len(failures)} failing:\n" + "\n".join(f"{k}: {v}" for k, v in failures.items())
+
+
+@pytest.mark.slow
+def test_rendered_output_generalizes_to_an_unseen_configuration() -> None:
+    """The same bar at 32² on three validation views (`fuzzing.UNSEEN`): neither the
+    resolution nor the views are the ones above or the verification's."""
+    failures, skipped = _rendered_failures(UNSEEN, UNSEEN_COUNT)
+    assert len(skipped) <= UNSEEN_COUNT // 10, f"too many non-finite originals: {skipped}"
     assert failures == {}, f"{len(failures)} failing:\n" + "\n".join(f"{k}: {v}" for k, v in failures.items())

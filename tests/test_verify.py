@@ -43,6 +43,9 @@ DOTS3 = """vec3 shade(vec2 p) {
     return vec3(1.0 - smoothstep(0.05, 0.06, d));
 }
 """
+# a clamp-argument fract (worse than 1 spp with it at every scale) beside a pulse train (better)
+CLAMP_PULSE = ("vec3 shade(vec2 p) { return vec3(0.5 * fract(clamp(p.y, 0.0, 1.0)) "
+               "+ 0.5 * step(0.5, fract(p.x))); }\n")
 # 1 / (a difference that is ±0.5 in the original): band-limited, both fracts tend to their mean
 # 0.5 as the footprint grows, the difference to 0, and the quotient to ±Inf or NaN
 RECIP = "vec3 shade(vec2 p) { return vec3(0.25 / (fract(p.x) - fract(p.x - 0.5))); }\n"
@@ -158,8 +161,8 @@ def test_the_cli_without_egl_writes_the_unverified_output_and_exits_0(tmp_path: 
 
 def test_compile_json_reports_sites_decisions_l2s_and_timings(
         tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    shader = tmp_path / "dots3.glsl"
-    shader.write_text(DOTS3)
+    shader = tmp_path / "clamp_pulse.glsl"
+    shader.write_text(CLAMP_PULSE)
     out = tmp_path / "out.glsl"
     assert main(["compile", str(shader), "-o", str(out), "--json"]) == 0
     captured = capsys.readouterr()
@@ -170,11 +173,12 @@ def test_compile_json_reports_sites_decisions_l2s_and_timings(
     assert doc["l2"]["output"]["nonfinite"] == 0 and doc["renders"] >= 3
     assert {"gl", "ground_truth", "search", "verify", "total"} <= set(doc["timings_s"])
     assert doc["settings"]["resolution"] == VerifyOptions().resolution
+    assert len(doc["settings"]["views"]) + len(doc["settings"]["wide_views"]) == 9
     sites = {s["index"]: s for s in doc["sites"]}
-    fract, smooth = sites[0], sites[1]
-    assert (fract["rule"], fract["kept"], smooth["kept"]) == ("fract", False, True)
+    fract = sites[1]
+    assert (fract["rule"], fract["kept"]) == ("fract", False)
     assert fract["with"]["l2"] > fract["without"]["l2"] and fract["reason"] == "dropped: worse with it"
-    assert doc["replaced"] == [1] and "bl_smoothstep" in out.read_text()
+    assert doc["replaced"] == [0, 2, 3] and "bl_pulsetrain" in out.read_text()
 
 
 def test_no_verify_gives_the_unverified_output_byte_for_byte(

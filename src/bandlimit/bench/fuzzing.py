@@ -40,6 +40,10 @@ class FuzzSettings:
     atol: float = 1.0 / 1024.0
 
 
+# A second configuration no verification view resembles: 32², three of the scene's validation
+# views (yaws 19°, 163°, 307°, height 12); the defaults above are 16² on train 0, 2, validation 1.
+UNSEEN = FuzzSettings(resolution=32, views=(("validation", 0), ("validation", 2), ("validation", 4)))
+
 @dataclass(frozen=True)
 class ProgramCheck:
     stage: str  # one of STAGES
@@ -94,20 +98,24 @@ def complete_shader(glsl: str, kind: str, result_glsl: str = "vec3") -> str:
     return head + glsl + main
 
 
-def compile_source(source: str, name: str = "fuzz.glsl") -> Compiled | ProgramCheck:
-    """Front end and default compile; a failing `ProgramCheck` where either fails."""
+def compile_source(source: str, name: str = "fuzz.glsl", verify: bool = True
+                   ) -> Compiled | ProgramCheck:
+    """Front end and default compile (verified, as `bandlimit compile` writes it, unless
+    `verify` is false: `--no-verify`, which renders nothing); a failing `ProgramCheck` where
+    either fails."""
     from bandlimit.back.glsl import EmitOptions, emit_program
     from bandlimit.compiler import CompileOptions, compile_program
     from bandlimit.diagnostics import BandlimitError
     from bandlimit.front.glsl import parse_shader
-    from bandlimit.search.verify import verified_compile
+    from bandlimit.search.verify import VerifyOptions, verified_compile
 
     try:
         program = parse_shader(source, name)
     except BandlimitError as exc:
         return ProgramCheck("rejected", str(exc).splitlines()[0])
     try:
-        default = verified_compile(program).result  # what `bandlimit compile` writes
+        # what `bandlimit compile` writes (with or without --no-verify)
+        default = verified_compile(program, verify=VerifyOptions() if verify else None).result
         kept = tuple(s.index for s in default.sites if s.chosen)
         shade = compile_program(program, CompileOptions(sites=kept, as_shade=True))
         original = emit_program(program, EmitOptions(as_kind="shade"))
@@ -117,11 +125,12 @@ def compile_source(source: str, name: str = "fuzz.glsl") -> Compiled | ProgramCh
     return Compiled(original, output, shade.glsl, len(default.sites))
 
 
-def check_static(source: str) -> tuple[ProgramCheck, Compiled | None]:
-    """Front end, compile and glslang on the output; stage `ok` when all pass."""
+def check_static(source: str, verify: bool = True) -> tuple[ProgramCheck, Compiled | None]:
+    """Front end, compile (`verify`: the verified compile, which renders) and glslang on the
+    output; stage `ok` when all pass."""
     from bandlimit.glslang import errors
 
-    compiled = compile_source(source)
+    compiled = compile_source(source, verify=verify)
     if isinstance(compiled, ProgramCheck):
         return compiled, None
     bad = errors(compiled.output)

@@ -20,6 +20,7 @@ one sample per pixel (as hardware MSAA does) and shaders that use `fwidth` still
 
 from __future__ import annotations
 
+import copy
 import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
@@ -210,6 +211,14 @@ class Renderer:
         self._tables: dict[Sampling, np.ndarray] = {}
         self._target: FloatTarget | None = None
         self._block: moderngl.Buffer | None = None
+
+    def resized(self, resolution: int | tuple[int, int]) -> Renderer:
+        """The same shader at another size, sharing the compiled programs (already compiled or
+        compiled later, by either): no second GL compile. Uniforms are shared too."""
+        other = copy.copy(self)
+        other.width, other.height = (resolution, resolution) if isinstance(resolution, int) else resolution
+        other._target, other._block = None, None
+        return other
 
     def _program(self, kind: str) -> WrappedProgram:
         if kind not in self._programs:

@@ -252,20 +252,22 @@ def _bench(program: Program, compiled: Result, search: Result, options: VerifyOp
            timings: dict[str, float]) -> _Bench:
     start = time.perf_counter()
     ctx = context()
-    sets = [(options.resolution, options.views), (options.wide_resolution, options.wide_views)]
-    sets = [(size, views) for size, views in sets if views]
-    pairs = [_renderers(program, search, size, views[0], ctx, uniforms, textures)
-             for size, views in sets]
+    original, variant = _renderers(program, search, options.resolution, options.views[0], ctx,
+                                   uniforms, textures)
     timings["gl"] = time.perf_counter() - start
     start = time.perf_counter()
+    # the wide views reuse the compiled programs at their own size (one GL compile in all)
+    pairs = [(original, variant, options.views)]
+    if options.wide_views:
+        pairs.append((original.resized(options.wide_resolution),
+                      variant.resized(options.wide_resolution), options.wide_views))
     groups, bad = [], 0
-    for (original, variant), (_, views) in zip(pairs, sets, strict=True):
-        truth = [ground_truth(original, v, options.gt_spp, options.gt_seed, sigma, cache)
-                 for v in views]
+    for shade, search_variant, views in pairs:
+        truth = [ground_truth(shade, v, options.gt_spp, options.gt_seed, sigma, cache) for v in views]
         bad += sum(int(np.count_nonzero(~np.isfinite(t[..., :3]).all(axis=-1))) for t in truth)
         # a NaN in the reference would make every candidate's L2 NaN: those pixels count as 0
         truth = [np.nan_to_num(t, nan=0.0, posinf=1.0, neginf=0.0) for t in truth]
-        groups.append(_Group(original, Objective(variant, views, truth)))
+        groups.append(_Group(shade, Objective(search_variant, views, truth)))
     timings["ground_truth"] = time.perf_counter() - start
     chosen = {s.index: s.coefficient for s in compiled.sites if s.chosen}
     return _Bench(tuple(groups), chosen, len(compiled.sites), device_name(ctx), bad)
