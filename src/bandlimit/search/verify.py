@@ -56,17 +56,19 @@ BASE_RESOLUTION = 256  # the scene's resolution (DESIGN §4): view heights are g
 VERIFY_VIEWS: tuple[tuple[float, float, float], ...] = (
     (5.0, 21.14, 16.0), (131.0, 40.0, 4.0), (247.0, 25.0, 24.0))
 # (yaw°, pitch°, height), rendered at `wide_resolution` (20²) with the height *not* scaled: every
-# pixel's footprint is 256/20 = 12.8 times what the same view has at 256² (equivalent heights
-# 115–307 at 256²). A shader drawn small (a thumbnail, a distant surface) lives there, and there
-# approximations break that the 256²-footprint views never see: a log-normal mean of a clamped
-# argument, a smoothed step whose input's width is larger than its range, a step across a line
-# through the origin whose linearised width spans the line where the pixel's real (perspective,
-# one-sided) footprint does not. Which of those a view meets depends on where the lines and axes
-# fall in it, so six yaws 60° apart (25° mod 60: none of the scene's yaws), with heights and
-# pitches varied; 400 pixels a view cost next to nothing.
-WIDE_VIEWS: tuple[tuple[float, float, float], ...] = (
-    (25.0, 24.0, 14.0), (85.0, 30.0, 9.0), (145.0, 20.0, 20.0),
-    (205.0, 27.0, 11.0), (265.0, 22.0, 17.0), (325.0, 18.0, 24.0))
+# pixel's footprint is 256/20 = 12.8 times what the same view has at 256². A shader drawn small
+# (a thumbnail, a distant surface) lives there, and there approximations break that the
+# 256²-footprint views never see: a log-normal mean of a clamped argument, a smoothed step whose
+# input's width is larger than its range, a clamp or step of a curved argument whose linearised
+# width spans its zero set where the pixel's real (perspective, one-sided) footprint does not.
+# Which defects a view meets depends on where such curves fall in it, so twelve yaws 30° apart
+# (27° + 30°k: none is one of the scene's), the pitches 18°–29° (below 20° the horizon is in
+# the image: the renderer shows the plane at the horizon there, the longest footprints of
+# all), the heights log-spaced 2.5–19 in a shuffled order (× 12.8: 32–243 at 256², continuing the main views' 4–24 up to
+# the footprints of a 16² image). 400 pixels a view cost next to nothing.
+WIDE_VIEWS: tuple[tuple[float, float, float], ...] = tuple(
+    (27.0 + 30.0 * k, 18.0 + (5 * k) % 12, round(2.5 * (19.0 / 2.5) ** (((7 * k) % 12) / 11), 2))
+    for k in range(12))
 
 
 def verification_views(resolution: int, views: tuple[tuple[float, float, float], ...] = VERIFY_VIEWS
