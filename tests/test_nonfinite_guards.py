@@ -12,12 +12,12 @@ Two root causes, each checked by direct GLSL evaluation on llvmpipe:
 from __future__ import annotations
 
 import numpy as np
+from test_helpers_glsl import draw_with_data
 
 from bandlimit.back.glsl.helper_library import helper_source
 from bandlimit.compiler import CompileOptions, compile_program
 from bandlimit.front.glsl import parse_shader
 from bandlimit.rewrite import closed_forms
-from test_helpers_glsl import draw_with_data
 
 HEAD = "#version 330\nuniform sampler2D bl_data;\nout vec4 bl_out;\n"
 FETCH = "vec4 a = texelFetch(bl_data, ivec2(gl_FragCoord.xy), 0);"

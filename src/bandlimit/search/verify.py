@@ -9,8 +9,10 @@ constant argument smoothed across a jump the argument never crosses), or produce
 1. Compile the search variant once (every site's switch and coefficient a uniform,
    `search/objective.py`), so each candidate set of sites is a uniform upload and one render
    per view: no further GL compiles.
-2. Ground truth of the original on `VerifyOptions.views` (cached on disk like every ground
-   truth), and the plain original at 1 spp against it: the bar to clear.
+2. Ground truth of the original on `VerifyOptions.views` (128², footprints as at 256²) and
+   `wide_views` (20², footprints 12.8× wider: a shader drawn small), cached on disk like every
+   ground truth, and the plain original at 1 spp against it: the bar to clear. The wide views
+   reuse the compiled programs at their size (`Renderer.resized`).
 3. Backward elimination, then forward selection if needed (`search/prune.py`), over the chosen
    sites, with at most `max_units` units so the number of renders is bounded.
 4. The output is the compiler's output with the kept sites; when even the best set is not
@@ -55,17 +57,14 @@ BASE_RESOLUTION = 256  # the scene's resolution (DESIGN §4): view heights are g
 # yaws (5°, 41°, 67° mod 90) are none of the training or validation yaws.
 VERIFY_VIEWS: tuple[tuple[float, float, float], ...] = (
     (5.0, 21.14, 16.0), (131.0, 40.0, 4.0), (247.0, 25.0, 24.0))
-# (yaw°, pitch°, height), rendered at `wide_resolution` (20²) with the height *not* scaled: every
-# pixel's footprint is 256/20 = 12.8 times what the same view has at 256². A shader drawn small
-# (a thumbnail, a distant surface) lives there, and there approximations break that the
-# 256²-footprint views never see: a log-normal mean of a clamped argument, a smoothed step whose
-# input's width is larger than its range, a clamp or step of a curved argument whose linearised
-# width spans its zero set where the pixel's real (perspective, one-sided) footprint does not.
-# Which defects a view meets depends on where such curves fall in it, so twelve yaws 30° apart
-# (27° + 30°k: none is one of the scene's), the pitches 18°–29° (below 20° the horizon is in
-# the image: the renderer shows the plane at the horizon there, the longest footprints of
-# all), the heights log-spaced 2.5–19 in a shuffled order (× 12.8: 32–243 at 256², continuing the main views' 4–24 up to
-# the footprints of a 16² image). 400 pixels a view cost next to nothing.
+# (yaw°, pitch°, height) at `wide_resolution` (20²), heights *not* scaled: footprints 12.8× those
+# at 256² (a shader drawn small). There approximations break that 256²-footprint views never see:
+# a log-normal mean of a clamped argument, a smoothed step whose input's width exceeds its range,
+# a clamp or step of a curved argument whose linearised width spans its zero set where the
+# pixel's real (perspective, one-sided) footprint does not. Which of those a view meets depends
+# on where such curves fall in it: twelve yaws 30° apart (27° + 30°k, none of the scene's),
+# pitches 18°–29° (below 20° the top rows show the plane at the horizon), heights log-spaced
+# 2.5–19, shuffled (32–243 at 256²: the main views' 4–24 up to a 16² image's footprints).
 WIDE_VIEWS: tuple[tuple[float, float, float], ...] = tuple(
     (27.0 + 30.0 * k, 18.0 + (5 * k) % 12, round(2.5 * (19.0 / 2.5) ** (((7 * k) % 12) / 11), 2))
     for k in range(12))
@@ -112,9 +111,6 @@ class VerifyOptions:
     def all_views(self) -> tuple[View, ...]:
         """Every view in scoring order (a `Score.per_view` index is an index here)."""
         return self.views + self.wide_views
-
-    def resolution_of(self, k: int) -> int:
-        return self.resolution if k < len(self.view_set) else self.wide_resolution
 
 
 @dataclass(frozen=True)
@@ -401,7 +397,8 @@ def _warnings(verdict: Verdict, verify: VerifyOptions) -> tuple[str, ...]:
         what = f"L2 {c.l2:.4f} against {o.l2:.4f} for the original at 1 spp"
     else:  # better on average, but one view (a scale regime) much worse
         k = int(np.argmax(np.subtract(c.per_view, o.per_view)))
-        v, size = verify.all_views[k], verify.resolution_of(k)
+        v = verify.all_views[k]
+        size = verify.resolution if k < len(verify.views) else verify.wide_resolution
         what = (f"L2 {c.l2:.4f} against {o.l2:.4f} on average, but {c.per_view[k]:.4f} against "
                 f"{o.per_view[k]:.4f} on the view at pitch {v.pitch_deg:g}°, height {v.height:g} "
                 f"({size}²)")
@@ -484,19 +481,14 @@ def verification_json(v: VerifiedResult, extra: Mapping[str, object]) -> dict[st
               "without": _score_json(s.without_site), "unit": list(s.unit), "phase": s.phase}
              for s in v.sites]
     return {
-        **extra,
-        "verified": d is not None,
-        "skipped": v.skipped,
-        "fell_back": d.fell_back if d else False,
-        "warnings": list(v.warnings),
-        "replaced": [s.index for s in v.sites if s.kept],
-        "sites": sites,
+        **extra, "verified": d is not None, "skipped": v.skipped,
+        "fell_back": d.fell_back if d else False, "warnings": list(v.warnings),
+        "replaced": [s.index for s in v.sites if s.kept], "sites": sites,
         "l2": None if d is None else {"original_1spp": _score_json(d.original),
                                       "compiled": _score_json(d.compiled),
                                       "output": _score_json(d.output)},
         "ground_truth_nonfinite": d.reference_nonfinite if d else None,
-        "renders": d.renders if d else 0,
-        "device": d.device if d else None,
+        "renders": d.renders if d else 0, "device": d.device if d else None,
         "settings": {"resolution": o.resolution, "views": [vw.key() for vw in o.views],
                      "wide_resolution": o.wide_resolution,
                      "wide_views": [vw.key() for vw in o.wide_views],
