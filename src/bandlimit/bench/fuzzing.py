@@ -42,7 +42,8 @@ class FuzzSettings:
 
 # A second configuration no verification view resembles: 32², three of the scene's validation
 # views (yaws 19°, 163°, 307°, height 12); the defaults above are 16² on train 0, 2, validation 1.
-UNSEEN = FuzzSettings(resolution=32, views=(("validation", 0), ("validation", 2), ("validation", 4)))
+UNSEEN = FuzzSettings(resolution=32,
+                      views=(("validation", 0), ("validation", 2), ("validation", 4)))
 
 @dataclass(frozen=True)
 class ProgramCheck:
@@ -135,7 +136,8 @@ def check_static(source: str, verify: bool = True) -> tuple[ProgramCheck, Compil
         return compiled, None
     bad = errors(compiled.output)
     if bad:
-        return ProgramCheck("invalid", f"line {bad[0].line}: {bad[0].text}", compiled.sites), compiled
+        where = f"line {bad[0].line}: {bad[0].text}"
+        return ProgramCheck("invalid", where, compiled.sites), compiled
     return ProgramCheck("ok", sites=compiled.sites), compiled
 
 
@@ -181,7 +183,8 @@ def check_program(source: str, settings: FuzzSettings = FuzzSettings(),
     try:
         return render_check(compiled, settings)
     except Exception as exc:  # noqa: BLE001 - a GL compile error of valid output is a finding
-        return ProgramCheck("crash", f"render: {type(exc).__name__}: {str(exc)[:300]}", compiled.sites)
+        return ProgramCheck("crash", f"render: {type(exc).__name__}: {str(exc)[:300]}",
+                            compiled.sites)
 
 
 # ---- reduction -----------------------------------------------------------------------------
@@ -247,7 +250,8 @@ def leaf_int(value: int) -> Node:
 
 
 def _is_constant(n: Node) -> bool:
-    return n.text[:1].isdigit() or n.text[:1] == "-" or n.text.startswith(("vec", "mat", "true", "false"))
+    return (n.text[:1].isdigit() or n.text[:1] == "-"
+            or n.text.startswith(("vec", "mat", "true", "false")))
 
 
 def reduce_program(tree: Node, still_fails: Callable[[str], bool], budget: int = 600) -> Node:
@@ -281,7 +285,8 @@ def excess(check: ProgramCheck, settings: FuzzSettings = FuzzSettings()) -> floa
     return check.l2_compiled - settings.bar * check.l2_1spp - settings.atol
 
 
-def same_failure(found: ProgramCheck, settings: FuzzSettings = FuzzSettings()) -> Callable[[str], bool]:
+def same_failure(found: ProgramCheck,
+                 settings: FuzzSettings = FuzzSettings()) -> Callable[[str], bool]:
     """The reducer's predicate: the program still fails as `found` did; a `worse` one by at
     least half its excess over the bar, so a reduction cannot drift to a borderline case."""
     def predicate(text: str) -> bool:
@@ -315,7 +320,8 @@ def called_names(tree: Node) -> list[str]:
     stack = [tree]
     while stack:
         n = stack.pop()
-        if n.kind == "call" and n.text not in names and n.text not in ("vec2", "vec3", "vec4", "float"):
+        constructor = n.text in ("vec2", "vec3", "vec4", "float")
+        if n.kind == "call" and n.text not in names and not constructor:
             names.append(n.text)
         stack.extend(reversed(n.kids))
     return names
@@ -328,7 +334,9 @@ def regression_text(seed: int, check: ProgramCheck, reduced: ProgramCheck, sourc
                 f"non-finite output pixels {c.nonfinite_compiled}")
     lines = [f"// fuzz regression: random_program({seed}), reduced; fails with `{reduced.stage}`",
              f"// reduced:  {numbers(reduced)}"
-             + (f"; {reduced.message}" if reduced.stage in ("rejected", "crash", "invalid") else ""),
+             + (f"; {reduced.message}" if reduced.stage in ("rejected", "crash", "invalid")
+                else ""),
              f"// original: {numbers(check)}",
-             "// found by scripts/fuzz_programs.py at the FuzzSettings defaults (16x16, 3 views, 1024 gt spp)"]
+             "// found by scripts/fuzz_programs.py at the FuzzSettings defaults (16x16, 3 "
+             "views, 1024 gt spp)"]
     return "\n".join(lines) + "\n" + source

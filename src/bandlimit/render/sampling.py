@@ -219,7 +219,8 @@ class Renderer:
         """The same shader at another size, sharing the compiled programs (already compiled or
         compiled later, by either): no second GL compile. Uniforms are shared too."""
         other = copy.copy(self)
-        other.width, other.height = (resolution, resolution) if isinstance(resolution, int) else resolution
+        other.width, other.height = ((resolution, resolution) if isinstance(resolution, int)
+                                     else resolution)
         other._target, other._block = None, None
         return other
 

@@ -28,7 +28,6 @@ verified path (it renders, so it lives in the search layer, above `render`).
 
 from __future__ import annotations
 
-import math
 import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
@@ -46,7 +45,16 @@ from bandlimit.render.quad import ShaderCompileError, UniformValue
 from bandlimit.render.sampling import Renderer
 from bandlimit.render.scene import View
 from bandlimit.search.objective import Objective, view_error
-from bandlimit.search.prune import Comparison, Score, Unit, select, units_of
+from bandlimit.search.prune import Score, Unit, select, units_of
+from bandlimit.search.verdict import (
+    SiteDecision,
+    Verdict,
+    nonfinite_text,
+    site_decisions,
+    verification_json,
+    verification_report,
+    warnings_of,
+)
 from bandlimit.textures import generated_texture
 
 ContextFactory = Callable[[], moderngl.Context]
@@ -105,43 +113,13 @@ class VerifyOptions:
     @property
     def wide_views(self) -> tuple[View, ...]:
         """The views at `wide_resolution`, heights as given (footprints 256/size times wider)."""
-        return tuple(View(yaw_deg=y, pitch_deg=pitch, height=h) for y, pitch, h in self.wide_view_set)
+        return tuple(View(yaw_deg=y, pitch_deg=pitch, height=h)
+                     for y, pitch, h in self.wide_view_set)
 
     @property
     def all_views(self) -> tuple[View, ...]:
         """Every view in scoring order (a `Score.per_view` index is an index here)."""
         return self.views + self.wide_views
-
-
-@dataclass(frozen=True)
-class Verdict:
-    """What verification measured (L2s against the verification ground truth)."""
-
-    original: Score  # the plain original, 1 spp
-    compiled: Score  # every chosen site replaced (the unverified output)
-    output: Score  # what was written
-    fell_back: bool  # the output is the original: no site replaced
-    renders: int  # sets of views rendered, the original's included
-    device: str
-    reference_nonfinite: int  # ground-truth pixels that were NaN or Inf (counted as 0)
-    units: tuple[Unit, ...]
-    decisions: Mapping[Unit, Comparison]
-
-
-@dataclass(frozen=True)
-class SiteDecision:
-    """One candidate site: whether the output replaces it and the comparison that decided."""
-
-    index: int
-    rule: str
-    line: int | None
-    chosen: bool  # by the compile options (`--sites`)
-    kept: bool  # replaced in the output
-    reason: str
-    with_site: Score | None = None  # the set the decision compared, with this site's unit
-    without_site: Score | None = None  # ... and without it
-    unit: Unit = ()
-    phase: str | None = None
 
 
 @dataclass(frozen=True)
@@ -228,7 +206,8 @@ class _Bench:
     def measure(self, units: frozenset[Unit]) -> Score:
         on = {i for unit in units for i in unit}
         genome = tuple(i in on for i in range(self.n_sites))
-        images = tuple(im for g in self.groups for im in g.objective.images(genome, self.coefficients))
+        images = tuple(im for g in self.groups
+                       for im in g.objective.images(genome, self.coefficients))
         return _score(images, self.references)
 
 
@@ -261,7 +240,8 @@ def _bench(program: Program, compiled: Result, search: Result, options: VerifyOp
                       variant.resized(options.wide_resolution), options.wide_views))
     groups, bad = [], 0
     for shade, search_variant, views in pairs:
-        truth = [ground_truth(shade, v, options.gt_spp, options.gt_seed, sigma, cache) for v in views]
+        truth = [ground_truth(shade, v, options.gt_spp, options.gt_seed, sigma, cache)
+                 for v in views]
         bad += sum(int(np.count_nonzero(~np.isfinite(t[..., :3]).all(axis=-1))) for t in truth)
         # a NaN in the reference would make every candidate's L2 NaN: those pixels count as 0
         truth = [np.nan_to_num(t, nan=0.0, posinf=1.0, neginf=0.0) for t in truth]
@@ -333,7 +313,7 @@ class Guard:
     def warnings(self) -> tuple[str, ...]:
         if not self.fall_back:
             return ()
-        what = (_pixels(self.tuned.nonfinite) if self.tuned.nonfinite else
+        what = (nonfinite_text(self.tuned.nonfinite) if self.tuned.nonfinite else
                 f"L2 {self.tuned.l2:.4f} against {self.original.l2:.4f}")
         return ((f"the tuned shader is worse than the original on the validation views ({what}): "
                  f"wrote the original (no site replaced)"),)
@@ -350,10 +330,6 @@ def guard_validation(objective: Objective, genome: tuple[bool, ...],
         return Guard(original, original, False)
     tuned = _score(objective.images(genome, coefficients), objective.references)
     return Guard(tuned, original, not tuned.acceptable or tuned.l2 > original.l2)
-
-
-def _pixels(n: int) -> str:
-    return f"{n} non-finite pixel" + ("" if n == 1 else "s")
 
 
 def _first_line(exc: Exception) -> str:
@@ -384,115 +360,4 @@ def _decide(program: Program, options: CompileOptions, compiled: Result, verify:
     timings["verify"] = time.perf_counter() - start - timings["compile"]
     timings["total"] = time.perf_counter() - start
     return VerifiedResult(result, compiled, verdict, site_decisions(compiled, verdict, kept),
-                          _warnings(verdict, verify), None, verify, timings)
-
-
-def _warnings(verdict: Verdict, verify: VerifyOptions) -> tuple[str, ...]:
-    if not verdict.fell_back:
-        return ()
-    o, c = verdict.original, verdict.compiled
-    if c.nonfinite:
-        what = _pixels(c.nonfinite)
-    elif c.l2 >= o.l2:
-        what = f"L2 {c.l2:.4f} against {o.l2:.4f} for the original at 1 spp"
-    else:  # better on average, but one view (a scale regime) much worse
-        k = int(np.argmax(np.subtract(c.per_view, o.per_view)))
-        v = verify.all_views[k]
-        size = verify.resolution if k < len(verify.views) else verify.wide_resolution
-        what = (f"L2 {c.l2:.4f} against {o.l2:.4f} on average, but {c.per_view[k]:.4f} against "
-                f"{o.per_view[k]:.4f} on the view at pitch {v.pitch_deg:g}°, height {v.height:g} "
-                f"({size}²)")
-    return ((f"band-limiting did not improve this shader on the verification views ({what}), nor "
-             f"did any subset of its sites on every view: wrote the original (no site replaced)"),)
-
-
-def _reason(d: Comparison | None, kept: bool, fell_back: bool) -> str:
-    if d is None:
-        return "not verified"
-    if not kept and d.kept and fell_back:
-        return "dropped: the output is the original"
-    w = d.with_unit
-    if kept:
-        return "kept: lower error with it" if d.phase == "forward" else "kept: no better without it"
-    if not w.acceptable:
-        return f"dropped: {_pixels(w.nonfinite)} with it"
-    if d.phase == "forward":
-        return "dropped: no better with it"
-    return "dropped: worse with it"
-
-
-def site_decisions(compiled: Result, verdict: Verdict | None, kept: frozenset[int] | None
-                   ) -> tuple[SiteDecision, ...]:
-    """One decision per candidate site of the unverified output."""
-    unit_of = {i: u for u in (verdict.units if verdict else ()) for i in u}
-    out = []
-    for s in compiled.sites:
-        if not s.chosen:
-            out.append(SiteDecision(s.index, s.rule, s.line, False, False, "not selected"))
-            continue
-        if verdict is None or kept is None:
-            out.append(SiteDecision(s.index, s.rule, s.line, True, True, "not verified"))
-            continue
-        unit = unit_of[s.index]
-        d = verdict.decisions.get(unit)
-        on = s.index in kept
-        out.append(SiteDecision(s.index, s.rule, s.line, True, on,
-                                _reason(d, on, verdict.fell_back),
-                                d.with_unit if d else None, d.without_unit if d else None, unit,
-                                d.phase if d else None))
-    return tuple(out)
-
-
-def _l2(score: Score | None) -> str:
-    if score is None:
-        return "-"
-    return f"{score.l2:.4f}" + (f" ({_pixels(score.nonfinite)})" if score.nonfinite else "")
-
-
-def verification_report(v: VerifiedResult) -> str:
-    """The text report's verification part (after the compiler's own report)."""
-    if v.verdict is None:
-        return f"not verified ({v.skipped})"
-    d, o = v.verdict, v.options
-    lines = [(f"verified on {len(o.views)} views at {o.resolution}² and {len(o.wide_views)} at "
-              f"{o.wide_resolution}², {o.gt_spp}-spp ground truth "
-              f"({d.device}): {d.renders} renders, {v.timings.get('verify', 0.0):.2f} s"),
-             (f"  L2 original 1 spp {_l2(d.original)}, every chosen site {_l2(d.compiled)}, "
-              f"output {_l2(d.output)}")]
-    for s in v.sites:
-        if s.chosen and (not s.kept or len(s.unit) > 1):
-            where = f"line {s.line}" if s.line else "-"
-            group = f" (group {s.unit[0]}..{s.unit[-1]})" if len(s.unit) > 1 else ""
-            lines.append(f"  [{s.index}] {s.rule:<11} {where:<8} {s.reason}{group}; L2 with "
-                         f"{_l2(s.with_site)}, without {_l2(s.without_site)}")
-    return "\n".join(lines)
-
-
-def _score_json(score: Score | None) -> dict[str, object] | None:
-    if score is None:
-        return None
-    return {"l2": score.l2 if math.isfinite(score.l2) else None, "nonfinite": score.nonfinite}
-
-
-def verification_json(v: VerifiedResult, extra: Mapping[str, object]) -> dict[str, object]:
-    d, o = v.verdict, v.options
-    sites = [{"index": s.index, "rule": s.rule, "line": s.line, "chosen": s.chosen,
-              "kept": s.kept, "reason": s.reason, "with": _score_json(s.with_site),
-              "without": _score_json(s.without_site), "unit": list(s.unit), "phase": s.phase}
-             for s in v.sites]
-    return {
-        **extra, "verified": d is not None, "skipped": v.skipped,
-        "fell_back": d.fell_back if d else False, "warnings": list(v.warnings),
-        "replaced": [s.index for s in v.sites if s.kept], "sites": sites,
-        "l2": None if d is None else {"original_1spp": _score_json(d.original),
-                                      "compiled": _score_json(d.compiled),
-                                      "output": _score_json(d.output)},
-        "ground_truth_nonfinite": d.reference_nonfinite if d else None,
-        "renders": d.renders if d else 0, "device": d.device if d else None,
-        "settings": {"resolution": o.resolution, "views": [vw.key() for vw in o.views],
-                     "wide_resolution": o.wide_resolution,
-                     "wide_views": [vw.key() for vw in o.wide_views],
-                     "gt_spp": o.gt_spp, "gt_seed": o.gt_seed, "max_units": o.max_units,
-                     "margin": o.margin},
-        "timings_s": dict(v.timings),
-    }
+                          warnings_of(verdict, verify), None, verify, timings)
