@@ -15,6 +15,7 @@ from dataclasses import asdict
 from typing import Any
 
 from bandlimit.bench.corpus import METHODS, CorpusResult, CorpusRow
+from bandlimit.bench.table import json_finite
 
 
 def _num(x: float | None) -> str:
@@ -125,18 +126,8 @@ def markdown(result: CorpusResult) -> str:
     return head + summary_markdown(summary(result)) + "\n\n" + table(result) + "\n"
 
 
-def _finite(x: Any) -> Any:
-    if isinstance(x, float) and not math.isfinite(x):
-        return None
-    if isinstance(x, dict):
-        return {str(k): _finite(v) for k, v in x.items()}
-    if isinstance(x, (list, tuple)):
-        return [_finite(v) for v in x]
-    return x
-
-
 def to_json(result: CorpusResult) -> dict[str, Any]:
     rows = [{**asdict(r), "trivial": r.trivial, "ratio_1spp": r.ratio(),
              "ratio_16spp": r.ratio("verified", "16spp")} for r in result.rows]
-    return _finite({"suite": result.suite, "device": result.device, "seconds": result.seconds,
+    return json_finite({"suite": result.suite, "device": result.device, "seconds": result.seconds,
                     "options": asdict(result.options), "summary": summary(result), "shaders": rows})

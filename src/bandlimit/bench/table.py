@@ -69,19 +69,20 @@ def markdown(result: BenchResult) -> str:
     return head + "\n".join(lines) + "\n"
 
 
-def _finite(x: Any) -> Any:
+def json_finite(x: Any) -> Any:
+    """`x` with every non-finite float as None (JSON has no NaN), containers walked."""
     if isinstance(x, float) and not math.isfinite(x):
         return None
     if isinstance(x, dict):
-        return {str(k): _finite(v) for k, v in x.items()}
+        return {str(k): json_finite(v) for k, v in x.items()}
     if isinstance(x, (list, tuple)):
-        return [_finite(v) for v in x]
+        return [json_finite(v) for v in x]
     return x
 
 
 def shader_json(r: ShaderResult) -> dict[str, Any]:
     paper = PAPER.get(r.name)
-    return _finite({
+    return json_finite({
         "name": r.name, "lines": r.lines, "sites": dict(r.sites),
         "methods": {k: asdict(v) for k, v in r.methods.items()},
         "l2_ratio_16spp": {"train": r.l2_ratio("ours_tune"),
@@ -103,7 +104,7 @@ def shader_json(r: ShaderResult) -> dict[str, Any]:
 def to_json(result: BenchResult) -> dict[str, Any]:
     options = asdict(result.options)
     return {"device": result.device, "clock": result.clock, "seconds": result.seconds,
-            "options": _finite(options), "shaders": [shader_json(r) for r in result.shaders],
+            "options": json_finite(options), "shaders": [shader_json(r) for r in result.shaders],
             "acceptance": acceptance(result)}
 
 
