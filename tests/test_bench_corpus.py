@@ -25,9 +25,10 @@ BROKEN = "vec3 shade(vec2 p) { return vec3(p.x) + ; }\n"
 UNDEFINED = "vec3 shade(vec2 p) { return vec3(log(p.x - 1e6)); }\n"  # NaN everywhere it is seen
 
 # Verified worse than 1.02 x 1 spp in the quick form (32² bench, 32² verification on its own
-# views; 2026-12-15): the verification's views do not catch these on the training views.
-# A shader added to this list is a regression of the verification.
-KNOWN_WORSE_QUICK = {"dither_ordered_mod", "sdf_fragcoord_helper"}
+# views): none since the verification's wide views (2026-12-15; dither_ordered_mod and
+# sdf_fragcoord_helper were before). A shader added to this set is a known miss of the
+# verification, to be fixed.
+KNOWN_WORSE_QUICK: set[str] = set()
 
 
 def _suite(tmp_path: Path) -> Path:
