@@ -36,7 +36,7 @@ import moderngl
 import numpy as np
 
 from bandlimit.back.glsl import EmitOptions, emit_program
-from bandlimit.compiler import CompileOptions, Result, compile_program
+from bandlimit.compiler import CompileOptions, Result, analyses_of, compile_program
 from bandlimit.diagnostics import BandlimitError
 from bandlimit.ir.program import Program
 from bandlimit.render.context import device_name, gl_context
@@ -44,6 +44,7 @@ from bandlimit.render.groundtruth import GroundTruthCache, ground_truth
 from bandlimit.render.quad import ShaderCompileError, UniformValue
 from bandlimit.render.sampling import Renderer
 from bandlimit.render.scene import View
+from bandlimit.rewrite.analyses import Analyses
 from bandlimit.search.objective import Objective, view_error
 from bandlimit.search.prune import Score, Unit, select, units_of
 from bandlimit.search.verdict import (
@@ -251,13 +252,13 @@ def _bench(program: Program, compiled: Result, search: Result, options: VerifyOp
     return _Bench(tuple(groups), chosen, len(compiled.sites), device_name(ctx), bad)
 
 
-def _output(program: Program, options: CompileOptions, compiled: Result, kept: frozenset[int]
-            ) -> Result:
+def _output(program: Program, options: CompileOptions, compiled: Result, kept: frozenset[int],
+            analyses: Analyses) -> Result:
     """The compiler's output with only `kept` replaced (the unverified result itself when
     nothing was dropped, so verified output that drops nothing is byte-identical to it)."""
     if kept == {s.index for s in compiled.sites if s.chosen}:
         return compiled
-    return compile_program(program, replace(options, sites=tuple(sorted(kept))))
+    return compile_program(program, replace(options, sites=tuple(sorted(kept))), analyses)
 
 
 def _skipped(compiled: Result, options: VerifyOptions, reason: str, warning: str | None,
@@ -278,7 +279,8 @@ def verified_compile(program: Program, options: CompileOptions = CompileOptions(
     `context` makes the OpenGL context (an injectable factory: a test can make it fail); a
     failure to make it or to draw the shader gives the unverified output and a warning."""
     start = time.perf_counter()
-    compiled = compile_program(program, options)
+    analyses = analyses_of(program, options.rewrite)  # one bundle serves all three compiles
+    compiled = compile_program(program, options, analyses)
     timings = {"compile": time.perf_counter() - start}
     if verify is None:
         return _skipped(compiled, VerifyOptions(), "--no-verify", None, timings)
@@ -289,7 +291,7 @@ def verified_compile(program: Program, options: CompileOptions = CompileOptions(
         return _skipped(compiled, verify, "no site replaced", None, timings)
     started = time.perf_counter()
     search = compile_program(program, replace(options, search_variant=True, as_shade=True,
-                                              target="glsl330"))
+                                              target="glsl330"), analyses)
     timings["search_variant"] = time.perf_counter() - started
     try:
         bench = _bench(program, compiled, search, verify, options.rewrite.sigma, context, uniforms,
@@ -298,7 +300,7 @@ def verified_compile(program: Program, options: CompileOptions = CompileOptions(
         reason = _first_line(exc)
         return _skipped(compiled, verify, reason,
                         f"cannot verify the output ({reason}); wrote it unverified", timings)
-    return _decide(program, options, compiled, verify, bench, chosen, timings, start)
+    return _decide(program, options, compiled, verify, bench, chosen, timings, start, analyses)
 
 
 @dataclass(frozen=True)
@@ -339,8 +341,8 @@ def _first_line(exc: Exception) -> str:
 
 
 def _decide(program: Program, options: CompileOptions, compiled: Result, verify: VerifyOptions,
-            bench: _Bench, chosen: list[int], timings: dict[str, float], start: float
-            ) -> VerifiedResult:
+            bench: _Bench, chosen: list[int], timings: dict[str, float], start: float,
+            analyses: Analyses) -> VerifiedResult:
     """Measure, select, and build the output and its verdict."""
     started = time.perf_counter()
     original = bench.original_score()
@@ -353,7 +355,7 @@ def _decide(program: Program, options: CompileOptions, compiled: Result, verify:
     full = bench.measure(frozenset(units))  # cached: backward scored it first
     kept = frozenset(i for u in selection.kept for i in u) if selection.admissible else frozenset()
     timings["search"] = time.perf_counter() - started
-    result = _output(program, options, compiled, kept)
+    result = _output(program, options, compiled, kept, analyses)
     verdict = Verdict(original, full, selection.score if kept else original, not kept,
                       selection.sets_scored + 1, bench.device, bench.reference_nonfinite, units,
                       selection.decisions)
