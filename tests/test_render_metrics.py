@@ -13,7 +13,9 @@ from PIL import Image
 from bandlimit.render.images import (
     DEFAULT_HEAT_MAX, error_heat_map, heat_colors, png_bytes, write_method_images, write_png,
 )
-from bandlimit.render.metrics import l2_error, mean_squared_error, noise_floor, pixel_error, psnr, score
+from bandlimit.render.metrics import (
+    l2_error, mean_squared_error, noise_floor, nonfinite_pixels, pixel_error, psnr, score,
+)
 
 
 def _flat(value: tuple[float, float, float], h: int = 4, w: int = 6) -> np.ndarray:
@@ -95,3 +97,13 @@ def test_method_images_and_error_maps_are_written(tmp_path: Path) -> None:
     written = write_method_images(tmp_path, images)
     assert sorted(p.name for p in written) == ["1spp_error_view0.png", "1spp_view0.png",
                                                "ground_truth_view0.png"]
+
+
+def test_nonfinite_pixels_counts_pixels_not_channels_and_reads_rgb_by_default() -> None:
+    image = np.zeros((2, 3, 4), dtype=np.float32)
+    image[0, 0, 0] = np.nan
+    image[0, 0, 1] = np.inf  # the same pixel: counted once
+    image[1, 2, 2] = -np.inf
+    image[1, 1, 3] = np.nan  # alpha only
+    assert nonfinite_pixels([image]) == 2
+    assert nonfinite_pixels([image, image], channels=4) == 6

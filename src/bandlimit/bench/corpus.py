@@ -37,7 +37,7 @@ from bandlimit.front.glsl import load_shader
 from bandlimit.ir import Program
 from bandlimit.render.context import device_name, gl_context
 from bandlimit.render.groundtruth import GroundTruthCache, ground_truth
-from bandlimit.render.metrics import noise_floor, score
+from bandlimit.render.metrics import noise_floor, nonfinite_pixels, score
 from bandlimit.render.quad import ShaderCompileError
 from bandlimit.render.sampling import Renderer, Sampling
 from bandlimit.render.scene import SCENE, ViewSet
@@ -132,10 +132,6 @@ def _first_line(exc: BaseException) -> str:
     return text[0] if text else type(exc).__name__
 
 
-def _nonfinite(images: list[np.ndarray]) -> int:
-    return sum(int(np.count_nonzero(~np.isfinite(img[..., :3]).all(axis=-1))) for img in images)
-
-
 def _sources(program: Program, options: CorpusOptions, textures: Mapping[str, np.ndarray],
              cache: GroundTruthCache) -> tuple[dict[str, str], VerifiedResult]:
     """Every candidate method's GLSL (shade_bl form) and the verification's result."""
@@ -170,7 +166,7 @@ def _measure(program: Program, options: CorpusOptions, ctx: moderngl.Context,
     replaced = [s for s in verified.sites if s.chosen]
     return {
         "l2": {m: score(imgs, truth).l2 for m, imgs in images.items()},
-        "nonfinite": {m: _nonfinite(imgs) for m, imgs in images.items()},
+        "nonfinite": {m: nonfinite_pixels(imgs) for m, imgs in images.items()},
         "noise_floor": noise_floor(truth, other), "sites": len(replaced),
         "dropped": tuple(s.index for s in replaced if not s.kept),
         "fell_back": bool(verified.verdict and verified.verdict.fell_back),

@@ -22,8 +22,6 @@ from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field, replace
 from typing import Any
 
-import numpy as np
-
 from bandlimit.bench.programs import Node, literal, program_text
 
 STAGES = ("ok", "rejected", "crash", "invalid", "original-nonfinite", "nonfinite", "worse")
@@ -141,13 +139,9 @@ def check_static(source: str, verify: bool = True) -> tuple[ProgramCheck, Compil
     return ProgramCheck("ok", sites=compiled.sites), compiled
 
 
-def nonfinite_pixels(images: list[np.ndarray]) -> int:
-    return sum(int(np.count_nonzero(~np.isfinite(im).all(axis=-1))) for im in images)
-
-
 def render_check(compiled: Compiled, settings: FuzzSettings = FuzzSettings()) -> ProgramCheck:
     """Render original (1 spp, ground truth) and output on the plane; compare L2 errors."""
-    from bandlimit.render.metrics import score
+    from bandlimit.render.metrics import nonfinite_pixels, score
     from bandlimit.render.sampling import Renderer, Sampling
     from bandlimit.render.scene import SCENE
 
@@ -158,7 +152,8 @@ def render_check(compiled: Compiled, settings: FuzzSettings = FuzzSettings()) ->
     one = [original.render(v) for v in views]
     truth = [original.render(v, Sampling("gaussian", settings.gt_spp, 1)) for v in views]
     mine = [output.render(v) for v in views]
-    bad_in, bad_out = nonfinite_pixels(one + truth), nonfinite_pixels(mine)
+    # every channel, alpha too: the harness is stricter than the metrics
+    bad_in, bad_out = nonfinite_pixels(one + truth, 4), nonfinite_pixels(mine, 4)
     base = ProgramCheck("ok", sites=compiled.sites, nonfinite_original=bad_in,
                         nonfinite_compiled=bad_out)
     if bad_in:

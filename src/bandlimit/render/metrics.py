@@ -22,6 +22,13 @@ def _rgb(image: np.ndarray) -> np.ndarray:
     return np.clip(image[..., :3], 0.0, 1.0)
 
 
+def nonfinite_pixels(images: Sequence[np.ndarray], channels: int = 3) -> int:
+    """Pixels with a NaN or Inf among their first `channels` channels (RGB by default: what the
+    metrics read), counted in the raw renders, before the metrics' clamp hides them."""
+    return sum(int(np.count_nonzero(~np.isfinite(im[..., :channels]).all(axis=-1)))
+               for im in images)
+
+
 def pixel_error(image: np.ndarray, reference: np.ndarray) -> np.ndarray:
     """Per-pixel Euclidean distance of the clamped RGB values, shape (height, width)."""
     a, b = _rgb(image), _rgb(reference)

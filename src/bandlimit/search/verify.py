@@ -41,6 +41,7 @@ from bandlimit.diagnostics import BandlimitError
 from bandlimit.ir.program import Program
 from bandlimit.render.context import device_name, gl_context
 from bandlimit.render.groundtruth import GroundTruthCache, ground_truth
+from bandlimit.render.metrics import nonfinite_pixels
 from bandlimit.render.quad import ShaderCompileError, UniformValue
 from bandlimit.render.sampling import Renderer
 from bandlimit.render.scene import View
@@ -173,7 +174,7 @@ def _score(images: tuple[np.ndarray, ...], references: tuple[np.ndarray, ...]) -
     bad, l2s = 0, []
     for image, reference in zip(images, references, strict=True):
         rgb = image[..., :3]
-        bad += int(np.count_nonzero(~np.isfinite(rgb).all(axis=-1)))
+        bad += nonfinite_pixels([rgb])
         l2s.append(view_error(np.nan_to_num(rgb, nan=0.0, posinf=1.0, neginf=0.0), reference))
     return Score(float(np.mean(l2s)), bad, tuple(l2s))
 
@@ -243,7 +244,7 @@ def _bench(program: Program, compiled: Result, search: Result, options: VerifyOp
     for shade, search_variant, views in pairs:
         truth = [ground_truth(shade, v, options.gt_spp, options.gt_seed, sigma, cache)
                  for v in views]
-        bad += sum(int(np.count_nonzero(~np.isfinite(t[..., :3]).all(axis=-1))) for t in truth)
+        bad += nonfinite_pixels(truth)
         # a NaN in the reference would make every candidate's L2 NaN: those pixels count as 0
         truth = [np.nan_to_num(t, nan=0.0, posinf=1.0, neginf=0.0) for t in truth]
         groups.append(_Group(shade, Objective(search_variant, views, truth)))
