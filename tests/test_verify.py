@@ -281,3 +281,35 @@ def test_selection_keeps_every_view_safe() -> None:
     chosen = select(units_of(range(2), 24), measure,
                     lambda s: all(v <= o for v, o in zip(s.per_view, original.per_view)), original.l2)
     assert chosen.admissible and chosen.kept == frozenset({(1,)})
+
+
+def _l2_at_time(program: Program, sites: tuple[int, ...], t: float) -> tuple[float, float]:
+    """L2 of the original at 1 spp and of the output with `sites` on three scene views at 64²
+    with iTime = `t` (a time verification never draws at)."""
+    uniforms = {"iTime": t}
+    original = Renderer(emit_program(program, EmitOptions(as_kind="shade")), 64, uniforms=uniforms)
+    output = Renderer(compile_program(program, CompileOptions(sites=sites, as_shade=True)).glsl,
+                      64, uniforms=uniforms)
+    l2s: list[list[float]] = [[], []]
+    for view in SCENE.views("validation")[:3]:
+        truth = clamped(ground_truth(original, view, 256))
+        for k, renderer in enumerate((original, output)):
+            d = np.clip(np.nan_to_num(renderer.render(view)), 0.0, 1.0) - truth
+            l2s[k].append(float(np.mean(np.sqrt((d * d).sum(axis=-1)))))
+    return float(np.mean(l2s[0])), float(np.mean(l2s[1]))
+
+
+def test_an_animated_shader_is_verified_at_several_times() -> None:
+    # fuzz seed 788: harmless while iTime is 0, far worse than 1 spp at iTime 1.3
+    program = load_shader(ROOT / "tests/corpus/fuzz/seed788_worse_time.glsl")
+    options = VerifyOptions()
+    times = options.view_times()
+    assert len(times) == len(options.all_views) and len(set(times)) > len(options.views)
+    at_zero = verified_compile(program, verify=VerifyOptions(times=(0.0,), wide_times=(0.0,)))
+    one_spp, output = _l2_at_time(program, _kept(at_zero), 1.3)
+    assert output > 2.0 * one_spp + 1e-2  # verified at t = 0 only, it really is worse later
+    verified = verified_compile(program)
+    one_spp, output = _l2_at_time(program, _kept(verified), 1.3)
+    assert output <= 1.02 * one_spp + 1e-3
+    json_times = verified.to_json()["settings"]["times"]  # type: ignore[index]
+    assert json_times == list(times)

@@ -303,13 +303,15 @@ def _distance(n: Node, d: list[Node]) -> Node:
 def _normalize(n: Node, d: list[Node]) -> Node:
     v, dv = n.args[0], d[0]
     length = ir.call("length", [v])
-    return ir.div(ir.sub(dv, ir.mul(n, ir.call("dot", [n, dv]))), length)
+    return ir.div(ir.sub(dv, ir.mul(n, ir.call("dot", [n, dv]))), _positive(length))
 
 
 def _atan2(n: Node, d: list[Node]) -> Node:
     y, x = n.args
     dy, dx = d
-    return ir.div(ir.sub(ir.mul(x, dy), ir.mul(y, dx)), ir.add(ir.mul(x, x), ir.mul(y, y)))
+    # 0/0 at the origin (atan(0, 0) is 0 in GLSL): the slope there counts as 0, not NaN
+    return ir.div(ir.sub(ir.mul(x, dy), ir.mul(y, dx)),
+                  _positive(ir.add(ir.mul(x, x), ir.mul(y, y))))
 
 
 def _cross(n: Node, d: list[Node]) -> Node:

@@ -158,6 +158,6 @@ def verification_json(v: VerifiedResult, extra: Mapping[str, object]) -> dict[st
                      "wide_resolution": o.wide_resolution,
                      "wide_views": [vw.key() for vw in o.wide_views],
                      "gt_spp": o.gt_spp, "gt_seed": o.gt_seed, "max_units": o.max_units,
-                     "margin": o.margin},
+                     "margin": o.margin, "times": list(o.view_times())},
         "timings_s": dict(v.timings),
     }

@@ -78,6 +78,14 @@ VERIFY_VIEWS: tuple[tuple[float, float, float], ...] = (
 WIDE_VIEWS: tuple[tuple[float, float, float], ...] = tuple(
     (27.0 + 30.0 * k, 18.0 + (5 * k) % 12, round(2.5 * (19.0 / 2.5) ** (((7 * k) % 12) / 11), 2))
     for k in range(12))
+# An animated shader is verified at many times, not only at 0 (what render and eval draw by
+# default): a site can be harmless while `sin(iTime)` is 0 and hurt once it is not. Each view
+# draws at one value of every time-like uniform the shader declares and the user did not set:
+# main view i at TIMES[i], wide view k at WIDE_TIMES[k] (golden-ratio steps over [0, 10), so
+# twelve cheap views cover the interval evenly; unround, so no phase is special).
+TIMES: tuple[float, ...] = (0.0, 2.37, 7.61)
+WIDE_TIMES: tuple[float, ...] = tuple(round(10.0 * ((k * 0.618034) % 1.0), 2) for k in range(12))
+TIME_UNIFORMS = frozenset({"iTime", "iGlobalTime", "u_time", "uTime", "time"})
 
 
 def verification_views(resolution: int, views: tuple[tuple[float, float, float], ...] = VERIFY_VIEWS
@@ -97,13 +105,16 @@ class VerifyOptions:
     wide_view_set: tuple[tuple[float, float, float], ...] = WIDE_VIEWS
     wide_resolution: int = 20
     max_units: int = 24  # at most 2 + 4 × 24 candidate sets are rendered
+    times: tuple[float, ...] = TIMES
+    wide_times: tuple[float, ...] = WIDE_TIMES
     margin: float = 1.0  # the output must have L2 < margin × the original's 1-spp L2 ...
     view_slack: float = 0.02  # ... and no view's L2 above the original's by 2% of that L2
 
     def __post_init__(self) -> None:
         if min(self.resolution, self.wide_resolution, self.gt_spp, self.max_units,
-               len(self.view_set)) < 1:
-            raise ValueError("resolution, ground-truth spp, max_units and views must be positive")
+               len(self.view_set), len(self.times), len(self.wide_times)) < 1:
+            raise ValueError("resolution, ground-truth spp, max_units, views and times must be "
+                             "positive")
         if not self.margin > 0 or self.view_slack < 0:
             raise ValueError("the margin must be positive and the view slack not negative")
 
@@ -122,6 +133,13 @@ class VerifyOptions:
     def all_views(self) -> tuple[View, ...]:
         """Every view in scoring order (a `Score.per_view` index is an index here)."""
         return self.views + self.wide_views
+
+    def view_times(self) -> tuple[float, ...]:
+        """The time each of `all_views` is drawn at (cycling through `times` and `wide_times`)."""
+        def cycle(times: tuple[float, ...], n: int) -> tuple[float, ...]:
+            return tuple(times[i % len(times)] for i in range(n))
+        return cycle(self.times, len(self.view_set)) + cycle(self.wide_times,
+                                                              len(self.wide_view_set))
 
 
 @dataclass(frozen=True)
@@ -225,6 +243,32 @@ def _renderers(program: Program, search: Result, size: int, first: View, ctx: mo
     return original, variant
 
 
+def _time_names(program: Program, uniforms: Mapping[str, UniformValue] | None) -> list[str]:
+    """The float uniforms `program` declares under a time-like name that the user did not set."""
+    return [u.name for u in program.uniforms if u.name in TIME_UNIFORMS
+            and u.type.glsl == "float" and u.name not in (uniforms or {})]
+
+
+def _at_time(renderer: Renderer, size: int, names: list[str], t: float) -> Renderer:
+    """`renderer` at `size` (no GL compile) with its own uniforms, the time-like ones at `t`."""
+    other = renderer.resized(size)
+    other.uniforms = {**renderer.uniforms, **{name: t for name in names}}
+    return other
+
+
+def _view_runs(options: VerifyOptions) -> list[tuple[int, float, tuple[View, ...]]]:
+    """`all_views` cut into runs of one resolution and one time, in scoring order."""
+    sizes = ([options.resolution] * len(options.views)
+             + [options.wide_resolution] * len(options.wide_views))
+    runs: list[tuple[int, float, tuple[View, ...]]] = []
+    for view, size, t in zip(options.all_views, sizes, options.view_times(), strict=True):
+        if runs and runs[-1][:2] == (size, t):
+            runs[-1] = (size, t, (*runs[-1][2], view))
+        else:
+            runs.append((size, t, (view,)))
+    return runs
+
+
 def _bench(program: Program, compiled: Result, search: Result, options: VerifyOptions,
            sigma: float, context: ContextFactory, uniforms: Mapping[str, UniformValue] | None,
            textures: Mapping[str, np.ndarray], cache: GroundTruthCache | None,
@@ -235,19 +279,17 @@ def _bench(program: Program, compiled: Result, search: Result, options: VerifyOp
                                    uniforms, textures)
     timings["gl"] = time.perf_counter() - start
     start = time.perf_counter()
-    # the wide views reuse the compiled programs at their own size (one GL compile in all)
-    pairs = [(original, variant, options.views)]
-    if options.wide_views:
-        pairs.append((original.resized(options.wide_resolution),
-                      variant.resized(options.wide_resolution), options.wide_views))
+    # every run of views reuses the compiled programs at its size and time (one GL compile)
+    names = _time_names(program, uniforms)
     groups, bad = [], 0
-    for shade, search_variant, views in pairs:
+    for size, t, views in _view_runs(options):
+        shade = _at_time(original, size, names, t)
         truth = [ground_truth(shade, v, options.gt_spp, options.gt_seed, sigma, cache)
                  for v in views]
         bad += nonfinite_pixels(truth)
         # a NaN in the reference would make every candidate's L2 NaN: those pixels count as 0
-        truth = [np.nan_to_num(t, nan=0.0, posinf=1.0, neginf=0.0) for t in truth]
-        groups.append(_Group(shade, Objective(search_variant, views, truth)))
+        truth = [np.nan_to_num(im, nan=0.0, posinf=1.0, neginf=0.0) for im in truth]
+        groups.append(_Group(shade, Objective(_at_time(variant, size, names, t), views, truth)))
     timings["ground_truth"] = time.perf_counter() - start
     chosen = {s.index: s.coefficient for s in compiled.sites if s.chosen}
     return _Bench(tuple(groups), chosen, len(compiled.sites), device_name(ctx), bad)
