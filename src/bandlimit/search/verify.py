@@ -77,14 +77,20 @@ VERIFY_VIEWS: tuple[tuple[float, float, float], ...] = (
 # 2.5–19, shuffled (32–243 at 256²: the main views' 4–24 up to a 16² image's footprints).
 WIDE_VIEWS: tuple[tuple[float, float, float], ...] = tuple(
     (27.0 + 30.0 * k, 18.0 + (5 * k) % 12, round(2.5 * (19.0 / 2.5) ** (((7 * k) % 12) / 11), 2))
+    for k in range(12)) + tuple(
+    # twelve more between them, 15° off, and farther: heights log-spaced 3.5-38 (45-486 at
+    # 256²; a 16² image of the scene is 192-256): fuzz seeds 461 and 1379 hurt only there
+    (12.0 + 30.0 * k, 18.0 + (5 * k + 3) % 12,
+     round(3.5 * (38.0 / 3.5) ** (((7 * k) % 12) / 11), 2))
     for k in range(12))
 # An animated shader is verified at many times, not only at 0 (what render and eval draw by
 # default): a site can be harmless while `sin(iTime)` is 0 and hurt once it is not. Each view
 # draws at one value of every time-like uniform the shader declares and the user did not set:
 # main view i at TIMES[i], wide view k at WIDE_TIMES[k] (golden-ratio steps over [0, 10), so
-# twelve cheap views cover the interval evenly; unround, so no phase is special).
+# the cheap views cover the interval evenly; unround, so no phase is special).
 TIMES: tuple[float, ...] = (0.0, 2.37, 7.61)
-WIDE_TIMES: tuple[float, ...] = tuple(round(10.0 * ((k * 0.618034) % 1.0), 2) for k in range(12))
+WIDE_TIMES: tuple[float, ...] = tuple(round(10.0 * ((k * 0.618034) % 1.0), 2)
+                                      for k in range(len(WIDE_VIEWS)))
 TIME_UNIFORMS = frozenset({"iTime", "iGlobalTime", "u_time", "uTime", "time"})
 
 
