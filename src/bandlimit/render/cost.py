@@ -1,0 +1,184 @@
+"""The static cost model: SPIR-V instruction counts of a shader, without rendering.
+
+Frame times on llvmpipe carry a fixed per-pixel cost that hides what a shader itself costs
+(issue 15), so cost is also measured statically. A shade-form text (`shade(vec2 p)` or compiled
+`shade_bl(vec2 p, vec2 dpdx, vec2 dpdy)`) is wrapped in a fragment shader whose `p`, `dpdx`,
+`dpdy` are inputs — nothing about them is known, so nothing is constant-folded away — and whose
+result goes to a storage buffer; `glslangValidator -V` compiles it, `spirv-opt -O
+--loop-unroll -O` optimises it (every `for` loop carries `[[unroll]]`, so each one with a
+constant trip count is unrolled), and `render.spirv.weigh` counts the instructions of the optimised
+function bodies on the heaviest path. Three programs per shader:
+
+- `original`: the shader at one sample, `shade(p)`;
+- `supersampled`: the real supersampling loop of `samples` (16) Gaussian samples, the
+  baseline's table of offsets, each sample at `p + o.x dpdx + o.y dpdy`, averaged — counted
+  after unrolling, not multiplied, so work that does not depend on `p` is shared as a compiler
+  shares it;
+- `ours`: the band-limited output's `shade_bl(p, dpdx, dpdy)`, as emitted: a helper whose two
+  regimes are two `if`s and a `mix` counts both (both run for a thread group that straddles
+  the switch).
+
+docs/measurement.md ("Static cost") defines what counts.
+"""
+
+from __future__ import annotations
+
+import functools
+import re
+import shutil
+import subprocess
+import tempfile
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+from bandlimit.defaults import BASELINE_SEED, BASELINE_SPP
+from bandlimit.diagnostics import BandlimitError, Diagnostic
+from bandlimit.glslang import glslang_path
+from bandlimit.render.spirv import Weight, weigh
+from bandlimit.render.wrapper import _VERSION_RE, implicit_declarations
+from bandlimit.sources import entry_kind
+
+SINK = "blc_sink"  # the wrapper's result variable; every wrapper name starts with blc_
+OPTIMISE = ("-O", "--loop-unroll", "-O")  # unrolling needs the SSA form -O makes first
+_HEAD = """#version 450
+#extension GL_EXT_control_flow_attributes : require
+layout(location = 0) in vec2 blc_p;
+layout(location = 1) in vec2 blc_dpdx;
+layout(location = 2) in vec2 blc_dpdy;
+layout(std430, set = 7, binding = 0) buffer blc_result {{ {t} blc_value; }} blc_sink;
+"""
+_FOR = re.compile(r"\bfor\s*\(")
+_RETURN_TYPE = {"shade": re.compile(r"\b(float|vec2|vec3|vec4)\s+shade\s*\("),
+                "shade_bl": re.compile(r"\b(float|vec2|vec3|vec4)\s+shade_bl\s*\(\s*(?:highp\s+)?"
+                                       r"vec2\s+\w+\s*,")}
+
+
+@dataclass(frozen=True)
+class ShaderCost:
+    """One program's counts (`render.spirv`): heaviest path, transcendentals, static size."""
+
+    ops: int
+    transcendentals: int
+    total: int
+    unbounded_loops: int = 0  # > 0: a loop's trip count was unreadable; `ops` is a lower bound
+
+    @staticmethod
+    def of(weight: Weight) -> ShaderCost:
+        return ShaderCost(weight.ops, weight.transcendentals, weight.total,
+                          weight.unbounded_loops)
+
+
+@dataclass(frozen=True)
+class CostReport:
+    """The original, its supersampling loop and (if given) the band-limited output."""
+
+    original: ShaderCost
+    supersampled: ShaderCost
+    ours: ShaderCost | None
+    samples: int = BASELINE_SPP
+
+    def ratio(self, baseline: str = "supersampled") -> float | None:
+        """ours / baseline in heaviest-path instructions."""
+        base: ShaderCost = getattr(self, baseline)
+        if self.ours is None or base.ops == 0:
+            return None
+        return self.ours.ops / base.ops
+
+    def to_json(self) -> dict[str, Any]:
+        return {"original": asdict(self.original), f"{self.samples}spp": asdict(self.supersampled),
+                "ours": asdict(self.ours) if self.ours else None,
+                "ours_over_original": self.ratio("original"),
+                f"ours_over_{self.samples}spp": self.ratio("supersampled")}
+
+
+def tool_path(name: str) -> str:
+    path = shutil.which(name)
+    if path is None:
+        raise BandlimitError([Diagnostic(
+            f"{name} not found: the static cost model needs it", path="<cost>",
+            hint="on Debian: apt-get install spirv-tools glslang-tools")])
+    return path
+
+
+def unrolled(source: str) -> str:
+    """`source` with `[[unroll]]` before every `for` loop: spirv-opt unrolls the loops so
+    marked whose trip count is constant. (The front end unrolls the user's loops and the
+    helpers write theirs as `for`; any other loop is weighed by its trip count, `spirv`.)"""
+    return _FOR.sub(lambda m: "[[unroll]] " + m.group(0), source)
+
+
+def _offsets(samples: int) -> str:
+    """The baseline's Gaussian offsets (its first set of the sample table), as a GLSL array."""
+    from bandlimit.render.sampling import Sampling, sample_table
+
+    table = sample_table(Sampling("gaussian", samples, BASELINE_SEED))[0]
+    items = ", ".join(f"vec2({x:.9g}, {y:.9g})" for x, y in table[:, :2].tolist())
+    return f"const vec2 blc_offsets[{samples}] = vec2[{samples}]({items});\n"
+
+
+def _main(kind: str, t: str, samples: int) -> str:
+    if kind == "shade_bl":
+        return "void main() { blc_sink.blc_value = shade_bl(blc_p, blc_dpdx, blc_dpdy); }\n"
+    if samples == 1:
+        return "void main() { blc_sink.blc_value = shade(blc_p); }\n"
+    return _offsets(samples) + f"""void main() {{
+    {t} blc_sum = {t}(0.0);
+    [[unroll]] for (int blc_i = 0; blc_i < {samples}; ++blc_i) {{
+        vec2 blc_o = blc_offsets[blc_i];
+        blc_sum += shade(blc_p + blc_o.x * blc_dpdx + blc_o.y * blc_dpdy);
+    }}
+    blc_sink.blc_value = blc_sum / {float(samples)!r};
+}}
+"""
+
+
+def cost_program(source: str, samples: int = 1) -> str:
+    """The fragment shader whose SPIR-V is counted: `source` (shade form) wrapped, its entry
+    point called once (`samples` = 1) or in the supersampling loop (shade form only)."""
+    user = _VERSION_RE.sub("", source)  # the wrapper's own #version comes first
+    kind = entry_kind(user)
+    m = _RETURN_TYPE[kind].search(user)
+    if m is None:
+        raise BandlimitError([Diagnostic(f"no {kind}(vec2 p ...) returning float or a vector",
+                                         path="<cost>")])
+    if kind == "shade_bl" and samples != 1:
+        raise ValueError("a band-limited shader is costed at one sample")
+    t = m.group(1)
+    return (_HEAD.format(t=t) + implicit_declarations(user) + "#define main blc_user_main\n"
+            + "#line 1 0\n" + unrolled(user) + "\n#undef main\n#line 1 1\n" + _main(kind, t, samples))
+
+
+def _run(args: list[str], what: str) -> str:
+    proc = subprocess.run(args, capture_output=True, text=True, timeout=600)
+    if proc.returncode != 0:
+        lines = [line for line in (proc.stdout + proc.stderr).splitlines()
+                 if "error" in line.lower()][:5]
+        raise BandlimitError([Diagnostic(f"{what} failed: " + "; ".join(lines or ["no message"]),
+                                         path="<cost>")])
+    return proc.stdout
+
+
+def spirv_text(program: str) -> str:
+    """`program` compiled for Vulkan (loose uniforms into the default block: `-R`), optimised,
+    disassembled with raw ids."""
+    with tempfile.TemporaryDirectory(prefix="bandlimit-cost-") as tmp:
+        frag, raw, opt = (Path(tmp) / name for name in ("cost.frag", "raw.spv", "opt.spv"))
+        frag.write_text(program, encoding="utf-8")
+        _run([glslang_path(), "-V", "-R", "--amb", "--aml", "-o", str(raw), str(frag)],
+             "glslangValidator")
+        _run([tool_path("spirv-opt"), *OPTIMISE, str(raw), "-o", str(opt)], "spirv-opt")
+        return _run([tool_path("spirv-dis"), "--raw-id", "--no-header", str(opt)], "spirv-dis")
+
+
+@functools.lru_cache(maxsize=256)
+def shader_cost(source: str, samples: int = 1) -> ShaderCost:
+    """The counts of one shade-form text at `samples` samples per pixel."""
+    return ShaderCost.of(weigh(spirv_text(cost_program(source, samples)), SINK))
+
+
+def cost_report(original: str, ours: str | None = None,
+                samples: int = BASELINE_SPP) -> CostReport:
+    """`original` (shade form) at one and at `samples` samples, and `ours` (compiled)."""
+    return CostReport(shader_cost(original), shader_cost(original, samples),
+                      shader_cost(ours) if ours is not None else None, samples)
