@@ -36,6 +36,7 @@ from bandlimit.diagnostics import BandlimitError
 from bandlimit.front.glsl import load_shader
 from bandlimit.ir import Program
 from bandlimit.render.context import device_name, gl_context
+from bandlimit.render.cost import ShaderCost, method_costs
 from bandlimit.render.groundtruth import GroundTruthCache, ground_truth
 from bandlimit.render.metrics import noise_floor, nonfinite_pixels, score
 from bandlimit.render.quad import ShaderCompileError
@@ -89,6 +90,7 @@ class CorpusRow:
     fell_back: bool = False  # the verified output is the original
     verify_note: str = ""  # why verification did not run, if it did not
     seconds: float = 0.0
+    cost: Mapping[str, ShaderCost] = field(default_factory=dict)  # method -> static cost
 
     @property
     def measured(self) -> bool:
@@ -171,6 +173,7 @@ def _measure(program: Program, options: CorpusOptions, ctx: moderngl.Context,
         "dropped": tuple(s.index for s in replaced if not s.kept),
         "fell_back": bool(verified.verdict and verified.verdict.fell_back),
         "verify_note": verified.skipped or "",
+        "cost": method_costs(original, sources, {"1spp": 1, "16spp": BASELINE_SPP}),
     }
 
 

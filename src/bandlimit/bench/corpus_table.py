@@ -28,6 +28,11 @@ def _ratio(x: float) -> str:
     return "NaN/Inf" if math.isinf(x) else f"{x:.2f}"
 
 
+def _cost(r: CorpusRow) -> str:
+    ratios = [cost_ratio(r, "verified", "1spp"), cost_ratio(r)]
+    return " \\| ".join("—" if x is None else f"{x:.2f}" for x in ratios)
+
+
 def _decisions(r: CorpusRow) -> str:
     if r.fell_back:
         return "fell back to original"
@@ -36,22 +41,29 @@ def _decisions(r: CorpusRow) -> str:
     return f"dropped {', '.join(map(str, r.dropped))}" if r.dropped else "kept all"
 
 
+def cost_ratio(r: CorpusRow, method: str = "verified", baseline: str = "16spp") -> float | None:
+    """Static cost ratio (instructions on the heaviest path, `render.cost`)."""
+    a, b = r.cost.get(method), r.cost.get(baseline)
+    return a.ops / b.ops if a is not None and b is not None and b.ops else None
+
+
 def row_cells(r: CorpusRow, methods: tuple[str, ...]) -> list[str]:
     if not r.measured:
-        blank = ["—"] * (len(methods) + 4)
+        blank = ["—"] * (len(methods) + 5)
         return [r.name, r.status, *blank, r.error.replace("|", "\\|")]
     nonfinite = ", ".join(f"{m} {n}" for m, n in r.nonfinite.items() if n) or "0"
     l2 = [("NaN" if math.isnan(r.l2[m]) else _num(r.l2[m])) if m in r.l2 else "—"
           for m in methods]
     return [r.name, "ok", *l2, _num(r.noise_floor),
-            _ratio(r.ratio()), _ratio(r.ratio("verified", "16spp")), nonfinite,
+            _ratio(r.ratio()), _ratio(r.ratio("verified", "16spp")), _cost(r), nonfinite,
             f"{r.sites} sites; {_decisions(r)}"]
 
 
 def table(result: CorpusResult) -> str:
     methods = tuple(m for m in METHODS if any(m in r.l2 for r in result.rows)) or METHODS[:4]
     columns = ["shader", "status", *(f"L2 {m}" for m in methods), "noise floor",
-               "verified / 1spp", "verified / 16spp", "non-finite px", "verification"]
+               "verified / 1spp", "verified / 16spp", "ops verified/orig \\| /16spp",
+               "non-finite px", "verification"]
     lines = ["| " + " | ".join(columns) + " |", "|" + "|".join("---" for _ in columns) + "|"]
     lines += ["| " + " | ".join(row_cells(r, methods)) + " |" for r in result.rows]
     return "\n".join(lines)
@@ -128,6 +140,8 @@ def markdown(result: CorpusResult) -> str:
 
 def to_json(result: CorpusResult) -> dict[str, Any]:
     rows = [{**asdict(r), "trivial": r.trivial, "ratio_1spp": r.ratio(),
-             "ratio_16spp": r.ratio("verified", "16spp")} for r in result.rows]
+             "ratio_16spp": r.ratio("verified", "16spp"),
+             "cost_ratio": {"original": cost_ratio(r, "verified", "1spp"), "16spp": cost_ratio(r)}}
+            for r in result.rows]
     return json_finite({"suite": result.suite, "device": result.device, "seconds": result.seconds,
                     "options": asdict(result.options), "summary": summary(result), "shaders": rows})

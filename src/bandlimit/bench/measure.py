@@ -35,6 +35,7 @@ from bandlimit.defaults import BASELINE_SEED, BASELINE_SPP, GROUND_TRUTH_SEED, S
 from bandlimit.front.glsl import load_shader
 from bandlimit.ir import Program
 from bandlimit.render.context import device_name, gl_context, is_software
+from bandlimit.render.cost import ShaderCost, method_costs
 from bandlimit.render.evaluate import HARNESS_SHADER
 from bandlimit.render.groundtruth import GroundTruthCache, ground_truth
 from bandlimit.render.metrics import noise_floor, score
@@ -53,6 +54,7 @@ SPP = BASELINE_SPP  # the paper's "16x MSAA" baseline
 BASELINES = ("1spp", "16spp", "16spp_stratified")
 CANDIDATES = ("adhoc", "dorn2015", "ours_compile", "ours_tune")
 MAX_EQUAL_TIME_SPP = 256
+MAX_COSTED_SPP = 64  # the static cost of a longer equal-time loop is not counted (unrolling)
 Events = Callable[[str], None]
 
 
@@ -87,6 +89,7 @@ class ShaderResult:
     tunes: Mapping[str, TuneSummary]
     seconds: float
     figure: str | None = None
+    cost: Mapping[str, ShaderCost] = field(default_factory=dict)  # method -> static cost
 
     def l2_ratio(self, method: str, baseline: str = "16spp", views: str = "train") -> float:
         a, b = (getattr(self.methods[m], views) for m in (method, baseline))
@@ -99,6 +102,11 @@ class ShaderResult:
         """Frame-time ratio less the harness's fixed per-frame cost."""
         net = [max(self.methods[m].ms - self.harness_ms, 1e-6) for m in (method, baseline)]
         return net[0] / net[1]
+
+    def cost_ratio(self, method: str = "ours_tune", baseline: str = "16spp") -> float | None:
+        """Static cost ratio (instructions on the heaviest path, `render.cost`)."""
+        a, b = self.cost.get(method), self.cost.get(baseline)
+        return a.ops / b.ops if a is not None and b is not None and b.ops else None
 
 
 @dataclass(frozen=True)
@@ -227,6 +235,8 @@ def measure_shader(name: str, options: BenchOptions, *, ctx: moderngl.Context | 
                                       views["train"][0], equal, ms["ours_tune"], ctx)
 
     methods = _scores(images, truth, ms)
+    spp = {"1spp": 1, "16spp": SPP, "16spp_stratified": SPP, "equal_time": equal_spp}
+    cost = method_costs(original, sources, {m: n for m, n in spp.items() if n <= MAX_COSTED_SPP})
     figure = None
     if figure_dir is not None and options.figures:
         figure = str(write_figure(figure_dir / f"{name}.png", name, truth["train"][0],
@@ -238,7 +248,7 @@ def measure_shader(name: str, options: BenchOptions, *, ctx: moderngl.Context | 
         methods=methods, harness_ms=harness_ms,
         noise_floor=noise_floor(truth["train"], floor_truth), equal_time_spp=equal_spp,
         tunes={m: _summary(t) for m, t in tunes.items()}, seconds=time.monotonic() - start,
-        figure=figure)
+        figure=figure, cost=cost)
 
 
 def _candidates(name: str, program: Program, options: BenchOptions,

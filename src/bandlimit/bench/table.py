@@ -4,8 +4,10 @@ Columns: shader, lines, exprs (our candidate sites), L2 of ours (tuned) and of 1
 on the training views, their frame times — Table 2's — then the L2 ratio ours / 16 spp beside
 the paper's, the other methods' L2, supersampling at equal time (its sample count), ours on the
 validation views, the frame-time ratio ours / 16 spp raw and net of the harness's fixed cost
-(`shading`), the two tune times and the ground truth's noise floor. `PAPER` is the paper's
-Table 2 (`paper/table2.json`, NVIDIA GPU, its own shaders and scene): compare ratios.
+(`shading`), the static cost ratios ours / original and ours / 16 spp (SPIR-V instructions on
+the heaviest path, `render.cost`), the two tune times and the ground truth's noise floor.
+`PAPER` is the paper's Table 2 (`paper/table2.json`, NVIDIA GPU, its own shaders and scene):
+compare ratios.
 """
 
 from __future__ import annotations
@@ -33,13 +35,17 @@ PAPER_RATIO: dict[str, float] = {
 COLUMNS = ("shader", "lines", "exprs", "L2 ours", "L2 16spp", "ms ours", "ms 16spp",
            "ours/16spp (paper)", "L2 1spp", "L2 16 strat", "L2 adhoc", "L2 dorn2015",
            "L2 ours compile", "L2 equal time (spp)", "L2 ours val", "time ours/16spp raw | shading",
-           "tune s ours | dorn", "noise floor")
+           "ops ours/orig | ours/16spp", "tune s ours | dorn", "noise floor")
 
 
 def _ratio_text(r: ShaderResult) -> str:
     paper = PAPER_RATIO.get(r.name)
     ratio = r.l2_ratio("ours_tune")
     return f"{ratio:.2f}" + (f" ({paper:g})" if paper is not None else "")
+
+
+def _cost_text(ratio: float | None) -> str:
+    return "—" if ratio is None else f"{ratio:.2f}"
 
 
 def row(r: ShaderResult) -> list[str]:
@@ -51,6 +57,7 @@ def row(r: ShaderResult) -> list[str]:
         f"{m['adhoc'].train:.4f}", f"{m['dorn2015'].train:.4f}", f"{m['ours_compile'].train:.4f}",
         f"{m['equal_time'].train:.4f} ({r.equal_time_spp})", f"{m['ours_tune'].validation:.4f}",
         f"{r.time_ratio('ours_tune'):.2f} \\| {r.shading_ratio('ours_tune'):.2f}",
+        f"{_cost_text(r.cost_ratio('ours_tune', '1spp'))} \\| {_cost_text(r.cost_ratio())}",
         f"{r.tunes['ours_tune'].seconds:.0f} \\| {r.tunes['dorn2015'].seconds:.0f}",
         f"{r.noise_floor:.4f}",
     ]
@@ -90,6 +97,8 @@ def shader_json(r: ShaderResult) -> dict[str, Any]:
         "paper_ratio": PAPER_RATIO.get(r.name),
         "time_ratio_16spp": {"raw": r.time_ratio("ours_tune"),
                              "shading": r.shading_ratio("ours_tune")},
+        "cost": {k: asdict(v) for k, v in r.cost.items()},
+        "cost_ratio": {"original": r.cost_ratio("ours_tune", "1spp"), "16spp": r.cost_ratio()},
         "harness_ms": r.harness_ms, "noise_floor": r.noise_floor,
         "equal_time_spp": r.equal_time_spp,
         "tunes": {k: {**asdict(v), "coefficients": {str(i): c for i, c in v.coefficients.items()}}

@@ -19,6 +19,7 @@ from rich.console import Console
 from bandlimit import __version__
 from bandlimit.cli.arguments import Subparsers
 from bandlimit.cli.compiling import add_check, add_compile
+from bandlimit.cli.costing import add_cost
 from bandlimit.cli.measuring import add_eval, add_render, add_report, add_view_command
 from bandlimit.cli.tuning import add_bench, add_tune
 from bandlimit.diagnostics import BandlimitError, Diagnostic
@@ -27,7 +28,8 @@ Command = Callable[[argparse.Namespace, Console], int]
 
 # in the order `bandlimit --help` lists them
 PARSERS: list[Callable[[Subparsers], None]] = [
-    add_check, add_compile, add_render, add_eval, add_tune, add_report, add_view_command, add_bench]
+    add_check, add_compile, add_cost, add_render, add_eval, add_tune, add_report, add_view_command,
+    add_bench]
 
 
 def build_parser() -> argparse.ArgumentParser:

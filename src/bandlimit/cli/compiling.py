@@ -85,7 +85,13 @@ def run_compile(args: argparse.Namespace, out: Console) -> int:
         out.file.write(dump(program, options, args.dump))
         return 0
     if args.json:
-        out.file.write(json.dumps(result.to_json(shader=str(path), output=str(args.output))) + "\n")
+        from bandlimit.back.glsl import EmitOptions, emit_program
+        from bandlimit.cli.costing import cost_field
+
+        record = result.to_json(shader=str(path), output=str(args.output))
+        record["cost"] = cost_field(emit_program(program, EmitOptions(as_kind="shade")),
+                                    result.glsl)
+        out.file.write(json.dumps(record) + "\n")
         return 0
     out.print(result.report, markup=False, soft_wrap=True)
     out.print(f"wrote {args.output}")

@@ -106,11 +106,14 @@ def run_eval(args: argparse.Namespace, out: Console) -> int:
                           **measure)
     if args.images:
         write_method_images(args.images, result.images, inputs=inputs)
-    return print_evaluation(args, out, result, original)
+    from bandlimit.cli.costing import cost_field
+
+    cost = cost_field(shade, candidate) if args.json else None
+    return print_evaluation(args, out, result, original, cost)
 
 
 def print_evaluation(args: argparse.Namespace, out: Console, result: EvalResult,
-                     original: Path) -> int:
+                     original: Path, cost: dict[str, object] | None = None) -> int:
     import json
 
     from rich.table import Table
@@ -118,7 +121,8 @@ def print_evaluation(args: argparse.Namespace, out: Console, result: EvalResult,
     from bandlimit.report.results import measurement_record
 
     if args.json:
-        out.file.write(json.dumps(measurement_record(result, original.stem)) + "\n")
+        out.file.write(json.dumps({**measurement_record(result, original.stem),
+                                   "cost": cost}) + "\n")
         return 0
     table = Table(title=f"{original.name}: {args.views} views, {args.res}², ground truth "
                   f"{args.gt_spp} spp; {result.device}")

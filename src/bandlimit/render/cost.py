@@ -10,9 +10,9 @@ constant trip count is unrolled), and `render.spirv.weigh` counts the instructio
 function bodies on the heaviest path. Three programs per shader:
 
 - `original`: the shader at one sample, `shade(p)`;
-- `supersampled`: the real supersampling loop of `samples` (16) Gaussian samples, the
-  baseline's table of offsets, each sample at `p + o.x dpdx + o.y dpdy`, averaged — counted
-  after unrolling, not multiplied, so work that does not depend on `p` is shared as a compiler
+- `supersampled`: the supersampling loop of `samples` (16) Gaussian samples, the baseline's
+  offsets, each sample at `p + o.x dpdx + o.y dpdy`, averaged — written out unrolled and
+  counted, not multiplied, so work that does not depend on `p` is shared as a compiler
   shares it;
 - `ours`: the band-limited output's `shade_bl(p, dpdx, dpdy)`, as emitted: a helper whose two
   regimes are two `if`s and a `mix` counts both (both run for a thread group that straddles
@@ -28,6 +28,7 @@ import re
 import shutil
 import subprocess
 import tempfile
+from collections.abc import Mapping
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
@@ -108,13 +109,12 @@ def unrolled(source: str) -> str:
     return _FOR.sub(lambda m: "[[unroll]] " + m.group(0), source)
 
 
-def _offsets(samples: int) -> str:
-    """The baseline's Gaussian offsets (its first set of the sample table), as a GLSL array."""
+def _offsets(samples: int) -> list[tuple[float, float]]:
+    """The baseline's Gaussian offsets in pixels: the first set of its sample table."""
     from bandlimit.render.sampling import Sampling, sample_table
 
     table = sample_table(Sampling("gaussian", samples, BASELINE_SEED))[0]
-    items = ", ".join(f"vec2({x:.9g}, {y:.9g})" for x, y in table[:, :2].tolist())
-    return f"const vec2 blc_offsets[{samples}] = vec2[{samples}]({items});\n"
+    return [(float(x), float(y)) for x, y in table[:, :2].tolist()]
 
 
 def _main(kind: str, t: str, samples: int) -> str:
@@ -122,15 +122,12 @@ def _main(kind: str, t: str, samples: int) -> str:
         return "void main() { blc_sink.blc_value = shade_bl(blc_p, blc_dpdx, blc_dpdy); }\n"
     if samples == 1:
         return "void main() { blc_sink.blc_value = shade(blc_p); }\n"
-    return _offsets(samples) + f"""void main() {{
-    {t} blc_sum = {t}(0.0);
-    [[unroll]] for (int blc_i = 0; blc_i < {samples}; ++blc_i) {{
-        vec2 blc_o = blc_offsets[blc_i];
-        blc_sum += shade(blc_p + blc_o.x * blc_dpdx + blc_o.y * blc_dpdy);
-    }}
-    blc_sink.blc_value = blc_sum / {float(samples)!r};
-}}
-"""
+    # The sample loop written out: what unrolling it makes, also where spirv-opt could not
+    # unroll it (a helper inside keeping a loop with a `break` of its own).
+    calls = "".join(f"    blc_sum += shade(blc_p + {x:.9g} * blc_dpdx + {y:.9g} * blc_dpdy);\n"
+                    for x, y in _offsets(samples))
+    return (f"void main() {{\n    {t} blc_sum = {t}(0.0);\n{calls}"
+            f"    blc_sink.blc_value = blc_sum / {float(samples)!r};\n}}\n")
 
 
 def cost_program(source: str, samples: int = 1) -> str:
@@ -146,7 +143,8 @@ def cost_program(source: str, samples: int = 1) -> str:
         raise ValueError("a band-limited shader is costed at one sample")
     t = m.group(1)
     return (_HEAD.format(t=t) + implicit_declarations(user) + "#define main blc_user_main\n"
-            + "#line 1 0\n" + unrolled(user) + "\n#undef main\n#line 1 1\n" + _main(kind, t, samples))
+            + "#line 1 0\n" + unrolled(user) + "\n#undef main\n#line 1 1\n"
+            + _main(kind, t, samples))
 
 
 def _run(args: list[str], what: str) -> str:
@@ -182,3 +180,21 @@ def cost_report(original: str, ours: str | None = None,
     """`original` (shade form) at one and at `samples` samples, and `ours` (compiled)."""
     return CostReport(shader_cost(original), shader_cost(original, samples),
                       shader_cost(ours) if ours is not None else None, samples)
+
+
+def method_costs(original: str, sources: Mapping[str, str],
+                 samples: Mapping[str, int]) -> dict[str, ShaderCost]:
+    """A bench's costs: each method of `samples` is the original at that many samples per
+    pixel, each of `sources` a band-limited text. A method the model cannot count (a tool
+    missing, a text it cannot compile) is left out, so a bench never stops for its cost."""
+    from bandlimit.glslang import GlslangMissing
+
+    jobs = {**{m: (original, n) for m, n in samples.items()},
+            **{m: (text, 1) for m, text in sources.items()}}
+    costs = {}
+    for method, (text, n) in jobs.items():
+        try:
+            costs[method] = shader_cost(text, n)
+        except (BandlimitError, GlslangMissing):
+            continue
+    return costs
