@@ -59,7 +59,8 @@ def test_target_choices_are_the_back_ends() -> None:
 
 
 def test_every_command_is_registered_once() -> None:
-    assert list(subcommands()) == ["check", "compile", "render", "eval", "tune", "report", "view", "bench"]
+    assert list(subcommands()) == ["check", "compile", "cost", "render", "eval", "tune", "report", "view",
+                                   "bench"]
 
 
 @pytest.mark.parametrize("start", [["-m", "bandlimit.cli"], ["-c", "from bandlimit.cli import main; main()"]])
