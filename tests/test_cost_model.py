@@ -214,3 +214,38 @@ def test_compile_and_eval_json_carry_the_cost(tmp_path: Path,
     assert main(["eval", "checker2", out, "--res", "16", "--gt-spp", "16", "--frames", "1",
                  "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["cost"] == cost
+
+
+def test_a_bench_row_carries_the_cost_ratios() -> None:
+    from bandlimit.bench.measure import MethodScore, ShaderResult, TuneSummary
+    from bandlimit.bench.table import COLUMNS, row, shader_json
+
+    score = MethodScore(0.1, 0.1, 20.0, 1.0)
+    tune = TuneSummary(1.0, 1, (True,), {}, 0.1, 0.1, None)
+    methods = ("1spp", "16spp", "16spp_stratified", "adhoc", "dorn2015", "ours_compile",
+               "ours_tune", "equal_time")
+    cost = {"1spp": ShaderCost(10, 0, 10), "16spp": ShaderCost(240, 0, 240),
+            "ours_tune": ShaderCost(60, 2, 60)}
+    r = ShaderResult("checker", 3, {"ours": 1}, {m: score for m in methods}, 0.5, 0.01, 1,
+                     {"ours_tune": tune, "dorn2015": tune}, 1.0, cost=cost)
+    assert r.cost_ratio() == 0.25 and r.cost_ratio("ours_tune", "1spp") == 6.0
+    assert r.cost_ratio("adhoc") is None  # not counted: no ratio, not a zero
+    cells = dict(zip(COLUMNS, row(r)))
+    assert cells["ops ours/orig | ours/16spp"] == "6.00 \\| 0.25"
+    record = shader_json(r)
+    assert record["cost_ratio"] == {"original": 6.0, "16spp": 0.25}
+    assert record["cost"]["ours_tune"]["transcendentals"] == 2
+
+
+def test_a_corpus_row_carries_the_cost_ratios() -> None:
+    from bandlimit.bench.corpus import CorpusRow
+    from bandlimit.bench.corpus_table import cost_ratio, row_cells
+
+    methods = ("1spp", "16spp", "verified")
+    cost = {"1spp": ShaderCost(10, 0, 10), "16spp": ShaderCost(240, 0, 240),
+            "verified": ShaderCost(120, 4, 130)}
+    r = CorpusRow("x", "ok", l2={m: 0.1 for m in methods}, noise_floor=0.01, cost=cost)
+    assert cost_ratio(r) == 0.5 and cost_ratio(r, "verified", "1spp") == 12.0
+    assert "12.00 \\| 0.50" in row_cells(r, methods)
+    failed = CorpusRow("y", "crash", "boom")
+    assert len(row_cells(failed, methods)) == len(row_cells(r, methods))

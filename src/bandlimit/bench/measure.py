@@ -54,7 +54,6 @@ SPP = BASELINE_SPP  # the paper's "16x MSAA" baseline
 BASELINES = ("1spp", "16spp", "16spp_stratified")
 CANDIDATES = ("adhoc", "dorn2015", "ours_compile", "ours_tune")
 MAX_EQUAL_TIME_SPP = 256
-MAX_COSTED_SPP = 64  # the static cost of a longer equal-time loop is not counted (unrolling)
 Events = Callable[[str], None]
 
 
@@ -235,8 +234,7 @@ def measure_shader(name: str, options: BenchOptions, *, ctx: moderngl.Context | 
                                       views["train"][0], equal, ms["ours_tune"], ctx)
 
     methods = _scores(images, truth, ms)
-    spp = {"1spp": 1, "16spp": SPP, "16spp_stratified": SPP, "equal_time": equal_spp}
-    cost = method_costs(original, sources, {m: n for m, n in spp.items() if n <= MAX_COSTED_SPP})
+    cost = method_costs(original, sources, {"1spp": 1, "16spp": SPP, "16spp_stratified": SPP})
     figure = None
     if figure_dir is not None and options.figures:
         figure = str(write_figure(figure_dir / f"{name}.png", name, truth["train"][0],

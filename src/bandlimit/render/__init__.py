@@ -10,6 +10,8 @@
 - `evaluate`: the whole protocol (`evaluate(original, candidate) -> EvalResult`).
 - `webgl`: the same programs and sample tables in GLSL ES 3.00 for the viewer.
 - `derivatives`: the dFdx agreement check.
+- `cost`, `spirv`: the static cost model — SPIR-V instructions on the heaviest path of the
+  original, its 16-sample loop and the band-limited output (`bandlimit cost`), no rendering.
 
 The renderer draws GLSL text; `bandlimit.sources` turns shader files into it (DESIGN §2:
 the renderer never parses a shader).
