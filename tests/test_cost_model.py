@@ -249,3 +249,19 @@ def test_a_corpus_row_carries_the_cost_ratios() -> None:
     assert "12.00 \\| 0.50" in row_cells(r, methods)
     failed = CorpusRow("y", "crash", "boom")
     assert len(row_cells(failed, methods)) == len(row_cells(r, methods))
+
+
+def test_missing_tools_are_a_diagnostic(monkeypatch: pytest.MonkeyPatch,
+                                        capsys: pytest.CaptureFixture[str]) -> None:
+    import bandlimit.render.cost as cost
+    from bandlimit.cli.costing import cost_field
+
+    real = shutil.which
+    monkeypatch.setattr(cost.shutil, "which", lambda name: None if name == "spirv-opt"
+                        else real(name))
+    cost.shader_cost.cache_clear()  # counted before: the cache would not run the tools
+    assert main(["cost", "step"]) == 2
+    assert "spirv-opt not found" in capsys.readouterr().err
+    assert "spirv-opt not found" in cost_field("vec3 shade(vec2 p) { return vec3(p.x); }",
+                                               None)["error"]
+    assert cost.method_costs("vec3 shade(vec2 p) { return vec3(p.y); }", {}, {"1spp": 1}) == {}

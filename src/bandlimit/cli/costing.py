@@ -24,12 +24,11 @@ def cost_field(original: str, ours: str | None) -> dict[str, Any]:
     """The `cost` object of a JSON report; `{"error": ...}` where the model cannot run (its
     tools missing), so a measurement never fails for want of its cost."""
     from bandlimit.diagnostics import BandlimitError
-    from bandlimit.glslang import GlslangMissing
     from bandlimit.render.cost import cost_report
 
     try:
         return cost_report(original, ours).to_json()
-    except (BandlimitError, GlslangMissing) as exc:
+    except BandlimitError as exc:
         return {"error": str(exc)}
 
 

@@ -35,7 +35,6 @@ from typing import Any
 
 from bandlimit.defaults import BASELINE_SEED, BASELINE_SPP
 from bandlimit.diagnostics import BandlimitError, Diagnostic
-from bandlimit.glslang import glslang_path
 from bandlimit.render.spirv import Weight, weigh
 from bandlimit.render.wrapper import _VERSION_RE, implicit_declarations
 from bandlimit.sources import entry_kind
@@ -94,6 +93,7 @@ class CostReport:
 
 
 def tool_path(name: str) -> str:
+    """The path of a tool the model runs; a diagnostic where it is not installed."""
     path = shutil.which(name)
     if path is None:
         raise BandlimitError([Diagnostic(
@@ -148,7 +148,10 @@ def cost_program(source: str, samples: int = 1) -> str:
 
 
 def _run(args: list[str], what: str) -> str:
-    proc = subprocess.run(args, capture_output=True, text=True, timeout=600)
+    try:
+        proc = subprocess.run(args, capture_output=True, text=True, timeout=600)
+    except subprocess.TimeoutExpired:
+        raise BandlimitError([Diagnostic(f"{what} took over 600 s", path="<cost>")]) from None
     if proc.returncode != 0:
         lines = [line for line in (proc.stdout + proc.stderr).splitlines()
                  if "error" in line.lower()][:5]
@@ -163,8 +166,8 @@ def spirv_text(program: str) -> str:
     with tempfile.TemporaryDirectory(prefix="bandlimit-cost-") as tmp:
         frag, raw, opt = (Path(tmp) / name for name in ("cost.frag", "raw.spv", "opt.spv"))
         frag.write_text(program, encoding="utf-8")
-        _run([glslang_path(), "-V", "-R", "--amb", "--aml", "-o", str(raw), str(frag)],
-             "glslangValidator")
+        _run([tool_path("glslangValidator"), "-V", "-R", "--amb", "--aml", "-o", str(raw),
+              str(frag)], "glslangValidator")
         _run([tool_path("spirv-opt"), *OPTIMISE, str(raw), "-o", str(opt)], "spirv-opt")
         return _run([tool_path("spirv-dis"), "--raw-id", "--no-header", str(opt)], "spirv-dis")
 
@@ -187,14 +190,12 @@ def method_costs(original: str, sources: Mapping[str, str],
     """A bench's costs: each method of `samples` is the original at that many samples per
     pixel, each of `sources` a band-limited text. A method the model cannot count (a tool
     missing, a text it cannot compile) is left out, so a bench never stops for its cost."""
-    from bandlimit.glslang import GlslangMissing
-
     jobs = {**{m: (original, n) for m, n in samples.items()},
             **{m: (text, 1) for m, text in sources.items()}}
     costs = {}
     for method, (text, n) in jobs.items():
         try:
             costs[method] = shader_cost(text, n)
-        except (BandlimitError, GlslangMissing):
+        except BandlimitError:
             continue
     return costs
