@@ -8,8 +8,13 @@ In order (each uses the ones before it):
 3. `noise_stats` — the mean, deviation and frequency of every lattice and Gabor noise value,
    calibrated in numpy (jacobian footprint with noise sites only);
 4. `footprint` — the footprint model, its jacobian gradients capped by those deviations;
-5. `table` — the candidate sites, each call site with its matched rule and pattern;
-6. `polynomials` — which nodes are polynomials of one fract site (the variance model).
+5. `structure` — what each node's values are: uniform, integer-valued, piecewise constant,
+   bounded with plateaus (`analysis/value_structure.py`), and which nodes are hashes; its cell
+   ids and hash outputs have slope 0 in the footprint (computed before it; None in the
+   paper's, the Table 1 and the ad hoc configurations);
+6. `table` — the candidate sites, each call site with its matched rule and pattern (or the
+   exact discrete form the structure gives it, `discrete.py`);
+7. `polynomials` — which nodes are polynomials of one fract site (the variance model).
 
 `compile_program` builds the bundle and passes it to `band_limit`; `compiler.dump` prints any
 stage from the same bundle, so what a dump shows is what the rewrite used.
@@ -27,11 +32,12 @@ from bandlimit.analysis.dependence import input_dependence
 from bandlimit.analysis.footprint import Footprint, ScreenInputs, make_footprint
 from bandlimit.analysis.lattice import NoiseStats, calibrate, cell_indices, lattice_noises
 from bandlimit.analysis.ranges import value_ranges
+from bandlimit.analysis.value_structure import ValueStructure, value_structure
 from bandlimit.ir import Node
 from bandlimit.ir.program import InlinedCall
 from bandlimit.rewrite.options import RewriteOptions
 from bandlimit.rewrite.polynomials import FractPolynomials
-from bandlimit.rewrite.sites import SiteTable, site_table
+from bandlimit.rewrite.sites import SiteTable, site_table, structured
 
 Interval = tuple[float, float]
 
@@ -49,6 +55,7 @@ class Analyses:
     ranges: Mapping[Node, Interval]
     noise_stats: Mapping[Node, NoiseStats]
     footprint: Footprint
+    structure: ValueStructure | None
     table: SiteTable
     polynomials: FractPolynomials  # empty without the variance model
     site_at: Mapping[Node, Site] = field(init=False)
@@ -76,16 +83,19 @@ def analyse(root: Node, point: Node, options: RewriteOptions,
     ranges = value_ranges(root)
     wanted = options.noise and not options.adhoc and options.footprint == "jacobian"
     stats = _noise_stats(root, point, calls, dependence, ranges) if wanted and calls else {}
+    structure = value_structure(root, dependence) if structured(options) else None
     cells = cell_indices(root) if options.hashes else frozenset()
+    cells = cells | structure.zero_slope() if structure is not None else cells
     caps = tuple((n, s.std) for n, s in stats.items())
     footprint = make_footprint(options.footprint, screen, options.sigma, cells, caps)
-    table = site_table(root, point, options, calls, dependence, footprint)
+    table = site_table(root, point, options, calls, dependence, footprint, structure)
     modelled = (options.moments and options.footprint == "jacobian" and not options.table1_only
                 and not options.adhoc)
     fracts = [s.node for s in table.sites if s.rule == "fract"]
     polys = FractPolynomials(fracts if modelled else ())
     return Analyses(root, point, options, screen, MappingProxyType(dependence),
-                    MappingProxyType(ranges), MappingProxyType(stats), footprint, table, polys)
+                    MappingProxyType(ranges), MappingProxyType(stats), footprint, structure,
+                    table, polys)
 
 
 def _noise_stats(root: Node, point: Node, calls: Mapping[Node, InlinedCall],

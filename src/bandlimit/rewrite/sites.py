@@ -35,10 +35,12 @@ from bandlimit.analysis.lattice import (
     interior,
     lattice_noises,
 )
+from bandlimit.analysis.value_structure import Structure, ValueStructure, value_structure
 from bandlimit.ir import Node
 from bandlimit.ir.node import topological
 from bandlimit.ir.ops import Op
 from bandlimit.ir.program import InlinedCall
+from bandlimit.rewrite.discrete import frozen, site_form
 from bandlimit.rewrite.options import RewriteOptions
 from bandlimit.rewrite.patterns import match_pattern
 from bandlimit.rewrite.rules import Matched, match_call
@@ -71,11 +73,18 @@ def _order(root: Node) -> Callable[[Site], int]:
     return lambda site: position[site.node]
 
 
+def structured(options: RewriteOptions) -> bool:
+    """Whether the value structure decides sites (not in the paper's or the ad hoc configs)."""
+    return (options.hashes and options.footprint == "jacobian" and not options.table1_only
+            and not options.adhoc)
+
+
 def site_table(root: Node, point: Node, options: RewriteOptions,
                calls: Mapping[Node, InlinedCall] | None, dependence: Dependence,
-               footprint: Footprint) -> SiteTable:
-    """Every candidate site under the options, numbered in topological order; `dependence` and
-    `footprint` are the analyses' (`analyses.py`)."""
+               footprint: Footprint, structure: ValueStructure | None = None) -> SiteTable:
+    """Every candidate site under the options, numbered in topological order; `dependence`,
+    `footprint` and `structure` (the value structure, None: none) are the analyses'
+    (`analyses.py`)."""
     if options.adhoc:
         def step_only(node: Node, varies: Varies) -> Matched | None:
             matched = match_call(node, varies)
@@ -109,6 +118,8 @@ def site_table(root: Node, point: Node, options: RewriteOptions,
     special = set(gabor) | set(noise)
     inside = interior(root, special) if special else frozenset()
     hashed = hashed_nodes(root) | hash_nodes(root) if options.hashes else frozenset()
+    if structure is not None:
+        hashed = hashed | structure.hashed | structure.hashes
     kept = [s for s in sites if s.node not in special and s.node not in inside
             and s.node not in hashed]
     if options.footprint == "jacobian":
@@ -116,9 +127,13 @@ def site_table(root: Node, point: Node, options: RewriteOptions,
     kept += [Site(0, n, "gabor", "gabor") for n in gabor if n not in inside]
     kept += [Site(0, n, "noise", "noise") for n in noise if n not in inside]
     merged = sorted(kept, key=_order(root))
+    if structure is not None:
+        merged = _unfrozen(merged, structure, lambda n: bool(dependence[n]), options.patterns)
     numbered = [Site(i, s.node, s.kind, s.rule, s.matched) for i, s in enumerate(merged)]
     if options.patterns:
         numbered = _with_patterns(numbered, lambda n: bool(dependence[n]))
+    if structure is not None:
+        numbered = _with_forms(numbered, structure)
     live = {s.node for s in numbered}
     return SiteTable(numbered, {n: k for n, k in gabor.items() if n in live},
                      {n: f for n, f in noise.items() if n in live})
@@ -138,6 +153,51 @@ def _with_patterns(sites: list[Site], varies: Varies) -> list[Site]:
             found = match_pattern(s.rule, s.node, varies, site_at)
             if found is not None:
                 s = replace(s, matched=replace(s.matched, pattern=found))
+        out.append(s)
+    return out
+
+
+def _frozen_site(site: Site, structure: ValueStructure) -> list[Node] | None:
+    """The roots of what a site leaves unsmoothed (itself included), or None if it stays: a
+    discontinuous call on a discrete or plateaued argument with no exact form (`discrete.py`);
+    a call on a uniform argument (already exact: nothing)."""
+    if site.kind != "call" or not isinstance(site.matched, Matched):
+        return None
+    if structure.of(site.matched.smoothed) == Structure.UNIFORM:
+        return []
+    return [site.node] if frozen(site.node, structure) else None
+
+
+def _unfrozen(sites: list[Site], structure: ValueStructure, varies: Varies,
+              patterns: bool) -> list[Site]:
+    """The sites less the frozen ones and every site under them; a site whose composite
+    pattern matches (`patterns.py`, over these sites) is never frozen."""
+    at = {s.node: s for s in sites}
+
+    def site_at(node: Node, rule: str) -> Site | None:
+        site = at.get(node)
+        return site if site is not None and site.rule == rule else None
+
+    roots: list[Node] = []
+    dropped: set[Node] = set()
+    for s in sites:
+        found = _frozen_site(s, structure)
+        if found is None or patterns and match_pattern(s.rule, s.node, varies, site_at):
+            continue
+        dropped.add(s.node)
+        roots.extend(found)
+    below = set(topological(roots)) if roots else set()
+    return [s for s in sites if s.node not in dropped and s.node not in below]
+
+
+def _with_forms(sites: list[Site], structure: ValueStructure) -> list[Site]:
+    """Each call site without a composite pattern, with its exact discrete form (if any)."""
+    out = []
+    for s in sites:
+        if s.kind == "call" and isinstance(s.matched, Matched) and s.matched.pattern is None:
+            former = site_form(s.node, structure)
+            if former is not None:
+                s = replace(s, matched=replace(s.matched, pattern=former(s)))
         out.append(s)
     return out
 
@@ -168,9 +228,12 @@ def find_sites(root: Node, point: Node, options: RewriteOptions,
                calls: Mapping[Node, InlinedCall] | None = None) -> list[Site]:
     """The candidate sites under the rewrite's options, in genome order (the compiler takes
     them from its analyses; this is for callers that want the sites alone)."""
+    dependence = input_dependence(root, point)
+    structure = value_structure(root, dependence) if structured(options) else None
     cells = cell_indices(root) if options.hashes else frozenset()
+    cells = cells | structure.zero_slope() if structure is not None else cells
     footprint = JacobianFootprint(ScreenInputs.for_input(point), cells=cells)
-    return site_table(root, point, options, calls, input_dependence(root, point), footprint).sites
+    return site_table(root, point, options, calls, dependence, footprint, structure).sites
 
 
 def site_argument(site: Site, table: SiteTable) -> Node:

@@ -1,0 +1,188 @@
+"""Value structure: what each node's values are under the pixel kernel, beyond its slope.
+
+A side table propagated bottom-up like the variance model (DESIGN §8, "Know what a value is"):
+
+- `UNIFORM`: constant over the image — it does not vary, or provably so (`0.0 * p.y`);
+- `INTEGER`: integer-valued everywhere (`floor ceil round trunc step sign`, comparisons, int
+  casts, sums and products of integers and integer constants, `mod`/`abs`/`min`/`max` of
+  integers, selects between integers);
+- `PIECEWISE`: piecewise constant — a function of uniform and integer-valued values only (cell
+  ids scaled, per-cell hashes, lookups), or a select between such values;
+- `PLATEAU`: bounded with plateaus of positive probability (`clamp`, `saturate`, `min`/`max`
+  with a uniform bound, and affine maps of those by uniforms);
+- `GENERAL`: anything else (affine inputs, smooth functions, patterns).
+
+A discontinuous built-in whose argument is piecewise constant never crosses the jumps its
+envelope's slope would smooth across: its band-limited value comes from the argument's own
+discrete distribution, or it is left alone (`rewrite/sites.py`, `rewrite/discrete.py`).
+
+Hashes are data (the structural recogniser here, whatever the constants): a *hash output* is a
+varying, piecewise-constant value made by scrambling piecewise-constant inputs — a rounding or
+`fract`/`mod` of a non-integer piecewise value (`fract(cell * 0.1031)`, `mod289`'s
+`floor(x / 289)`, `fract(sin(dot(c, k)) * 43758.5453)`) — plus the
+hashes `lattice.py` knows (big multipliers, integer casts, table lookups). Whatever feeds a hash
+(`hashed`) is never smoothed, and the cell ids (`cells`: the roundings of a non-piecewise value
+that feed a hash) have slope 0 in the footprint.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from enum import IntEnum
+
+from bandlimit.analysis.lattice import cell_indices, hash_nodes, hashed_nodes
+from bandlimit.ir import Node
+from bandlimit.ir.node import topological
+from bandlimit.ir.ops import Op
+
+Dependence = Mapping[Node, frozenset[int]]
+
+
+class Structure(IntEnum):
+    """Ordered so that the join of UNIFORM < INTEGER < PIECEWISE < GENERAL is their max;
+    PLATEAU joins with anything but a uniform to GENERAL."""
+
+    UNIFORM = 0
+    INTEGER = 1
+    PIECEWISE = 2
+    PLATEAU = 3
+    GENERAL = 4
+
+
+ROUNDINGS = frozenset({"floor", "ceil", "round", "roundEven", "trunc"})
+INTEGER_CALLS = ROUNDINGS | {"step", "sign"}
+# discontinuous built-ins: their envelope's slope is wrong on a piecewise-constant argument
+DISCONTINUOUS = ROUNDINGS | {"fract", "mod", "step", "sign"}
+_INTEGER_PRESERVING = frozenset({"abs", "min", "max", "clamp"})
+_PLATEAU_CALLS = frozenset({"clamp", "min", "max"})
+_AFFINE = frozenset({Op.ADD, Op.SUB, Op.NEG, Op.MUL, Op.DIV, Op.SWIZZLE})
+
+
+@dataclass(frozen=True)
+class ValueStructure:
+    """The structure of every node under a root, and the hashes among them."""
+
+    kinds: Mapping[Node, Structure]
+    hashes: frozenset[Node]  # structural hash outputs
+    hashed: frozenset[Node]  # every varying node whose value flows into a hash
+    cells: frozenset[Node]  # cell ids: roundings of a non-piecewise value that feed a hash
+
+    def of(self, n: Node) -> Structure:
+        return self.kinds.get(n, Structure.GENERAL)
+
+    def piecewise(self, n: Node) -> bool:
+        """Constant over each cell of some partition of the image (uniform values included)."""
+        return self.of(n) <= Structure.PIECEWISE
+
+    def integer(self, n: Node) -> bool:
+        return self.of(n) == Structure.INTEGER
+
+    def zero_slope(self) -> frozenset[Node]:
+        """What the footprint holds constant: cell ids and hash outputs."""
+        return self.cells | self.hashes
+
+
+def _integer_constant(n: Node) -> bool:
+    if n.op != Op.CONST or n.type.is_array:
+        return False
+    return all(isinstance(v, bool) or math.isfinite(float(v)) and float(v) == round(float(v))
+               for v in n.attr)
+
+
+def _zero(n: Node) -> bool:
+    return n.op == Op.CONST and not n.type.is_array and all(float(v) == 0.0 for v in n.attr)
+
+
+def _integral(n: Node, kinds: Mapping[Node, Structure]) -> bool:
+    """Integer-valued: an integer-valued varying node or an integer constant."""
+    return kinds[n] == Structure.INTEGER or _integer_constant(n)
+
+
+def _join(parts: list[Structure]) -> Structure:
+    top = max(parts, default=Structure.UNIFORM)
+    if top == Structure.PLATEAU and any(p != Structure.UNIFORM for p in parts if p != top):
+        return Structure.GENERAL
+    return top
+
+
+def _plateau(n: Node, kinds: Mapping[Node, Structure]) -> bool:
+    """clamp/min/max of one varying value with uniform bounds, or an affine map of a plateau
+    by uniforms (the varying part is neither piecewise nor general's join: checked first)."""
+    args = [kinds[a] for a in n.args]
+    varying = [a for a in args if a != Structure.UNIFORM]
+    if n.op == Op.CALL and n.attr in _PLATEAU_CALLS and len(n.args) >= 2:
+        return len(varying) == 1 and (n.attr != "clamp" or args[0] != Structure.UNIFORM)
+    if n.op in _AFFINE and varying == [Structure.PLATEAU]:
+        return n.op != Op.DIV or args[-1] == Structure.UNIFORM
+    return False
+
+
+def _kind(n: Node, kinds: Mapping[Node, Structure], varies: bool) -> Structure:
+    """One node's structure from its arguments'."""
+    if not varies or n.op == Op.CONST:
+        return Structure.UNIFORM
+    if n.op == Op.INPUT or n.op == Op.UNIFORM:
+        return Structure.GENERAL
+    if (n.op == Op.MUL and any(_zero(a) for a in n.args)
+            or n.op == Op.SUB and n.args[0] is n.args[1]):
+        return Structure.UNIFORM  # 0·x and x − x: varying by dependence, constant in value
+    if n.type.scalar in ("int", "uint", "bool") or n.op == Op.CALL and n.attr in INTEGER_CALLS:
+        return Structure.INTEGER
+    if n.op == Op.SELECT:
+        values = n.args[1:]
+        if all(_integral(a, kinds) for a in values):
+            return Structure.INTEGER
+        if all(kinds[a] <= Structure.PIECEWISE for a in values):
+            return Structure.PIECEWISE
+    elif _keeps_integers(n) and all(_integral(a, kinds) for a in n.args):
+        return Structure.INTEGER
+    joined = _join([kinds[a] for a in n.args])
+    if joined <= Structure.PIECEWISE:
+        return Structure.UNIFORM if joined == Structure.UNIFORM else Structure.PIECEWISE
+    return Structure.PLATEAU if _plateau(n, kinds) else Structure.GENERAL
+
+
+def _keeps_integers(n: Node) -> bool:
+    """Ops whose value is an integer when every argument is one."""
+    if n.op in (Op.ADD, Op.SUB, Op.NEG, Op.MUL, Op.SWIZZLE, Op.CONSTRUCT):
+        return not (n.op == Op.MUL and n.type.is_matrix)
+    if n.op == Op.INDEX:
+        return True
+    if n.op == Op.CALL and n.attr in _INTEGER_PRESERVING:
+        return True
+    return n.op == Op.CALL and n.attr == "mod" and _integer_constant(n.args[1])
+
+
+def _is_hash(n: Node, kinds: Mapping[Node, Structure]) -> bool:
+    """A scrambling of piecewise-constant values: a rounding or fract/mod of a non-integer
+    piecewise value. (`sin`/`cos` of a cell id alone is not one: `0.5 + 0.5·cos(id + c)`, a
+    colour per cell, is smooth in the id, and the envelope smooths it well.)"""
+    if n.op != Op.CALL or not n.args or kinds[n] == Structure.UNIFORM:
+        return False
+    return ((n.attr in ROUNDINGS or n.attr in ("fract", "mod"))
+            and kinds[n.args[0]] == Structure.PIECEWISE)
+
+
+def _closure_below(order: list[Node], roots: set[Node]) -> set[Node]:
+    """Every node reachable from the arguments of `roots` (users before arguments)."""
+    below: set[Node] = set()
+    for n in reversed(order):
+        if n in below or n in roots:
+            below.update(n.args)
+    return below
+
+
+def value_structure(root: Node, dependence: Dependence) -> ValueStructure:
+    """The structure of every node under `root`; `dependence` is `input_dependence`'s."""
+    order = topological(root)
+    kinds: dict[Node, Structure] = {}
+    for n in order:
+        kinds[n] = _kind(n, kinds, bool(dependence.get(n, frozenset({0}))))
+    hashes = {n for n in order if _is_hash(n, kinds)} | set(hash_nodes(root))
+    hashed = (_closure_below(order, hashes) | set(hashed_nodes(root))) - {
+        n for n in order if kinds[n] == Structure.UNIFORM}
+    cells = {n for n in hashed if n.op == Op.CALL and n.attr in ROUNDINGS
+             and kinds[n.args[0]] > Structure.PIECEWISE} | set(cell_indices(root))
+    return ValueStructure(kinds, frozenset(hashes), frozenset(hashed), frozenset(cells))
