@@ -35,11 +35,10 @@ SIZE = 16
 
 # Known failures today (issue 13), by shader name. Strict: a fix that makes one pass fails the
 # test until its name is removed here.
-# The compiled output has NaN/Inf pixels (train view 0, 16x16): the mod289/permute hash and the
-# simplex kernel smoothed (issue 13, "Seven produce NaN").
-COMPILED_NAN = {"perlin_noise_3d_slice", "simplex_noise_2d", "simplex_noise_fbm",
-                "glsl_noise_classic_2d", "glsl_noise_classic_3d", "glsl_noise_simplex_2d",
-                "glsl_noise_simplex_3d"}
+# The compiled output has NaN/Inf pixels (train view 0, 16x16): none now (the mod289/permute
+# hashes of the simplex and Perlin noises are recognised as hashes and never smoothed inside,
+# issue 14 item 4; keep the set for the next one found).
+COMPILED_NAN: set[str] = set()
 # compile_program raises: none now (value_noise_quintic's IndexError in ir.build.swizzle, a
 # swizzle of a broadcast constructor, is fixed; keep the set for the next one found).
 COMPILE_CRASH: set[str] = set()

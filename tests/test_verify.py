@@ -34,17 +34,20 @@ from bandlimit.shaders import builtin_path
 
 ROOT = Path(__file__).resolve().parents[1]
 
-# The issue's reduced cases, each made worse than 1 spp by the compiler's defaults.
-FLOOR_FRACT = "vec3 shade(vec2 p) { return vec3(fract(floor(p.y))); }\n"
-CLAMP_FRACT = "vec3 shade(vec2 p) { return vec3(fract(clamp(p.y, 0.0, 1.0))); }\n"
+# Shaders made worse than 1 spp by the compiler's defaults. (Issue 13's reduced cases,
+# `fract(floor(p.y))` and `fract(clamp(p.y, 0.0, 1.0))`, have exact forms since issue 14's value
+# structure; a cell id plus a slight ramp is general, and still smoothed as if the argument swept
+# across fract's jumps.)
+FLOOR_FRACT = "vec3 shade(vec2 p) { return vec3(fract(floor(p.y) + 0.001 * p.x)); }\n"
+CEIL_FRACT = "vec3 shade(vec2 p) { return vec3(fract(ceil(p.y * 2.0) - 0.002 * p.x)); }\n"
 DOTS3 = """vec3 shade(vec2 p) {
     vec2 pos = 0.5 - fract(p * 3.0);
     float d = dot(pos, pos);
     return vec3(1.0 - smoothstep(0.05, 0.06, d));
 }
 """
-# a clamp-argument fract (worse than 1 spp with it at every scale) beside a pulse train (better)
-CLAMP_PULSE = ("vec3 shade(vec2 p) { return vec3(0.5 * fract(clamp(p.y, 0.0, 1.0)) "
+# a harmful fract (worse than 1 spp with it at every scale) beside a pulse train (better)
+CLAMP_PULSE = ("vec3 shade(vec2 p) { return vec3(0.5 * fract(floor(p.y) + 0.001 * p.x) "
                "+ 0.5 * step(0.5, fract(p.x))); }\n")
 # 1 / (a difference that is ±0.5 in the original): band-limited, both fracts tend to their mean
 # 0.5 as the footprint grows, the difference to 0, and the quotient to ±Inf or NaN
@@ -84,7 +87,7 @@ def _kept(result: object) -> tuple[int, ...]:
     return tuple(s.index for s in result.sites if s.kept)  # type: ignore[attr-defined]
 
 
-@pytest.mark.parametrize("name, text", [("floor_fract", FLOOR_FRACT), ("clamp_fract", CLAMP_FRACT),
+@pytest.mark.parametrize("name, text", [("floor_fract", FLOOR_FRACT), ("ceil_fract", CEIL_FRACT),
                                         ("dots3", DOTS3)])
 def test_shaders_the_compiler_makes_worse_are_not_worse_on_unseen_views(name: str, text: str) -> None:
     program = _program(text, name)

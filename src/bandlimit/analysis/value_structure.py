@@ -9,7 +9,7 @@ A side table propagated bottom-up like the variance model (DESIGN §8, "Know wha
 - `PIECEWISE`: piecewise constant — a function of uniform and integer-valued values only (cell
   ids scaled, per-cell hashes, lookups), or a select between such values;
 - `PLATEAU`: bounded with plateaus of positive probability (`clamp`, `saturate`, `min`/`max`
-  with a uniform bound, and affine maps of those by uniforms);
+  with a uniform bound, `smoothstep` with uniform edges, and affine maps of those by uniforms);
 - `GENERAL`: anything else (affine inputs, smooth functions, patterns).
 
 A discontinuous built-in whose argument is piecewise constant never crosses the jumps its
@@ -70,7 +70,17 @@ class ValueStructure:
     cells: frozenset[Node]  # cell ids: roundings of a non-piecewise value that feed a hash
 
     def of(self, n: Node) -> Structure:
-        return self.kinds.get(n, Structure.GENERAL)
+        """A node's structure; one built over the table's nodes (a site's `x − edge`) is
+        derived from theirs."""
+        known = self.kinds.get(n)
+        if known is not None:
+            return known
+        if n.op == Op.CONST:
+            return Structure.UNIFORM
+        if n.args and all(a in self.kinds for a in n.args):
+            varies = any(self.kinds[a] != Structure.UNIFORM for a in n.args)
+            return _kind(n, self.kinds, varies)
+        return Structure.GENERAL
 
     def piecewise(self, n: Node) -> bool:
         """Constant over each cell of some partition of the image (uniform values included)."""
@@ -114,6 +124,8 @@ def _plateau(n: Node, kinds: Mapping[Node, Structure]) -> bool:
     varying = [a for a in args if a != Structure.UNIFORM]
     if n.op == Op.CALL and n.attr in _PLATEAU_CALLS and len(n.args) >= 2:
         return len(varying) == 1 and (n.attr != "clamp" or args[0] != Structure.UNIFORM)
+    if n.op == Op.CALL and n.attr == "smoothstep":  # rests on 0 and 1 outside its edges
+        return varying == [args[2]]
     if n.op in _AFFINE and varying == [Structure.PLATEAU]:
         return n.op != Op.DIV or args[-1] == Structure.UNIFORM
     return False
@@ -126,8 +138,9 @@ def _kind(n: Node, kinds: Mapping[Node, Structure], varies: bool) -> Structure:
     if n.op == Op.INPUT or n.op == Op.UNIFORM:
         return Structure.GENERAL
     if (n.op == Op.MUL and any(_zero(a) for a in n.args)
-            or n.op == Op.SUB and n.args[0] is n.args[1]):
-        return Structure.UNIFORM  # 0·x and x − x: varying by dependence, constant in value
+            or n.op in (Op.SUB, Op.CALL) and len(n.args) == 2 and n.args[0] is n.args[1]
+            and (n.op == Op.SUB or n.attr == "step")):
+        return Structure.UNIFORM  # 0·x, x − x, step(x, x): varying by dependence, not in value
     if n.type.scalar in ("int", "uint", "bool") or n.op == Op.CALL and n.attr in INTEGER_CALLS:
         return Structure.INTEGER
     if n.op == Op.SELECT:

@@ -88,7 +88,7 @@ def analyse(root: Node, point: Node, options: RewriteOptions,
     cells = cells | structure.zero_slope() if structure is not None else cells
     caps = tuple((n, s.std) for n, s in stats.items())
     footprint = make_footprint(options.footprint, screen, options.sigma, cells, caps)
-    table = site_table(root, point, options, calls, dependence, footprint, structure)
+    table = site_table(root, point, options, calls, dependence, footprint, structure, ranges)
     modelled = (options.moments and options.footprint == "jacobian" and not options.table1_only
                 and not options.adhoc)
     fracts = [s.node for s in table.sites if s.rule == "fract"]

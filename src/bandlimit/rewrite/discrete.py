@@ -30,13 +30,18 @@ from collections.abc import Callable
 
 import bandlimit.ir as ir
 from bandlimit.analysis.candidates import Site
+from bandlimit.analysis.ranges import Interval
 from bandlimit.analysis.value_structure import DISCONTINUOUS, ROUNDINGS, Structure, ValueStructure
 from bandlimit.ir import Node
 from bandlimit.ir.ops import Op
 from bandlimit.rewrite.context import RewriteContext
 from bandlimit.rewrite.patterns import Pattern, PatternMatch
+from bandlimit.rewrite.rule import Matched
 
 MAX_JUMPS = 8  # steps in a clamped form; more and the site is left alone
+# rules whose original is piecewise affine: continuous (kinks) and with jumps
+_KINKED = frozenset({"abs", "min", "max", "clamp", "saturate"})
+_JUMPING = frozenset({"step", "sign", "floor", "ceil", "round", "trunc", "fract", "mod"})
 
 
 def _build_identity(ctx: RewriteContext, site: Site, n: Node, m: PatternMatch) -> Node:
@@ -140,9 +145,11 @@ def _clamp_bounds(c: Node, s: ValueStructure) -> tuple[Node, float, float] | Non
 
 
 def _clamped_form(n: Node, s: ValueStructure) -> Former | None:
+    if n.attr not in ("fract", "floor", "mod"):
+        return None
     found = _clamp_bounds(n.args[0], s)
-    period = 1.0 if n.attr in ("fract", "floor") else ir.splat_value(n.args[1])
-    if found is None or n.attr not in ("fract", "floor", "mod") or period is None or period <= 0:
+    period = 1.0 if n.attr != "mod" else ir.splat_value(n.args[1])
+    if found is None or period is None or period <= 0:
         return None
     x, lo, hi = found
     if _jumps(lo, hi, period) is None:
@@ -178,7 +185,9 @@ def _form(n: Node, s: ValueStructure) -> Former | None:
 
 
 def _plateau_values(n: Node) -> list[float] | None:
-    """The constant values a clamp, min or max rests on; None when not known."""
+    """The constant values a clamp, min, max or smoothstep rests on; None when not known."""
+    if n.op == Op.CALL and n.attr == "smoothstep":
+        return [0.0, 1.0]
     if n.op != Op.CALL or n.attr not in ("clamp", "min", "max"):
         return None
     bounds = n.args[1:] if n.attr == "clamp" else n.args
@@ -218,11 +227,32 @@ def _discrete(n: Node, s: ValueStructure) -> bool:
 
 
 def site_form(n: Node, s: ValueStructure) -> Former | None:
-    """The exact form of a discontinuous call on a discrete or plateaued argument, if any."""
-    return _form(n, s) if _discrete(n, s) else None
+    """The exact form of a discontinuous call on a discrete or plateaued argument, if any (a
+    clamped argument's form is used even where its plateaus are clear of the jumps: it is
+    exact, the composition over the smoothed clamp is not)."""
+    if n.op != Op.CALL or n.attr not in DISCONTINUOUS or n.type.scalar != "float":
+        return None
+    arg = n.args[1] if n.attr == "step" else n.args[0]
+    return _form(n, s) if _discrete(n, s) or s.of(arg) == Structure.PLATEAU else None
 
 
 def frozen(n: Node, s: ValueStructure) -> bool:
     """A discontinuous call on a discrete or plateaued argument with no exact form: it is left
     alone, and nothing under it is smoothed."""
     return _discrete(n, s) and _form(n, s) is None
+
+
+def affine_over_range(matched: Matched, n: Node, ranges: Callable[[Node], Interval]) -> bool:
+    """Whether a piecewise-affine call is affine over its argument's whole range (no kink inside
+    it, no jump in it or at its ends): then f(E[x]) = E[f(x)], and the plain call of the
+    rewritten argument is already exact (`abs(step(…))`, `clamp(fract(x), 0, 1)`)."""
+    rule = matched.rule
+    if rule.name not in _KINKED | _JUMPING:
+        return False
+    args = matched.helper_args(n.args)
+    others = [ir.splat_value(a) for i, a in enumerate(args) if i != rule.smooth_arg]
+    lo, hi = ranges(args[rule.smooth_arg])
+    if None in others or not (math.isfinite(lo) and math.isfinite(hi)):
+        return False
+    slack = 0.0 if rule.name in _KINKED else 1e-6 * max(1.0, abs(lo), abs(hi))
+    return len(rule.breaks(*others).within(lo - slack, hi + slack)) == 0

@@ -35,12 +35,13 @@ from bandlimit.analysis.lattice import (
     interior,
     lattice_noises,
 )
+from bandlimit.analysis.ranges import FULL, Interval, value_ranges
 from bandlimit.analysis.value_structure import Structure, ValueStructure, value_structure
 from bandlimit.ir import Node
 from bandlimit.ir.node import topological
 from bandlimit.ir.ops import Op
 from bandlimit.ir.program import InlinedCall
-from bandlimit.rewrite.discrete import frozen, site_form
+from bandlimit.rewrite.discrete import affine_over_range, frozen, site_form
 from bandlimit.rewrite.options import RewriteOptions
 from bandlimit.rewrite.patterns import match_pattern
 from bandlimit.rewrite.rules import Matched, match_call
@@ -81,10 +82,11 @@ def structured(options: RewriteOptions) -> bool:
 
 def site_table(root: Node, point: Node, options: RewriteOptions,
                calls: Mapping[Node, InlinedCall] | None, dependence: Dependence,
-               footprint: Footprint, structure: ValueStructure | None = None) -> SiteTable:
+               footprint: Footprint, structure: ValueStructure | None = None,
+               ranges: Mapping[Node, Interval] | None = None) -> SiteTable:
     """Every candidate site under the options, numbered in topological order; `dependence`,
-    `footprint` and `structure` (the value structure, None: none) are the analyses'
-    (`analyses.py`)."""
+    `footprint`, `structure` (the value structure, None: none) and `ranges` (with the
+    structure) are the analyses' (`analyses.py`)."""
     if options.adhoc:
         def step_only(node: Node, varies: Varies) -> Matched | None:
             matched = match_call(node, varies)
@@ -128,7 +130,8 @@ def site_table(root: Node, point: Node, options: RewriteOptions,
     kept += [Site(0, n, "noise", "noise") for n in noise if n not in inside]
     merged = sorted(kept, key=_order(root))
     if structure is not None:
-        merged = _unfrozen(merged, structure, lambda n: bool(dependence[n]), options.patterns)
+        merged = _unfrozen(merged, structure, _range_of(ranges or {}),
+                           lambda n: bool(dependence[n]), options.patterns)
     numbered = [Site(i, s.node, s.kind, s.rule, s.matched) for i, s in enumerate(merged)]
     if options.patterns:
         numbered = _with_patterns(numbered, lambda n: bool(dependence[n]))
@@ -157,19 +160,26 @@ def _with_patterns(sites: list[Site], varies: Varies) -> list[Site]:
     return out
 
 
-def _frozen_site(site: Site, structure: ValueStructure) -> list[Node] | None:
+def _range_of(ranges: Mapping[Node, Interval]) -> Callable[[Node], Interval]:
+    return lambda n: ranges.get(n, FULL)
+
+
+def _frozen_site(site: Site, structure: ValueStructure,
+                 ranges: Callable[[Node], Interval]) -> list[Node] | None:
     """The roots of what a site leaves unsmoothed (itself included), or None if it stays: a
     discontinuous call on a discrete or plateaued argument with no exact form (`discrete.py`);
-    a call on a uniform argument (already exact: nothing)."""
+    nothing more for a call on a uniform argument or a piecewise-affine call that is affine
+    over its argument's range (both already exact)."""
     if site.kind != "call" or not isinstance(site.matched, Matched):
         return None
-    if structure.of(site.matched.smoothed) == Structure.UNIFORM:
+    if (structure.of(site.matched.smoothed) == Structure.UNIFORM
+            or affine_over_range(site.matched, site.node, ranges)):
         return []
     return [site.node] if frozen(site.node, structure) else None
 
 
-def _unfrozen(sites: list[Site], structure: ValueStructure, varies: Varies,
-              patterns: bool) -> list[Site]:
+def _unfrozen(sites: list[Site], structure: ValueStructure, ranges: Callable[[Node], Interval],
+              varies: Varies, patterns: bool) -> list[Site]:
     """The sites less the frozen ones and every site under them; a site whose composite
     pattern matches (`patterns.py`, over these sites) is never frozen."""
     at = {s.node: s for s in sites}
@@ -181,7 +191,7 @@ def _unfrozen(sites: list[Site], structure: ValueStructure, varies: Varies,
     roots: list[Node] = []
     dropped: set[Node] = set()
     for s in sites:
-        found = _frozen_site(s, structure)
+        found = _frozen_site(s, structure, ranges)
         if found is None or patterns and match_pattern(s.rule, s.node, varies, site_at):
             continue
         dropped.add(s.node)
@@ -233,7 +243,8 @@ def find_sites(root: Node, point: Node, options: RewriteOptions,
     cells = cell_indices(root) if options.hashes else frozenset()
     cells = cells | structure.zero_slope() if structure is not None else cells
     footprint = JacobianFootprint(ScreenInputs.for_input(point), cells=cells)
-    return site_table(root, point, options, calls, dependence, footprint, structure).sites
+    ranges = value_ranges(root) if structure is not None else None
+    return site_table(root, point, options, calls, dependence, footprint, structure, ranges).sites
 
 
 def site_argument(site: Site, table: SiteTable) -> Node:
