@@ -30,14 +30,14 @@ from types import MappingProxyType
 from bandlimit.analysis.candidates import Site
 from bandlimit.analysis.dependence import input_dependence
 from bandlimit.analysis.footprint import Footprint, ScreenInputs, make_footprint
-from bandlimit.analysis.lattice import NoiseStats, calibrate, cell_indices, lattice_noises
+from bandlimit.analysis.lattice import NoiseStats, calibrate, lattice_noises
 from bandlimit.analysis.ranges import value_ranges
 from bandlimit.analysis.value_structure import ValueStructure, value_structure
 from bandlimit.ir import Node
 from bandlimit.ir.program import InlinedCall
 from bandlimit.rewrite.options import RewriteOptions
 from bandlimit.rewrite.polynomials import FractPolynomials
-from bandlimit.rewrite.sites import SiteTable, site_table, structured
+from bandlimit.rewrite.sites import SiteTable, site_table, structured, zero_slope
 
 Interval = tuple[float, float]
 
@@ -84,8 +84,7 @@ def analyse(root: Node, point: Node, options: RewriteOptions,
     wanted = options.noise and not options.adhoc and options.footprint == "jacobian"
     stats = _noise_stats(root, point, calls, dependence, ranges) if wanted and calls else {}
     structure = value_structure(root, dependence) if structured(options) else None
-    cells = cell_indices(root) if options.hashes else frozenset()
-    cells = cells | structure.zero_slope() if structure is not None else cells
+    cells = zero_slope(root, options, structure, dependence)
     caps = tuple((n, s.std) for n, s in stats.items())
     footprint = make_footprint(options.footprint, screen, options.sigma, cells, caps)
     table = site_table(root, point, options, calls, dependence, footprint, structure, ranges)

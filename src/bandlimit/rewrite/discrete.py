@@ -33,9 +33,10 @@ from bandlimit.analysis.candidates import Site
 from bandlimit.analysis.ranges import Interval
 from bandlimit.analysis.value_structure import DISCONTINUOUS, ROUNDINGS, Structure, ValueStructure
 from bandlimit.ir import Node
+from bandlimit.ir.node import topological
 from bandlimit.ir.ops import Op
 from bandlimit.rewrite.context import RewriteContext
-from bandlimit.rewrite.patterns import Pattern, PatternMatch
+from bandlimit.rewrite.patterns import Pattern, PatternMatch, match_pattern
 from bandlimit.rewrite.rule import Matched
 
 MAX_JUMPS = 8  # steps in a clamped form; more and the site is left alone
@@ -234,6 +235,25 @@ def site_form(n: Node, s: ValueStructure) -> Former | None:
         return None
     arg = n.args[1] if n.attr == "step" else n.args[0]
     return _form(n, s) if _discrete(n, s) or s.of(arg) == Structure.PLATEAU else None
+
+
+def constant_per_cell(root: Node, s: ValueStructure, varies: Callable[[Node], bool],
+                      patterns: bool) -> frozenset[Node]:
+    """The discontinuous calls of piecewise-constant arguments that are left alone (no exact
+    form, no composite pattern): constant over each cell, so slope 0 in the footprint — not
+    the envelope's, which for `mod(cell, 2.0)` grows with the cell count while the value stays
+    in [0, 2). Every float node under `root` is a candidate, site or not."""
+    def any_site(node: Node, rule: str) -> Site:
+        return Site(0, node, "call", rule)
+
+    out = set()
+    for n in topological(root):
+        if not frozen(n, s) or not all(s.piecewise(a) for a in n.args):
+            continue
+        if patterns and match_pattern(n.attr, n, varies, any_site) is not None:
+            continue
+        out.add(n)
+    return frozenset(out)
 
 
 def frozen(n: Node, s: ValueStructure) -> bool:

@@ -41,7 +41,7 @@ from bandlimit.ir import Node
 from bandlimit.ir.node import topological
 from bandlimit.ir.ops import Op
 from bandlimit.ir.program import InlinedCall
-from bandlimit.rewrite.discrete import affine_over_range, frozen, site_form
+from bandlimit.rewrite.discrete import affine_over_range, constant_per_cell, frozen, site_form
 from bandlimit.rewrite.options import RewriteOptions
 from bandlimit.rewrite.patterns import match_pattern
 from bandlimit.rewrite.rules import Matched, match_call
@@ -78,6 +78,19 @@ def structured(options: RewriteOptions) -> bool:
     """Whether the value structure decides sites (not in the paper's or the ad hoc configs)."""
     return (options.hashes and options.footprint == "jacobian" and not options.table1_only
             and not options.adhoc)
+
+
+def zero_slope(root: Node, options: RewriteOptions, structure: ValueStructure | None,
+               dependence: Dependence) -> frozenset[Node]:
+    """What the footprint holds constant: the lattice cell ids, and with the value structure
+    its cell ids, hash outputs and the discontinuous calls left alone on piecewise-constant
+    arguments (`discrete.constant_per_cell`)."""
+    cells = cell_indices(root) if options.hashes else frozenset()
+    if structure is None:
+        return cells
+    varies: Varies = lambda n: bool(dependence[n])  # noqa: E731
+    return cells | structure.zero_slope() | constant_per_cell(root, structure, varies,
+                                                              options.patterns)
 
 
 def site_table(root: Node, point: Node, options: RewriteOptions,
@@ -240,9 +253,8 @@ def find_sites(root: Node, point: Node, options: RewriteOptions,
     them from its analyses; this is for callers that want the sites alone)."""
     dependence = input_dependence(root, point)
     structure = value_structure(root, dependence) if structured(options) else None
-    cells = cell_indices(root) if options.hashes else frozenset()
-    cells = cells | structure.zero_slope() if structure is not None else cells
-    footprint = JacobianFootprint(ScreenInputs.for_input(point), cells=cells)
+    footprint = JacobianFootprint(ScreenInputs.for_input(point),
+                                  cells=zero_slope(root, options, structure, dependence))
     ranges = value_ranges(root) if structure is not None else None
     return site_table(root, point, options, calls, dependence, footprint, structure, ranges).sites
 
