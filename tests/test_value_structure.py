@@ -99,6 +99,40 @@ def test_the_structural_hashes_go_beyond_the_big_multiplier_rule() -> None:
         assert _structure(program).hashes
 
 
+NOISES = {  # value noise over a hash without a big multiplier; Perlin noise over mod289/permute
+    "value": """float vnoise(vec2 x) {
+    vec2 i = floor(x);
+    vec2 f = fract(x);
+    vec2 u = f * f * (3.0 - 2.0 * f);
+    return mix(mix(h12(i), h12(i + vec2(1.0, 0.0)), u.x),
+               mix(h12(i + vec2(0.0, 1.0)), h12(i + vec2(1.0, 1.0)), u.x), u.y);
+}
+""",
+    "perlin": """vec4 m289(vec4 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec4 permute4(vec4 x) { return m289(((x * 34.0) + 1.0) * x); }
+float vnoise(vec2 P) {
+    vec4 Pi = m289(floor(P.xyxy) + vec4(0.0, 0.0, 1.0, 1.0));
+    vec4 Pf = fract(P.xyxy) - vec4(0.0, 0.0, 1.0, 1.0);
+    vec4 i = permute4(permute4(Pi.xzxz) + Pi.yyww);
+    vec4 gx = fract(i * (1.0 / 41.0)) * 2.0 - 1.0;
+    vec4 gy = abs(gx) - 0.5;
+    gx = gx - floor(gx + 0.5);
+    vec4 n = gx * Pf.xzxz + gy * Pf.yyww;
+    vec2 t = Pf.xy * Pf.xy * (3.0 - 2.0 * Pf.xy);
+    vec2 nx = mix(n.xy, n.zw, t.x);
+    return 2.3 * mix(nx.x, nx.y, t.y);
+}
+""",
+}
+
+
+@pytest.mark.parametrize("name", sorted(NOISES))
+def test_noise_over_a_structural_hash_is_one_lattice_noise_site(name: str) -> None:
+    program = _shader("0.5 + 0.5 * vnoise(p * 4.0)", PRELUDE + NOISES[name])
+    sites = find_sites(program.result, program.input, CompileOptions().rewrite, program.calls)
+    assert [s.kind for s in sites] == ["noise"]
+
+
 # -- the closed forms, against numerical expectations over X ~ N(mu, w²) ------------------------
 MUS = np.linspace(-2.3, 3.1, 23)
 WIDTHS = (0.05, 0.3, 1.0, 2.5)

@@ -176,18 +176,20 @@ def _lattice_of(node: Node, point: Node, floors: list[Node],
 
 def lattice_noises(root: Node, point: Node, calls: Mapping[Node, InlinedCall],
                    varies: Callable[[Node], bool],
-                   exclude: Collection[Node] = ()) -> list[LatticeNoise]:
+                   exclude: Collection[Node] = (),
+                   hashed: frozenset[Node] | None = None) -> list[LatticeNoise]:
     """The outermost inlined calls under `root` that are lattice noise — noise values whose
     value is a smooth interpolation over hashed cells (value, Perlin, Gabor noise, ...);
     calls whose value contains a node of `exclude` (e.g. Gabor kernels, which have exact
-    forms of their own) are left out. In topological order (inner ones first).
+    forms of their own) are left out; `hashed` (default `hashed_nodes`) is what feeds a hash.
+    In topological order (inner ones first).
 
     The side tables are one pass over the DAG each, and a candidate walks only the part of its
     sub-DAG that leads to a cell floor or lies above its lattice coordinate — not the chain of
     domain transforms below each octave of an fBm, which made this quadratic in the octaves."""
     order = topological(root)
     position = {n: i for i, n in enumerate(order)}
-    hashed = hashed_nodes(root)
+    hashed = hashed_nodes(root) if hashed is None else hashed
     excluded = set(exclude)
     tainted = _marked_closure(order, lambda n: n in excluded)
     toward_floors = _marked_closure(order, lambda n: n.op == Op.CALL and n.attr == "floor"

@@ -37,7 +37,13 @@ from bandlimit.ir import Node
 from bandlimit.ir.program import InlinedCall
 from bandlimit.rewrite.options import RewriteOptions
 from bandlimit.rewrite.polynomials import FractPolynomials
-from bandlimit.rewrite.sites import SiteTable, site_table, structured, zero_slope
+from bandlimit.rewrite.sites import (
+    SiteTable,
+    feeding_hashes,
+    site_table,
+    structured,
+    zero_slope,
+)
 
 Interval = tuple[float, float]
 
@@ -81,9 +87,11 @@ def analyse(root: Node, point: Node, options: RewriteOptions,
     screen = ScreenInputs.for_input(point)
     dependence = input_dependence(root, point)
     ranges = value_ranges(root)
-    wanted = options.noise and not options.adhoc and options.footprint == "jacobian"
-    stats = _noise_stats(root, point, calls, dependence, ranges) if wanted and calls else {}
     structure = value_structure(root, dependence) if structured(options) else None
+    wanted = options.noise and not options.adhoc and options.footprint == "jacobian"
+    hashed = feeding_hashes(root, structure)
+    stats = (_noise_stats(root, point, calls, dependence, ranges, hashed) if wanted and calls
+             else {})
     cells = zero_slope(root, options, structure, dependence)
     caps = tuple((n, s.std) for n, s in stats.items())
     footprint = make_footprint(options.footprint, screen, options.sigma, cells, caps)
@@ -99,9 +107,10 @@ def analyse(root: Node, point: Node, options: RewriteOptions,
 
 def _noise_stats(root: Node, point: Node, calls: Mapping[Node, InlinedCall],
                  dependence: Mapping[Node, frozenset[int]],
-                 ranges: Mapping[Node, Interval]) -> dict[Node, NoiseStats]:
+                 ranges: Mapping[Node, Interval],
+                 hashed: frozenset[Node]) -> dict[Node, NoiseStats]:
     """Every noise value (Gabor noise included), calibrated; inner ones first."""
-    found = lattice_noises(root, point, calls, lambda n: bool(dependence[n]))
+    found = lattice_noises(root, point, calls, lambda n: bool(dependence[n]), hashed=hashed)
     return {f.node: calibrate(f, _midpoint(ranges, f.node)) for f in found}
 
 

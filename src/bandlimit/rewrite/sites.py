@@ -93,6 +93,18 @@ def zero_slope(root: Node, options: RewriteOptions, structure: ValueStructure | 
                                                               options.patterns)
 
 
+def feeding_hashes(root: Node, structure: ValueStructure | None) -> frozenset[Node]:
+    """What feeds a hash: `lattice.hashed_nodes` and, with the value structure, its hashes'
+    inputs (so that value noise over any hash is lattice noise) less the roundings inside a
+    hash (`mod289`'s `floor(x / 289)`): only a cell id is a lattice's cell."""
+    hashed = hashed_nodes(root)
+    if structure is None:
+        return hashed
+    inside = {n for n in structure.hashed if n.op == Op.CALL and n.attr == "floor"
+              and structure.piecewise(n.args[0])}
+    return hashed | (structure.hashed - inside)
+
+
 def site_table(root: Node, point: Node, options: RewriteOptions,
                calls: Mapping[Node, InlinedCall] | None, dependence: Dependence,
                footprint: Footprint, structure: ValueStructure | None = None,
@@ -125,11 +137,7 @@ def site_table(root: Node, point: Node, options: RewriteOptions,
     sites = [Site(s.index, s.node, "texture", s.rule) if s.rule == "texture" else s for s in sites]
 
     gabor = {k.node: k for k in gabor_kernels(root, point)} if options.gabor else {}
-    noise: dict[Node, LatticeNoise] = {}
-    if options.noise and calls:
-        noise = {f.node: f for f in lattice_noises(root, point, calls,
-                                                   lambda n: bool(dependence[n]),
-                                                   exclude=gabor)}
+    noise = _noises(root, point, options, calls, dependence, gabor, structure)
     special = set(gabor) | set(noise)
     inside = interior(root, special) if special else frozenset()
     hashed = hashed_nodes(root) | hash_nodes(root) if options.hashes else frozenset()
@@ -153,6 +161,17 @@ def site_table(root: Node, point: Node, options: RewriteOptions,
     live = {s.node for s in numbered}
     return SiteTable(numbered, {n: k for n, k in gabor.items() if n in live},
                      {n: f for n, f in noise.items() if n in live})
+
+
+def _noises(root: Node, point: Node, options: RewriteOptions,
+            calls: Mapping[Node, InlinedCall] | None, dependence: Dependence,
+            gabor: Mapping[Node, GaborKernel],
+            structure: ValueStructure | None) -> dict[Node, LatticeNoise]:
+    if not (options.noise and calls):
+        return {}
+    return {f.node: f for f in lattice_noises(root, point, calls, lambda n: bool(dependence[n]),
+                                              exclude=gabor,
+                                              hashed=feeding_hashes(root, structure))}
 
 
 def _with_patterns(sites: list[Site], varies: Varies) -> list[Site]:
