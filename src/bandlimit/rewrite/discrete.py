@@ -62,10 +62,10 @@ def _step(ctx: RewriteContext, site: Site, edge: Node, x: Node) -> Node:
 
 
 def _build_step_rounded(ctx: RewriteContext, site: Site, n: Node, m: PatternMatch) -> Node:
-    """parts: (the edge, X, the rounding's name, 1.0 if the rounded value is the edge)."""
+    """parts: (the edge, X, the rounding of X, 1.0 if the rounding is the step's edge)."""
     edge, x, rounding, flipped = m.parts
     e = ctx.rewritten(edge)
-    if flipped.attr[0]:  # step(round(X), e) = [round(X) ≤ e] = 1 − [X ≥ ⌊e⌋ + 1]
+    if flipped.attr[0]:  # step(floor(X), e) = [floor(X) ≤ e] = 1 − [X ≥ ⌊e⌋ + 1]
         value = _step(ctx, site, ir.add(ir.call("floor", [e]), _like(1.0, e)), x)
         return ir.sub(ir.const(1.0, n.type), value)
     shift = {"floor": 0.0, "ceil": 1.0, "round": 0.5}[rounding.attr]
