@@ -8,8 +8,13 @@ In order (each uses the ones before it):
 3. `noise_stats` — the mean, deviation and frequency of every lattice and Gabor noise value,
    calibrated in numpy (jacobian footprint with noise sites only);
 4. `footprint` — the footprint model, its jacobian gradients capped by those deviations;
-5. `table` — the candidate sites, each call site with its matched rule and pattern;
-6. `polynomials` — which nodes are polynomials of one fract site (the variance model).
+5. `structure` — what each node's values are: uniform, integer-valued, piecewise constant,
+   bounded with plateaus (`analysis/value_structure.py`), and which nodes are hashes; its cell
+   ids and hash outputs have slope 0 in the footprint (computed before it; None in the
+   paper's, the Table 1 and the ad hoc configurations);
+6. `table` — the candidate sites, each call site with its matched rule and pattern (or the
+   exact discrete form the structure gives it, `discrete.py`);
+7. `polynomials` — which nodes are polynomials of one fract site (the variance model).
 
 `compile_program` builds the bundle and passes it to `band_limit`; `compiler.dump` prints any
 stage from the same bundle, so what a dump shows is what the rewrite used.
@@ -25,13 +30,20 @@ from types import MappingProxyType
 from bandlimit.analysis.candidates import Site
 from bandlimit.analysis.dependence import input_dependence
 from bandlimit.analysis.footprint import Footprint, ScreenInputs, make_footprint
-from bandlimit.analysis.lattice import NoiseStats, calibrate, cell_indices, lattice_noises
+from bandlimit.analysis.lattice import NoiseStats, calibrate, lattice_noises
 from bandlimit.analysis.ranges import value_ranges
+from bandlimit.analysis.value_structure import ValueStructure, value_structure
 from bandlimit.ir import Node
 from bandlimit.ir.program import InlinedCall
 from bandlimit.rewrite.options import RewriteOptions
 from bandlimit.rewrite.polynomials import FractPolynomials
-from bandlimit.rewrite.sites import SiteTable, site_table
+from bandlimit.rewrite.sites import (
+    SiteTable,
+    feeding_hashes,
+    site_table,
+    structured,
+    zero_slope,
+)
 
 Interval = tuple[float, float]
 
@@ -49,6 +61,7 @@ class Analyses:
     ranges: Mapping[Node, Interval]
     noise_stats: Mapping[Node, NoiseStats]
     footprint: Footprint
+    structure: ValueStructure | None
     table: SiteTable
     polynomials: FractPolynomials  # empty without the variance model
     site_at: Mapping[Node, Site] = field(init=False)
@@ -74,25 +87,30 @@ def analyse(root: Node, point: Node, options: RewriteOptions,
     screen = ScreenInputs.for_input(point)
     dependence = input_dependence(root, point)
     ranges = value_ranges(root)
+    structure = value_structure(root, dependence) if structured(options) else None
     wanted = options.noise and not options.adhoc and options.footprint == "jacobian"
-    stats = _noise_stats(root, point, calls, dependence, ranges) if wanted and calls else {}
-    cells = cell_indices(root) if options.hashes else frozenset()
+    hashed = feeding_hashes(root, structure)
+    stats = (_noise_stats(root, point, calls, dependence, ranges, hashed) if wanted and calls
+             else {})
+    cells = zero_slope(root, options, structure, dependence)
     caps = tuple((n, s.std) for n, s in stats.items())
     footprint = make_footprint(options.footprint, screen, options.sigma, cells, caps)
-    table = site_table(root, point, options, calls, dependence, footprint)
+    table = site_table(root, point, options, calls, dependence, footprint, structure, ranges)
     modelled = (options.moments and options.footprint == "jacobian" and not options.table1_only
                 and not options.adhoc)
     fracts = [s.node for s in table.sites if s.rule == "fract"]
     polys = FractPolynomials(fracts if modelled else ())
     return Analyses(root, point, options, screen, MappingProxyType(dependence),
-                    MappingProxyType(ranges), MappingProxyType(stats), footprint, table, polys)
+                    MappingProxyType(ranges), MappingProxyType(stats), footprint, structure,
+                    table, polys)
 
 
 def _noise_stats(root: Node, point: Node, calls: Mapping[Node, InlinedCall],
                  dependence: Mapping[Node, frozenset[int]],
-                 ranges: Mapping[Node, Interval]) -> dict[Node, NoiseStats]:
+                 ranges: Mapping[Node, Interval],
+                 hashed: frozenset[Node]) -> dict[Node, NoiseStats]:
     """Every noise value (Gabor noise included), calibrated; inner ones first."""
-    found = lattice_noises(root, point, calls, lambda n: bool(dependence[n]))
+    found = lattice_noises(root, point, calls, lambda n: bool(dependence[n]), hashed=hashed)
     return {f.node: calibrate(f, _midpoint(ranges, f.node)) for f in found}
 
 
