@@ -2,9 +2,14 @@
 # Installs what bandlimit needs on Debian 12, only where it is missing:
 # the Debian packages (as root) and a virtual environment at .venv with the pinned dependencies
 # (the `test` extra brings pytest and the pinned linters .ci/run uses: ruff==0.17.5, mypy==2.4.1).
+# BANDLIMIT_TARGETS=1 also installs what `compile --target spirv|hlsl|msl|wgsl` needs (README,
+# "Other targets"): the Debian packages spirv-tools and spirv-cross, and naga-cli with cargo.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 debs=(libegl1 libegl-mesa0 libgl1-mesa-dri glslang-tools python3-venv chromium)
+if [ "${BANDLIMIT_TARGETS:-0}" = 1 ]; then
+  debs+=(spirv-tools spirv-cross)
+fi
 missing=()
 for d in "${debs[@]}"; do
   dpkg-query -W -f='${Status}' "$d" 2>/dev/null | grep -q "install ok installed" || missing+=("$d")
@@ -19,6 +24,14 @@ if ((${#missing[@]})); then
     echo "setup: missing Debian packages: ${missing[*]}" >&2
     echo "setup: run as root, or: sudo apt-get install ${missing[*]}" >&2
     exit 1
+  fi
+fi
+if [ "${BANDLIMIT_TARGETS:-0}" = 1 ] && ! command -v naga >/dev/null; then
+  if command -v cargo >/dev/null; then
+    echo "setup: installing naga-cli with cargo (WGSL output)" >&2
+    cargo install --locked --quiet naga-cli || echo "setup: naga-cli did not install" >&2
+  else
+    echo "setup: --target wgsl needs naga: cargo install --locked naga-cli" >&2
   fi
 fi
 stamp=.venv/.bandlimit-installed

@@ -100,10 +100,11 @@ def add_entry(p: argparse.ArgumentParser, whose: str = "the ") -> None:
                    help=f"{whose}entry-point function (default: shade, mainImage or main)")
 
 
-def add_target(p: argparse.ArgumentParser, what: str = "GLSL dialect") -> None:
+def add_target(p: argparse.ArgumentParser, what: str = "GLSL dialect",
+               extra: Sequence[str] = ()) -> None:
     from bandlimit.back.glsl import Target
 
-    choices = get_args(Target)
+    choices = (*get_args(Target), *extra)  # `extra`: targets beyond GLSL (compile's)
     p.add_argument("--target", choices=choices, default=choices[0],
                    help=f"{what} (default {choices[0]})")
 

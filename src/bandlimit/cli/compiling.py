@@ -19,7 +19,18 @@ from bandlimit.cli.arguments import (
     print_warnings,
     resolve_shader_path,
 )
+from bandlimit.back.targets import TRANSLATED
 from bandlimit.stages import STAGES
+
+
+def note_missing_glslang() -> None:
+    """glslangValidator is optional: without it the front end's own checks run alone."""
+    import shutil
+
+    if shutil.which("glslangValidator") is None:
+        print_warnings(["glslangValidator not found: the shader is checked by bandlimit's own "
+                        "parser and type checker only (install the Debian package glslang-tools "
+                        "for glslang's checks too)"])
 
 
 def run_check(args: argparse.Namespace, out: Console) -> int:
@@ -27,6 +38,7 @@ def run_check(args: argparse.Namespace, out: Console) -> int:
     from bandlimit.front.glsl import load_shader
     from bandlimit.summary import round_trip, summarize
 
+    note_missing_glslang()
     path = resolve_shader_path(args.shader)
     program = load_shader(path, entry=args.entry)
     s = summarize(program)
@@ -67,19 +79,23 @@ def parse_sites(text: str) -> str | tuple[int, ...]:
 def run_compile(args: argparse.Namespace, out: Console) -> int:
     import json
 
+    from bandlimit.back.targets import translate
     from bandlimit.compiler import CompileOptions, RewriteOptions, dump
     from bandlimit.files import check_output_path, write_atomic
     from bandlimit.front.glsl import load_shader
     from bandlimit.search.verify import VerifyOptions, verified_compile
 
+    note_missing_glslang()
     path = resolve_shader_path(args.shader)
     check_output_path(args.output, inputs=[path])
     program = load_shader(path, entry=args.entry)
+    translated = args.target in TRANSLATED  # through SPIR-V from the `shade_bl` form
     options = CompileOptions(
         rewrite=RewriteOptions(footprint=args.footprint, fract=args.fract, sigma=args.sigma),
-        sites=args.sites, target=args.target)
+        sites=args.sites, target="glsl330" if translated else args.target, as_shade=translated)
     result = verified_compile(program, options, None if args.no_verify else VerifyOptions())
-    write_atomic(args.output, result.glsl, inputs=[path])
+    data = translate(result.glsl, args.target).data if translated else result.glsl
+    write_atomic(args.output, data, inputs=[path])
     print_warnings(result.warnings)
     if args.dump:  # a pipeline stage (of the unverified pipeline) instead of the report
         out.file.write(dump(program, options, args.dump))
@@ -109,7 +125,8 @@ def add_compile(sub: Subparsers) -> None:
                    help="which candidate sites to replace: all (default), none, or a "
                         "list like 0,2,5")
     add_sigma(p)
-    add_target(p)
+    add_target(p, "output: a GLSL dialect, or SPIR-V, HLSL, MSL or WGSL (through SPIR-V; "
+               "docs/targets in README)", TRANSLATED)
     p.add_argument("--no-verify", action="store_true",
                    help="skip verification (a quick render that switches off sites "
                         "that make it worse)")
