@@ -50,7 +50,7 @@ LAYER_OF_PACKAGE = {
     "bandlimit.rewrite": "rewrite", "bandlimit.back": "back", "bandlimit.compiler": "compiler",
     "bandlimit.sources": "compiler", "bandlimit.summary": "compiler", "bandlimit.render": "render",
     "bandlimit.search": "search", "bandlimit.bench": "bench", "bandlimit.report": "report",
-    "bandlimit.cli": "cli", **{name: "util" for name in UTIL},
+    "bandlimit.cli": "cli", "bandlimit.__main__": "cli", **{name: "util" for name in UTIL},
 }
 ALLOWED = {
     "util": {"util"},
