@@ -175,3 +175,20 @@ def test_cli_names_the_missing_tool(tmp_path: Path) -> None:
 
 def _env() -> dict[str, str]:
     return os.environ | {"PYTHONPATH": str(ROOT / "src")}
+
+
+@needs_tools
+def test_readme_examples_use_the_outputs(tmp_path: Path) -> None:
+    """The README's Unity/Unreal HLSL and WebGPU WGSL snippets compile against checker2's output."""
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    hlsl_use = re.search(r"^```hlsl\n(.*?)^```$", readme, re.MULTILINE | re.DOTALL)
+    wgsl_use = re.search(r"^```wgsl\n(.*?)^```$", readme, re.MULTILINE | re.DOTALL)
+    assert hlsl_use and wgsl_use
+    out = all_targets(builtin("checker2"))
+    (tmp_path / "checker2_bl.hlsl").write_text(out["hlsl"].text)
+    (tmp_path / "use.frag.hlsl").write_text(hlsl_use.group(1))
+    proc = subprocess.run(["glslangValidator", "-V", "-D", "-S", "frag", "-e", "frag", "-o",
+                           "use.spv", "use.frag.hlsl"], capture_output=True, text=True,
+                          cwd=tmp_path)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert check(Translation("wgsl", out["wgsl"].text + "\n" + wgsl_use.group(1))) == []

@@ -29,8 +29,8 @@ import shutil
 import subprocess
 import tempfile
 from collections.abc import Sequence
-from itertools import takewhile
 from dataclasses import dataclass
+from itertools import takewhile
 from pathlib import Path
 from typing import Literal, get_args
 

@@ -10,6 +10,7 @@ import argparse
 
 from rich.console import Console
 
+from bandlimit.back.targets import TRANSLATED
 from bandlimit.cli.arguments import (
     Subparsers,
     add_entry,
@@ -19,7 +20,6 @@ from bandlimit.cli.arguments import (
     print_warnings,
     resolve_shader_path,
 )
-from bandlimit.back.targets import TRANSLATED
 from bandlimit.stages import STAGES
 
 
