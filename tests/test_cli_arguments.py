@@ -52,10 +52,13 @@ def test_target_choices_are_the_back_ends() -> None:
     from typing import get_args
 
     from bandlimit.back.glsl import Target
+    from bandlimit.back.targets import TRANSLATED
 
     for command in ("check", "compile", "tune"):
         action = option(command, "--target")
-        assert tuple(action.choices or ()) == get_args(Target) and action.default == "glsl330"
+        beyond = TRANSLATED if command == "compile" else ()  # through SPIR-V: compile only
+        assert tuple(action.choices or ()) == get_args(Target) + beyond
+        assert action.default == "glsl330"
 
 
 def test_every_command_is_registered_once() -> None:
