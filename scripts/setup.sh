@@ -29,9 +29,9 @@ fi
 if [ "${BANDLIMIT_TARGETS:-0}" = 1 ] && ! command -v naga >/dev/null; then
   if command -v cargo >/dev/null; then
     echo "setup: installing naga-cli with cargo (WGSL output)" >&2
-    cargo install --locked --quiet naga-cli || echo "setup: naga-cli did not install" >&2
+    cargo install --locked --quiet naga-cli --version 30.0.1 || echo "setup: naga-cli did not install" >&2
   else
-    echo "setup: --target wgsl needs naga: cargo install --locked naga-cli" >&2
+    echo "setup: --target wgsl needs naga: cargo install --locked naga-cli --version 30.0.1" >&2
   fi
 fi
 stamp=.venv/.bandlimit-installed

@@ -46,7 +46,7 @@ PACKAGES: dict[str, str] = {
     "spirv-dis": "the Debian package spirv-tools (`apt-get install spirv-tools`)",
     "spirv-as": "the Debian package spirv-tools (`apt-get install spirv-tools`)",
     "spirv-cross": "the Debian package spirv-cross (`apt-get install spirv-cross`)",
-    "naga": "naga-cli from crates.io: `cargo install --locked naga-cli` (tested: naga 30.0.1)",
+    "naga": "naga-cli from crates.io: `cargo install --locked naga-cli --version 30.0.1`",
 }
 SETUP_HINT = "in a checkout `BANDLIMIT_TARGETS=1 bash scripts/setup.sh` installs them all"
 
