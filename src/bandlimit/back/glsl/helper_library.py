@@ -9,7 +9,11 @@ File format (`helpers/bl_NAME.glsl`):
 - then GLSL written with three placeholders: `T` the float type (float, vec2, vec3, vec4),
   `BT` its bool type, and `P` a parameter that may be T or a plain float (GLSL's
   `step(float, vecN)`, `clamp(vecN, float, float)`, `mod(vecN, float)` … overloads). A
-  vector instantiation of a file using `P` is emitted twice, once with each.
+  vector instantiation of a file using `P` is emitted twice, once with each;
+- a line ending in `// scalar` is kept in the float instantiation only, one ending in
+  `// vector` in the vector ones only (the marker itself is dropped): a two-regime helper
+  takes one branch per call where its footprint is one number, and mixes the two regimes only
+  where a vector's components straddle the switch.
 
 The footprint `w` always has type `T` (componentwise); the compiler broadcasts a scalar one.
 The text is the same for GLSL 3.30 core and GLSL ES 3.00 (no implicit int → float
@@ -31,6 +35,7 @@ TYPES = ("float", "vec2", "vec3", "vec4")
 _BOOL = {"float": "bool", "vec2": "bvec2", "vec3": "bvec3", "vec4": "bvec4"}
 _PLACEHOLDER = re.compile(r"\b(BT|T|P)\b")
 _LINE_COMMENT = re.compile(r"\s*//.*$")
+_ONLY = re.compile(r"\s*//\s*(scalar|vector)\s*$")
 
 
 class UnknownHelper(ValueError):
@@ -50,7 +55,7 @@ class HelperFile:
     def instantiate(self, ty: str, param: str, keep_comments: bool) -> str:
         """The body for float type `ty` with `P` = `param`."""
         subst = {"T": ty, "BT": _BOOL[ty], "P": param}
-        text = _PLACEHOLDER.sub(lambda m: subst[m.group(1)], self.body)
+        text = _PLACEHOLDER.sub(lambda m: subst[m.group(1)], _only(self.body, ty == "float"))
         if not keep_comments:
             lines = (_LINE_COMMENT.sub("", line) for line in text.splitlines())
             text = "\n".join(line for line in lines if line.strip())
@@ -72,6 +77,19 @@ class HelperFile:
                 parts.append(self.instantiate(ty, param,
                                               keep_comments=ty == "float" and param == ty))
         return "\n".join(parts)
+
+
+def _only(body: str, scalar: bool) -> str:
+    """`body` without the lines marked for the other kind of type, and without the markers."""
+    keep = "scalar" if scalar else "vector"
+    lines = []
+    for line in body.splitlines():
+        marker = _ONLY.search(line)
+        if marker is None:
+            lines.append(line)
+        elif marker.group(1) == keep:
+            lines.append(line[:marker.start()])
+    return "\n".join(lines)
 
 
 def parse_helper(name: str, text: str) -> HelperFile:
