@@ -40,6 +40,7 @@ from bandlimit.ir.node import topological
 from bandlimit.ir.ops import Op
 from bandlimit.ir.program import InlinedCall
 from bandlimit.rewrite.analyses import Analyses, analyse
+from bandlimit.rewrite.fusion import fuse_helpers
 from bandlimit.rewrite.moments import MOMENT_RULES, Moments
 from bandlimit.rewrite.noise import gabor_kernel, lattice_noise
 from bandlimit.rewrite.options import FractVariant, RewriteOptions
@@ -298,15 +299,17 @@ def band_limit(root: Node, point: Node, options: RewriteOptions, switches: Switc
         analyses = analyse(root, point, options, calls)
     assert analyses.root is root and analyses.options == options, "analyses of another rewrite"
     limiter = BandLimiter(analyses, switches, lines)
-    result = limiter.run()
+    fused = fuse_helpers(limiter.run())
+    result = fused.root
     uniforms = ([switches.on_array, switches.coef_array]
                 if isinstance(switches, UniformSwitches) else [])
     live_nodes = set(topological(result))
     used = {n.attr for n in live_nodes if n.op == Op.HELPER}  # patterns drop inner helpers
-    live = {n: note for n, note in limiter.notes.items() if n in live_nodes}
+    live = fused.notes(limiter.notes, live_nodes)
     new_names: dict[Node, str] = {}
     for old, name in (names or {}).items():
         new = limiter.new.get(old)
+        new = fused.moved.get(new, new) if new is not None else None
         if new is not None and new in live_nodes and new.op not in (Op.CONST, Op.INPUT, Op.UNIFORM):
             new_names.setdefault(new, name)
     return Rewritten(result, analyses.screen, analyses.sites, used, live, uniforms, new_names,

@@ -2,9 +2,7 @@
 // (Abramowitz & Stegun 26.2.17): the density times a quintic in t = 1 / (1 + 0.2316419 z), so
 // a tail and bl_normpdf(z) beside it share one exp. Absolute accuracy only: a tail that is
 // multiplied by a large number (bl_kink's |y| Phi(-|z|)) needs bl_normcdf's relative accuracy.
-// requires: bl_normpdf
+// requires: bl_normpdf bl_tailratio
 T bl_normtail(T z) {
-    T t = 1.0 / (1.0 + 0.2316419 * z);
-    return bl_normpdf(z) * t * (0.319381530 + t * (-0.356563782 + t * (1.781477937
-        + t * (-1.821255978 + t * 1.330274429))));
+    return bl_normpdf(z) * bl_tailratio(z);
 }
