@@ -1,209 +1,50 @@
 // Band-limited by bandlimit 0.1.0 from checker1.glsl
 // footprint=jacobian fract=default sigma=1 sites=6/6
 
-// bl_maxc(v): the largest component (loop bounds of componentwise series).
-float bl_maxc(float v) { return v; }
-float bl_maxc(vec2 v) { return max(v.x, v.y); }
-float bl_maxc(vec3 v) { return max(max(v.x, v.y), v.z); }
-float bl_maxc(vec4 v) { return max(max(v.x, v.y), max(v.z, v.w)); }
-
-// bl_minc(v): the smallest component (with bl_maxc: which regimes of a split helper to compute).
-float bl_minc(float v) { return v; }
-float bl_minc(vec2 v) { return min(v.x, v.y); }
-float bl_minc(vec3 v) { return min(min(v.x, v.y), v.z); }
-float bl_minc(vec4 v) { return min(min(v.x, v.y), min(v.z, v.w)); }
-
-// bl_erfc(x): the complementary error function, float32-accurate on all reals.
-// Numerical Recipes' Chebyshev fit (Press et al., "erfcc", section 6.2): relative error < 1.2e-7
-// for x >= 0, so tails keep their relative accuracy; erfc(-x) = 2 - erfc(x).
-float bl_erfc(float x) {
-    float z = abs(x);
-    float t = 1.0 / (1.0 + 0.5 * z);
-    float p = -1.26551223 + t * (1.00002368 + t * (0.37409196 + t * (0.09678418
-        + t * (-0.18628806 + t * (0.27886807 + t * (-1.13520398 + t * (1.48851587
-        + t * (-0.82215223 + t * 0.17087277))))))));
-    float r = t * exp(p - z * z);
-    return mix(r, 2.0 - r, bool(step(0.0, -x)));
+// bl_comb_far(u, w): the smoothed Dirac comb for w > 0.18: 1 + 2 sum_n e^(-2 pi^2 n^2 w^2)
+// cos(2 pi n u), four terms (with bl_fract_far's cos and exp where both are computed).
+float bl_comb_far(float u, float w) {
+    float c1 = cos(6.28318530718 * u);
+    float c2 = 2.0 * c1 * c1 - 1.0;
+    float c3 = 2.0 * c2 * c1 - c1;
+    float c4 = 2.0 * c2 * c2 - 1.0;
+    float q = exp(-19.7392088022 * w * w);
+    float q4 = q * q * q * q;
+    float q8 = q4 * q4;
+    return 1.0 + 2.0 * (q * c1 + q4 * c2 + q8 * q * c3 + q8 * q8 * c4);
 }
 
-vec2 bl_erfc(vec2 x) {
-    vec2 z = abs(x);
-    vec2 t = 1.0 / (1.0 + 0.5 * z);
-    vec2 p = -1.26551223 + t * (1.00002368 + t * (0.37409196 + t * (0.09678418
-        + t * (-0.18628806 + t * (0.27886807 + t * (-1.13520398 + t * (1.48851587
-        + t * (-0.82215223 + t * 0.17087277))))))));
-    vec2 r = t * exp(p - z * z);
-    return mix(r, 2.0 - r, bvec2(step(0.0, -x)));
+vec2 bl_comb_far(vec2 u, vec2 w) {
+    vec2 c1 = cos(6.28318530718 * u);
+    vec2 c2 = 2.0 * c1 * c1 - 1.0;
+    vec2 c3 = 2.0 * c2 * c1 - c1;
+    vec2 c4 = 2.0 * c2 * c2 - 1.0;
+    vec2 q = exp(-19.7392088022 * w * w);
+    vec2 q4 = q * q * q * q;
+    vec2 q8 = q4 * q4;
+    return 1.0 + 2.0 * (q * c1 + q4 * c2 + q8 * q * c3 + q8 * q8 * c4);
 }
 
-vec3 bl_erfc(vec3 x) {
-    vec3 z = abs(x);
-    vec3 t = 1.0 / (1.0 + 0.5 * z);
-    vec3 p = -1.26551223 + t * (1.00002368 + t * (0.37409196 + t * (0.09678418
-        + t * (-0.18628806 + t * (0.27886807 + t * (-1.13520398 + t * (1.48851587
-        + t * (-0.82215223 + t * 0.17087277))))))));
-    vec3 r = t * exp(p - z * z);
-    return mix(r, 2.0 - r, bvec3(step(0.0, -x)));
+vec3 bl_comb_far(vec3 u, vec3 w) {
+    vec3 c1 = cos(6.28318530718 * u);
+    vec3 c2 = 2.0 * c1 * c1 - 1.0;
+    vec3 c3 = 2.0 * c2 * c1 - c1;
+    vec3 c4 = 2.0 * c2 * c2 - 1.0;
+    vec3 q = exp(-19.7392088022 * w * w);
+    vec3 q4 = q * q * q * q;
+    vec3 q8 = q4 * q4;
+    return 1.0 + 2.0 * (q * c1 + q4 * c2 + q8 * q * c3 + q8 * q8 * c4);
 }
 
-vec4 bl_erfc(vec4 x) {
-    vec4 z = abs(x);
-    vec4 t = 1.0 / (1.0 + 0.5 * z);
-    vec4 p = -1.26551223 + t * (1.00002368 + t * (0.37409196 + t * (0.09678418
-        + t * (-0.18628806 + t * (0.27886807 + t * (-1.13520398 + t * (1.48851587
-        + t * (-0.82215223 + t * 0.17087277))))))));
-    vec4 r = t * exp(p - z * z);
-    return mix(r, 2.0 - r, bvec4(step(0.0, -x)));
-}
-
-// bl_normcdf(z): the standard normal CDF, 0.5 * erfc(-z / sqrt(2)): relative accuracy in the
-// lower tail, absolute accuracy 1e-7 everywhere.
-float bl_normcdf(float z) {
-    return 0.5 * bl_erfc(-0.70710678119 * z);
-}
-
-vec2 bl_normcdf(vec2 z) {
-    return 0.5 * bl_erfc(-0.70710678119 * z);
-}
-
-vec3 bl_normcdf(vec3 z) {
-    return 0.5 * bl_erfc(-0.70710678119 * z);
-}
-
-vec4 bl_normcdf(vec4 z) {
-    return 0.5 * bl_erfc(-0.70710678119 * z);
-}
-
-// bl_zscore(x, w): x / w, safe for w = 0: clamped to +-30, where the normal CDF is 0 or 1 and
-// the density 0 in float32, so no helper divides by zero or multiplies infinity by zero.
-float bl_zscore(float x, float w) {
-    return clamp(x / max(w, float(1e-30)), -30.0, 30.0);
-}
-
-vec2 bl_zscore(vec2 x, vec2 w) {
-    return clamp(x / max(w, vec2(1e-30)), -30.0, 30.0);
-}
-
-vec3 bl_zscore(vec3 x, vec3 w) {
-    return clamp(x / max(w, vec3(1e-30)), -30.0, 30.0);
-}
-
-vec4 bl_zscore(vec4 x, vec4 w) {
-    return clamp(x / max(w, vec4(1e-30)), -30.0, 30.0);
-}
-
-// bl_fract(x, w): fract(x) band-limited with the exact Gaussian, the default variant. The
-// theta-function series converges fast on one side of w = 0.18 or the other: below, the two
-// smoothed jumps next to u = fract(x) (u + 1 - Phi(u / w) - Phi((u - 1) / w); the next jumps
-// are > 5.5 w away); above, four terms of the Fourier series of Table 1 (the fifth is < 1e-8).
-// Each form is computed only when some component needs it (w is coherent across pixels).
-float bl_fract(float x, float w) {
-    float u = fract(x);
-    float near = float(0.0);
-    float far = float(0.0);
-    if (bl_minc(w) <= 0.18) {
-        near = u + 1.0 - bl_normcdf(bl_zscore(u, w)) - bl_normcdf(bl_zscore(u - 1.0, w));
-    }
-    if (bl_maxc(w) > 0.18) {
-        float s1 = sin(6.28318530718 * u);
-        float c1 = cos(6.28318530718 * u);
-        float s2 = 2.0 * s1 * c1;
-        float c2 = 2.0 * c1 * c1 - 1.0;
-        float s3 = s2 * c1 + c2 * s1;
-        float s4 = 2.0 * s2 * c2;
-        float q = exp(-19.7392088022 * w * w);
-        float q4 = q * q * q * q;
-        float q8 = q4 * q4;
-        float series = q * s1 + q4 * s2 / 2.0 + q8 * q * s3 / 3.0 + q8 * q8 * s4 / 4.0;
-        far = 0.5 - 0.31830988618 * series;
-    }
-    return mix(far, near, bool(step(w, float(0.18))));
-}
-
-vec2 bl_fract(vec2 x, vec2 w) {
-    vec2 u = fract(x);
-    vec2 near = vec2(0.0);
-    vec2 far = vec2(0.0);
-    if (bl_minc(w) <= 0.18) {
-        near = u + 1.0 - bl_normcdf(bl_zscore(u, w)) - bl_normcdf(bl_zscore(u - 1.0, w));
-    }
-    if (bl_maxc(w) > 0.18) {
-        vec2 s1 = sin(6.28318530718 * u);
-        vec2 c1 = cos(6.28318530718 * u);
-        vec2 s2 = 2.0 * s1 * c1;
-        vec2 c2 = 2.0 * c1 * c1 - 1.0;
-        vec2 s3 = s2 * c1 + c2 * s1;
-        vec2 s4 = 2.0 * s2 * c2;
-        vec2 q = exp(-19.7392088022 * w * w);
-        vec2 q4 = q * q * q * q;
-        vec2 q8 = q4 * q4;
-        vec2 series = q * s1 + q4 * s2 / 2.0 + q8 * q * s3 / 3.0 + q8 * q8 * s4 / 4.0;
-        far = 0.5 - 0.31830988618 * series;
-    }
-    return mix(far, near, bvec2(step(w, vec2(0.18))));
-}
-
-vec3 bl_fract(vec3 x, vec3 w) {
-    vec3 u = fract(x);
-    vec3 near = vec3(0.0);
-    vec3 far = vec3(0.0);
-    if (bl_minc(w) <= 0.18) {
-        near = u + 1.0 - bl_normcdf(bl_zscore(u, w)) - bl_normcdf(bl_zscore(u - 1.0, w));
-    }
-    if (bl_maxc(w) > 0.18) {
-        vec3 s1 = sin(6.28318530718 * u);
-        vec3 c1 = cos(6.28318530718 * u);
-        vec3 s2 = 2.0 * s1 * c1;
-        vec3 c2 = 2.0 * c1 * c1 - 1.0;
-        vec3 s3 = s2 * c1 + c2 * s1;
-        vec3 s4 = 2.0 * s2 * c2;
-        vec3 q = exp(-19.7392088022 * w * w);
-        vec3 q4 = q * q * q * q;
-        vec3 q8 = q4 * q4;
-        vec3 series = q * s1 + q4 * s2 / 2.0 + q8 * q * s3 / 3.0 + q8 * q8 * s4 / 4.0;
-        far = 0.5 - 0.31830988618 * series;
-    }
-    return mix(far, near, bvec3(step(w, vec3(0.18))));
-}
-
-vec4 bl_fract(vec4 x, vec4 w) {
-    vec4 u = fract(x);
-    vec4 near = vec4(0.0);
-    vec4 far = vec4(0.0);
-    if (bl_minc(w) <= 0.18) {
-        near = u + 1.0 - bl_normcdf(bl_zscore(u, w)) - bl_normcdf(bl_zscore(u - 1.0, w));
-    }
-    if (bl_maxc(w) > 0.18) {
-        vec4 s1 = sin(6.28318530718 * u);
-        vec4 c1 = cos(6.28318530718 * u);
-        vec4 s2 = 2.0 * s1 * c1;
-        vec4 c2 = 2.0 * c1 * c1 - 1.0;
-        vec4 s3 = s2 * c1 + c2 * s1;
-        vec4 s4 = 2.0 * s2 * c2;
-        vec4 q = exp(-19.7392088022 * w * w);
-        vec4 q4 = q * q * q * q;
-        vec4 q8 = q4 * q4;
-        vec4 series = q * s1 + q4 * s2 / 2.0 + q8 * q * s3 / 3.0 + q8 * q8 * s4 / 4.0;
-        far = 0.5 - 0.31830988618 * series;
-    }
-    return mix(far, near, bvec4(step(w, vec4(0.18))));
-}
-
-// bl_floor(x, w): floor(x) band-limited (Table 1): x - fract^(x, w).
-float bl_floor(float x, float w) {
-    return x - bl_fract(x, w);
-}
-
-vec2 bl_floor(vec2 x, vec2 w) {
-    return x - bl_fract(x, w);
-}
-
-vec3 bl_floor(vec3 x, vec3 w) {
-    return x - bl_fract(x, w);
-}
-
-vec4 bl_floor(vec4 x, vec4 w) {
-    return x - bl_fract(x, w);
+vec4 bl_comb_far(vec4 u, vec4 w) {
+    vec4 c1 = cos(6.28318530718 * u);
+    vec4 c2 = 2.0 * c1 * c1 - 1.0;
+    vec4 c3 = 2.0 * c2 * c1 - c1;
+    vec4 c4 = 2.0 * c2 * c2 - 1.0;
+    vec4 q = exp(-19.7392088022 * w * w);
+    vec4 q4 = q * q * q * q;
+    vec4 q8 = q4 * q4;
+    return 1.0 + 2.0 * (q * c1 + q4 * c2 + q8 * q * c3 + q8 * q8 * c4);
 }
 
 // bl_normpdf(z): the standard normal density exp(-z^2 / 2) / sqrt(2 pi).
@@ -223,151 +64,202 @@ vec4 bl_normpdf(vec4 z) {
     return 0.39894228040 * exp(-0.5 * z * z);
 }
 
-// bl_density(x, w): the normal density N(x; w^2) = phi(x / w) / w, the slope of a smoothed unit
-// step; large but finite as w -> 0.
-float bl_density(float x, float w) {
-    return bl_normpdf(bl_zscore(x, w)) / max(w, float(1e-30));
+// bl_comb_near(u, w): the smoothed Dirac comb at u in [0, 1) for w <= 0.18: the two densities
+// beside u, (phi(u / w) + phi((1 - u) / w)) / w, on the z of bl_fract_near (one exp each,
+// shared with its tails where both are computed).
+float bl_comb_near(float u, float w) {
+    float iw = 1.0 / max(w, float(1e-30));
+    return (bl_normpdf(min(u * iw, 30.0)) + bl_normpdf(min((1.0 - u) * iw, 30.0))) * iw;
 }
 
-vec2 bl_density(vec2 x, vec2 w) {
-    return bl_normpdf(bl_zscore(x, w)) / max(w, vec2(1e-30));
+vec2 bl_comb_near(vec2 u, vec2 w) {
+    vec2 iw = 1.0 / max(w, vec2(1e-30));
+    return (bl_normpdf(min(u * iw, 30.0)) + bl_normpdf(min((1.0 - u) * iw, 30.0))) * iw;
 }
 
-vec3 bl_density(vec3 x, vec3 w) {
-    return bl_normpdf(bl_zscore(x, w)) / max(w, vec3(1e-30));
+vec3 bl_comb_near(vec3 u, vec3 w) {
+    vec3 iw = 1.0 / max(w, vec3(1e-30));
+    return (bl_normpdf(min(u * iw, 30.0)) + bl_normpdf(min((1.0 - u) * iw, 30.0))) * iw;
 }
 
-vec4 bl_density(vec4 x, vec4 w) {
-    return bl_normpdf(bl_zscore(x, w)) / max(w, vec4(1e-30));
+vec4 bl_comb_near(vec4 u, vec4 w) {
+    vec4 iw = 1.0 / max(w, vec4(1e-30));
+    return (bl_normpdf(min(u * iw, 30.0)) + bl_normpdf(min((1.0 - u) * iw, 30.0))) * iw;
 }
 
-// bl_comb(x, w): the smoothed Dirac comb sum_k N(x - k; w^2) = 1 + 2 sum_n e^(-2 pi^2 n^2 w^2)
-// cos(2 pi n x), the slope of band-limited floor; split at w = 0.18 as bl_fract.
-float bl_comb(float x, float w) {
+// bl_fract_far(u, w): the exact Gaussian fract for w > 0.18 (the large-w regime of bl_fract):
+// four terms of the Fourier series of Table 1, 1/2 - sum_n e^(-2 pi^2 n^2 w^2) sin(2 pi n u) /
+// (pi n) (the fifth is < 1e-8); the harmonics by the angle-sum identities (one sin, one cos).
+float bl_fract_far(float u, float w) {
+    float s1 = sin(6.28318530718 * u);
+    float c1 = cos(6.28318530718 * u);
+    float s2 = 2.0 * s1 * c1;
+    float c2 = 2.0 * c1 * c1 - 1.0;
+    float s3 = s2 * c1 + c2 * s1;
+    float s4 = 2.0 * s2 * c2;
+    float q = exp(-19.7392088022 * w * w);
+    float q4 = q * q * q * q;
+    float q8 = q4 * q4;
+    float series = q * s1 + q4 * s2 / 2.0 + q8 * q * s3 / 3.0 + q8 * q8 * s4 / 4.0;
+    return 0.5 - 0.31830988618 * series;
+}
+
+vec2 bl_fract_far(vec2 u, vec2 w) {
+    vec2 s1 = sin(6.28318530718 * u);
+    vec2 c1 = cos(6.28318530718 * u);
+    vec2 s2 = 2.0 * s1 * c1;
+    vec2 c2 = 2.0 * c1 * c1 - 1.0;
+    vec2 s3 = s2 * c1 + c2 * s1;
+    vec2 s4 = 2.0 * s2 * c2;
+    vec2 q = exp(-19.7392088022 * w * w);
+    vec2 q4 = q * q * q * q;
+    vec2 q8 = q4 * q4;
+    vec2 series = q * s1 + q4 * s2 / 2.0 + q8 * q * s3 / 3.0 + q8 * q8 * s4 / 4.0;
+    return 0.5 - 0.31830988618 * series;
+}
+
+vec3 bl_fract_far(vec3 u, vec3 w) {
+    vec3 s1 = sin(6.28318530718 * u);
+    vec3 c1 = cos(6.28318530718 * u);
+    vec3 s2 = 2.0 * s1 * c1;
+    vec3 c2 = 2.0 * c1 * c1 - 1.0;
+    vec3 s3 = s2 * c1 + c2 * s1;
+    vec3 s4 = 2.0 * s2 * c2;
+    vec3 q = exp(-19.7392088022 * w * w);
+    vec3 q4 = q * q * q * q;
+    vec3 q8 = q4 * q4;
+    vec3 series = q * s1 + q4 * s2 / 2.0 + q8 * q * s3 / 3.0 + q8 * q8 * s4 / 4.0;
+    return 0.5 - 0.31830988618 * series;
+}
+
+vec4 bl_fract_far(vec4 u, vec4 w) {
+    vec4 s1 = sin(6.28318530718 * u);
+    vec4 c1 = cos(6.28318530718 * u);
+    vec4 s2 = 2.0 * s1 * c1;
+    vec4 c2 = 2.0 * c1 * c1 - 1.0;
+    vec4 s3 = s2 * c1 + c2 * s1;
+    vec4 s4 = 2.0 * s2 * c2;
+    vec4 q = exp(-19.7392088022 * w * w);
+    vec4 q4 = q * q * q * q;
+    vec4 q8 = q4 * q4;
+    vec4 series = q * s1 + q4 * s2 / 2.0 + q8 * q * s3 / 3.0 + q8 * q8 * s4 / 4.0;
+    return 0.5 - 0.31830988618 * series;
+}
+
+// bl_tailratio(z): (1 - Phi(z)) / phi(z) for z >= 0 as bl_normtail fits it (Abramowitz &
+// Stegun 26.2.17): a quintic in t = 1 / (1 + 0.2316419 z), no exp; for helpers that need the
+// density and the tail of one z (bl_step_vd).
+float bl_tailratio(float z) {
+    float t = 1.0 / (1.0 + 0.2316419 * z);
+    return t * (0.319381530 + t * (-0.356563782 + t * (1.781477937
+        + t * (-1.821255978 + t * 1.330274429))));
+}
+
+vec2 bl_tailratio(vec2 z) {
+    vec2 t = 1.0 / (1.0 + 0.2316419 * z);
+    return t * (0.319381530 + t * (-0.356563782 + t * (1.781477937
+        + t * (-1.821255978 + t * 1.330274429))));
+}
+
+vec3 bl_tailratio(vec3 z) {
+    vec3 t = 1.0 / (1.0 + 0.2316419 * z);
+    return t * (0.319381530 + t * (-0.356563782 + t * (1.781477937
+        + t * (-1.821255978 + t * 1.330274429))));
+}
+
+vec4 bl_tailratio(vec4 z) {
+    vec4 t = 1.0 / (1.0 + 0.2316419 * z);
+    return t * (0.319381530 + t * (-0.356563782 + t * (1.781477937
+        + t * (-1.821255978 + t * 1.330274429))));
+}
+
+// bl_normtail(z): the upper tail 1 - Phi(z) of the standard normal for z >= 0, |error| < 1e-7
+// (Abramowitz & Stegun 26.2.17): the density times a quintic in t = 1 / (1 + 0.2316419 z), so
+// a tail and bl_normpdf(z) beside it share one exp. Absolute accuracy only: a tail that is
+// multiplied by a large number (bl_kink's |y| Phi(-|z|)) needs bl_normcdf's relative accuracy.
+float bl_normtail(float z) {
+    return bl_normpdf(z) * bl_tailratio(z);
+}
+
+vec2 bl_normtail(vec2 z) {
+    return bl_normpdf(z) * bl_tailratio(z);
+}
+
+vec3 bl_normtail(vec3 z) {
+    return bl_normpdf(z) * bl_tailratio(z);
+}
+
+vec4 bl_normtail(vec4 z) {
+    return bl_normpdf(z) * bl_tailratio(z);
+}
+
+// bl_fract_near(u, w): the exact Gaussian fract of u in [0, 1) for w <= 0.18 (the small-w
+// regime of bl_fract): the two smoothed jumps beside u, u + Q(u / w) - Q((1 - u) / w) with
+// Q = 1 - Phi; both z are >= 0, so no sign handling, and one 1/w for both (the next jumps are
+// > 5.5 w away).
+float bl_fract_near(float u, float w) {
+    float iw = 1.0 / max(w, float(1e-30));
+    return u + bl_normtail(min(u * iw, 30.0)) - bl_normtail(min((1.0 - u) * iw, 30.0));
+}
+
+vec2 bl_fract_near(vec2 u, vec2 w) {
+    vec2 iw = 1.0 / max(w, vec2(1e-30));
+    return u + bl_normtail(min(u * iw, 30.0)) - bl_normtail(min((1.0 - u) * iw, 30.0));
+}
+
+vec3 bl_fract_near(vec3 u, vec3 w) {
+    vec3 iw = 1.0 / max(w, vec3(1e-30));
+    return u + bl_normtail(min(u * iw, 30.0)) - bl_normtail(min((1.0 - u) * iw, 30.0));
+}
+
+vec4 bl_fract_near(vec4 u, vec4 w) {
+    vec4 iw = 1.0 / max(w, vec4(1e-30));
+    return u + bl_normtail(min(u * iw, 30.0)) - bl_normtail(min((1.0 - u) * iw, 30.0));
+}
+
+// bl_fract_vd(x, w): (bl_fract(x, w), bl_fract_dx(x, w)) from one call: one branch, and the
+// regime's shared work (the z's and exps of the near form, the sin, cos and exp of the far
+// one) computed once, so a covariance term's slope costs no second evaluation.
+vec2 bl_fract_vd(float x, float w) {
     float u = fract(x);
-    float near = float(0.0);
-    float far = float(0.0);
-    if (bl_minc(w) <= 0.18) {
-        near = bl_density(u, w) + bl_density(u - 1.0, w);
+    if (w <= 0.18) {
+        return vec2(bl_fract_near(u, w), 1.0 - bl_comb_near(u, w));
     }
-    if (bl_maxc(w) > 0.18) {
-        float c1 = cos(6.28318530718 * u);
-        float c2 = 2.0 * c1 * c1 - 1.0;
-        float c3 = 2.0 * c2 * c1 - c1;
-        float c4 = 2.0 * c2 * c2 - 1.0;
-        float q = exp(-19.7392088022 * w * w);
-        float q4 = q * q * q * q;
-        float q8 = q4 * q4;
-        far = 1.0 + 2.0 * (q * c1 + q4 * c2 + q8 * q * c3 + q8 * q8 * c4);
-    }
-    return mix(far, near, bool(step(w, float(0.18))));
+    return vec2(bl_fract_far(u, w), 1.0 - bl_comb_far(u, w));
 }
 
-vec2 bl_comb(vec2 x, vec2 w) {
-    vec2 u = fract(x);
-    vec2 near = vec2(0.0);
-    vec2 far = vec2(0.0);
-    if (bl_minc(w) <= 0.18) {
-        near = bl_density(u, w) + bl_density(u - 1.0, w);
-    }
-    if (bl_maxc(w) > 0.18) {
-        vec2 c1 = cos(6.28318530718 * u);
-        vec2 c2 = 2.0 * c1 * c1 - 1.0;
-        vec2 c3 = 2.0 * c2 * c1 - c1;
-        vec2 c4 = 2.0 * c2 * c2 - 1.0;
-        vec2 q = exp(-19.7392088022 * w * w);
-        vec2 q4 = q * q * q * q;
-        vec2 q8 = q4 * q4;
-        far = 1.0 + 2.0 * (q * c1 + q4 * c2 + q8 * q * c3 + q8 * q8 * c4);
-    }
-    return mix(far, near, bvec2(step(w, vec2(0.18))));
-}
-
-vec3 bl_comb(vec3 x, vec3 w) {
-    vec3 u = fract(x);
-    vec3 near = vec3(0.0);
-    vec3 far = vec3(0.0);
-    if (bl_minc(w) <= 0.18) {
-        near = bl_density(u, w) + bl_density(u - 1.0, w);
-    }
-    if (bl_maxc(w) > 0.18) {
-        vec3 c1 = cos(6.28318530718 * u);
-        vec3 c2 = 2.0 * c1 * c1 - 1.0;
-        vec3 c3 = 2.0 * c2 * c1 - c1;
-        vec3 c4 = 2.0 * c2 * c2 - 1.0;
-        vec3 q = exp(-19.7392088022 * w * w);
-        vec3 q4 = q * q * q * q;
-        vec3 q8 = q4 * q4;
-        far = 1.0 + 2.0 * (q * c1 + q4 * c2 + q8 * q * c3 + q8 * q8 * c4);
-    }
-    return mix(far, near, bvec3(step(w, vec3(0.18))));
-}
-
-vec4 bl_comb(vec4 x, vec4 w) {
-    vec4 u = fract(x);
-    vec4 near = vec4(0.0);
-    vec4 far = vec4(0.0);
-    if (bl_minc(w) <= 0.18) {
-        near = bl_density(u, w) + bl_density(u - 1.0, w);
-    }
-    if (bl_maxc(w) > 0.18) {
-        vec4 c1 = cos(6.28318530718 * u);
-        vec4 c2 = 2.0 * c1 * c1 - 1.0;
-        vec4 c3 = 2.0 * c2 * c1 - c1;
-        vec4 c4 = 2.0 * c2 * c2 - 1.0;
-        vec4 q = exp(-19.7392088022 * w * w);
-        vec4 q4 = q * q * q * q;
-        vec4 q8 = q4 * q4;
-        far = 1.0 + 2.0 * (q * c1 + q4 * c2 + q8 * q * c3 + q8 * q8 * c4);
-    }
-    return mix(far, near, bvec4(step(w, vec4(0.18))));
-}
-
-// bl_floor_dx(x, w): d/dx of bl_floor: the smoothed comb.
-float bl_floor_dx(float x, float w) {
-    return bl_comb(x, w);
-}
-
-vec2 bl_floor_dx(vec2 x, vec2 w) {
-    return bl_comb(x, w);
-}
-
-vec3 bl_floor_dx(vec3 x, vec3 w) {
-    return bl_comb(x, w);
-}
-
-vec4 bl_floor_dx(vec4 x, vec4 w) {
-    return bl_comb(x, w);
+// bl_floor_vd(x, w): (bl_floor(x, w), bl_floor_dx(x, w)) from one bl_fract_vd.
+vec2 bl_floor_vd(float x, float w) {
+    vec2 f = bl_fract_vd(x, w);
+    return vec2(x - f.x, 1.0 - f.y);
 }
 
 vec3 shade_bl(vec2 p, vec2 dpdx, vec2 dpdy) {
-    float _t0 = p.x + 0.5;
-    float _t1 = sqrt(dpdx.x * dpdx.x + dpdy.x * dpdy.x);
+    float _t0 = sqrt(dpdx.x * dpdx.x + dpdy.x * dpdy.x);
+    vec2 _t1 = bl_floor_vd(p.x + 0.5, _t0);
     // band-limited floor (line 4) [site 0]
-    float _t2 = bl_floor(_t0, _t1);
+    float _t2 = _t1.x;
+    vec2 _t3 = bl_floor_vd(p.x, _t0);
     // band-limited floor (line 4) [site 1]
-    float _t3 = bl_floor(p.x, _t1);
-    float ss = _t2 - _t3;
-    float _t4 = p.y + 0.5;
+    float _t4 = _t3.x;
+    float ss = _t2 - _t4;
     float _t5 = sqrt(dpdx.y * dpdx.y + dpdy.y * dpdy.y);
+    vec2 _t6 = bl_floor_vd(p.y + 0.5, _t5);
     // band-limited floor (line 5) [site 2]
-    float _t6 = bl_floor(_t4, _t5);
+    float _t7 = _t6.x;
+    vec2 _t8 = bl_floor_vd(p.y, _t5);
     // band-limited floor (line 5) [site 3]
-    float _t7 = bl_floor(p.y, _t5);
-    float tt = _t6 - _t7;
-    float _t8 = bl_floor_dx(_t0, _t1);
-    float _t9 = bl_floor_dx(p.x, _t1);
-    float _t10 = _t8 * dpdx.x + (-(_t9 * dpdx.x));
-    float _t11 = bl_floor_dx(_t4, _t5);
-    float _t12 = bl_floor_dx(p.y, _t5);
-    float _t13 = _t11 * dpdx.y + (-(_t12 * dpdx.y));
-    float _t14 = _t8 * dpdy.x + (-(_t9 * dpdy.x));
-    float _t15 = _t11 * dpdy.y + (-(_t12 * dpdy.y));
+    float _t9 = _t8.x;
+    float tt = _t7 - _t9;
+    float _t10 = _t1.y * dpdx.x + (-(_t3.y * dpdx.x));
+    float _t11 = _t6.y * dpdx.y + (-(_t8.y * dpdx.y));
+    float _t12 = _t1.y * dpdy.x + (-(_t3.y * dpdy.x));
+    float _t13 = _t6.y * dpdy.y + (-(_t8.y * dpdy.y));
     // band-limited product (line 6) [site 4]
-    float _t16 = ss * tt + (_t10 * _t13 + _t14 * _t15);
+    float _t14 = ss * tt + (_t10 * _t11 + _t12 * _t13);
     // band-limited product (line 6) [site 5]
-    float _t17 = (1.0 - ss) * (1.0 - tt) + (-_t10 * (-_t13) + (-_t14 * (-_t15)));
-    return vec3(_t16 + _t17);
+    float _t15 = (1.0 - ss) * (1.0 - tt) + (-_t10 * (-_t11) + (-_t12 * (-_t13)));
+    return vec3(_t14 + _t15);
 }
 
 vec3 shade_bl(vec2 p) {

@@ -143,34 +143,103 @@ vec4 bl_fract_moments(float x, float w) {
                 - vec4(0.10610329539, 0.10610329539, 0.10431154348, 0.10251979157) * s3);
 }
 
+// bl_tailratio(z): (1 - Phi(z)) / phi(z) for z >= 0 as bl_normtail fits it (Abramowitz &
+// Stegun 26.2.17): a quintic in t = 1 / (1 + 0.2316419 z), no exp; for helpers that need the
+// density and the tail of one z (bl_step_vd).
+float bl_tailratio(float z) {
+    float t = 1.0 / (1.0 + 0.2316419 * z);
+    return t * (0.319381530 + t * (-0.356563782 + t * (1.781477937
+        + t * (-1.821255978 + t * 1.330274429))));
+}
+
+vec2 bl_tailratio(vec2 z) {
+    vec2 t = 1.0 / (1.0 + 0.2316419 * z);
+    return t * (0.319381530 + t * (-0.356563782 + t * (1.781477937
+        + t * (-1.821255978 + t * 1.330274429))));
+}
+
+vec3 bl_tailratio(vec3 z) {
+    vec3 t = 1.0 / (1.0 + 0.2316419 * z);
+    return t * (0.319381530 + t * (-0.356563782 + t * (1.781477937
+        + t * (-1.821255978 + t * 1.330274429))));
+}
+
+vec4 bl_tailratio(vec4 z) {
+    vec4 t = 1.0 / (1.0 + 0.2316419 * z);
+    return t * (0.319381530 + t * (-0.356563782 + t * (1.781477937
+        + t * (-1.821255978 + t * 1.330274429))));
+}
+
+// bl_normtail(z): the upper tail 1 - Phi(z) of the standard normal for z >= 0, |error| < 1e-7
+// (Abramowitz & Stegun 26.2.17): the density times a quintic in t = 1 / (1 + 0.2316419 z), so
+// a tail and bl_normpdf(z) beside it share one exp. Absolute accuracy only: a tail that is
+// multiplied by a large number (bl_kink's |y| Phi(-|z|)) needs bl_normcdf's relative accuracy.
+float bl_normtail(float z) {
+    return bl_normpdf(z) * bl_tailratio(z);
+}
+
+vec2 bl_normtail(vec2 z) {
+    return bl_normpdf(z) * bl_tailratio(z);
+}
+
+vec3 bl_normtail(vec3 z) {
+    return bl_normpdf(z) * bl_tailratio(z);
+}
+
+vec4 bl_normtail(vec4 z) {
+    return bl_normpdf(z) * bl_tailratio(z);
+}
+
+// bl_cdf(z): the standard normal CDF Phi(z) to |error| < 1e-7 from one bl_normtail: the sign
+// picks the tail. Cheaper than bl_normcdf, without its relative accuracy in the lower tail.
+float bl_cdf(float z) {
+    float q = bl_normtail(abs(z));
+    return mix(q, 1.0 - q, bool(step(0.0, z)));
+}
+
+vec2 bl_cdf(vec2 z) {
+    vec2 q = bl_normtail(abs(z));
+    return mix(q, 1.0 - q, bvec2(step(0.0, z)));
+}
+
+vec3 bl_cdf(vec3 z) {
+    vec3 q = bl_normtail(abs(z));
+    return mix(q, 1.0 - q, bvec3(step(0.0, z)));
+}
+
+vec4 bl_cdf(vec4 z) {
+    vec4 q = bl_normtail(abs(z));
+    return mix(q, 1.0 - q, bvec4(step(0.0, z)));
+}
+
 // bl_step(edge, x, w): step(edge, x) band-limited (Table 1): Phi((x - edge) / w). Exact when
 // edge varies too, with w the footprint of x - edge.
 float bl_step(float edge, float x, float w) {
-    return bl_normcdf(bl_zscore(x - float(edge), w));
+    return bl_cdf(bl_zscore(x - float(edge), w));
 }
 
 vec2 bl_step(vec2 edge, vec2 x, vec2 w) {
-    return bl_normcdf(bl_zscore(x - vec2(edge), w));
+    return bl_cdf(bl_zscore(x - vec2(edge), w));
 }
 
 vec2 bl_step(float edge, vec2 x, vec2 w) {
-    return bl_normcdf(bl_zscore(x - vec2(edge), w));
+    return bl_cdf(bl_zscore(x - vec2(edge), w));
 }
 
 vec3 bl_step(vec3 edge, vec3 x, vec3 w) {
-    return bl_normcdf(bl_zscore(x - vec3(edge), w));
+    return bl_cdf(bl_zscore(x - vec3(edge), w));
 }
 
 vec3 bl_step(float edge, vec3 x, vec3 w) {
-    return bl_normcdf(bl_zscore(x - vec3(edge), w));
+    return bl_cdf(bl_zscore(x - vec3(edge), w));
 }
 
 vec4 bl_step(vec4 edge, vec4 x, vec4 w) {
-    return bl_normcdf(bl_zscore(x - vec4(edge), w));
+    return bl_cdf(bl_zscore(x - vec4(edge), w));
 }
 
 vec4 bl_step(float edge, vec4 x, vec4 w) {
-    return bl_normcdf(bl_zscore(x - vec4(edge), w));
+    return bl_cdf(bl_zscore(x - vec4(edge), w));
 }
 
 vec3 shade_bl(vec2 p, vec2 dpdx, vec2 dpdy) {

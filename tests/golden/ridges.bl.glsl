@@ -1,6 +1,153 @@
 // Band-limited by bandlimit 0.1.0 from ridges.glsl
 // footprint=jacobian fract=default sigma=1 sites=1/1
 
+// bl_fract_far(u, w): the exact Gaussian fract for w > 0.18 (the large-w regime of bl_fract):
+// four terms of the Fourier series of Table 1, 1/2 - sum_n e^(-2 pi^2 n^2 w^2) sin(2 pi n u) /
+// (pi n) (the fifth is < 1e-8); the harmonics by the angle-sum identities (one sin, one cos).
+float bl_fract_far(float u, float w) {
+    float s1 = sin(6.28318530718 * u);
+    float c1 = cos(6.28318530718 * u);
+    float s2 = 2.0 * s1 * c1;
+    float c2 = 2.0 * c1 * c1 - 1.0;
+    float s3 = s2 * c1 + c2 * s1;
+    float s4 = 2.0 * s2 * c2;
+    float q = exp(-19.7392088022 * w * w);
+    float q4 = q * q * q * q;
+    float q8 = q4 * q4;
+    float series = q * s1 + q4 * s2 / 2.0 + q8 * q * s3 / 3.0 + q8 * q8 * s4 / 4.0;
+    return 0.5 - 0.31830988618 * series;
+}
+
+vec2 bl_fract_far(vec2 u, vec2 w) {
+    vec2 s1 = sin(6.28318530718 * u);
+    vec2 c1 = cos(6.28318530718 * u);
+    vec2 s2 = 2.0 * s1 * c1;
+    vec2 c2 = 2.0 * c1 * c1 - 1.0;
+    vec2 s3 = s2 * c1 + c2 * s1;
+    vec2 s4 = 2.0 * s2 * c2;
+    vec2 q = exp(-19.7392088022 * w * w);
+    vec2 q4 = q * q * q * q;
+    vec2 q8 = q4 * q4;
+    vec2 series = q * s1 + q4 * s2 / 2.0 + q8 * q * s3 / 3.0 + q8 * q8 * s4 / 4.0;
+    return 0.5 - 0.31830988618 * series;
+}
+
+vec3 bl_fract_far(vec3 u, vec3 w) {
+    vec3 s1 = sin(6.28318530718 * u);
+    vec3 c1 = cos(6.28318530718 * u);
+    vec3 s2 = 2.0 * s1 * c1;
+    vec3 c2 = 2.0 * c1 * c1 - 1.0;
+    vec3 s3 = s2 * c1 + c2 * s1;
+    vec3 s4 = 2.0 * s2 * c2;
+    vec3 q = exp(-19.7392088022 * w * w);
+    vec3 q4 = q * q * q * q;
+    vec3 q8 = q4 * q4;
+    vec3 series = q * s1 + q4 * s2 / 2.0 + q8 * q * s3 / 3.0 + q8 * q8 * s4 / 4.0;
+    return 0.5 - 0.31830988618 * series;
+}
+
+vec4 bl_fract_far(vec4 u, vec4 w) {
+    vec4 s1 = sin(6.28318530718 * u);
+    vec4 c1 = cos(6.28318530718 * u);
+    vec4 s2 = 2.0 * s1 * c1;
+    vec4 c2 = 2.0 * c1 * c1 - 1.0;
+    vec4 s3 = s2 * c1 + c2 * s1;
+    vec4 s4 = 2.0 * s2 * c2;
+    vec4 q = exp(-19.7392088022 * w * w);
+    vec4 q4 = q * q * q * q;
+    vec4 q8 = q4 * q4;
+    vec4 series = q * s1 + q4 * s2 / 2.0 + q8 * q * s3 / 3.0 + q8 * q8 * s4 / 4.0;
+    return 0.5 - 0.31830988618 * series;
+}
+
+// bl_normpdf(z): the standard normal density exp(-z^2 / 2) / sqrt(2 pi).
+float bl_normpdf(float z) {
+    return 0.39894228040 * exp(-0.5 * z * z);
+}
+
+vec2 bl_normpdf(vec2 z) {
+    return 0.39894228040 * exp(-0.5 * z * z);
+}
+
+vec3 bl_normpdf(vec3 z) {
+    return 0.39894228040 * exp(-0.5 * z * z);
+}
+
+vec4 bl_normpdf(vec4 z) {
+    return 0.39894228040 * exp(-0.5 * z * z);
+}
+
+// bl_tailratio(z): (1 - Phi(z)) / phi(z) for z >= 0 as bl_normtail fits it (Abramowitz &
+// Stegun 26.2.17): a quintic in t = 1 / (1 + 0.2316419 z), no exp; for helpers that need the
+// density and the tail of one z (bl_step_vd).
+float bl_tailratio(float z) {
+    float t = 1.0 / (1.0 + 0.2316419 * z);
+    return t * (0.319381530 + t * (-0.356563782 + t * (1.781477937
+        + t * (-1.821255978 + t * 1.330274429))));
+}
+
+vec2 bl_tailratio(vec2 z) {
+    vec2 t = 1.0 / (1.0 + 0.2316419 * z);
+    return t * (0.319381530 + t * (-0.356563782 + t * (1.781477937
+        + t * (-1.821255978 + t * 1.330274429))));
+}
+
+vec3 bl_tailratio(vec3 z) {
+    vec3 t = 1.0 / (1.0 + 0.2316419 * z);
+    return t * (0.319381530 + t * (-0.356563782 + t * (1.781477937
+        + t * (-1.821255978 + t * 1.330274429))));
+}
+
+vec4 bl_tailratio(vec4 z) {
+    vec4 t = 1.0 / (1.0 + 0.2316419 * z);
+    return t * (0.319381530 + t * (-0.356563782 + t * (1.781477937
+        + t * (-1.821255978 + t * 1.330274429))));
+}
+
+// bl_normtail(z): the upper tail 1 - Phi(z) of the standard normal for z >= 0, |error| < 1e-7
+// (Abramowitz & Stegun 26.2.17): the density times a quintic in t = 1 / (1 + 0.2316419 z), so
+// a tail and bl_normpdf(z) beside it share one exp. Absolute accuracy only: a tail that is
+// multiplied by a large number (bl_kink's |y| Phi(-|z|)) needs bl_normcdf's relative accuracy.
+float bl_normtail(float z) {
+    return bl_normpdf(z) * bl_tailratio(z);
+}
+
+vec2 bl_normtail(vec2 z) {
+    return bl_normpdf(z) * bl_tailratio(z);
+}
+
+vec3 bl_normtail(vec3 z) {
+    return bl_normpdf(z) * bl_tailratio(z);
+}
+
+vec4 bl_normtail(vec4 z) {
+    return bl_normpdf(z) * bl_tailratio(z);
+}
+
+// bl_fract_near(u, w): the exact Gaussian fract of u in [0, 1) for w <= 0.18 (the small-w
+// regime of bl_fract): the two smoothed jumps beside u, u + Q(u / w) - Q((1 - u) / w) with
+// Q = 1 - Phi; both z are >= 0, so no sign handling, and one 1/w for both (the next jumps are
+// > 5.5 w away).
+float bl_fract_near(float u, float w) {
+    float iw = 1.0 / max(w, float(1e-30));
+    return u + bl_normtail(min(u * iw, 30.0)) - bl_normtail(min((1.0 - u) * iw, 30.0));
+}
+
+vec2 bl_fract_near(vec2 u, vec2 w) {
+    vec2 iw = 1.0 / max(w, vec2(1e-30));
+    return u + bl_normtail(min(u * iw, 30.0)) - bl_normtail(min((1.0 - u) * iw, 30.0));
+}
+
+vec3 bl_fract_near(vec3 u, vec3 w) {
+    vec3 iw = 1.0 / max(w, vec3(1e-30));
+    return u + bl_normtail(min(u * iw, 30.0)) - bl_normtail(min((1.0 - u) * iw, 30.0));
+}
+
+vec4 bl_fract_near(vec4 u, vec4 w) {
+    vec4 iw = 1.0 / max(w, vec4(1e-30));
+    return u + bl_normtail(min(u * iw, 30.0)) - bl_normtail(min((1.0 - u) * iw, 30.0));
+}
+
 // bl_maxc(v): the largest component (loop bounds of componentwise series).
 float bl_maxc(float v) { return v; }
 float bl_maxc(vec2 v) { return max(v.x, v.y); }
@@ -13,180 +160,50 @@ float bl_minc(vec2 v) { return min(v.x, v.y); }
 float bl_minc(vec3 v) { return min(min(v.x, v.y), v.z); }
 float bl_minc(vec4 v) { return min(min(v.x, v.y), min(v.z, v.w)); }
 
-// bl_erfc(x): the complementary error function, float32-accurate on all reals.
-// Numerical Recipes' Chebyshev fit (Press et al., "erfcc", section 6.2): relative error < 1.2e-7
-// for x >= 0, so tails keep their relative accuracy; erfc(-x) = 2 - erfc(x).
-float bl_erfc(float x) {
-    float z = abs(x);
-    float t = 1.0 / (1.0 + 0.5 * z);
-    float p = -1.26551223 + t * (1.00002368 + t * (0.37409196 + t * (0.09678418
-        + t * (-0.18628806 + t * (0.27886807 + t * (-1.13520398 + t * (1.48851587
-        + t * (-0.82215223 + t * 0.17087277))))))));
-    float r = t * exp(p - z * z);
-    return mix(r, 2.0 - r, bool(step(0.0, -x)));
-}
-
-vec2 bl_erfc(vec2 x) {
-    vec2 z = abs(x);
-    vec2 t = 1.0 / (1.0 + 0.5 * z);
-    vec2 p = -1.26551223 + t * (1.00002368 + t * (0.37409196 + t * (0.09678418
-        + t * (-0.18628806 + t * (0.27886807 + t * (-1.13520398 + t * (1.48851587
-        + t * (-0.82215223 + t * 0.17087277))))))));
-    vec2 r = t * exp(p - z * z);
-    return mix(r, 2.0 - r, bvec2(step(0.0, -x)));
-}
-
-vec3 bl_erfc(vec3 x) {
-    vec3 z = abs(x);
-    vec3 t = 1.0 / (1.0 + 0.5 * z);
-    vec3 p = -1.26551223 + t * (1.00002368 + t * (0.37409196 + t * (0.09678418
-        + t * (-0.18628806 + t * (0.27886807 + t * (-1.13520398 + t * (1.48851587
-        + t * (-0.82215223 + t * 0.17087277))))))));
-    vec3 r = t * exp(p - z * z);
-    return mix(r, 2.0 - r, bvec3(step(0.0, -x)));
-}
-
-vec4 bl_erfc(vec4 x) {
-    vec4 z = abs(x);
-    vec4 t = 1.0 / (1.0 + 0.5 * z);
-    vec4 p = -1.26551223 + t * (1.00002368 + t * (0.37409196 + t * (0.09678418
-        + t * (-0.18628806 + t * (0.27886807 + t * (-1.13520398 + t * (1.48851587
-        + t * (-0.82215223 + t * 0.17087277))))))));
-    vec4 r = t * exp(p - z * z);
-    return mix(r, 2.0 - r, bvec4(step(0.0, -x)));
-}
-
-// bl_normcdf(z): the standard normal CDF, 0.5 * erfc(-z / sqrt(2)): relative accuracy in the
-// lower tail, absolute accuracy 1e-7 everywhere.
-float bl_normcdf(float z) {
-    return 0.5 * bl_erfc(-0.70710678119 * z);
-}
-
-vec2 bl_normcdf(vec2 z) {
-    return 0.5 * bl_erfc(-0.70710678119 * z);
-}
-
-vec3 bl_normcdf(vec3 z) {
-    return 0.5 * bl_erfc(-0.70710678119 * z);
-}
-
-vec4 bl_normcdf(vec4 z) {
-    return 0.5 * bl_erfc(-0.70710678119 * z);
-}
-
-// bl_zscore(x, w): x / w, safe for w = 0: clamped to +-30, where the normal CDF is 0 or 1 and
-// the density 0 in float32, so no helper divides by zero or multiplies infinity by zero.
-float bl_zscore(float x, float w) {
-    return clamp(x / max(w, float(1e-30)), -30.0, 30.0);
-}
-
-vec2 bl_zscore(vec2 x, vec2 w) {
-    return clamp(x / max(w, vec2(1e-30)), -30.0, 30.0);
-}
-
-vec3 bl_zscore(vec3 x, vec3 w) {
-    return clamp(x / max(w, vec3(1e-30)), -30.0, 30.0);
-}
-
-vec4 bl_zscore(vec4 x, vec4 w) {
-    return clamp(x / max(w, vec4(1e-30)), -30.0, 30.0);
-}
-
 // bl_fract(x, w): fract(x) band-limited with the exact Gaussian, the default variant. The
 // theta-function series converges fast on one side of w = 0.18 or the other: below, the two
-// smoothed jumps next to u = fract(x) (u + 1 - Phi(u / w) - Phi((u - 1) / w); the next jumps
-// are > 5.5 w away); above, four terms of the Fourier series of Table 1 (the fifth is < 1e-8).
-// Each form is computed only when some component needs it (w is coherent across pixels).
+// smoothed jumps next to u = fract(x) (bl_fract_near); above, four terms of the Fourier series
+// of Table 1 (bl_fract_far). One branch picks the regime; a vector whose components straddle
+// the switch computes both and picks per component.
 float bl_fract(float x, float w) {
     float u = fract(x);
-    float near = float(0.0);
-    float far = float(0.0);
-    if (bl_minc(w) <= 0.18) {
-        near = u + 1.0 - bl_normcdf(bl_zscore(u, w)) - bl_normcdf(bl_zscore(u - 1.0, w));
+    if (bl_maxc(w) <= 0.18) {
+        return bl_fract_near(u, w);
     }
-    if (bl_maxc(w) > 0.18) {
-        float s1 = sin(6.28318530718 * u);
-        float c1 = cos(6.28318530718 * u);
-        float s2 = 2.0 * s1 * c1;
-        float c2 = 2.0 * c1 * c1 - 1.0;
-        float s3 = s2 * c1 + c2 * s1;
-        float s4 = 2.0 * s2 * c2;
-        float q = exp(-19.7392088022 * w * w);
-        float q4 = q * q * q * q;
-        float q8 = q4 * q4;
-        float series = q * s1 + q4 * s2 / 2.0 + q8 * q * s3 / 3.0 + q8 * q8 * s4 / 4.0;
-        far = 0.5 - 0.31830988618 * series;
-    }
-    return mix(far, near, bool(step(w, float(0.18))));
+    return bl_fract_far(u, w);
 }
 
 vec2 bl_fract(vec2 x, vec2 w) {
     vec2 u = fract(x);
-    vec2 near = vec2(0.0);
-    vec2 far = vec2(0.0);
-    if (bl_minc(w) <= 0.18) {
-        near = u + 1.0 - bl_normcdf(bl_zscore(u, w)) - bl_normcdf(bl_zscore(u - 1.0, w));
+    if (bl_maxc(w) <= 0.18) {
+        return bl_fract_near(u, w);
     }
-    if (bl_maxc(w) > 0.18) {
-        vec2 s1 = sin(6.28318530718 * u);
-        vec2 c1 = cos(6.28318530718 * u);
-        vec2 s2 = 2.0 * s1 * c1;
-        vec2 c2 = 2.0 * c1 * c1 - 1.0;
-        vec2 s3 = s2 * c1 + c2 * s1;
-        vec2 s4 = 2.0 * s2 * c2;
-        vec2 q = exp(-19.7392088022 * w * w);
-        vec2 q4 = q * q * q * q;
-        vec2 q8 = q4 * q4;
-        vec2 series = q * s1 + q4 * s2 / 2.0 + q8 * q * s3 / 3.0 + q8 * q8 * s4 / 4.0;
-        far = 0.5 - 0.31830988618 * series;
+    if (bl_minc(w) > 0.18) {
+        return bl_fract_far(u, w);
     }
-    return mix(far, near, bvec2(step(w, vec2(0.18))));
+    return mix(bl_fract_far(u, w), bl_fract_near(u, w), bvec2(step(w, vec2(0.18))));
 }
 
 vec3 bl_fract(vec3 x, vec3 w) {
     vec3 u = fract(x);
-    vec3 near = vec3(0.0);
-    vec3 far = vec3(0.0);
-    if (bl_minc(w) <= 0.18) {
-        near = u + 1.0 - bl_normcdf(bl_zscore(u, w)) - bl_normcdf(bl_zscore(u - 1.0, w));
+    if (bl_maxc(w) <= 0.18) {
+        return bl_fract_near(u, w);
     }
-    if (bl_maxc(w) > 0.18) {
-        vec3 s1 = sin(6.28318530718 * u);
-        vec3 c1 = cos(6.28318530718 * u);
-        vec3 s2 = 2.0 * s1 * c1;
-        vec3 c2 = 2.0 * c1 * c1 - 1.0;
-        vec3 s3 = s2 * c1 + c2 * s1;
-        vec3 s4 = 2.0 * s2 * c2;
-        vec3 q = exp(-19.7392088022 * w * w);
-        vec3 q4 = q * q * q * q;
-        vec3 q8 = q4 * q4;
-        vec3 series = q * s1 + q4 * s2 / 2.0 + q8 * q * s3 / 3.0 + q8 * q8 * s4 / 4.0;
-        far = 0.5 - 0.31830988618 * series;
+    if (bl_minc(w) > 0.18) {
+        return bl_fract_far(u, w);
     }
-    return mix(far, near, bvec3(step(w, vec3(0.18))));
+    return mix(bl_fract_far(u, w), bl_fract_near(u, w), bvec3(step(w, vec3(0.18))));
 }
 
 vec4 bl_fract(vec4 x, vec4 w) {
     vec4 u = fract(x);
-    vec4 near = vec4(0.0);
-    vec4 far = vec4(0.0);
-    if (bl_minc(w) <= 0.18) {
-        near = u + 1.0 - bl_normcdf(bl_zscore(u, w)) - bl_normcdf(bl_zscore(u - 1.0, w));
+    if (bl_maxc(w) <= 0.18) {
+        return bl_fract_near(u, w);
     }
-    if (bl_maxc(w) > 0.18) {
-        vec4 s1 = sin(6.28318530718 * u);
-        vec4 c1 = cos(6.28318530718 * u);
-        vec4 s2 = 2.0 * s1 * c1;
-        vec4 c2 = 2.0 * c1 * c1 - 1.0;
-        vec4 s3 = s2 * c1 + c2 * s1;
-        vec4 s4 = 2.0 * s2 * c2;
-        vec4 q = exp(-19.7392088022 * w * w);
-        vec4 q4 = q * q * q * q;
-        vec4 q8 = q4 * q4;
-        vec4 series = q * s1 + q4 * s2 / 2.0 + q8 * q * s3 / 3.0 + q8 * q8 * s4 / 4.0;
-        far = 0.5 - 0.31830988618 * series;
+    if (bl_minc(w) > 0.18) {
+        return bl_fract_far(u, w);
     }
-    return mix(far, near, bvec4(step(w, vec4(0.18))));
+    return mix(bl_fract_far(u, w), bl_fract_near(u, w), bvec4(step(w, vec4(0.18))));
 }
 
 vec3 shade_bl(vec2 p, vec2 dpdx, vec2 dpdy) {

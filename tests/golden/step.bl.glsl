@@ -1,65 +1,90 @@
 // Band-limited by bandlimit 0.1.0 from step.glsl
 // footprint=jacobian fract=default sigma=1 sites=1/1
 
-// bl_erfc(x): the complementary error function, float32-accurate on all reals.
-// Numerical Recipes' Chebyshev fit (Press et al., "erfcc", section 6.2): relative error < 1.2e-7
-// for x >= 0, so tails keep their relative accuracy; erfc(-x) = 2 - erfc(x).
-float bl_erfc(float x) {
-    float z = abs(x);
-    float t = 1.0 / (1.0 + 0.5 * z);
-    float p = -1.26551223 + t * (1.00002368 + t * (0.37409196 + t * (0.09678418
-        + t * (-0.18628806 + t * (0.27886807 + t * (-1.13520398 + t * (1.48851587
-        + t * (-0.82215223 + t * 0.17087277))))))));
-    float r = t * exp(p - z * z);
-    return mix(r, 2.0 - r, bool(step(0.0, -x)));
+// bl_normpdf(z): the standard normal density exp(-z^2 / 2) / sqrt(2 pi).
+float bl_normpdf(float z) {
+    return 0.39894228040 * exp(-0.5 * z * z);
 }
 
-vec2 bl_erfc(vec2 x) {
-    vec2 z = abs(x);
-    vec2 t = 1.0 / (1.0 + 0.5 * z);
-    vec2 p = -1.26551223 + t * (1.00002368 + t * (0.37409196 + t * (0.09678418
-        + t * (-0.18628806 + t * (0.27886807 + t * (-1.13520398 + t * (1.48851587
-        + t * (-0.82215223 + t * 0.17087277))))))));
-    vec2 r = t * exp(p - z * z);
-    return mix(r, 2.0 - r, bvec2(step(0.0, -x)));
+vec2 bl_normpdf(vec2 z) {
+    return 0.39894228040 * exp(-0.5 * z * z);
 }
 
-vec3 bl_erfc(vec3 x) {
-    vec3 z = abs(x);
-    vec3 t = 1.0 / (1.0 + 0.5 * z);
-    vec3 p = -1.26551223 + t * (1.00002368 + t * (0.37409196 + t * (0.09678418
-        + t * (-0.18628806 + t * (0.27886807 + t * (-1.13520398 + t * (1.48851587
-        + t * (-0.82215223 + t * 0.17087277))))))));
-    vec3 r = t * exp(p - z * z);
-    return mix(r, 2.0 - r, bvec3(step(0.0, -x)));
+vec3 bl_normpdf(vec3 z) {
+    return 0.39894228040 * exp(-0.5 * z * z);
 }
 
-vec4 bl_erfc(vec4 x) {
-    vec4 z = abs(x);
-    vec4 t = 1.0 / (1.0 + 0.5 * z);
-    vec4 p = -1.26551223 + t * (1.00002368 + t * (0.37409196 + t * (0.09678418
-        + t * (-0.18628806 + t * (0.27886807 + t * (-1.13520398 + t * (1.48851587
-        + t * (-0.82215223 + t * 0.17087277))))))));
-    vec4 r = t * exp(p - z * z);
-    return mix(r, 2.0 - r, bvec4(step(0.0, -x)));
+vec4 bl_normpdf(vec4 z) {
+    return 0.39894228040 * exp(-0.5 * z * z);
 }
 
-// bl_normcdf(z): the standard normal CDF, 0.5 * erfc(-z / sqrt(2)): relative accuracy in the
-// lower tail, absolute accuracy 1e-7 everywhere.
-float bl_normcdf(float z) {
-    return 0.5 * bl_erfc(-0.70710678119 * z);
+// bl_tailratio(z): (1 - Phi(z)) / phi(z) for z >= 0 as bl_normtail fits it (Abramowitz &
+// Stegun 26.2.17): a quintic in t = 1 / (1 + 0.2316419 z), no exp; for helpers that need the
+// density and the tail of one z (bl_step_vd).
+float bl_tailratio(float z) {
+    float t = 1.0 / (1.0 + 0.2316419 * z);
+    return t * (0.319381530 + t * (-0.356563782 + t * (1.781477937
+        + t * (-1.821255978 + t * 1.330274429))));
 }
 
-vec2 bl_normcdf(vec2 z) {
-    return 0.5 * bl_erfc(-0.70710678119 * z);
+vec2 bl_tailratio(vec2 z) {
+    vec2 t = 1.0 / (1.0 + 0.2316419 * z);
+    return t * (0.319381530 + t * (-0.356563782 + t * (1.781477937
+        + t * (-1.821255978 + t * 1.330274429))));
 }
 
-vec3 bl_normcdf(vec3 z) {
-    return 0.5 * bl_erfc(-0.70710678119 * z);
+vec3 bl_tailratio(vec3 z) {
+    vec3 t = 1.0 / (1.0 + 0.2316419 * z);
+    return t * (0.319381530 + t * (-0.356563782 + t * (1.781477937
+        + t * (-1.821255978 + t * 1.330274429))));
 }
 
-vec4 bl_normcdf(vec4 z) {
-    return 0.5 * bl_erfc(-0.70710678119 * z);
+vec4 bl_tailratio(vec4 z) {
+    vec4 t = 1.0 / (1.0 + 0.2316419 * z);
+    return t * (0.319381530 + t * (-0.356563782 + t * (1.781477937
+        + t * (-1.821255978 + t * 1.330274429))));
+}
+
+// bl_normtail(z): the upper tail 1 - Phi(z) of the standard normal for z >= 0, |error| < 1e-7
+// (Abramowitz & Stegun 26.2.17): the density times a quintic in t = 1 / (1 + 0.2316419 z), so
+// a tail and bl_normpdf(z) beside it share one exp. Absolute accuracy only: a tail that is
+// multiplied by a large number (bl_kink's |y| Phi(-|z|)) needs bl_normcdf's relative accuracy.
+float bl_normtail(float z) {
+    return bl_normpdf(z) * bl_tailratio(z);
+}
+
+vec2 bl_normtail(vec2 z) {
+    return bl_normpdf(z) * bl_tailratio(z);
+}
+
+vec3 bl_normtail(vec3 z) {
+    return bl_normpdf(z) * bl_tailratio(z);
+}
+
+vec4 bl_normtail(vec4 z) {
+    return bl_normpdf(z) * bl_tailratio(z);
+}
+
+// bl_cdf(z): the standard normal CDF Phi(z) to |error| < 1e-7 from one bl_normtail: the sign
+// picks the tail. Cheaper than bl_normcdf, without its relative accuracy in the lower tail.
+float bl_cdf(float z) {
+    float q = bl_normtail(abs(z));
+    return mix(q, 1.0 - q, bool(step(0.0, z)));
+}
+
+vec2 bl_cdf(vec2 z) {
+    vec2 q = bl_normtail(abs(z));
+    return mix(q, 1.0 - q, bvec2(step(0.0, z)));
+}
+
+vec3 bl_cdf(vec3 z) {
+    vec3 q = bl_normtail(abs(z));
+    return mix(q, 1.0 - q, bvec3(step(0.0, z)));
+}
+
+vec4 bl_cdf(vec4 z) {
+    vec4 q = bl_normtail(abs(z));
+    return mix(q, 1.0 - q, bvec4(step(0.0, z)));
 }
 
 // bl_zscore(x, w): x / w, safe for w = 0: clamped to +-30, where the normal CDF is 0 or 1 and
@@ -83,31 +108,31 @@ vec4 bl_zscore(vec4 x, vec4 w) {
 // bl_step(edge, x, w): step(edge, x) band-limited (Table 1): Phi((x - edge) / w). Exact when
 // edge varies too, with w the footprint of x - edge.
 float bl_step(float edge, float x, float w) {
-    return bl_normcdf(bl_zscore(x - float(edge), w));
+    return bl_cdf(bl_zscore(x - float(edge), w));
 }
 
 vec2 bl_step(vec2 edge, vec2 x, vec2 w) {
-    return bl_normcdf(bl_zscore(x - vec2(edge), w));
+    return bl_cdf(bl_zscore(x - vec2(edge), w));
 }
 
 vec2 bl_step(float edge, vec2 x, vec2 w) {
-    return bl_normcdf(bl_zscore(x - vec2(edge), w));
+    return bl_cdf(bl_zscore(x - vec2(edge), w));
 }
 
 vec3 bl_step(vec3 edge, vec3 x, vec3 w) {
-    return bl_normcdf(bl_zscore(x - vec3(edge), w));
+    return bl_cdf(bl_zscore(x - vec3(edge), w));
 }
 
 vec3 bl_step(float edge, vec3 x, vec3 w) {
-    return bl_normcdf(bl_zscore(x - vec3(edge), w));
+    return bl_cdf(bl_zscore(x - vec3(edge), w));
 }
 
 vec4 bl_step(vec4 edge, vec4 x, vec4 w) {
-    return bl_normcdf(bl_zscore(x - vec4(edge), w));
+    return bl_cdf(bl_zscore(x - vec4(edge), w));
 }
 
 vec4 bl_step(float edge, vec4 x, vec4 w) {
-    return bl_normcdf(bl_zscore(x - vec4(edge), w));
+    return bl_cdf(bl_zscore(x - vec4(edge), w));
 }
 
 vec3 shade_bl(vec2 p, vec2 dpdx, vec2 dpdy) {
