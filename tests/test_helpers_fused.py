@@ -110,3 +110,9 @@ def test_covariance_slopes_come_from_the_value_call() -> None:
         body = _shade_bl(name)
         assert len(re.findall(rf"\b{fused}\(", body)) == calls, name
         assert "_dx(" not in body, name
+
+
+def test_a_step_without_footprint_is_the_plain_step() -> None:
+    body = _shade_bl("circles2")
+    assert re.search(r"bl_step\([^;]*, 0\.0\)", body) is None
+    assert re.search(r"\bstep\(top", body) is not None

@@ -13,7 +13,10 @@ After the rewrite, two patterns of helper calls share most of their work:
   one `(x, w)` appear with opposite coefficients becomes one `bl_pulsetrain_pair(x, a, b, w)`:
   two band-limited fracts instead of four.
 
-Both are exact identities: the output's values are unchanged up to float rounding. The pass
+- **No footprint.** `bl_step(edge, x, 0.0)` (a site whose argument has no slope, e.g. a
+  comparison of hash values) is `step(edge, x)`, up to the value 1/2 exactly at the edge.
+
+All are identities: the output's values are unchanged up to float rounding. The pass
 returns the map from every old node to its replacement, so notes and names follow the nodes.
 """
 
@@ -181,10 +184,30 @@ def _pulse_pairs(root: Node) -> Fused:
     return Fused(done.root, done.moved, absorbed)
 
 
+def _zero_width(root: Node) -> Fused:
+    """`bl_step(edge, x, 0)` → `step(edge, x)`."""
+
+    def plain(old: Node, new_args: tuple[Node, ...]) -> Node | None:
+        if old.op != Op.HELPER or old.attr != "bl_step":
+            return None
+        w = new_args[-1]
+        if w.op != Op.CONST or any(v != 0.0 for v in w.attr):
+            return None
+        edge, x = new_args[:2]
+        return ir.call("step", [edge, x])
+
+    return _rebuild(root, plain)
+
+
 def fuse_helpers(root: Node) -> Fused:
-    """Pulse pairs first (they consume pulse-train values), then value–slope fusion."""
-    pairs = _pulse_pairs(root)
+    """Zero-width steps, pulse pairs (they consume pulse-train values), then value–slope
+    fusion."""
+    steps = _zero_width(root)
+    pairs = _pulse_pairs(steps.root)
     slopes = _value_slope(pairs.root)
-    moved = {old: slopes.moved.get(mid, mid) for old, mid in pairs.moved.items()}
-    absorbed = {slopes.moved.get(new, new): olds for new, olds in pairs.absorbed.items()}
+    moved = {old: slopes.moved.get(pairs.moved.get(mid, mid), pairs.moved.get(mid, mid))
+             for old, mid in steps.moved.items()}
+    before = {new: old for old, new in steps.moved.items()}
+    absorbed = {slopes.moved.get(new, new): tuple(before.get(n, n) for n in olds)
+                for new, olds in pairs.absorbed.items()}
     return Fused(slopes.root, moved, absorbed)
