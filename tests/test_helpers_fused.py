@@ -9,7 +9,6 @@ import re
 
 import numpy as np
 import pytest
-from test_helpers_glsl import Case, _reference, draw_with_data, samples, tolerance
 
 from bandlimit.back.glsl.helper_library import helper_files, helper_source
 from bandlimit.compiler import compile_shader
@@ -17,6 +16,7 @@ from bandlimit.rewrite.fusion import VALUE_SLOPE
 from bandlimit.rewrite.periodic_forms import pulsetrain
 from bandlimit.rewrite.rules import RULES
 from bandlimit.shaders import builtin_path
+from test_helpers_glsl import Case, _reference, draw_with_data, samples, tolerance
 
 RULE = {r.name: r for r in RULES}
 FUSED = tuple(sorted(VALUE_SLOPE.items()))  # (value helper, fused helper)
@@ -48,7 +48,8 @@ def test_fused_value_and_slope_match_the_references(value: str, fused: str) -> N
         err = np.abs(out[keep, lane] - ref[keep])
         assert (err <= tolerance(case, args[keep], ref[keep])).all(), (
             f"{fused}[{lane}]: worst {err.max():.3g} at {args[keep][np.argmax(err)]}")
-    assert np.isfinite(out).all(), f"{fused}: non-finite at {args[~np.isfinite(out).all(axis=1)][:4]}"
+    bad = ~np.isfinite(out).all(axis=1)
+    assert not bad.any(), f"{fused}: non-finite at {args[bad][:4]}"
 
 
 @pytest.mark.parametrize(("value", "fused"), FUSED)
