@@ -12,6 +12,7 @@ T bl_clamp(T x, P lo, P hi, T w) {
     T wide = T(0.0);
     if (bl_minc(excess) < 0.0) {
         plain = clamp(x, a, b) + bl_kink(x - a, w) - bl_kink(x - b, w);
+        return plain;  // scalar
     }
     if (bl_maxc(excess) >= 0.0) {
         T z = bl_zscore(x - 0.5 * (a + b), w);
@@ -21,5 +22,6 @@ T bl_clamp(T x, P lo, P hi, T w) {
         wide = a + span * (bl_normcdf(z) - r2 * z * phi / 24.0
             - r2 * r2 * (z * z * z - 3.0 * z) * phi / 1920.0);
     }
-    return mix(plain, wide, BT(step(0.0, excess)));
+    return mix(plain, wide, BT(step(0.0, excess)));  // vector
+    return wide;  // scalar
 }

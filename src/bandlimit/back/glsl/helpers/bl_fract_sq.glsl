@@ -17,6 +17,7 @@ T bl_fract_sq(T x, T w) {
             T cdf = mix(tail, 1.0 - tail, BT(step(0.0, z)));
             near -= 2.0 * (w * bl_normpdf(z) - abs(y) * tail) + cdf;
         }
+        return near;  // scalar
     }
     if (bl_maxc(w) > 0.27) {
         T s1 = sin(6.28318530718 * u);
@@ -32,5 +33,6 @@ T bl_fract_sq(T x, T w) {
             + q4 * (0.02533029591 * c2 - 0.15915494309 * s2)
             + q9 * (0.01125790929 * c3 - 0.10610329539 * s3);
     }
-    return mix(far, near, BT(step(w, T(0.27))));
+    return mix(far, near, BT(step(w, T(0.27))));  // vector
+    return far;  // scalar
 }

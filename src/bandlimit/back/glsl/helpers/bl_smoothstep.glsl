@@ -28,6 +28,7 @@ T bl_smoothstep(P e0, P e1, T x, T w) {
         T ey2 = m * m * m0 + 2.0 * m * se * m1 + se * se * m2;
         T ey3 = m * m * m * m0 + 3.0 * m * m * se * m1 + 3.0 * m * se * se * m2 + se * se * se * m3;
         exact = bl_normcdf(-be) + 3.0 * ey2 - 2.0 * ey3;
+        return exact;  // scalar
     }
     if (bl_maxc(s) >= 3.0) {
         // wide: a centred step and its moment corrections, r2 = 1 / s^2
@@ -38,5 +39,6 @@ T bl_smoothstep(P e0, P e1, T x, T w) {
         wide = bl_normcdf(z) + bl_normpdf(z) * z * r2 * (-0.025 + r2 * ((z2 - 3.0) * -2.2321429e-4
             + r2 * (z2 * z2 - 10.0 * z2 + 15.0) * -1.0333995e-6));
     }
-    return mix(exact, wide, BT(step(3.0, s)));
+    return mix(exact, wide, BT(step(3.0, s)));  // vector
+    return wide;  // scalar
 }

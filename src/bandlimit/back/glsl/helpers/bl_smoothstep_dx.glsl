@@ -23,6 +23,7 @@ T bl_smoothstep_dx(P e0, P e1, T x, T w) {
         T ey1 = m * m0 + se * m1;
         T ey2 = m * m * m0 + 2.0 * m * se * m1 + se * se * m2;
         exact = 6.0 * (ey1 - ey2) * sgn / ad;
+        return exact;  // scalar
     }
     if (bl_maxc(s) >= 3.0) {
         T c = 0.5 * (a0 + T(e1));
@@ -34,5 +35,6 @@ T bl_smoothstep_dx(P e0, P e1, T x, T w) {
             + r2 * (z2 * z2 * z2 - 15.0 * z2 * z2 + 45.0 * z2 - 15.0) * 1.0333995e-6));
         wide = sgn * bl_density(x - c, w) * series;
     }
-    return mix(exact, wide, BT(step(3.0, s)));
+    return mix(exact, wide, BT(step(3.0, s)));  // vector
+    return wide;  // scalar
 }

@@ -9,6 +9,7 @@ T bl_triangle(T x, T w) {
     T far = T(0.0);
     if (bl_minc(w) <= 0.1) {
         near = abs(t) + 2.0 * (bl_kink(t, w) - bl_kink(t - 0.5, w) - bl_kink(t + 0.5, w));
+        return near;  // scalar
     }
     if (bl_maxc(w) > 0.1) {
         T c1 = cos(6.28318530718 * t);
@@ -23,5 +24,6 @@ T bl_triangle(T x, T w) {
         T series = q * c1 + q8 * q * c3 / 9.0 + q16 * q8 * q * c5 / 25.0 + q16 * q16 * q16 * q * c7 / 49.0;
         far = 0.25 - 0.20264236728 * series;
     }
-    return mix(far, near, BT(step(w, T(0.1))));
+    return mix(far, near, BT(step(w, T(0.1))));  // vector
+    return far;  // scalar
 }

@@ -8,6 +8,7 @@ T bl_triangle_dx(T x, T w) {
     if (bl_minc(w) <= 0.1) {
         near = bl_erf(0.70710678119 * bl_zscore(t, w)) - bl_erf(0.70710678119 * bl_zscore(t - 0.5, w))
             - bl_erf(0.70710678119 * bl_zscore(t + 0.5, w));
+        return near;  // scalar
     }
     if (bl_maxc(w) > 0.1) {
         T s1 = sin(6.28318530718 * t);
@@ -23,5 +24,6 @@ T bl_triangle_dx(T x, T w) {
         T series = q * s1 + q8 * q * s3 / 3.0 + q16 * q8 * q * s5 / 5.0 + q16 * q16 * q16 * q * s7 / 7.0;
         far = 1.27323954474 * series;
     }
-    return mix(far, near, BT(step(w, T(0.1))));
+    return mix(far, near, BT(step(w, T(0.1))));  // vector
+    return far;  // scalar
 }
