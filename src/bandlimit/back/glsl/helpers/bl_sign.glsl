@@ -1,5 +1,8 @@
-// bl_sign(x, w): sign(x) band-limited: erf(x / (w sqrt 2)).
-// requires: bl_erf bl_zscore
+// bl_sign(x, w): sign(x) band-limited: erf(x / (w sqrt 2)) = 2 Phi(z) - 1 = sign(z) (1 - 2 Q(|z|)),
+// z = x / w, from one bl_normtail (absolute accuracy 2e-7; bl_sign_dx's density of the same
+// |z| shares its exp).
+// requires: bl_normtail
 T bl_sign(T x, T w) {
-    return bl_erf(0.70710678119 * bl_zscore(x, w));
+    T z = clamp(x / max(w, T(1e-30)), -30.0, 30.0);
+    return sign(z) * (1.0 - 2.0 * bl_normtail(abs(z)));
 }
