@@ -240,3 +240,19 @@ def test_erf_is_float32_accurate_on_all_reals() -> None:
     # erfc keeps relative accuracy in its tail (the kinks of abs, min, max rely on it)
     tail = (xd > 0.0) & (xd < 9.0)
     assert (np.abs(out[tail, 1] / special.erfc(xd[tail]) - 1.0)).max() <= 2e-5
+
+
+def test_cdf_and_tail_are_absolutely_accurate() -> None:
+    """bl_cdf and bl_normtail (one exp, Abramowitz–Stegun 26.2.17) to 3e-7 in float32."""
+    x = np.linspace(-12.0, 12.0, 200000).astype(np.float32).reshape(-1, 1000)
+    data = np.zeros((*x.shape, 4), np.float32)
+    data[..., 0] = x
+    src = ("#version 330\nuniform sampler2D bl_data;\nout vec4 bl_out;\n"
+           + helper_source(["bl_cdf", "bl_normtail"])
+           + "void main() {\n    float x = texelFetch(bl_data, ivec2(gl_FragCoord.xy), 0).x;\n"
+           "    bl_out = vec4(bl_cdf(x), bl_normtail(abs(x)), bl_cdf(vec3(x)).z, 0.0);\n}\n")
+    out = draw_with_data(src, data).reshape(-1, 4).astype(np.float64)
+    xd = x.ravel().astype(np.float64)
+    assert np.abs(out[:, 0] - special.ndtr(xd)).max() <= 3e-7
+    assert np.abs(out[:, 2] - special.ndtr(xd)).max() <= 3e-7
+    assert np.abs(out[:, 1] - special.ndtr(-np.abs(xd))).max() <= 3e-7

@@ -1,4 +1,4 @@
-// bl_cdf(z): the standard normal CDF Phi(z) to |error| < 1e-7 from one bl_normtail: the sign
+// bl_cdf(z): the standard normal CDF Phi(z) to |error| < 3e-7 from one bl_normtail: the sign
 // picks the tail. Cheaper than bl_normcdf, without its relative accuracy in the lower tail.
 // requires: bl_normtail
 T bl_cdf(T z) {
