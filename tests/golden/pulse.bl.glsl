@@ -104,10 +104,11 @@ vec4 bl_tailratio(vec4 z) {
         + t * (-1.821255978 + t * 1.330274429))));
 }
 
-// bl_normtail(z): the upper tail 1 - Phi(z) of the standard normal for z >= 0, |error| < 1e-7
-// (Abramowitz & Stegun 26.2.17): the density times a quintic in t = 1 / (1 + 0.2316419 z), so
-// a tail and bl_normpdf(z) beside it share one exp. Absolute accuracy only: a tail that is
-// multiplied by a large number (bl_kink's |y| Phi(-|z|)) needs bl_normcdf's relative accuracy.
+// bl_normtail(z): the upper tail 1 - Phi(z) of the standard normal for z >= 0, |error| < 3e-7
+// in float32 (the formula: 7.5e-8; Abramowitz & Stegun 26.2.17): the density times a quintic
+// in t = 1 / (1 + 0.2316419 z) (bl_tailratio), so a tail and bl_normpdf(z) beside it share one
+// exp. Absolute accuracy only: a tail multiplied by a large number (bl_kink's |y| Phi(-|z|))
+// needs bl_normcdf's relative accuracy.
 float bl_normtail(float z) {
     return bl_normpdf(z) * bl_tailratio(z);
 }
