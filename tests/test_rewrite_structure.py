@@ -40,7 +40,8 @@ def test_no_site_chosen_is_the_original_dag() -> None:
 def test_patterns_replace_step_of_fract_when_both_sites_are_chosen() -> None:
     p, root = _checker2()
     all_sites = band_limit(root, p, RewriteOptions(), Switches(range(6)))
-    assert all_sites.helpers == {"bl_pulsetrain", "bl_pulsetrain_dx"}
+    # value and covariance slope of each pulse train from one fused call (rewrite/fusion.py)
+    assert all_sites.helpers == {"bl_pulsetrain_vd"}
     only_steps = band_limit(root, p, RewriteOptions(), Switches([1, 3]))
     # the step over an unreplaced fract takes its width from fract's variance (moments.py)
     assert only_steps.helpers == {"bl_step", "bl_fract_moments"}
@@ -56,7 +57,7 @@ def test_search_variant_reads_every_switch_from_uniforms() -> None:
     out = band_limit(root, p, RewriteOptions(), UniformSwitches(6))
     names = {n.attr for n in topological(out.result) if n.op == "uniform"}
     assert names == {"bl_site_on", "bl_site_coef"}
-    assert {"bl_pulsetrain", "bl_step", "bl_fract"} <= _helpers(out.result)
+    assert {"bl_pulsetrain_vd", "bl_step_vd", "bl_fract_vd"} <= _helpers(out.result)
     ir.verify(out.result)
 
 
@@ -67,8 +68,8 @@ def test_checker_pattern_of_summed_floors() -> None:
     sites = find_sites(checker, p, RewriteOptions())
     assert [x.rule for x in sites] == ["floor", "floor", "mod"]
     out = band_limit(checker, p, RewriteOptions(), Switches(range(3)))
-    assert out.helpers == {"bl_pulsetrain", "bl_pulsetrain_dx"}
+    assert out.helpers == {"bl_pulsetrain_vd"}
     only_mod = band_limit(checker, p, RewriteOptions(), Switches([2]))
     assert only_mod.helpers == {"bl_mod"}
     searched = band_limit(checker, p, RewriteOptions(), UniformSwitches(3))
-    assert {"bl_pulsetrain", "bl_mod", "bl_floor"} <= _helpers(searched.result)
+    assert {"bl_pulsetrain_vd", "bl_mod", "bl_floor"} <= _helpers(searched.result)
