@@ -40,6 +40,7 @@ from bandlimit.rewrite.bandlimit import (
     band_limit,
 )
 from bandlimit.rewrite.liveness import SiteLiveness
+from bandlimit.rewrite.normalize import normalize_program
 from bandlimit.rewrite.rules import Matched, is_exact
 from bandlimit.rewrite.sites import site_argument
 from bandlimit.stages import STAGES, Stage
@@ -124,13 +125,16 @@ def _header(program: Program, options: CompileOptions, chosen: Sequence[int], to
 
 
 def analyses_of(program: Program, options: RewriteOptions) -> Analyses:
-    """The analyses' bundle of a lowered program under rewrite `options`."""
+    """The analyses' bundle of a lowered program under rewrite `options` (of its normalised
+    pattern spellings, `rewrite/normalize.py`)."""
+    program = normalize_program(program, options)
     return analyse(program.result, program.input, options, program.calls)
 
 
 def compile_program(program: Program, options: CompileOptions = CompileOptions(),
                     analyses: Analyses | None = None) -> Result:
     """Band-limit a lowered program (over `analyses` of it under `options.rewrite`, if given)."""
+    program = normalize_program(program, options.rewrite)
     bundle = analyses if analyses is not None else analyses_of(program, options.rewrite)
     lines = site_lines(program)
     sites = bundle.sites
@@ -185,6 +189,7 @@ def dump_footprints(program: Program, options: RewriteOptions = RewriteOptions()
                     analyses: Analyses | None = None) -> str:
     """Each candidate site with the IR of its footprint `w` (golden tests compare these), from
     the footprint the rewrite uses (noise caps included)."""
+    program = normalize_program(program, options)
     bundle = analyses if analyses is not None else analyses_of(program, options)
     lines = site_lines(program)
     out = [f"footprint {options.footprint}, sigma {options.sigma:g}\n"]
@@ -222,6 +227,7 @@ def dump(program: Program, options: CompileOptions, stage: Stage) -> str:
     candidate `sites`, their `footprints`, the input `ir`, or the band-limited IR (`bl-ir`)."""
     if stage == "ir":
         return dump_node(program.result, program.names)
+    program = normalize_program(program, options.rewrite)
     bundle = analyses_of(program, options.rewrite)
     if stage == "sites":
         return dump_sites(program, bundle)

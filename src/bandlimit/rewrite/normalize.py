@@ -1,0 +1,339 @@
+"""Normalisation: the spellings of the composite patterns rewritten to their canonical forms
+before the sites are found, so that patterns are matched on meaning (DESIGN §8).
+
+`patterns.py` knows one spelling per pattern. This pass, bottom-up over the DAG, rewrites the
+others to it (each equal to the original for every value, or everywhere but on a set of measure
+zero, the edges of a step, where the original's value is itself a matter of rounding):
+
+| spelling                                         | canonical form                         |
+|--------------------------------------------------|----------------------------------------|
+| `step(e, k·fract(u) + m)`, `step(e, mod(x, c))`  | `step((e − m)/k, fract(u))` (or lower) |
+| `step(0.9, fract(p))` (a scalar edge, vector x)  | `step(vec2(0.9), fract(p))`            |
+| `step(a, f) − step(b, f)`, `step(a, f)·step(f, b)` | `step(fract(u − a), b − a)` (one train) |
+| `fract(u) > c ? A : B`, `float(mod(x, 2.0) < 1)` | `mix(B, A, step(c, fract(u)))`         |
+| `&&`, `||`, `!=`, `!` of such comparisons        | products and sums of the pulses        |
+| `abs(k·fract(u) − k/2)`, `abs(mod(x, 2.0) − 1)`  | `|k|·abs(fract(u) − 0.5)`              |
+| `min(fract(u), 1.0 − fract(u))`                  | `0.5 − abs(fract(u) − 0.5)`            |
+| `mod(c.x ± c.y, 2.0)`, `c = floor(v)`            | `mod(floor(v.x) + floor(v.y), 2.0)`    |
+| `max(P, Q)`, `min(P, Q)`, `abs(P − Q)` of pulses | `P + Q − PQ`, `PQ`, `P + Q − 2PQ`      |
+
+(`mod(x, c) = c·fract(x/c)`, `x − floor(x) = fract(x)`, one component of a vector `fract`,
+`floor`, `mod` or `step` is that call on the component; constant scales and offsets fold.)
+User functions are inlined and `const` parameters folded by the front end, so the same
+spellings inside helpers are seen here too. A node no rule knows is kept as it is: the pass
+changes nothing else, and the canonical forms are fixed points (the pass is idempotent).
+
+Only the default configurations normalise (`normalize_program`): the `dorn2015` baseline has no
+composite patterns, and `adhoc` must smooth the steps the user wrote, not ours.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import replace
+from typing import TypeVar
+
+import bandlimit.ir as ir
+from bandlimit.ir import Node
+from bandlimit.ir.node import topological, unvisited
+from bandlimit.ir.ops import Op
+from bandlimit.ir.program import InlinedCall, Program
+from bandlimit.rewrite.options import RewriteOptions
+from bandlimit.rewrite.spelling import (
+    Pulse,
+    affine,
+    fconst_like,
+    floored,
+    is_call,
+    is_uniform,
+    linear_saw,
+    pulse,
+    scalar_const,
+    shifted,
+    step_of,
+)
+
+Rule = Callable[[Node], "Node | None"]
+V = TypeVar("V")
+
+
+def _typed_edge(t: Node, like: Node) -> Node:
+    """An edge of the type of the fract it is compared with (a scalar edge splat)."""
+    if t.type == like.type:
+        return t
+    value = scalar_const(t)
+    return fconst_like(value, like) if value is not None else ir.construct(like.type, [t])
+
+
+def _solve(e: Node, k: float, m: float) -> Node:
+    """`(e − m)/k`, folded where `e` is a constant."""
+    value = scalar_const(e)
+    if value is not None:
+        return ir.const((value - m) / k, e.type)
+    out = e if m == 0.0 else ir.sub(e, ir.fconst(m))
+    return out if k == 1.0 else ir.div(out, ir.fconst(k))
+
+
+def threshold(x: Node, e: Node, above: bool) -> Node | None:
+    """The indicator of `x ≥ e` (`above`) or `x ≤ e` as a canonical pulse train, where `x` is
+    a scaled and offset sawtooth and `e` uniform; else None."""
+    saw = linear_saw(x)
+    if saw is None or saw.scale == 0.0 or not is_uniform(e):
+        return None
+    if e.type != x.type and not e.type.is_scalar:
+        return None
+    edge = _typed_edge(_solve(e, saw.scale, saw.offset), saw.fract)
+    upper = above == (saw.scale > 0.0)
+    return step_of(Pulse(saw.fract, edge, upper))
+
+
+def complement(s: Node) -> Node:
+    """`1 − s` of an indicator (of a pulse too: its band-limited form is linear in it)."""
+    return ir.sub(ir.const(1.0, s.type), s)
+
+
+# -- step(e, x) and step(x, e) ------------------------------------------------------------------
+def _step(n: Node) -> Node | None:
+    if not is_call(n, "step"):
+        return None
+    a, b = n.args
+    out = threshold(b, a, above=True)
+    if out is None:
+        out = threshold(a, b, above=False)
+    return out if out is not None and out.type == n.type else None
+
+
+# -- step(a, f) − step(b, f) ------------------------------------------------------------------
+def _box(f: Node, a: float, b: float) -> Node | None:
+    """The indicator of `a ≤ fract(u) < b` as one pulse train (`fract(u − a) ≤ b − a`)."""
+    a, b = max(a, 0.0), min(b, 1.0)
+    if a >= b or (a == 0.0 and b == 1.0):
+        return None
+    if a == 0.0:
+        return step_of(Pulse(f, fconst_like(b, f), False))
+    if b == 1.0:
+        return step_of(Pulse(f, fconst_like(a, f), True))
+    shifted_fract = ir.call("fract", [shifted(f.args[0], -a)])
+    return step_of(Pulse(shifted_fract, fconst_like(b - a, f), False))
+
+
+def _difference(n: Node) -> Node | None:
+    if n.op != Op.SUB:
+        return None
+    p, q = pulse(n.args[0]), pulse(n.args[1])
+    if p is None or q is None or p.fract is not q.fract or p.upper != q.upper:
+        return None
+    a, b = scalar_const(p.edge), scalar_const(q.edge)
+    if a is None or b is None:
+        return None
+    out = _box(p.fract, a, b) if p.upper else _box(p.fract, b, a)
+    return out if out is not None and out.type == n.type else None
+
+
+# -- comparisons: selects and float(bool) ---------------------------------------------------------
+def _compare(c: Node) -> Node | None:
+    lo, hi = c.args if c.op in (Op.LT, Op.LE) else (c.args[1], c.args[0])  # lo < hi
+    if lo.type.scalar != "float":
+        return None
+    out = threshold(lo, hi, above=False)
+    return out if out is not None else threshold(hi, lo, above=True)
+
+
+def indicator(c: Node) -> Node | None:
+    """A bool condition of pulse comparisons as a float that is 1 where it holds, else None."""
+    if c.op in (Op.LT, Op.LE, Op.GT, Op.GE):
+        return _compare(c)
+    if c.op == Op.NOT:
+        s = indicator(c.args[0])
+        return complement(s) if s is not None else None
+    if c.op not in (Op.AND, Op.OR, Op.XOR, Op.NE, Op.EQ) or c.args[0].type != ir.BOOL:
+        return None
+    p, q = indicator(c.args[0]), indicator(c.args[1])
+    if p is None or q is None:
+        return None
+    return _combine(c.op, p, q)
+
+
+def _meet(p_node: Node, q_node: Node) -> Node | None:
+    """`[f ≥ a]·[f ≤ b]` of two pulses of one `f` as one pulse train (the box), else None."""
+    p, q = pulse(p_node), pulse(q_node)
+    if p is None or q is None or p.fract is not q.fract or p.upper == q.upper:
+        return None
+    lo, hi = (p, q) if p.upper else (q, p)
+    a, b = scalar_const(lo.edge), scalar_const(hi.edge)
+    return _box(p.fract, a, b) if a is not None and b is not None else None
+
+
+def _product(n: Node) -> Node | None:
+    if n.op != Op.MUL or n.args[0].type != n.args[1].type:
+        return None
+    out = _meet(*n.args)
+    return out if out is not None and out.type == n.type else None
+
+
+def _combine(op: str, p: Node, q: Node) -> Node:
+    pq = ir.mul(p, q)
+    if op == Op.AND:
+        box = _meet(p, q)
+        return box if box is not None else pq
+    if op == Op.OR:
+        return ir.sub(ir.add(p, q), pq)
+    xor = ir.sub(ir.add(p, q), ir.mul(ir.fconst(2.0), pq))
+    return complement(xor) if op == Op.EQ else xor
+
+
+def _select(n: Node) -> Node | None:
+    if n.op != Op.SELECT or n.type.scalar != "float" or n.type.is_matrix or n.type.is_array:
+        return None
+    cond, a, b = n.args
+    s = indicator(cond)
+    if s is None:
+        return None
+    va, vb = scalar_const(a), scalar_const(b)
+    if n.type.is_scalar and (va, vb) == (1.0, 0.0):
+        return s
+    if n.type.is_scalar and (va, vb) == (0.0, 1.0):
+        return complement(s)
+    return ir.call("mix", [b, a, s])
+
+
+def _to_float(n: Node) -> Node | None:
+    if n.op != Op.CONSTRUCT or n.type != ir.FLOAT or len(n.args) != 1:
+        return None
+    return indicator(n.args[0]) if n.args[0].type == ir.BOOL else None
+
+
+# -- triangle waves -------------------------------------------------------------------------------
+def _triangle_of(f: Node, scale: float) -> Node:
+    tri = ir.call("abs", [ir.sub(f, ir.fconst(0.5))])
+    return tri if scale == 1.0 else ir.mul(tri, ir.fconst(scale))
+
+
+def _triangle(n: Node) -> Node | None:
+    if not is_call(n, "abs") or n.type.scalar != "float":
+        return None
+    (x,) = n.args
+    xor = _pulse_xor(x)
+    if xor is not None:
+        return xor
+    saw = linear_saw(x)
+    if saw is None or saw.scale == 0.0 or saw.offset != -0.5 * saw.scale:
+        return None
+    out = _triangle_of(saw.fract, abs(saw.scale))
+    return out if out.type == n.type and out is not n else None
+
+
+def _fold_min(n: Node) -> Node | None:
+    """`min(f, 1 − f)` = `0.5 − abs(f − 0.5)` for `f = fract(u)`."""
+    if not is_call(n, "min") or len(n.args) != 2:
+        return None
+    p, q = linear_saw(n.args[0]), linear_saw(n.args[1])
+    if p is None or q is None or p.fract is not q.fract or p.fract.type != n.type:
+        return None
+    if {(p.scale, p.offset), (q.scale, q.offset)} != {(1.0, 0.0), (-1.0, 1.0)}:
+        return None
+    return ir.sub(ir.fconst(0.5), _triangle_of(p.fract, 1.0))
+
+
+# -- checkers and unions of pulses ----------------------------------------------------------------
+def _checker(n: Node) -> Node | None:
+    if not is_call(n, "mod") or n.type != ir.FLOAT or scalar_const(n.args[1]) != 2.0:
+        return None
+    x = n.args[0]
+    if x.op not in (Op.ADD, Op.SUB):
+        return None
+    a, b = floored(x.args[0]), floored(x.args[1])
+    if a is None or b is None or a.type != ir.FLOAT or b.type != ir.FLOAT:
+        return None
+    total = ir.add(ir.call("floor", [a]), ir.call("floor", [b]))
+    out = ir.call("mod", [total, n.args[1]])
+    return out if out is not n else None
+
+
+def _scalar_pulse(n: Node) -> Node | None:
+    p = pulse(n)
+    return step_of(p) if p is not None and p.fract.type == ir.FLOAT == n.type else None
+
+
+def _pulse_xor(x: Node) -> Node | None:
+    """`abs(P − Q)` of two scalar pulses: their exclusive or."""
+    if x.op != Op.SUB:
+        return None
+    p, q = _scalar_pulse(x.args[0]), _scalar_pulse(x.args[1])
+    return _combine(Op.XOR, p, q) if p is not None and q is not None else None
+
+
+def _union(n: Node) -> Node | None:
+    """`max` (union) and `min` (intersection) of two scalar pulses."""
+    if not (is_call(n, "max") or is_call(n, "min")) or len(n.args) != 2 or n.type != ir.FLOAT:
+        return None
+    p, q = _scalar_pulse(n.args[0]), _scalar_pulse(n.args[1])
+    if p is None or q is None:
+        return None
+    return _combine(Op.OR if n.attr == "max" else Op.AND, p, q)
+
+
+RULES: tuple[Rule, ...] = (_step, _difference, _product, _select, _to_float, _triangle,
+                           _fold_min, _checker, _union)
+
+
+# -- the pass -------------------------------------------------------------------------------------
+def _canonical(n: Node) -> Node:
+    """`n` rewritten by the rules until none applies (each rewrite is a canonical form, so this
+    takes one or two rounds)."""
+    for _ in range(8):
+        for rule in RULES:
+            out = rule(n)
+            if out is not None and out is not n:
+                n = out
+                break
+        else:
+            return n
+    return n
+
+
+def normalize(root: Node) -> tuple[Node, dict[Node, Node]]:
+    """The normalised DAG and, for every original node, its normalised node."""
+    memo: dict[Node, Node] = {}
+    for node in topological(root):
+        args = tuple(memo[a] for a in node.args)
+        plain = node if args == node.args else Node(node.op, node.type, args, node.attr)
+        memo[node] = _canonical(plain) if node.op in _ROOTS else plain
+    return memo[root], memo
+
+
+# the ops at which some rule may apply (the rest are only rebuilt)
+_ROOTS = frozenset({Op.CALL, Op.SUB, Op.MUL, Op.SELECT, Op.CONSTRUCT})
+
+
+def _carried(table: Mapping[Node, V], memo: Mapping[Node, Node]) -> dict[Node, V]:
+    """A side table keyed by the normalised nodes (the first original of a node wins)."""
+    out: dict[Node, V] = {}
+    for old, value in table.items():
+        out.setdefault(memo.get(old, old), value)
+    return out
+
+
+def normalize_program(program: Program, options: RewriteOptions) -> Program:
+    """The program with its pattern spellings normalised (the default configurations only);
+    spans, names and inlined calls follow their nodes, and the nodes a rule built take the span
+    of the node they replace (site reports keep their lines)."""
+    if not options.patterns or options.adhoc or options.table1_only:
+        return program
+    result, memo = normalize(program.result)
+    if result is program.result:
+        return program
+    spans = _carried(program.spans, memo)
+    known: set[Node] = set(memo)  # the nodes a rule built are the others
+    for old, span in program.spans.items():
+        new = memo.get(old)
+        if new is not None and new is not old:
+            built = unvisited(new, known)
+            for m in built:
+                spans.setdefault(m, span)
+            known.update(built)
+    calls = {memo.get(k, k): InlinedCall(c.name, tuple(memo.get(a, a) if a is not None else None
+                                                        for a in c.args))
+             for k, c in program.calls.items()}
+    return replace(program, result=result, spans=spans, names=_carried(program.names, memo),
+                   calls=calls)
