@@ -12,15 +12,23 @@ must beat 1 spp by far: the pattern's exact form was found.
 from __future__ import annotations
 
 from functools import cache
+from pathlib import Path
 
+import numpy as np
 import pytest
 
+from bandlimit.analysis import numeric
+from bandlimit.bench.configs import CONFIGS
 from bandlimit.compiler import CompileOptions, compile_program
-from bandlimit.front.glsl import parse_shader
+from bandlimit.front.glsl import load_shader, parse_shader
+from bandlimit.ir import Node
 from bandlimit.ir.dump import dump_node
 from bandlimit.ir.node import topological
 from bandlimit.ir.ops import Op
+from bandlimit.ir.program import Program
 from bandlimit.render.evaluate import evaluate
+from bandlimit.rewrite.normalize import normalize_program
+from bandlimit.rewrite.options import RewriteOptions
 
 FN = "float {name}({params}) {{ {body} }}\n"
 
@@ -138,3 +146,80 @@ def test_spelling_has_the_same_error(name: str, i: int) -> None:
     l2, one_spp = errors(name, i)
     assert abs(l2 - errors(name, 0)[0]) < 1e-3, (l2, errors(name, 0)[0])
     assert l2 < 0.5 * one_spp, (l2, one_spp)
+
+
+# -- the normalisation itself: values kept, idempotent, only where it should run ----------------
+CORPUS = sorted((Path(__file__).parent / "corpus" / "realworld").rglob("*.glsl"))
+
+
+def _bindings(root: Node, point: Node, rng: np.random.Generator) -> dict[Node, np.ndarray]:
+    """Random inputs, and every uniform at 1.0 (any value tells two spellings apart)."""
+    out: dict[Node, np.ndarray] = {point: rng.uniform(-4.0, 4.0, (4000, point.type.components))
+                                   .astype(np.float32)}
+    for n in topological(root):
+        if n.op == Op.UNIFORM and n.type.scalar == "float":
+            out[n] = np.ones((4000, n.type.components), np.float32)
+    return out
+
+
+def _same_values(program: Program) -> float | None:
+    """The fraction of random points where the normalised program differs from the original
+    (None where the numpy evaluator cannot run it)."""
+    normalised = normalize_program(program, RewriteOptions())
+    rng = np.random.default_rng(0)
+    bindings = _bindings(program.result, program.input, rng)
+    try:
+        before = numeric.evaluate(program.result, bindings).astype(np.float64)
+    except numeric.Unsupported:
+        return None
+    after = numeric.evaluate(normalised.result, bindings).astype(np.float64)
+    finite = np.isfinite(before).all(axis=-1)
+    differs = ~np.isclose(before, after, rtol=1e-4, atol=1e-4).all(axis=-1)
+    return float(np.mean(differs & finite))
+
+
+@pytest.mark.parametrize(("name", "i"), CASES)
+def test_normalisation_keeps_the_values_of_every_spelling(name: str, i: int) -> None:
+    fraction = _same_values(parse_shader(SPELLINGS[name][0][i], "x.glsl"))
+    assert fraction is not None and fraction < 0.002  # the edges of steps only
+
+
+@pytest.mark.slow
+def test_normalisation_keeps_the_values_of_the_corpus_and_is_idempotent() -> None:
+    checked = 0
+    for path in CORPUS:
+        program = load_shader(path)
+        once = normalize_program(program, RewriteOptions())
+        assert normalize_program(once, RewriteOptions()).result is once.result, path.name
+        fraction = _same_values(program)
+        if fraction is not None:
+            checked += 1
+            assert fraction < 0.002, (path.name, fraction)
+    assert checked >= 40
+
+
+def _normalised_ir(source: str) -> str:
+    program = parse_shader(source, "x.glsl")
+    return dump_node(normalize_program(program, RewriteOptions()).result)
+
+
+def test_comparisons_of_a_checker_keep_their_strictness() -> None:
+    checker = "mod(floor(p.x) + floor(p.y), 2.0)"
+    same = _normalised_ir(shade("", checker))
+    assert _normalised_ir(shade("", f"{checker} > 0.0 ? 1.0 : 0.0")) == same
+    assert _normalised_ir(shade("", f"{checker} == 1.0 ? 1.0 : 0.0")) == same
+    assert _normalised_ir(shade("", f"step(0.5, {checker})")) == same
+    assert "floor" not in _normalised_ir(shade("", f"{checker} >= 0.0 ? 1.0 : 0.0"))
+
+
+def test_a_select_with_a_partial_branch_stays_a_select() -> None:
+    """`mix` would multiply the branch not taken by 0, and log(negative) · 0 is NaN."""
+    text = _normalised_ir(shade("float f = fract(p.x);", "f > 0.5 ? log(f - 0.5) : 0.0"))
+    assert "select" in text
+
+
+@pytest.mark.parametrize("config", ["dorn2015", "adhoc"])
+def test_the_baselines_are_not_normalised(config: str) -> None:
+    program = parse_shader(SPELLINGS["checker"][0][1], "x.glsl")
+    assert normalize_program(program, CONFIGS[config]) is program
+    assert normalize_program(program, RewriteOptions()) is not program

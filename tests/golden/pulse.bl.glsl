@@ -1,5 +1,5 @@
 // Band-limited by bandlimit 0.1.0 from pulse.glsl
-// footprint=jacobian fract=default sigma=1 sites=3/3
+// footprint=jacobian fract=default sigma=1 sites=2/2
 
 // bl_maxc(v): the largest component (loop bounds of componentwise series).
 float bl_maxc(float v) { return v; }
@@ -236,12 +236,9 @@ vec4 bl_pulsetrain(vec4 x, float c, vec4 w) {
 }
 
 vec3 shade_bl(vec2 p, vec2 dpdx, vec2 dpdy) {
-    float _t0 = sqrt(dpdx.x * dpdx.x + dpdy.x * dpdy.x);
     // band-limited step (line 4) [site 1]
-    float _t1 = 1.0 - bl_pulsetrain(p.x, 0.25, _t0);
-    // band-limited step (line 4) [site 2]
-    float _t2 = 1.0 - bl_pulsetrain(p.x, 0.75, _t0);
-    return vec3(_t1 - _t2);
+    float _t0 = bl_pulsetrain(p.x - 0.25, 0.5, sqrt(dpdx.x * dpdx.x + dpdy.x * dpdy.x));
+    return vec3(_t0);
 }
 
 vec3 shade_bl(vec2 p) {

@@ -31,6 +31,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from dataclasses import replace
+from functools import lru_cache
 from typing import TypeVar
 
 import bandlimit.ir as ir
@@ -87,6 +88,31 @@ def threshold(x: Node, e: Node, above: bool) -> Node | None:
     return step_of(Pulse(saw.fract, edge, upper))
 
 
+def _is_checker(n: Node) -> bool:
+    return (is_call(n, "mod") and n.type == ir.FLOAT and scalar_const(n.args[1]) == 2.0
+            and n.args[0].op == Op.ADD and all(is_call(a, "floor") for a in n.args[0].args))
+
+
+def two_valued(x: Node, e: Node, above: bool, strict: bool) -> Node | None:
+    """`x ≥ e` (`above`; `x > e` if `strict`) or `x ≤ e` (`<`) where `x = k·b + m` of a 0/1
+    value `b` (a checker, a pulse) and `e` a constant: `b`, `1 − b`, or the constant it is
+    (`mod(floor(a) + floor(b), 2.0) > 0.5` is the checker itself). Strictness matters here,
+    unlike for a sawtooth: `b > 0.0` is `b`, `b >= 0.0` is 1."""
+    base, k, m = affine(x)
+    value = scalar_const(e)
+    if value is None or not (_is_checker(base) or _scalar_pulse(base) is base):
+        return None
+    holds = []
+    for b in (k * 0.0 + m, k * 1.0 + m):
+        if above:
+            holds.append(b > value if strict else b >= value)
+        else:
+            holds.append(b < value if strict else b <= value)
+    if holds[0] == holds[1]:
+        return ir.fconst(1.0 if holds[0] else 0.0)
+    return base if holds[1] else complement(base)
+
+
 def complement(s: Node) -> Node:
     """`1 − s` of an indicator (of a pulse too: its band-limited form is linear in it)."""
     return ir.sub(ir.const(1.0, s.type), s)
@@ -97,7 +123,8 @@ def _step(n: Node) -> Node | None:
     if not is_call(n, "step"):
         return None
     a, b = n.args
-    out = threshold(b, a, above=True)
+    out = two_valued(b, a, True, False) or two_valued(a, b, False, False)
+    out = out or threshold(b, a, above=True)
     if out is None:
         out = threshold(a, b, above=False)
     return out if out is not None and out.type == n.type else None
@@ -135,23 +162,55 @@ def _compare(c: Node) -> Node | None:
     lo, hi = c.args if c.op in (Op.LT, Op.LE) else (c.args[1], c.args[0])  # lo < hi
     if lo.type.scalar != "float":
         return None
-    out = threshold(lo, hi, above=False)
+    strict = c.op in (Op.LT, Op.GT)
+    out = two_valued(lo, hi, False, strict) or two_valued(hi, lo, True, strict)
+    out = out or threshold(lo, hi, above=False)
     return out if out is not None else threshold(hi, lo, above=True)
 
 
+def _equal(c: Node) -> Node | None:
+    """`b == v` or `b != v` of a 0/1 value `b` (`mod(c.x + c.y, 2.0) == 1.0`)."""
+    if c.op not in (Op.EQ, Op.NE) or c.args[0].type != ir.FLOAT:
+        return None
+    for x, e in (c.args, reversed(c.args)):
+        below, above = two_valued(x, e, False, False), two_valued(x, e, True, False)
+        if below is not None and above is not None:  # x ≤ v and x ≥ v
+            eq = ir.mul(below, above)  # of one b: b·b = b, b·(1 − b) = 0 (folded below)
+            eq = above if below.op == Op.CONST and below.attr == (1.0,) else eq
+            eq = below if above.op == Op.CONST and above.attr == (1.0,) else eq
+            return eq if c.op == Op.EQ else complement(eq)
+    return None
+
+
+def _is_logic(c: Node) -> bool:
+    return c.op == Op.NOT or (c.op in (Op.AND, Op.OR, Op.XOR, Op.NE, Op.EQ)
+                              and c.args[0].type == ir.BOOL)
+
+
 def indicator(c: Node) -> Node | None:
-    """A bool condition of pulse comparisons as a float that is 1 where it holds, else None."""
-    if c.op in (Op.LT, Op.LE, Op.GT, Op.GE):
-        return _compare(c)
-    if c.op == Op.NOT:
-        s = indicator(c.args[0])
-        return complement(s) if s is not None else None
-    if c.op not in (Op.AND, Op.OR, Op.XOR, Op.NE, Op.EQ) or c.args[0].type != ir.BOOL:
-        return None
-    p, q = indicator(c.args[0]), indicator(c.args[1])
-    if p is None or q is None:
-        return None
-    return _combine(c.op, p, q)
+    """A bool condition of pulse comparisons (with `&& || ^^ != == !`) as a float that is 1
+    where it holds, else None. Post-order with an explicit stack, leftmost operand first, so
+    that a chain of thousands of `&&` neither recurses nor is walked past its first operand
+    that is no pulse comparison."""
+    done: list[Node] = []
+    stack: list[tuple[Node, bool]] = [(c, False)]
+    while stack:
+        node, expanded = stack.pop()
+        if _is_logic(node) and not expanded:
+            stack.append((node, True))
+            stack.extend((a, False) for a in reversed(node.args))
+        elif node.op == Op.NOT:
+            done.append(complement(done.pop()))
+        elif _is_logic(node):
+            q, p = done.pop(), done.pop()
+            done.append(_combine(node.op, p, q))
+        else:
+            s = _compare(node) if node.op in (Op.LT, Op.LE, Op.GT, Op.GE) else _equal(node)
+            if s is None:
+                return None
+            done.append(s)
+    (out,) = done
+    return out
 
 
 def _meet(p_node: Node, q_node: Node) -> Node | None:
@@ -182,12 +241,25 @@ def _combine(op: str, p: Node, q: Node) -> Node:
     return complement(xor) if op == Op.EQ else xor
 
 
+# what may be infinite or NaN where a select does not take it (`mix` would multiply it by 0)
+_PARTIAL = frozenset({"log", "log2", "pow", "sqrt", "inversesqrt", "tan", "asin", "acos", "exp",
+                      "exp2", "acosh", "atanh", "normalize"})
+
+
+@lru_cache(maxsize=4096)
+def _total(n: Node) -> bool:
+    """Whether `n` is finite wherever its inputs are (no division by a varying value, no
+    built-in with a restricted domain or an overflow)."""
+    return not any((m.op == Op.DIV and not m.args[1].is_const)
+                   or (m.op == Op.CALL and m.attr in _PARTIAL) for m in topological(n))
+
+
 def _select(n: Node) -> Node | None:
     if n.op != Op.SELECT or n.type.scalar != "float" or n.type.is_matrix or n.type.is_array:
         return None
     cond, a, b = n.args
     s = indicator(cond)
-    if s is None:
+    if s is None or not (_total(a) and _total(b)):
         return None
     va, vb = scalar_const(a), scalar_const(b)
     if n.type.is_scalar and (va, vb) == (1.0, 0.0):

@@ -81,7 +81,9 @@ def affine(n: Node) -> tuple[Node, float, float]:
 def scaled(base: Node, k: float, m: float) -> Node:
     """`base·k + m`, omitting a unit scale and a zero offset (the canonical spelling)."""
     out = base if k == 1.0 else ir.mul(base, ir.fconst(k))
-    return out if m == 0.0 else ir.add(out, ir.fconst(m))
+    if m == 0.0:
+        return out
+    return ir.add(out, ir.fconst(m)) if m > 0.0 else ir.sub(out, ir.fconst(-m))
 
 
 def shifted(u: Node, by: float) -> Node:
