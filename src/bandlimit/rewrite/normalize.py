@@ -250,7 +250,7 @@ _PARTIAL = frozenset({"log", "log2", "pow", "sqrt", "inversesqrt", "tan", "asin"
 def _total(n: Node) -> bool:
     """Whether `n` is finite wherever its inputs are (no division by a varying value, no
     built-in with a restricted domain or an overflow)."""
-    return not any((m.op == Op.DIV and not m.args[1].is_const)
+    return not any((m.op == Op.DIV and not is_uniform(m.args[1]))
                    or (m.op == Op.CALL and m.attr in _PARTIAL) for m in topological(n))
 
 

@@ -15,6 +15,11 @@ rule composes over whatever the inner site became):
 
 (the checker's s = 2·pulsetrain(·/2, ½) − 1, plus the covariance term Cov)
 
+The table knows one spelling per pattern: the others (vector forms and swizzles, `mod` for
+`fract`, scaled and offset sawtooths, comparisons in `?:` and `float()`, differences and
+products of steps, unions of pulses, `mod(c.x + c.y, 2.0)`) are rewritten to these before the
+sites are found (`normalize.py`), so a matcher here sees the meaning, whatever the spelling.
+
 `c` must be uniform over the image and `w` is the footprint of `u`. Naively composing
 `bl_step(bl_fract(u))` blurs the pulse's edges by the *fract's* width, not u's, and
 mis-estimates the mean; the pattern forms are exact for affine `u`.

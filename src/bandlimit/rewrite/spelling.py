@@ -18,6 +18,7 @@ Constants are the splat kind (`2.0`, `vec2(0.5)`); "uniform" means free of spati
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import bandlimit.ir as ir
 from bandlimit.ir import Node
@@ -36,6 +37,7 @@ def scalar_const(n: Node) -> float | None:
     return ir.splat_value(n)
 
 
+@lru_cache(maxsize=4096)
 def is_uniform(n: Node) -> bool:
     """Whether `n` is free of spatial inputs (constants, uniforms and arithmetic on them)."""
     return all(m.op != Op.INPUT for m in topological(n))
