@@ -258,8 +258,14 @@ def _select(n: Node) -> Node | None:
     if n.op != Op.SELECT or n.type.scalar != "float" or n.type.is_matrix or n.type.is_array:
         return None
     cond, a, b = n.args
+    # Uniform branches only: a chain of selects whose branches vary (`if (q >= k) col = …`,
+    # nested `?:`) has nested conditions, and a chain of blends multiplies their means as if
+    # they were independent; the select rule's blend, tuned, does better on those (Suite B
+    # fire).
+    if not (is_uniform(a) and is_uniform(b) and _total(a) and _total(b)):
+        return None
     s = indicator(cond)
-    if s is None or not (_total(a) and _total(b)):
+    if s is None:
         return None
     va, vb = scalar_const(a), scalar_const(b)
     if n.type.is_scalar and (va, vb) == (1.0, 0.0):
