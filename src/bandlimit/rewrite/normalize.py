@@ -10,12 +10,13 @@ zero, the edges of a step, where the original's value is itself a matter of roun
 | `step(e, k·fract(u) + m)`, `step(e, mod(x, c))`  | `step((e − m)/k, fract(u))` (or lower) |
 | `step(0.9, fract(p))` (a scalar edge, vector x)  | `step(vec2(0.9), fract(p))`            |
 | `step(a, f) − step(b, f)`, `step(a, f)·step(f, b)` | `step(fract(u − a), b − a)` (one train) |
-| `fract(u) > c ? A : B`, `float(mod(x, 2.0) < 1)` | `mix(B, A, step(c, fract(u)))`         |
+| `fract(u) > c ? A : B` (A, B uniform), `float(·)` | `mix(B, A, step(c, fract(u)))`         |
 | `&&`, `||`, `!=`, `!` of such comparisons        | products and sums of the pulses        |
 | `abs(k·fract(u) − k/2)`, `abs(mod(x, 2.0) − 1)`  | `|k|·abs(fract(u) − 0.5)`              |
 | `min(fract(u), 1.0 − fract(u))`                  | `0.5 − abs(fract(u) − 0.5)`            |
 | `mod(c.x ± c.y, 2.0)`, `c = floor(v)`            | `mod(floor(v.x) + floor(v.y), 2.0)`    |
 | `max(P, Q)`, `min(P, Q)`, `abs(P − Q)` of pulses | `P + Q − PQ`, `PQ`, `P + Q − 2PQ`      |
+| `K > 0.5`, `K == 1.0`, `step(0.5, K)`, K 0/1     | `K` (checkers and pulses, strictness kept) |
 
 (`mod(x, c) = c·fract(x/c)`, `x − floor(x) = fract(x)`, one component of a vector `fract`,
 `floor`, `mod` or `step` is that call on the component; constant scales and offsets fold.)
