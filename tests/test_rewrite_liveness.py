@@ -21,6 +21,7 @@ from bandlimit.front.glsl import load_shader
 from bandlimit.ir import Node, topological
 from bandlimit.ir.program import Program
 from bandlimit.rewrite.bandlimit import SITE_COEF, UniformSwitches, band_limit
+from bandlimit.rewrite.normalize import normalize_program
 from bandlimit.rewrite.options import RewriteOptions
 from bandlimit.shaders import ALIASES, builtin_names, builtin_path
 
@@ -47,6 +48,7 @@ def _coefficient_reads(root: Node) -> frozenset[int]:
 
 
 def _rewritten(program: Program, options: RewriteOptions, genome: Genome) -> Node:
+    program = normalize_program(program, options)  # what compile_program rewrites
     return band_limit(program.result, program.input, options, _GenomeSwitches(genome),
                       calls=program.calls).result
 
