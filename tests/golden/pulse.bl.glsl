@@ -1,5 +1,5 @@
 // Band-limited by bandlimit 0.1.0 from pulse.glsl
-// footprint=jacobian fract=default sigma=1 sites=3/3
+// footprint=jacobian fract=default sigma=1 sites=2/2
 
 // bl_fract_far(u, w): the exact Gaussian fract for w > 0.18 (the large-w regime of bl_fract):
 // four terms of the Fourier series of Table 1, 1/2 - sum_n e^(-2 pi^2 n^2 w^2) sin(2 pi n u) /
@@ -207,99 +207,85 @@ vec4 bl_fract(vec4 x, vec4 w) {
     return mix(bl_fract_far(u, w), bl_fract_near(u, w), bvec4(step(w, vec4(0.18))));
 }
 
-// bl_pulsetrain_pair(x, a, b, w): bl_pulsetrain(x, a, w) - bl_pulsetrain(x, b, w), the
-// periodic pulse step(a, fract(x)) - step(b, fract(x)) up to sign, from two fracts instead of
-// four: (a - F(u) + F(u - a)) - (b - F(u) + F(u - b)), and F(u) = fract^(x) cancels.
-float bl_pulsetrain_pair(float x, float a, float b, float w) {
-    float ca = clamp(float(a), 0.0, 1.0);
-    float cb = clamp(float(b), 0.0, 1.0);
+// bl_pulsetrain(x, c, w): the composite step(fract(x), c) band-limited: 1 on [k, k + c) of
+// each period. It equals floor(x) - floor(x - c) = c - fract(x) + fract(x - c) for c in
+// [0, 1] (c is clamped there; outside, the pattern is constant), so it is exact with two
+// band-limited fracts of the reduced arguments u = fract(x), v = fract(u - c), both in one
+// regime of bl_fract (one branch). step(c, fract(x)) is 1 - this.
+float bl_pulsetrain(float x, float c, float w) {
+    float cc = clamp(float(c), 0.0, 1.0);
     float u = fract(x);
-    float va = fract(u - ca);
-    float vb = fract(u - cb);
+    float v = fract(u - cc);
     if (bl_maxc(w) <= 0.18) {
-        return ca - cb + bl_fract_near(va, w) - bl_fract_near(vb, w);
+        return cc - bl_fract_near(u, w) + bl_fract_near(v, w);
     }
-    return ca - cb + bl_fract_far(va, w) - bl_fract_far(vb, w);
+    return cc - bl_fract_far(u, w) + bl_fract_far(v, w);
 }
 
-vec2 bl_pulsetrain_pair(vec2 x, vec2 a, vec2 b, vec2 w) {
-    vec2 ca = clamp(vec2(a), 0.0, 1.0);
-    vec2 cb = clamp(vec2(b), 0.0, 1.0);
+vec2 bl_pulsetrain(vec2 x, vec2 c, vec2 w) {
+    vec2 cc = clamp(vec2(c), 0.0, 1.0);
     vec2 u = fract(x);
-    vec2 va = fract(u - ca);
-    vec2 vb = fract(u - cb);
+    vec2 v = fract(u - cc);
     if (bl_maxc(w) <= 0.18) {
-        return ca - cb + bl_fract_near(va, w) - bl_fract_near(vb, w);
+        return cc - bl_fract_near(u, w) + bl_fract_near(v, w);
     }
-    return ca - cb + bl_fract(va, w) - bl_fract(vb, w);
+    return cc - bl_fract(u, w) + bl_fract(v, w);
 }
 
-vec2 bl_pulsetrain_pair(vec2 x, float a, float b, vec2 w) {
-    vec2 ca = clamp(vec2(a), 0.0, 1.0);
-    vec2 cb = clamp(vec2(b), 0.0, 1.0);
+vec2 bl_pulsetrain(vec2 x, float c, vec2 w) {
+    vec2 cc = clamp(vec2(c), 0.0, 1.0);
     vec2 u = fract(x);
-    vec2 va = fract(u - ca);
-    vec2 vb = fract(u - cb);
+    vec2 v = fract(u - cc);
     if (bl_maxc(w) <= 0.18) {
-        return ca - cb + bl_fract_near(va, w) - bl_fract_near(vb, w);
+        return cc - bl_fract_near(u, w) + bl_fract_near(v, w);
     }
-    return ca - cb + bl_fract(va, w) - bl_fract(vb, w);
+    return cc - bl_fract(u, w) + bl_fract(v, w);
 }
 
-vec3 bl_pulsetrain_pair(vec3 x, vec3 a, vec3 b, vec3 w) {
-    vec3 ca = clamp(vec3(a), 0.0, 1.0);
-    vec3 cb = clamp(vec3(b), 0.0, 1.0);
+vec3 bl_pulsetrain(vec3 x, vec3 c, vec3 w) {
+    vec3 cc = clamp(vec3(c), 0.0, 1.0);
     vec3 u = fract(x);
-    vec3 va = fract(u - ca);
-    vec3 vb = fract(u - cb);
+    vec3 v = fract(u - cc);
     if (bl_maxc(w) <= 0.18) {
-        return ca - cb + bl_fract_near(va, w) - bl_fract_near(vb, w);
+        return cc - bl_fract_near(u, w) + bl_fract_near(v, w);
     }
-    return ca - cb + bl_fract(va, w) - bl_fract(vb, w);
+    return cc - bl_fract(u, w) + bl_fract(v, w);
 }
 
-vec3 bl_pulsetrain_pair(vec3 x, float a, float b, vec3 w) {
-    vec3 ca = clamp(vec3(a), 0.0, 1.0);
-    vec3 cb = clamp(vec3(b), 0.0, 1.0);
+vec3 bl_pulsetrain(vec3 x, float c, vec3 w) {
+    vec3 cc = clamp(vec3(c), 0.0, 1.0);
     vec3 u = fract(x);
-    vec3 va = fract(u - ca);
-    vec3 vb = fract(u - cb);
+    vec3 v = fract(u - cc);
     if (bl_maxc(w) <= 0.18) {
-        return ca - cb + bl_fract_near(va, w) - bl_fract_near(vb, w);
+        return cc - bl_fract_near(u, w) + bl_fract_near(v, w);
     }
-    return ca - cb + bl_fract(va, w) - bl_fract(vb, w);
+    return cc - bl_fract(u, w) + bl_fract(v, w);
 }
 
-vec4 bl_pulsetrain_pair(vec4 x, vec4 a, vec4 b, vec4 w) {
-    vec4 ca = clamp(vec4(a), 0.0, 1.0);
-    vec4 cb = clamp(vec4(b), 0.0, 1.0);
+vec4 bl_pulsetrain(vec4 x, vec4 c, vec4 w) {
+    vec4 cc = clamp(vec4(c), 0.0, 1.0);
     vec4 u = fract(x);
-    vec4 va = fract(u - ca);
-    vec4 vb = fract(u - cb);
+    vec4 v = fract(u - cc);
     if (bl_maxc(w) <= 0.18) {
-        return ca - cb + bl_fract_near(va, w) - bl_fract_near(vb, w);
+        return cc - bl_fract_near(u, w) + bl_fract_near(v, w);
     }
-    return ca - cb + bl_fract(va, w) - bl_fract(vb, w);
+    return cc - bl_fract(u, w) + bl_fract(v, w);
 }
 
-vec4 bl_pulsetrain_pair(vec4 x, float a, float b, vec4 w) {
-    vec4 ca = clamp(vec4(a), 0.0, 1.0);
-    vec4 cb = clamp(vec4(b), 0.0, 1.0);
+vec4 bl_pulsetrain(vec4 x, float c, vec4 w) {
+    vec4 cc = clamp(vec4(c), 0.0, 1.0);
     vec4 u = fract(x);
-    vec4 va = fract(u - ca);
-    vec4 vb = fract(u - cb);
+    vec4 v = fract(u - cc);
     if (bl_maxc(w) <= 0.18) {
-        return ca - cb + bl_fract_near(va, w) - bl_fract_near(vb, w);
+        return cc - bl_fract_near(u, w) + bl_fract_near(v, w);
     }
-    return ca - cb + bl_fract(va, w) - bl_fract(vb, w);
+    return cc - bl_fract(u, w) + bl_fract(v, w);
 }
 
 vec3 shade_bl(vec2 p, vec2 dpdx, vec2 dpdy) {
-    float _t0 = bl_pulsetrain_pair(p.x, 0.25, 0.75, sqrt(dpdx.x * dpdx.x + dpdy.x * dpdy.x));
     // band-limited step (line 4) [site 1]
-    // band-limited step (line 4) [site 2]
-    float _t1 = -_t0;
-    return vec3(_t1);
+    float _t0 = bl_pulsetrain(p.x - 0.25, 0.5, sqrt(dpdx.x * dpdx.x + dpdy.x * dpdy.x));
+    return vec3(_t0);
 }
 
 vec3 shade_bl(vec2 p) {
