@@ -100,10 +100,13 @@ def _shade_bl(name: str) -> str:
     return glsl[glsl.index("shade_bl(vec2 p, vec2 dpdx"):]
 
 
-def test_pulse_is_one_pair_of_fracts() -> None:
+def test_pulse_is_one_pulse_train() -> None:
+    # `step(0.25, f) - step(0.75, f)`: the normalisation (rewrite/normalize.py) makes it one
+    # shifted pulse train before the rewrite, so the pair fusion has nothing left to merge
     body = _shade_bl("pulse")
-    assert body.count("bl_pulsetrain_pair(") == 1 and "bl_pulsetrain(" not in body
-    assert "[site 1]" in body and "[site 2]" in body  # the merged sites keep their notes
+    calls = re.findall(r"\bbl_pulsetrain(?:_pair)?\(", body)
+    assert len(calls) == 1, body
+    assert "[site 1]" in body  # the site keeps its note
 
 
 def test_covariance_slopes_come_from_the_value_call() -> None:
