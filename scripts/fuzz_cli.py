@@ -1,7 +1,7 @@
 """The CLI fuzz target of issue 17: N mutated shaders through `bandlimit check` and `compile`.
 
 Usage: .venv/bin/python scripts/fuzz_cli.py N [--seed S] [--verify-every K] [--subprocess]
-                                              [--budget B] [--out DIR]
+                                              [--budget B] [--out DIR] [--time-limit T]
 
 Runs cases S .. S+N-1 of `bench/cli_fuzz.run_case`: each mutant (`bench/cli_mutations`) through
 `check`, `compile --no-verify` (options drawn per seed) and, for every K-th seed (default 10;
@@ -10,6 +10,7 @@ Runs cases S .. S+N-1 of `bench/cli_fuzz.run_case`: each mutant (`bench/cli_muta
 invocations, seconds, throughput, failures by class) and each failure class once with its
 first seed, minimised (at most B predicate runs; 0: no minimising); writes each class's first
 input and its minimised form to DIR (default fuzz-cli-failures/) and DIR/summary.json.
+`--time-limit T` (or Ctrl-C) stops early; the summary covers the cases run.
 Exit status 1 when anything failed.
 """
 
@@ -83,6 +84,8 @@ def main() -> int:
     ap.add_argument("--subprocess", action="store_true", help="a fresh interpreter per call")
     ap.add_argument("--budget", type=int, default=150, help="predicate runs per minimisation")
     ap.add_argument("--out", type=Path, default=Path("fuzz-cli-failures"))
+    ap.add_argument("--time-limit", type=float, default=0.0,
+                    help="stop starting cases after this many seconds (0: no limit)")
     args = ap.parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(prefix="bandlimit-cli-fuzz-") as tmp:
@@ -97,22 +100,30 @@ def main() -> int:
 def run(args: argparse.Namespace, runner: Runner, root: Path) -> int:
     start, results = time.perf_counter(), []
     first: dict[tuple[str, str, str], tuple[Failure, CaseResult]] = {}
-    for seed in range(args.seed, args.seed + args.count):
-        result = run_case(seed, runner, root / "case", args.verify_every)
-        results.append(result)
-        for f in result.failures:
-            if f.key not in first:
-                first[f.key] = (f, result)
-                print(f"seed {seed}: new failure class: {f.describe()}", flush=True)
-        if len(results) % 100 == 0:
-            print(f"[{len(results)} cases, {len(first)} failure classes, "
-                  f"{time.perf_counter() - start:.0f} s]", flush=True)
+    try:
+        for seed in range(args.seed, args.seed + args.count):
+            if args.time_limit and time.perf_counter() - start > args.time_limit:
+                print(f"time limit: stopped before seed {seed}", flush=True)
+                break
+            result = run_case(seed, runner, root / "case", args.verify_every)
+            results.append(result)
+            for f in result.failures:
+                if f.key not in first:
+                    first[f.key] = (f, result)
+                    print(f"seed {seed}: new failure class: {f.describe()}", flush=True)
+            if len(results) % 100 == 0:
+                print(f"[{len(results)} cases, {len(first)} failure classes, "
+                      f"{time.perf_counter() - start:.0f} s]", flush=True)
+    except KeyboardInterrupt:  # the summary of the cases run so far
+        print(f"interrupted after {len(results)} cases", flush=True)
     elapsed = time.perf_counter() - start
+    if not results:
+        return 0
     text = summary(results, elapsed)
     print(text, flush=True)
     classes = [report_class(f, r, runner, root, args.out, args.budget) for f, r in first.values()]
     (args.out / "summary.json").write_text(json.dumps(
-        {"first_seed": args.seed, "count": args.count, "verify_every": args.verify_every,
+        {"first_seed": args.seed, "count": len(results), "verify_every": args.verify_every,
          "subprocess": args.subprocess, "seconds": elapsed, "summary": text,
          "classes": classes}, indent=1), encoding="utf-8")
     return 1 if first else 0
