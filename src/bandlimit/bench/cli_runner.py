@@ -169,8 +169,9 @@ class WorkerRunner:
             return Outcome(-9, "", "", seconds, timed_out=True)
         try:
             rc, out, err, peak = conn.recv()
-        except (EOFError, ConnectionError):
-            code = self._proc.exitcode if self._proc is not None else None
+        except (EOFError, ConnectionError):  # the worker died: wait for its exit status
+            self._proc.join(5)
+            code = self._proc.exitcode
             self.close()
             return Outcome(code if code is not None else -1, "", "", seconds)
         if peak > self.memory_mib:  # a fresh worker, so the next case's peak is its own
