@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import os
 import re
-from pathlib import Path
 from typing import Literal
 
 from bandlimit.diagnostics import BandlimitError, Diagnostic
@@ -41,11 +40,11 @@ def entry_kind(source: str) -> EntryKind:
 
 
 def _read(path: str | os.PathLike[str]) -> str:
-    try:
-        return Path(path).read_text(encoding="utf-8")
-    except UnicodeDecodeError as exc:
-        raise BandlimitError([Diagnostic(f"not a UTF-8 text file ({exc.reason})",
-                                         path=str(path))]) from exc
+    """The file's text, read as the front end reads a shader (size cap, no blocking on a FIFO,
+    UTF-8 checked)."""
+    from bandlimit.front.glsl.source import read_source
+
+    return read_source(path).text
 
 
 def is_compiled(path: str | os.PathLike[str]) -> bool:
@@ -53,17 +52,19 @@ def is_compiled(path: str | os.PathLike[str]) -> bool:
     return entry_kind(_read(path)) == "shade_bl"
 
 
+def _shade_text(text: str, path: str | os.PathLike[str], entry: str | None) -> str:
+    from bandlimit.back.glsl import EmitOptions, emit_program
+    from bandlimit.front.glsl import parse_shader
+
+    return emit_program(parse_shader(text, str(path), entry), EmitOptions(as_kind="shade"))
+
+
 def shade_source(path: str | os.PathLike[str], entry: str | None = None) -> str:
     """The shader in `path`, validated and lowered, as GLSL defining `shade(vec2 p)`."""
-    from bandlimit.back.glsl import EmitOptions, emit_program
-    from bandlimit.front.glsl import load_shader
-
-    return emit_program(load_shader(path, entry=entry), EmitOptions(as_kind="shade"))
+    return _shade_text(_read(path), path, entry)
 
 
-def compiled_source(path: str | os.PathLike[str]) -> str:
-    """The text of a compiled file; a diagnostic if it lacks `shade_bl(p, dpdx, dpdy)`."""
-    text = _read(path)
+def _compiled_text(text: str, path: str | os.PathLike[str]) -> str:
     if entry_kind(text) != "shade_bl":
         raise BandlimitError([Diagnostic(
             "this is not a band-limited shader: it defines no shade_bl(vec2 p, vec2 "
@@ -72,6 +73,29 @@ def compiled_source(path: str | os.PathLike[str]) -> str:
     return text
 
 
+def compiled_source(path: str | os.PathLike[str]) -> str:
+    """The text of a compiled file; a diagnostic if it lacks `shade_bl(p, dpdx, dpdy)`."""
+    return _compiled_text(_read(path), path)
+
+
 def render_source(path: str | os.PathLike[str], entry: str | None = None) -> str:
-    """What `bandlimit render` draws: a compiled file as it is, any other shader in shade form."""
-    return compiled_source(path) if is_compiled(path) else shade_source(path, entry)
+    """What `bandlimit render` draws: a compiled file as it is, any other shader in shade form.
+    The file is read once (it may be a pipe)."""
+    text = _read(path)
+    return text if entry_kind(text) == "shade_bl" else _shade_text(text, path, entry)
+
+
+_UNIFORM_DECLARATION = re.compile(r"\buniform\b([^;{]*);")
+_NAME_BEFORE_ARRAY = re.compile(r"(\w+)\s*(?:\[[^\]]*\]\s*)*$")
+
+
+def declared_uniforms(source: str) -> frozenset[str]:
+    """The names of the uniforms `source` declares (outside comments): what --uniform and
+    --texture may set."""
+    names = set()
+    for match in _UNIFORM_DECLARATION.finditer(_COMMENTS.sub(" ", source)):
+        for declarator in match.group(1).split(","):
+            found = _NAME_BEFORE_ARRAY.search(declarator.strip())
+            if found:
+                names.add(found.group(1))
+    return frozenset(names)

@@ -17,11 +17,12 @@ from collections.abc import Callable, Sequence
 from rich.console import Console
 
 from bandlimit import __version__
-from bandlimit.cli.arguments import Subparsers
+from bandlimit.cli.arguments import Subparsers, plain_console
 from bandlimit.cli.compiling import add_check, add_compile
 from bandlimit.cli.measuring import add_eval, add_render, add_report, add_view_command
 from bandlimit.cli.tuning import add_bench, add_tune
 from bandlimit.diagnostics import BandlimitError, Diagnostic
+from bandlimit.files import STDOUT
 
 Command = Callable[[argparse.Namespace, Console], int]
 
@@ -40,23 +41,43 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _writes_stdout(args: argparse.Namespace) -> bool:
+    """Whether an output of the command is `-` (standard output): then what the command
+    prints goes to stderr, so that stdout holds the output alone."""
+    return STDOUT in (getattr(args, name, None) for name in ("output", "emit", "json"))
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
-    out, err = Console(highlight=False), Console(stderr=True, highlight=False)
+    err = plain_console(stderr=True)
+    out = err if _writes_stdout(args) else plain_console()
     if not getattr(args, "func", None):
         parser.print_help()
         return 2
     try:
-        return int(args.func(args, out))
+        return _run(args.func, args, out)
     except BandlimitError as exc:
         for diag in exc.diagnostics:
-            err.print(diag.render(), markup=False, highlight=False, soft_wrap=True)
+            err.print(diag.render(), soft_wrap=True)
         return 2
     except KeyboardInterrupt:
         err.print("interrupted")
         return 130
     except (OSError, MemoryError) as exc:
-        err.print(Diagnostic(str(exc), path=getattr(exc, "filename", None)).render(), markup=False)
+        err.print(Diagnostic(_os_message(exc), path=getattr(exc, "filename", None)).render())
         return 2
 
+
+def _run(func: Command, args: argparse.Namespace, out: Console) -> int:
+    import numpy as np
+
+    # Constant folding and the measurements follow IEEE arithmetic (inf, NaN) as GLSL does;
+    # numpy's floating-point warnings would only print internal file paths.
+    with np.errstate(all="ignore"):
+        return int(func(args, out))
+
+
+def _os_message(exc: BaseException) -> str:
+    strerror = getattr(exc, "strerror", None)
+    return str(strerror) if strerror else str(exc) or type(exc).__name__

@@ -7,7 +7,8 @@ uses, so the help cannot drift from the behaviour.
 from __future__ import annotations
 
 import argparse
-from collections.abc import Sequence
+import math
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import get_args
 
@@ -34,40 +35,71 @@ def argument_error(message: str, hint: str | None = None) -> BandlimitError:
 
 
 # -- value parsers --------------------------------------------------------------------------
+# Every numeric option goes through `bounded`: a finite number in a range that means
+# something. The upper limits keep a run's memory and time finite (docs/security.md).
+
+MAX_RESOLUTION = 4096  # image width and height: 4096² float RGBA is 256 MiB per image
+MAX_SPP = 1 << 16  # samples per pixel of any render or ground truth
+MAX_SIGMA = 64.0  # pixel kernel std. dev. in pixels: wider is a blur of the whole image
+MIN_SIGMA = 1e-3
+MAX_SEED = 2**64 - 1
+MAX_FRAMES = 10_000
+MAX_COUNT = 1_000_000  # population, generations, restarts
+MAX_SECONDS = 7 * 24 * 3600.0
+FLOAT32_MAX = 3.4028234663852886e38  # a float uniform is a GLSL float
+INT32 = (-(2**31), 2**31 - 1)
+
+
+def plain_console(stderr: bool = False) -> Console:
+    """A console that prints text as it is: user paths and sources may hold rich markup
+    (`[/x]`, `[red]`) or emoji codes (`:x:`), none of which may be interpreted."""
+    return Console(stderr=stderr, markup=False, emoji=False, highlight=False, soft_wrap=True)
+
 
 def print_warnings(warnings: Sequence[str]) -> None:
     """Each warning on stderr, as plain text (user paths may hold rich markup)."""
-    err = Console(stderr=True, highlight=False)
+    err = plain_console(stderr=True)
     for warning in warnings:
-        err.print(f"warning: {warning}", markup=False, soft_wrap=True)
+        err.print(f"warning: {warning}", soft_wrap=True)
 
 
-def _integer_at_least(text: str, minimum: int, what: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        value = minimum - 1
-    if value < minimum:
-        raise argparse.ArgumentTypeError(f"expected a {what} integer, got {text!r}")
-    return value
+def _in_range(value: float, low: float, high: float, low_open: bool) -> bool:
+    above = value > low if low_open else value >= low
+    return math.isfinite(value) and above and value <= high
 
 
-def positive(text: str) -> int:
-    return _integer_at_least(text, 1, "positive")
+def bounded(kind: type[int] | type[float], low: float, high: float, what: str,
+            low_open: bool = False) -> Callable[[str], float]:
+    """An argparse `type`: `kind` parsed from the text, finite, in [low, high] (or (low, high]
+    with `low_open`), else an error that says the range."""
+    def show(x: float) -> str:
+        return str(int(x)) if kind is int else f"{x:g}"
+
+    left = "(" if low_open else "["
+    expected = (f"{what}: a finite {'integer' if kind is int else 'number'} in "
+                f"{left}{show(low)}, {show(high)}]")
+
+    def parse(text: str) -> float:
+        try:
+            value = kind(text.strip())
+        except (ValueError, OverflowError):
+            raise argparse.ArgumentTypeError(f"expected {expected}, got {text!r}") from None
+        if not _in_range(value, low, high, low_open):
+            raise argparse.ArgumentTypeError(f"expected {expected}, got {text!r}")
+        return value
+
+    parse.__name__ = what  # argparse names the type in some messages
+    return parse
 
 
-def nonnegative(text: str) -> int:
-    return _integer_at_least(text, 0, "non-negative")
-
-
-def seconds(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        value = -1.0
-    if not value > 0:
-        raise argparse.ArgumentTypeError(f"expected a positive number of seconds, got {text!r}")
-    return value
+positive = bounded(int, 1, MAX_COUNT, "a positive count")
+nonnegative = bounded(int, 0, MAX_COUNT, "a non-negative count")
+seconds = bounded(float, 0, MAX_SECONDS, "a positive number of seconds", low_open=True)
+resolution = bounded(int, 1, MAX_RESOLUTION, "a width and height in pixels")
+samples = bounded(int, 1, MAX_SPP, "samples per pixel")
+sigma = bounded(float, MIN_SIGMA, MAX_SIGMA, "a kernel std. dev. in pixels")
+seed = bounded(int, 0, MAX_SEED, "a non-negative seed")
+frames = bounded(int, 1, MAX_FRAMES, "a number of frames")
 
 
 def assignment(text: str) -> tuple[str, str]:
@@ -77,16 +109,28 @@ def assignment(text: str) -> tuple[str, str]:
     return name, value
 
 
+def _uniform_number(part: str, text: str) -> float:
+    try:
+        value = float(part)
+    except ValueError:
+        value = math.nan
+    if not math.isfinite(value) or abs(value) > FLOAT32_MAX:
+        raise argument_error(f"a --uniform value is finite numbers (at most {FLOAT32_MAX:.4g} "
+                             f"in size) separated by commas, not {text!r}")
+    return value
+
+
 def uniform_value(text: str) -> int | float | tuple[float, ...]:
     """`3` an int, `0.5` a float, `1,0.5,0` a vector (GLSL int uniforms need int values)."""
-    try:
-        parts = [float(x) for x in text.split(",")]
-    except ValueError:
-        raise BandlimitError([Diagnostic(f"a --uniform value is numbers separated by commas, not "
-                                         f"{text!r}", path="<arguments>")]) from None
+    parts = [_uniform_number(x, text) for x in text.split(",")]
     if len(parts) > 1:
         return tuple(parts)
-    return int(text) if text.strip().lstrip("+-").isdigit() else parts[0]
+    if text.strip().lstrip("+-").isdigit():
+        value = int(text)
+        if not INT32[0] <= value <= INT32[1]:
+            raise argument_error(f"an integer --uniform value fits in 32 bits, not {text!r}")
+        return value
+    return parts[0]
 
 
 # -- argument definitions -------------------------------------------------------------------
@@ -109,17 +153,17 @@ def add_target(p: argparse.ArgumentParser, what: str = "GLSL dialect") -> None:
 
 
 def add_resolution(p: argparse.ArgumentParser, what: str = "image width and height") -> None:
-    p.add_argument("--res", type=positive, default=defaults.RESOLUTION,
+    p.add_argument("--res", type=resolution, default=defaults.RESOLUTION,
                    help=f"{what} (default {defaults.RESOLUTION})")
 
 
 def add_ground_truth_spp(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--gt-spp", type=positive, default=defaults.GROUND_TRUTH_SPP,
+    p.add_argument("--gt-spp", type=samples, default=defaults.GROUND_TRUTH_SPP,
                    help=f"ground-truth samples per pixel (default {defaults.GROUND_TRUTH_SPP})")
 
 
 def add_sigma(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--sigma", type=float, default=defaults.SIGMA,
+    p.add_argument("--sigma", type=sigma, default=defaults.SIGMA,
                    help=f"pixel filter std. dev. in pixels (default {defaults.SIGMA:g})")
 
 
@@ -137,10 +181,24 @@ def add_render_inputs(p: argparse.ArgumentParser) -> None:
                         "repeating)")
 
 
-def render_inputs(args: argparse.Namespace) -> dict[str, object]:
-    """--uniform and --texture as the renderer's `uniforms` and `textures` arguments."""
+def render_inputs(args: argparse.Namespace, sources: Sequence[str] = (),
+                  declared: frozenset[str] | None = None) -> dict[str, object]:
+    """--uniform and --texture as the renderer's `uniforms` and `textures` arguments; each
+    name must be a uniform that one of `sources` (GLSL texts) or `declared` declares, or one
+    of Shadertoy's inputs."""
     from bandlimit.render.images import read_image
+    from bandlimit.shadertoy import INPUTS
+    from bandlimit.sources import declared_uniforms
 
+    known = set(declared or ()) | set(INPUTS)  # Shadertoy's inputs: declared where they are read
+    for text in sources:
+        known |= declared_uniforms(text)
+    for flag, name in [("--uniform", n) for n, _ in args.uniform] + [
+            ("--texture", n) for n, _ in args.texture]:
+        if name not in known:
+            raise argument_error(f"{flag} {name}=...: the shader has no uniform {name!r}",
+                                 f"its uniforms: {', '.join(sorted(known - set(INPUTS))) or 'none'}"
+                                 " (and Shadertoy's inputs)")
     uniforms = {name: uniform_value(value) for name, value in args.uniform}
     textures = {name: read_image(value) for name, value in args.texture}
     return {"uniforms": uniforms, "textures": textures}

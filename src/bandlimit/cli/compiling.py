@@ -30,7 +30,7 @@ def run_check(args: argparse.Namespace, out: Console) -> int:
     path = resolve_shader_path(args.shader)
     program = load_shader(path, entry=args.entry)
     s = summarize(program)
-    out.print(f"[bold]{path}[/bold]: ok")
+    out.print(f"{path}: ok")
     out.print(f"  entry point   {s.entry}")
     out.print(f"  functions     {', '.join(s.functions) or '-'}")
     out.print(f"  uniforms      {', '.join(s.uniforms) or '-'}")
@@ -87,7 +87,7 @@ def run_compile(args: argparse.Namespace, out: Console) -> int:
     if args.json:
         out.file.write(json.dumps(result.to_json(shader=str(path), output=str(args.output))) + "\n")
         return 0
-    out.print(result.report, markup=False, soft_wrap=True)
+    out.print(result.report, soft_wrap=True)
     out.print(f"wrote {args.output}")
     return 0
 

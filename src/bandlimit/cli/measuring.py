@@ -23,9 +23,12 @@ from bandlimit.cli.arguments import (
     add_sigma,
     add_view,
     argument_error,
+    frames,
     positive,
     render_inputs,
     resolve_shader_path,
+    samples,
+    seed,
 )
 
 if TYPE_CHECKING:
@@ -53,8 +56,9 @@ def run_render(args: argparse.Namespace, out: Console) -> int:
         sampling = Sampling(kind, args.spp, args.seed, args.sigma)
     except ValueError as exc:
         raise argument_error(str(exc)) from exc
-    image = render_view(render_source(path, args.entry), views[args.view], sampling,
-                        resolution=args.res, **render_inputs(args))  # type: ignore[arg-type]
+    source = render_source(path, args.entry)
+    image = render_view(source, views[args.view], sampling, resolution=args.res,
+                        **render_inputs(args, [source]))  # type: ignore[arg-type]
     write_png(args.output, image, inputs=[path])
     out.print(f"wrote {args.output} ({args.res}x{args.res}, view {args.view}, {args.spp} spp)")
     return 0
@@ -68,14 +72,14 @@ def add_render(sub: Subparsers) -> None:
                                    "Gaussian renders are cached.")
     add_shader(p)
     p.add_argument("-o", "--output", required=True, help="the PNG to write")
-    p.add_argument("--spp", type=positive, default=1,
+    p.add_argument("--spp", type=samples, default=1,
                    help="samples per pixel: 1 = the pixel centre, N = N Gaussian "
                         "samples (default 1)")
     p.add_argument("--stratified", action="store_true",
                    help="stratified Gaussian samples (a square --spp) instead of independent ones")
     add_view(p, "the view")
     add_resolution(p)
-    p.add_argument("--seed", type=int, default=defaults.GROUND_TRUTH_SEED,
+    p.add_argument("--seed", type=seed, default=defaults.GROUND_TRUTH_SEED,
                    help=f"sample seed (default {defaults.GROUND_TRUTH_SEED}, the ground truth's)")
     add_sigma(p)
     add_entry(p)
@@ -97,7 +101,8 @@ def run_eval(args: argparse.Namespace, out: Console) -> int:
         candidate = compiled_source(inputs[-1])
     shade = shade_source(original, args.entry)
     measure = {"views": args.views, "resolution": args.res, "gt_spp": args.gt_spp,
-               "frames": args.frames, **render_inputs(args)}
+               "frames": args.frames,
+               **render_inputs(args, [shade] + ([candidate] if candidate else []))}
     if args.results:
         result = write_results(shade, candidate, args.results, name=original.stem, inputs=inputs,
                                **measure)
@@ -152,7 +157,7 @@ def add_eval(sub: Subparsers) -> None:
                    help="which views to score (default train)")
     add_resolution(p)
     add_ground_truth_spp(p)
-    p.add_argument("--frames", type=positive, default=defaults.TIMING_FRAMES,
+    p.add_argument("--frames", type=frames, default=defaults.TIMING_FRAMES,
                    help=f"timed frames per method (default {defaults.TIMING_FRAMES})")
     p.add_argument("--images", metavar="DIR",
                    help="also write each method's images and error heat maps")
@@ -192,11 +197,15 @@ def run_view(args: argparse.Namespace, out: Console) -> int:
     import webbrowser
 
     from bandlimit.report.viewer import ViewerOptions, write_viewer
+    from bandlimit.sources import shade_source
 
     path = resolve_shader_path(args.shader)
     output = Path(args.output or f"{path.stem}_view.html")
+    # the shader's uniforms, for checking the names of --uniform and --texture
+    sources = [shade_source(path, args.entry)] if args.uniform or args.texture else []
+    inputs = render_inputs(args, sources)
     options = ViewerOptions(spp=args.spp, resolution=args.res, view=args.view,
-                            **render_inputs(args))  # type: ignore[arg-type]
+                            **inputs)  # type: ignore[arg-type]
     write_viewer(path, output, args.tuned, entry=args.entry, options=options)
     out.print(f"wrote {output}")
     if args.open and not webbrowser.open(output.resolve().as_uri()):
@@ -218,7 +227,7 @@ def add_view_command(sub: Subparsers) -> None:
                    "instead of compiling SHADER with every site replaced")
     p.add_argument("-o", "--output", help="the HTML file to write (default: SHADER_view.html)")
     p.add_argument("--open", action="store_true", help="open the page in the default browser")
-    p.add_argument("--spp", type=positive, default=defaults.BASELINE_SPP,
+    p.add_argument("--spp", type=samples, default=defaults.BASELINE_SPP,
                    help="the supersampled pane's initial samples per pixel: 2, 4, ..., 64 "
                    f"(default {defaults.BASELINE_SPP})")
     add_resolution(p, "each pane's width and height")

@@ -23,11 +23,13 @@ from bandlimit.cli.arguments import (
     add_target,
     argument_error,
     nonnegative,
+    plain_console,
     positive,
     print_warnings,
     render_inputs,
     resolve_shader_path,
     seconds,
+    seed,
 )
 from bandlimit.diagnostics import BandlimitError, Diagnostic
 
@@ -36,15 +38,18 @@ if TYPE_CHECKING:
 
 
 def run_tune(args: argparse.Namespace, out: Console) -> int:
-    from bandlimit.files import check_output_path, write_atomic
+    from bandlimit.files import STDOUT, check_output_path, write_atomic
     from bandlimit.front.glsl import load_shader
     from bandlimit.search.genetic import GeneticOptions
     from bandlimit.search.log import write_log
     from bandlimit.search.progress import RichProgress
     from bandlimit.search.simplex import SimplexOptions
     from bandlimit.search.tune import TuneOptions, tune
+    from bandlimit.summary import summarize
 
     path = resolve_shader_path(args.shader)
+    if args.output == STDOUT and not args.log:
+        raise argument_error("-o - writes the shader to standard output; name the log with --log")
     log_path = Path(args.log) if args.log else Path(args.output).with_suffix(".tune.json")
     check_output_path(args.output, inputs=[path])
     check_output_path(log_path, inputs=[path])
@@ -60,9 +65,10 @@ def run_tune(args: argparse.Namespace, out: Console) -> int:
     except ValueError as exc:
         raise argument_error(str(exc)) from exc
     program = load_shader(path, entry=args.entry)
-    with RichProgress() as bars:
+    uniforms = frozenset(summarize(program).uniforms)
+    with RichProgress(plain_console(stderr=True)) as bars:
         result = tune(program, options, progress=bars,
-                      **render_inputs(args))  # type: ignore[arg-type]
+                      **render_inputs(args, declared=uniforms))  # type: ignore[arg-type]
     write_atomic(args.output, result.glsl, inputs=[path])
     write_log(log_path, result, str(path), inputs=(path,))
     print_tune(args, out, result, path)
@@ -105,7 +111,7 @@ def add_tune(sub: Subparsers) -> None:
                    help="the JSON log (default: OUTPUT with .tune.json)")
     p.add_argument("--budget", type=seconds, metavar="SECONDS",
                    help="wall-clock limit for the whole run")
-    p.add_argument("--seed", type=int, default=0, help="search seed (default 0)")
+    p.add_argument("--seed", type=seed, default=0, help="search seed (default 0)")
     p.add_argument("--population", type=positive, default=defaults.POPULATION,
                    help=f"genomes per generation (default {defaults.POPULATION})")
     p.add_argument("--generations", type=positive, default=defaults.GENERATIONS,
@@ -149,9 +155,9 @@ def run_bench(args: argparse.Namespace, out: Console) -> int:
 
         options = replace(options, tune_s=args.tune_s,
                           max_tune_s=max(args.tune_s, options.max_tune_s))
-    err = Console(stderr=True, highlight=False)
+    err = plain_console(stderr=True)
     out_dir = Path(args.out) if args.out else None
-    result = run_bench(options, out_dir=out_dir, events=lambda line: err.print(line, markup=False))
+    result = run_bench(options, out_dir=out_dir, events=lambda line: err.print(line))
     table = markdown(result)
     document = json.dumps(to_json(result), indent=1) + "\n"
     if out_dir is not None:
@@ -175,9 +181,9 @@ def run_corpus_bench(args: argparse.Namespace, out: Console, names: tuple[str, .
     options = CorpusOptions.quick() if args.quick else CorpusOptions()
     if args.tune_s is not None or args.no_tune:
         options = replace(options, tune_s=None if args.no_tune else args.tune_s)
-    err = Console(stderr=True, highlight=False)
+    err = plain_console(stderr=True)
     result = run_corpus(args.suite, options, only=names,
-                        events=lambda line: err.print(line, markup=False))
+                        events=lambda line: err.print(line))
     table = markdown(result)
     document = json.dumps(to_json(result), indent=1) + "\n"
     if args.out:
@@ -206,7 +212,7 @@ def add_bench(sub: Subparsers) -> None:
     p.add_argument("--quick", action="store_true",
                    help="64² images, 256-spp ground truth, 3-second tunes (a smoke run, minutes); "
                    "corpus/DIR: 32² images, 64-spp ground truth and verification, no tune")
-    p.add_argument("--tune-s", type=float, default=None, metavar="SECONDS",
+    p.add_argument("--tune-s", type=seconds, default=None, metavar="SECONDS",
                    help="tune budget of a 16-site shader (scaled by site count; "
                    f"default {defaults.BENCH_TUNE_S:g}); corpus/DIR: each shader's budget "
                    "(default 5)")

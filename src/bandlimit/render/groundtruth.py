@@ -15,6 +15,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import sys
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -22,6 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from bandlimit.defaults import GROUND_TRUTH_SEED, GROUND_TRUTH_SPP, SIGMA
+from bandlimit.diagnostics import BandlimitError
 from bandlimit.files import write_atomic
 from bandlimit.render.quad import UniformValue
 from bandlimit.render.sampling import Renderer, Sampling
@@ -30,6 +32,7 @@ from bandlimit.sources import SCREEN_RESOLUTION, screen_space
 
 FORMAT_VERSION = 1
 _MAGIC = b"BANDLIMIT-GT\n"
+_WARNED: set[Path] = set()  # cache directories already warned about in this process
 
 
 def cache_dir(override: str | os.PathLike[str] | None = None) -> Path:
@@ -116,7 +119,28 @@ class GroundTruthCache:
             data = self.path(key).read_bytes()
         except FileNotFoundError:
             return None
+        except OSError as exc:  # unreadable entry or directory: render instead
+            self._warn(exc)
+            return None
         return decode(key, data)
+
+    def store(self, key: CacheKey, image: np.ndarray) -> None:
+        """Write one entry; a cache that cannot be written (read-only, full, not a
+        directory) is warned about once and the run goes on without it."""
+        try:
+            write_atomic(self.path(key), encode(key, image))
+        except (OSError, BandlimitError) as exc:
+            self._warn(exc)
+
+    def _warn(self, exc: Exception) -> None:
+        if self.directory in _WARNED:
+            return
+        _WARNED.add(self.directory)
+        what = exc.diagnostics[0].message if isinstance(exc, BandlimitError) and \
+            exc.diagnostics else getattr(exc, "strerror", None) or str(exc)
+        print(f"warning: the ground-truth cache {self.directory} cannot be used ({what}); "
+              "going on without it (set BANDLIMIT_CACHE to a writable directory)",
+              file=sys.stderr)
 
     def get(self, key: CacheKey, render: Callable[[], np.ndarray]) -> tuple[np.ndarray, bool]:
         """The cached image and True, or `render()`'s, stored, and False."""
@@ -126,7 +150,7 @@ class GroundTruthCache:
             return image, True
         self.misses += 1
         image = np.ascontiguousarray(render(), dtype=np.float32)
-        write_atomic(self.path(key), encode(key, image))
+        self.store(key, image)
         return image, False
 
 

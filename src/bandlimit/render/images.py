@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import io
 import os
+import warnings
 from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 
@@ -18,7 +19,7 @@ import numpy as np
 from PIL import Image
 
 from bandlimit.diagnostics import BandlimitError, Diagnostic
-from bandlimit.files import write_atomic
+from bandlimit.files import read_bounded, write_atomic
 from bandlimit.render.metrics import pixel_error
 
 # (position, r, g, b): a dark-to-bright ramp whose luminance rises monotonically.
@@ -53,12 +54,39 @@ def write_png(path: str | os.PathLike[str], image: np.ndarray, bottom_up: bool =
     return write_atomic(path, png_bytes(image, bottom_up), inputs=inputs)
 
 
-def read_image(path: str | os.PathLike[str]) -> np.ndarray:
-    """An image file as (height, width, 4) RGBA uint8, row 0 at the top (a texture's input)."""
+MAX_TEXTURE_SIZE = 4096  # texels per side of a --texture image (GL guarantees at least 1024)
+MAX_IMAGE_FILE_BYTES = 64 << 20  # an image file is read whole, so its size is capped too
+
+
+def read_image_bytes(path: str | os.PathLike[str]) -> bytes:
+    """The bytes of an image file, capped (a FIFO or device never blocks or floods the run)."""
     try:
-        with Image.open(path) as image:
-            return np.asarray(image.convert("RGBA")).copy()
-    except (OSError, ValueError) as exc:  # PIL's UnidentifiedImageError is an OSError
+        data = read_bounded(path, MAX_IMAGE_FILE_BYTES)
+    except OSError as exc:
+        raise BandlimitError([Diagnostic(f"cannot read the image: {exc.strerror or exc}",
+                                         path=str(path))]) from None
+    if len(data) > MAX_IMAGE_FILE_BYTES:
+        raise BandlimitError([Diagnostic(
+            f"the image file is larger than {MAX_IMAGE_FILE_BYTES >> 20} MiB", path=str(path))])
+    return data
+
+
+def read_image(path: str | os.PathLike[str]) -> np.ndarray:
+    """An image file as (height, width, 4) RGBA uint8, row 0 at the top (a texture's input).
+    Its size is checked from the header before any pixel is decoded."""
+    data = read_image_bytes(path)
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("error", Image.DecompressionBombWarning)
+            with Image.open(io.BytesIO(data)) as image:
+                if max(image.size) > MAX_TEXTURE_SIZE:
+                    raise BandlimitError([Diagnostic(
+                        f"the image is {image.size[0]}x{image.size[1]}; textures up to "
+                        f"{MAX_TEXTURE_SIZE}x{MAX_TEXTURE_SIZE} are supported",
+                        path=str(path), hint="scale the image down")])
+                return np.asarray(image.convert("RGBA")).copy()
+    except (OSError, ValueError, Image.DecompressionBombError,
+            Image.DecompressionBombWarning) as exc:  # UnidentifiedImageError is an OSError
         raise BandlimitError([Diagnostic(f"cannot read the image: {exc}", path=str(path))]) from exc
 
 

@@ -19,10 +19,17 @@ from string import Template
 import numpy as np
 
 from bandlimit import __version__
-from bandlimit.files import write_atomic
+from bandlimit.files import check_output_path, write_atomic
 from bandlimit.render.images import DEFAULT_HEAT_MAX, heat_colors, png_bytes
 from bandlimit.report.plot import equal_time, error_time_plot
-from bandlimit.report.results import GROUND_TRUTH, OURS, ShaderResults, load_results
+from bandlimit.report.results import (
+    GROUND_TRUTH,
+    OURS,
+    ShaderResults,
+    load_results,
+    read_png,
+    result_directories,
+)
 
 # The panels of the figure, in order; methods a directory lacks are left out.
 PANELS = (GROUND_TRUTH, "1spp", "16spp", OURS)
@@ -48,7 +55,7 @@ def data_uri(png: bytes) -> str:
 
 def _img(path: Path, alt: str, css: str = "") -> str:
     cls = f' class="{css}"' if css else ""
-    return f'<img{cls} src="{data_uri(path.read_bytes())}" alt="{escape(alt)}">'
+    return f'<img{cls} src="{data_uri(read_png(path))}" alt="{escape(alt)}">'
 
 
 def _heat_legend() -> str:
@@ -148,7 +155,9 @@ def report_html(shaders: Sequence[ShaderResults], title: str = "bandlimit report
 def write_report(result_dir: str | os.PathLike[str], output: str | os.PathLike[str],
                  title: str | None = None, views: int = 1) -> Path:
     """Read every result directory under `result_dir` and write the report to `output`."""
+    directories = result_directories(result_dir)
+    check_output_path(output, input_dirs=directories)  # never over results.json or an image
     shaders = load_results(result_dir)
     text = report_html(shaders, title or f"bandlimit report: {', '.join(s.name for s in shaders)}",
                        views)
-    return write_atomic(output, text)
+    return write_atomic(output, text, input_dirs=directories)

@@ -22,6 +22,7 @@ shaders (a benchmark) holds one result directory per shader: `load_results` acce
 
 from __future__ import annotations
 
+import io
 import json
 import math
 import os
@@ -31,13 +32,14 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from PIL import Image, UnidentifiedImageError
 
 from bandlimit.defaults import GROUND_TRUTH_SPP, RESOLUTION, TIMING_FRAMES, TIMING_RESOLUTION
 from bandlimit.diagnostics import BandlimitError, Diagnostic
-from bandlimit.files import write_atomic
+from bandlimit.files import read_bounded, write_atomic
 from bandlimit.render.evaluate import CANDIDATE, EvalResult, evaluate
 from bandlimit.render.groundtruth import GroundTruthCache
-from bandlimit.render.images import write_method_images
+from bandlimit.render.images import read_image_bytes, write_method_images
 from bandlimit.render.quad import UniformValue
 from bandlimit.render.scene import ViewSet
 
@@ -121,12 +123,17 @@ def write_results(original: str, candidate: str | None, out_dir: str | os.PathLi
     return result
 
 
+NONFINITE_REASON = ("null: the measurement is NaN or infinite (the shader's output or its ground "
+                    "truth holds non-finite pixels); JSON has no such numbers")
+
+
 def measurement_record(result: EvalResult, name: str) -> dict[str, Any]:
-    """The measurements of one evaluation as results.json holds them. JSON has no infinity:
-    an exact PSNR is null."""
+    """The measurements of one evaluation as results.json holds them. JSON has no infinity
+    or NaN: an exact PSNR is null, and any other non-finite number is null with its field
+    named in `nonfinite` and the reason in `nonfinite_reason`."""
     def finite(x: float) -> float | None:
         return x if math.isfinite(x) else None
-    return {
+    record: dict[str, Any] = {
         "format": FORMAT, "shader": name, "device": result.device,
         "resolution": result.resolution, "gt_spp": result.gt_spp,
         "noise_floor": result.noise_floor, "views": result.views, "clock": result.clock,
@@ -136,6 +143,26 @@ def measurement_record(result: EvalResult, name: str) -> dict[str, Any]:
         "per_view_l2": {k: list(m.per_view_l2) for k, m in result.methods.items()},
         "timing_resolution": result.timing_resolution,
     }
+    nulled: list[str] = []
+    record = _null_nonfinite(record, "", nulled)
+    if nulled:
+        record["nonfinite"] = nulled
+        record["nonfinite_reason"] = NONFINITE_REASON
+    return record
+
+
+def _null_nonfinite(value: Any, where: str, nulled: list[str]) -> Any:
+    """`value` with every non-finite float replaced by None; the JSON paths of those replaced
+    (`methods/1spp/l2`) appended to `nulled`."""
+    if isinstance(value, float) and not math.isfinite(value):
+        nulled.append(where)
+        return None
+    if isinstance(value, dict):
+        return {k: _null_nonfinite(v, f"{where}/{k}".lstrip("/"), nulled)
+                for k, v in value.items()}
+    if isinstance(value, list):
+        return [_null_nonfinite(v, f"{where}/{i}", nulled) for i, v in enumerate(value)]
+    return value
 
 
 def result_directories(path: str | os.PathLike[str]) -> list[Path]:
@@ -159,29 +186,38 @@ def load_results(path: str | os.PathLike[str]) -> list[ShaderResults]:
     return [_load_one(d) for d in result_directories(path)]
 
 
+MAX_RESULT_TEXT_BYTES = 16 << 20  # results.json and the two shader sources
+
+
+def _number(x: Any) -> float:
+    """A measurement read back: null (non-finite when written) is NaN."""
+    return math.nan if x is None else float(x)
+
+
 def _load_one(directory: Path) -> ShaderResults:
     file = directory / RESULTS_FILE
     try:
-        data = json.loads(file.read_text(encoding="utf-8"))
+        data = json.loads(read_inside(directory, RESULTS_FILE))
         if data.get("format") != FORMAT:
             raise ValueError(f"format {data.get('format')!r}, expected {FORMAT}")
         per_view = data["per_view_l2"]
         methods = {
             name: MethodRecord(
-                name, float(m["l2"]), None if m["psnr"] is None else float(m["psnr"]),
-                float(m["ms"]), tuple(float(x) for x in per_view.get(name, ())),
+                name, _number(m["l2"]), None if m["psnr"] is None else float(m["psnr"]),
+                _number(m["ms"]), tuple(_number(x) for x in per_view.get(name, ())),
                 _paths(directory, data["images"].get(name, ())),
                 _paths(directory, data["error_images"].get(name, ())))
             for name, m in data["methods"].items()}
         candidate = directory / "bandlimited.glsl"
         return ShaderResults(
             str(data["shader"]), directory, str(data["device"]), int(data["resolution"]),
-            int(data["gt_spp"]), float(data["noise_floor"]), str(data["views"]),
-            str(data["clock"]), float(data.get("harness_ms", 0.0)), methods,
+            int(data["gt_spp"]), _number(data["noise_floor"]), str(data["views"]),
+            str(data["clock"]), _number(data.get("harness_ms", 0.0)), methods,
             tuple(int(k) for k in data["curve"]),
             _paths(directory, data["images"].get(GROUND_TRUTH, ())),
-            (directory / "original.glsl").read_text(encoding="utf-8"),
-            candidate.read_text(encoding="utf-8") if candidate.is_file() else None,
+            read_inside(directory, "original.glsl"),
+            read_inside(directory, candidate.name)
+            if candidate.exists() or candidate.is_symlink() else None,
             int(data["timing_resolution"]), dict(data.get("meta", {})))
     except (OSError, ValueError, KeyError, TypeError, AttributeError) as exc:
         raise BandlimitError([Diagnostic(
@@ -189,9 +225,45 @@ def _load_one(directory: Path) -> ShaderResults:
             hint="write it again with `bandlimit eval ORIGINAL CANDIDATE --results DIR`")]) from exc
 
 
+def inside(directory: Path, name: str | os.PathLike[str], what: str = "file") -> Path:
+    """`directory / name` if it resolves (symbolic links followed) to a regular file inside
+    `directory`; else ValueError. A result directory's files never point outside it."""
+    root = directory.resolve()
+    path = (directory / name).resolve()
+    if root not in path.parents:
+        raise ValueError(f"{what} {directory / name} points outside the result directory")
+    if not path.exists():
+        raise ValueError(f"missing {what} {directory / name}")
+    if not path.is_file():
+        raise ValueError(f"{what} {directory / name} is not a regular file")
+    return path
+
+
+def read_inside(directory: Path, name: str) -> str:
+    """The UTF-8 text of a file inside `directory` (see `inside`), size-capped."""
+    raw = read_bounded(inside(directory, name), MAX_RESULT_TEXT_BYTES)
+    if len(raw) > MAX_RESULT_TEXT_BYTES:
+        raise ValueError(f"{name} is larger than {MAX_RESULT_TEXT_BYTES >> 20} MiB")
+    return raw.decode("utf-8")
+
+
+def read_png(path: Path) -> bytes:
+    """The bytes of a result image, checked to be a regular file that decodes as a PNG (the
+    report embeds them as they are)."""
+    if not path.is_file():
+        raise BandlimitError([Diagnostic("not a regular file", path=str(path))])
+    data = read_image_bytes(path)
+    try:
+        with Image.open(io.BytesIO(data)) as image:
+            if image.format != "PNG":
+                raise ValueError(f"a {image.format} image, not a PNG")
+            image.verify()
+    except (OSError, ValueError, SyntaxError, Image.DecompressionBombError) as exc:
+        why = "not an image" if isinstance(exc, UnidentifiedImageError) else str(exc)
+        raise BandlimitError([Diagnostic(f"not a PNG image ({why})", path=str(path),
+                                         hint="write the result directory again")]) from exc
+    return data
+
+
 def _paths(directory: Path, names: Sequence[str]) -> tuple[Path, ...]:
-    paths = tuple(directory / n for n in names)
-    missing = [p for p in paths if not p.is_file()]
-    if missing:
-        raise ValueError(f"missing image {missing[0]}")
-    return paths
+    return tuple(inside(directory, n, "image") for n in names)

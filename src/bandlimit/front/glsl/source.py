@@ -10,6 +10,7 @@ import os
 from pathlib import Path
 
 from bandlimit.diagnostics import BandlimitError, Diagnostic, SourceFile, Span
+from bandlimit.files import read_bounded
 
 MAX_SOURCE_BYTES = 1 << 20  # 1 MiB: far above any real procedural shader (they are < 100 KiB)
 
@@ -80,9 +81,12 @@ def read_source(path: str | os.PathLike[str]) -> SourceFile:
     if st.st_size > MAX_SOURCE_BYTES:
         raise _fail(f"the file is too large ({st.st_size / 2**20:.1f} MiB)", name,
                     f"shader sources up to {MAX_SOURCE_BYTES // 2**20} MiB are supported")
-    try:
-        raw = p.read_bytes()
+    try:  # a pipe or /dev/stdin has no size to stat: read at most one byte past the limit
+        raw = read_bounded(p, MAX_SOURCE_BYTES)
     except OSError as exc:
         raise _fail(f"cannot read the file: {exc.strerror}", name, "check the path and its "
                     "permissions") from None
+    if len(raw) > MAX_SOURCE_BYTES:
+        raise _fail("the input is too large (more than 1 MiB)", name,
+                    f"shader sources up to {MAX_SOURCE_BYTES // 2**20} MiB are supported")
     return check_text(_decode(raw, name), name)
