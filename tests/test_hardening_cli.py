@@ -78,8 +78,8 @@ def test_check_and_compile_print_paths_as_they_are(name: str, tmp_path: Path,
     assert out.exists() and f"wrote {out}\n" in capsys.readouterr().out
 
 
-def test_an_emoji_code_in_source_keeps_the_caret_column(tmp_path: Path,
-                                                         capsys: pytest.CaptureFixture[str]) -> None:
+def test_an_emoji_code_in_source_keeps_the_caret_column(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     shader = tmp_path / ":x:.glsl"
     shader.write_text("vec3 shade(vec2 p) { return vec3(:x:); }\n")
     assert main(["check", str(shader)]) == 2
@@ -265,7 +265,8 @@ def test_a_fifo_or_read_only_output_is_refused(tmp_path: Path,
 
 @pytest.mark.skipif(not hasattr(os, "geteuid") or os.geteuid() != 0,
                     reason="making a device node needs root")
-def test_a_device_node_output_is_refused(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_a_device_node_output_is_refused(tmp_path: Path,
+                                         capsys: pytest.CaptureFixture[str]) -> None:
     node = tmp_path / "null"  # a private /dev/null (1, 3) under tmp_path, never a real device
     os.mknod(node, stat.S_IFCHR | 0o666, os.makedev(1, 3))
     for command in (["compile", "checker2", "--no-verify", "-o"],
@@ -278,7 +279,8 @@ def test_a_device_node_output_is_refused(tmp_path: Path, capsys: pytest.CaptureF
 def test_dash_means_standard_output(tmp_path: Path) -> None:
     done = run_cli("compile", "checker2", "-o", "-", "--no-verify", cwd=tmp_path)
     assert done.returncode == 0
-    assert done.stdout.startswith(b"// Band-limited by bandlimit") and b"candidate sites" not in done.stdout
+    assert done.stdout.startswith(b"// Band-limited by bandlimit")
+    assert b"candidate sites" not in done.stdout
     assert b"6 candidate sites" in done.stderr
     done = run_cli("render", "checker2", "--res", "8", "-o", "-", cwd=tmp_path)
     assert done.returncode == 0 and done.stdout.startswith(b"\x89PNG\r\n\x1a\n")
@@ -367,7 +369,8 @@ def test_a_full_disk_names_the_output(tmp_path: Path, monkeypatch: pytest.Monkey
 
 
 def test_an_unwritable_directory_names_the_output_not_the_temporary(
-        tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]) -> None:
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
+        capsys: pytest.CaptureFixture[str]) -> None:
     out = tmp_path / "o.glsl"
 
     def denied(**kwargs: object) -> tuple[int, str]:
