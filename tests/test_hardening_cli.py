@@ -418,3 +418,18 @@ def test_eval_json_has_no_bare_nan(tmp_path: Path) -> None:
     record = json.loads(done.stdout, parse_constant=refuse)
     assert record["methods"]["1spp"]["l2"] is None and "methods/1spp/l2" in record["nonfinite"]
     assert "NaN or infinite" in record["nonfinite_reason"]
+
+
+def test_a_fifo_in_the_cache_is_neither_read_nor_replaced(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    import numpy as np
+
+    from bandlimit.render.groundtruth import CacheKey, GroundTruthCache
+
+    cache = GroundTruthCache(tmp_path / "fifo-cache")
+    cache.directory.mkdir()
+    key = CacheKey("a key")
+    os.mkfifo(cache.path(key))
+    image, hit = cache.get(key, lambda: np.ones((2, 2, 3)))
+    assert not hit and image.shape == (2, 2, 3) and stat.S_ISFIFO(cache.path(key).stat().st_mode)
+    assert "going on without it" in capsys.readouterr().err

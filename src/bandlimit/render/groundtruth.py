@@ -15,6 +15,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import stat
 import sys
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
@@ -115,8 +116,11 @@ class GroundTruthCache:
         return self.directory / key.name
 
     def load(self, key: CacheKey) -> np.ndarray | None:
+        path = self.path(key)
         try:
-            data = self.path(key).read_bytes()
+            if not stat.S_ISREG(path.stat().st_mode):  # a FIFO would block the read
+                return None
+            data = path.read_bytes()
         except FileNotFoundError:
             return None
         except OSError as exc:  # unreadable entry or directory: render instead
