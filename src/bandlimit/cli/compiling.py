@@ -42,7 +42,7 @@ def run_check(args: argparse.Namespace, out: Console) -> int:
     path = resolve_shader_path(args.shader)
     program = load_shader(path, entry=args.entry)
     s = summarize(program)
-    out.print(f"[bold]{path}[/bold]: ok")
+    out.print(f"{path}: ok")
     out.print(f"  entry point   {s.entry}")
     out.print(f"  functions     {', '.join(s.functions) or '-'}")
     out.print(f"  uniforms      {', '.join(s.uniforms) or '-'}")
@@ -109,7 +109,7 @@ def run_compile(args: argparse.Namespace, out: Console) -> int:
                                     result.glsl)
         out.file.write(json.dumps(record) + "\n")
         return 0
-    out.print(result.report, markup=False, soft_wrap=True)
+    out.print(result.report, soft_wrap=True)
     out.print(f"wrote {args.output}")
     return 0
 
