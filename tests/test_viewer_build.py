@@ -144,3 +144,14 @@ def test_cli_view_open_hands_the_file_to_a_browser(tmp_path: Path, monkeypatch: 
     monkeypatch.setattr(webbrowser, "open", lambda url: opened.append(url) or True)
     assert main(["view", "checker2", "-o", str(tmp_path / "v.html"), "--open"]) == 0
     assert opened == [(tmp_path / "v.html").resolve().as_uri()]
+
+
+def test_markup_in_a_file_name_cannot_end_or_stall_the_data_block(tmp_path: Path) -> None:
+    # issue 17 item 8: `<!--<script>` put the tokenizer in the script's escaped state, so the
+    # data block never ended and the viewer never ran; `</script>` would have ended it early
+    shader = tmp_path / "<!--<script>x.glsl"
+    shader.write_text(builtin_path("checker2").read_text(encoding="utf-8"), encoding="utf-8")
+    page = build_viewer(shader)
+    m = re.search(r'<script type="application/json" id="bandlimit-data">(.*?)</script>', page, re.S)
+    assert m is not None and "<" not in m.group(1)
+    assert "<!--<script>x" in page_data(page)["title"]  # read back unchanged

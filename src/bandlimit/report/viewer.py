@@ -127,8 +127,9 @@ def viewer_page(original: str, candidate: str, *, title: str,
     }
     files = resources.files("bandlimit.report")
     template = Template(files.joinpath("viewer.html").read_text("utf-8"))
-    # `</` cannot end the script element early once escaped; JSON reads `<\/` as `</`
-    payload = json.dumps(data, separators=(",", ":")).replace("</", "<\\/")
+    # every `<` as `\u003c` (JSON reads it back as `<`): neither `</script>` nor `<!--` (which
+    # puts the HTML tokenizer in the script's escaped state, so the element never ends) survive
+    payload = json.dumps(data, separators=(",", ":")).replace("<", "\\u003c")
     script = files.joinpath("viewer.js").read_text("utf-8")
     if "</script" in script.lower():
         raise AssertionError("viewer.js must not contain a closing script tag")
