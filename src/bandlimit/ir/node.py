@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 import struct
 import weakref
-from collections.abc import Callable, Container, Iterator
+from collections.abc import Callable, Container, Iterator, Sequence
 from typing import Any
 
 from bandlimit.ir.ops import ALL_OPS, Op
@@ -103,6 +103,29 @@ def unvisited(root: Node, known: Container[Node]) -> list[Node]:
     (Walking all of `topological(root)` on every query makes such a pass quadratic on a long
     chain, e.g. the derivatives of each octave of a 512-octave fBm.)"""
     return [] if root in known else _post_order((root,), known)
+
+
+def demanded(root: Node, known: Container[Node],
+             children: Callable[[Node], Sequence[Node]]) -> list[Node]:
+    """`unvisited` over the edges `children(n)` instead of the arguments: the nodes a memoized
+    recursive pass that asks only those of each node would reach, callees before callers, so
+    the pass can fill its memo in this order without recursing (a long sum is a deep DAG)."""
+    if root in known:
+        return []
+    order: list[Node] = []
+    seen = {root}
+    stack = [(root, iter(children(root)))]
+    while stack:
+        node, todo = stack[-1]
+        for child in todo:
+            if child not in seen and child not in known:
+                seen.add(child)
+                stack.append((child, iter(children(child))))
+                break
+        else:
+            stack.pop()
+            order.append(node)
+    return order
 
 
 def _post_order(roots: tuple[Node, ...] | list[Node], known: Container[Node]) -> list[Node]:

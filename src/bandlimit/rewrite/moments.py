@@ -35,6 +35,7 @@ from collections.abc import Sequence
 
 import bandlimit.ir as ir
 from bandlimit.ir import Node
+from bandlimit.ir.node import demanded
 from bandlimit.ir.ops import Op
 from bandlimit.rewrite.context import RewriteContext
 from bandlimit.rewrite.polynomials import MAX_DEGREE, FractPolynomials, Poly
@@ -97,8 +98,30 @@ class Moments:
     def variance(self, n: Node) -> Node | None:
         """The modelled kernel variance of original node `n`, or None where there is no model."""
         if n not in self._variance:
-            self._variance[n] = self._variance_of(n)
+            # the nodes `_variance_of` asks about first, so that it finds them memoized: no
+            # recursion down a long sum
+            for m in demanded(n, self._variance, self._asks):
+                self._variance[m] = self._variance_of(m)
         return self._variance[n]
+
+    def _asks(self, n: Node) -> tuple[Node, ...]:
+        """The nodes whose variance `_variance_of(n)` takes (a superset is harmless: the memo
+        is a function of the original node alone)."""
+        if self.poly(n) is not None or n.type.scalar != "float" or n.type.is_array \
+                or n.type.is_matrix or len(n.args) not in (1, 2):
+            return ()
+        if n.op == Op.NEG or (n.op == Op.CALL and n.attr == "sqrt"):
+            return n.args[:1]
+        if n.op in (Op.ADD, Op.SUB):
+            return n.args if len(n.args) == 2 else ()
+        if n.op in (Op.MUL, Op.DIV) and len(n.args) == 2:
+            a, b = n.args
+            if n.op == Op.MUL and a == b:
+                return (a,)
+            pairs = ((a, b), (b, a)) if n.op == Op.MUL else ((a, b),)
+            return tuple(x for x, c in pairs
+                         if x.type == n.type and ir.splat_value(c) is not None)
+        return ()
 
     def _variance_of(self, n: Node) -> Node | None:
         poly = self.poly(n)

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 import bandlimit.ir as ir
 from bandlimit.ir import Node
+from bandlimit.ir.node import unvisited
 from bandlimit.ir.ops import Op
 
 MAX_DEGREE = 4  # E[fract^k] for k ≤ 4: the components of bl_fract_moments
@@ -73,7 +74,9 @@ class FractPolynomials:
 
     def poly(self, n: Node) -> Poly | None:
         if n not in self._found:
-            self._found[n] = self._poly_of(n)
+            # arguments first, so `_poly_of` finds them memoized: no recursion down a long sum
+            for m in unvisited(n, self._found):
+                self._found[m] = self._poly_of(m)
         return self._found[n]
 
     def _poly_of(self, n: Node) -> Poly | None:
