@@ -54,7 +54,10 @@ def validate(source: str, stage: str = "frag") -> list[GlslangMessage]:
                                m.group(4).strip())
             )
     if proc.returncode != 0 and not any(msg.severity == "ERROR" for msg in messages):
-        messages.append(GlslangMessage("ERROR", 0, 0, (proc.stdout + proc.stderr).strip()))
+        # neither the temporary file's name nor an empty message (a crash) reaches the user
+        said = (proc.stdout + proc.stderr).replace(str(path), "").strip()
+        messages.append(GlslangMessage("ERROR", 0, 0, said or "glslangValidator failed on this "
+                                       f"shader (exit status {proc.returncode}) without a message"))
     return messages
 
 

@@ -24,11 +24,26 @@ _TOKEN = re.compile(r"(?P<id>[A-Za-z_]\w*)|(?P<num>\.?\d(?:[eEpP][+-]|[\w.])*)"
                     r"|(?P<ws>\s+)|(?P<op>.)", re.S)
 _DIRECTIVE = re.compile(r"^[ \t]*#[ \t]*(\w*)(.*)$", re.S)
 _ES100_HINTS = re.compile(r"\b(?:gl_FragColor|gl_FragData|texture2D|varying)\b")
+_WORD = re.compile(r"\w*")
 ES_VERSIONS = ("100", "300 es", "310 es", "320 es")
 _HINT = ("supported directives: #define (object-like and simple function-like), #undef, "
          "#if/#ifdef/#ifndef/#elif/#else/#endif, #version, #extension, #pragma")
 
 Emit = Callable[[str, int, bool], None]
+
+# Bounds on macro expansion (issue 17: `#define A1 (A0+A0)` ... 39 levels doubles 39 times):
+# the characters expansions produce, summed over every level of nesting (so the work done is
+# bounded too, not only the output), and how deeply expansions may nest.
+MAX_EXPANSION = 1 << 20
+MAX_MACRO_DEPTH = 200
+
+
+_LIMIT_HINT = ("a macro that uses another one twice doubles with every level; write the "
+               "repeated part as a function or a local variable")
+
+
+class _ExpansionLimit(Exception):
+    """An expansion past `MAX_EXPANSION` or `MAX_MACRO_DEPTH` (the caller adds the position)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -68,8 +83,9 @@ class Preprocessed:
             # an expansion: point at the macro name that produced it
             j = bisect.bisect_right(self.out_starts, max(out_start, out_end - 1)) - 1
             if j == i:
-                name = re.match(r"\w*", self.source.text[self.src_starts[i]:]).group(0)  # type: ignore[union-attr]
-                return Span(self.source, sline, scol, sline, scol + max(1, len(name)))
+                name = _WORD.match(self.source.text, self.src_starts[i])  # no copy of the rest
+                width = len(name.group(0)) if name else 0
+                return Span(self.source, sline, scol, sline, scol + max(1, width))
         eline, ecol = self.position(self.src_offset(max(out_start, out_end - 1)))
         return Span(self.source, sline, scol, eline, ecol + 1)
 
@@ -124,16 +140,36 @@ class _Expander:
 
     def __init__(self, macros: dict[str, Macro]) -> None:
         self.macros = macros
+        self.produced = 0  # characters all expansions so far produced (`MAX_EXPANSION`)
+        self.depth = 0
 
     def expand_text(self, text: str, hide: frozenset[str]) -> str:
+        if self.depth >= MAX_MACRO_DEPTH:
+            raise _ExpansionLimit(f"macro expansions nest more than {MAX_MACRO_DEPTH} deep")
         parts: list[str] = []
-        self.expand(text, 0, hide, lambda s, _o, _l: parts.append(s), None)
-        return "".join(parts)
+        self.depth += 1
+        try:
+            self.expand(text, 0, hide, lambda s, _o, _l: parts.append(s), None)
+        finally:
+            self.depth -= 1
+        out = "".join(parts)
+        self.produced += len(out)
+        if self.produced > MAX_EXPANSION:
+            raise _ExpansionLimit(f"macro expansion is too large (over {MAX_EXPANSION} characters)")
+        return out
+
+    def guarded_text(self, text: str, error: Callable[[str, str], BandlimitError]) -> str:
+        """`expand_text` at the top level, a limit turned into `error(message, hint)`."""
+        try:
+            return self.expand_text(text, frozenset())
+        except _ExpansionLimit as exc:
+            raise error(str(exc), _LIMIT_HINT) from None
 
     def expand(self, text: str, base: int, hide: frozenset[str], emit: Emit,
-               error: Callable[[str, int], BandlimitError] | None) -> None:
+               error: Callable[..., BandlimitError] | None) -> None:
         """Expand `text` (starting at source offset `base`), emitting literal text and
-        expansions; `error(message, offset)` builds a diagnostic."""
+        expansions; `error(message, offset)` builds a diagnostic (None: nested, where a limit
+        passes up to the outermost expansion, whose macro name the diagnostic points at)."""
         pos, n = 0, len(text)
         lit_start = 0
         while pos < n:
@@ -144,29 +180,15 @@ class _Expander:
             if macro is None or name in hide:
                 pos = m.end()
                 continue
-            end = m.end()
-            if macro.params is None:
-                body = self.expand_text(macro.body, hide | {name})
-            else:
-                call = self._call_args(text, end)
-                if call is None:
-                    if self._unterminated(text, end):
-                        if error is not None:
-                            raise error(f"unterminated call of macro {name}", base + m.start())
-                    pos = end
-                    continue
-                args, end = call
-                if len(args) != len(macro.params) and not (args == [""] and not macro.params):
-                    if error is not None:
-                        raise error(f"macro {name} takes {len(macro.params)} argument(s), "
-                                    f"got {len(args)}", base + m.start())
-                    pos = end
-                    continue
-                expanded = {p: self.expand_text(a, hide) for p, a in zip(macro.params, args)}
-                subst = "".join(
-                    expanded.get(t.group(0), t.group(0)) if t.group("id") else t.group(0)
-                    for t in _TOKEN.finditer(macro.body))
-                body = self.expand_text(subst, hide | {name})
+            try:
+                body, end = self._occurrence(text, m, macro, hide, base, error)
+            except _ExpansionLimit as exc:
+                if error is None:
+                    raise
+                raise error(str(exc), base + m.start(), _LIMIT_HINT, len(name)) from None
+            if body is None:
+                pos = end
+                continue
             if lit_start < m.start():
                 emit(text[lit_start:m.start()], base + lit_start, True)
             emit(f" {body.replace(chr(10), ' ')} ", base + m.start(), False)
@@ -176,6 +198,31 @@ class _Expander:
             pos = lit_start = end
         if lit_start < n:
             emit(text[lit_start:], base + lit_start, True)
+
+    def _occurrence(self, text: str, m: re.Match[str], macro: Macro, hide: frozenset[str],
+                    base: int, error: Callable[..., BandlimitError] | None,
+                    ) -> tuple[str | None, int]:
+        """The expansion of the macro named at `m` and where its call ends; no expansion (None)
+        for a function-like macro's name without a well-formed call."""
+        name, end = macro.name, m.end()
+        if macro.params is None:
+            return self.expand_text(macro.body, hide | {name}), end
+        call = self._call_args(text, end)
+        if call is None:
+            if self._unterminated(text, end) and error is not None:
+                raise error(f"unterminated call of macro {name}", base + m.start())
+            return None, end
+        args, end = call
+        if len(args) != len(macro.params) and not (args == [""] and not macro.params):
+            if error is not None:
+                raise error(f"macro {name} takes {len(macro.params)} argument(s), "
+                            f"got {len(args)}", base + m.start())
+            return None, end
+        expanded = {p: self.expand_text(a, hide) for p, a in zip(macro.params, args)}
+        subst = "".join(
+            expanded.get(t.group(0), t.group(0)) if t.group("id") else t.group(0)
+            for t in _TOKEN.finditer(macro.body))
+        return self.expand_text(subst, hide | {name}), end
 
     @staticmethod
     def _call_args(text: str, pos: int) -> tuple[list[str], int] | None:
@@ -231,6 +278,35 @@ def detect_dialect(text: str) -> tuple[str | None, bool]:
     return version, es
 
 
+_DESKTOP_VERSIONS = ("110", "120", "130", "140", "150", "330", "400", "410", "420", "430", "440",
+                     "450", "460")
+_VERSION_HINT = ("write #version 330 (desktop), #version 300 es or #version 100 (GLSL ES), "
+                 "or leave the line out")
+
+
+def _version_number_at(lines: list[str], line_starts: tuple[int, ...], version_line: int) -> int:
+    """The source offset of the text after `#version` (where its diagnostics point)."""
+    m = _DIRECTIVE.match(lines[version_line])
+    assert m is not None
+    return line_starts[version_line] + m.start(2) + len(m.group(2)) - len(m.group(2).lstrip())
+
+
+def _check_version(version: str, error: Callable[[str, int], BandlimitError]) -> None:
+    """A `#version` glslang knows (desktop with an optional profile, or ES), else a diagnostic
+    on the number (glslang's own message names a temporary file and the next line)."""
+    words = version.split()
+    desktop = (len(words) in (1, 2) and words[0] in _DESKTOP_VERSIONS
+               and (len(words) == 1 or words[1] in ("core", "compatibility")))
+    if version in ES_VERSIONS or desktop:
+        return
+    shown = version if len(version) <= 20 else version[:20] + "..."
+    if words and words[0] in ("300", "310", "320") and len(words) == 1:
+        raise error(f"GLSL version {shown} needs the es profile: #version {shown} es",
+                    len(words[0]))
+    raise error(f"unsupported GLSL version '{shown}'" if words else "#version needs a number",
+                max(1, len(words[0]) if words else 1))
+
+
 def _predefined(version: str | None, es: bool) -> dict[str, Macro]:
     """The macros GLSL defines before the first line (`__VERSION__`, and `GL_ES` for ES)."""
     number = (version or ("100" if es else "330")).split()[0]
@@ -272,6 +348,10 @@ def preprocess(source: SourceFile) -> Preprocessed:
     stripped = strip_comments(source, line_starts)
     lines = stripped.split("\n")
     version, version_line, es = _dialect(stripped)
+    if version is not None:
+        at = _version_number_at(lines, line_starts, version_line)
+        _check_version(version, lambda message, width: _error_at(
+            source, line_starts, message, at, _VERSION_HINT, width))
     macros = _predefined(version, es)
     expander = _Expander(macros)
     out = _Output()
@@ -408,7 +488,7 @@ def _condition(body: str, at: int, expander: _Expander,
                error: Callable[..., BandlimitError]) -> bool:
     text = _DEFINED.sub(lambda m: "1" if (m.group(1) or m.group(2)) in expander.macros else "0",
                         body)
-    text = expander.expand_text(text, frozenset())
+    text = expander.guarded_text(text, lambda message, hint: error(message, at, hint))
     text = re.sub(r"\b[A-Za-z_]\w*\b", "0", text)  # C: undefined names are 0
     try:
         return evaluate(text) != 0
