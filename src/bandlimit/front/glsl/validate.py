@@ -44,6 +44,7 @@ _HINTS = (
     ("too many arguments", "give a constructor as many components as its type has"),
     ("wrong operand types", "both operands need matching types; convert one, e.g. float(i)"),
     ("syntax error", "check the statement just before this point"),
+    ("arrays of arrays", "use a one-dimensional array, indexed as a[i * N + j]"),
     ("only allowed in loops",
      "continue belongs inside a for/while/do loop; break inside a loop or switch"),
     ("only allowed in switch and loops", "break belongs inside a for/while/do loop or a switch"),
@@ -149,19 +150,49 @@ def message_diagnostic(msg: GlslangMessage, pp: Preprocessed, entry_span: Span,
     m = _QUOTED.match(msg.text)
     token, detail = (m.group(1), m.group(2)) if m else ("", msg.text)
     detail = _QUALIFIER_NOISE.sub("'", detail).strip().rstrip(".")
-    hint = next((h for key, h in _HINTS if key in detail), "the shader must be valid GLSL") + \
+    hint = next((h for key, h in _HINTS if key in f"{token} {detail}"),
+                "the shader must be valid GLSL") + \
         f" (checked with glslangValidator as GLSL {version})"
     lines = pp.source.text.split("\n")
     if msg.source == 0 and 1 <= msg.line <= len(lines):
         line = lines[msg.line - 1].rstrip("\r")
-        found = _find(line, token) or _find(line,
-                                            detail.rsplit(": ", 1)[-1] if ": " in detail else "")
+        syntax = _SYNTAX.search(detail) if not token else None
+        placed = _unexpected_token(pp, msg.line, syntax) if syntax else None
+        if placed is not None:
+            (start, end), message = placed
+            return Diagnostic(message, Span(pp.source, msg.line, start, msg.line, end), hint)
+        found = _out_of_range(line, token, detail) or _find(line, token) or _find(
+            line, detail.rsplit(": ", 1)[-1] if ": " in detail else "")
         if found is None:  # glslang names an internal operation ('assign'): point at the line
             col = len(line) - len(line.lstrip()) + 1
             found = (col, col + 1)
-        message = f"'{token}': {detail}" if token and _find(line, token) else detail
+        message = _message(token, detail, _find(line, token) is not None, version)
         return Diagnostic(message, Span(pp.source, msg.line, found[0], msg.line, found[1]), hint)
     return Diagnostic(f"'{token}': {detail}" if token else detail, entry_span, hint)
+
+
+def _out_of_range(line: str, token: str, detail: str) -> tuple[int, int] | None:
+    """For `'[' : index out of range 'N'`, the subscript `[N]` itself (not the line's first
+    `[`), and for arrays of arrays the second bracket: glslang gives the line only."""
+    if token == "arrays of arrays":  # the second dimension's bracket
+        second = re.search(r"\]\s*(\[)", line)
+        return (second.start(1) + 1, second.start(1) + 2) if second else None
+    m = re.search(r"out of range '([^']*)'", detail)
+    if token != "[" or m is None:
+        return None
+    at = re.search(r"\[\s*" + re.escape(m.group(1)).replace("\\-", r"-\s*") + r"\s*\]", line)
+    return (at.start() + 1, at.end() + 1) if at else None
+
+
+def _message(token: str, detail: str, on_line: bool, version: str) -> str:
+    """glslang's message with its subject: the token when the line shows it, the feature
+    glslang names otherwise (`'arrays of arrays' : not supported for this version`)."""
+    if token and "not supported for this version" in detail:
+        return f"{token} are not supported in GLSL {version}" if token.endswith("s") else \
+            f"{token} is not supported in GLSL {version}"
+    if token and (on_line or " " in token):
+        return f"'{token}': {detail}"
+    return detail
 
 
 def validate_user_source(pp: Preprocessed, entry: Entry, entry_span: Span) -> None:
@@ -198,6 +229,35 @@ def _token_text(kind: str) -> str | None:
             and kind != "IDENTIFIER"):
         return kind.lower()  # keywords: RETURN -> return, FLOAT -> float
     return None
+
+
+# what an operand may follow: an operator, an opening bracket or a comma
+_WANTS_OPERAND = re.compile(r"(\+\+|--|&&|\|\||\^\^|<<|>>|[<>=!]=|[-+*/%<>=&|^!~?:,(\[])\s*$")
+
+
+def _unexpected_token(pp: Preprocessed, line_no: int,
+                      syntax: re.Match[str]) -> tuple[tuple[int, int], str] | None:
+    """Where on its line glslang's `syntax error, unexpected X` is (glslang gives no column),
+    and what it means: of X's occurrences the first that follows an operator, which wanted an
+    operand (`fract(p.x * )`), else the first. None when X is not on the line."""
+    tok = _token_text(syntax.group(1).strip())
+    code = strip_comments(pp.source, pp.line_starts, check_ascii=False).split("\n")
+    line = code[line_no - 1] if line_no <= len(code) else ""
+    cols = [k.start() for k in re.finditer(re.escape(tok), line)] if tok else []
+    if tok is None or not cols:
+        return None
+    after = [(c, w) for c in cols if (w := _WANTS_OPERAND.search(line[:c])) is not None]
+    col, before = after[0] if after else (cols[0], None)
+    expected = [_token_text(e.strip()) for e in (syntax.group(2) or "").split(" or ") if e.strip()]
+    if expected and all(expected):
+        wanted = " or ".join(f"'{e}'" for e in expected)
+        message = f"syntax error: expected {wanted} before '{tok}'"
+    elif before is not None:
+        message = (f"syntax error: expected an expression after '{before.group(1)}', "
+                   f"found '{tok}'")
+    else:
+        message = f"syntax error: unexpected '{tok}'"
+    return (col + 1, col + 1 + len(tok)), message
 
 
 def refine_syntax_errors(pp: Preprocessed, found: list[Diagnostic]) -> list[Diagnostic]:
