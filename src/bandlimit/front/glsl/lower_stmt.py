@@ -74,7 +74,7 @@ class Declarator:
 class StmtLowerer(CallLowerer):
     def __init__(self, *args: object, **kwargs: object) -> None:
         super().__init__(*args, **kwargs)  # type: ignore[arg-type]
-        self.call_stack: list[str] = []
+        self.call_stack: list[FuncDef] = []  # the definitions being inlined, outermost first
         self.total_iterations = 0
         self.names: dict[Node, str] = {}
 
@@ -384,8 +384,10 @@ class StmtLowerer(CallLowerer):
 
     def inline(self, fn: FuncDef, args: list[Value | None],
                node: TSNode) -> tuple[Value | None, list[Value]]:
-        if fn.name in self.call_stack:
-            chain = " -> ".join(self.call_stack[self.call_stack.index(fn.name):] + [fn.name])
+        # a definition, not a name: an overload may call another overload of its name
+        first = next((i for i, f in enumerate(self.call_stack) if f is fn), None)
+        if first is not None:
+            chain = " -> ".join(f.name for f in [*self.call_stack[first:], fn])
             raise self.error(node, f"recursive call of '{fn.name}' ({chain})",
                              "GLSL has no recursion; rewrite it as a loop with a constant bound")
         if len(self.call_stack) >= MAX_CALL_DEPTH:
@@ -399,7 +401,7 @@ class StmtLowerer(CallLowerer):
         outer = (land(caller.outer_active, caller.local_active()) if caller.scopes[1:]
                  else caller.outer_active)
         self.frame = Frame(fn.name, [caller.scopes[0], params], outer)
-        self.call_stack.append(fn.name)
+        self.call_stack.append(fn)
         try:
             for p, a in zip(fn.params, args):
                 self.name_value(p.name, a)
