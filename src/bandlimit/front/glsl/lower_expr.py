@@ -12,7 +12,7 @@ from collections.abc import Container
 
 from bandlimit.front.glsl.parse import TSNode
 from bandlimit.front.glsl.scope import Frame, Var, is_false, is_true, land, lnot, lor
-from bandlimit.front.glsl.typenames import LowerContext, named_children, text
+from bandlimit.front.glsl.typenames import MAX_NESTING, LowerContext, named_children, text
 from bandlimit.front.glsl.values import (
     ArrayT,
     ArrayVal,
@@ -105,7 +105,13 @@ class ExprLowerer(LowerContext):
         if method is None:
             raise self.error(node, f"unsupported expression ({node.type.replace('_', ' ')})",
                              EXPR_HINT)
-        return self._finish(node, method(node))
+        if self.depth >= MAX_NESTING:
+            raise self.too_deep(node)
+        self.depth += 1
+        try:
+            return self._finish(node, method(node))
+        finally:
+            self.depth -= 1
 
     def _finish(self, node: TSNode, value: Value | None) -> Value:
         """The checks and span bookkeeping of every lowered expression."""
@@ -115,6 +121,17 @@ class ExprLowerer(LowerContext):
                 and value not in self.spans:
             self.spans[value] = self.span(node)
         return value
+
+    def effects(self, node: TSNode) -> bool:
+        """`has_effects`, remembering effect-free subtrees (every part of one is effect-free
+        too): a chain of 1000 `?:` is walked once, not once per `?:`."""
+        start, end = node.start_byte, node.end_byte
+        if any(a <= start and end <= b for a, b in self.pure_spans):
+            return False
+        found = has_effects(node, self.functions)
+        if not found:
+            self.pure_spans.append((start, end))
+        return found
 
     def plain(self, node: TSNode) -> Node:
         """An expression whose value is a scalar, vector or matrix."""
@@ -289,7 +306,7 @@ class ExprLowerer(LowerContext):
             return self.expr(a_node)
         if is_false(cond):
             return self.expr(b_node)
-        if has_effects(a_node, self.functions) or has_effects(b_node, self.functions):
+        if self.effects(a_node) or self.effects(b_node):
             snap = self.frame.snapshot()
             a = self.expr(a_node)
             then_state = self.frame.snapshot()

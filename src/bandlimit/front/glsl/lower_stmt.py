@@ -14,7 +14,6 @@ from dataclasses import dataclass, replace
 
 from bandlimit.front.glsl.calls import CallLowerer, FuncDef
 from bandlimit.front.glsl.loopexit import ExitFolder
-from bandlimit.front.glsl.lower_expr import has_effects
 from bandlimit.front.glsl.parse import TSNode
 from bandlimit.front.glsl.scope import (
     BRK,
@@ -33,7 +32,7 @@ from bandlimit.front.glsl.scope import (
     lnot,
     lor,
 )
-from bandlimit.front.glsl.typenames import named_children, text
+from bandlimit.front.glsl.typenames import MAX_NESTING, named_children, text
 from bandlimit.front.glsl.values import FType, StructVal, Value, zero
 from bandlimit.ir import BOOL, INT, SAMPLER2D, UINT, Node
 from bandlimit.ir.ops import Op
@@ -166,6 +165,15 @@ class StmtLowerer(CallLowerer):
                 self.frame.scopes.pop()
 
     def statement(self, node: TSNode) -> None:
+        if self.depth >= MAX_NESTING:
+            raise self.too_deep(node)
+        self.depth += 1
+        try:
+            self._statement(node)
+        finally:
+            self.depth -= 1
+
+    def _statement(self, node: TSNode) -> None:
         kind = node.type
         if kind == "compound_statement":
             self.block(node)
@@ -376,7 +384,7 @@ class StmtLowerer(CallLowerer):
         """Whether a loop whose condition is dynamic can still have a compile-time bound: a
         constant conjunct (`i < 64 && d > eps`), or a break/return in the body."""
         if (_contains(body, ("break_statement", "return_statement"))
-                or has_effects(cond_node, self.functions)):
+                or self.effects(cond_node)):
             return True
         return any(self.condition(c).op == Op.CONST for c in _conjuncts(cond_node))
 

@@ -12,18 +12,19 @@ from bandlimit.front.glsl.entry import find_entry
 from bandlimit.front.glsl.parse import parse_tree, span_of, syntax_errors
 from bandlimit.front.glsl.preprocess import preprocess
 from bandlimit.front.glsl.source import check_text, read_source
+from bandlimit.front.glsl.typenames import MAX_NESTING
 from bandlimit.front.glsl.unit import ShaderLowerer
 from bandlimit.front.glsl.validate import refine_syntax_errors, validate_user_source
 from bandlimit.ir import Program
 
-# The lowering recurses once per level of syntactic nesting (a few frames each): a `(` or a
-# call inside another, a block inside a block, a function inlined into its caller. glslang
-# rejects sources nested more deeply than its parser stack allows (a few thousand levels) before
-# the lowering runs, so this bound covers every source it accepts (checked at glslang's limits
-# for nested parentheses, calls, `?:` chains and `if` blocks); Python's default of 1000 frames
-# did not (issue 17: RecursionError on large shaders). Since CPython 3.11 (our minimum) a
-# Python-to-Python call keeps its frame off the C stack, so the high limit is safe.
-LOWERING_RECURSION_LIMIT = 100_000
+# The lowering recurses once per level of syntactic nesting, a few Python frames each (about
+# 7 for a call inside a call), and stops with a diagnostic past `MAX_NESTING` levels (an
+# expression, statement or inlined call inside another, counted together); this limit bounds
+# the stack that allows, with room for the frames below the lowering. Python's default of 1000
+# frames did not suffice (issue 17: RecursionError on large shaders). Since CPython 3.11 (our
+# minimum) a Python-to-Python call keeps its frame off the C stack, so the raised limit is
+# safe; a RecursionError is still caught, as a last resort, below.
+LOWERING_RECURSION_LIMIT = 20 * MAX_NESTING + 10_000
 
 
 @contextlib.contextmanager

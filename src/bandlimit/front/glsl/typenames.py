@@ -12,6 +12,13 @@ from bandlimit.ir.program import InlinedCall
 TYPES_HINT = ("supported types: float int uint bool, vec2-4 ivec2-4 uvec2-4 bvec2-4, mat2-4 and "
               "matCxR, sampler2D (uniforms), structs, and one-dimensional arrays of these")
 MAX_ARRAY = 4096
+# Levels of nesting the lowering follows recursively (an expression inside a call, `?:` or
+# operator, a statement inside a block, `if` or loop, an inlined function's body), counted
+# together; past it a diagnostic points at the node (issue 17: RecursionError on deep input).
+# A long flat sum, `a + b + c + ...`, and parentheses do not nest: they are lowered in a loop.
+MAX_NESTING = 4000
+NESTING_HINT = ("split the expression with local variables, or flatten the nested blocks, "
+                "`else if` chains or calls")
 
 
 def named_children(node: TSNode) -> list[TSNode]:
@@ -30,12 +37,18 @@ class LowerContext:
         self.structs: dict[str, StructT] = {}
         self.spans: dict[Node, Span] = {}
         self.calls: dict[Node, InlinedCall] = {}  # result of an inlined user call -> the call
+        self.pure_spans: list[tuple[int, int]] = []  # byte ranges known to have no effects
+        self.depth = 0  # the current nesting (`MAX_NESTING`)
 
     def span(self, node: TSNode) -> Span:
         return span_of(self.pp, node)
 
     def error(self, node: TSNode, message: str, hint: str | None = None) -> BandlimitError:
         return BandlimitError([Diagnostic(message, self.span(node), hint)])
+
+    def too_deep(self, node: TSNode) -> BandlimitError:
+        return self.error(node, f"the shader nests too deeply here (limit {MAX_NESTING} levels "
+                          "of expressions, statements and inlined calls)", NESTING_HINT)
 
     def const_int(self, node: TSNode) -> int:
         """The value of a constant integer expression (array sizes)."""

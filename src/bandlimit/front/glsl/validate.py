@@ -44,6 +44,8 @@ _HINTS = (
     ("too many arguments", "give a constructor as many components as its type has"),
     ("wrong operand types", "both operands need matching types; convert one, e.g. float(i)"),
     ("syntax error", "check the statement just before this point"),
+    ("memory exhausted", "split deeply nested expressions, `?:` or `else if` chains with local "
+     "variables"),
     ("arrays of arrays", "use a one-dimensional array, indexed as a[i * N + j]"),
     ("only allowed in loops",
      "continue belongs inside a for/while/do loop; break inside a loop or switch"),
@@ -187,6 +189,8 @@ def _out_of_range(line: str, token: str, detail: str) -> tuple[int, int] | None:
 def _message(token: str, detail: str, on_line: bool, version: str) -> str:
     """glslang's message with its subject: the token when the line shows it, the feature
     glslang names otherwise (`'arrays of arrays' : not supported for this version`)."""
+    if detail == "memory exhausted":  # bison's words when glslang's parser stack overflows
+        return "the shader nests too deeply for glslangValidator (its parser ran out of stack)"
     if token and "not supported for this version" in detail:
         return f"{token} are not supported in GLSL {version}" if token.endswith("s") else \
             f"{token} is not supported in GLSL {version}"
