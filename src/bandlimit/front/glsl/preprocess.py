@@ -18,40 +18,15 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from bandlimit.diagnostics import BandlimitError, Diagnostic, SourceFile, Span
+from bandlimit.front.glsl.macros import Expander, Macro, predefined
 from bandlimit.front.glsl.ppexpr import PPExprError, evaluate
 
-_TOKEN = re.compile(r"(?P<id>[A-Za-z_]\w*)|(?P<num>\.?\d(?:[eEpP][+-]|[\w.])*)"
-                    r"|(?P<ws>\s+)|(?P<op>.)", re.S)
 _DIRECTIVE = re.compile(r"^[ \t]*#[ \t]*(\w*)(.*)$", re.S)
 _ES100_HINTS = re.compile(r"\b(?:gl_FragColor|gl_FragData|texture2D|varying)\b")
 _WORD = re.compile(r"\w*")
 ES_VERSIONS = ("100", "300 es", "310 es", "320 es")
 _HINT = ("supported directives: #define (object-like and simple function-like), #undef, "
          "#if/#ifdef/#ifndef/#elif/#else/#endif, #version, #extension, #pragma")
-
-Emit = Callable[[str, int, bool], None]
-
-# Bounds on macro expansion (issue 17: `#define A1 (A0+A0)` ... 39 levels doubles 39 times):
-# the characters expansions produce, summed over every level of nesting (so the work done is
-# bounded too, not only the output), and how deeply expansions may nest.
-MAX_EXPANSION = 1 << 20
-MAX_MACRO_DEPTH = 200
-
-
-_LIMIT_HINT = ("a macro that uses another one twice doubles with every level; write the "
-               "repeated part as a function or a local variable")
-
-
-class _ExpansionLimit(Exception):
-    """An expansion past `MAX_EXPANSION` or `MAX_MACRO_DEPTH` (the caller adds the position)."""
-
-
-@dataclass(frozen=True, slots=True)
-class Macro:
-    name: str
-    body: str
-    params: tuple[str, ...] | None  # None: object-like
-
 
 @dataclass(frozen=True)
 class Preprocessed:
@@ -135,122 +110,6 @@ def strip_comments(source: SourceFile, line_starts: tuple[int, ...],
     return "".join(out)
 
 
-class _Expander:
-    """Macro table and expansion; positions are reported through `emit`."""
-
-    def __init__(self, macros: dict[str, Macro]) -> None:
-        self.macros = macros
-        self.produced = 0  # characters all expansions so far produced (`MAX_EXPANSION`)
-        self.depth = 0
-
-    def expand_text(self, text: str, hide: frozenset[str]) -> str:
-        if self.depth >= MAX_MACRO_DEPTH:
-            raise _ExpansionLimit(f"macro expansions nest more than {MAX_MACRO_DEPTH} deep")
-        parts: list[str] = []
-        self.depth += 1
-        try:
-            self.expand(text, 0, hide, lambda s, _o, _l: parts.append(s), None)
-        finally:
-            self.depth -= 1
-        out = "".join(parts)
-        self.produced += len(out)
-        if self.produced > MAX_EXPANSION:
-            raise _ExpansionLimit(f"macro expansion is too large (over {MAX_EXPANSION} characters)")
-        return out
-
-    def guarded_text(self, text: str, error: Callable[[str, str], BandlimitError]) -> str:
-        """`expand_text` at the top level, a limit turned into `error(message, hint)`."""
-        try:
-            return self.expand_text(text, frozenset())
-        except _ExpansionLimit as exc:
-            raise error(str(exc), _LIMIT_HINT) from None
-
-    def expand(self, text: str, base: int, hide: frozenset[str], emit: Emit,
-               error: Callable[..., BandlimitError] | None) -> None:
-        """Expand `text` (starting at source offset `base`), emitting literal text and
-        expansions; `error(message, offset)` builds a diagnostic (None: nested, where a limit
-        passes up to the outermost expansion, whose macro name the diagnostic points at)."""
-        pos, n = 0, len(text)
-        lit_start = 0
-        while pos < n:
-            m = _TOKEN.match(text, pos)
-            assert m is not None
-            name = m.group("id")
-            macro = self.macros.get(name) if name else None
-            if macro is None or name in hide:
-                pos = m.end()
-                continue
-            try:
-                body, end = self._occurrence(text, m, macro, hide, base, error)
-            except _ExpansionLimit as exc:
-                if error is None:
-                    raise
-                raise error(str(exc), base + m.start(), _LIMIT_HINT, len(name)) from None
-            if body is None:
-                pos = end
-                continue
-            if lit_start < m.start():
-                emit(text[lit_start:m.start()], base + lit_start, True)
-            emit(f" {body.replace(chr(10), ' ')} ", base + m.start(), False)
-            newlines = text.count("\n", m.start(), end)
-            for _ in range(newlines):  # keep the line count when a call spans lines
-                emit("\n", base + m.start(), False)
-            pos = lit_start = end
-        if lit_start < n:
-            emit(text[lit_start:], base + lit_start, True)
-
-    def _occurrence(self, text: str, m: re.Match[str], macro: Macro, hide: frozenset[str],
-                    base: int, error: Callable[..., BandlimitError] | None,
-                    ) -> tuple[str | None, int]:
-        """The expansion of the macro named at `m` and where its call ends; no expansion (None)
-        for a function-like macro's name without a well-formed call."""
-        name, end = macro.name, m.end()
-        if macro.params is None:
-            return self.expand_text(macro.body, hide | {name}), end
-        call = self._call_args(text, end)
-        if call is None:
-            if self._unterminated(text, end) and error is not None:
-                raise error(f"unterminated call of macro {name}", base + m.start())
-            return None, end
-        args, end = call
-        if len(args) != len(macro.params) and not (args == [""] and not macro.params):
-            if error is not None:
-                raise error(f"macro {name} takes {len(macro.params)} argument(s), "
-                            f"got {len(args)}", base + m.start())
-            return None, end
-        expanded = {p: self.expand_text(a, hide) for p, a in zip(macro.params, args)}
-        subst = "".join(
-            expanded.get(t.group(0), t.group(0)) if t.group("id") else t.group(0)
-            for t in _TOKEN.finditer(macro.body))
-        return self.expand_text(subst, hide | {name}), end
-
-    @staticmethod
-    def _call_args(text: str, pos: int) -> tuple[list[str], int] | None:
-        m = re.compile(r"\s*\(").match(text, pos)
-        if m is None:
-            return None
-        depth, i, start = 1, m.end(), m.end()
-        args: list[str] = []
-        while i < len(text):
-            ch = text[i]
-            if ch == "(":
-                depth += 1
-            elif ch == ")":
-                depth -= 1
-                if depth == 0:
-                    args.append(text[start:i].strip())
-                    return args, i + 1
-            elif ch == "," and depth == 1:
-                args.append(text[start:i].strip())
-                start = i + 1
-            i += 1
-        return None
-
-    @staticmethod
-    def _unterminated(text: str, pos: int) -> bool:
-        return re.compile(r"\s*\(").match(text, pos) is not None
-
-
 def _version_of(lines: list[str]) -> tuple[str | None, int]:
     """The `#version` text and its zero-based line, or (None, -1)."""
     for i, line in enumerate(lines):
@@ -284,6 +143,16 @@ _VERSION_HINT = ("write #version 330 (desktop), #version 300 es or #version 100 
                  "or leave the line out")
 
 
+def _checked_dialect(source: SourceFile, line_starts: tuple[int, ...],
+                     stripped: str) -> tuple[str | None, int, bool]:
+    """`_dialect`, with a `#version` glslang does not know as a diagnostic."""
+    version, version_line, es = _dialect(stripped)
+    if version is not None:
+        at = _version_number_at(stripped.split("\n"), line_starts, version_line)
+        _check_version(version, source, line_starts, at)
+    return version, version_line, es
+
+
 def _version_number_at(lines: list[str], line_starts: tuple[int, ...], version_line: int) -> int:
     """The source offset of the text after `#version` (where its diagnostics point)."""
     m = _DIRECTIVE.match(lines[version_line])
@@ -291,9 +160,14 @@ def _version_number_at(lines: list[str], line_starts: tuple[int, ...], version_l
     return line_starts[version_line] + m.start(2) + len(m.group(2)) - len(m.group(2).lstrip())
 
 
-def _check_version(version: str, error: Callable[[str, int], BandlimitError]) -> None:
+def _check_version(version: str, source: SourceFile, line_starts: tuple[int, ...],
+                   at: int) -> None:
     """A `#version` glslang knows (desktop with an optional profile, or ES), else a diagnostic
-    on the number (glslang's own message names a temporary file and the next line)."""
+    on its number at offset `at` (glslang's own names a temporary file and the next line)."""
+
+    def error(message: str, width: int) -> BandlimitError:
+        return _error_at(source, line_starts, message, at, _VERSION_HINT, width)
+
     words = version.split()
     desktop = (len(words) in (1, 2) and words[0] in _DESKTOP_VERSIONS
                and (len(words) == 1 or words[1] in ("core", "compatibility")))
@@ -305,16 +179,6 @@ def _check_version(version: str, error: Callable[[str, int], BandlimitError]) ->
                     len(words[0]))
     raise error(f"unsupported GLSL version '{shown}'" if words else "#version needs a number",
                 max(1, len(words[0]) if words else 1))
-
-
-def _predefined(version: str | None, es: bool) -> dict[str, Macro]:
-    """The macros GLSL defines before the first line (`__VERSION__`, and `GL_ES` for ES)."""
-    number = (version or ("100" if es else "330")).split()[0]
-    macros = {"__VERSION__": Macro("__VERSION__", number, None)}
-    if es:
-        macros["GL_ES"] = Macro("GL_ES", "1", None)
-        macros["GL_FRAGMENT_PRECISION_HIGH"] = Macro("GL_FRAGMENT_PRECISION_HIGH", "1", None)
-    return macros
 
 
 class _Output:
@@ -347,13 +211,9 @@ def preprocess(source: SourceFile) -> Preprocessed:
     line_starts = _line_starts(source.text)
     stripped = strip_comments(source, line_starts)
     lines = stripped.split("\n")
-    version, version_line, es = _dialect(stripped)
-    if version is not None:
-        at = _version_number_at(lines, line_starts, version_line)
-        _check_version(version, lambda message, width: _error_at(
-            source, line_starts, message, at, _VERSION_HINT, width))
-    macros = _predefined(version, es)
-    expander = _Expander(macros)
+    version, version_line, es = _checked_dialect(source, line_starts, stripped)
+    macros = predefined(version, es)
+    expander = Expander(macros)
     out = _Output()
     emit = out.emit
 
@@ -410,7 +270,7 @@ def preprocess(source: SourceFile) -> Preprocessed:
 
 
 def _directive(name: str, body: str, at: int, line: int, version_line: int, active: bool,
-               stack: list[list[bool]], macros: dict[str, Macro], expander: _Expander,
+               stack: list[list[bool]], macros: dict[str, Macro], expander: Expander,
                error: Callable[..., BandlimitError]) -> None:
     """Apply one directive (`name` without '#') to the conditional stack and macro table."""
     words = body.split()
@@ -484,7 +344,7 @@ def _define(body: str, at: int, macros: dict[str, Macro],
 _DEFINED = re.compile(r"\bdefined\s*(?:\(\s*([A-Za-z_]\w*)\s*\)|([A-Za-z_]\w*))")
 
 
-def _condition(body: str, at: int, expander: _Expander,
+def _condition(body: str, at: int, expander: Expander,
                error: Callable[..., BandlimitError]) -> bool:
     text = _DEFINED.sub(lambda m: "1" if (m.group(1) or m.group(2)) in expander.macros else "0",
                         body)
