@@ -14,7 +14,6 @@ from dataclasses import dataclass, replace
 
 from bandlimit.front.glsl.calls import CallLowerer, FuncDef
 from bandlimit.front.glsl.loopexit import ExitFolder
-from bandlimit.front.glsl.lower_expr import has_effects
 from bandlimit.front.glsl.parse import TSNode
 from bandlimit.front.glsl.scope import (
     BRK,
@@ -33,7 +32,7 @@ from bandlimit.front.glsl.scope import (
     lnot,
     lor,
 )
-from bandlimit.front.glsl.typenames import named_children, text
+from bandlimit.front.glsl.typenames import MAX_NESTING, named_children, text
 from bandlimit.front.glsl.values import FType, StructVal, Value, zero
 from bandlimit.ir import BOOL, INT, SAMPLER2D, UINT, Node
 from bandlimit.ir.ops import Op
@@ -74,7 +73,7 @@ class Declarator:
 class StmtLowerer(CallLowerer):
     def __init__(self, *args: object, **kwargs: object) -> None:
         super().__init__(*args, **kwargs)  # type: ignore[arg-type]
-        self.call_stack: list[str] = []
+        self.call_stack: list[FuncDef] = []  # the definitions being inlined, outermost first
         self.total_iterations = 0
         self.names: dict[Node, str] = {}
 
@@ -166,6 +165,15 @@ class StmtLowerer(CallLowerer):
                 self.frame.scopes.pop()
 
     def statement(self, node: TSNode) -> None:
+        if self.depth >= MAX_NESTING:
+            raise self.too_deep(node)
+        self.depth += 1
+        try:
+            self._statement(node)
+        finally:
+            self.depth -= 1
+
+    def _statement(self, node: TSNode) -> None:
         kind = node.type
         if kind == "compound_statement":
             self.block(node)
@@ -376,7 +384,7 @@ class StmtLowerer(CallLowerer):
         """Whether a loop whose condition is dynamic can still have a compile-time bound: a
         constant conjunct (`i < 64 && d > eps`), or a break/return in the body."""
         if (_contains(body, ("break_statement", "return_statement"))
-                or has_effects(cond_node, self.functions)):
+                or self.effects(cond_node)):
             return True
         return any(self.condition(c).op == Op.CONST for c in _conjuncts(cond_node))
 
@@ -384,8 +392,10 @@ class StmtLowerer(CallLowerer):
 
     def inline(self, fn: FuncDef, args: list[Value | None],
                node: TSNode) -> tuple[Value | None, list[Value]]:
-        if fn.name in self.call_stack:
-            chain = " -> ".join(self.call_stack[self.call_stack.index(fn.name):] + [fn.name])
+        # a definition, not a name: an overload may call another overload of its name
+        first = next((i for i, f in enumerate(self.call_stack) if f is fn), None)
+        if first is not None:
+            chain = " -> ".join(f.name for f in [*self.call_stack[first:], fn])
             raise self.error(node, f"recursive call of '{fn.name}' ({chain})",
                              "GLSL has no recursion; rewrite it as a loop with a constant bound")
         if len(self.call_stack) >= MAX_CALL_DEPTH:
@@ -399,7 +409,7 @@ class StmtLowerer(CallLowerer):
         outer = (land(caller.outer_active, caller.local_active()) if caller.scopes[1:]
                  else caller.outer_active)
         self.frame = Frame(fn.name, [caller.scopes[0], params], outer)
-        self.call_stack.append(fn.name)
+        self.call_stack.append(fn)
         try:
             for p, a in zip(fn.params, args):
                 self.name_value(p.name, a)
