@@ -187,8 +187,10 @@ def test_the_report_of_a_compiled_builtin() -> None:
     report = cost_report(shade_source(path), ours)
     assert isinstance(report, CostReport) and report.ours is not None
     assert report.supersampled.ops == 16 * report.original.ops + 16 * SAMPLE_OVERHEAD
-    # two exact pulse trains and their x-derivatives: every fract has two regimes, both counted
-    assert report.ours.transcendentals > 16 and report.ours.ops > 20 * report.original.ops
+    # two exact pulse trains (value and slope in one call each, issue 15's fused helpers), both
+    # regimes counted: far heavier than the original, lighter than 16 samples
+    assert report.ours.transcendentals >= 8 and report.ours.ops > 10 * report.original.ops
+    assert report.ours.ops < report.supersampled.ops
     assert report.ratio() == pytest.approx(report.ours.ops / report.supersampled.ops)
     record = report.to_json()
     assert set(record) >= {"original", "16spp", "ours", "ours_over_original", "ours_over_16spp"}
@@ -210,7 +212,7 @@ def test_compile_and_eval_json_carry_the_cost(tmp_path: Path,
     out = f"{tmp_path}/checker2_bl.glsl"
     assert main(["compile", "checker2", "-o", out, "--no-verify", "--json"]) == 0
     cost = json.loads(capsys.readouterr().out)["cost"]
-    assert cost["ours"]["ops"] > cost["16spp"]["ops"] > cost["original"]["ops"] > 0
+    assert cost["16spp"]["ops"] > cost["ours"]["ops"] > cost["original"]["ops"] > 0  # issue 15
     assert main(["eval", "checker2", out, "--res", "16", "--gt-spp", "16", "--frames", "1",
                  "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["cost"] == cost

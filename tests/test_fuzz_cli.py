@@ -4,9 +4,8 @@
 
 The harness is tested on made-up outcomes first (each promise it checks can be seen broken),
 the worker on fake commands (a traceback, an exit code, a spin, a crash), then 500 seeded cases
-run through the real CLI. The failure classes the fuzzer found that other issue 17 fixes remove
-are listed in KNOWN (with their minimal reproducers as xfail tests below); until those land, the
-500 cases fail only on a class that is not listed, and xfail on a listed one.
+run through the real CLI, none of which may fail. The classes the fuzzer found (markup in
+echoed paths, a RecursionError on long sums) are fixed; their minimal reproducers are below.
 """
 
 from __future__ import annotations
@@ -23,8 +22,6 @@ from pathlib import Path
 import pytest
 
 from bandlimit.bench.cli_fuzz import (
-    CaseResult,
-    Failure,
     Invocation,
     judge,
     judge_stderr,
@@ -192,17 +189,6 @@ def test_the_worker_captures_output_tracebacks_hangs_and_crashes(tmp_path: Path)
 
 # -- the fuzz target ---------------------------------------------------------------------------
 
-# Failure classes the fuzzer found whose fixes are other issue 17 work (the lead merges them);
-# each has a minimal reproducer among the xfail tests below. (symptom, test on the failure).
-def known(failure: Failure, result: CaseResult) -> str | None:
-    odd_name = any(c in result.mutant.name for c in "[]:")
-    if odd_name and failure.symptom in ("wrong result", "diagnostic"):
-        return "item 1: rich markup and emoji codes in echoed paths"
-    if failure.symptom == "traceback" and failure.detail.startswith("RecursionError"):
-        return "item 2: RecursionError on a long sum (rewrite/polynomials.py)"
-    return None
-
-
 @pytest.mark.slow
 def test_fuzz_cli_cases(tmp_path: Path) -> None:
     (tmp_path / "case" / "tmp").mkdir(parents=True)
@@ -212,23 +198,18 @@ def test_fuzz_cli_cases(tmp_path: Path) -> None:
         results = [run_case(seed, runner, tmp_path / "case") for seed in range(CASES)]
     finally:
         runner.close()
-    failures = [(f, r) for r in results for f in r.failures]
-    unknown = [f"seed {f.seed}: {f.describe()}\n{f.stderr[-400:]}" for f, r in failures
-               if known(f, r) is None]
-    assert unknown == []
+    failures = [f"seed {f.seed}: {f.describe()}\n{f.stderr[-400:]}"
+                for r in results for f in r.failures]
+    assert failures == []
     exits = Counter(o.rc for r in results for _, o in r.outcomes)
     assert exits[0] > 0.1 * CASES and exits[2] > CASES  # both accepted and rejected inputs
-    found = sorted({k for f, r in failures if (k := known(f, r))})
-    if found:
-        pytest.xfail("known issue 17 failures: " + "; ".join(found))
 
 
-# -- minimal reproducers of the known classes (xfail until the other fixes are merged) ----------
+# -- minimal reproducers of the classes the fuzzer found (issue 17 items 1 and 2) -------------
 
 SHADE = "vec3 shade(vec2 p) {\n    return vec3(step(0.5, fract(p.x)));\n}\n"
 
 
-@pytest.mark.xfail(strict=False, reason="issue 17 item 1: markup in echoed paths (cli fix)")
 @pytest.mark.parametrize("name", ["[x].glsl", ":x:.glsl", "[bold]x.glsl"])
 def test_a_path_with_markup_is_echoed_as_it_is(name: str, tmp_path: Path,
                                                capsys: pytest.CaptureFixture[str]) -> None:
@@ -241,7 +222,6 @@ def test_a_path_with_markup_is_echoed_as_it_is(name: str, tmp_path: Path,
     assert capsys.readouterr().err.startswith(f"{shader}:1:")
 
 
-@pytest.mark.xfail(strict=False, reason="issue 17 item 2: long sums (front/ir fix)")
 @pytest.mark.parametrize("terms", [300, 3000])
 def test_a_long_sum_compiles(terms: int, tmp_path: Path) -> None:
     shader = tmp_path / "sum.glsl"

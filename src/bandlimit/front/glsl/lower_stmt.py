@@ -38,7 +38,8 @@ from bandlimit.ir import BOOL, INT, SAMPLER2D, UINT, Node
 from bandlimit.ir.ops import Op
 
 MAX_ITERATIONS = 4096  # per loop
-MAX_TOTAL_ITERATIONS = 1 << 16  # over the whole shader (nested loops, inlined calls)
+MAX_TOTAL_ITERATIONS = 4096  # over the whole shader (nested loops, inlined calls): unrolling
+# 65 536 iterations took 17 s of CPU in `check` (issue 17, the CLI fuzz target), 4096 about 4 s
 MAX_CALL_DEPTH = 64
 LOOP_HINT = (f"loops are unrolled: give each a compile-time bound of at most {MAX_ITERATIONS} "
              f"iterations, e.g. for (int i = 0; i < 64; i++) {{ if (done) break; }}")
