@@ -231,3 +231,15 @@ def test_a_long_sum_compiles(terms: int, tmp_path: Path) -> None:
     out = tmp_path / "sum_bl.glsl"
     assert cli_main(["compile", str(shader), "-o", str(out), "--no-verify"]) == 0
     assert validate_output(out.read_text()) == ""
+
+
+def test_a_range_of_billions_of_periods_is_not_enumerated(tmp_path: Path) -> None:
+    # fuzz seed 3330 (bricks with a changed number): `mod(x, 1e38)` has range [0, 1e38], and
+    # asking whether `mod(xm + 10, 20)` is affine over it listed 5e36 breaks (ValueError)
+    shader = tmp_path / "huge_range.glsl"
+    shader.write_text("vec3 shade(vec2 p) {\n    float xm = mod(p.x * 20.0, 1e38);\n"
+                      "    return vec3(mod(xm + 10.0, 20.0) / 20.0);\n}\n")
+    assert cli_main(["check", str(shader)]) == 0
+    out = tmp_path / "huge_range_bl.glsl"
+    assert cli_main(["compile", str(shader), "-o", str(out), "--no-verify"]) == 0
+    assert validate_output(out.read_text()) == ""

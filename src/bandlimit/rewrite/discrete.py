@@ -275,4 +275,4 @@ def affine_over_range(matched: Matched, n: Node, ranges: Callable[[Node], Interv
     if None in others or not (math.isfinite(lo) and math.isfinite(hi)):
         return False
     slack = 0.0 if rule.name in _KINKED else 1e-6 * max(1.0, abs(lo), abs(hi))
-    return len(rule.breaks(*others).within(lo - slack, hi + slack)) == 0
+    return not rule.breaks(*others).any_within(lo - slack, hi + slack)

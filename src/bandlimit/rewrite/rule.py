@@ -43,6 +43,13 @@ class Breaks:
             pts = (k[:, None] * self.period + np.array(self.points)[None, :]).ravel()
         return pts[(pts > lo) & (pts < hi)]
 
+    def any_within(self, lo: float, hi: float) -> bool:
+        """Whether a break lies in (lo, hi), without listing the breaks of a range that spans
+        billions of periods (`within` would allocate them all: a fuzzed `1e30 * x`)."""
+        if self.period is not None and self.points and hi - lo > self.period:
+            return True  # every period holds each of its points
+        return len(self.within(lo, hi)) > 0
+
     @property
     def smooth(self) -> bool:
         return not self.points
