@@ -45,6 +45,7 @@ MIN_SIGMA = 1e-3
 MAX_SEED = 2**64 - 1
 MAX_FRAMES = 10_000
 MAX_COUNT = 1_000_000  # population, generations, restarts
+MAX_JOBS = 256  # local worker processes, each with its own GL context
 MAX_SECONDS = 7 * 24 * 3600.0
 FLOAT32_MAX = 3.4028234663852886e38  # a float uniform is a GLSL float
 INT32 = (-(2**31), 2**31 - 1)
@@ -100,6 +101,15 @@ samples = bounded(int, 1, MAX_SPP, "samples per pixel")
 sigma = bounded(float, MIN_SIGMA, MAX_SIGMA, "a kernel std. dev. in pixels")
 seed = bounded(int, 0, MAX_SEED, "a non-negative seed")
 frames = bounded(int, 1, MAX_FRAMES, "a number of frames")
+jobs = bounded(int, 1, MAX_JOBS, "a number of worker processes")
+
+
+def ray_address(text: str) -> str:
+    """`auto`, `local`, `HOST:PORT` or `ray://HOST:PORT`: one word, as `ray.init` takes it."""
+    value = text.strip()
+    if not value or any(c.isspace() or not c.isprintable() for c in value):
+        raise argparse.ArgumentTypeError(f"expected auto, local or a Ray address, got {text!r}")
+    return value
 
 
 def assignment(text: str) -> tuple[str, str]:
@@ -171,6 +181,16 @@ def add_sigma(p: argparse.ArgumentParser) -> None:
 def add_view(p: argparse.ArgumentParser, what: str) -> None:
     p.add_argument("--view", type=int, default=0,
                    help=f"{what}: 0-4 training or 5-9 validation (default 0)")
+
+
+def add_batch(p: argparse.ArgumentParser, what: str) -> None:
+    """Where a directory's shaders run (docs/scale.md)."""
+    group = p.add_mutually_exclusive_group()
+    group.add_argument("--jobs", type=jobs, default=1, metavar="N",
+                       help=f"{what}: N local worker processes, each with its own GL context "
+                       "(default 1: this process)")
+    group.add_argument("--ray", type=ray_address, metavar="auto|local|ADDRESS",
+                       help=f"{what}: on a Ray cluster (pip install 'bandlimit[cluster]')")
 
 
 def add_render_inputs(p: argparse.ArgumentParser) -> None:

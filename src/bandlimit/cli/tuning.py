@@ -19,7 +19,7 @@ from bandlimit.cli.arguments import (
     add_ground_truth_spp,
     add_render_inputs,
     add_resolution,
-    add_shader,
+    add_batch,
     add_target,
     argument_error,
     nonnegative,
@@ -34,19 +34,38 @@ from bandlimit.cli.arguments import (
 from bandlimit.diagnostics import BandlimitError, Diagnostic
 
 if TYPE_CHECKING:
-    from bandlimit.search.tune import TuneResult
+    from bandlimit.search.tune import TuneOptions, TuneResult
+
+
+def tune_options(args: argparse.Namespace) -> TuneOptions:
+    from bandlimit.search.genetic import GeneticOptions
+    from bandlimit.search.simplex import SimplexOptions
+    from bandlimit.search.tune import TuneOptions
+
+    try:
+        options = TuneOptions(
+            GeneticOptions(population=args.population, generations=args.generations,
+                           restarts=args.restarts, seed=args.seed),
+            SimplexOptions(restarts=args.simplex_restarts, seed=args.seed),
+            budget_s=args.budget, resolution=args.res, gt_spp=args.gt_spp, target=args.target)
+    except ValueError as exc:
+        raise argument_error(str(exc)) from exc
+    return options
 
 
 def run_tune(args: argparse.Namespace, out: Console) -> int:
     from bandlimit.files import STDOUT, check_output_path, write_atomic
     from bandlimit.front.glsl import load_shader
-    from bandlimit.search.genetic import GeneticOptions
     from bandlimit.search.log import write_log
     from bandlimit.search.progress import RichProgress
-    from bandlimit.search.simplex import SimplexOptions
-    from bandlimit.search.tune import TuneOptions, tune
+    from bandlimit.search.tune import tune
     from bandlimit.summary import summarize
 
+    if Path(args.shader).is_dir():
+        return run_tune_directory(args, out)
+    if args.jobs != 1 or args.ray:
+        raise argument_error("--jobs and --ray tune a directory of shaders",
+                             "give a directory, or drop them for one shader")
     path = resolve_shader_path(args.shader)
     if args.output == STDOUT and not args.log:
         raise argument_error("-o - writes the shader to standard output; name the log with --log")
@@ -56,14 +75,7 @@ def run_tune(args: argparse.Namespace, out: Console) -> int:
     if log_path.resolve() == Path(args.output).resolve():
         raise BandlimitError([Diagnostic("the log would overwrite the output", path=str(log_path),
                                          hint="give --log another name, e.g. out.tune.json")])
-    try:
-        options = TuneOptions(
-            GeneticOptions(population=args.population, generations=args.generations,
-                           restarts=args.restarts, seed=args.seed),
-            SimplexOptions(restarts=args.simplex_restarts, seed=args.seed),
-            budget_s=args.budget, resolution=args.res, gt_spp=args.gt_spp, target=args.target)
-    except ValueError as exc:
-        raise argument_error(str(exc)) from exc
+    options = tune_options(args)
     program = load_shader(path, entry=args.entry)
     uniforms = frozenset(summarize(program).uniforms)
     with RichProgress(plain_console(stderr=True)) as bars:
@@ -78,6 +90,26 @@ def run_tune(args: argparse.Namespace, out: Console) -> int:
         out.print("interrupted: wrote the best result found so far")
         return 130
     return 0
+
+
+def run_tune_directory(args: argparse.Namespace, out: Console) -> int:
+    """`tune DIR -o OUTDIR`: every shader file under DIR (bench/batch.py)."""
+    from bandlimit.bench.batch import tune_directory
+    from bandlimit.bench.pool import Placement
+
+    if args.log or args.uniform or args.texture:
+        raise argument_error("--log, --uniform and --texture apply to one shader",
+                             "a directory's logs go beside its outputs in OUTDIR")
+    err = plain_console(stderr=True)
+    result = tune_directory(Path(args.shader), Path(args.output), tune_options(args),
+                            placement=Placement(args.jobs, args.ray), entry=args.entry,
+                            events=lambda line: err.print(line))
+    out.print(f"{len(result.tuned)} tuned, {len(result.skipped)} up to date, "
+              f"{len(result.failed)} failed of {result.total} in {result.seconds:.1f} s; "
+              f"outputs in {args.output}")
+    for name, error in result.failed.items():
+        out.print(f"failed: {name}: {error}")
+    return 2 if result.failed else 0
 
 
 def print_tune(args: argparse.Namespace, out: Console, result: TuneResult, path: Path) -> None:
@@ -105,8 +137,11 @@ def add_tune(sub: Subparsers) -> None:
                        "training views; scored on the validation views. Writes the specialized "
                        "band-limited shader and a JSON log. Ctrl-C stops and writes the best "
                        "result so far.")
-    add_shader(p, example="circles1")
-    p.add_argument("-o", "--output", required=True, help="the band-limited GLSL file to write")
+    p.add_argument("shader", help="a GLSL file, the name of a built-in shader (e.g. circles1), "
+                   "or a directory: every shader file under it (docs/scale.md)")
+    p.add_argument("-o", "--output", required=True,
+                   help="the band-limited GLSL file to write (a directory's: the output "
+                   "directory, mirroring it)")
     p.add_argument("--log", metavar="FILE.json",
                    help="the JSON log (default: OUTPUT with .tune.json)")
     p.add_argument("--budget", type=seconds, metavar="SECONDS",
@@ -126,6 +161,7 @@ def add_tune(sub: Subparsers) -> None:
     add_target(p, "GLSL dialect of the output")
     add_entry(p)
     add_render_inputs(p)
+    add_batch(p, "a directory")
     p.set_defaults(func=run_tune)
 
 
