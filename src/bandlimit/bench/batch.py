@@ -32,7 +32,7 @@ from pathlib import Path
 
 from bandlimit import __version__
 from bandlimit.bench.corpus import shader_files
-from bandlimit.bench.pool import Placement, WorkerLost, run_jobs
+from bandlimit.bench.pool import SERIAL, Placement, WorkerLost, run_jobs
 from bandlimit.diagnostics import BandlimitError, Diagnostic
 from bandlimit.files import write_atomic
 from bandlimit.search.tune import TuneOptions
@@ -40,6 +40,7 @@ from bandlimit.search.tune import TuneOptions
 MANIFEST = ".bandlimit-batch.json"
 MANIFEST_FORMAT = 1
 Events = Callable[[str], None]
+DEFAULT_OPTIONS = TuneOptions()
 
 
 @dataclass(frozen=True)
@@ -178,8 +179,8 @@ def check_batch(directory: Path, out_dir: Path, options: TuneOptions) -> None:
                                               "give -o a directory outside it")])
 
 
-def tune_directory(directory: Path, out_dir: Path, options: TuneOptions = TuneOptions(), *,
-                   placement: Placement = Placement(), entry: str | None = None,
+def tune_directory(directory: Path, out_dir: Path, options: TuneOptions = DEFAULT_OPTIONS, *,
+                   placement: Placement = SERIAL, entry: str | None = None,
                    events: Events = lambda line: None) -> BatchResult:
     """Tune every shader file under `directory` into `out_dir`, skipping those up to date."""
     start = time.monotonic()

@@ -30,6 +30,7 @@ import moderngl
 import numpy as np
 
 from bandlimit.back.glsl import EmitOptions, emit_program
+from bandlimit.bench.pool import SERIAL, Placement, run_jobs
 from bandlimit.compiler import CompileOptions
 from bandlimit.defaults import BASELINE_SEED, BASELINE_SPP, GROUND_TRUTH_SEED, SIGMA
 from bandlimit.diagnostics import BandlimitError
@@ -211,22 +212,38 @@ def resolve_suite(suite: str) -> Path:
     return directory
 
 
+def _measure_job(job: tuple[Path, str, CorpusOptions]) -> CorpusRow:
+    """`measure_file` in a worker process (`pool.run_jobs`): its own GL context and cache."""
+    path, name, options = job
+    return measure_file(path, name, options, ctx=gl_context(), cache=GroundTruthCache())
+
+
 def run_corpus(suite: str, options: CorpusOptions = CorpusOptions(), *,
                only: tuple[str, ...] = (), events: Events = lambda s: None,
-               cache: GroundTruthCache | None = None) -> CorpusResult:
-    """Every shader file of the suite (or those whose name or stem is in `only`)."""
+               cache: GroundTruthCache | None = None, placement: Placement = SERIAL
+               ) -> CorpusResult:
+    """Every shader file of the suite (or those whose name or stem is in `only`), in this
+    process or where `placement` says (rows in path order either way)."""
     directory = resolve_suite(suite)
     start = time.monotonic()
     ctx = gl_context()
     cache = cache or GroundTruthCache()
-    rows = []
+    jobs = []
     for path in shader_files(directory):
         name = path.relative_to(directory).with_suffix("").as_posix()
-        if only and name not in only and path.stem not in only:
-            continue
-        rows.append(measure_file(path, name, options, ctx=ctx, cache=cache))
-        r = rows[-1]
+        if not only or name in only or path.stem in only:
+            jobs.append((path, name, options))
+    rows: list[CorpusRow | None] = [None] * len(jobs)
+    results = (((i, measure_file(*job, ctx=ctx, cache=cache)) for i, job in enumerate(jobs))
+               if placement == SERIAL else run_jobs(_measure_job, jobs, placement))
+    for done, (index, outcome) in enumerate(results, 1):
+        name = jobs[index][1]
+        r = (outcome if isinstance(outcome, CorpusRow)
+             else CorpusRow(name, "crash", _first_line(outcome)))
+        rows[index] = r
         detail = (" ".join(f"{m} {v:.4f}" for m, v in r.l2.items()) if r.measured
                   else f"{r.status}: {r.error}")
-        events(f"{name}: {detail} ({r.seconds:.1f} s)")
-    return CorpusResult(suite, device_name(ctx), options, tuple(rows), time.monotonic() - start)
+        prefix = f"[{done}/{len(jobs)}] " if placement != SERIAL else ""
+        events(f"{prefix}{name}: {detail} ({r.seconds:.1f} s)")
+    return CorpusResult(suite, device_name(ctx), options, tuple(r for r in rows if r),
+                        time.monotonic() - start)

@@ -52,6 +52,9 @@ class Placement:
         return "in this process" if self.workers == 1 else f"in {self.workers} worker processes"
 
 
+SERIAL = Placement()
+
+
 class WorkerLost(Exception):
     """The process running a job died before it returned."""
 
@@ -59,10 +62,11 @@ class WorkerLost(Exception):
 def run_jobs(work: Callable[[J], R], jobs: Sequence[J], placement: Placement
              ) -> Iterator[tuple[int, R | WorkerLost]]:
     """`(index, work(jobs[index]))` for every job, as each finishes."""
+    if placement.ray is not None:
+        import_ray()  # before the first job: a missing extra is a diagnostic, not a late error
     if not jobs:
         return iter(())
     if placement.ray is not None:
-        import_ray()  # before the first job: a missing extra is a diagnostic, not a late error
         return _on_ray(work, jobs, placement.ray)
     if placement.workers == 1:
         return ((i, work(job)) for i, job in enumerate(jobs))

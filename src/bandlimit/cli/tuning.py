@@ -15,11 +15,11 @@ from rich.console import Console
 from bandlimit import defaults
 from bandlimit.cli.arguments import (
     Subparsers,
+    add_batch,
     add_entry,
     add_ground_truth_spp,
     add_render_inputs,
     add_resolution,
-    add_batch,
     add_target,
     argument_error,
     nonnegative,
@@ -176,8 +176,9 @@ def run_bench(args: argparse.Namespace, out: Console) -> int:
     names = tuple(n.strip() for n in args.shaders.split(",") if n.strip()) if args.shaders else ()
     if args.suite not in ("a", "b", "all"):
         return run_corpus_bench(args, out, names)
-    if args.no_tune:
-        raise argument_error("--no-tune applies to --suite corpus or a directory")
+    if args.no_tune or args.jobs != 1 or args.ray:
+        raise argument_error("--no-tune, --jobs and --ray apply to --suite corpus or a "
+                             "directory")
     known = suite(args.suite)
     unknown = [n for n in names if n not in known]
     if unknown:
@@ -212,14 +213,15 @@ def run_corpus_bench(args: argparse.Namespace, out: Console, names: tuple[str, .
 
     from bandlimit.bench.corpus import CorpusOptions, run_corpus
     from bandlimit.bench.corpus_table import markdown, to_json
+    from bandlimit.bench.pool import Placement
     from bandlimit.files import write_atomic
 
     options = CorpusOptions.quick() if args.quick else CorpusOptions()
     if args.tune_s is not None or args.no_tune:
         options = replace(options, tune_s=None if args.no_tune else args.tune_s)
     err = plain_console(stderr=True)
-    result = run_corpus(args.suite, options, only=names,
-                        events=lambda line: err.print(line))
+    result = run_corpus(args.suite, options, only=names, events=lambda line: err.print(line),
+                        placement=Placement(args.jobs, args.ray))
     table = markdown(result)
     document = json.dumps(to_json(result), indent=1) + "\n"
     if args.out:
@@ -253,6 +255,7 @@ def add_bench(sub: Subparsers) -> None:
                    f"default {defaults.BENCH_TUNE_S:g}); corpus/DIR: each shader's budget "
                    "(default 5)")
     p.add_argument("--no-tune", action="store_true", help="corpus/DIR: skip the tune")
+    add_batch(p, "corpus/DIR")
     p.add_argument("--json", metavar="FILE", help="write the results as JSON")
     p.add_argument("--out", metavar="DIR",
                    help="write table.md, bench.json and one figure per shader")
