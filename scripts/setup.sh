@@ -4,6 +4,7 @@
 # (the `test` extra brings pytest and the pinned linters .ci/run uses: ruff==0.17.5, mypy==2.4.1).
 # BANDLIMIT_TARGETS=1 also installs what `compile --target spirv|hlsl|msl|wgsl` needs (README,
 # "Other targets"): the Debian packages spirv-tools and spirv-cross, and naga-cli with cargo.
+# BANDLIMIT_CLUSTER=1 also installs the `cluster` extra (Ray, for `tune DIR --ray`; docs/scale.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 debs=(libegl1 libegl-mesa0 libgl1-mesa-dri glslang-tools python3-venv chromium)
@@ -41,4 +42,8 @@ if [ ! -f "$stamp" ] || [ pyproject.toml -nt "$stamp" ]; then
   .venv/bin/python -m pip install -q --upgrade pip==24.0
   .venv/bin/python -m pip install -q -e ".[test]"
   touch "$stamp"
+fi
+if [ "${BANDLIMIT_CLUSTER:-0}" = 1 ] && ! .venv/bin/python -c "import ray" 2>/dev/null; then
+  echo "setup: installing the cluster extra (Ray)" >&2
+  .venv/bin/python -m pip install -q -e ".[test,cluster]"
 fi
