@@ -18,7 +18,8 @@ shader whose key is unchanged and whose output is still the file it wrote; any e
 source, a changed option, a new version, or an output deleted or edited re-tunes it.
 
 A shader that fails (a diagnostic, a crash, a worker that died) is reported and the rest go
-on; its old output, if any, stays, and it is not recorded as up to date.
+on; its old output, if any, stays, and it is not recorded as up to date. Ctrl-C stops the
+batch: a tune it interrupted is not written (a partial search would pass for a finished one).
 """
 
 from __future__ import annotations
@@ -115,6 +116,8 @@ def tune_job(job: TuneJob) -> TuneOutcome:
     except Exception as exc:  # noqa: BLE001 -- one shader's bug must not stop the batch
         return TuneOutcome(job.name, error=f"{type(exc).__name__}: {_first_line(exc)}",
                            seconds=time.monotonic() - start)
+    if result.stopped_early == "interrupted":  # Ctrl-C reached this worker: not a result
+        return TuneOutcome(job.name, error="interrupted", seconds=time.monotonic() - start)
     tuned = result.errors["tuned"]
     summary = (f"{sum(result.genome)}/{len(result.genome)} sites, L2 train {tuned.train:.4f} "
                f"validation {tuned.validation:.4f}")
@@ -206,6 +209,8 @@ def tune_directory(directory: Path, out_dir: Path, options: TuneOptions = DEFAUL
             tuned.append(job.name)
             events(f"[{done}/{total}] {job.name}: {outcome.summary} ({outcome.seconds:.1f} s)")
         _write_manifest(out_dir, manifest)  # after each shader: an interrupt keeps what is done
+        if failed.get(job.name) == "interrupted":
+            raise KeyboardInterrupt  # the rest would be interrupted too; the CLI exits 130
     order = {j.name: i for i, j in enumerate(jobs)}
     return BatchResult(tuple(sorted(tuned, key=order.__getitem__)), skipped,
                        dict(sorted(failed.items(), key=lambda kv: order[kv[0]])),
