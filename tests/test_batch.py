@@ -140,6 +140,8 @@ def test_batch_flags_are_validated(tmp_path: Path, capsys: pytest.CaptureFixture
         assert exit_.value.code == 2
     assert _tune(src, src / "out") == 2  # the outputs would be tuned as inputs next time
     assert "inside the shaders' directory" in capsys.readouterr().err
+    assert main(["tune", str(src), "-o", "-", *TINY]) == 2
+    assert "go to a directory" in capsys.readouterr().err
 
 
 def test_ray_missing_is_a_diagnostic(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,

@@ -174,6 +174,9 @@ def check_batch(directory: Path, out_dir: Path, options: TuneOptions) -> None:
                  "search with --population, --generations, --restarts and --simplex-restarts")])
     if not directory.is_dir():
         raise BandlimitError([Diagnostic(f"no directory {directory}", path=str(directory))])
+    if str(out_dir) == "-" or out_dir.is_file():
+        raise BandlimitError([Diagnostic("a directory's outputs go to a directory",
+                                         path=str(out_dir), hint="give -o a directory")])
     inside = out_dir.resolve()
     if inside == directory.resolve() or directory.resolve() in inside.parents:
         raise BandlimitError([Diagnostic("the output directory lies inside the shaders' "
