@@ -182,3 +182,18 @@ def test_a_local_ray_head_gives_the_serial_results(tmp_path: Path) -> None:
         ray.shutdown()
     assert on_ray.tuned == serial.tuned and len(serial.tuned) == 4 and not on_ray.failed
     assert _outputs(tmp_path / "ray") == _outputs(tmp_path / "serial")
+
+
+def test_ctrl_c_stops_the_batch_and_records_nothing_partial(tmp_path: Path,
+                                                            monkeypatch: pytest.MonkeyPatch
+                                                            ) -> None:
+    import bandlimit.search.tune as tune_module
+
+    def interrupted(*args: object, **kwargs: object) -> None:
+        raise KeyboardInterrupt  # what Ctrl-C does in the middle of the genetic search
+    src = _library(tmp_path / "in", SHADERS[:2])
+    monkeypatch.setattr(tune_module, "genetic_search", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        tune_directory(src, tmp_path / "out", TINY_OPTIONS)
+    assert _outputs(tmp_path / "out") == {}  # the best-so-far of a cut search is not a result
+    assert json.loads((tmp_path / "out" / MANIFEST).read_text())["shaders"] == {}
