@@ -211,20 +211,23 @@ def test_sigint_writes_the_best_result_so_far(tmp_path: Path) -> None:
     out = tmp_path / "c.glsl"
     proc = subprocess.Popen(
         [sys.executable, "-m", "bandlimit.cli", "tune", "circles1", "-o", str(out),
-         "--res", "48", "--gt-spp", "64", "--budget", "600"],
+         "--res", "48", "--gt-spp", "64", "--budget", "600", "--simplex-restarts", "100000"],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     assert proc.stderr is not None
-    for line in proc.stderr:  # a line per stage when stderr is not a terminal
+    # a line per stage when stderr is not a terminal; the restarts are far more than the run
+    # can finish, so the signal always lands inside Nelder-Mead (100 could finish in under the
+    # half second this test used to wait, and the tune then exited 0)
+    for line in proc.stderr:
         if line.startswith("nelder-mead"):
             break
-    time.sleep(0.5)
+    time.sleep(0.2)
     proc.send_signal(signal.SIGINT)
     stdout, stderr = proc.communicate(timeout=60)
     assert proc.returncode == 130, stderr
     assert "interrupted: wrote the best result found so far" in stdout
     log = json.loads((tmp_path / "c.tune.json").read_text())
     assert log["stopped_early"] == "interrupted"
-    assert log["simplex"]["restarts_done"] < 100
+    assert log["simplex"]["restarts_done"] < 100000
     assert "shade_bl" in out.read_text() and np.isfinite(log["errors"]["tuned"]["validation"])
 
 
