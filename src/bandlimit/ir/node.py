@@ -168,6 +168,12 @@ def use_counts(roots: Node | tuple[Node, ...] | list[Node]) -> dict[Node, int]:
 def rebuild(root: Node, fn: Callable[[Node, tuple[Node, ...]], Node | None]) -> Node:
     """Bottom-up rewrite: `fn(old, new_args)` returns a replacement, or None to keep the node
     (rebuilt over the new arguments). Each shared node is visited once."""
+    return rebuilt_map(root, fn)[root]
+
+
+def rebuilt_map(root: Node, fn: Callable[[Node, tuple[Node, ...]], Node | None]
+                ) -> dict[Node, Node]:
+    """`rebuild`'s map from every old node under `root` to its new node."""
     memo: dict[Node, Node] = {}
     for node in topological(root):
         new_args = tuple(memo[a] for a in node.args)
@@ -175,7 +181,7 @@ def rebuild(root: Node, fn: Callable[[Node, tuple[Node, ...]], Node | None]) -> 
         if out is None:
             out = node if new_args == node.args else Node(node.op, node.type, new_args, node.attr)
         memo[node] = out
-    return memo[root]
+    return memo
 
 
 def walk(root: Node) -> Iterator[Node]:

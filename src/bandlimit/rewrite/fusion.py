@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 
 import bandlimit.ir as ir
 from bandlimit.ir import Node
-from bandlimit.ir.node import topological
+from bandlimit.ir.node import rebuilt_map, topological
 from bandlimit.ir.ops import Op
 
 # value helper → its fused (value, slope) helper; the slope helper is the value's `_dx` twin
@@ -66,13 +66,7 @@ class Fused:
 
 def _rebuild(root: Node, fn: Rewrite) -> Fused:
     """Bottom-up rewrite (as `ir.node.rebuild`), keeping the map from old nodes to new."""
-    memo: dict[Node, Node] = {}
-    for node in topological(root):
-        new_args = tuple(memo[a] for a in node.args)
-        out = fn(node, new_args)
-        if out is None:
-            out = node if new_args == node.args else Node(node.op, node.type, new_args, node.attr)
-        memo[node] = out
+    memo = rebuilt_map(root, fn)
     return Fused(memo[root], memo)
 
 
