@@ -212,7 +212,10 @@ def test_sigint_writes_the_best_result_so_far(tmp_path: Path) -> None:
     proc = subprocess.Popen(
         [sys.executable, "-m", "bandlimit.cli", "tune", "circles1", "-o", str(out),
          "--res", "48", "--gt-spp", "64", "--budget", "600", "--simplex-restarts", "100000"],
-        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
+        # a shell without job control starts background jobs with SIGINT ignored, and Python
+        # then raises no KeyboardInterrupt: the child gets the default disposition back
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     assert proc.stderr is not None
     # a line per stage when stderr is not a terminal; the restarts are far more than the run
     # can finish, so the signal always lands inside Nelder-Mead (100 could finish in under the
