@@ -218,14 +218,18 @@ def test_sigint_writes_the_best_result_so_far(tmp_path: Path) -> None:
         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     assert proc.stderr is not None
     # a line per stage when stderr is not a terminal; the restarts are far more than the run
-    # can finish, so the signal always lands inside Nelder-Mead (100 could finish in under the
-    # half second this test used to wait, and the tune then exited 0)
-    for line in proc.stderr:
-        if line.startswith("nelder-mead"):
-            break
-    time.sleep(0.2)
-    proc.send_signal(signal.SIGINT)
-    stdout, stderr = proc.communicate(timeout=60)
+    # can finish, so the signal always lands inside Nelder-Mead
+    try:
+        for line in proc.stderr:
+            if line.startswith("nelder-mead"):
+                break
+        time.sleep(0.2)
+        proc.send_signal(signal.SIGINT)
+        stdout, stderr = proc.communicate(timeout=60)
+    finally:
+        if proc.poll() is None:  # a failing run leaves no tune behind for its 600-s budget
+            proc.kill()
+            proc.communicate()
     assert proc.returncode == 130, stderr
     assert "interrupted: wrote the best result found so far" in stdout
     log = json.loads((tmp_path / "c.tune.json").read_text())
