@@ -262,12 +262,14 @@ def _at_time(renderer: Renderer, size: int, names: list[str], t: float) -> Rende
     return other
 
 
-def _view_runs(options: VerifyOptions) -> list[tuple[int, float, tuple[View, ...]]]:
-    """`all_views` cut into runs of one resolution and one time, in scoring order."""
+def _view_runs(options: VerifyOptions, timed: bool) -> list[tuple[int, float, tuple[View, ...]]]:
+    """`all_views` cut into runs of one resolution and one time, in scoring order; a shader
+    that reads no time (`timed` false) draws every view at 0, so there is one run per size."""
     sizes = ([options.resolution] * len(options.views)
              + [options.wide_resolution] * len(options.wide_views))
+    times = options.view_times() if timed else (0.0,) * len(sizes)
     runs: list[tuple[int, float, tuple[View, ...]]] = []
-    for view, size, t in zip(options.all_views, sizes, options.view_times(), strict=True):
+    for view, size, t in zip(options.all_views, sizes, times, strict=True):
         if runs and runs[-1][:2] == (size, t):
             runs[-1] = (size, t, (*runs[-1][2], view))
         else:
@@ -288,7 +290,7 @@ def _bench(program: Program, compiled: Result, search: Result, options: VerifyOp
     # every run of views reuses the compiled programs at its size and time (one GL compile)
     names = _time_names(program, uniforms)
     groups, bad = [], 0
-    for size, t, views in _view_runs(options):
+    for size, t, views in _view_runs(options, bool(names)):
         shade = _at_time(original, size, names, t)
         truth = [ground_truth(shade, v, options.gt_spp, options.gt_seed, sigma, cache)
                  for v in views]
