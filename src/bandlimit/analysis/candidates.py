@@ -126,8 +126,3 @@ def candidate_sites(root: Node, point: Node | None = None, call_site: CallSite =
               and smooth_condition(n.args[0], varying)):
             add(n, "select", "select")
     return sites
-
-
-def count_table1_sites(root: Node, point: Node | None = None) -> int:
-    """What `bandlimit check` reports: calls of Table 1 built-ins and squares."""
-    return sum(1 for s in candidate_sites(root, point) if s.kind == "call" or s.rule == "square")
