@@ -9,10 +9,11 @@ from typing import Any
 
 import pytest
 
-from bandlimit.compiler import CompileOptions, compile_program, dump_footprints
+from bandlimit.compiler import CompileOptions, analyses_of, compile_program, dump_footprints
 from bandlimit.front.glsl import parse_shader
 from bandlimit.ir.program import Program
 from bandlimit.rewrite.options import RewriteOptions
+from bandlimit.rewrite.sites import past_hard_selects
 
 
 def _program(body: str) -> Program:
@@ -124,3 +125,34 @@ def test_cli_compile_dump(tmp_path: Path, capsys: pytest.CaptureFixture[str]) ->
     printed = capsys.readouterr().out
     assert "1 candidate sites" in printed and "smoothstep" in printed
     assert out.exists()
+
+
+def _site_rules(source: str) -> dict[int, str]:
+    bundle = analyses_of(parse_shader(source, "t.glsl"), RewriteOptions())
+    return {s.index: s.rule for s in bundle.sites}
+
+
+HARD = """uniform float iTime;
+vec3 shade(vec2 p) {
+    return (abs(p.y) < 1.0 && iTime < 3.0) ? vec3(1.0) : vec3(floor(p.x));
+}
+"""
+
+
+def test_a_site_behind_a_hard_comparison_is_left_alone() -> None:
+    """`&&` with a uniform test makes the select hard (no select site): the `abs` under it would
+    only move the edge (fuzz seed 715), so it is no site; the `floor` in a branch still is. With
+    the uniform test gone the select is a site, and the `abs` in its condition is one too."""
+    assert sorted(_site_rules(HARD).values()) == ["floor"]
+    assert sorted(_site_rules(HARD.replace(" && iTime < 3.0", "")).values()) == [
+        "abs", "floor", "select"]
+
+
+def test_a_set_of_sites_drops_those_under_a_select_it_leaves_hard() -> None:
+    bundle = analyses_of(parse_shader(HARD.replace(" && iTime < 3.0", ""), "t.glsl"),
+                         RewriteOptions())
+    index = {s.rule: s.index for s in bundle.sites}
+    every = frozenset(index.values())
+    assert past_hard_selects(bundle.root, bundle.sites, every) == every
+    assert past_hard_selects(bundle.root, bundle.sites, every - {index["select"]}) == {
+        index["floor"]}

@@ -23,7 +23,7 @@ from typing import Literal, Protocol
 
 from bandlimit.analysis.dependence import input_dependence
 from bandlimit.ir import Node
-from bandlimit.ir.node import topological
+from bandlimit.ir.node import demanded, topological
 from bandlimit.ir.ops import Op
 
 # the rewrite adds "texture", "gabor" and "noise" sites (rewrite/sites.py)
@@ -79,6 +79,31 @@ def smooth_condition(cond: Node, varying: Mapping[Node, frozenset[int]]) -> bool
     """True when a bool condition is built from comparisons of floats (with && || !) and varies."""
     return all(c.op in COMPARISONS and c.args[0].type.scalar == "float" and bool(varying[c])
                for c in condition_leaves(cond))
+
+
+_HARD = COMPARISONS | {Op.EQ, Op.NE}
+
+
+def past_hard_edges(root: Node, smooth_selects: Collection[Node]) -> frozenset[Node]:
+    """The nodes that reach `root` along some path that crosses no hard comparison.
+
+    A comparison whose result is used as is (a select that is not a site, `&&` with a uniform
+    test, `float(a < b)`) draws the same hard edge whatever its operands are: smoothing
+    below it only moves the edge by an amount that depends on the footprint, which aliases no
+    less and can land the edge in the wrong place (fuzz seed 715: `abs`/square sites inside
+    `pow(abs(min(1, p.y)), 2) < 1 && t < 3.96`). The conditions of `smooth_selects` (the
+    select sites, blended by the band-limited step of their comparisons) are not hard.
+    """
+    def children(n: Node) -> tuple[Node, ...]:
+        if n.op in _HARD:
+            return ()
+        if n.op != Op.SELECT:
+            return n.args
+        if n not in smooth_selects:
+            return n.args[1:]
+        return n.args[1:] + tuple(a for c in condition_leaves(n.args[0]) for a in c.args)
+
+    return frozenset(demanded(root, (), children))
 
 
 Varies = Callable[[Node], bool]

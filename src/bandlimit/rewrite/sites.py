@@ -23,7 +23,13 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
 
 import bandlimit.ir as ir
-from bandlimit.analysis.candidates import Site, SiteKind, candidate_sites, condition_leaves
+from bandlimit.analysis.candidates import (
+    Site,
+    SiteKind,
+    candidate_sites,
+    condition_leaves,
+    past_hard_edges,
+)
 from bandlimit.analysis.dependence import input_dependence
 from bandlimit.analysis.footprint import Footprint, JacobianFootprint, ScreenInputs
 from bandlimit.analysis.gabor import GaborKernel, gabor_kernels
@@ -153,6 +159,8 @@ def site_table(root: Node, point: Node, options: RewriteOptions,
     if structure is not None:
         merged = _unfrozen(merged, structure, _range_of(ranges or {}),
                            lambda n: bool(dependence[n]), options.patterns)
+        soft = past_hard_edges(root, [s.node for s in merged if s.kind == "select"])
+        merged = [s for s in merged if s.node in soft]
     numbered = [Site(i, s.node, s.kind, s.rule, s.matched) for i, s in enumerate(merged)]
     if options.patterns:
         numbered = _with_patterns(numbered, lambda n: bool(dependence[n]))
@@ -276,6 +284,20 @@ def find_sites(root: Node, point: Node, options: RewriteOptions,
                                   cells=zero_slope(root, options, structure, dependence))
     ranges = value_ranges(root) if structure is not None else None
     return site_table(root, point, options, calls, dependence, footprint, structure, ranges).sites
+
+
+def past_hard_selects(root: Node, sites: list[Site], on: frozenset[int]) -> frozenset[int]:
+    """The sites of `on` that still reach the output when only the select sites of `on` are
+    blended: a site below the condition of a select left hard only moves its edge
+    (`candidates.past_hard_edges`), so a set of sites is measured and emitted without it
+    (fuzz seed 715, reduced: `abs(p.y) < 1.0 ? …` with the select off and the abs on)."""
+    while True:
+        blended = [s.node for s in sites if s.kind == "select" and s.index in on]
+        soft = past_hard_edges(root, blended)
+        kept = frozenset(i for i in on if sites[i].node in soft)
+        if kept == on:
+            return kept
+        on = kept
 
 
 def site_argument(site: Site, table: SiteTable) -> Node:

@@ -46,6 +46,7 @@ from bandlimit.render.quad import ShaderCompileError, UniformValue
 from bandlimit.render.sampling import Renderer
 from bandlimit.render.scene import View
 from bandlimit.rewrite.analyses import Analyses
+from bandlimit.rewrite.sites import past_hard_selects
 from bandlimit.search.objective import Objective, view_error
 from bandlimit.search.prune import Score, Unit, select, units_of
 from bandlimit.search.verdict import (
@@ -220,6 +221,8 @@ class _Bench:
     n_sites: int
     device: str
     reference_nonfinite: int
+    # the sites of a set that still reach the output (`rewrite.sites.past_hard_selects`)
+    effective: Callable[[frozenset[int]], frozenset[int]]
 
     @property
     def references(self) -> tuple[np.ndarray, ...]:
@@ -230,7 +233,7 @@ class _Bench:
         return _score(images, self.references)
 
     def measure(self, units: frozenset[Unit]) -> Score:
-        on = {i for unit in units for i in unit}
+        on = self.effective(frozenset(i for unit in units for i in unit))
         genome = tuple(i in on for i in range(self.n_sites))
         images = tuple(im for g in self.groups
                        for im in g.objective.images(genome, self.coefficients))
@@ -280,7 +283,7 @@ def _view_runs(options: VerifyOptions, timed: bool) -> list[tuple[int, float, tu
 def _bench(program: Program, compiled: Result, search: Result, options: VerifyOptions,
            sigma: float, context: ContextFactory, uniforms: Mapping[str, UniformValue] | None,
            textures: Mapping[str, np.ndarray], cache: GroundTruthCache | None,
-           timings: dict[str, float]) -> _Bench:
+           timings: dict[str, float], analyses: Analyses) -> _Bench:
     start = time.perf_counter()
     ctx = context()
     original, variant = _renderers(program, search, options.resolution, options.views[0], ctx,
@@ -300,7 +303,9 @@ def _bench(program: Program, compiled: Result, search: Result, options: VerifyOp
         groups.append(_Group(shade, Objective(_at_time(variant, size, names, t), views, truth)))
     timings["ground_truth"] = time.perf_counter() - start
     chosen = {s.index: s.coefficient for s in compiled.sites if s.chosen}
-    return _Bench(tuple(groups), chosen, len(compiled.sites), device_name(ctx), bad)
+    table = analyses.table.sites
+    return _Bench(tuple(groups), chosen, len(compiled.sites), device_name(ctx), bad,
+                  lambda on: past_hard_selects(analyses.root, table, on))
 
 
 def _output(program: Program, options: CompileOptions, compiled: Result, kept: frozenset[int],
@@ -346,7 +351,7 @@ def verified_compile(program: Program, options: CompileOptions = CompileOptions(
     timings["search_variant"] = time.perf_counter() - started
     try:
         bench = _bench(program, compiled, search, verify, options.rewrite.sigma, context, uniforms,
-                       stand_in_textures(program, textures), cache, timings)
+                       stand_in_textures(program, textures), cache, timings, analyses)
     except (BandlimitError, ShaderCompileError, moderngl.Error) as exc:
         reason = _first_line(exc)
         return _skipped(compiled, verify, reason,
@@ -404,7 +409,8 @@ def _decide(program: Program, options: CompileOptions, compiled: Result, verify:
         return all(v - o <= slack for v, o in zip(s.per_view, original.per_view, strict=True))
     selection = select(units, bench.measure, safe, verify.margin * original.l2)
     full = bench.measure(frozenset(units))  # cached: backward scored it first
-    kept = frozenset(i for u in selection.kept for i in u) if selection.admissible else frozenset()
+    kept = (bench.effective(frozenset(i for u in selection.kept for i in u))
+            if selection.admissible else frozenset())
     timings["search"] = time.perf_counter() - started
     result = _output(program, options, compiled, kept, analyses)
     verdict = Verdict(original, full, selection.score if kept else original, not kept,
