@@ -40,6 +40,7 @@ from bandlimit.ir.node import topological
 from bandlimit.ir.ops import Op
 from bandlimit.ir.program import InlinedCall
 from bandlimit.rewrite.analyses import Analyses, analyse
+from bandlimit.rewrite.cells import cell_average
 from bandlimit.rewrite.fusion import fuse_helpers
 from bandlimit.rewrite.moments import MOMENT_RULES, Moments
 from bandlimit.rewrite.noise import gabor_kernel, lattice_noise
@@ -200,6 +201,8 @@ class BandLimiter:
             return gabor_kernel(self, site, table.gabor[n])
         if site.kind == "noise":
             return lattice_noise(self, site, plain, table.noise[n])
+        if site.kind == "cell":
+            return cell_average(self, site, table.cells[n])
         if site.kind == "call" and self.options.adhoc:
             return adhoc_step(plain.args)
         if site.kind == "call":

@@ -30,6 +30,7 @@ from bandlimit.analysis.candidates import (
     condition_leaves,
     past_hard_edges,
 )
+from bandlimit.analysis.cells import CellFunction, cell_functions
 from bandlimit.analysis.dependence import input_dependence
 from bandlimit.analysis.footprint import Footprint, JacobianFootprint, ScreenInputs
 from bandlimit.analysis.gabor import GaborKernel, gabor_kernels
@@ -63,6 +64,7 @@ class SiteTable:
     sites: list[Site]
     gabor: Mapping[Node, GaborKernel] = field(default_factory=dict)
     noise: Mapping[Node, LatticeNoise] = field(default_factory=dict)
+    cells: Mapping[Node, CellFunction] = field(default_factory=dict)
 
 
 def is_texture_site(node: Node, varies: Varies) -> bool:
@@ -156,11 +158,10 @@ def site_table(root: Node, point: Node, options: RewriteOptions,
     kept += [Site(0, n, "gabor", "gabor") for n in gabor if n not in inside]
     kept += [Site(0, n, "noise", "noise") for n in noise if n not in inside]
     merged = sorted(kept, key=_order(root))
+    cells: dict[Node, CellFunction] = {}
     if structure is not None:
-        merged = _unfrozen(merged, structure, _range_of(ranges or {}),
-                           lambda n: bool(dependence[n]), options.patterns)
-        soft = past_hard_edges(root, [s.node for s in merged if s.kind == "select"])
-        merged = [s for s in merged if s.node in soft]
+        merged, cells = _structured(root, merged, structure, ranges or {}, dependence,
+                                    options.patterns, inside)
     numbered = [Site(i, s.node, s.kind, s.rule, s.matched) for i, s in enumerate(merged)]
     if options.patterns:
         numbered = _with_patterns(numbered, lambda n: bool(dependence[n]))
@@ -168,7 +169,22 @@ def site_table(root: Node, point: Node, options: RewriteOptions,
         numbered = _with_forms(numbered, structure)
     live = {s.node for s in numbered}
     return SiteTable(numbered, {n: k for n, k in gabor.items() if n in live},
-                     {n: f for n, f in noise.items() if n in live})
+                     {n: f for n, f in noise.items() if n in live},
+                     {n: f for n, f in cells.items() if n in live})
+
+
+def _structured(root: Node, sites: list[Site], structure: ValueStructure,
+                ranges: Mapping[Node, Interval], dependence: Dependence, patterns: bool,
+                inside: frozenset[Node]) -> tuple[list[Site], dict[Node, CellFunction]]:
+    """What the value structure decides: the sites less the frozen ones, plus the per-cell
+    functions (`analysis/cells.py`), less whatever reaches the output only through a hard
+    comparison (`candidates.past_hard_edges`)."""
+    sites = _unfrozen(sites, structure, _range_of(ranges), lambda n: bool(dependence[n]),
+                      patterns)
+    cells = {f.node: f for f in cell_functions(root, structure, {s.node for s in sites}, inside)}
+    sites = sorted(sites + [Site(0, n, "cell", "cell") for n in cells], key=_order(root))
+    soft = past_hard_edges(root, [s.node for s in sites if s.kind == "select"])
+    return [s for s in sites if s.node in soft], cells
 
 
 def _noises(root: Node, point: Node, options: RewriteOptions,
