@@ -25,6 +25,7 @@ from dataclasses import dataclass
 from types import MappingProxyType
 
 from bandlimit import defaults
+from bandlimit.render.scene import GeometryName
 from bandlimit.rewrite.options import RewriteOptions
 
 CONFIGS: Mapping[str, RewriteOptions] = MappingProxyType({
@@ -52,12 +53,15 @@ class BenchOptions:
     restarts: int = defaults.RESTARTS
     seed: int = 0
     figures: bool = True
+    geometry: GeometryName = "plane"  # the scene's surface (`render.scene.scene_for`)
 
     @staticmethod
-    def quick(suite: str = "a", shaders: tuple[str, ...] = ()) -> BenchOptions:
+    def quick(suite: str = "a", shaders: tuple[str, ...] = (),
+              geometry: GeometryName = "plane") -> BenchOptions:
         return BenchOptions(suite=suite, shaders=shaders, resolution=64, gt_spp=256, frames=5,
                             timing_resolution=128, tune_s=3.0, max_tune_s=3.0,
-                            simplex_restarts=4, population=20, generations=4, restarts=1)
+                            simplex_restarts=4, population=20, generations=4, restarts=1,
+                            geometry=geometry)
 
     def tune_budget(self, sites: int) -> float:
         """Seconds for one tune of a shader with `sites` candidate sites."""

@@ -40,7 +40,7 @@ from bandlimit.render.evaluate import HARNESS_SHADER
 from bandlimit.render.groundtruth import GroundTruthCache, ground_truth
 from bandlimit.render.metrics import noise_floor, score
 from bandlimit.render.sampling import Renderer, Sampling
-from bandlimit.render.scene import SCENE, View
+from bandlimit.render.scene import View, scene_for
 from bandlimit.render.timing import time_methods
 from bandlimit.search.genetic import GeneticOptions
 from bandlimit.search.simplex import SimplexOptions
@@ -167,7 +167,8 @@ def _tune(program: Program, config: str, options: BenchOptions, budget: float,
                        restarts=options.restarts, seed=options.seed),
         SimplexOptions(restarts=options.simplex_restarts, seed=options.seed), budget_s=budget,
         resolution=options.resolution, gt_spp=options.gt_spp, gt_seed=GT_SEED,
-        baseline_spp=SPP, rewrite=CONFIGS[config]), textures=textures, cache=cache)
+        baseline_spp=SPP, rewrite=CONFIGS[config]), textures=textures, cache=cache,
+        scene=scene_for(options.geometry))
 
 
 def _summary(result: TuneResult) -> TuneSummary:
@@ -205,7 +206,8 @@ def measure_shader(name: str, options: BenchOptions, *, ctx: moderngl.Context | 
     original = emit_program(program, EmitOptions(as_kind="shade"))
     size = (options.resolution, options.resolution)
     base = Renderer(original, size, textures=textures, ctx=ctx)
-    views = {"train": SCENE.views("train"), "validation": SCENE.views("validation")}
+    scene = scene_for(options.geometry)
+    views = {"train": scene.views("train"), "validation": scene.views("validation")}
 
     events(f"{name}: ground truth")
     truth = {k: [ground_truth(base, v, options.gt_spp, GT_SEED, SIGMA, cache) for v in vs]

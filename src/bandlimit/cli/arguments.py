@@ -183,6 +183,17 @@ def add_view(p: argparse.ArgumentParser, what: str) -> None:
                    help=f"{what}: 0-4 training or 5-9 validation (default 0)")
 
 
+def add_geometry(p: argparse.ArgumentParser, every: bool = False) -> None:
+    """--geometry: the scene's surface (`render.scene.GEOMETRIES`); `every` adds `all`."""
+    from bandlimit.render.scene import GEOMETRIES
+
+    choices = (*GEOMETRIES, "all") if every else GEOMETRIES
+    p.add_argument("--geometry", choices=choices, default="plane",
+                   help="the surface the shader is drawn on: the plane (p = P.xy), or an "
+                   "object whose uv is p, seen from orbit views; only the pixels it covers "
+                   "fully are scored (default plane" + ("; all: each in turn)" if every else ")"))
+
+
 def add_batch(p: argparse.ArgumentParser, what: str) -> None:
     """Where a directory's shaders run (docs/scale.md)."""
     group = p.add_mutually_exclusive_group()

@@ -16,6 +16,7 @@ from bandlimit import defaults
 from bandlimit.cli.arguments import (
     Subparsers,
     add_entry,
+    add_geometry,
     add_ground_truth_spp,
     add_render_inputs,
     add_resolution,
@@ -41,12 +42,12 @@ def run_render(args: argparse.Namespace, out: Console) -> int:
     from bandlimit.render.evaluate import render_view
     from bandlimit.render.images import write_png
     from bandlimit.render.sampling import Sampling
-    from bandlimit.render.scene import SCENE
+    from bandlimit.render.scene import scene_for
     from bandlimit.sources import render_source
 
     path = resolve_shader_path(args.shader)
     check_output_path(args.output, inputs=[path])
-    views = SCENE.views("all")
+    views = scene_for(args.geometry).views("all")
     if not 0 <= args.view < len(views):
         raise argument_error(f"--view must be 0..{len(views) - 1} (0-4 train, 5-9 validation), "
                              f"not {args.view}")
@@ -60,7 +61,8 @@ def run_render(args: argparse.Namespace, out: Console) -> int:
     image = render_view(source, views[args.view], sampling, resolution=args.res,
                         **render_inputs(args, [source]))  # type: ignore[arg-type]
     write_png(args.output, image, inputs=[path])
-    out.print(f"wrote {args.output} ({args.res}x{args.res}, view {args.view}, {args.spp} spp)")
+    on = "" if args.geometry == "plane" else f" on the {args.geometry}"
+    out.print(f"wrote {args.output} ({args.res}x{args.res}, view {args.view}{on}, {args.spp} spp)")
     return 0
 
 
@@ -78,6 +80,7 @@ def add_render(sub: Subparsers) -> None:
     p.add_argument("--stratified", action="store_true",
                    help="stratified Gaussian samples (a square --spp) instead of independent ones")
     add_view(p, "the view")
+    add_geometry(p)
     add_resolution(p)
     p.add_argument("--seed", type=seed, default=defaults.GROUND_TRUTH_SEED,
                    help=f"sample seed (default {defaults.GROUND_TRUTH_SEED}, the ground truth's)")
@@ -90,6 +93,7 @@ def add_render(sub: Subparsers) -> None:
 def run_eval(args: argparse.Namespace, out: Console) -> int:
     from bandlimit.render.evaluate import evaluate
     from bandlimit.render.images import write_method_images
+    from bandlimit.render.scene import scene_for
     from bandlimit.report.results import write_results
     from bandlimit.sources import compiled_source, shade_source
 
@@ -101,7 +105,7 @@ def run_eval(args: argparse.Namespace, out: Console) -> int:
         candidate = compiled_source(inputs[-1])
     shade = shade_source(original, args.entry)
     measure = {"views": args.views, "resolution": args.res, "gt_spp": args.gt_spp,
-               "frames": args.frames,
+               "frames": args.frames, "scene": scene_for(args.geometry),
                **render_inputs(args, [shade] + ([candidate] if candidate else []))}
     if args.results:
         result = write_results(shade, candidate, args.results, name=original.stem, inputs=inputs,
@@ -129,7 +133,8 @@ def print_evaluation(args: argparse.Namespace, out: Console, result: EvalResult,
         out.file.write(json.dumps({**measurement_record(result, original.stem),
                                    "cost": cost}) + "\n")
         return 0
-    table = Table(title=f"{original.name}: {args.views} views, {args.res}², ground truth "
+    on = "" if args.geometry == "plane" else f" on the {args.geometry} (covered pixels)"
+    table = Table(title=f"{original.name}: {args.views} views{on}, {args.res}², ground truth "
                   f"{args.gt_spp} spp; {result.device}")
     for column in ("method", "L2", "PSNR (dB)", "ms", "time / 1spp"):
         table.add_column(column, justify="left" if column == "method" else "right")
@@ -159,6 +164,7 @@ def add_eval(sub: Subparsers) -> None:
                    help="its band-limited version (defines shade_bl(p, dpdx, dpdy))")
     p.add_argument("--views", choices=["train", "validation", "all"], default="train",
                    help="which views to score (default train)")
+    add_geometry(p)
     add_resolution(p)
     add_ground_truth_spp(p)
     p.add_argument("--frames", type=frames, default=defaults.TIMING_FRAMES,

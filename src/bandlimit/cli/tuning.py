@@ -17,6 +17,7 @@ from bandlimit.cli.arguments import (
     Subparsers,
     add_batch,
     add_entry,
+    add_geometry,
     add_ground_truth_spp,
     add_render_inputs,
     add_resolution,
@@ -34,6 +35,8 @@ from bandlimit.cli.arguments import (
 from bandlimit.diagnostics import BandlimitError, Diagnostic
 
 if TYPE_CHECKING:
+    from bandlimit.bench import BenchOptions
+    from bandlimit.render.scene import GeometryName
     from bandlimit.search.tune import TuneOptions, TuneResult
 
 
@@ -56,12 +59,16 @@ def tune_options(args: argparse.Namespace) -> TuneOptions:
 def run_tune(args: argparse.Namespace, out: Console) -> int:
     from bandlimit.files import STDOUT, check_output_path, write_atomic
     from bandlimit.front.glsl import load_shader
+    from bandlimit.render.scene import scene_for
     from bandlimit.search.log import write_log
     from bandlimit.search.progress import RichProgress
     from bandlimit.search.tune import tune
     from bandlimit.summary import summarize
 
     if Path(args.shader).is_dir():
+        if args.geometry != "plane":
+            raise argument_error("a directory is tuned on the plane",
+                                 "tune its shaders one by one for --geometry")
         return run_tune_directory(args, out)
     if args.jobs != 1 or args.ray:
         raise argument_error("--jobs and --ray tune a directory of shaders",
@@ -79,7 +86,7 @@ def run_tune(args: argparse.Namespace, out: Console) -> int:
     program = load_shader(path, entry=args.entry)
     uniforms = frozenset(summarize(program).uniforms)
     with RichProgress(plain_console(stderr=True)) as bars:
-        result = tune(program, options, progress=bars,
+        result = tune(program, options, progress=bars, scene=scene_for(args.geometry),
                       **render_inputs(args, declared=uniforms))  # type: ignore[arg-type]
     write_atomic(args.output, result.glsl, inputs=[path])
     write_log(log_path, result, str(path), inputs=(path,))
@@ -156,6 +163,7 @@ def add_tune(sub: Subparsers) -> None:
     p.add_argument("--simplex-restarts", type=nonnegative, default=defaults.SIMPLEX_RESTARTS,
                    help=f"Nelder-Mead restarts (default {defaults.SIMPLEX_RESTARTS}; "
                    "0 keeps every coefficient 1)")
+    add_geometry(p)
     add_resolution(p)
     add_ground_truth_spp(p)
     add_target(p, "GLSL dialect of the output")
@@ -168,42 +176,70 @@ def add_tune(sub: Subparsers) -> None:
 def run_bench(args: argparse.Namespace, out: Console) -> int:
     import json
 
-    from bandlimit.bench import BenchOptions, run_bench
+    from bandlimit.bench import run_bench
     from bandlimit.bench.table import markdown, to_json
     from bandlimit.files import write_atomic
     from bandlimit.shaders import suite
 
     names = tuple(n.strip() for n in args.shaders.split(",") if n.strip()) if args.shaders else ()
     if args.suite not in ("a", "b", "all"):
+        if args.geometry != "plane":
+            raise argument_error("--geometry applies to --suite a, b or all",
+                                 "the corpus bench runs on the plane")
         return run_corpus_bench(args, out, names)
     if args.no_tune or args.jobs != 1 or args.ray:
         raise argument_error("--no-tune, --jobs and --ray apply to --suite corpus or a "
                              "directory")
+    from bandlimit.render.scene import GEOMETRIES
+
+    geometries = GEOMETRIES if args.geometry == "all" else (args.geometry,)
     known = suite(args.suite)
     unknown = [n for n in names if n not in known]
     if unknown:
         raise BandlimitError([Diagnostic(f"no shader {unknown[0]!r} in suite {args.suite}",
                                          path="--shaders",
                                          hint=f"suite {args.suite}: {', '.join(known)}")])
-    options = (BenchOptions.quick(args.suite, names) if args.quick
-               else BenchOptions(suite=args.suite, shaders=names))
-    if args.tune_s is not None:
-        from dataclasses import replace
-
-        options = replace(options, tune_s=args.tune_s,
-                          max_tune_s=max(args.tune_s, options.max_tune_s))
-    err = plain_console(stderr=True)
-    out_dir = Path(args.out) if args.out else None
-    result = run_bench(options, out_dir=out_dir, events=lambda line: err.print(line))
-    table = markdown(result)
-    document = json.dumps(to_json(result), indent=1) + "\n"
-    if out_dir is not None:
-        write_atomic(out_dir / "table.md", table)
-        write_atomic(out_dir / "bench.json", document)
+    tables, documents = [], []
+    for geometry in geometries:
+        result = run_bench(_bench_options(args, names, geometry),
+                           out_dir=_bench_dir(args, geometry, len(geometries) > 1),
+                           events=lambda line: plain_console(stderr=True).print(line))
+        head = "" if geometry == "plane" and len(geometries) == 1 else (
+            f"Geometry: {geometry}" + ("" if geometry == "plane" else " (covered pixels)")
+            + ".\n\n")
+        tables.append(head + markdown(result))
+        documents.append({**to_json(result), "geometry": geometry})
+    table = "\n".join(tables)
+    document = json.dumps(documents[0] if len(documents) == 1 else documents, indent=1) + "\n"
+    if args.out:
+        write_atomic(Path(args.out) / "table.md", table)
+        write_atomic(Path(args.out) / "bench.json", document)
     if args.json:
         write_atomic(args.json, document)
     out.print(table, markup=False, highlight=False, soft_wrap=True)
     return 0
+
+
+def _bench_options(args: argparse.Namespace, names: tuple[str, ...], geometry: GeometryName
+                   ) -> BenchOptions:
+    from dataclasses import replace
+
+    from bandlimit.bench import BenchOptions
+
+    options = (BenchOptions.quick(args.suite, names) if args.quick
+               else BenchOptions(suite=args.suite, shaders=names))
+    options = replace(options, geometry=geometry)
+    if args.tune_s is not None:
+        options = replace(options, tune_s=args.tune_s,
+                          max_tune_s=max(args.tune_s, options.max_tune_s))
+    return options
+
+
+def _bench_dir(args: argparse.Namespace, geometry: str, several: bool) -> Path | None:
+    """Where one geometry's figures go: --out, or its subdirectory when there are several."""
+    if not args.out:
+        return None
+    return Path(args.out) / geometry if several else Path(args.out)
 
 
 def run_corpus_bench(args: argparse.Namespace, out: Console, names: tuple[str, ...]) -> int:
@@ -247,6 +283,7 @@ def add_bench(sub: Subparsers) -> None:
                    "corpus: the real-world corpus (tests/corpus/realworld); DIR: every shader "
                    "file under DIR (verified and unverified compile, tune, against 1 and 16 spp)")
     p.add_argument("--shaders", metavar="A,B", help="only these shaders of the suite")
+    add_geometry(p, every=True)
     p.add_argument("--quick", action="store_true",
                    help="64² images, 256-spp ground truth, 3-second tunes (a smoke run, minutes); "
                    "corpus/DIR: 32² images, 64-spp ground truth and verification, no tune")

@@ -4,6 +4,12 @@ Both images are clamped to [0, 1] first (a display can show nothing else). The L
 of views is the mean of the per-view values; PSNR pools the squared error over all views and
 channels (peak 1). The noise floor is the L2 between two ground truths of different seeds:
 no method can be measured as closer to the truth than that.
+
+Coverage. A reference rendered on an object (a sphere, ...) has a fourth channel, the fraction
+of its samples that hit the surface (`sampling`). Only pixels it covers fully count: the
+background and the silhouette's partly covered pixels are coverage, not shading, and no
+shader transformation changes them (docs/measurement.md). A three-channel reference (the
+plane) counts every pixel, as before.
 """
 
 from __future__ import annotations
@@ -37,14 +43,31 @@ def pixel_error(image: np.ndarray, reference: np.ndarray) -> np.ndarray:
     return np.sqrt(np.sum((a - b) ** 2, axis=-1))
 
 
+def coverage_mask(reference: np.ndarray) -> np.ndarray | None:
+    """The pixels that count, (height, width) bool: those `reference` covers fully (all its
+    samples hit the surface), or None for a reference without coverage (every pixel)."""
+    reference = np.asarray(reference)
+    if reference.ndim != 3 or reference.shape[2] < 4:
+        return None
+    mask = reference[..., 3] >= np.float32(1.0 - 1e-6)
+    if not mask.any():
+        raise ValueError("the reference covers no pixel fully: nothing to measure")
+    return np.asarray(mask)
+
+
+def _counted(errors: np.ndarray, reference: np.ndarray) -> np.ndarray:
+    mask = coverage_mask(reference)
+    return errors if mask is None else errors[mask]
+
+
 def l2_error(image: np.ndarray, reference: np.ndarray) -> float:
-    """The paper's error: mean over pixels of the RGB distance."""
-    return float(np.mean(pixel_error(image, reference)))
+    """The paper's error: mean over (covered) pixels of the RGB distance."""
+    return float(np.mean(_counted(pixel_error(image, reference), reference)))
 
 
 def mean_squared_error(image: np.ndarray, reference: np.ndarray) -> float:
-    """Mean over pixels and channels of the squared difference of clamped values."""
-    return float(np.mean(pixel_error(image, reference) ** 2) / 3.0)
+    """Mean over (covered) pixels and channels of the squared difference of clamped values."""
+    return float(np.mean(_counted(pixel_error(image, reference), reference) ** 2) / 3.0)
 
 
 def psnr(mse: float) -> float:

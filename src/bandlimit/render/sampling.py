@@ -16,6 +16,12 @@ independent samples, while the error no longer repeats. Keeping the set constant
 (not per pixel) keeps hardware derivatives meaningful inside the loop: `dFdx` of a sample's
 value is a one-pixel difference at the same offset, so `texture()` picks the LOD it would at
 one sample per pixel (as hardware MSAA does) and shaders that use `fwidth` still work.
+
+Coverage. On an object (`View.geometry` other than the plane) a sample whose ray misses adds
+nothing, not even its weight, so the accumulated alpha is the covered weight: a render is
+then (height, width, 4), colour composited over black and alpha the covered fraction of the
+pixel's samples (`metrics` scores only the pixels a reference covers fully). The plane is
+never missed and its renders stay (height, width, 3).
 """
 
 from __future__ import annotations
@@ -32,8 +38,9 @@ from scipy.special import ndtri
 
 from bandlimit.defaults import RESOLUTION, SIGMA
 from bandlimit.render.context import gl_context
+from bandlimit.render.geometry import COVERED_SAMPLE
 from bandlimit.render.quad import FloatTarget, UniformValue, draw, float_target
-from bandlimit.render.scene import View
+from bandlimit.render.scene import GeometryName, View
 from bandlimit.render.wrapper import WrappedProgram, wrap
 
 SamplingKind = Literal["center", "gaussian", "stratified"]
@@ -98,6 +105,14 @@ def sample_table(sampling: Sampling) -> np.ndarray:
     return table.astype(np.float32)
 
 
+def total_weight(table: np.ndarray) -> float:
+    """The weight every pixel's samples add up to (each pixel draws one set of `table`)."""
+    sums = table[..., 2].astype(np.float64).sum(axis=1)
+    if not np.allclose(sums, sums[0], rtol=1e-6):
+        raise ValueError("coverage needs sample sets of equal total weight")
+    return float(sums[0])
+
+
 def hash_salt(sampling: Sampling) -> int:
     """The 32-bit seed of the per-quad rotation hash."""
     return int(_rng(sampling, salt=1).integers(0, 2**32))
@@ -105,6 +120,10 @@ def hash_salt(sampling: Sampling) -> int:
 
 CENTER_MAIN = """
 void main() { blr_color = vec4(blr_eval(gl_FragCoord.xy), 1.0); }
+"""
+# on an object: what blr_sample(d) (`geometry.COVERED_SAMPLE`) gives, misses included
+COVERED_CENTER_MAIN = COVERED_SAMPLE + """
+void main() { blr_color = blr_sample(blr_ray(gl_FragCoord.xy)); }
 """
 
 SAMPLES_DECLS = """layout(std140) uniform blr_samples { vec4 blr_table[BLR_CAPACITY]; };
@@ -139,6 +158,15 @@ void main() {
     blr_color = acc;
 }
 """
+COVERED_SAMPLES_MAIN = COVERED_SAMPLE + SAMPLES_MAIN.replace(
+    "vec4(blr_eval_ray(d0 + o.x * ax + o.y * ay), 1.0)", "blr_sample(d0 + o.x * ax + o.y * ay)")
+
+
+def main_text(kind: str, geometry: GeometryName) -> str:
+    """The `main` of a centre-sampled (`kind` "center") or sample-set program on `geometry`."""
+    if geometry == "plane":
+        return CENTER_MAIN if kind == "center" else SAMPLES_MAIN
+    return COVERED_CENTER_MAIN if kind == "center" else COVERED_SAMPLES_MAIN
 
 
 @dataclass
@@ -151,6 +179,8 @@ class Frame:
     uniforms: dict[str, UniformValue]  # the user's values and the sampling's
     chunks: list[tuple[int, bytes]]  # per draw: samples, and their (sets, samples) table slice
     table: moderngl.Buffer | None  # the uniform block the slices are written to
+    # an object's renders: every pixel's total sample weight (alpha is the covered part)
+    total_weight: float | None = None
 
     def run(self, on_chunk: Callable[[int], None] | None = None) -> None:
         """Bind this frame's state, clear, and issue every draw (no readback)."""
@@ -165,8 +195,11 @@ class Frame:
                 on_chunk(count)
 
     def read(self) -> np.ndarray:
-        """The weighted mean colour: (height, width, 3) float32, row 0 at the bottom."""
+        """The weighted mean colour: (height, width, 3) float32, row 0 at the bottom; on an
+        object (height, width, 4), colour over black and alpha the coverage."""
         acc = self.target.read()
+        if self.total_weight is not None:
+            return (acc / np.float32(self.total_weight)).astype(np.float32)
         return (acc[..., :3] / acc[..., 3:4]).astype(np.float32)
 
 
@@ -210,7 +243,7 @@ class Renderer:
         self._ctx = ctx or gl_context()
         # vec4 entries of the uniform block: GL guarantees 16 KiB (1024), most devices 64 KiB
         self.capacity = min(4096, int(self._ctx.info["GL_MAX_UNIFORM_BLOCK_SIZE"]) // 16)
-        self._programs: dict[str, WrappedProgram] = {}
+        self._programs: dict[tuple[str, GeometryName], WrappedProgram] = {}
         self._tables: dict[Sampling, np.ndarray] = {}
         self._target: FloatTarget | None = None
         self._block: moderngl.Buffer | None = None
@@ -224,28 +257,30 @@ class Renderer:
         other._target, other._block = None, None
         return other
 
-    def _program(self, kind: str) -> WrappedProgram:
-        if kind not in self._programs:
-            if kind == "center":
-                main, decls = CENTER_MAIN, ""
-            else:
-                main = SAMPLES_MAIN
-                decls = SAMPLES_DECLS.replace("BLR_CAPACITY", str(self.capacity))
-            program = wrap(self.source, main, decls, self.textures, ctx=self._ctx)
+    def _program(self, kind: str, geometry: GeometryName = "plane") -> WrappedProgram:
+        """The program of one sampling kind on one geometry (compiled on first use)."""
+        if (kind, geometry) not in self._programs:
+            decls = ("" if kind == "center"
+                     else SAMPLES_DECLS.replace("BLR_CAPACITY", str(self.capacity)))
+            program = wrap(self.source, main_text(kind, geometry), decls, self.textures,
+                           ctx=self._ctx, geometry=geometry)
             if kind != "center":
                 # the stubs' union of member kinds: blr_samples is the sample block
                 cast(moderngl.UniformBlock, program.quad.program["blr_samples"]).binding = 0
-            self._programs[kind] = program
-        return self._programs[kind]
+            self._programs[kind, geometry] = program
+        return self._programs[kind, geometry]
 
     def frame(self, view: View, sampling: Sampling = Sampling(),
               samples_per_draw: int = MAX_SAMPLES_PER_DRAW) -> Frame:
-        program = self._program("center" if sampling.kind == "center" else "samples")
+        program = self._program("center" if sampling.kind == "center" else "samples",
+                                view.geometry)
         if self._target is None:
             self._target = float_target(self.width, self.height, self._ctx)
         user = active_arrays(program, self.uniforms)
+        covered = view.geometry != "plane"
         if sampling.kind == "center":
-            return Frame(program, self._target, view, user, [(1, b"")], None)
+            return Frame(program, self._target, view, user, [(1, b"")], None,
+                         1.0 if covered else None)
         table = self._tables.get(sampling)
         if table is None:
             table = self._tables[sampling] = sample_table(sampling)
@@ -256,7 +291,8 @@ class Renderer:
                    np.ascontiguousarray(table[:, i:i + step]).tobytes())
                   for i in range(0, sampling.count, step)]
         uniforms = {**user, "blr_sets": sampling.sets, "blr_salt": hash_salt(sampling)}
-        return Frame(program, self._target, view, uniforms, chunks, self._block)
+        return Frame(program, self._target, view, uniforms, chunks, self._block,
+                     total_weight(table) if covered else None)
 
     def render(self, view: View, sampling: Sampling = Sampling(),
                on_chunk: Callable[[int], None] | None = None) -> np.ndarray:

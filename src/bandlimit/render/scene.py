@@ -13,6 +13,14 @@ with `t = -eye.z / d.z`, `∂P/∂s_i = t·(∂d/∂s_i − (∂d_z/∂s_i / d_z
 The defaults put the horizon 8 pixels above the top edge of a 256² image: for a pattern of
 period 1 in `p` the bottom row is magnified (≥ 8 pixels per period) and the top row extremely
 minified (≥ 50 periods per pixel), in every view (`tests/test_render_scene.py` measures it).
+
+Other geometries (`GEOMETRIES`: a sphere, a one-sheet hyperboloid and a torus, whose
+intersections and attributes are `render/geometry.py`'s GLSL) are seen from an *orbit* camera:
+a view's `geometry` names the surface, and then `height` is the eye's distance from the
+object's centre (the origin), `pitch_deg` its elevation above the z = 0 plane and `yaw_deg`
+its azimuth; the camera looks at the centre (`origin` is unused). `scene_for(geometry)` gives
+each geometry's ten views. A plane view's key is what it was before geometries existed, so
+the plane's cached ground truths stay valid.
 """
 
 from __future__ import annotations
@@ -30,6 +38,8 @@ from bandlimit.defaults import RESOLUTION
 SCENE_VERSION = 1  # bump when the meaning of any field changes: it is part of every cache key
 
 ViewSet = Literal["train", "validation", "all"]
+GeometryName = Literal["plane", "sphere", "hyperboloid", "torus"]
+GEOMETRIES: tuple[GeometryName, ...] = ("plane", "sphere", "hyperboloid", "torus")
 
 
 @dataclass(frozen=True)
@@ -49,13 +59,23 @@ class View:
     pitch_deg: float = 21.14
     fov_deg: float = 40.0
     origin: tuple[float, float] = (0.3125, 0.1875)  # off the lattice, so no view is symmetric
+    geometry: GeometryName = "plane"
+
+    def __post_init__(self) -> None:
+        if self.geometry not in GEOMETRIES:
+            raise ValueError(f"unknown geometry {self.geometry!r} ({', '.join(GEOMETRIES)})")
 
     def key(self) -> str:
-        """A stable text key: every field, the scene version; part of every cache key."""
+        """A stable text key: every field, the scene version; part of every cache key. The
+        plane's keys leave `geometry` out: they are the keys from before it existed."""
         fields = {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(self).items()}
+        if self.geometry == "plane":
+            del fields["geometry"]
         return json.dumps({"scene_version": SCENE_VERSION, **fields}, sort_keys=True)
 
     def camera(self, width: int, height: int) -> Camera:
+        if self.geometry != "plane":
+            return self._orbit_camera(width, height)
         yaw, pitch = math.radians(self.yaw_deg), math.radians(self.pitch_deg)
         tan_half = math.tan(math.radians(self.fov_deg) / 2)
         forward = np.array([math.cos(pitch) * math.cos(yaw), math.cos(pitch) * math.sin(yaw),
@@ -68,6 +88,21 @@ class View:
         dirdy = up * (2 * tan_half / height)
         eye = (self.origin[0], self.origin[1], self.height)
         return Camera(eye, tuple(dir0), tuple(dirdx), tuple(dirdy))
+
+    def _orbit_camera(self, width: int, height: int) -> Camera:
+        """An eye `height` from the origin at azimuth yaw and elevation pitch, looking at it."""
+        yaw, pitch = math.radians(self.yaw_deg), math.radians(self.pitch_deg)
+        tan_half = math.tan(math.radians(self.fov_deg) / 2)
+        outward = np.array([math.cos(pitch) * math.cos(yaw), math.cos(pitch) * math.sin(yaw),
+                            math.sin(pitch)])
+        forward = -outward
+        right = np.array([-math.sin(yaw), math.cos(yaw), 0.0])
+        up = np.cross(right, forward)
+        aspect = width / height
+        dir0 = forward - tan_half * aspect * right - tan_half * up
+        dirdx = right * (2 * tan_half * aspect / width)
+        dirdy = up * (2 * tan_half / height)
+        return Camera(tuple(self.height * outward), tuple(dir0), tuple(dirdx), tuple(dirdy))
 
     def horizon_margin(self, width: int, height: int) -> float:
         """Pixels between the image's top edge and the horizon (samples must stay below it)."""
@@ -144,3 +179,27 @@ SCENE = Scene(
     train=tuple(View(yaw_deg=10.0 + 72.0 * k, height=16.0) for k in range(5)),
     validation=tuple(View(yaw_deg=19.0 + 72.0 * k, height=12.0) for k in range(5)),
 )
+
+
+# Orbit views per object: (distance, elevation) of the training and the validation views. The
+# distances frame the object with a margin (its bounding sphere fills about 90% of the image's
+# height); validation looks from higher up and a little further away, at the in-between yaws.
+_ORBITS: dict[GeometryName, tuple[tuple[float, float], tuple[float, float]]] = {
+    "sphere": ((3.4, 20.0), (3.8, 40.0)),
+    "hyperboloid": ((6.0, 20.0), (6.4, 35.0)),
+    "torus": ((4.6, 35.0), (5.0, 50.0)),
+}
+
+
+def scene_for(geometry: GeometryName = "plane") -> Scene:
+    """The ten views of `geometry`: `SCENE` for the plane, orbit views for the objects."""
+    if geometry == "plane":
+        return SCENE
+    if geometry not in _ORBITS:
+        raise ValueError(f"unknown geometry {geometry!r} ({', '.join(GEOMETRIES)})")
+    (train_d, train_e), (val_d, val_e) = _ORBITS[geometry]
+    return Scene(
+        train=tuple(View(yaw_deg=10.0 + 72.0 * k, height=train_d, pitch_deg=train_e,
+                         geometry=geometry) for k in range(5)),
+        validation=tuple(View(yaw_deg=19.0 + 72.0 * k, height=val_d, pitch_deg=val_e,
+                              geometry=geometry) for k in range(5)))

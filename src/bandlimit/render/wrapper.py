@@ -24,8 +24,9 @@ import moderngl
 import numpy as np
 
 from bandlimit.diagnostics import BandlimitError, Diagnostic
+from bandlimit.render.geometry import surface_glsl
 from bandlimit.render.quad import QuadProgram, UniformValue, compile_quad
-from bandlimit.render.scene import View
+from bandlimit.render.scene import GeometryName, View
 from bandlimit.shadertoy import CHANNELS, INPUTS, still_frame
 from bandlimit.sources import SCREEN_RESOLUTION, entry_kind, screen_space
 
@@ -49,26 +50,7 @@ vec3 blr_rgb(vec3 v) { return v; }
 vec3 blr_rgb(vec4 v) { return v.rgb; }
 
 vec3 blr_ray(vec2 s) { return blr_dir0 + s.x * blr_dirdx + s.y * blr_dirdy; }
-
-// A sample beyond the horizon (possible only at reduced resolutions, where the horizon is
-// fewer pixels above the image) sees the plane at the horizon instead of the sky.
-float blr_distance(vec3 d) { return -blr_eye.z / min(d.z, -1e-4); }
-
-vec2 blr_plane_ray(vec3 d) { return blr_eye.xy + blr_distance(d) * d.xy; }
-vec2 blr_plane(vec2 s) { return blr_plane_ray(blr_ray(s)); }
-
-// p and its screen derivatives along ray d: dP/ds_i = t (dd/ds_i - (dd_z/ds_i / d_z) d).
-void blr_plane_jacobian_ray(vec3 d, out vec2 p, out vec2 dpdx, out vec2 dpdy) {
-    float t = blr_distance(d);
-    p = blr_plane_ray(d);
-    dpdx = t * (blr_dirdx.xy - (blr_dirdx.z / d.z) * d.xy);
-    dpdy = t * (blr_dirdy.xy - (blr_dirdy.z / d.z) * d.xy);
-}
-
-void blr_plane_jacobian(vec2 s, out vec2 p, out vec2 dpdx, out vec2 dpdy) {
-    blr_plane_jacobian_ray(blr_ray(s), p, dpdx, dpdy);
-}
-"""
+"""  # then the surface's functions (`geometry.surface_glsl`: blr_plane_ray, ...)
 
 # blr_eval_ray(d): the shader's colour where ray d meets the plane; the sampling loops step
 # rays rather than screen positions (d is affine in s), which saves work per sample. A
@@ -102,13 +84,15 @@ def implicit_declarations(source: str) -> str:
     return "\n".join(lines) + ("\n" if lines else "")
 
 
-def fragment_program(source: str, main: str, decls: str = "") -> str:
-    """The complete fragment shader: prelude, `decls`, the user's text, helpers, `main`."""
+def fragment_program(source: str, main: str, decls: str = "",
+                     geometry: GeometryName = "plane") -> str:
+    """The complete fragment shader: prelude, `decls`, the user's text, helpers, `main`; p
+    and its derivatives on `geometry` (`render/geometry.py`)."""
     user = _VERSION_RE.sub("", source)  # the wrapper's own #version comes first; line count kept
     scale = f"{SCREEN_RESOLUTION:.1f} * " if screen_space(user) else ""
     # Compiled output may keep the input's own `main()` beside shade_bl: renamed, it is unused.
     return (_PRELUDE + decls + implicit_declarations(user) + "#define main blr_user_main\n"
-            + "#line 1 0\n" + user + "\n#undef main\n" + _POSTLUDE
+            + "#line 1 0\n" + user + "\n#undef main\n" + _POSTLUDE + surface_glsl(geometry)
             + _EVAL[entry_kind(user)].format(scale=scale)
             + "vec3 blr_eval(vec2 s) { return blr_eval_ray(blr_ray(s)); }\n" + main)
 
@@ -203,10 +187,11 @@ def samplers(quad: QuadProgram) -> dict[str, bool]:
 
 
 def wrap(source: str, main: str, decls: str = "", textures: Mapping[str, np.ndarray] | None = None,
-         first_unit: int = 1, ctx: moderngl.Context | None = None) -> WrappedProgram:
-    """Compile `source` wrapped around `main` and upload its textures; every sampler the
-    shader reads needs one (an unbound sampler would read whatever texture is bound)."""
-    quad = compile_quad(fragment_program(source, main, decls), ctx)
+         first_unit: int = 1, ctx: moderngl.Context | None = None,
+         geometry: GeometryName = "plane") -> WrappedProgram:
+    """Compile `source` wrapped around `main` (on `geometry`) and upload its textures; every
+    sampler the shader reads needs one (an unbound sampler would read whatever is bound)."""
+    quad = compile_quad(fragment_program(source, main, decls, geometry), ctx)
     used = samplers(quad)
     unsupported = [name for name, is_2d in used.items() if not is_2d]
     if unsupported:

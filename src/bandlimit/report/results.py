@@ -41,7 +41,7 @@ from bandlimit.render.evaluate import CANDIDATE, EvalResult, evaluate
 from bandlimit.render.groundtruth import GroundTruthCache
 from bandlimit.render.images import read_image_bytes, write_method_images
 from bandlimit.render.quad import UniformValue
-from bandlimit.render.scene import ViewSet
+from bandlimit.render.scene import SCENE, Scene, ViewSet
 
 FORMAT = 1
 RESULTS_FILE = "results.json"
@@ -96,7 +96,8 @@ def write_results(original: str, candidate: str | None, out_dir: str | os.PathLi
                   textures: Mapping[str, np.ndarray] | None = None,
                   cache: GroundTruthCache | None = None, progress: bool = True,
                   meta: Mapping[str, Any] | None = None,
-                  inputs: Sequence[str | os.PathLike[str]] = ()) -> EvalResult:
+                  inputs: Sequence[str | os.PathLike[str]] = (),
+                  scene: Scene = SCENE) -> EvalResult:
     """Evaluate `original` (shade form) and `candidate` (compiled, or None) with the
     supersampling `curve`, and write a result directory at `out_dir`; returns the evaluation.
 
@@ -106,7 +107,7 @@ def write_results(original: str, candidate: str | None, out_dir: str | os.PathLi
     result = evaluate(original, candidate, views=views, resolution=resolution, gt_spp=gt_spp,
                       uniforms=uniforms, textures=textures, frames=frames, cache=cache,
                       keep_images=True, progress=progress, timing_resolution=timing_resolution,
-                      supersampling=curve)
+                      supersampling=curve, scene=scene)
     out = Path(out_dir)
     shown = {k: v for k, v in result.images.items() if k in SHOWN}
     write_method_images(out / "images", shown, reference=GROUND_TRUTH, inputs=inputs)

@@ -21,6 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from bandlimit.render.metrics import coverage_mask
 from bandlimit.render.quad import UniformValue
 from bandlimit.render.sampling import Renderer
 from bandlimit.render.scene import View
@@ -44,11 +45,13 @@ def clamped(image: np.ndarray) -> np.ndarray:
     return np.clip(np.asarray(image, dtype=np.float32)[..., :3], 0.0, 1.0)
 
 
-def view_error(image: np.ndarray, reference: np.ndarray) -> float:
-    """The paper's L2 of one view; `reference` already `clamped`."""
+def view_error(image: np.ndarray, reference: np.ndarray, mask: np.ndarray | None = None) -> float:
+    """The paper's L2 of one view; `reference` already `clamped`; over `mask`'s pixels (the
+    reference's full coverage, `metrics.coverage_mask`) where given."""
     d = np.clip(image[..., :3], 0.0, 1.0) - reference
     d *= d
-    return float(np.mean(np.sqrt(d.sum(axis=-1)), dtype=np.float64))
+    errors = np.sqrt(d.sum(axis=-1))
+    return float(np.mean(errors if mask is None else errors[mask], dtype=np.float64))
 
 
 @dataclass(frozen=True)
@@ -71,6 +74,7 @@ class Objective:
         self.renderer = renderer
         self.views = tuple(views)
         self.references = tuple(clamped(r) for r in references)
+        self.masks = tuple(coverage_mask(r) for r in references)
         self.on_render = on_render
         self.evaluations = 0
         self.seconds = 0.0
@@ -79,8 +83,9 @@ class Objective:
                  ) -> Evaluation:
         start = time.perf_counter()
         self.renderer.uniforms.update(site_uniforms(genome, coefficients))
-        per_view = tuple(view_error(self.renderer.render(v), ref)
-                         for v, ref in zip(self.views, self.references, strict=True))
+        per_view = tuple(view_error(self.renderer.render(v), ref, mask)
+                         for v, ref, mask in zip(self.views, self.references, self.masks,
+                                                 strict=True))
         elapsed = time.perf_counter() - start
         self.evaluations += 1
         self.seconds += elapsed
