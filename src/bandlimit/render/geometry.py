@@ -23,7 +23,7 @@ The objects (all centred at the origin, axis z; longitudes φ = atan(y, x)):
   Barnes' "hyperboloid1" is a saddle y = (z² − x²)/900: see /work/shared/reference.)
 - `torus`: tube radius 0.4 around a circle of radius 1; uv = (24·φ/2π, 8·ψ/2π), ψ the angle
   around the tube. Its quartic is solved in closed form (Ferrari, from the ray's entry into
-  the bounding sphere so the coefficients stay small) and polished by two Newton steps.
+  the bounding sphere so the coefficients stay small) and polished by Newton steps.
 
 A ray that misses sets the global `blr_hit` false; its attributes are finite but meaningless
 (the closest approach to the centre), and the sampling loops drop such samples (coverage).
@@ -137,20 +137,28 @@ mat3x2 blr_geo_uv_jacobian(vec3 P) {
 _TORUS = """
 const float BLR_MAJOR = 1.0;
 const float BLR_MINOR = 0.4;
-// The largest real root of m³ + a m² + b m + c (depressed, then Cardano or the cosine form).
+// The largest real root of m³ + a m² + b m + c: depressed, Cardano (the cube root taken of the
+// sum without cancellation, the other from their product) or the cosine form; then Newton on
+// the cubic itself, since m = z − a/3 may cancel.
 float blr_cubic_largest(float a, float b, float c) {
     float p = b - a * a / 3.0, q = 2.0 * a * a * a / 27.0 - a * b / 3.0 + c;
     float h = 0.25 * q * q + p * p * p / 27.0;
     float z;
     if (h > 0.0) {
-        float w = sqrt(h), u = -0.5 * q + w, v = -0.5 * q - w;
-        z = sign(u) * pow(abs(u), 1.0 / 3.0) + sign(v) * pow(abs(v), 1.0 / 3.0);
+        float big = -0.5 * q - (q < 0.0 ? -1.0 : 1.0) * sqrt(h);
+        float u = sign(big) * pow(abs(big), 1.0 / 3.0);
+        z = u - p / (3.0 * (abs(u) > 1e-30 ? u : 1e-30));
     } else {
         float k = sqrt(max(-p / 3.0, 0.0));
         float c3 = clamp(-0.5 * q / max(k * k * k, 1e-30), -1.0, 1.0);
         z = 2.0 * k * cos(acos(c3) / 3.0);
     }
-    return z - a / 3.0;
+    float m = z - a / 3.0;
+    for (int i = 0; i < 2; ++i) {
+        float f = ((m + a) * m + b) * m + c, df = (3.0 * m + 2.0 * a) * m + b;
+        m -= abs(df) > 1e-30 ? f / df : 0.0;
+    }
+    return m;
 }
 // y² + b y + c = 0: the smallest root above `lo`, else `best`
 float blr_first_of(float b, float c, float lo, float best) {
@@ -174,7 +182,7 @@ float blr_quartic_first(vec4 k) {
     y = blr_first_of(s, 0.5 * p + m - qs, sh, y);
     if (y >= 1e30) return -1.0;
     float tau = y - sh;
-    for (int i = 0; i < 2; ++i) {  // Newton: float32 Ferrari is good to a few ulps of |k|
+    for (int i = 0; i < 3; ++i) {  // Newton: float32 Ferrari's root, to float32 precision
         float f = (((tau + k.x) * tau + k.y) * tau + k.z) * tau + k.w;
         float df = ((4.0 * tau + 3.0 * k.x) * tau + 2.0 * k.y) * tau + k.z;
         tau -= f / (abs(df) > 1e-20 ? df : 1e-20);
