@@ -191,10 +191,12 @@ def test_metrics_score_only_fully_covered_pixels() -> None:
     reference[0, :, 3] = 0.5  # a silhouette row: not counted
     image = np.zeros((4, 4, 3), dtype=np.float32)
     image[0] = 1.0  # wrong only where the reference is partly covered
-    assert l2_error(image, reference) == 0.0
+    assert score([image], [reference]).l2 == 0.0
     image[1, 0] = (1.0, 0.0, 0.0)
-    assert l2_error(image, reference) == pytest.approx(1.0 / 12.0)
-    assert l2_error(image, reference[..., :3]) > l2_error(image, reference)  # plane: every pixel
+    assert score([image], [reference]).l2 == pytest.approx(1.0 / 12.0)
+    assert l2_error(image, reference, coverage_mask(reference)) == pytest.approx(1.0 / 12.0)
+    # the plane's references have no coverage: every pixel counts
+    assert score([image], [reference[..., :3]]).l2 > score([image], [reference]).l2
     assert coverage_mask(reference[..., :3]) is None
     with pytest.raises(ValueError, match="covers no pixel"):
         coverage_mask(np.zeros((2, 2, 4), dtype=np.float32))

@@ -1,7 +1,9 @@
 """Rendering and measurement (DESIGN §4): moderngl on EGL, llvmpipe or a hardware GPU.
 
 - `context`, `quad`: the one GL context; full-screen draws into float32 targets.
-- `scene`: the textured plane and its ten views (`SCENE`), one definition for everything.
+- `scene`: the textured plane and its ten views (`SCENE`), one definition for everything;
+  `scene_for(geometry)` the orbit views of the sphere, hyperboloid and torus.
+- `geometry`: each surface's GLSL: intersection, uv/position/normal and their derivatives.
 - `wrapper`: shade-form GLSL (`shade(p)` or `shade_bl(p, dpdx, dpdy)`) into a fragment
   program that computes p, and dpdx/dpdy analytically, per screen position.
 - `sampling`: 1 spp, N Gaussian, N stratified samples per pixel (`Renderer`, `Sampling`).

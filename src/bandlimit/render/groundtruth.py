@@ -3,7 +3,9 @@
 
 A cache entry is one view's image, keyed by everything that changes its pixels: the shader
 text, the view, the sampling (kind, spp, seed, σ), the resolution, user uniforms and textures,
-and the file format version. Entries live in `$BANDLIMIT_CACHE` (default
+and the file format version. The view's key names its geometry (`View.key`), so an object's
+truth — four channels, alpha its coverage — never answers for the plane's or another
+object's. Entries live in `$BANDLIMIT_CACHE` (default
 `~/.cache/bandlimit`) as `gt-<key hash>.bin`: a magic line, a JSON header (key, shape, SHA-256
 of the payload) and the raw float32 pixels. Writes are atomic (temporary file, fsync,
 rename); a file that is truncated, garbled or written for another key fails its checks and is

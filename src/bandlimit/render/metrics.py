@@ -6,7 +6,8 @@ channels (peak 1). The noise floor is the L2 between two ground truths of differ
 no method can be measured as closer to the truth than that.
 
 Coverage. A reference rendered on an object (a sphere, ...) has a fourth channel, the fraction
-of its samples that hit the surface (`sampling`). Only pixels it covers fully count: the
+of its samples that hit the surface (`sampling`). `score` (every measurement's door) counts
+only the pixels it covers fully (`coverage_mask`; the per-view functions take the mask): the
 background and the silhouette's partly covered pixels are coverage, not shading, and no
 shader transformation changes them (docs/measurement.md). A three-channel reference (the
 plane) counts every pixel, as before.
@@ -55,19 +56,19 @@ def coverage_mask(reference: np.ndarray) -> np.ndarray | None:
     return np.asarray(mask)
 
 
-def _counted(errors: np.ndarray, reference: np.ndarray) -> np.ndarray:
-    mask = coverage_mask(reference)
+def _counted(errors: np.ndarray, mask: np.ndarray | None) -> np.ndarray:
     return errors if mask is None else errors[mask]
 
 
-def l2_error(image: np.ndarray, reference: np.ndarray) -> float:
-    """The paper's error: mean over (covered) pixels of the RGB distance."""
-    return float(np.mean(_counted(pixel_error(image, reference), reference)))
+def l2_error(image: np.ndarray, reference: np.ndarray, mask: np.ndarray | None = None) -> float:
+    """The paper's error: mean over pixels (`mask`'s, where given) of the RGB distance."""
+    return float(np.mean(_counted(pixel_error(image, reference), mask)))
 
 
-def mean_squared_error(image: np.ndarray, reference: np.ndarray) -> float:
-    """Mean over (covered) pixels and channels of the squared difference of clamped values."""
-    return float(np.mean(_counted(pixel_error(image, reference), reference) ** 2) / 3.0)
+def mean_squared_error(image: np.ndarray, reference: np.ndarray,
+                       mask: np.ndarray | None = None) -> float:
+    """Mean over pixels (`mask`'s) and channels of the squared difference of clamped values."""
+    return float(np.mean(_counted(pixel_error(image, reference), mask) ** 2) / 3.0)
 
 
 def psnr(mse: float) -> float:
@@ -84,11 +85,14 @@ class Score:
 
 
 def score(images: Sequence[np.ndarray], references: Sequence[np.ndarray]) -> Score:
-    """L2 averaged over views and PSNR pooled over views, for images paired with references."""
+    """L2 averaged over views and PSNR pooled over views, for images paired with references;
+    over the pixels each reference covers fully where it has coverage (`coverage_mask`)."""
     if len(images) != len(references) or not images:
         raise ValueError(f"need one reference per image (got {len(images)} and {len(references)})")
-    l2s = tuple(l2_error(a, b) for a, b in zip(images, references, strict=True))
-    mses = [mean_squared_error(a, b) for a, b in zip(images, references, strict=True)]
+    masks = [coverage_mask(b) for b in references]
+    pairs = list(zip(images, references, masks, strict=True))
+    l2s = tuple(l2_error(a, b, m) for a, b, m in pairs)
+    mses = [mean_squared_error(a, b, m) for a, b, m in pairs]
     return Score(float(np.mean(l2s)), psnr(float(np.mean(mses))), l2s, tuple(psnr(m) for m in mses))
 
 
