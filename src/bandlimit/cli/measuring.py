@@ -215,7 +215,7 @@ def run_view(args: argparse.Namespace, out: Console) -> int:
     sources = [shade_source(path, args.entry)] if args.uniform or args.texture else []
     inputs = render_inputs(args, sources)
     options = ViewerOptions(spp=args.spp, resolution=args.res, view=args.view,
-                            **inputs)  # type: ignore[arg-type]
+                            geometry=args.geometry, **inputs)  # type: ignore[arg-type]
     write_viewer(path, output, args.tuned, entry=args.entry, options=options)
     out.print(f"wrote {output}")
     if args.open and not webbrowser.open(output.resolve().as_uri()):
@@ -242,6 +242,7 @@ def add_view_command(sub: Subparsers) -> None:
                    f"(default {defaults.BASELINE_SPP})")
     add_resolution(p, "each pane's width and height")
     add_view(p, "the initial view")
+    add_geometry(p)
     add_entry(p)
     add_render_inputs(p)
     p.set_defaults(func=run_view)

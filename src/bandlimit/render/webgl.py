@@ -18,8 +18,10 @@ from typing import Any
 import numpy as np
 
 from bandlimit.back.glsl import version_header
+from bandlimit.render.geometry import COVERED_SAMPLE
 from bandlimit.render.sampling import (
     CENTER_MAIN,
+    COVERED_SAMPLES_MAIN,
     MAX_SAMPLES_PER_DRAW,
     SAMPLES_DECLS,
     SAMPLES_MAIN,
@@ -27,7 +29,7 @@ from bandlimit.render.sampling import (
     hash_salt,
     sample_table,
 )
-from bandlimit.render.scene import SCENE, SCENE_VERSION, Scene, View
+from bandlimit.render.scene import SCENE, SCENE_VERSION, GeometryName, Scene, View
 from bandlimit.render.wrapper import fragment_program
 
 # vec4 entries of the sample block: 16 KiB, the size every WebGL2 device must support
@@ -46,11 +48,19 @@ void main() {
 _SAMPLES_PANE_MAIN = ("\n#define main blr_accumulate\n" + SAMPLES_MAIN + "#undef main\n"
                       "void main() { blr_accumulate(); blr_color = vec4(blr_color.rgb / "
                       "blr_color.a, 1.0); }\n")
+# On an object a missed sample adds nothing (`sampling`'s coverage): the pane shows the colour
+# over black, the accumulated colour over the sample count (every weight is 1).
+_COVERED_PANE_MAIN = COVERED_SAMPLE + """
+void main() { blr_color = vec4(blr_sample(blr_ray(gl_FragCoord.xy)).rgb, 1.0); }
+"""
+_COVERED_SAMPLES_PANE_MAIN = ("\n#define main blr_accumulate\n" + COVERED_SAMPLES_MAIN
+                              + "#undef main\nvoid main() { blr_accumulate(); blr_color = "
+                              "vec4(blr_color.rgb / float(blr_count), 1.0); }\n")
 
 
-def es_fragment(source: str, main: str, decls: str = "") -> str:
+def es_fragment(source: str, main: str, decls: str = "", geometry: GeometryName = "plane") -> str:
     """The renderer's wrapper around `source` as a GLSL ES 3.00 fragment shader."""
-    text = fragment_program(source, main, decls)
+    text = fragment_program(source, main, decls, geometry)
     first, _, rest = text.partition("\n")
     if not first.startswith("#version"):
         raise AssertionError("the renderer's wrapper no longer starts with its #version line")
@@ -69,12 +79,16 @@ def demote_outputs(source: str) -> str:
     return _OUTPUT.sub(r"\1\2", source)
 
 
-def pane_programs(original: str, candidate: str) -> dict[str, str]:
+def pane_programs(original: str, candidate: str, geometry: GeometryName = "plane"
+                  ) -> dict[str, str]:
     """The fragment shader of every pane (`original` in shade form, `candidate` compiled)."""
     decls = SAMPLES_DECLS.replace("BLR_CAPACITY", str(TABLE_CAPACITY))
-    return {"original": es_fragment(original, CENTER_MAIN),
-            "ours": es_fragment(demote_outputs(candidate), CENTER_MAIN),
-            "supersampled": es_fragment(original, _SAMPLES_PANE_MAIN, decls)}
+    plane = geometry == "plane"
+    centre = CENTER_MAIN if plane else _COVERED_PANE_MAIN
+    samples = _SAMPLES_PANE_MAIN if plane else _COVERED_SAMPLES_PANE_MAIN
+    return {"original": es_fragment(original, centre, geometry=geometry),
+            "ours": es_fragment(demote_outputs(candidate), centre, geometry=geometry),
+            "supersampled": es_fragment(original, samples, decls, geometry)}
 
 
 def scene_constants(scene: Scene = SCENE) -> dict[str, Any]:

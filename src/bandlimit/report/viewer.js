@@ -25,7 +25,31 @@
     return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
   }
 
+  // An object's view (View._orbit_camera): the eye `height` from the origin at azimuth yaw and
+  // elevation pitch, looking at the origin.
+  function orbitCamera(view, width, height) {
+    const yaw = view.yaw_deg * DEG, pitch = view.pitch_deg * DEG;
+    const tanHalf = Math.tan((view.fov_deg * DEG) / 2);
+    const outward = [Math.cos(pitch) * Math.cos(yaw), Math.cos(pitch) * Math.sin(yaw), Math.sin(pitch)];
+    const forward = outward.map((o) => -o);
+    const right = [-Math.sin(yaw), Math.cos(yaw), 0.0];
+    const up = cross(right, forward);
+    const a = tanHalf * (width / height);
+    const sx = (2 * a) / width, sy = (2 * tanHalf) / height;
+    return {
+      eye: outward.map((o) => view.height * o),
+      dir0: [0, 1, 2].map((i) => forward[i] - a * right[i] - tanHalf * up[i]),
+      dirdx: right.map((r) => r * sx),
+      dirdy: up.map((u) => u * sy),
+    };
+  }
+
+  function onObject(view) {
+    return view.geometry !== undefined && view.geometry !== "plane";
+  }
+
   function camera(view, width, height) {
+    if (onObject(view)) return orbitCamera(view, width, height);
     const yaw = view.yaw_deg * DEG, pitch = view.pitch_deg * DEG;
     const tanHalf = Math.tan((view.fov_deg * DEG) / 2);
     const forward = [Math.cos(pitch) * Math.cos(yaw), Math.cos(pitch) * Math.sin(yaw), -Math.sin(pitch)];
@@ -310,6 +334,11 @@
   const PERIOD_S = 12;
   function animate(now) {
     const t = (now - playStart) / 1000, w = (2 * Math.PI) / PERIOD_S;
+    if (onObject(anchor)) { // an object: orbit it, closing in and backing off
+      state.yaw_deg = anchor.yaw_deg + 60 * Math.sin(0.5 * w * t);
+      state.height = anchor.height * (1 + 0.3 * Math.sin(w * t));
+      return;
+    }
     const yaw = anchor.yaw_deg * DEG, reach = 0.75 * anchor.height * Math.sin(w * t);
     state.origin = [anchor.origin[0] + reach * Math.cos(yaw), anchor.origin[1] + reach * Math.sin(yaw)];
     state.yaw_deg = anchor.yaw_deg + 8 * Math.sin(0.5 * w * t);
@@ -333,7 +362,7 @@
   function adjust(change) {
     for (const v of anchor ? [state, anchor] : [state]) {
       change(v);
-      v.pitch_deg = Math.min(89, Math.max(minPitch(v, 4), v.pitch_deg));
+      v.pitch_deg = Math.min(89, Math.max(onObject(v) ? -89 : minPitch(v, 4), v.pitch_deg));
       v.height = Math.min(1e4, Math.max(0.05, v.height));
     }
     dirty = true;

@@ -34,7 +34,7 @@ from bandlimit.diagnostics import BandlimitError, Diagnostic, SourceFile, Span
 from bandlimit.files import write_atomic
 from bandlimit.glslang import errors
 from bandlimit.render.quad import UniformValue
-from bandlimit.render.scene import SCENE
+from bandlimit.render.scene import SCENE, GeometryName, scene_for
 
 # the renderer's own programs and sample tables, so the page draws exactly what the renderer draws
 from bandlimit.render.webgl import (
@@ -58,6 +58,7 @@ class ViewerOptions:
     view: int = 0  # the initial view: 0-4 training, 5-9 validation
     uniforms: Mapping[str, UniformValue] = field(default_factory=dict)
     textures: Mapping[str, np.ndarray] = field(default_factory=dict)  # RGBA, row 0 at the top
+    geometry: GeometryName = "plane"  # the surface (`render.scene.scene_for`)
 
 
 def check_programs(programs: Mapping[str, str], candidate: str, candidate_path: str) -> None:
@@ -113,14 +114,15 @@ def viewer_page(original: str, candidate: str, *, title: str,
         raise BandlimitError([Diagnostic("--spp must be one of "
                                          f"{', '.join(map(str, SPP_CHOICES))}, "
                                          f"not {options.spp}", path="<arguments>")])
-    views = SCENE.views("all")
+    scene = scene_for(options.geometry)
+    views = scene.views("all")
     if not 0 <= options.view < len(views):
         raise BandlimitError([Diagnostic(f"--view must be 0..{len(views) - 1} (0-4 train, 5-9 "
                                          f"validation), not {options.view}", path="<arguments>")])
-    programs = pane_programs(original, candidate)
+    programs = pane_programs(original, candidate, options.geometry)
     check_programs(programs, candidate, candidate_path)
     data = {
-        "title": title, "resolution": options.resolution, "scene": scene_constants(),
+        "title": title, "resolution": options.resolution, "scene": scene_constants(scene),
         "view": options.view, "spp": options.spp, "capacity": TABLE_CAPACITY,
         "vertex": VERTEX_SHADER, "fragments": programs, "tables": sample_tables(SPP_CHOICES),
         "uniforms": _uniform_table(options), "textures": _texture_table(options.textures),
