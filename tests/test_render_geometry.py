@@ -11,6 +11,9 @@ first) are left out, and the test bounds how many there are.
 
 from __future__ import annotations
 
+import json
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -228,7 +231,7 @@ def test_scene_for_gives_ten_orbit_views_and_the_plane_its_scene() -> None:
     assert "blr_surface" in surface_glsl("plane")  # the plane has the attribute lookup too
 
 
-def test_checker_on_the_sphere_compiled_beats_one_sample(tmp_path: object) -> None:
+def test_checker_on_the_sphere_compiled_beats_one_sample(tmp_path: Path) -> None:
     from bandlimit.compiler import CompileOptions, compile_program
     from bandlimit.front.glsl import load_shader
 
@@ -246,3 +249,21 @@ def test_checker_on_the_sphere_compiled_beats_one_sample(tmp_path: object) -> No
     assert cache.misses == 2
     ground_truth(original, views[0], 256, 1, cache=cache)
     assert cache.hits == 1  # an object's 4-channel truth round-trips through the cache
+
+
+def test_cli_render_and_eval_take_the_geometry(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
+                                               capsys: pytest.CaptureFixture[str]) -> None:
+    from bandlimit.cli import main
+
+    monkeypatch.setenv("BANDLIMIT_CACHE", str(tmp_path / "cache"))
+    out = tmp_path / "torus.png"
+    assert main(["render", "checker2", "--geometry", "torus", "--res", "32", "-o", str(out)]) == 0
+    assert out.exists() and "on the torus" in capsys.readouterr().out
+    assert main(["eval", "checker2", "--geometry", "hyperboloid", "--res", "32", "--gt-spp", "32",
+                 "--frames", "1", "--json"]) == 0
+    record = json.loads(capsys.readouterr().out)
+    assert record["geometry"] == "hyperboloid"
+    assert record["methods"]["16spp"]["l2"] < record["methods"]["1spp"]["l2"]
+    with pytest.raises(SystemExit) as exc:
+        main(["render", "checker2", "--geometry", "cube", "-o", str(out)])
+    assert exc.value.code == 2

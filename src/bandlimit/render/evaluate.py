@@ -64,6 +64,7 @@ class EvalResult:
     # name -> one image per view, (height, width, 3), row 0 at the bottom; with keep_images
     images: Mapping[str, tuple[np.ndarray, ...]] = field(default_factory=dict, compare=False,
                                                          repr=False)
+    geometry: str = "plane"  # the views' surface; on an object only covered pixels are scored
 
     def time_ratio(self, method: str, baseline: str) -> float:
         return self.methods[method].ms / self.methods[baseline].ms
@@ -188,7 +189,7 @@ def evaluate(original: str, candidate: str | None = None, *, views: ViewSet = "t
     kept = {"ground_truth": truth[0], **images} if keep_images else {}
     return EvalResult(device_name(setup.ctx), resolution, gt_spp, noise_floor(truth[0], truth[1]),
                       views, tuple(v.key() for v in chosen), next(iter(timings.values())).clock,
-                      methods, harness_ms, timing_size, kept)
+                      methods, harness_ms, timing_size, kept, chosen[0].geometry)
 
 
 def _advancer(bars: Progress | None, description: str, total: int) -> Callable[..., None]:

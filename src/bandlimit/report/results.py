@@ -144,6 +144,8 @@ def measurement_record(result: EvalResult, name: str) -> dict[str, Any]:
         "per_view_l2": {k: list(m.per_view_l2) for k, m in result.methods.items()},
         "timing_resolution": result.timing_resolution,
     }
+    if result.geometry != "plane":  # plane records stay as they were
+        record["geometry"] = result.geometry
     nulled: list[str] = []
     record = _null_nonfinite(record, "", nulled)
     if nulled:
