@@ -208,7 +208,7 @@ def run_bench(args: argparse.Namespace, out: Console) -> int:
             f"Geometry: {geometry}" + ("" if geometry == "plane" else " (covered pixels)")
             + ".\n\n")
         tables.append(head + markdown(result))
-        documents.append({**to_json(result), "geometry": geometry})
+        documents.append(to_json(result))  # its options name the geometry
     table = "\n".join(tables)
     document = json.dumps(documents[0] if len(documents) == 1 else documents, indent=1) + "\n"
     if args.out:
