@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from bandlimit.render.geometry import surface_glsl
+from bandlimit.render.geometry import ATTRIBUTES, surface_glsl
 from bandlimit.render.groundtruth import GroundTruthCache, cache_key, ground_truth
 from bandlimit.render.metrics import coverage_mask, l2_error, score
 from bandlimit.render.quad import compile_quad, draw, float_target
@@ -228,7 +228,11 @@ def test_scene_for_gives_ten_orbit_views_and_the_plane_its_scene() -> None:
         assert len({v.key() for v in scene.views("all")}) == 10
         eye = np.asarray(scene.train[0].camera(64, 64).eye)
         assert np.linalg.norm(eye) == pytest.approx(scene.train[0].height)
-    assert "blr_surface" in surface_glsl("plane")  # the plane has the attribute lookup too
+    for g in GEOMETRIES:  # every geometry has the attribute lookup, the plane too
+        text = surface_glsl(g)
+        assert "blr_Surface blr_surface(vec3 d)" in text
+        assert all(f"{kind} {field};" in text  # declared in blr_Surface with its type
+                   for kind, *fields in ATTRIBUTES.values() for field in fields)
 
 
 def test_checker_on_the_sphere_compiled_beats_one_sample(tmp_path: Path) -> None:

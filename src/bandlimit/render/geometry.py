@@ -64,6 +64,14 @@ struct blr_Surface {
 bool blr_hit = true;  // whether the last ray looked up met the surface
 """
 
+# attribute -> (GLSL type, the blr_Surface fields of its value, d/dx and d/dy): what a varying
+# (`vUv`, `vPosition`, `vNormal`) binds to, on every geometry alike
+ATTRIBUTES: dict[str, tuple[str, str, str, str]] = {
+    "uv": ("vec2", "uv", "duvdx", "duvdy"),
+    "position": ("vec3", "position", "dpositiondx", "dpositiondy"),
+    "normal": ("vec3", "normal", "dnormaldx", "dnormaldy"),
+}
+
 # The plane's attributes (it is never missed): uv = P.xy, a constant normal.
 PLANE_SURFACE = """
 blr_Surface blr_surface(vec3 d) {
@@ -84,7 +92,7 @@ const float BLR_TAU = 6.28318530717958648;
 vec3 blr_longitude_gradient(vec3 P) {
     return vec3(-P.y, P.x, 0.0) / max(dot(P.xy, P.xy), 1e-12);
 }
-// t of the first root of a t² + 2 b t + c with t > 0 (and the second), -1 where none
+// the roots of a t² + 2 b t + c = 0, smaller first; (-1, -1) where there are none
 vec2 blr_quadratic_roots(float a, float b, float c) {
     float disc = b * b - a * c;
     if (disc < 0.0) return vec2(-1.0);
