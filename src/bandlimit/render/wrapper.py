@@ -10,7 +10,8 @@ in the text is renamed out of the way. A screen-space shader (one that reads `u_
 `iResolution`) gets `p` in pixels of a fixed 512² screen and that screen as its resolution, so
 one screen is one unit of the plane (docs/measurement.md). Every wrapper identifier has the
 prefix `blr_`, which neither users nor the compiler's `bl_` helpers use. The user's text
-follows `#line 1`, so driver messages point at its own lines.
+follows `#line 1`, so driver messages point at its own lines. On another geometry (a sphere,
+...) `p` is the object's uv and its functions come from `render/geometry.py`.
 """
 
 from __future__ import annotations
