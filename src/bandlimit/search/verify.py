@@ -192,14 +192,18 @@ def stand_in_textures(program: Program, given: Mapping[str, np.ndarray] | None
     return textures
 
 
-def _score(images: tuple[np.ndarray, ...], references: tuple[np.ndarray, ...]) -> Score:
-    """Mean L2 over views and the non-finite pixel count of the raw renders (before any clamp;
-    the L2 of a render with non-finite pixels is computed with them at 0 or 1, for the report)."""
+def _score(images: tuple[np.ndarray, ...], references: tuple[np.ndarray, ...],
+           masks: tuple[np.ndarray | None, ...] | None = None) -> Score:
+    """Mean L2 over views (over each `masks` entry's pixels where given: an object's coverage)
+    and the non-finite pixel count of the raw renders (before any clamp; the L2 of a render
+    with non-finite pixels is computed with them at 0 or 1, for the report)."""
     bad, l2s = 0, []
-    for image, reference in zip(images, references, strict=True):
+    for image, reference, mask in zip(images, references, masks or (None,) * len(references),
+                                      strict=True):
         rgb = image[..., :3]
         bad += nonfinite_pixels([rgb])
-        l2s.append(view_error(np.nan_to_num(rgb, nan=0.0, posinf=1.0, neginf=0.0), reference))
+        l2s.append(view_error(np.nan_to_num(rgb, nan=0.0, posinf=1.0, neginf=0.0), reference,
+                              mask))
     return Score(float(np.mean(l2s)), bad, tuple(l2s))
 
 
@@ -378,10 +382,11 @@ def guard_validation(objective: Objective, genome: tuple[bool, ...],
     higher L2 than the none-replaced genome on `objective`'s views (two renders per view; the
     non-finite pixels are counted in the raw images, which the objective's L2 would clamp)."""
     none = (False,) * len(genome)
-    original = _score(objective.images(none), objective.references)
+    original = _score(objective.images(none), objective.references, objective.masks)
     if not any(genome):
         return Guard(original, original, False)
-    tuned = _score(objective.images(genome, coefficients), objective.references)
+    tuned = _score(objective.images(genome, coefficients), objective.references,
+                   objective.masks)
     return Guard(tuned, original, not tuned.acceptable or tuned.l2 > original.l2)
 
 
