@@ -271,3 +271,18 @@ def test_cli_render_and_eval_take_the_geometry(tmp_path: Path, monkeypatch: pyte
     with pytest.raises(SystemExit) as exc:
         main(["render", "checker2", "--geometry", "cube", "-o", str(out)])
     assert exc.value.code == 2
+
+
+def test_the_tune_objective_scores_covered_pixels_as_score_does(tmp_path: Path) -> None:
+    from bandlimit.search.objective import Objective
+
+    renderer = Renderer(CHECKER, 32)
+    views = scene_for("torus").train[:2]
+    truth = [ground_truth(renderer, v, 64, 1, cache=GroundTruthCache(str(tmp_path))) for v in views]
+    objective = Objective(renderer, views, truth)
+    assert all(m is not None for m in objective.masks)
+    images = [renderer.render(v) for v in views]
+    expected = score(images, truth)
+    assert objective.evaluate([]).per_view == pytest.approx(expected.per_view_l2, rel=1e-5)
+    unmasked = np.mean([l2_error(a, b) for a, b in zip(images, truth, strict=True)])
+    assert abs(unmasked - expected.l2) > 1e-3  # the mask matters on this view
