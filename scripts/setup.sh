@@ -11,6 +11,9 @@ debs=(libegl1 libegl-mesa0 libgl1-mesa-dri glslang-tools python3-venv chromium)
 if [ "${BANDLIMIT_TARGETS:-0}" = 1 ]; then
   debs+=(spirv-tools spirv-cross)
 fi
+# npm installs three.js for the three.js check (docs/threejs.md); a Node.js that ships its own
+# npm (NodeSource's) is kept as it is
+command -v npm >/dev/null || debs+=(nodejs npm)
 missing=()
 for d in "${debs[@]}"; do
   dpkg-query -W -f='${Status}' "$d" 2>/dev/null | grep -q "install ok installed" || missing+=("$d")
@@ -34,6 +37,14 @@ if [ "${BANDLIMIT_TARGETS:-0}" = 1 ] && ! command -v naga >/dev/null; then
   else
     echo "setup: --target wgsl needs naga: cargo install --locked naga-cli --version 30.0.1" >&2
   fi
+fi
+# three.js, exactly as clients/threejs/package-lock.json pins it; the page inlines it, so
+# nothing is fetched when it runs
+three=clients/threejs
+if [ ! -f "$three/node_modules/three/build/three.module.js" ] \
+   || [ "$three/package-lock.json" -nt "$three/node_modules/.package-lock.json" ]; then
+  echo "setup: installing three.js (npm ci in $three)" >&2
+  (cd "$three" && npm ci --no-audit --no-fund --loglevel=error)
 fi
 stamp=.venv/.bandlimit-installed
 if [ ! -f "$stamp" ] || [ pyproject.toml -nt "$stamp" ]; then

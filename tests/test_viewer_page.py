@@ -1,23 +1,21 @@
 """The viewer page in the system Chromium (headless, WebGL2 on SwiftShader), driven by playwright.
 
 Its panes are compared pixel by pixel with moderngl renders (llvmpipe) of the same view and
-shader: the page must draw what the renderer measures. `chromium()` and `open_page()` are
-shared with the report's browser test.
+shader: the page must draw what the renderer measures. `chromium()` and `open_page()` live in
+`bandlimit.report.browser` (shared with the report's browser test and the three.js check).
 """
 
 from __future__ import annotations
 
 import base64
 import math
-import tempfile
 from collections.abc import Iterator
-from contextlib import contextmanager
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict
 from pathlib import Path
 
 import numpy as np
 import pytest
-from playwright.sync_api import BrowserContext, Page, Request, Route, sync_playwright
+from playwright.sync_api import BrowserContext, Page
 
 from bandlimit.back.glsl import EmitOptions, emit_program
 from bandlimit.compiler import CompileOptions, compile_program
@@ -25,61 +23,12 @@ from bandlimit.front.glsl import load_shader
 from bandlimit.render.images import to_8bit
 from bandlimit.render.sampling import Renderer, Sampling
 from bandlimit.render.scene import SCENE, View, footprint
+from bandlimit.report.browser import OpenPage, chromium, open_page
 from bandlimit.report.viewer import ViewerOptions, write_viewer
 from bandlimit.shaders import builtin_path
 
-CHROMIUM = "/usr/bin/chromium"
-# DESIGN §7 (WebGL2 through SwiftShader), plus what root and a closed network need: no
-# sandbox, and none of Chromium's background connections.
-FLAGS = ("--headless=new", "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--no-sandbox",
-         "--disable-quic", "--no-first-run", "--disable-background-networking",
-         "--disable-component-update", "--disable-sync")
 RES = 256
 pytestmark = pytest.mark.slow  # a browser start and software WebGL: seconds per test module
-
-
-@contextmanager
-def chromium() -> Iterator[BrowserContext]:
-    """The system Chromium, headless, with a new empty profile."""
-    with tempfile.TemporaryDirectory(prefix="bandlimit-chromium-") as profile, sync_playwright() as pw:
-        context = pw.chromium.launch_persistent_context(
-            profile, executable_path=CHROMIUM, headless=True, args=list(FLAGS),
-            viewport={"width": 1600, "height": 1000})
-        try:
-            yield context
-        finally:
-            context.close()
-
-
-@dataclass
-class OpenPage:
-    page: Page
-    console_errors: list[str] = field(default_factory=list)
-    page_errors: list[str] = field(default_factory=list)
-    outside: list[str] = field(default_factory=list)  # requests for anything but the file itself
-
-    def problems(self) -> list[str]:
-        return self.console_errors + self.page_errors + [f"request {u}" for u in self.outside]
-
-
-def open_page(context: BrowserContext, path: Path) -> OpenPage:
-    """Open a local file; record console errors, uncaught exceptions and every request that
-    leaves the file (refused: the pages must be self-contained)."""
-    page = context.new_page()
-    opened = OpenPage(page)
-    url = path.resolve().as_uri()
-
-    def route(r: Route, request: Request) -> None:
-        if request.url == url or request.url.startswith("data:"):
-            r.continue_()
-        else:
-            opened.outside.append(request.url)
-            r.abort()
-    page.route("**/*", route)
-    page.on("console", lambda m: opened.console_errors.append(m.text) if m.type == "error" else None)
-    page.on("pageerror", lambda e: opened.page_errors.append(str(e)))
-    page.goto(url)
-    return opened
 
 
 def read_pane(page: Page, pane: str) -> np.ndarray:
