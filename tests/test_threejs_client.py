@@ -118,7 +118,8 @@ def test_bandlimited_beats_16spp_without_console_errors(result: CheckResult) -> 
         assert all(math.isfinite(v) for v in l2.values())
         assert l2["16spp"] < l2["1spp"], case  # the page really aliases at 1 spp
         assert l2["bandlimited"] < l2["16spp"], case  # the acceptance
-        assert case.noise_floor < l2["bandlimited"], case  # the truth resolves the difference
+        # the truth resolves the difference: its noise is below the gap
+        assert case.noise_floor < l2["16spp"] - l2["bandlimited"], case
     assert result.passed
 
 

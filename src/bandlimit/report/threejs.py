@@ -23,7 +23,7 @@ from dataclasses import asdict, dataclass, field
 from importlib import resources
 from pathlib import Path
 from string import Template
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 from scipy.ndimage import binary_dilation
@@ -228,7 +228,8 @@ def _floats(b64: str, resolution: int) -> np.ndarray:
     return np.frombuffer(base64.b64decode(b64), dtype=np.float32).reshape(resolution, resolution, 4)
 
 
-def offsets(kind: str, count: int, seed: int, sigma: float) -> list[list[float]]:
+def offsets(kind: Literal["center", "gaussian"], count: int, seed: int,
+            sigma: float) -> list[list[float]]:
     """Projection offsets in pixels: the renderer's own sample table (its first set)."""
     if kind == "center":
         return [[0.0, 0.0]]
