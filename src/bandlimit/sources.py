@@ -5,17 +5,28 @@ front end and is re-emitted as `shade(vec2 p)` with every uniform declared, so t
 draws every input on its own scene. A compiled file (`bandlimit compile` output) is drawn as it
 is, through its `shade_bl(vec2 p, vec2 dpdx, vec2 dpdy)`.
 
+A shader over per-pixel inputs (`shade(vec3 p)`, a `main()` reading `in`/`varying` values)
+becomes `RET shade(T X, ...)` and compiles to `RET shade_bl(T X, T dpdx, T dpdy, ...)`; the
+renderer binds each parameter by its role on its scene (`bandlimit.inputs`), and an input a
+scene cannot bind is a diagnostic at its declaration before anything is drawn.
+
 This sits beside `compiler` (front end in, back end out), below `render`: the renderer draws
-GLSL text and never parses a shader; `entry_kind` is what it reads of the compiler's output.
+GLSL text and never parses a shader; `entry_kind` and `entry_inputs` are what it reads of the
+compiler's output.
 """
 
 from __future__ import annotations
 
 import os
 import re
-from typing import Literal
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Literal
 
 from bandlimit.diagnostics import BandlimitError, Diagnostic
+from bandlimit.inputs import binding, unbound_hint
+
+if TYPE_CHECKING:
+    from bandlimit.ir.program import Program
 
 EntryKind = Literal["shade", "shade_bl"]
 
@@ -35,8 +46,52 @@ def screen_space(source: str) -> bool:
 
 def entry_kind(source: str) -> EntryKind:
     """`shade_bl` when the text defines the explicit-footprint entry point, else `shade`."""
-    explicit = re.search(r"\bshade_bl\s*\(\s*(highp\s+)?vec2\s+\w+\s*,", source)
+    explicit = _EXPLICIT.search(source)
     return "shade_bl" if explicit else "shade"
+
+
+_PRECISION = r"(?:(?:highp|mediump|lowp|in|const)\s+)*"
+_PARAM = rf"{_PRECISION}(?:float|vec[234]|int|uint|[iu]vec[234])\s+\w+"
+_EXPLICIT = re.compile(rf"\bshade_bl\s*\(\s*{_PARAM}\s*,")
+_SIGNATURE = {kind: re.compile(rf"\b{kind}\s*\(((?:\s*{_PARAM}\s*,)*\s*{_PARAM}\s*)\)\s*\{{")
+              for kind in ("shade", "shade_bl")}
+
+
+@dataclass(frozen=True, slots=True)
+class EntryInput:
+    """One parameter of a shade-form entry point as written: `type name`."""
+
+    type: str
+    name: str
+
+
+CLASSIC: dict[EntryKind, tuple[str, ...]] = {"shade": ("vec2",), "shade_bl": ("vec2",) * 3}
+
+
+def entry_inputs(source: str) -> tuple[EntryInput, ...]:
+    """The parameters of the shade-form entry point (`entry_kind`) of `source`: its first
+    definition with most parameters, so `shade_bl(p, dpdx, dpdy)` wins over `shade_bl(p)`."""
+    kind = entry_kind(source)
+    found = [tuple(EntryInput(*part.split()[-2:]) for part in m.group(1).split(","))
+             for m in _SIGNATURE[kind].finditer(_COMMENTS.sub(" ", source))]
+    if not found:
+        return tuple(EntryInput(t, n) for t, n in zip(CLASSIC[kind], ("p", "dpdx", "dpdy")))
+    return max(found, key=len)
+
+
+def check_bindings(program: Program, scene: str = "plane") -> None:
+    """A diagnostic, at its declaration, for each input of `program` that `scene` cannot bind
+    (a coordinate program binds by construction)."""
+    if not program.entry.varyings:
+        return
+    missing = [n for n in (program.input, *program.held)
+               if binding(n.attr, n.type.glsl, scene) is None]
+    if missing:
+        raise BandlimitError([Diagnostic(
+            f"the input '{n.attr}' ({n.type.glsl}) has no value on the {scene}: bandlimit can "
+            "compile this shader but not render it", program.spans.get(n),
+            unbound_hint(scene), path=None if n in program.spans else "<render>")
+            for n in missing])
 
 
 def _read(path: str | os.PathLike[str]) -> str:
@@ -56,7 +111,9 @@ def _shade_text(text: str, path: str | os.PathLike[str], entry: str | None) -> s
     from bandlimit.back.glsl import EmitOptions, emit_program
     from bandlimit.front.glsl import parse_shader
 
-    return emit_program(parse_shader(text, str(path), entry), EmitOptions(as_kind="shade"))
+    program = parse_shader(text, str(path), entry)
+    check_bindings(program)
+    return emit_program(program, EmitOptions(as_kind="shade"))
 
 
 def shade_source(path: str | os.PathLike[str], entry: str | None = None) -> str:

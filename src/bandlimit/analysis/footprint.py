@@ -40,8 +40,10 @@ class ScreenInputs:
 
     @staticmethod
     def for_input(point: Node) -> ScreenInputs:
-        """`dpdx`, `dpdy` inputs of the spatial input's type (vec4 `gl_FragCoord` gets vec4)."""
-        return ScreenInputs(point, ir.input_("dpdx", ir.VEC2), ir.input_("dpdy", ir.VEC2))
+        """`dpdx`, `dpdy` inputs: vec2 for `gl_FragCoord` (its x, y vary), else of the spatial
+        input's own type (a vec2 coordinate, a solid texture's vec3 point, a float varying)."""
+        t = ir.VEC2 if point.attr == "gl_FragCoord" else point.type
+        return ScreenInputs(point, ir.input_("dpdx", t), ir.input_("dpdy", t))
 
     def seed(self, axis: Node) -> Node:
         """The derivative of the spatial input along one axis, in the input's own type."""

@@ -6,8 +6,10 @@ uniforms, computes `p` per screen position by ray–plane intersection (and, for
 dpdx/dpdy analytically: the Jacobian of the intersection, see `scene`), turns the return
 type into RGB by overloads, and declares Shadertoy's uniforms that the text uses without
 declaring (and sets glslCanvas' u_resolution, u_time, u_mouse where declared); a `main()`
-in the text is renamed out of the way. A screen-space shader (one that reads `u_resolution` or
-`iResolution`) gets `p` in pixels of a fixed 512² screen and that screen as its resolution, so
+in the text is renamed out of the way. An entry over other inputs (`shade(vec3 p)`, a drop-in
+reading varyings) gets each argument from the plane by its role (`bandlimit.inputs`), and
+three.js's injected uniforms, where read, are declared (`cameraPosition` is the eye). A
+screen-space shader (one that reads `u_resolution` or `iResolution`) gets `p` in pixels of a fixed 512² screen and that screen as its resolution, so
 one screen is one unit of the plane (docs/measurement.md). Every wrapper identifier has the
 prefix `blr_`, which neither users nor the compiler's `bl_` helpers use. The user's text
 follows `#line 1`, so driver messages point at its own lines.
@@ -27,7 +29,8 @@ from bandlimit.diagnostics import BandlimitError, Diagnostic
 from bandlimit.render.quad import QuadProgram, UniformValue, compile_quad
 from bandlimit.render.scene import View
 from bandlimit.shadertoy import CHANNELS, INPUTS, still_frame
-from bandlimit.sources import SCREEN_RESOLUTION, entry_kind, screen_space
+from bandlimit.inputs import THREE_FRAGMENT_UNIFORMS, binding, unbound_hint
+from bandlimit.sources import CLASSIC, SCREEN_RESOLUTION, entry_inputs, entry_kind, screen_space
 
 _SAMPLER_2D = 0x8B5E
 # GL_SAMPLER_1D, _3D, _CUBE, _1D_SHADOW, _2D_SHADOW: reported as unsupported
@@ -85,6 +88,49 @@ _EVAL = {
 }
 
 _VERSION_RE = re.compile(r"^[ \t]*#[ \t]*version\b.*$", re.MULTILINE)
+# A drop-in's own `in`/`varying` globals become plain private globals (the wrapper's vertex
+# stage writes none; its entry gets every input as an argument), on the same line.
+_INPUT_DECLARATION = re.compile(
+    r"^([ \t]*)(?:(?:flat|smooth|noperspective|centroid)[ \t]+)*(?:in|varying)[ \t]+"
+    r"(?:(?:highp|mediump|lowp)[ \t]+)?(\w+[ \t]+\w+[ \t]*;)", re.MULTILINE)
+# ... and a drop-in that writes gl_FragColor (three.js form) writes a private global instead.
+_FRAG_COLOR = "vec4 blr_FragColor;\n#define gl_FragColor blr_FragColor\n"
+
+
+def _host_declarations(user: str) -> str:
+    """What three.js supplies a drop-in `ShaderMaterial` text: its fragment uniforms where the
+    text reads them undeclared, and a place for gl_FragColor."""
+    declared = _declared_uniforms(user)
+    lines = [f"uniform {t} {name};\n" for name, t in THREE_FRAGMENT_UNIFORMS.items()
+             if name not in declared and re.search(rf"\b{name}\b", user)]
+    return "".join(lines) + (_FRAG_COLOR if re.search(r"\bgl_FragColor\b", user) else "")
+
+
+def eval_function(source: str, scale: str, scene: str = "plane") -> str:
+    """`blr_eval_ray` for `source`'s entry point: the classic `shade(vec2 p)` and
+    `shade_bl(p, dpdx, dpdy)` as `_EVAL` writes them; an entry over other inputs (`shade(vec3
+    p)`, a drop-in's varyings) with each argument bound by its role on `scene`."""
+    kind = entry_kind(source)
+    params = entry_inputs(source)
+    if tuple(p.type for p in params) == CLASSIC[kind]:
+        return _EVAL[kind].format(scale=scale)
+    explicit = kind == "shade_bl"
+    spatial, held = (params[0], params[3:]) if explicit else (params[0], params[1:])
+    bound = [(p, binding(p.name, p.type, scene)) for p in (spatial, *held)]
+    missing = [p for p, b in bound if b is None]
+    if missing:
+        raise BandlimitError([Diagnostic(
+            f"the input '{p.type} {p.name}' of {kind} has no value on the {scene}",
+            path="<render>", hint=unbound_hint(scene)) for p in missing])
+    first = bound[0][1]
+    assert first is not None
+    args = [first.value, *((first.dx, first.dy) if explicit else ())]
+    args += [b.value for _, b in bound[1:] if b is not None]
+    frame = ("    vec2 p, dpdx, dpdy;\n    blr_plane_jacobian_ray(d, p, dpdx, dpdy);\n"
+             f"    p = {scale}p;\n    dpdx = {scale}dpdx;\n    dpdy = {scale}dpdy;\n"
+             if explicit else f"    vec2 p = {scale}blr_plane_ray(d);\n")
+    return (f"vec3 blr_eval_ray(vec3 d) {{\n{frame}"
+            f"    return blr_rgb({kind}({', '.join(args)}));\n}}\n")
 
 
 def _declared_uniforms(source: str) -> set[str]:
@@ -106,10 +152,13 @@ def fragment_program(source: str, main: str, decls: str = "") -> str:
     """The complete fragment shader: prelude, `decls`, the user's text, helpers, `main`."""
     user = _VERSION_RE.sub("", source)  # the wrapper's own #version comes first; line count kept
     scale = f"{SCREEN_RESOLUTION:.1f} * " if screen_space(user) else ""
+    user, inputs = _INPUT_DECLARATION.subn(r"\1\2", user)
+    frag_color = _host_declarations(user) if inputs else ""
     # Compiled output may keep the input's own `main()` beside shade_bl: renamed, it is unused.
-    return (_PRELUDE + decls + implicit_declarations(user) + "#define main blr_user_main\n"
+    return (_PRELUDE + decls + implicit_declarations(user) + frag_color
+            + "#define main blr_user_main\n"
             + "#line 1 0\n" + user + "\n#undef main\n" + _POSTLUDE
-            + _EVAL[entry_kind(user)].format(scale=scale)
+            + eval_function(user, scale)
             + "vec3 blr_eval(vec2 s) { return blr_eval_ray(blr_ray(s)); }\n" + main)
 
 
@@ -164,6 +213,8 @@ class WrappedProgram:
         values["iChannelResolution"] = resolutions
         values.update(self._canvas_defaults(*screen))
         values.update(camera_uniforms(view, width, height))
+        if "cameraPosition" in self.quad.program:  # three.js's, for a material on our plane
+            values["cameraPosition"] = values["blr_eye"]
         self.quad.set_uniforms(values)
         for name, value in (uniforms or {}).items():  # one by one, to name a bad value
             try:

@@ -7,6 +7,12 @@ ray differentials, compute, our renderer), then the form of the input's entry po
 - `mainImage`: `mainImage_bl(out vec4, in vec2)` and a `mainImage` that calls it, so the file
   drops into Shadertoy; the footprint of `fragCoord` is one pixel (constant derivatives);
 - `main`: a complete fragment shader whose `main()` calls `shade_bl(gl_FragCoord.xy, ...)`.
+
+Over direct inputs (`program.direct_inputs`: `shade(vec3 p)`, a `main()` reading varyings) the
+explicit entry is `RET shade_bl(T X, T dpdx, T dpdy, T2 H1, ...)`: the spatial input `X` by its
+own name and type, its screen derivatives, then each held input by value. The drop-in forms call
+it with `dFdx(X)`, `dFdy(X)`: `RET shade_bl(T X, T2 H1, ...)` for `shade`, and a `main()` with
+the input's own `in`/`varying` declarations and output for `main`.
 """
 
 from __future__ import annotations
@@ -17,9 +23,12 @@ from bandlimit.back.glsl.emit import declaration, emit_function
 from bandlimit.back.glsl.program import (
     EmitOptions,
     as_vec4,
+    direct_inputs,
     global_namer,
     head_sections,
+    input_parameters,
     output_name,
+    output_section,
     spatial_input,
 )
 from bandlimit.ir.node import Node
@@ -36,6 +45,9 @@ def emit_bandlimited(program: Program, result: Node, dpdx: Node, dpdy: Node, *,
     a DAG over `program.input`, `dpdx` and `dpdy`."""
     kind = options.as_kind or program.entry.kind
     fixed = ("shade_bl", "mainImage_bl", "mainImage", "main")
+    direct = direct_inputs(program)
+    # The varyings stay out of the namer: shade_bl's parameters take their names (hiding the
+    # globals, which only main() reads), so the explicit entry reads `shade_bl(vec2 vUv, ...)`.
     namer = global_namer(program, helpers, [u.attr for u in extra_uniforms] + list(fixed))
     sections = head_sections(program, options,
                              [declaration(u.type, u.attr) for u in extra_uniforms])
@@ -44,20 +56,43 @@ def emit_bandlimited(program: Program, result: Node, dpdx: Node, dpdy: Node, *,
     out_name = None
     if kind == "main":
         out_name = output_name(program, namer)
-        sections.append(f"out vec4 {out_name};\n")
+        sections += output_section(program, out_name)
     if helpers.strip():
         sections.append(helpers.rstrip("\n") + "\n")
 
     body_namer = namer.scope()
+    ret = result.type.glsl
+    if direct:
+        params, reads = input_parameters(direct, body_namer)
+        dx, dy = (body_namer.fresh(n) for n in ("dpdx", "dpdy"))
+        params[1:1] = [f"{dpdx.type.glsl} {dx}", f"{dpdy.type.glsl} {dy}"]
+        sections.append(emit_function(
+            f"{ret} shade_bl({', '.join(params)})", {**reads, dpdx: dx, dpdy: dy}, result,
+            program.names, notes, body_namer))
+        sections.append(_direct_entry(kind, ret, direct, out_name))
+        return "\n".join(sections)
     p, dx, dy = (body_namer.reserve(n) for n in ("p", "dpdx", "dpdy"))
     spatial, prologue = spatial_input(program, p, body_namer)
-    ret = result.type.glsl
     sections.append(emit_function(
         f"{ret} shade_bl(vec2 {p}, vec2 {dx}, vec2 {dy})",
         {program.input: spatial, dpdx: dx, dpdy: dy}, result, program.names, notes, body_namer,
         prologue=prologue))
     sections.append(_entry(kind, ret, program, out_name))
     return "\n".join(sections)
+
+
+def _direct_entry(kind: str, ret: str, inputs: Sequence[Node], out_name: str | None) -> str:
+    """The drop-in entry of a direct-input program: hardware derivatives of the spatial input
+    (taken in `main()` or the caller's uniform control flow), held inputs passed on."""
+    spatial = inputs[0].attr
+    held = [n.attr for n in inputs[1:]]
+    args = ", ".join([spatial, f"dFdx({spatial})", f"dFdy({spatial})", *held])
+    if kind == "shade":
+        params = ", ".join(f"{n.type.glsl} {n.attr}" for n in inputs)
+        return f"{ret} shade_bl({params}) {{\n    return shade_bl({args});\n}}\n"
+    if kind != "main":
+        raise ValueError("a program over in/varying inputs has no mainImage form")
+    return f"void main() {{\n    {out_name} = {_color(ret, f'shade_bl({args})')};\n}}\n"
 
 
 def _color(ret: str, value: str) -> str:

@@ -1,8 +1,15 @@
 """Lowering a whole translation unit: global declarations in order (structs, uniforms,
-consts, initialised globals, function definitions), then the entry point inlined into one
-`Program`."""
+consts, initialised globals, per-pixel `in`/`varying` inputs, function definitions), then the
+entry point inlined into one `Program`.
+
+A plain fragment shader with inputs is band-limited over one of them, its *spatial input*:
+of the inputs the result reads, a surface coordinate (vec2) first, then a position, then any
+other smooth one (`inputs.role_of`); the others it reads are *held* (constant under the pixel
+kernel, passed by value; docs/frontend.md, "Per-pixel inputs")."""
 
 from __future__ import annotations
+
+from dataclasses import replace
 
 from bandlimit.front.glsl.calls import FuncDef, Param
 from bandlimit.front.glsl.entry import input_type
@@ -12,7 +19,11 @@ from bandlimit.front.glsl.preprocess import Preprocessed
 from bandlimit.front.glsl.scope import Frame, Scope, Var
 from bandlimit.front.glsl.typenames import named_children, text
 from bandlimit.front.glsl.values import ArrayT, FType, StructT, as_node
-from bandlimit.ir import VEC4, Entry, Program, Type, Uniform, input_, parse_type_name, uniform
+from bandlimit.inputs import THREE_FRAGMENT_UNIFORMS, role_of
+from bandlimit.ir import VEC4, Entry, Node, Program, Type, Uniform, input_, parse_type_name, uniform
+from bandlimit.ir.node import topological
+from bandlimit.ir.ops import Op
+from bandlimit.ir.program import Varying
 from bandlimit.shadertoy import INPUTS
 
 # Shadertoy's inputs as IR types, from the one table the renderer also reads; the lowering has
@@ -20,6 +31,11 @@ from bandlimit.shadertoy import INPUTS
 SHADERTOY_UNIFORMS: dict[str, Type] = {
     name: t for name, i in INPUTS.items()
     if not i.array and (t := parse_type_name(i.glsl_type)) is not None}
+# What three.js declares before a ShaderMaterial fragment shader (the shader uses them undeclared).
+THREE_UNIFORMS: dict[str, Type] = {
+    name: t for name, glsl in THREE_FRAGMENT_UNIFORMS.items()
+    if (t := parse_type_name(glsl)) is not None}
+IMPLICIT_UNIFORMS: dict[str, Type] = {**SHADERTOY_UNIFORMS, **THREE_UNIFORMS}
 STORAGE = ("uniform", "in", "out", "varying", "attribute", "buffer", "shared", "inout")
 
 
@@ -35,7 +51,7 @@ class ShaderLowerer(StmtLowerer):
         self.frame = Frame("<global>", [self.globals])
         self.uniforms: list[Uniform] = []
         self.implicit: set[str] = set()
-        if entry.kind == "main":
+        if entry.kind == "main" and not entry.varyings:
             self.globals["gl_FragCoord"] = Var("gl_FragCoord", VEC4, input_("gl_FragCoord", VEC4),
                                                "input")
 
@@ -45,12 +61,15 @@ class ShaderLowerer(StmtLowerer):
         found = self.frame.lookup(name)
         if found is not None:
             return found[1]
-        if name in SHADERTOY_UNIFORMS:
-            t = SHADERTOY_UNIFORMS[name]
+        if name in IMPLICIT_UNIFORMS:
+            t = IMPLICIT_UNIFORMS[name]
             self.implicit.add(name)
             var = Var(name, t, uniform(name, t), "uniform")
             self.globals[name] = var
             return var
+        if name == "gl_FragCoord" and self.entry.varyings:
+            raise self.error(node, "gl_FragCoord together with in/varying inputs is not supported",
+                             "read the surface coordinate from a varying instead")
         if name == "gl_FragCoord":
             raise self.error(node, "gl_FragCoord is only supported in a plain main() shader",
                              f"use the entry point's coordinate parameter '{self.entry.param}'")
@@ -137,10 +156,15 @@ class ShaderLowerer(StmtLowerer):
             else:
                 self.globals[d.name] = Var(d.name, t, None)
             return
+        if storage and storage[0] in ("in", "varying") and self.entry.kind == "main":
+            self.check_undeclared(d.name, d.name_node)
+            self.globals[d.name] = Var(d.name, d.base, input_(d.name, d.base), "input")
+            self.spans.setdefault(input_(d.name, d.base), self.span(d.node))
+            return
         if storage:
             raise self.error(d.where, f"'{storage[0]}' variables are not supported",
-                             "the only per-pixel input is the entry's coordinate (or gl_FragCoord "
-                             "in main()); use uniforms for other parameters")
+                             "per-pixel inputs are the entry's coordinate or, in a plain main(), "
+                             "gl_FragCoord or in/varying globals; use uniforms for parameters")
         self.reject_qualifiers(d, "global", "globals may be const, uniform or out")
         t, value = self.variable(d)
         self.declare(d.name, t, value, "const" if "const" in d.quals else "var", d.name_node)
@@ -178,14 +202,35 @@ class ShaderLowerer(StmtLowerer):
             result = out.value
         assert result is not None
         node = as_node(result)
-        uniforms = self.uniforms + [Uniform(n, t, False) for n, t in SHADERTOY_UNIFORMS.items()
+        uniforms = self.uniforms + [Uniform(n, t, False) for n, t in IMPLICIT_UNIFORMS.items()
                                     if n in self.implicit]
+        held: tuple[Node, ...] = ()
+        if e.kind == "main" and e.varyings:
+            inp, held = spatial_varying(node, e.varyings)
+            e = replace(e, param=inp.attr)
         return Program(
-            entry=e, input=inp, result=node, uniforms=tuple(uniforms),
+            entry=e, input=inp, result=node, uniforms=tuple(uniforms), held=held,
             functions=tuple(self.function_order), version=version,
             dialect="es300" if dialect == "es300" else "glsl330",
             spans=self.spans, names=self.names, calls=self.calls,
             output_decl=e.out_name if e.kind == "main" and e.out_name != "gl_FragColor" else None)
+
+
+def _rank(v: Varying) -> int:
+    """Which read input a program is band-limited over: lower first."""
+    if v.interpolation == "flat" or v.type.scalar != "float":
+        return 4  # constant over a primitive: no footprint
+    return {"uv": 0, "position": 1, None: 2, "normal": 3}[role_of(v.name, v.type.glsl)]
+
+
+def spatial_varying(result: Node, varyings: tuple[Varying, ...]) -> tuple[Node, tuple[Node, ...]]:
+    """The spatial input among the varyings `result` reads (module docstring), and the other
+    read ones (held), in declaration order; the first declared when it reads none."""
+    nodes = {v.name: input_(v.name, v.type) for v in varyings}
+    read = {n.attr for n in topological(result) if n.op == Op.INPUT}
+    used = [v for v in varyings if v.name in read]
+    best = min(used, key=_rank) if used else varyings[0]
+    return nodes[best.name], tuple(nodes[v.name] for v in used if v is not best)
 
 
 def _is_void(type_node: TSNode) -> bool:
@@ -196,7 +241,7 @@ def _is_void(type_node: TSNode) -> bool:
 def _matches(fn: FuncDef, e: Entry) -> bool:
     types = [p.type for p in fn.params]
     if e.kind == "shade":
-        return types == [Type("float", 2)] and fn.ret == e.result_type
+        return types == [input_type(e)] and fn.ret == e.result_type
     if e.kind == "mainImage":
         return types == [VEC4, Type("float", 2)] and fn.ret is None
     return not types and fn.ret is None

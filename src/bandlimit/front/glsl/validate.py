@@ -18,7 +18,7 @@ from bandlimit.front.glsl.preprocess import (
     detect_dialect,
     strip_comments,
 )
-from bandlimit.front.glsl.unit import SHADERTOY_UNIFORMS
+from bandlimit.front.glsl.unit import IMPLICIT_UNIFORMS
 from bandlimit.glslang import GlslangMessage, GlslangMissing, validate
 from bandlimit.ir import Entry
 
@@ -105,8 +105,8 @@ def wrap_user_source(text: str, entry: Entry, coord_expr: str | None = None,
             head += ["out vec4 _bl_FragColor;", "#define gl_FragColor _bl_FragColor"]
     code = " ".join(lines)
     own = set(declared) if declared is not None else {
-        n for n in SHADERTOY_UNIFORMS if re.search(rf"\buniform\b[^;{{}}]*\b{n}\b", code)}
-    for name, t in SHADERTOY_UNIFORMS.items():
+        n for n in IMPLICIT_UNIFORMS if re.search(rf"\buniform\b[^;{{}}]*\b{n}\b", code)}
+    for name, t in IMPLICIT_UNIFORMS.items():  # Shadertoy's and three.js's
         if name not in own and re.search(rf"\b{name}\b", code):
             head.append(f"uniform {t.glsl} {name};")
     old_desktop = out_version not in ES_VERSIONS and int(out_version.split()[0]) < 130
@@ -124,6 +124,8 @@ def wrap_user_source(text: str, entry: Entry, coord_expr: str | None = None,
     if adds_main:
         tail += [f"#line {first} 1", "#undef main"]
         coord = coord_expr or "gl_FragCoord.xy"
+        if entry.kind == "shade" and entry.varyings:  # a solid texture: the point (x, y, 0)
+            coord = f"vec3({coord}, 0.0)"
         if entry.kind == "shade":
             tail.append("void main() "
                         f"{{ {out_var} = {_result_to_vec4(entry, f'{entry.name}({coord})')}; }}")

@@ -1,0 +1,96 @@
+"""Per-pixel inputs a host gives a fragment shader, and how our scenes bind them.
+
+Two tables, in one place so that every scene (the plane today; the sphere, torus and mesh of
+`render/scene.py` later) extends them rather than re-deciding:
+
+- `THREE_FRAGMENT_UNIFORMS`: what three.js injects before a `ShaderMaterial` fragment shader
+  (`WebGLProgram`'s fragment prefix). Such a shader uses them undeclared; the front end
+  declares them for itself, and the drop-in output leaves them to three.js again.
+- `role_of` and `PLANE`: a varying's *role* (uv, position, normal) from its name and type,
+  and, per role, the GLSL expressions of its value and screen derivatives on the plane, in
+  the plane's coordinate `p` and its derivatives `dpdx`, `dpdy` (vec2; `render/wrapper.py`).
+
+A varying with no role, or a role the scene does not bind, has no value to render with: the
+caller reports it (`sources.py`: a diagnostic at its declaration).
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Literal
+
+Role = Literal["uv", "position", "normal"]
+
+# three.js r150+ `ShaderMaterial` fragment prefix: these three uniforms are declared for the
+# fragment stage (modelViewMatrix, normalMatrix, projectionMatrix are vertex-only; a fragment
+# shader that reads them declares them itself, and three.js sets them by name).
+THREE_FRAGMENT_UNIFORMS: Mapping[str, str] = {
+    "viewMatrix": "mat4",
+    "cameraPosition": "vec3",
+    "isOrthographic": "bool",
+}
+# Uniforms three.js sets by name on every material (declared or not by the shader).
+THREE_OBJECT_UNIFORMS: Mapping[str, str] = {
+    "modelMatrix": "mat4",
+    "modelViewMatrix": "mat4",
+    "projectionMatrix": "mat4",
+    "normalMatrix": "mat3",
+    **THREE_FRAGMENT_UNIFORMS,
+}
+
+# A name's stem (without a leading `v`, `v_`, `f_`, `in_`, `frag`), lower-cased, names the role
+# when it is one of these or ends in one of the suffixes.
+_PREFIX = re.compile(r"^(?:v_|f_|in_|frag_?|v(?=[A-Z_]))")
+_NORMAL_NAMES = frozenset({"n", "nrm", "norm", "normal", "normals"})
+_POSITION_NAMES = frozenset({"p", "pos", "position", "point", "xyz"})
+
+
+def role_of(name: str, glsl_type: str) -> Role | None:
+    """The role of a varying (or of `shade(vec3 p)`'s `p`): every vec2 is a surface (texture)
+    coordinate; a vec3 named like a normal (`vNormal`, `normal`, `vN`) is the normal, one named
+    like a position (`vPosition`, `vWorldPosition`, `vPos`, `p`) the position; else None."""
+    if glsl_type == "vec2":
+        return "uv"
+    if glsl_type != "vec3":
+        return None
+    stem = (_PREFIX.sub("", name) or name).lower()
+    if stem in _NORMAL_NAMES or stem.endswith("normal"):
+        return "normal"
+    if stem in _POSITION_NAMES or stem.endswith(("pos", "position")):
+        return "position"
+    return None
+
+
+@dataclass(frozen=True, slots=True)
+class Binding:
+    """GLSL expressions of an input's value and screen derivatives on a surface, over the
+    surface's `p`, `dpdx`, `dpdy` (the wrapper's names)."""
+
+    value: str
+    dx: str
+    dy: str
+
+
+# The infinite plane z = 0 with texture coordinate p = (x, y) and upward normal.
+PLANE: Mapping[Role, Binding] = {
+    "uv": Binding("p", "dpdx", "dpdy"),
+    "position": Binding("vec3(p, 0.0)", "vec3(dpdx, 0.0)", "vec3(dpdy, 0.0)"),
+    "normal": Binding("vec3(0.0, 0.0, 1.0)", "vec3(0.0)", "vec3(0.0)"),
+}
+
+SCENE_BINDINGS: Mapping[str, Mapping[Role, Binding]] = {"plane": PLANE}
+
+
+def binding(name: str, glsl_type: str, scene: str = "plane") -> Binding | None:
+    """How `scene` binds the input `glsl_type name`, or None when it cannot."""
+    role = role_of(name, glsl_type)
+    return SCENE_BINDINGS[scene].get(role) if role is not None else None
+
+
+def unbound_hint(scene: str = "plane") -> str:
+    """What a user can do about an input with no binding."""
+    return (f"the {scene} binds a vec2 varying as the surface coordinate (UV), a vec3 named like "
+            "a position (vPosition, vWorldPosition, vPos) as the point and one named like a normal "
+            "(vNormal) as the normal; rename the input, or make it a uniform")
