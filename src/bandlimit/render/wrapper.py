@@ -9,10 +9,11 @@ declaring (and sets glslCanvas' u_resolution, u_time, u_mouse where declared); a
 in the text is renamed out of the way. An entry over other inputs (`shade(vec3 p)`, a drop-in
 reading varyings) gets each argument from the plane by its role (`bandlimit.inputs`), and
 three.js's injected uniforms, where read, are declared (`cameraPosition` is the eye). A
-screen-space shader (one that reads `u_resolution` or `iResolution`) gets `p` in pixels of a fixed 512² screen and that screen as its resolution, so
-one screen is one unit of the plane (docs/measurement.md). Every wrapper identifier has the
-prefix `blr_`, which neither users nor the compiler's `bl_` helpers use. The user's text
-follows `#line 1`, so driver messages point at its own lines.
+screen-space shader (one that reads `u_resolution` or `iResolution`) gets `p` in pixels of a
+fixed 512² screen and that screen as its resolution, so one screen is one unit of the plane
+(docs/measurement.md). Every wrapper identifier has the prefix `blr_`, which neither users nor
+the compiler's `bl_` helpers use. The user's text follows `#line 1`, so driver messages point
+at its own lines.
 """
 
 from __future__ import annotations
@@ -26,10 +27,10 @@ import moderngl
 import numpy as np
 
 from bandlimit.diagnostics import BandlimitError, Diagnostic
+from bandlimit.inputs import THREE_FRAGMENT_UNIFORMS, binding, unbound_hint
 from bandlimit.render.quad import QuadProgram, UniformValue, compile_quad
 from bandlimit.render.scene import View
 from bandlimit.shadertoy import CHANNELS, INPUTS, still_frame
-from bandlimit.inputs import THREE_FRAGMENT_UNIFORMS, binding, unbound_hint
 from bandlimit.sources import CLASSIC, SCREEN_RESOLUTION, entry_inputs, entry_kind, screen_space
 
 _SAMPLER_2D = 0x8B5E

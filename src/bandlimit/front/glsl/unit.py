@@ -158,8 +158,10 @@ class ShaderLowerer(StmtLowerer):
             return
         if storage and storage[0] in ("in", "varying") and self.entry.kind == "main":
             self.check_undeclared(d.name, d.name_node)
-            self.globals[d.name] = Var(d.name, d.base, input_(d.name, d.base), "input")
-            self.spans.setdefault(input_(d.name, d.base), self.span(d.node))
+            v = next(v for v in self.entry.varyings if v.name == d.name)  # typed by `entry`
+            node = input_(v.name, v.type)
+            self.globals[d.name] = Var(d.name, v.type, node, "input")
+            self.spans.setdefault(node, self.span(d.node))  # where a diagnostic about it points
             return
         if storage:
             raise self.error(d.where, f"'{storage[0]}' variables are not supported",
