@@ -90,6 +90,8 @@ class Result:
         lines = [f"{len(self.sites)} candidate sites, "
                  f"{sum(s.chosen for s in self.sites)} replaced; "
                  f"output {'exactly band-limited' if self.exact else 'approximately band-limited'}"]
+        lines += [f"  input '{n.attr}' held constant: what varies only with it is left unchanged"
+                  for n in self.program.held]  # one spatial input per program (docs/frontend.md)
         for s in self.sites:
             where = f"line {s.line}" if s.line else "-"
             mark = "replaced" if s.chosen else "kept"
@@ -155,7 +157,8 @@ def compile_program(program: Program, options: CompileOptions = CompileOptions()
     picked = frozenset(chosen)
     reports = tuple(SiteReport(s.index, s.rule, s.kind, lines.get(s.node), s.index in picked,
                                exact[s.node], coefs[s.index]) for s in sites)
-    return Result(glsl, program, rewritten, reports, exact[program.result])
+    # A held input's variation is not band-limited, so nothing reading one is exact.
+    return Result(glsl, program, rewritten, reports, exact[program.result] and not program.held)
 
 
 def site_exactness(program: Program, rewritten: Rewritten, chosen: Sequence[int],

@@ -31,6 +31,19 @@ THREE_FRAGMENT_UNIFORMS: Mapping[str, str] = {
     "cameraPosition": "vec3",
     "isOrthographic": "bool",
 }
+# What three.js (WebGL2) compiles before a `ShaderMaterial` fragment shader, in substance: ES
+# 3.00, the ES 1.00 spellings mapped, precision, the injected uniforms. Validation of the three.js
+# form (`front/glsl/validate.py`, `back/glsl/validate.py`) puts it before the text.
+THREE_FRAGMENT_PRELUDE = "".join([
+    "#version 300 es\n",
+    "#define varying in\n",
+    "layout(location = 0) out highp vec4 pc_fragColor;\n",
+    "#define gl_FragColor pc_fragColor\n",
+    "#define texture2D texture\n",
+    "precision highp float;\n",
+    "precision highp int;\n",
+    *(f"uniform {t} {name};\n" for name, t in THREE_FRAGMENT_UNIFORMS.items()),
+])
 # Uniforms three.js sets by name on every material (declared or not by the shader).
 THREE_OBJECT_UNIFORMS: Mapping[str, str] = {
     "modelMatrix": "mat4",

@@ -22,7 +22,7 @@ import re
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Literal
 
-from bandlimit.diagnostics import BandlimitError, Diagnostic
+from bandlimit.diagnostics import BandlimitError, Diagnostic, SourceFile, Span
 from bandlimit.inputs import binding, unbound_hint
 
 if TYPE_CHECKING:
@@ -127,7 +127,33 @@ def _compiled_text(text: str, path: str | os.PathLike[str]) -> str:
             "this is not a band-limited shader: it defines no shade_bl(vec2 p, vec2 "
             "dpdx, vec2 dpdy)",
             path=str(path), hint="write one with `bandlimit compile SHADER -o OUT.glsl`")])
+    check_compiled_bindings(text, str(path))
     return text
+
+
+def check_compiled_bindings(text: str, path: str, scene: str = "plane") -> None:
+    """`check_bindings` for a compiled file: each unbindable parameter of its explicit
+    `shade_bl` (the spatial input, then the held ones; not the derivatives) where it is written."""
+    params = entry_inputs(text)
+    if tuple(p.type for p in params) == CLASSIC["shade_bl"]:
+        return
+    missing = [p for p in (params[0], *params[3:]) if binding(p.name, p.type, scene) is None]
+    if not missing:
+        return
+    source = SourceFile(path, text)
+    signature = _EXPLICIT.search(_COMMENTS.sub(lambda m: " " * len(m.group()), text))
+    start = signature.start() if signature else 0
+    diagnostics = []
+    for p in missing:
+        found = re.compile(rf"\b{p.type}\s+{p.name}\b").search(text, start)
+        at = found.start() if found else start
+        line = text.count("\n", 0, at) + 1
+        col = at - (text.rfind("\n", 0, at) + 1) + 1
+        diagnostics.append(Diagnostic(
+            f"the input '{p.name}' ({p.type}) has no value on the {scene}",
+            Span(source, line, col, line, col + (found.end() - found.start() if found else 1)),
+            unbound_hint(scene)))
+    raise BandlimitError(diagnostics)
 
 
 def compiled_source(path: str | os.PathLike[str]) -> str:
@@ -139,7 +165,10 @@ def render_source(path: str | os.PathLike[str], entry: str | None = None) -> str
     """What `bandlimit render` draws: a compiled file as it is, any other shader in shade form.
     The file is read once (it may be a pipe)."""
     text = _read(path)
-    return text if entry_kind(text) == "shade_bl" else _shade_text(text, path, entry)
+    if entry_kind(text) == "shade_bl":
+        check_compiled_bindings(text, str(path))
+        return text
+    return _shade_text(text, path, entry)
 
 
 _UNIFORM_DECLARATION = re.compile(r"\buniform\b([^;{]*);")

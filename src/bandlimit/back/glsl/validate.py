@@ -2,14 +2,16 @@
 
 `shade` and `mainImage` texts are library code with no `main()`; `standalone` completes them
 into a fragment shader of the chosen dialect (declaring Shadertoy's implicit uniforms, which
-the text leaves to its host) so that every emitted form can be validated as a whole shader.
+the text leaves to its host) so that every emitted form can be validated as a whole shader; a
+three.js-form `main` (`program.host_form`) gets what three.js puts before it.
 """
 
 from __future__ import annotations
 
 from bandlimit.back.glsl.emit import declaration
-from bandlimit.back.glsl.program import EmitOptions, version_header
+from bandlimit.back.glsl.program import EmitOptions, host_form, version_header
 from bandlimit.glslang import GlslangMessage, errors
+from bandlimit.inputs import THREE_FRAGMENT_PRELUDE
 from bandlimit.ir.program import Program
 
 _OUT = "bl_validate_out"  # `bl_` is reserved, so no emitted name can clash
@@ -21,6 +23,8 @@ def standalone(text: str, program: Program, options: EmitOptions = EmitOptions()
     entry point gets the GLSL expression `coord` (a vec2) as its spatial input; a `main`
     text is complete already and is returned unchanged."""
     kind = options.as_kind or program.entry.kind
+    if kind == "main" and host_form(program):  # as three.js compiles a ShaderMaterial
+        return THREE_FRAGMENT_PRELUDE + "#line 1\n" + text
     if kind == "main":
         return text
     head, text = _split_header(text)

@@ -20,6 +20,7 @@ from bandlimit.front.glsl.preprocess import (
 )
 from bandlimit.front.glsl.unit import IMPLICIT_UNIFORMS
 from bandlimit.glslang import GlslangMessage, GlslangMissing, validate
+from bandlimit.inputs import THREE_FRAGMENT_PRELUDE
 from bandlimit.ir import Entry
 
 _TARGETS = {"glsl330": "330", "es300": "300 es"}
@@ -204,8 +205,13 @@ def _message(token: str, detail: str, on_line: bool, version: str) -> str:
 def validate_user_source(pp: Preprocessed, entry: Entry, entry_span: Span) -> None:
     """Raise the glslang errors of the wrapped user source, mapped to the user's lines."""
     version = pp.version or ("100" if pp.es else "330")
+    host = (pp.version is None and entry.kind == "main" and bool(entry.varyings)
+            and entry.out_name == "gl_FragColor")
+    if host:  # a three.js ShaderMaterial: checked as three.js compiles it (WebGL2)
+        version = "300 es, as three.js compiles a ShaderMaterial"
     try:
-        msgs = validate(wrap_user_source(pp.source.text, entry))
+        msgs = validate(THREE_FRAGMENT_PRELUDE + "#line 1\n" + pp.source.text if host
+                        else wrap_user_source(pp.source.text, entry))
     except GlslangMissing:
         return  # the lowering still type-checks everything it accepts
     errors = [m for m in msgs if m.severity == "ERROR" and "compilation terminated" not in m.text
