@@ -9,10 +9,11 @@ three.js-form `main` (`program.host_form`) gets what three.js puts before it.
 from __future__ import annotations
 
 from bandlimit.back.glsl.emit import declaration
-from bandlimit.back.glsl.program import EmitOptions, host_form, version_header
+from bandlimit.back.glsl.program import EmitOptions, direct_inputs, host_form, version_header
 from bandlimit.glslang import GlslangMessage, errors
 from bandlimit.inputs import THREE_FRAGMENT_PRELUDE
 from bandlimit.ir.program import Program
+from bandlimit.ir.types import Type
 
 _OUT = "bl_validate_out"  # `bl_` is reserved, so no emitted name can clash
 
@@ -38,11 +39,19 @@ def standalone(text: str, program: Program, options: EmitOptions = EmitOptions()
         call = f"mainImage({_OUT}, {coord});"
     else:
         name = program.entry.name if options.as_kind is None else "shade"
-        value = f"{name}({coord})"
+        direct = direct_inputs(program)
+        value = f"{name}({', '.join(_sample(n.type, coord) for n in direct) or coord})"
         ty = program.result.type.glsl if options.as_kind is None else _shade_type(program)
         color = {"float": f"vec4(vec3({value}), 1.0)", "vec3": f"vec4({value}, 1.0)"}.get(ty, value)
         call = f"{_OUT} = {color};"
     return f"{head}{implicit}{text}\nout vec4 {_OUT};\nvoid main() {{ {call} }}\n"
+
+
+def _sample(t: Type, coord: str) -> str:
+    """A value of type `t` made from the vec2 `coord`, for a direct input."""
+    if t.scalar != "float":
+        return f"{t.glsl}({coord}.x)"
+    return {1: f"{coord}.x", 2: coord, 3: f"vec3({coord}, 0.0)", 4: f"vec4({coord}, 0.0, 1.0)"}[t.n]
 
 
 def _split_header(text: str) -> tuple[str, str]:
