@@ -1,6 +1,6 @@
-in vec2 vUv;
+in mat3 vTBN;
 out vec4 color;
 
 void main() {
-    color = vec4(vUv, 0.0, 1.0);
+    color = vec4(vTBN[0], 1.0);
 }

@@ -19,8 +19,7 @@ from bandlimit.ir import FLOAT, VEC2, VEC3, VEC4, Entry, Type, parse_type_name
 from bandlimit.ir.program import Varying
 
 DEFAULT_ENTRIES = ("shade", "mainImage", "main")
-ENTRY_HINT = ("define `vec3 shade(vec2 p)` or `vec3 shade(vec3 p)` (float or vec4 results also "
-              "work), Shadertoy's "
+ENTRY_HINT = ("define `vec3 shade(vec2 p)` (float or vec4 results also work), Shadertoy's "
               "`void mainImage(out vec4 fragColor, in vec2 fragCoord)`, or a plain `void main()` "
               "writing gl_FragColor or an `out vec4`")
 
@@ -126,11 +125,12 @@ def varying_declarations(pp: Preprocessed, root: TSNode) -> tuple[Varying, ...]:
     out = []
     for tname, name, node, quals in storage_declarations(root, ("in", "varying")):
         t = parse_type_name(tname)
-        if tname not in VARYING_TYPES or t is None or any(
-                c.type == "array_specifier" for c in node.children):
+        array = any(c.type == "array_specifier" for c in node.children)
+        if tname not in VARYING_TYPES or t is None or array:
+            name_node = node.child_by_field_name("name") or node
             raise BandlimitError([Diagnostic(
-                f"the input '{name}' is a {tname}{'[]' if t else ''}: not a type bandlimit can "
-                "take per pixel", span_of(pp, node), VARYING_HINT)])
+                f"the input '{name}' is a {tname}{'[]' if array else ''}: not a type bandlimit "
+                "can take per pixel", span_of(pp, name_node), VARYING_HINT)])
         interpolation = next((q for q in quals if q in ("flat", "smooth", "noperspective")), "")
         if t.scalar != "float" and interpolation != "flat":
             interpolation = "flat"  # GLSL requires it; glslang reports its absence
