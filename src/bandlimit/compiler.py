@@ -90,13 +90,13 @@ class Result:
         lines = [f"{len(self.sites)} candidate sites, "
                  f"{sum(s.chosen for s in self.sites)} replaced; "
                  f"output {'exactly band-limited' if self.exact else 'approximately band-limited'}"]
-        lines += [f"  input '{n.attr}' held constant: what varies only with it is left unchanged"
-                  for n in self.program.held]  # one spatial input per program (docs/frontend.md)
         for s in self.sites:
             where = f"line {s.line}" if s.line else "-"
             mark = "replaced" if s.chosen else "kept"
             exact = "exact" if s.exact else "approximate"
             lines.append(f"  [{s.index}] {s.rule:<11} {where:<8} {mark:<8} {exact}")
+        lines += [f"  input '{n.attr}' held constant: what varies only with it is left unchanged"
+                  for n in self.program.held]  # one spatial input per program (docs/frontend.md)
         return "\n".join(lines)
 
 
