@@ -69,13 +69,15 @@ CLASSIC: dict[EntryKind, tuple[str, ...]] = {"shade": ("vec2",), "shade_bl": ("v
 
 
 def entry_inputs(source: str) -> tuple[EntryInput, ...]:
-    """The parameters of the shade-form entry point (`entry_kind`) of `source`: its first
-    definition with most parameters, so `shade_bl(p, dpdx, dpdy)` wins over `shade_bl(p)`."""
+    """The parameters of the shade-form entry point (`entry_kind`) of `source`: the classic
+    signature where one is defined (`CLASSIC`), else the first definition with most parameters,
+    so `shade_bl(p, dpdx, dpdy, ...)` wins over the drop-in `shade_bl(p, ...)`."""
     kind = entry_kind(source)
     found = [tuple(EntryInput(*part.split()[-2:]) for part in m.group(1).split(","))
              for m in _SIGNATURE[kind].finditer(_COMMENTS.sub(" ", source))]
-    if not found:
-        return tuple(EntryInput(t, n) for t, n in zip(CLASSIC[kind], ("p", "dpdx", "dpdy")))
+    classic = tuple(EntryInput(t, n) for t, n in zip(CLASSIC[kind], ("p", "dpdx", "dpdy")))
+    if not found or any(tuple(i.type for i in f) == CLASSIC[kind] for f in found):
+        return classic
     return max(found, key=len)
 
 

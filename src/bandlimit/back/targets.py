@@ -107,6 +107,11 @@ def vulkan_fragment(glsl: str) -> str:
     """The `shade_bl` form `glsl` as a complete Vulkan GLSL fragment shader (see the module
     docstring: one uniform block, separate textures and samplers, `p` at location 0)."""
     shade = _SHADE.search(glsl)
+    if shade is None and re.search(r"^\w+ shade_bl\([^)]*\) \{", glsl, re.MULTILINE):
+        raise BandlimitError([Diagnostic(  # over varyings or a vec3 point (docs/frontend.md)
+            "the targets beyond GLSL take shaders over one vec2 coordinate; this one reads "
+            "in/varying inputs or a vec3 point", path="<target>",
+            hint="compile it for --target glsl330 or es300")])
     if shade is None:
         raise ValueError("not the shade_bl form: compile with CompileOptions(as_shade=True)")
     samplers = _SAMPLER.findall(glsl)

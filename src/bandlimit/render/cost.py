@@ -37,7 +37,7 @@ from bandlimit.defaults import BASELINE_SEED, BASELINE_SPP
 from bandlimit.diagnostics import BandlimitError, Diagnostic
 from bandlimit.render.spirv import Weight, weigh
 from bandlimit.render.wrapper import _VERSION_RE, implicit_declarations
-from bandlimit.sources import entry_kind
+from bandlimit.sources import CLASSIC, entry_inputs, entry_kind
 
 SINK = "blc_sink"  # the wrapper's result variable; every wrapper name starts with blc_
 OPTIMISE = ("-O", "--loop-unroll", "-O")  # unrolling needs the SSA form -O makes first
@@ -135,6 +135,10 @@ def cost_program(source: str, samples: int = 1) -> str:
     point called once (`samples` = 1) or in the supersampling loop (shade form only)."""
     user = _VERSION_RE.sub("", source)  # the wrapper's own #version comes first
     kind = entry_kind(user)
+    if tuple(i.type for i in entry_inputs(user)) != CLASSIC[kind]:
+        raise BandlimitError([Diagnostic(  # over varyings or a vec3 point (docs/frontend.md)
+            "the static cost model takes shaders over one vec2 coordinate; this one reads "
+            "in/varying inputs or a vec3 point", path="<cost>")])
     m = _RETURN_TYPE[kind].search(user)
     if m is None:
         raise BandlimitError([Diagnostic(f"no {kind}(vec2 p ...) returning float or a vector",

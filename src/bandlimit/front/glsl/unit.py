@@ -161,7 +161,7 @@ class ShaderLowerer(StmtLowerer):
             v = next(v for v in self.entry.varyings if v.name == d.name)  # typed by `entry`
             node = input_(v.name, v.type)
             self.globals[d.name] = Var(d.name, v.type, node, "input")
-            self.spans.setdefault(node, self.span(d.name_node))  # where a diagnostic about it points
+            self.spans.setdefault(node, self.span(d.name_node))  # where its diagnostics point
             return
         if storage:
             raise self.error(d.where, f"'{storage[0]}' variables are not supported",
