@@ -175,3 +175,25 @@ def test_unbindable_varying_is_exit_2_at_its_declaration(
     code = main(["render", str(compiled), "-o", str(tmp_path / "y.png"), "--res", "16"])
     assert code == 2 and re.search(r"unbound_bl\.glsl:\d+:\d+: error: the input 'vColor'",
                                    capsys.readouterr().err)
+
+
+def test_flat_integer_inputs_are_held_and_never_the_coordinate() -> None:
+    src = ("#version 330\nflat in int id;\nin vec2 uv;\nout vec4 c;\n"
+           "void main() { c = vec4(step(0.5, fract(uv.x * 4.0)) * float(id)); }\n")
+    program = parse_shader(src, "flat.glsl")
+    assert program.input.attr == "uv" and [n.attr for n in program.held] == ["id"]
+    glsl = compile_program(program).glsl
+    assert "flat in int id;" in glsl and "c = shade_bl(uv, dFdx(uv), dFdy(uv), id);" in glsl
+    assert emitted_errors(glsl, program) == []
+    with pytest.raises(BandlimitError) as err:
+        parse_shader("#version 330\nflat in int id;\nout vec4 c;\n"
+                     "void main() { c = vec4(float(id)); }\n", "ints.glsl")
+    assert "every in/varying input is an integer" in err.value.diagnostics[0].message
+
+
+def test_three_material_with_a_texture_validates() -> None:
+    src = ("uniform sampler2D map;\nvarying vec2 vUv;\n"
+           "void main() { gl_FragColor = texture2D(map, vUv * 4.0); }\n")
+    program = parse_shader(src, "map.glsl")
+    glsl = compile_program(program).glsl
+    assert "textureGrad(map" in glsl and emitted_errors(glsl, program) == []

@@ -208,6 +208,10 @@ class ShaderLowerer(StmtLowerer):
                                     if n in self.implicit]
         held: tuple[Node, ...] = ()
         if e.kind == "main" and e.varyings:
+            if all(v.type.scalar != "float" for v in e.varyings):
+                raise self.error(fn.name_node, "every in/varying input is an integer: there is "
+                                 "no per-pixel coordinate to band-limit over",
+                                 "declare the surface coordinate as a float varying (vec2 vUv)")
             inp, held = spatial_varying(node, e.varyings)
             e = replace(e, param=inp.attr)
         return Program(
@@ -231,7 +235,9 @@ def spatial_varying(result: Node, varyings: tuple[Varying, ...]) -> tuple[Node, 
     nodes = {v.name: input_(v.name, v.type) for v in varyings}
     read = {n.attr for n in topological(result) if n.op == Op.INPUT}
     used = [v for v in varyings if v.name in read]
-    best = min(used, key=_rank) if used else varyings[0]
+    smooth = [v for v in varyings if v.type.scalar == "float"]  # int inputs have no derivative
+    assert smooth, "the lowerer rejects a shader whose inputs are all integers"
+    best = min([v for v in used if v in smooth] or smooth, key=_rank)
     return nodes[best.name], tuple(nodes[v.name] for v in used if v is not best)
 
 
