@@ -97,9 +97,10 @@ SCENE_BINDINGS: Mapping[str, Mapping[Role, Binding]] = {"plane": PLANE}
 
 
 def binding(name: str, glsl_type: str, scene: str = "plane") -> Binding | None:
-    """How `scene` binds the input `glsl_type name`, or None when it cannot."""
+    """How `scene` binds the input `glsl_type name`, or None when it cannot (a scene with no
+    table yet binds nothing: its diagnostic names the input, never a wrong value)."""
     role = role_of(name, glsl_type)
-    return SCENE_BINDINGS[scene].get(role) if role is not None else None
+    return SCENE_BINDINGS.get(scene, {}).get(role) if role is not None else None
 
 
 def unbound_hint(scene: str = "plane") -> str:
