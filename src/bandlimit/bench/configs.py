@@ -15,7 +15,8 @@ at 1024²) gives each tune `tune_s` seconds scaled by the shader's site count (`
 exhaustive genomes finish early, so small shaders cost seconds and the budget goes to the
 large ones. The sum is planned to fit in 90 minutes on a 2-core llvmpipe machine
 (docs/bench.md has the measured split). `--quick` renders 64², 256-spp ground truths, 5
-frames at 128², 3-second tunes.
+frames at 128², 3-second tunes. `max_cost` / `max_cost_16spp` bound ours' tune by static cost
+(the error–cost search, docs/search.md); dorn2015's tune is never bounded.
 """
 
 from __future__ import annotations
@@ -52,6 +53,9 @@ class BenchOptions:
     restarts: int = defaults.RESTARTS
     seed: int = 0
     figures: bool = True
+    # the error–cost search's bound on ours' tune (`--max-cost`, `--max-cost-16spp`; None: off)
+    max_cost: float | None = None
+    max_cost_16spp: float | None = None
 
     @staticmethod
     def quick(suite: str = "a", shaders: tuple[str, ...] = ()) -> BenchOptions:

@@ -42,6 +42,7 @@ from bandlimit.render.metrics import noise_floor, score
 from bandlimit.render.sampling import Renderer, Sampling
 from bandlimit.render.scene import SCENE, View
 from bandlimit.render.timing import time_methods
+from bandlimit.search.budget import CostBound
 from bandlimit.search.genetic import GeneticOptions
 from bandlimit.search.simplex import SimplexOptions
 from bandlimit.search.tune import TuneOptions, TuneResult, tune
@@ -69,7 +70,7 @@ class MethodScore:
 class TuneSummary:
     seconds: float
     evaluations: int
-    genome: tuple[bool, ...]
+    genome: tuple[int, ...]  # bools, or 0/1/2… where sites chose among forms (cost bound)
     coefficients: Mapping[int, float]
     train: float
     validation: float
@@ -167,7 +168,9 @@ def _tune(program: Program, config: str, options: BenchOptions, budget: float,
                        restarts=options.restarts, seed=options.seed),
         SimplexOptions(restarts=options.simplex_restarts, seed=options.seed), budget_s=budget,
         resolution=options.resolution, gt_spp=options.gt_spp, gt_seed=GT_SEED,
-        baseline_spp=SPP, rewrite=CONFIGS[config]), textures=textures, cache=cache)
+        baseline_spp=SPP, rewrite=CONFIGS[config],
+        cost=CostBound(options.max_cost, options.max_cost_16spp) if config == "ours"
+        else CostBound()), textures=textures, cache=cache)
 
 
 def _summary(result: TuneResult) -> TuneSummary:

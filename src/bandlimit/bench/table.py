@@ -5,7 +5,9 @@ on the training views, their frame times — Table 2's — then the L2 ratio our
 the paper's, the other methods' L2, supersampling at equal time (its sample count), ours on the
 validation views, the frame-time ratio ours / 16 spp raw and net of the harness's fixed cost
 (`shading`), the static cost ratios ours / original and ours / 16 spp (SPIR-V instructions on
-the heaviest path, `render.cost`), the two tune times and the ground truth's noise floor.
+the heaviest path, `render.cost`), the cheapest method within 10% of the best error (by that
+static cost, among every method the model counted), the two tune times and the ground truth's
+noise floor.
 `PAPER` is the paper's Table 2 (`paper/table2.json`, NVIDIA GPU, its own shaders and scene):
 compare ratios.
 """
@@ -35,7 +37,23 @@ PAPER_RATIO: dict[str, float] = {
 COLUMNS = ("shader", "lines", "exprs", "L2 ours", "L2 16spp", "ms ours", "ms 16spp",
            "ours/16spp (paper)", "L2 1spp", "L2 16 strat", "L2 adhoc", "L2 dorn2015",
            "L2 ours compile", "L2 equal time (spp)", "L2 ours val", "time ours/16spp raw | shading",
-           "ops ours/orig | ours/16spp", "tune s ours | dorn", "noise floor")
+           "ops ours/orig | ours/16spp", "cheapest within 10% of best L2", "tune s ours | dorn",
+           "noise floor")
+NEAR_BEST = 1.10  # "within 10% of the best error"
+
+
+def cheapest_near_best(r: ShaderResult, within: float = NEAR_BEST) -> tuple[str, float] | None:
+    """The method of least static cost (heaviest-path ops) whose training L2 is within
+    `within` × the best L2 of any costed method, with its cost over 16 spp's; ties go to the
+    lower error. None where nothing was costed."""
+    costed = [m for m in r.methods if m in r.cost]
+    if not costed:
+        return None
+    best = min(r.methods[m].train for m in costed)
+    near = [m for m in costed if r.methods[m].train <= best * within]
+    pick = min(near, key=lambda m: (r.cost[m].ops, r.methods[m].train, m))
+    base = r.cost.get("16spp")
+    return pick, (r.cost[pick].ops / base.ops if base is not None and base.ops else math.nan)
 
 
 def _ratio_text(r: ShaderResult) -> str:
@@ -48,6 +66,11 @@ def _cost_text(ratio: float | None) -> str:
     return "—" if ratio is None else f"{ratio:.2f}"
 
 
+def _cheapest_text(r: ShaderResult) -> str:
+    found = cheapest_near_best(r)
+    return "—" if found is None else f"{found[0]} ({_cost_text(found[1])})"
+
+
 def row(r: ShaderResult) -> list[str]:
     m = r.methods
     return [
@@ -58,6 +81,7 @@ def row(r: ShaderResult) -> list[str]:
         f"{m['equal_time'].train:.4f} ({r.equal_time_spp})", f"{m['ours_tune'].validation:.4f}",
         f"{r.time_ratio('ours_tune'):.2f} \\| {r.shading_ratio('ours_tune'):.2f}",
         f"{_cost_text(r.cost_ratio('ours_tune', '1spp'))} \\| {_cost_text(r.cost_ratio())}",
+        _cheapest_text(r),
         f"{r.tunes['ours_tune'].seconds:.0f} \\| {r.tunes['dorn2015'].seconds:.0f}",
         f"{r.noise_floor:.4f}",
     ]
@@ -99,6 +123,7 @@ def shader_json(r: ShaderResult) -> dict[str, Any]:
                              "shading": r.shading_ratio("ours_tune")},
         "cost": {k: asdict(v) for k, v in r.cost.items()},
         "cost_ratio": {"original": r.cost_ratio("ours_tune", "1spp"), "16spp": r.cost_ratio()},
+        "cheapest_near_best": _cheapest_json(r),
         "harness_ms": r.harness_ms, "noise_floor": r.noise_floor,
         "equal_time_spp": r.equal_time_spp,
         "tunes": {k: {**asdict(v), "coefficients": {str(i): c for i, c in v.coefficients.items()}}
@@ -108,6 +133,12 @@ def shader_json(r: ShaderResult) -> dict[str, Any]:
         if paper else None,
         "seconds": r.seconds, "figure": r.figure,
     })
+
+
+def _cheapest_json(r: ShaderResult) -> dict[str, Any] | None:
+    found = cheapest_near_best(r)
+    return None if found is None else {"method": found[0], "cost_over_16spp": found[1],
+                                       "within": NEAR_BEST}
 
 
 def to_json(result: BenchResult) -> dict[str, Any]:
@@ -132,4 +163,24 @@ def acceptance(result: BenchResult) -> dict[str, Any]:
         "beats_adhoc": count(lambda r: m(r, "ours_tune") < m(r, "adhoc")),
         "time_quarter_raw": count(lambda r: r.time_ratio("ours_tune") <= 0.25),
         "time_quarter_shading": count(lambda r: r.shading_ratio("ours_tune") <= 0.25),
+        **_bound_checks(result),
     }
+
+
+def _bound_checks(result: BenchResult) -> dict[str, Any]:
+    """Under a cost bound, over every shader of the run: how many met it (static cost of
+    ours' output) and how many kept L2 below 16 spp's."""
+    o = result.options
+    if o.max_cost is None and o.max_cost_16spp is None:
+        return {}
+
+    def holds(r: ShaderResult) -> bool:
+        checks = [(o.max_cost, r.cost_ratio("ours_tune", "1spp")),
+                  (o.max_cost_16spp, r.cost_ratio())]
+        return all(ratio is not None and ratio <= bound for bound, ratio in checks
+                   if bound is not None)
+    return {"cost_bound": {"shaders": len(result.shaders),
+                           "holds": sum(holds(r) for r in result.shaders),
+                           "beats_16spp": sum(r.methods["ours_tune"].train
+                                              < r.methods["16spp"].train
+                                              for r in result.shaders)}}

@@ -102,6 +102,7 @@ sigma = bounded(float, MIN_SIGMA, MAX_SIGMA, "a kernel std. dev. in pixels")
 seed = bounded(int, 0, MAX_SEED, "a non-negative seed")
 frames = bounded(int, 1, MAX_FRAMES, "a number of frames")
 jobs = bounded(int, 1, MAX_JOBS, "a number of worker processes")
+cost_ratio = bounded(float, 0, 1e6, "a cost ratio", low_open=True)
 
 
 def ray_address(text: str) -> str:
@@ -191,6 +192,20 @@ def add_batch(p: argparse.ArgumentParser, what: str) -> None:
                        "(default 1: this process)")
     group.add_argument("--ray", type=ray_address, metavar="auto|local|ADDRESS",
                        help=f"{what}: on a Ray cluster (pip install 'bandlimit[cluster]')")
+
+
+def add_cost_bound(p: argparse.ArgumentParser, pareto: bool = True) -> None:
+    """The error–cost search's bound (static SPIR-V ops on the heaviest path; docs/search.md)."""
+    p.add_argument("--max-cost", type=cost_ratio, metavar="X",
+                   help="error–cost search: the output's static cost at most X times the "
+                   "original's")
+    p.add_argument("--max-cost-16spp", type=cost_ratio, metavar="X",
+                   help="error–cost search: the output's static cost at most X times 16-spp "
+                   "supersampling's")
+    if pareto:
+        p.add_argument("--pareto", action="store_true",
+                       help="error–cost search: log every non-dominated genome's error and "
+                       "static cost (the Pareto front)")
 
 
 def add_render_inputs(p: argparse.ArgumentParser) -> None:

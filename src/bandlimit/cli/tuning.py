@@ -16,6 +16,7 @@ from bandlimit import defaults
 from bandlimit.cli.arguments import (
     Subparsers,
     add_batch,
+    add_cost_bound,
     add_entry,
     add_ground_truth_spp,
     add_render_inputs,
@@ -38,6 +39,7 @@ if TYPE_CHECKING:
 
 
 def tune_options(args: argparse.Namespace) -> TuneOptions:
+    from bandlimit.search.budget import CostBound
     from bandlimit.search.genetic import GeneticOptions
     from bandlimit.search.simplex import SimplexOptions
     from bandlimit.search.tune import TuneOptions
@@ -47,7 +49,8 @@ def tune_options(args: argparse.Namespace) -> TuneOptions:
             GeneticOptions(population=args.population, generations=args.generations,
                            restarts=args.restarts, seed=args.seed),
             SimplexOptions(restarts=args.simplex_restarts, seed=args.seed),
-            budget_s=args.budget, resolution=args.res, gt_spp=args.gt_spp, target=args.target)
+            budget_s=args.budget, resolution=args.res, gt_spp=args.gt_spp, target=args.target,
+            cost=CostBound(args.max_cost, args.max_cost_16spp, args.pareto))
     except ValueError as exc:
         raise argument_error(str(exc)) from exc
     return options
@@ -127,6 +130,30 @@ def print_tune(args: argparse.Namespace, out: Console, result: TuneResult, path:
     out.print(f"replaced sites {replaced or 'none'} of {len(result.genome)}; coefficients {coefs}")
     out.print(f"{result.evaluations} candidates, {result.evaluations_per_second:.1f}/s, "
               f"{result.timings['total']:.1f} s on {result.device}")
+    if result.cost is not None:
+        print_cost_search(out, result)
+
+
+def print_cost_search(out: Console, result: TuneResult) -> None:
+    """The error–cost search's counts, and the Pareto front where one was asked for."""
+    from rich.table import Table
+
+    from bandlimit.search.genetic import genome_text
+
+    c = result.cost
+    assert c is not None
+    bound = "no bound" if c.limit is None else f"bound {c.limit:.0f}"
+    out.print(f"static cost {c.ops} ops ({c.ops / c.supersampled:.2f} × 16 spp, "
+              f"{c.ops / c.original:.2f} × original; {bound}); genome "
+              f"{genome_text(result.genome)}; {c.counted} outputs counted")
+    if c.pareto:
+        table = Table(title="Pareto front: training L2 against static cost")
+        for column in ("genome", "L2", "ops", "/ 16 spp"):
+            table.add_column(column, justify="left" if column == "genome" else "right")
+        for p in c.pareto:
+            table.add_row(genome_text(p.genome), f"{p.error:.4f}", str(p.ops),
+                          f"{p.ops / c.supersampled:.2f}")
+        out.print(table)
 
 
 def add_tune(sub: Subparsers) -> None:
@@ -161,6 +188,7 @@ def add_tune(sub: Subparsers) -> None:
     add_target(p, "GLSL dialect of the output")
     add_entry(p)
     add_render_inputs(p)
+    add_cost_bound(p)
     add_batch(p, "a directory")
     p.set_defaults(func=run_tune)
 
@@ -187,11 +215,12 @@ def run_bench(args: argparse.Namespace, out: Console) -> int:
                                          hint=f"suite {args.suite}: {', '.join(known)}")])
     options = (BenchOptions.quick(args.suite, names) if args.quick
                else BenchOptions(suite=args.suite, shaders=names))
-    if args.tune_s is not None:
-        from dataclasses import replace
+    from dataclasses import replace
 
+    if args.tune_s is not None:
         options = replace(options, tune_s=args.tune_s,
                           max_tune_s=max(args.tune_s, options.max_tune_s))
+    options = replace(options, max_cost=args.max_cost, max_cost_16spp=args.max_cost_16spp)
     err = plain_console(stderr=True)
     out_dir = Path(args.out) if args.out else None
     result = run_bench(options, out_dir=out_dir, events=lambda line: err.print(line))
@@ -255,6 +284,7 @@ def add_bench(sub: Subparsers) -> None:
                    f"default {defaults.BENCH_TUNE_S:g}); corpus/DIR: each shader's budget "
                    "(default 5)")
     p.add_argument("--no-tune", action="store_true", help="corpus/DIR: skip the tune")
+    add_cost_bound(p, pareto=False)
     add_batch(p, "corpus/DIR")
     p.add_argument("--json", metavar="FILE", help="write the results as JSON")
     p.add_argument("--out", metavar="DIR",

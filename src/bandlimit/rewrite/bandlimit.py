@@ -122,8 +122,13 @@ class BandLimiter:
         coef = self.switches.coefficient(site)
         return w if coef.op == Op.CONST and coef.attr == (1.0,) else ir.mul(w, coef)
 
-    def helper(self, rule: str, ty: ir.Type, args: Sequence[Node], w: Node, smoothed: Node) -> Node:
-        name = helper_name(rule, self.options.fract)
+    def helper(self, rule: str, ty: ir.Type, args: Sequence[Node], w: Node, smoothed: Node,
+               site: Site | None = None) -> Node:
+        variant = self.options.fract
+        variants = dict(self.options.site_fract)  # the search's per-site choice wins
+        if site is not None and site.index in variants:
+            variant = variants[site.index]
+        name = helper_name(rule, variant)
         w = _match_width(w, smoothed.type)
         call = ir.helper(name, ty, [*args, w])
         if self.options.covariance and self.options.footprint == "jacobian":
@@ -143,7 +148,7 @@ class BandLimiter:
         args = tuple(self.new[a] for a in n.args)
         self.record(site, matched.name, matched.smoothed)
         return self.helper(matched.name, n.type, matched.helper_args(args),
-                           self.width(matched.smoothed, site), matched.smoothed_of(args))
+                           self.width(matched.smoothed, site), matched.smoothed_of(args), site)
 
     def covariance(self, a: Node, b: Node) -> Node | None:
         ax, ay = self.slopes(a)

@@ -15,6 +15,9 @@ FractVariant = Literal["fourier", "box", "tent"]
 class RewriteOptions:
     footprint: FootprintModel = "jacobian"
     fract: FractVariant | None = None  # None: the rule table's default variant
+    # (site index, variant) overriding `fract` at single call sites (the error–cost search's
+    # per-site choices; None there: the default variant)
+    site_fract: tuple[tuple[int, FractVariant | None], ...] = ()
     sigma: float = SIGMA
     covariance: bool = True  # product sites (jacobian footprint only)
     moments: bool = True  # the variance model of fract polynomials (jacobian footprint only)

@@ -1,27 +1,40 @@
-"""Genetic search over replacement bit-vectors (the paper's §4.1).
+"""Genetic search over replacement vectors (the paper's §4.1).
 
-A genome has one bit per candidate site (1 = replace with the band-limited form). Fitness is
-an error to minimize, cached by genome, so a genome is never rendered twice. The all-replaced
-and none-replaced genomes are always evaluated first; when 2^N genomes fit the evaluation
-budget (population × generations × restarts, or `max_exhaustive`) and, under a time budget, the
-time the first evaluations took says they fit it too, the space is enumerated exhaustively
-instead. Each restart is a fresh random population (the first also holds the two baselines)
-evolved by tournament selection, uniform crossover, per-bit mutation 1/N and elitism.
-Deterministic for a given seed (unless the time budget cuts a run short). A KeyboardInterrupt
-or the budget ends the search with the best genome evaluated so far.
+A genome has one gene per candidate site: 0 = keep the original, 1 = replace with the
+band-limited form, and, where the error–cost search offers a site alternatives (`choices`),
+k ≥ 2 = its (k − 1)-th cheaper approximation (`budget.py`). Without `choices` every gene is a
+bit and genomes are tuples of bools, as before. Fitness is an error to minimize, cached by
+genome, so a genome is never rendered twice. The all-replaced and none-replaced genomes are
+always evaluated first; when every genome fits the evaluation budget (population × generations
+× restarts, or `max_exhaustive`) and, under a time budget, the time the first evaluations took
+says they fit it too, the space is enumerated exhaustively instead. Each restart is a fresh
+random population (the first also holds the two baselines) evolved by tournament selection,
+uniform crossover, per-gene mutation 1/N (a mutated gene takes another of its values) and
+elitism. Ties within `tie_tolerance` go to the cheaper genome: `cost` where the search has a
+cost model, else the one with fewer replacements. Deterministic for a given seed (unless the
+time budget cuts a run short). A KeyboardInterrupt or the budget ends the search with the best
+genome evaluated so far.
 """
 
 from __future__ import annotations
 
+import itertools
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from bandlimit.defaults import GENERATIONS, POPULATION, RESTARTS
 
-Genome = tuple[bool, ...]
+# per site: 0 original, 1 band-limited, k ≥ 2 the site's (k − 1)-th alternative (bools: bits)
+Genome = tuple[int, ...]
+CostFn = Callable[[Genome], float]
+
+
+def switched(genome: Sequence[int]) -> tuple[bool, ...]:
+    """Which sites a genome replaces, whatever form each takes (the search variant's bits)."""
+    return tuple(bool(g) for g in genome)
 
 
 @dataclass(frozen=True)
@@ -73,9 +86,11 @@ class CachedFitness:
     """Memoizes fitness by genome and enforces the time budget between evaluations."""
 
     def __init__(self, fitness: Callable[[Genome], float], deadline: float | None, log: SearchLog,
-                 always: frozenset[Genome] = frozenset(), tie_tolerance: float = 0.0):
+                 always: frozenset[Genome] = frozenset(), tie_tolerance: float = 0.0,
+                 cost: CostFn | None = None):
         self.fitness, self.deadline, self.log, self.always = fitness, deadline, log, always
         self.tie_tolerance = tie_tolerance
+        self.cost = cost
         self.cache: dict[Genome, float] = {}
 
     def __call__(self, genome: Genome) -> float:
@@ -89,18 +104,42 @@ class CachedFitness:
         return self.cache[genome]
 
     def best(self) -> tuple[Genome, float]:
-        # Ties go to the genome with fewer replacements, then the lower error, then the
-        # lexicographically smaller genome.
+        # Ties go to the cheaper genome (fewer replacements without a cost model), then the
+        # lower error, then the lexicographically smaller genome.
         lowest = min(self.cache.values())
         limit = lowest + abs(lowest) * self.tie_tolerance
+        cost = self.cost or (lambda g: float(sum(map(bool, g))))
         genome = min((g for g, e in self.cache.items() if e <= limit),
-                     key=lambda g: (sum(g), self.cache[g], g))
+                     key=lambda g: (cost(g), sum(map(bool, g)), self.cache[g], g))
         return genome, self.cache[genome]
 
 
-def genome_text(genome: Genome) -> str:
-    """`10110`: site 0 first, 1 = replaced."""
-    return "".join("1" if b else "0" for b in genome)
+_DIGITS = "0123456789abcdefghijklmnopqrstuvwxyz"
+
+
+def genome_text(genome: Sequence[int]) -> str:
+    """`10210`: site 0 first, 0 = original, 1 = replaced, 2… = the site's alternatives."""
+    return "".join(_DIGITS[int(g)] for g in genome)
+
+
+def _genome(values: Sequence[int], choices: Sequence[int]) -> Genome:
+    """Bools where every gene is a bit (the plain search's genomes), ints otherwise."""
+    if all(c == 2 for c in choices):
+        return tuple(bool(v) for v in values)
+    return tuple(int(v) for v in values)
+
+
+def space_size(choices: Sequence[int]) -> int:
+    size = 1
+    for c in choices:
+        size *= c
+    return size
+
+
+def enumerate_genomes(choices: Sequence[int]) -> Iterator[Genome]:
+    """Every genome, site 0 the most significant (for bits: 0…0, 0…01, …, 1…1)."""
+    for values in itertools.product(*(range(c) for c in choices)):
+        yield _genome(values, choices)
 
 
 StepHook = Callable[[int, int], None]  # (steps done, total steps): genomes or generations
@@ -111,13 +150,30 @@ def _tournament(rng: np.random.Generator, pop: list[Genome], errors: list[float]
     return pop[min(picks, key=lambda i: errors[i])]
 
 
-def _evolve(n: int, fit: CachedFitness, opts: GeneticOptions, rng: np.random.Generator,
-            log: SearchLog, restart: int, step: Callable[[], None]) -> None:
-    pop: list[Genome] = [tuple(bool(b) for b in rng.integers(0, 2, size=n))
-                         for _ in range(opts.population)]
+def _random(rng: np.random.Generator, choices: Sequence[int]) -> Genome:
+    if all(c == 2 for c in choices):  # the plain search's stream, unchanged
+        return tuple(bool(b) for b in rng.integers(0, 2, size=len(choices)))
+    return tuple(int(v) for v in rng.integers(0, np.asarray(choices)))
+
+
+def _mutate(rng: np.random.Generator, child: np.ndarray, choices: Sequence[int]) -> Genome:
+    """Each gene mutates with probability 1/N to another of its values (a bit flips)."""
+    n = len(choices)
+    flips = rng.random(n) < 1.0 / n
+    if all(c == 2 for c in choices):
+        return tuple(bool(x) for x in np.logical_xor(child, flips))
+    width = np.asarray(choices)
+    shift = rng.integers(1, width)  # 1 … c − 1: never the same value
+    return tuple(int(v) for v in np.where(flips, (child + shift) % width, child))
+
+
+def _evolve(choices: Sequence[int], fit: CachedFitness, opts: GeneticOptions,
+            rng: np.random.Generator, log: SearchLog, restart: int,
+            step: Callable[[], None]) -> None:
+    n = len(choices)
+    pop: list[Genome] = [_random(rng, choices) for _ in range(opts.population)]
     if restart == 0:
-        pop[0], pop[-1] = (True,) * n, (False,) * n
-    mutation = 1.0 / n
+        pop[0], pop[-1] = _genome((1,) * n, choices), _genome((0,) * n, choices)
     for gen in range(opts.generations):
         errors = [fit(g) for g in pop]
         order = np.argsort(errors, kind="stable")
@@ -131,47 +187,55 @@ def _evolve(n: int, fit: CachedFitness, opts: GeneticOptions, rng: np.random.Gen
             a = np.array(_tournament(rng, pop, errors, opts.tournament))
             b = np.array(_tournament(rng, pop, errors, opts.tournament))
             child = np.where(rng.random(n) < 0.5, a, b) if rng.random() < opts.crossover_rate else a
-            flips = rng.random(n) < mutation
-            children.append(tuple(bool(x) for x in np.logical_xor(child, flips)))
+            children.append(_mutate(rng, child, choices))
         pop = children
     for g in pop:
         fit(g)
 
 
-def _exhaustive_fits(n: int, limit: int, fit: CachedFitness, start: float) -> bool:
-    if n > 20 or 2**n > limit:
+def _exhaustive_fits(choices: Sequence[int], limit: int, fit: CachedFitness,
+                     start: float) -> bool:
+    size = space_size(choices)
+    if len(choices) > 20 or size > limit:
         return False
     if fit.deadline is None or not fit.cache:
         return True
     # the baselines' evaluations measured the rate: enumerate only if the rest fits the budget
     per_genome = (time.monotonic() - start) / len(fit.cache)
-    return time.monotonic() + per_genome * (2**n - len(fit.cache)) <= fit.deadline
+    return time.monotonic() + per_genome * (size - len(fit.cache)) <= fit.deadline
 
 
 def genetic_search(n_sites: int, fitness: Callable[[Genome], float],
                    options: GeneticOptions = GeneticOptions(),
                    max_exhaustive: int | None = None,
-                   on_step: StepHook | None = None) -> GeneticResult:
-    """Minimize `fitness` over genomes of `n_sites` bits. `on_step(done, total)` reports
-    progress: once with done = 0 when the plan (exhaustive or not) is known, then per genome
-    enumerated or generation evolved."""
+                   on_step: StepHook | None = None, *,
+                   choices: Sequence[int] | None = None,
+                   cost: CostFn | None = None) -> GeneticResult:
+    """Minimize `fitness` over genomes of `n_sites` genes, gene i taking `choices[i]` values
+    (default 2: bits); `cost` breaks ties. `on_step(done, total)` reports progress: once with
+    done = 0 when the plan (exhaustive or not) is known, then per genome enumerated or
+    generation evolved."""
     start = time.monotonic()
     log = SearchLog()
     deadline = start + options.budget_s if options.budget_s is not None else None
-    baselines = ((False,) * n_sites, (True,) * n_sites)
-    fit = CachedFitness(fitness, deadline, log, frozenset(baselines), options.tie_tolerance)
+    values = tuple(choices) if choices is not None else (2,) * n_sites
+    if len(values) != n_sites or min(values, default=2) < 2:
+        raise ValueError("one choice count of at least 2 per site")
+    baselines = (_genome((0,) * n_sites, values), _genome((1,) * n_sites, values))
+    fit = CachedFitness(fitness, deadline, log, frozenset(baselines), options.tie_tolerance, cost)
     budget_evals = options.population * options.generations * options.restarts
     limit = budget_evals if max_exhaustive is None else max_exhaustive
     report = on_step or (lambda done, total: None)
     try:
         for genome in baselines:
             fit(genome)
-        if _exhaustive_fits(n_sites, limit, fit, start):
+        if _exhaustive_fits(values, limit, fit, start):
             log.exhaustive = True
-            report(0, 2**n_sites)
-            for code in range(2**n_sites):
-                fit(tuple(bool(code >> (n_sites - 1 - i) & 1) for i in range(n_sites)))
-                report(code + 1, 2**n_sites)
+            size = space_size(values)
+            report(0, size)
+            for k, genome in enumerate(enumerate_genomes(values)):
+                fit(genome)
+                report(k + 1, size)
         else:
             total, done = options.restarts * options.generations, 0
             report(0, total)
@@ -182,13 +246,13 @@ def genetic_search(n_sites: int, fitness: Callable[[Genome], float],
                 report(done, total)
             for restart in range(options.restarts):
                 rng = np.random.default_rng([options.seed, restart])
-                _evolve(n_sites, fit, options, rng, log, restart, step)
+                _evolve(values, fit, options, rng, log, restart, step)
     except BudgetExceeded:
         log.stopped_early = "budget"
     except KeyboardInterrupt:
         log.stopped_early = "interrupted"
     log.seconds = time.monotonic() - start
     if not fit.cache:  # interrupted before the first evaluation finished
-        return GeneticResult((True,) * n_sites, float("inf"), {}, log)
+        return GeneticResult(baselines[1], float("inf"), {}, log)
     best, error = fit.best()
     return GeneticResult(best, error, dict(fit.cache), log)

@@ -11,6 +11,10 @@ render on llvmpipe (`tests/test_tune_objective.py` checks the two agree).
 
 Which coefficients a genome's candidate reads is the compiler's answer, not the search's: the
 compile result's `liveness` (`rewrite/liveness.py`) walks the same search variant.
+
+Where sites choose among approximations (the error–cost search, `budget.py`), the form of a
+site is compiled in, not a uniform: `ChoiceObjective` keeps one search variant per assignment
+of alternatives a genome selects (compiled when first needed) and scores each genome on its own.
 """
 
 from __future__ import annotations
@@ -27,12 +31,12 @@ from bandlimit.render.scene import View
 from bandlimit.rewrite.bandlimit import SITE_COEF, SITE_ON
 
 
-def site_uniforms(genome: Sequence[bool], coefficients: Mapping[int, float] | None = None
+def site_uniforms(genome: Sequence[int], coefficients: Mapping[int, float] | None = None
                   ) -> dict[str, UniformValue]:
     """The search variant's uniform values for a genome and per-site coefficients (default 1)."""
     n = max(len(genome), 1)  # the compiler declares at least one element
     on = np.zeros(n, dtype=np.float32)
-    on[: len(genome)] = np.asarray(genome, dtype=np.float32)
+    on[: len(genome)] = np.asarray(genome, dtype=np.float32) > 0  # any form of the site: on
     coef = np.ones(n, dtype=np.float32)
     for i, c in (coefficients or {}).items():
         coef[i] = c
@@ -75,7 +79,7 @@ class Objective:
         self.evaluations = 0
         self.seconds = 0.0
 
-    def evaluate(self, genome: Sequence[bool], coefficients: Mapping[int, float] | None = None
+    def evaluate(self, genome: Sequence[int], coefficients: Mapping[int, float] | None = None
                  ) -> Evaluation:
         start = time.perf_counter()
         self.renderer.uniforms.update(site_uniforms(genome, coefficients))
@@ -88,11 +92,11 @@ class Objective:
             self.on_render(elapsed)
         return Evaluation(float(np.mean(per_view)), per_view)
 
-    def __call__(self, genome: Sequence[bool],
+    def __call__(self, genome: Sequence[int],
                  coefficients: Mapping[int, float] | None = None) -> float:
         return self.evaluate(genome, coefficients).error
 
-    def images(self, genome: Sequence[bool], coefficients: Mapping[int, float] | None = None
+    def images(self, genome: Sequence[int], coefficients: Mapping[int, float] | None = None
                ) -> tuple[np.ndarray, ...]:
         """The rendered views of one candidate (for figures and checks)."""
         self.renderer.uniforms.update(site_uniforms(genome, coefficients))
@@ -101,3 +105,43 @@ class Objective:
     @property
     def per_second(self) -> float:
         return self.evaluations / self.seconds if self.seconds > 0 else 0.0
+
+
+Assignment = tuple[tuple[int, int], ...]  # (site, gene ≥ 2): the alternatives a genome selects
+
+
+def alternatives_of(genome: Sequence[int]) -> Assignment:
+    return tuple((i, int(g)) for i, g in enumerate(genome) if g >= 2)
+
+
+class ChoiceObjective:
+    """An `Objective` per assignment of alternatives (`objective(assignment)` makes one, over
+    the search variant compiled with it); a genome is scored by its own. Without alternatives
+    every genome is scored by the one objective of the empty assignment."""
+
+    def __init__(self, objective: Callable[[Assignment], Objective]) -> None:
+        self.make = objective
+        self.by_assignment: dict[Assignment, Objective] = {}
+
+    def of(self, genome: Sequence[int]) -> Objective:
+        key = alternatives_of(genome)
+        if key not in self.by_assignment:
+            self.by_assignment[key] = self.make(key)
+        return self.by_assignment[key]
+
+    def __call__(self, genome: Sequence[int],
+                 coefficients: Mapping[int, float] | None = None) -> float:
+        return self.of(genome)(genome, coefficients)
+
+    @property
+    def evaluations(self) -> int:
+        return sum(o.evaluations for o in self.by_assignment.values())
+
+    @property
+    def seconds(self) -> float:
+        return sum(o.seconds for o in self.by_assignment.values())
+
+    @property
+    def per_second(self) -> float:
+        seconds = self.seconds
+        return self.evaluations / seconds if seconds > 0 else 0.0

@@ -15,6 +15,13 @@
    validation views, and the specialized output (no uniforms left) compiled: the run's
    second and last rewrite.
 
+With a cost bound (`TuneOptions.cost`: `--max-cost`, `--max-cost-16spp`) or `--pareto`, the
+search is the error–cost search of `budget.py`: sites also choose cheaper approximations, a
+genome over the bound (by the static-cost estimate) is never rendered, the chosen genome is the
+best whose *real* static count fits, the output's own count is checked once more (coefficients
+dropped, then the original, if it does not fit; `warnings` say so), and `--pareto` adds the
+front of error against cost (`pareto.py`) to the result.
+
 `budget_s` bounds the whole run: the genetic search gets `genetic_share` of what is left
 after the ground truth, Nelder–Mead the rest less a reserve for step 5. A KeyboardInterrupt
 during steps 3–4 stops the search; step 5 still runs, so the best result so far comes back.
@@ -31,6 +38,7 @@ import numpy as np
 from bandlimit.back.glsl import EmitOptions, Target, emit_program
 from bandlimit.compiler import CompileOptions, Result, SiteReport, compile_program
 from bandlimit.defaults import BASELINE_SPP, GROUND_TRUTH_SPP, RESOLUTION
+from bandlimit.diagnostics import BandlimitError, Diagnostic
 from bandlimit.ir.program import Program
 from bandlimit.render.context import device_name, gl_context
 from bandlimit.render.groundtruth import GroundTruthCache, ground_truth
@@ -40,14 +48,27 @@ from bandlimit.render.sampling import Renderer, Sampling
 from bandlimit.render.scene import SCENE, Scene, View
 from bandlimit.rewrite.bandlimit import RewriteOptions
 from bandlimit.rewrite.liveness import SiteLiveness
+from bandlimit.search.budget import (
+    Alternatives,
+    BudgetedFitness,
+    CostBound,
+    CostModel,
+    choice_counts,
+    choose_within,
+    genome_rewrite,
+    site_alternatives,
+)
 from bandlimit.search.genetic import (
     GeneticOptions,
     GeneticResult,
     Genome,
     SearchLog,
     genetic_search,
+    genome_text,
+    switched,
 )
-from bandlimit.search.objective import Objective
+from bandlimit.search.objective import Assignment, ChoiceObjective, Objective
+from bandlimit.search.pareto import ParetoPoint, pareto_front
 from bandlimit.search.progress import TuneProgress
 from bandlimit.search.simplex import SimplexOptions, SimplexResult, tune_coefficients
 from bandlimit.search.verify import guard_validation
@@ -71,6 +92,7 @@ class TuneOptions:
     baseline_spp: int = BASELINE_SPP
     rewrite: RewriteOptions = RewriteOptions()
     target: Target = "glsl330"
+    cost: CostBound = CostBound()  # the error–cost search's bound and Pareto switch
 
     def __post_init__(self) -> None:
         if self.gt_seed == BASELINE_SEED:
@@ -86,6 +108,21 @@ class TuneOptions:
 class Errors:
     train: float
     validation: float
+
+
+@dataclass(frozen=True)
+class CostSummary:
+    """The error–cost search's side of a result: static counts (heaviest-path SPIR-V ops)."""
+
+    original: int
+    supersampled: int
+    limit: float | None  # the bound in ops; None: --pareto alone
+    ops: int  # the returned output's real count
+    estimate: float  # the search's estimate of its genome
+    counted: int  # outputs compiled and counted
+    alternatives: tuple[tuple[str, ...], ...]  # per site, the forms of genes 2…
+    pareto: tuple[ParetoPoint, ...] = ()
+    notes: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -109,6 +146,7 @@ class TuneResult:
     options: TuneOptions
     compiled: Result = field(repr=False, compare=False)
     warnings: tuple[str, ...] = ()
+    cost: CostSummary | None = None
 
 
 class _Clock:
@@ -136,6 +174,20 @@ def _capped(budget: float | None, cap: float | None) -> float | None:
     return cap if budget is None else budget if cap is None else min(budget, cap)
 
 
+@dataclass
+class _Space:
+    """What the genetic search searches: each site's number of forms and, for the error–cost
+    search, the cost model, the bound in ops and the fitness that enforces it."""
+
+    alternatives: Alternatives
+    model: CostModel | None = None
+    limit: float | None = None
+    budgeted: BudgetedFitness | None = None
+
+    def fits(self, genome: Genome) -> bool:
+        return self.model is None or self.limit is None or self.model.real(genome) <= self.limit
+
+
 def tune(program: Program, options: TuneOptions = TuneOptions(), *,
          uniforms: Mapping[str, UniformValue] | None = None,
          textures: Mapping[str, np.ndarray] | None = None, scene: Scene = SCENE,
@@ -149,10 +201,12 @@ def tune(program: Program, options: TuneOptions = TuneOptions(), *,
     # which coefficients each genome reads (`rewrite/liveness.py`).
     search = compile_program(program, CompileOptions(rewrite=options.rewrite, search_variant=True,
                                                      as_shade=True))
-    original = Renderer(emit_program(program, EmitOptions(as_kind="shade")), size,
-                        uniforms=uniforms, textures=textures, ctx=ctx)
+    original_text = emit_program(program, EmitOptions(as_kind="shade"))
+    original = Renderer(original_text, size, uniforms=uniforms, textures=textures, ctx=ctx)
     views = {"train": scene.views("train"), "validation": scene.views("validation")}
     clock.lap("compile")
+    space = _space(program, original_text, search, options)
+    clock.lap("cost")
     truth = _ground_truths(original, views, options, cache, report)
     clock.lap("ground_truth")
     baseline = Sampling("gaussian", options.baseline_spp, BASELINE_SEED, options.rewrite.sigma)
@@ -160,14 +214,48 @@ def tune(program: Program, options: TuneOptions = TuneOptions(), *,
                            for k in ("train", "validation")))
     clock.lap("baseline")
 
-    renderer = Renderer(search.glsl, size, uniforms=uniforms, textures=textures, ctx=ctx)
-    train = Objective(renderer, views["train"], truth["train"], on_render=report.evaluated)
-    validation = Objective(renderer, views["validation"], truth["validation"])
-    ga, sx, coefficients, stopped = _search(len(search.sites), train, search.liveness, options,
-                                            clock, report)
+    renderers: dict[Assignment, Renderer] = {
+        (): Renderer(search.glsl, size, uniforms=uniforms, textures=textures, ctx=ctx)}
+
+    def renderer(key: Assignment) -> Renderer:
+        # a search variant per set of alternatives: a site's form is compiled in
+        if key not in renderers:
+            rewrite = genome_rewrite(options.rewrite, _genome_of(key, len(search.sites)),
+                                     space.alternatives)
+            text = compile_program(program, CompileOptions(rewrite=rewrite, search_variant=True,
+                                                           as_shade=True)).glsl
+            renderers[key] = Renderer(text, size, uniforms=uniforms, textures=textures, ctx=ctx)
+        return renderers[key]
+    train = ChoiceObjective(lambda k: Objective(renderer(k), views["train"], truth["train"],
+                                                on_render=report.evaluated))
+    validation = ChoiceObjective(lambda k: Objective(renderer(k), views["validation"],
+                                                     truth["validation"]))
+    if space.model is not None:
+        space.budgeted = BudgetedFitness(train, space.model, space.limit)
+    found = _search(len(search.sites), train, search.liveness, options, clock, report, space)
     clock.lap("simplex")
-    return _finish(program, options, search, ga, sx, coefficients, train, validation,
-                   base_errors, clock, stopped, device_name(ctx))
+    return _finish(program, options, search, found, train, validation, base_errors, clock,
+                   device_name(ctx), space)
+
+
+def _genome_of(key: Assignment, n: int) -> Genome:
+    genes = dict(key)
+    return tuple(genes.get(i, 1) for i in range(n))
+
+
+def _space(program: Program, original_text: str, search: Result, options: TuneOptions) -> _Space:
+    """The plain search's space, or the error–cost search's with its cost model and bound."""
+    if not options.cost.active:
+        return _Space(((),) * len(search.sites))
+    alternatives = site_alternatives(search, options.rewrite)
+    model = CostModel.of(program, original_text, options.rewrite, alternatives,
+                         options.baseline_spp)
+    limit = options.cost.limit(model.original, model.supersampled)
+    if limit is not None and model.none > limit:
+        raise BandlimitError([Diagnostic(
+            f"the cost bound ({limit:.0f} ops) is below the original's own cost "
+            f"({model.none} ops)", path="<tune>", hint="raise --max-cost / --max-cost-16spp")])
+    return _Space(alternatives, model, limit)
 
 
 def _ground_truths(original: Renderer, views: Mapping[str, tuple[View, ...]], options: TuneOptions,
@@ -186,9 +274,21 @@ def _ground_truths(original: Renderer, views: Mapping[str, tuple[View, ...]], op
             for name, vs in views.items()}
 
 
-def _search(n: int, train: Objective, liveness: SiteLiveness, options: TuneOptions, clock: _Clock,
-            report: TuneProgress
-            ) -> tuple[GeneticResult, SimplexResult | None, dict[int, float], str | None]:
+@dataclass(frozen=True)
+class _Found:
+    """Steps 3–4's outcome: the genetic search, the genome taken on (under a bound: the best
+    whose real count fits) and its coefficients."""
+
+    ga: GeneticResult
+    best: Genome
+    simplex: SimplexResult | None
+    coefficients: dict[int, float]
+    stopped: str | None
+    notes: tuple[str, ...] = ()
+
+
+def _search(n: int, train: ChoiceObjective, liveness: SiteLiveness, options: TuneOptions,
+            clock: _Clock, report: TuneProgress, space: _Space) -> _Found:
     """Steps 3–4: the genetic search, then Nelder–Mead over the coefficients the best genome
     reads; a KeyboardInterrupt ends either with the best found so far."""
     simplex_planned = options.simplex.restarts > 0 and bool(liveness.tunable)
@@ -196,25 +296,36 @@ def _search(n: int, train: Objective, liveness: SiteLiveness, options: TuneOptio
     ga: GeneticResult | None = None
     sx: SimplexResult | None = None
     coefficients: dict[int, float] = {}
+    notes: tuple[str, ...] = ()
+    best: Genome = (True,) * n
     try:
         share = options.genetic_share if simplex_planned else 1.0
         left = clock.left()
         report.stage("genetic search", None)
         genetic = replace(options.genetic, budget_s=_capped(options.genetic.budget_s,
                                                             None if left is None else left * share))
-        ga = genetic_search(n, train, genetic, on_step=lambda d, t: report.update(d, t))
+        model = space.model
+        ga = genetic_search(n, space.budgeted or train, genetic,
+                            on_step=lambda d, t: report.update(d, t),
+                            choices=choice_counts(space.alternatives) if model else None,
+                            cost=model.estimate if model else None)
         stopped = ga.log.stopped_early
         clock.lap("genetic")
         best = ga.best
-        replaced = sorted(liveness.coefficients(best))
+        if model is not None and space.limit is not None and space.budgeted is not None:
+            choice = choose_within(space.budgeted.errors, model, space.limit)
+            best, notes = choice.genome, choice.notes
+            clock.lap("cost_check")
+        replaced = sorted(liveness.coefficients(switched(best)))
         if replaced and options.simplex.restarts > 0 and stopped != "interrupted":
             per_eval = train.seconds / max(train.evaluations, 1)
             # the reserve: settling the coefficients, four validation scores, one compile
             left = clock.left(reserve=(len(replaced) + 6) * per_eval + clock.timings["compile"])
             if left is None or left > 0:
                 report.stage("nelder-mead", options.simplex.restarts)
+                taken = best
                 sx = tune_coefficients(
-                    len(replaced), lambda c: train(best, dict(zip(replaced, c.tolist()))),
+                    len(replaced), lambda c: train(taken, dict(zip(replaced, c.tolist()))),
                     replace(options.simplex, budget_s=_capped(options.simplex.budget_s, left)),
                     on_restart=lambda d, t, best: report.update(d, t, best))
                 stopped = stopped or sx.stopped_early
@@ -225,10 +336,11 @@ def _search(n: int, train: Objective, liveness: SiteLiveness, options: TuneOptio
         stopped = "interrupted"
     if ga is None:  # interrupted before the search began: the all-replaced shader
         ga = GeneticResult((True,) * n, float("inf"), {}, SearchLog(stopped_early="interrupted"))
-    return ga, sx, coefficients, stopped
+        best = ga.best if space.fits(ga.best) else (False,) * n
+    return _Found(ga, best, sx, coefficients, stopped, notes)
 
 
-def _settle(train: Objective, genome: Genome, coefficients: dict[int, float], untuned: float
+def _settle(train: ChoiceObjective, genome: Genome, coefficients: dict[int, float], untuned: float
             ) -> tuple[dict[int, float], float]:
     """The rounded coefficients' own error, less every coefficient that does not help (a site
     whose footprint no longer matters under this genome leaves its dimension flat, where
@@ -244,24 +356,25 @@ def _settle(train: Objective, genome: Genome, coefficients: dict[int, float], un
     return (coefficients, error) if error < untuned else ({}, untuned)
 
 
-def _finish(program: Program, options: TuneOptions, search: Result, ga: GeneticResult,
-            sx: SimplexResult | None, coefficients: dict[int, float], train: Objective,
-            validation: Objective, base_errors: Errors, clock: _Clock, stopped: str | None,
-            device: str) -> TuneResult:
+def _finish(program: Program, options: TuneOptions, search: Result, found: _Found,
+            train: ChoiceObjective, validation: ChoiceObjective, base_errors: Errors,
+            clock: _Clock, device: str, space: _Space) -> TuneResult:
     """Score the four candidates on both view sets and compile the specialized output."""
     n = len(search.sites)
-    train_errors = dict(ga.cache)
+    ga = found.ga
+    # rendered errors only: under a bound the search's cache also holds the penalties
+    train_errors = dict(space.budgeted.errors) if space.budgeted is not None else dict(ga.cache)
 
     def on_train(genome: Genome) -> float:
         if genome not in train_errors:
             train_errors[genome] = train(genome)
         return train_errors[genome]
-    genome = ga.best
-    coefficients, tuned_error = _settle(train, genome, coefficients, on_train(genome))
+    genome = found.best
+    coefficients, tuned_error = _settle(train, genome, found.coefficients, on_train(genome))
     # The GA's tie tolerance may prefer a genome a hair worse than a baseline; the result is
-    # never worse than both.
+    # never worse than both (those within the cost bound).
     for fallback in ((True,) * n, (False,) * n):
-        if on_train(fallback) < tuned_error:
+        if space.fits(fallback) and on_train(fallback) < tuned_error:
             genome, coefficients, tuned_error = fallback, {}, on_train(fallback)
     candidates = {"none": ((False,) * n, {}), "all": ((True,) * n, {}),
                   "genetic": (ga.best, {}), "tuned": (genome, coefficients)}
@@ -274,16 +387,51 @@ def _finish(program: Program, options: TuneOptions, search: Result, ga: GeneticR
         errors[name] = scored[key]
     errors[f"{options.baseline_spp}spp"] = base_errors
     clock.lap("validation")
-    guard = guard_validation(validation, genome, coefficients)  # never worse than the original
+    # never worse than the original
+    guard = guard_validation(validation.of(genome), switched(genome), coefficients)
     if guard.fall_back:
         genome, coefficients = (False,) * n, {}
+    genome, coefficients, notes = _within_bound(space, genome, coefficients)
     chosen = tuple(i for i in range(n) if genome[i])
     compiled = compile_program(program, CompileOptions(
-        rewrite=options.rewrite, sites=chosen, coefficients=coefficients, target=options.target))
+        rewrite=genome_rewrite(options.rewrite, genome, space.alternatives), sites=chosen,
+        coefficients=coefficients, target=options.target))
     clock.lap("specialize")
+    notes = (*found.notes, *notes)
+    cost = _cost_summary(space, genome, coefficients, options, notes)
+    clock.lap("cost_front")
     timings = dict(clock.timings)
     timings["total"] = time.monotonic() - clock.start
     return TuneResult(compiled.glsl, genome, coefficients, errors, compiled.sites,
-                      search.liveness.tunable, ga, sx,
+                      search.liveness.tunable, ga, found.simplex,
                       train.evaluations, train.per_second, timings, device,
-                      options.resolution, stopped, options, compiled, guard.warnings)
+                      options.resolution, found.stopped, options, compiled,
+                      guard.warnings + notes, cost)
+
+
+def _within_bound(space: _Space, genome: Genome, coefficients: dict[int, float]
+                  ) -> tuple[Genome, dict[int, float], tuple[str, ...]]:
+    """The output's own real count checked against the bound: coefficients (one multiply
+    each) dropped, then the original, where it does not fit."""
+    model, limit = space.model, space.limit
+    if model is None or limit is None or model.real(genome, coefficients) <= limit:
+        return genome, coefficients, ()
+    ops = model.real(genome, coefficients)
+    notes = [f"the tuned output counts {ops} ops > the bound {limit:.0f}: coefficients dropped"]
+    if coefficients and model.real(genome) <= limit:
+        return genome, {}, tuple(notes)
+    notes.append(f"genome {genome_text(genome)} does not fit the bound: the original is returned")
+    return (False,) * len(genome), {}, tuple(notes)
+
+
+def _cost_summary(space: _Space, genome: Genome, coefficients: Mapping[int, float],
+                  options: TuneOptions, notes: tuple[str, ...]) -> CostSummary | None:
+    model = space.model
+    if model is None:
+        return None
+    front = (pareto_front(space.budgeted.errors, model)
+             if options.cost.pareto and space.budgeted is not None else ())
+    return CostSummary(model.original, model.supersampled, space.limit,
+                       model.real(genome, coefficients), model.estimate(genome), model.counted,
+                       tuple(tuple(v or "exact" for v in a) for a in space.alternatives),
+                       front, notes)

@@ -1,0 +1,241 @@
+"""The error–cost search's cost side (issue 15, item 4; docs/search.md, "Cost budget").
+
+With a cost bound or `--pareto`, each site chooses among approximations, not just on or off:
+gene 0 keeps the original, 1 is the configured band-limited form and, at a plain `fract` call
+site, 2… are the rule table's other `fract` variants (the exact theta series, box, tent, the
+adaptive Fourier series; `rules.py`), passed to the rewrite as `RewriteOptions.site_fract`.
+
+Cost is the static cost model's (`render.cost`): SPIR-V instructions on the heaviest path of
+the `shade_bl` form. Counting every candidate by compiling SPIR-V takes a third of a second or
+more, so the search prices a genome by an additive estimate built from real counts: the
+none-replaced output, plus, per site and choice, what turning on that site alone in that form
+adds. Shared work (two sites reading one footprint derivative) is counted once per site, so the
+estimate tends to err high; patterns that fuse sites can make it err low. The bound is therefore
+checked on the real count of the emitted output (`CostModel.real`, cached per genome), and a
+genome that violates it is never returned: the next best by error is counted instead, and the
+original (which costs what the shader costs) is the last resort.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, replace
+
+from bandlimit.compiler import CompileOptions, Result, analyses_of, compile_program
+from bandlimit.defaults import BASELINE_SPP
+from bandlimit.diagnostics import BandlimitError, Diagnostic
+from bandlimit.ir.node import topological
+from bandlimit.ir.ops import Op
+from bandlimit.ir.program import Program
+from bandlimit.render.cost import shader_cost
+from bandlimit.rewrite.analyses import Analyses
+from bandlimit.rewrite.options import FractVariant, RewriteOptions
+from bandlimit.search.genetic import Genome, genome_text
+
+FRACT_VARIANTS: tuple[FractVariant | None, ...] = (None, "box", "tent", "fourier")  # None: exact
+INFEASIBLE = 1e6  # the fitness of a genome over the bound: above any L2, ordered by its excess
+REAL_TRIES = 8  # genomes whose real count is taken before falling back to the original
+
+Alternatives = tuple[tuple[FractVariant | None, ...], ...]  # per site, the forms of genes 2…
+Counter = Callable[[str], int]  # shade_bl text → heaviest-path ops
+
+
+@dataclass(frozen=True)
+class CostBound:
+    """What the search optimises cost against: `max_cost` × the original's ops,
+    `max_cost_16spp` × the supersampling loop's (both: the tighter), and whether to report
+    the Pareto front of error against cost."""
+
+    max_cost: float | None = None
+    max_cost_16spp: float | None = None
+    pareto: bool = False
+
+    def __post_init__(self) -> None:
+        for bound in (self.max_cost, self.max_cost_16spp):
+            if bound is not None and not bound > 0:
+                raise ValueError("a cost bound must be positive")
+
+    @property
+    def bounded(self) -> bool:
+        return self.max_cost is not None or self.max_cost_16spp is not None
+
+    @property
+    def active(self) -> bool:
+        return self.bounded or self.pareto
+
+    def limit(self, original_ops: int, supersampled_ops: int) -> float | None:
+        """The bound in heaviest-path instructions, or None without one."""
+        limits = [b * ops for b, ops in ((self.max_cost, original_ops),
+                                         (self.max_cost_16spp, supersampled_ops))
+                  if b is not None]
+        return min(limits) if limits else None
+
+
+def site_alternatives(search: Result, rewrite: RewriteOptions) -> Alternatives:
+    """Per site the forms its genes 2… select: the `fract` variants other than the configured
+    one at plain `fract` call sites, none elsewhere."""
+    configured = rewrite.fract
+    others = tuple(v for v in FRACT_VARIANTS if v != configured)
+    usable = not rewrite.adhoc
+    return tuple(others if usable and s.kind == "call" and s.rule == "fract" else ()
+                 for s in search.sites)
+
+
+def choice_counts(alternatives: Alternatives) -> tuple[int, ...]:
+    return tuple(2 + len(a) for a in alternatives)
+
+
+def assignment(genome: Sequence[int], alternatives: Alternatives
+               ) -> tuple[tuple[int, FractVariant | None], ...]:
+    """The per-site variants a genome selects (`RewriteOptions.site_fract`)."""
+    return tuple((i, alternatives[i][g - 2]) for i, g in enumerate(genome) if g >= 2)
+
+
+def genome_rewrite(rewrite: RewriteOptions, genome: Sequence[int],
+                   alternatives: Alternatives) -> RewriteOptions:
+    chosen = assignment(genome, alternatives)
+    return replace(rewrite, site_fract=chosen) if chosen else rewrite
+
+
+def _ops(text: str) -> int:
+    return shader_cost(text).ops
+
+
+_FREE = frozenset({Op.CONST, Op.INPUT, Op.UNIFORM})
+Helper = tuple[str, str]  # (helper name, type): what one call of it costs
+
+
+@dataclass(frozen=True)
+class Shape:
+    """What the estimate reads of one output: its plain operations (IR nodes outside helper
+    bodies, each about one instruction) and every helper call."""
+
+    plain: int
+    helpers: tuple[Helper, ...]
+
+    @staticmethod
+    def of(result: Result) -> Shape:
+        nodes = topological(result.rewritten.result)
+        plain = sum(1 for n in nodes if n.op not in _FREE and n.op != Op.HELPER)
+        return Shape(plain, tuple(sorted((str(n.attr), str(n.type))
+                                         for n in nodes if n.op == Op.HELPER)))
+
+
+@dataclass
+class CostModel:
+    """Real counts of a program's outputs, and the estimate of a genome's the search uses.
+
+    The estimate compiles the genome (milliseconds for a small shader, no SPIR-V) and adds its
+    plain operations to what its helper calls cost. A helper's cost is learnt from real
+    counts: the first output that calls helpers not yet priced is counted for real, and what
+    its count leaves over its plain operations and the priced helpers is shared among the new
+    ones. So patterns (one fused helper for several sites) and shared derivatives are priced
+    as the output has them, which an estimate adding up sites counted alone is not."""
+
+    program: Program
+    rewrite: RewriteOptions
+    alternatives: Alternatives
+    original: int  # ops of the original at one sample
+    supersampled: int  # ops of its supersampling loop
+    count: Counter = _ops
+
+    def __post_init__(self) -> None:
+        self._real: dict[tuple[Genome, tuple[tuple[int, float], ...]], int] = {}
+        self._estimates: dict[Genome, float] = {}
+        self._analyses: dict[RewriteOptions, Analyses] = {}
+        self.helper_cost: dict[Helper, float] = {}
+        self.none = self.real((0,) * len(self.alternatives))
+
+    @staticmethod
+    def of(program: Program, original_text: str, rewrite: RewriteOptions,
+           alternatives: Alternatives, samples: int = BASELINE_SPP,
+           count: Counter = _ops) -> CostModel:
+        return CostModel(program, rewrite, alternatives, shader_cost(original_text).ops,
+                         shader_cost(original_text, samples).ops, count)
+
+    def compile_options(self, genome: Sequence[int],
+                        coefficients: Mapping[int, float] | None = None) -> CompileOptions:
+        return CompileOptions(rewrite=genome_rewrite(self.rewrite, genome, self.alternatives),
+                              sites=tuple(i for i, g in enumerate(genome) if g),
+                              coefficients=dict(coefficients or {}), as_shade=True)
+
+    def _compile(self, genome: Sequence[int],
+                 coefficients: Mapping[int, float] | None = None) -> Result:
+        options = self.compile_options(genome, coefficients)
+        if options.rewrite not in self._analyses:  # once per set of variants, not per genome
+            self._analyses[options.rewrite] = analyses_of(self.program, options.rewrite)
+        return compile_program(self.program, options, self._analyses[options.rewrite])
+
+    def real(self, genome: Sequence[int], coefficients: Mapping[int, float] | None = None) -> int:
+        """The static count of the output a genome (and its coefficients) emits."""
+        key = (tuple(int(g) for g in genome), tuple(sorted((coefficients or {}).items())))
+        if key not in self._real:
+            self._real[key] = self.count(self._compile(genome, coefficients).glsl)
+        return self._real[key]
+
+    def estimate(self, genome: Sequence[int]) -> float:
+        key = tuple(int(g) for g in genome)
+        if key not in self._estimates:
+            shape = Shape.of(self._compile(key))
+            new = [h for h in shape.helpers if h not in self.helper_cost]
+            if new:
+                known = sum(self.helper_cost[h] for h in shape.helpers if h not in new)
+                share = max(self.real(key) - shape.plain - known, 0.0) / len(new)
+                self.helper_cost.update((h, share) for h in new)
+            self._estimates[key] = float(shape.plain + sum(self.helper_cost[h]
+                                                           for h in shape.helpers))
+        return self._estimates[key]
+
+    @property
+    def counted(self) -> int:
+        """How many outputs were compiled to SPIR-V and counted."""
+        return len(self._real)
+
+
+class BudgetedFitness:
+    """The training error of a genome whose estimated cost is within `limit`; a genome over
+    it is not rendered and scores `INFEASIBLE` plus its relative excess, so the genetic
+    search is steered back towards the bound. `errors` holds every rendered genome's."""
+
+    def __init__(self, error: Callable[[Genome], float], model: CostModel,
+                 limit: float | None) -> None:
+        self.error, self.model, self.limit = error, model, limit
+        self.errors: dict[Genome, float] = {}
+
+    def __call__(self, genome: Genome) -> float:
+        estimate = self.model.estimate(genome)
+        if self.limit is not None and estimate > self.limit:
+            return INFEASIBLE + estimate / self.limit
+        value = self.error(genome)
+        self.errors[genome] = value
+        return value
+
+
+@dataclass(frozen=True)
+class Choice:
+    genome: Genome
+    ops: int  # its real count
+    notes: tuple[str, ...]  # what the check rejected, and any fallback
+
+
+def choose_within(errors: Mapping[Genome, float], model: CostModel, limit: float,
+                  tries: int = REAL_TRIES) -> Choice:
+    """The lowest-error rendered genome whose real count is within `limit`, trying at most
+    `tries` in order of error; else the original, if it fits; else a diagnostic."""
+    ranked = sorted((g for g, e in errors.items() if e < INFEASIBLE),
+                    key=lambda g: (errors[g], model.estimate(g), g))
+    notes: list[str] = []
+    for genome in ranked[:tries]:
+        ops = model.real(genome)
+        if ops <= limit:
+            return Choice(genome, ops, tuple(notes))
+        notes.append(f"genome {genome_text(genome)} estimated {model.estimate(genome):.0f} ops "
+                     f"but counts {ops} > the bound {limit:.0f}: rejected")
+    none = (False,) * len(model.alternatives)
+    ops = model.real(none)
+    if ops > limit:
+        raise BandlimitError([Diagnostic(
+            f"the cost bound ({limit:.0f} ops) is below the original's own cost ({ops} ops)",
+            path="<tune>", hint="raise --max-cost / --max-cost-16spp")])
+    notes.append("no candidate within the cost bound was found: the original is returned")
+    return Choice(none, ops, tuple(notes))
