@@ -3,12 +3,15 @@
 Every image is inline (`data:image/png;base64`), there are no scripts and no external
 references, so the file opens anywhere and can be mailed as it is. Per shader: the ground
 truth, 1 spp, 16 spp and ours side by side, each with its false-colour error heat map and
-L2; the table of every method; the error-versus-run-time plot (`plot.py`); ours' source.
+L2; the table of every method; the error-versus-run-time plot (`plot.py`); the error-versus-
+static-cost plot of every tune log with a Pareto front (`tune --pareto --log DIR/NAME.tune.json`)
+in the result directory; ours' source.
 """
 
 from __future__ import annotations
 
 import base64
+import json
 import os
 from collections.abc import Sequence
 from html import escape
@@ -21,7 +24,7 @@ import numpy as np
 from bandlimit import __version__
 from bandlimit.files import check_output_path, write_atomic
 from bandlimit.render.images import DEFAULT_HEAT_MAX, heat_colors, png_bytes
-from bandlimit.report.plot import equal_time, error_time_plot
+from bandlimit.report.plot import equal_time, error_time_plot, pareto_data, pareto_plot
 from bandlimit.report.results import (
     GROUND_TRUTH,
     OURS,
@@ -121,6 +124,25 @@ def _equal_time_note(results: ShaderResults) -> str:
             f"{same.l2 / ours.l2:.1f}&times; lower.</p>" if ours.l2 > 0 else "")
 
 
+def _pareto_plots(results: ShaderResults) -> str:
+    """The error–cost plot of each tune log in the result directory that holds a front."""
+    parts = []
+    for path in sorted(results.directory.glob("*.tune.json")):
+        try:
+            data = pareto_data(json.loads(path.read_text(encoding="utf-8")))
+        except (OSError, ValueError, KeyError, TypeError, AttributeError):
+            continue  # not a tune log of this format: nothing to draw
+        if data is not None:
+            rows = "".join(f"<tr><td><code>{escape(g)}</code></td><td>{e:.4f}</td><td>{ops}</td>"
+                           f"<td>{ops / data.supersampled_ops:.2f}</td></tr>"
+                           for g, e, ops in data.points)
+            parts.append(f'<img src="{data_uri(pareto_plot(data, results.name))}" '
+                         f'alt="error versus static cost of {escape(results.name)} '
+                         f'({escape(path.name)})"><table><tr><th>genome</th><th>L2</th>'
+                         f"<th>ops</th><th>ops / 16 spp</th></tr>{rows}</table>")
+    return "\n".join(parts)
+
+
 def shader_section(results: ShaderResults, views: int = 1) -> str:
     meta = "".join(f"; {escape(str(k))} {escape(str(v))}" for k, v in results.meta.items())
     info = (f"{escape(results.device)}; {results.resolution}&sup2;; {escape(results.views)} views; "
@@ -130,7 +152,7 @@ def shader_section(results: ShaderResults, views: int = 1) -> str:
              f'<p class="meta">{info}</p>', _figures(results, views), _heat_legend(),
              _table(results), _equal_time_note(results),
              f'<img src="{data_uri(error_time_plot(results))}" alt="error versus run time of '
-             f'{escape(results.name)}">']
+             f'{escape(results.name)}">', _pareto_plots(results)]
     if results.candidate_source is not None:
         parts.append(f"<details><summary>band-limited source (ours)</summary>"
                      f"<pre>{escape(results.candidate_source)}</pre></details>")

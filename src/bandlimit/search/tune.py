@@ -53,9 +53,11 @@ from bandlimit.search.budget import (
     BudgetedFitness,
     CostBound,
     CostModel,
+    ParetoPoint,
     choice_counts,
     choose_within,
     genome_rewrite,
+    pareto_front,
     site_alternatives,
 )
 from bandlimit.search.genetic import (
@@ -68,7 +70,6 @@ from bandlimit.search.genetic import (
     switched,
 )
 from bandlimit.search.objective import Assignment, ChoiceObjective, Objective
-from bandlimit.search.pareto import ParetoPoint, pareto_front
 from bandlimit.search.progress import TuneProgress
 from bandlimit.search.simplex import SimplexOptions, SimplexResult, tune_coefficients
 from bandlimit.search.verify import guard_validation
@@ -376,6 +377,10 @@ def _finish(program: Program, options: TuneOptions, search: Result, found: _Foun
     for fallback in ((True,) * n, (False,) * n):
         if space.fits(fallback) and on_train(fallback) < tuned_error:
             genome, coefficients, tuned_error = fallback, {}, on_train(fallback)
+    bounded = _within_bound(space, genome, coefficients)
+    if bounded[:2] != (genome, coefficients):  # what is scored below is what is returned
+        genome, coefficients, _ = bounded
+        tuned_error = train(genome, coefficients) if coefficients else on_train(genome)
     candidates = {"none": ((False,) * n, {}), "all": ((True,) * n, {}),
                   "genetic": (ga.best, {}), "tuned": (genome, coefficients)}
     scored: dict[tuple[Genome, tuple[tuple[int, float], ...]], Errors] = {}
@@ -391,13 +396,12 @@ def _finish(program: Program, options: TuneOptions, search: Result, found: _Foun
     guard = guard_validation(validation.of(genome), switched(genome), coefficients)
     if guard.fall_back:
         genome, coefficients = (False,) * n, {}
-    genome, coefficients, notes = _within_bound(space, genome, coefficients)
     chosen = tuple(i for i in range(n) if genome[i])
     compiled = compile_program(program, CompileOptions(
         rewrite=genome_rewrite(options.rewrite, genome, space.alternatives), sites=chosen,
         coefficients=coefficients, target=options.target))
     clock.lap("specialize")
-    notes = (*found.notes, *notes)
+    notes = (*found.notes, *bounded[2])
     cost = _cost_summary(space, genome, coefficients, options, notes)
     clock.lap("cost_front")
     timings = dict(clock.timings)
@@ -411,15 +415,21 @@ def _finish(program: Program, options: TuneOptions, search: Result, found: _Foun
 
 def _within_bound(space: _Space, genome: Genome, coefficients: dict[int, float]
                   ) -> tuple[Genome, dict[int, float], tuple[str, ...]]:
-    """The output's own real count checked against the bound: coefficients (one multiply
-    each) dropped, then the original, where it does not fit."""
+    """The output's own real count checked against the bound: coefficients (a coefficient
+    ≠ 1 costs its multiply and can keep helpers from fusing) dropped one at a time, then the
+    original, where it does not fit."""
     model, limit = space.model, space.limit
     if model is None or limit is None or model.real(genome, coefficients) <= limit:
         return genome, coefficients, ()
-    ops = model.real(genome, coefficients)
-    notes = [f"the tuned output counts {ops} ops > the bound {limit:.0f}: coefficients dropped"]
-    if coefficients and model.real(genome) <= limit:
-        return genome, {}, tuple(notes)
+    notes = [f"the tuned output counts {model.real(genome, coefficients)} ops > the bound "
+             f"{limit:.0f}"]
+    kept = dict(coefficients)
+    for i in sorted(coefficients):
+        del kept[i]
+        if model.real(genome, kept) <= limit:
+            notes.append(f"coefficients of sites {sorted(set(coefficients) - set(kept))} "
+                         "dropped to fit it")
+            return genome, kept, tuple(notes)
     notes.append(f"genome {genome_text(genome)} does not fit the bound: the original is returned")
     return (False,) * len(genome), {}, tuple(notes)
 
