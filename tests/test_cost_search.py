@@ -94,6 +94,9 @@ def test_non_dominated_front() -> None:
     assert front and [c for _, _, c in front] == sorted(c for _, _, c in front)
     for _, e, c in front:  # nothing dominates a front point
         assert not any(e2 <= e and c2 <= c and (e2 < e or c2 < c) for _, e2, c2 in points)
+    # within the tolerance a costlier point is no better: 0.1% lower error does not count
+    assert [k for k, _, _ in non_dominated([("a", 1.0, 1.0), ("b", 0.9995, 2.0)], 1e-3)] == ["a"]
+    assert len(non_dominated([("a", 1.0, 1.0), ("b", 0.9995, 2.0)])) == 2
     keys = {k for k, _, _ in front}
     for k, e, c in points:  # every other point is dominated (or equals) a front point
         if k not in keys:
@@ -113,8 +116,10 @@ def test_alternatives_compile_to_the_variant_helpers() -> None:
     text = compile_program(program, model.compile_options(genome)).glsl
     assert "bl_fract_box(" in text and "bl_fract(" not in text
     assert model.real(genome) == shader_cost(text).ops
-    # an output whose helpers are not yet priced is counted for real: its estimate is exact
-    assert model.estimate(genome) == model.real(genome)
+    # each alternative alone was counted for real when the model was made: its estimate is exact
+    assert model.counted >= 1 + 3 and model.estimate(genome) == model.real(genome)
+    fourier = tuple(4 if r == "fract" else 0 for r in rules)
+    assert model.estimate(fourier) == model.real(fourier) > 10 * model.real(genome)
 
 
 def test_a_genome_over_the_bound_is_never_rendered_nor_returned() -> None:

@@ -152,7 +152,13 @@ class CostModel:
         self._estimates: dict[Genome, float] = {}
         self._analyses: dict[RewriteOptions, Analyses] = {}
         self.helper_cost: dict[Helper, float] = {}
-        self.none = self.real((0,) * len(self.alternatives))
+        n = len(self.alternatives)
+        self.none = self.real((0,) * n)
+        # Each alternative priced alone first: learnt beside other new helpers, the 512-term
+        # Fourier loop would be shared out as if it cost what they do.
+        for i, alts in enumerate(self.alternatives):
+            for gene in range(2, 2 + len(alts)):
+                self.estimate(tuple(gene if j == i else 0 for j in range(n)))
 
     @staticmethod
     def of(program: Program, original_text: str, rewrite: RewriteOptions,
@@ -260,12 +266,15 @@ class ParetoPoint:
     estimate: float  # the additive estimate the search used
 
 
-def non_dominated(points: Iterable[tuple[K, float, float]]) -> list[tuple[K, float, float]]:
+def non_dominated(points: Iterable[tuple[K, float, float]], tolerance: float = 0.0
+                  ) -> list[tuple[K, float, float]]:
     """The (key, error, cost) points no other point dominates, by increasing cost (equal
-    points: the first in cost-then-error order stays)."""
+    points: the first in cost-then-error order stays). With `tolerance`, a costlier point
+    must also lower the error by more than that fraction (the GA's tie tolerance: 0.1% is
+    far below the ground truth's noise)."""
     front: list[tuple[K, float, float]] = []
     for key, error, cost in sorted(points, key=lambda p: (p[2], p[1])):
-        if not front or error < front[-1][1]:
+        if not front or error < front[-1][1] * (1.0 - tolerance):
             if front and front[-1][2] == cost:  # same cost, lower error: replaces it
                 front.pop()
             front.append((key, error, cost))
@@ -280,9 +289,9 @@ def _spread(items: Sequence[K], count: int) -> list[K]:
 
 
 def pareto_front(errors: Mapping[Genome, float], model: CostModel,
-                 counted: int = MAX_COUNTED) -> tuple[ParetoPoint, ...]:
+                 counted: int = MAX_COUNTED, tolerance: float = 0.0) -> tuple[ParetoPoint, ...]:
     """The front of the rendered genomes, over real counts (see the module docstring)."""
     rendered = [(g, e, model.estimate(g)) for g, e in errors.items() if e < INFEASIBLE]
-    estimated = _spread(non_dominated(rendered), counted)
-    real = non_dominated((g, e, float(model.real(g))) for g, e, _ in estimated)
+    estimated = _spread(non_dominated(rendered, tolerance), counted)
+    real = non_dominated(((g, e, float(model.real(g))) for g, e, _ in estimated), tolerance)
     return tuple(ParetoPoint(g, e, int(c), model.estimate(g)) for g, e, c in real)

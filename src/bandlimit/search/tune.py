@@ -439,7 +439,8 @@ def _cost_summary(space: _Space, genome: Genome, coefficients: Mapping[int, floa
     model = space.model
     if model is None:
         return None
-    front = (pareto_front(space.budgeted.errors, model)
+    front = (pareto_front(space.budgeted.errors, model,
+                          tolerance=options.genetic.tie_tolerance)
              if options.cost.pareto and space.budgeted is not None else ())
     return CostSummary(model.original, model.supersampled, space.limit,
                        model.real(genome, coefficients), model.estimate(genome), model.counted,
