@@ -20,7 +20,7 @@ search is the error–cost search of `budget.py`: sites also choose cheaper appr
 genome over the bound (by the static-cost estimate) is never rendered, the chosen genome is the
 best whose *real* static count fits, the output's own count is checked once more (coefficients
 dropped, then the original, if it does not fit; `warnings` say so), and `--pareto` adds the
-front of error against cost (`pareto.py`) to the result.
+front of error against cost (`budget.pareto_front`) to the result.
 
 `budget_s` bounds the whole run: the genetic search gets `genetic_share` of what is left
 after the ground truth, Nelder–Mead the rest less a reserve for step 5. A KeyboardInterrupt
