@@ -124,17 +124,27 @@ def test_alternatives_compile_to_the_variant_helpers() -> None:
 
 def test_a_genome_over_the_bound_is_never_rendered_nor_returned() -> None:
     program = _program()
-    # a counter under which any output calling bl_step breaks the bound
-    model = _model(program, count=lambda text: 1000 if "bl_step" in text else 20)
-    step_on = tuple(1 if s.rule == "step" else 0 for s in
-                    compile_program(program, CompileOptions(as_shade=True)).sites)
+    rules = [s.rule for s in compile_program(program, CompileOptions(as_shade=True)).sites]
+    step_on = tuple(1 if r == "step" else 0 for r in rules)
+    fract_on = tuple(1 if r == "fract" else 0 for r in rules)
+    both = tuple(1 for _ in rules)
+    # a counter under which any output replacing the step site breaks the bound
+    model = _model(program, count=lambda text: 1000 if "band-limited step" in text else 20)
     rendered: list[tuple[int, ...]] = []
     fit = BudgetedFitness(lambda g: rendered.append(g) or 0.1, model, 100.0)
     assert fit(step_on) >= INFEASIBLE and not rendered
-    # the estimate can be wrong; the real count decides: the best by error is rejected
-    choice = choose_within({step_on: 0.01, (False, False): 0.5}, model, 100.0)
-    assert choice.genome == (False, False) and choice.ops <= 100
+    assert fit(fract_on) == 0.1 and rendered == [fract_on]
+    # a counter the estimate cannot foresee: each helper is cheap alone, the two together not
+    model = _model(program, count=lambda text: 1000 if "band-limited step" in text and "band-limited fract" in text
+                   else 20)
+    assert model.estimate(step_on) <= 100 and model.estimate(fract_on) <= 100
+    assert model.estimate(both) <= 100  # wrong: both helpers are priced, as cheap
+    choice = choose_within({both: 0.01, fract_on: 0.2, (False, False): 0.5}, model, 100.0)
+    assert choice.genome == fract_on and choice.ops <= 100  # the real count decided
     assert any("rejected" in note for note in choice.notes)
+    # nothing within the bound but the original: the original, and a note that says so
+    choice = choose_within({both: 0.01}, model, 100.0)
+    assert not any(choice.genome) and "original is returned" in choice.notes[-1]
 
 
 @pytest.fixture(scope="module")

@@ -236,8 +236,9 @@ def choose_within(errors: Mapping[Genome, float], model: CostModel, limit: float
                   tries: int = REAL_TRIES) -> Choice:
     """The lowest-error rendered genome whose real count is within `limit`, counting at most
     `tries` in order of error; else the original, if it fits; else a diagnostic. A rejected
-    genome teaches how far the estimate ran low (the largest real / estimate so far), and a
-    genome whose estimate so scaled is over the limit is passed over without a count."""
+    genome teaches how far the estimate ran low (the largest ratio so far of what its count
+    and its estimate add to the original's), and a genome whose estimate so scaled is over the
+    limit is passed over without a count."""
     ranked = sorted((g for g, e in errors.items() if e < INFEASIBLE),
                     key=lambda g: (errors[g], model.estimate(g), g))
     notes: list[str] = []
@@ -246,13 +247,13 @@ def choose_within(errors: Mapping[Genome, float], model: CostModel, limit: float
         if counted == tries:
             break
         estimate = model.estimate(genome)
-        if estimate * scale > limit:
+        if model.none + (estimate - model.none) * scale > limit:
             continue
         ops = model.real(genome)
         counted += 1
         if ops <= limit:
             return Choice(genome, ops, tuple(notes))
-        scale = max(scale, ops / max(estimate, 1.0))
+        scale = max(scale, (ops - model.none) / max(estimate - model.none, 1.0))
         notes.append(f"genome {genome_text(genome)} estimated {estimate:.0f} ops but counts "
                      f"{ops} > the bound {limit:.0f}: rejected")
     none = (False,) * len(model.alternatives)
