@@ -1,4 +1,5 @@
-"""The error–cost search's cost side (issue 15, item 4; docs/search.md, "Cost budget").
+"""The error–cost search's cost side (issue 15, item 4; docs/search.md, "The error–cost
+search").
 
 With a cost bound or `--pareto`, each site chooses among approximations, not just on or off:
 gene 0 keeps the original, 1 is the configured band-limited form and, at a plain `fract` call
@@ -7,15 +8,13 @@ adaptive Fourier series; `rules.py`), passed to the rewrite as `RewriteOptions.s
 
 Cost is the static cost model's (`render.cost`): SPIR-V instructions on the heaviest path of
 the `shade_bl` form. Counting every candidate by compiling SPIR-V takes a third of a second or
-more, so the search prices a genome by an additive estimate built from real counts: the
-none-replaced output, plus, per site and choice, what turning on that site alone in that form
-adds. Shared work (two sites reading one footprint derivative) is counted once per site, so the
-estimate tends to err high; patterns that fuse sites can make it err low. The bound is therefore
-checked on the real count of the emitted output (`CostModel.real`, cached per genome), and a
-genome that violates it is never returned: the next best by error is counted instead, and the
-original (which costs what the shader costs) is the last resort.
+more, so the search prices a genome by an estimate (`CostModel.estimate`): its plain IR
+operations plus what its helper calls cost, each helper priced from real counts as it first
+appears. The bound is checked on the real count of the emitted output (`CostModel.real`,
+cached per genome), and a genome that violates it is never returned: the next best by error
+is counted instead, and the original (which costs what the shader costs) is the last resort.
 
-The Pareto front of error against static cost (`tune --pareto`; Yang & Barnes 2018 §5): a
+The Pareto front of error against static cost (`tune --pareto`, as Yang & Barnes 2018 report theirs): a
 genome dominates another when it is no worse in both training error and cost and better in
 one. The front is taken twice: first over every rendered genome by its estimated cost, then its
 members (at most `MAX_COUNTED`, spread over the front) are counted for real and the front is
