@@ -14,11 +14,12 @@ appears. The bound is checked on the real count of the emitted output (`CostMode
 cached per genome), and a genome that violates it is never returned: the next best by error
 is counted instead, and the original (which costs what the shader costs) is the last resort.
 
-The Pareto front of error against static cost (`tune --pareto`, as Yang & Barnes 2018 report theirs): a
-genome dominates another when it is no worse in both training error and cost and better in
-one. The front is taken twice: first over every rendered genome by its estimated cost, then its
-members (at most `MAX_COUNTED`, spread over the front) are counted for real and the front is
-taken again over the real counts, which is what the log reports (both numbers per point).
+The Pareto front of error against static cost (`tune --pareto`, as Yang & Barnes 2018 report
+theirs): a genome dominates another when it is no worse in both training error and cost and
+better in one. The front is taken twice: first over every rendered genome by its estimated
+cost, then its members (at most `MAX_COUNTED`, spread over the front) are counted for real and
+the front is taken again over the real counts, which is what the log reports (both numbers
+per point).
 """
 
 from __future__ import annotations
