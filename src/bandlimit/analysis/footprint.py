@@ -24,6 +24,7 @@ from typing import Literal
 import bandlimit.ir as ir
 from bandlimit.analysis.derivatives import Derivatives, average
 from bandlimit.ir import Node
+from bandlimit.ir.build import branch
 from bandlimit.ir.node import unvisited
 from bandlimit.ir.ops import Op
 
@@ -51,6 +52,32 @@ class ScreenInputs:
         return ir.construct(self.point.type, [axis, *zeros])
 
 
+FADE_THRESHOLD = 1.0 / 1024.0  # below this attenuation an octave of noise is its mean
+
+
+def fade_gain(w: Node, frequency: float) -> Node:
+    """`exp(−π² f0² |w|²)`: the Gaussian attenuation of a noise of frequency `f0` (cycles per
+    lattice unit) under a footprint of standard deviation `w` in its lattice coordinate."""
+    norm = ir.call("dot", [w, w]) if w.type.is_vector else ir.mul(w, w)
+    return ir.call("exp", [ir.mul(norm, ir.fconst(-(math.pi * frequency) ** 2))])
+
+
+def fade_live(gain: Node) -> Node:
+    """Whether an octave of attenuation `gain` still shows: `gain > FADE_THRESHOLD`."""
+    return ir.binary("gt", gain, ir.fconst(FADE_THRESHOLD))
+
+
+@dataclass(frozen=True)
+class NoiseCap:
+    """A noise value, its standard deviation (inf: unknown) and, for a lattice noise that
+    fades, its lattice coordinate and frequency (`rewrite/noise.py`)."""
+
+    node: Node
+    std: float
+    lattice: Node | None = None
+    frequency: float = 0.0
+
+
 def _hypot(dx: Node | None, dy: Node | None, like: Node) -> Node:
     terms = [ir.mul(d, d) for d in (dx, dy) if d is not None]
     if not terms:
@@ -69,12 +96,16 @@ class JacobianFootprint:
     far its value moves across a pixel only while the pixel is small next to its lattice; once
     it spans many cells the value within the pixel is spread like the noise itself, however
     steep. So the gradient of such a node is scaled so that `σ·|∇n|` never exceeds its
-    standard deviation (what later sites, e.g. a palette lookup of the noise, then smooth by)."""
+    standard deviation (what later sites, e.g. a palette lookup of the noise, then smooth by).
+    A lattice noise that fades (`NoiseCap.lattice`) has slope 0 where its attenuation is below
+    `FADE_THRESHOLD`: there its band-limited value is its mean, a constant; the slopes are a
+    branch on the same condition as the value's (`rewrite/noise.py`), so they share its `if`
+    and a faded octave's slopes are never computed."""
 
     screen: ScreenInputs
     sigma: float = 1.0
     cells: frozenset[Node] = frozenset()
-    caps: tuple[tuple[Node, float], ...] = ()
+    caps: tuple[NoiseCap, ...] = ()
     dx: Derivatives = field(init=False)
     dy: Derivatives = field(init=False)
 
@@ -82,22 +113,28 @@ class JacobianFootprint:
         zero: dict[Node, Node | None] = {c: None for c in self.cells}
         self.dx = Derivatives({**zero, self.screen.point: self.screen.seed(self.screen.dpdx)})
         self.dy = Derivatives({**zero, self.screen.point: self.screen.seed(self.screen.dpdy)})
-        for node, cap in self.caps:  # inner noises first (the caller orders them)
-            self._cap(node, cap)
+        for cap in self.caps:  # inner noises first (the caller orders them)
+            self._cap(cap)
 
-    def _cap(self, node: Node, cap: float) -> None:
+    def _cap(self, cap: NoiseCap) -> None:
+        node = cap.node
         dx, dy = self.dx.of(node), self.dy.of(node)
-        if dx is None and dy is None or not math.isfinite(cap):
+        if dx is None and dy is None:
             return
-        width = _hypot(dx, dy, node)
-        width = width if self.sigma == 1.0 else ir.mul(width, ir.fconst(self.sigma))
-        limit = ir.const(cap, node.type)
-        scale = ir.call("min", [ir.const(1.0, node.type),
-                                ir.div(limit, ir.call("max", [width, ir.const(1e-30, node.type)]))])
-        if dx is not None:
-            self.dx.memo[node] = ir.mul(dx, scale)
-        if dy is not None:
-            self.dy.memo[node] = ir.mul(dy, scale)
+        live = (fade_live(fade_gain(self.width(cap.lattice), cap.frequency))
+                if cap.lattice is not None else None)  # before this node's slopes change
+        if math.isfinite(cap.std):
+            width = _hypot(dx, dy, node)
+            width = width if self.sigma == 1.0 else ir.mul(width, ir.fconst(self.sigma))
+            limit = ir.const(cap.std, node.type)
+            scale = ir.call("min", [ir.const(1.0, node.type), ir.div(
+                limit, ir.call("max", [width, ir.const(1e-30, node.type)]))])
+            dx = ir.mul(dx, scale) if dx is not None else None
+            dy = ir.mul(dy, scale) if dy is not None else None
+        if live is not None:
+            dx = branch(live, dx, ir.const(0.0, dx.type)) if dx is not None else None
+            dy = branch(live, dy, ir.const(0.0, dy.type)) if dy is not None else None
+        self.dx.memo[node], self.dy.memo[node] = dx, dy
 
     def gradient(self, node: Node) -> tuple[Node | None, Node | None]:
         return self.dx.of(node), self.dy.of(node)
@@ -178,7 +215,7 @@ Footprint = JacobianFootprint | PaperFootprint
 
 def make_footprint(model: FootprintModel, screen: ScreenInputs, sigma: float = 1.0,
                    cells: frozenset[Node] = frozenset(),
-                   caps: tuple[tuple[Node, float], ...] = ()) -> Footprint:
+                   caps: tuple[NoiseCap, ...] = ()) -> Footprint:
     if model == "jacobian":
         return JacobianFootprint(screen, sigma, cells, caps)
     if model == "paper":

@@ -60,7 +60,9 @@ def run_cost(args: argparse.Namespace, out: Console) -> int:
 
     from bandlimit.compiler import CompileOptions, RewriteOptions, compile_program
     from bandlimit.front.glsl import load_shader
-    from bandlimit.render.cost import cost_report
+    from dataclasses import asdict
+
+    from bandlimit.render.cost import cost_report, dynamic_cost
     from bandlimit.sources import compiled_source, shade_source
 
     path = resolve_shader_path(args.shader)
@@ -71,11 +73,16 @@ def run_cost(args: argparse.Namespace, out: Console) -> int:
         options = CompileOptions(rewrite=RewriteOptions(fract=args.fract), as_shade=True)
         ours = compile_program(load_shader(path, entry=args.entry), options).glsl
     report = cost_report(original, ours)
+    far = dynamic_cost(ours) if args.far else None
     if args.json:
+        extra = {"ours_far": asdict(far)} if far is not None else {}
         out.file.write(json.dumps({"shader": str(path), "compiled": args.compiled,
-                                   **report.to_json()}) + "\n")
+                                   **report.to_json(), **extra}) + "\n")
         return 0
     print_cost(out, report, f"{path.name}: SPIR-V instructions")
+    if far is not None:
+        out.print(f"ours at the far views (mean path over {far.pixels} pixels, {far.paths} "
+                  f"distinct): {far.ops:.1f} ops, {far.transcendentals:.1f} transcendentals")
     return 0
 
 
@@ -94,5 +101,8 @@ def add_cost(sub: Subparsers) -> None:
     add_entry(p)
     p.add_argument("--fract", choices=["fourier", "box", "tent"], default=None,
                    help="fract variant when compiling SHADER (default: the rule table's)")
+    p.add_argument("--far", action="store_true",
+                   help="also the mean ops of the path each pixel of the far views takes "
+                        "(branches resolved at its footprint; docs/measurement.md)")
     p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
     p.set_defaults(func=run_cost)

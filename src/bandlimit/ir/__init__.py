@@ -34,6 +34,7 @@ Ops (`ops.py`; builders with typing and constant folding in `build.py`):
             scalars and `eq ne` on any equal types give bool; `and or xor` on bools;
             `bitand bitor bitxor shl shr` on integers.
 - `select`  args = (bool cond, a, b): `cond ? a : b`.
+            attr None, or `"branch"` (`build.branch`): emitted as a real `if`.
 - `call`    attr = GLSL built-in name; typed by `builtins.resolve_builtin`.
 - `helper`  attr = `bl_*` band-limited helper of the rule table; type explicit.
 

@@ -112,6 +112,18 @@ def select(cond: Node, a: Node, b: Node) -> Node:
     return Node("select", ty, (cond, a, b))
 
 
+BRANCH = "branch"  # the attr of a `select` the back end writes as a real `if`
+
+
+def branch(cond: Node, a: Node, b: Node) -> Node:
+    """`select(cond, a, b)` that skips `a`'s work where `cond` is false: the back end writes an
+    `if` holding the nodes only `a` needs (`back/glsl/branches.py`). Same value as `select`."""
+    ty = infer_type("select", (cond.type, a.type, b.type))
+    if a is b or cond.op == Op.CONST:
+        return select(cond, a, b)
+    return Node("select", ty, (cond, a, b), BRANCH)
+
+
 def swizzle(a: Node, indices: Sequence[int]) -> Node:
     idx = tuple(indices)
     ty = infer_type("swizzle", (a.type,), idx)

@@ -185,6 +185,58 @@ def cost_report(original: str, ours: str | None = None,
                       shader_cost(ours) if ours is not None else None, samples)
 
 
+@dataclass(frozen=True)
+class DynamicCost:
+    """The mean over a set of pixels of the ops (and transcendentals) on the path each takes
+    (`spirv_eval`), and how many distinct paths they take."""
+
+    ops: float
+    transcendentals: float
+    paths: int
+    pixels: int
+
+
+FAR_ROWS = 0.5  # the far views: the upper half of the rows of every training view
+
+
+def far_inputs(rows: float = FAR_ROWS, stride: int = 4) -> dict[str, Any]:
+    """`p`, `dpdx`, `dpdy` (the wrapper's inputs) at every `stride`-th pixel of the upper
+    `rows` of the rows of each training view (`render.scene`): the minified far half, where
+    octaves fade."""
+    import numpy as np
+
+    from bandlimit.render.scene import SCENE, pixel_centres
+
+    n = SCENE.resolution
+    sx, sy = pixel_centres(n, n)
+    keep = (sy > n * (1.0 - rows))[::stride, ::stride]
+    sx, sy = sx[::stride, ::stride][keep], sy[::stride, ::stride][keep]
+    ps, jx, jy = [], [], []
+    for view in SCENE.views("train"):
+        ps.append(view.plane_points(sx, sy, n, n))
+        jac = view.jacobian(sx, sy, n, n)
+        jx.append(jac[..., :, 0])
+        jy.append(jac[..., :, 1])
+    return {"blc_p": np.concatenate(ps), "blc_dpdx": np.concatenate(jx),
+            "blc_dpdy": np.concatenate(jy)}
+
+
+@functools.lru_cache(maxsize=64)
+def dynamic_cost(source: str) -> DynamicCost:
+    """The mean path cost of the band-limited text `source` over the far views' pixels
+    (`far_inputs`): each pixel's branches resolved at its own `p`, `dpdx`, `dpdy`."""
+    from bandlimit.render.spirv_eval import taken_paths
+
+    text = spirv_text(cost_program(source))
+    inputs = far_inputs()
+    patterns = taken_paths(text, inputs)
+    pixels = sum(n for _, n in patterns)
+    weights = [(weigh(text, SINK, taken), n) for taken, n in patterns]
+    return DynamicCost(sum(w.ops * n for w, n in weights) / pixels,
+                       sum(w.transcendentals * n for w, n in weights) / pixels,
+                       len(patterns), pixels)
+
+
 def method_costs(original: str, sources: Mapping[str, str],
                  samples: Mapping[str, int]) -> dict[str, ShaderCost]:
     """A bench's costs: each method of `samples` is the original at that many samples per

@@ -213,15 +213,19 @@ class _Walk:
     """Longest paths through one function, loops collapsed into their trip count × their
     heaviest iteration (loop nesting is the only recursion: long bodies are iterated)."""
 
-    def __init__(self, m: Module, blocks: list[Block], cost: Callable[[Block], int]) -> None:
+    def __init__(self, m: Module, blocks: list[Block], cost: Callable[[Block], int],
+                 taken: Mapping[str, str] | None = None) -> None:
         self.m, self.cost = m, cost
+        self.taken = taken or {}  # a block's label -> the one successor it branches to
         self.blocks = {b.label: b for b in blocks}
         self.unbounded: set[str] = set()
         self._memo: dict[tuple[str, frozenset[str]], int] = {}
 
     def successors(self, label: str) -> tuple[str, ...]:
         block = self.blocks[label]
-        return (block.loop[0],) if block.loop else block.successors  # a loop: on to its merge
+        if block.loop:
+            return (block.loop[0],)  # a loop: on to its merge
+        return (self.taken[label],) if label in self.taken else block.successors
 
     def node(self, label: str, stops: frozenset[str]) -> int:
         """A block's weight, or a whole loop's when `label` heads one."""
@@ -267,9 +271,11 @@ class _Walk:
         return self._memo[key]
 
 
-def weigh(text: str, sink: str | None = None) -> Weight:
+def weigh(text: str, sink: str | None = None, taken: Mapping[str, str] | None = None) -> Weight:
     """The weight of the entry point of `spirv-dis --raw-id` text; `sink` names the wrapper's
-    result variable, whose stores are the interface's (not counted)."""
+    result variable, whose stores are the interface's (not counted). `taken` fixes the
+    successor of some of the entry point's branches (`spirv_eval.taken_paths`): the weight
+    of the path those decisions take, the other branches at their heavier side."""
     m = module(text)
     sink_id = next((i for i, name in m.names.items() if name == sink), None)
     calls: dict[tuple[str, bool], int] = {}
@@ -288,7 +294,7 @@ def weigh(text: str, sink: str | None = None) -> Weight:
                        if ins.op == "OpFunctionCall" else 0)
                     for ins in block.body)
             blocks = m.functions[function]
-            walk = _Walk(m, blocks, cost)
+            walk = _Walk(m, blocks, cost, taken if function == m.entry else None)
             calls[key] = walk.longest(blocks[0].label) if blocks else 0
             unbounded += len(walk.unbounded) if not transcendentals else 0
         return calls[key]

@@ -29,7 +29,8 @@ from types import MappingProxyType
 
 from bandlimit.analysis.candidates import Site
 from bandlimit.analysis.dependence import input_dependence
-from bandlimit.analysis.footprint import Footprint, ScreenInputs, make_footprint
+from bandlimit.analysis.gabor import gabor_kernels
+from bandlimit.analysis.footprint import Footprint, NoiseCap, ScreenInputs, make_footprint
 from bandlimit.analysis.lattice import NoiseStats, calibrate, lattice_noises
 from bandlimit.analysis.ranges import value_ranges
 from bandlimit.analysis.value_structure import ValueStructure, value_structure
@@ -93,7 +94,8 @@ def analyse(root: Node, point: Node, options: RewriteOptions,
     stats = (_noise_stats(root, point, calls, dependence, ranges, hashed) if wanted and calls
              else {})
     cells = zero_slope(root, options, structure, dependence)
-    caps = tuple((n, s.std) for n, s in stats.items())
+    fades = _fading(root, point, options, calls, dependence, hashed) if stats and calls else {}
+    caps = tuple(NoiseCap(n, s.std, fades.get(n), s.frequency) for n, s in stats.items())
     footprint = make_footprint(options.footprint, screen, options.sigma, cells, caps)
     table = site_table(root, point, options, calls, dependence, footprint, structure, ranges)
     modelled = (options.moments and options.footprint == "jacobian" and not options.table1_only
@@ -112,6 +114,17 @@ def _noise_stats(root: Node, point: Node, calls: Mapping[Node, InlinedCall],
     """Every noise value (Gabor noise included), calibrated; inner ones first."""
     found = lattice_noises(root, point, calls, lambda n: bool(dependence[n]), hashed=hashed)
     return {f.node: calibrate(f, _midpoint(ranges, f.node)) for f in found}
+
+
+def _fading(root: Node, point: Node, options: RewriteOptions,
+            calls: Mapping[Node, InlinedCall], dependence: Mapping[Node, frozenset[int]],
+            hashed: frozenset[Node]) -> dict[Node, Node]:
+    """The lattice coordinate of each noise that fades (a `noise` site's, not Gabor noise,
+    whose kernels have exact forms): its slopes are zero where it has faded."""
+    gabor = [k.node for k in gabor_kernels(root, point)] if options.gabor else []
+    found = lattice_noises(root, point, calls, lambda n: bool(dependence[n]), exclude=gabor,
+                           hashed=hashed)
+    return {f.node: f.lattice for f in found}
 
 
 def _midpoint(ranges: Mapping[Node, Interval], n: Node) -> float:

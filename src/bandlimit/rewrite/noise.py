@@ -12,7 +12,10 @@ evaluated, `m` is the midpoint of its value range (0 when unbounded) and f0 = 0.
 coefficient (tuned by Nelder–Mead) scales `w`. In an octave sum every call is its own site with
 its own lattice footprint, so octaves fade one after another as the footprint grows: the
 spatially varying loop bound of DESIGN §3. Once `a` < `FADE_THRESHOLD` the octave is exactly
-its mean (a select: straight-line GLSL still evaluates the octave, so this saves no time).
+its mean, and it costs nothing: the fade is a real branch (`ir.build.branch`; the back end
+writes an `if` holding the octave's own work), so a pixel runs its octaves up to the first
+faded one and skips the rest. The footprint slopes of a faded octave are zero and sit in the
+same `if` (`analysis/footprint.py`, `NoiseCap`), so they are not differentiated either.
 
 **Gabor kernels** (a `gabor` site, `analysis/gabor.py`). For `d ~ N(μ, S)`,
 `E[exp(−α|d|²)·cos(kᵀd + φ)] = det(I + 2αS)^(−½) · exp(−α μᵀMμ − ½ kᵀMSk) · cos(kᵀMμ + φ)`
@@ -25,32 +28,25 @@ cell), times the site's coefficient squared; under the paper's footprint `S` is 
 
 from __future__ import annotations
 
-import math
-
 import bandlimit.ir as ir
 from bandlimit.analysis.candidates import Site
 from bandlimit.analysis.gabor import GaborKernel
+from bandlimit.analysis.footprint import fade_gain, fade_live
 from bandlimit.analysis.lattice import LatticeNoise, calibrate
 from bandlimit.ir import Node
+from bandlimit.ir.build import branch
 from bandlimit.rewrite.context import RewriteContext
-
-FADE_THRESHOLD = 1.0 / 1024.0  # below this attenuation an octave is its mean
-
-
-def _squared_norm(w: Node) -> Node:
-    return ir.call("dot", [w, w]) if w.type.is_vector else ir.mul(w, w)
 
 
 def lattice_noise(lim: RewriteContext, site: Site, plain: Node, noise: LatticeNoise) -> Node:
     """`m + a·(n − m)`, `a = exp(−π² f0² |w|²)` with `w` the lattice coordinate's footprint;
     exactly `m` where `a` is negligible."""
     stats = lim.noise_stats.get(noise.node) or calibrate(noise, 0.0)
-    w = lim.width(noise.lattice, site)
-    gain = ir.call("exp", [ir.mul(_squared_norm(w), ir.fconst(-(math.pi * stats.frequency) ** 2))])
+    gain = fade_gain(lim.width(noise.lattice, site), stats.frequency)
     mean = ir.const(stats.mean if len(stats.mean) > 1 else stats.mean[0], noise.node.type)
     gain_t = gain if plain.type.is_scalar else ir.construct(plain.type, [gain])
     faded = ir.add(mean, ir.mul(gain_t, ir.sub(plain, mean)))
-    return ir.select(ir.binary("gt", gain, ir.fconst(FADE_THRESHOLD)), faded, mean)
+    return branch(fade_live(gain), faded, mean)
 
 
 def _slopes(lim: RewriteContext, site: Site, d: Node) -> tuple[Node, Node]:
