@@ -17,6 +17,7 @@ from collections.abc import Callable, Mapping
 import bandlimit.ir as ir
 from bandlimit.analysis.lattice import hash_input
 from bandlimit.ir import Node
+from bandlimit.ir.build import BRANCH, branch
 from bandlimit.ir.node import unvisited
 from bandlimit.ir.ops import Op
 
@@ -152,8 +153,9 @@ def _div(_: Derivatives, n: Node, ds: list[Node | None]) -> Node | None:
 def _select(_: Derivatives, n: Node, ds: list[Node | None]) -> Node | None:
     da, db = ds[1], ds[2]
     a, b = n.args[1], n.args[2]
-    return ir.select(n.args[0], da if da is not None else zero_like(a),
-                     db if db is not None else zero_like(b))
+    pick = branch if n.attr == BRANCH else ir.select  # a skipped arm's slope is skipped too
+    return pick(n.args[0], da if da is not None else zero_like(a),
+                db if db is not None else zero_like(b))
 
 
 _RULES: dict[str, Rule] = {

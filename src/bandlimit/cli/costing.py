@@ -57,11 +57,10 @@ def print_cost(out: Console, report: CostReport, title: str) -> None:
 
 def run_cost(args: argparse.Namespace, out: Console) -> int:
     import json
+    from dataclasses import asdict
 
     from bandlimit.compiler import CompileOptions, RewriteOptions, compile_program
     from bandlimit.front.glsl import load_shader
-    from dataclasses import asdict
-
     from bandlimit.render.cost import cost_report, dynamic_cost
     from bandlimit.sources import compiled_source, shade_source
 

@@ -4,19 +4,20 @@ The static cost (`spirv.weigh`) counts the heaviest path: the most any pixel can
 that skips work where it is not needed (a faded octave, `rewrite/noise.py`) does not lower that
 figure, only what the pixels that take it run. `taken_paths(text, inputs)` evaluates, in numpy
 and float32, the condition of every `OpBranchConditional` of the entry point whose value
-follows from the inputs alone (constants, loads of `Input` variables and the arithmetic below;
-a φ, a memory load or an op outside that set leaves the branch unresolved), at many points at
+follows from the inputs alone (constants, loads of `Input` variables, the arithmetic below, and
+φs of the acyclic part, each point's φ taking the value of the edge it came by; a loop, a
+memory load or an op outside that set leaves the branch unresolved), at many points at
 once; `spirv.weigh(..., taken=...)` then counts the path one pattern of decisions takes, with
 unresolved branches at their heavier side. docs/measurement.md ("Dynamic path").
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 
 import numpy as np
 
-from bandlimit.render.spirv import Instruction, parse
+from bandlimit.render.spirv import Block, Instruction, parse
 
 Array = np.ndarray
 
@@ -52,7 +53,18 @@ class Unresolved(Exception):
 class Evaluator:
     """Values of a module's result ids at `inputs` (Input variable name → (points, n) array)."""
 
-    def __init__(self, text: str, inputs: Mapping[str, Array]) -> None:
+    def __init__(self, text: str, inputs: Mapping[str, Array],
+                 blocks: Sequence[Block] = ()) -> None:
+        self.blocks = {b.label: b for b in blocks}  # the entry point's, for φ and edges
+        self.preds: dict[str, list[str]] = {}
+        self.phi_block: dict[str, str] = {}
+        for b in blocks:
+            for succ in b.successors:
+                self.preds.setdefault(succ, []).append(b.label)
+            for ins in b.body:
+                if ins.op == "OpPhi" and ins.result is not None:
+                    self.phi_block[ins.result] = b.label
+        self.edges: dict[tuple[str, str], Array] = {}
         self.defs: dict[str, Instruction] = {}
         self.names: dict[str, str] = {}
         for ins in parse(text):
@@ -68,6 +80,54 @@ class Evaluator:
         if id_ not in self.memo:
             self.memo[id_] = self._compute(id_)
         return self.memo[id_]
+
+    def executed(self, label: str) -> Array:
+        """Per point: whether the block runs (an acyclic region: loops are unresolved)."""
+        block = self.blocks.get(label)
+        if block is None or block.loop is not None:
+            raise Unresolved(f"block {label}")
+        preds = self.preds.get(label, [])
+        if not preds:
+            return np.ones((self.points, 1), dtype=bool)
+        out = np.zeros((self.points, 1), dtype=bool)
+        for pred in preds:
+            out = out | self.edge(pred, label)
+        return out
+
+    def edge(self, pred: str, label: str) -> Array:
+        """Per point: whether control goes from block `pred` to block `label`."""
+        key = (pred, label)
+        if key not in self.edges:
+            block = self.blocks[pred]
+            last = block.body[-1] if block.body else None
+            if block.loop is not None or last is None:
+                raise Unresolved(f"edge from {pred}")
+            here = np.broadcast_to(self.executed(pred), (self.points, 1))
+            if last.op == "OpBranch":
+                self.edges[key] = here
+            elif last.op == "OpBranchConditional":
+                cond = np.broadcast_to(self.value(last.operands[0]), (self.points, 1))
+                yes, no = last.operands[1], last.operands[2]
+                taken = (cond if yes == label else np.zeros_like(here)) | (
+                    ~cond if no == label else np.zeros_like(here))
+                self.edges[key] = here & taken
+            else:
+                raise Unresolved(last.op)
+        return self.edges[key]
+
+    def _phi(self, id_: str, ins: Instruction) -> Array:
+        label = self.phi_block.get(id_)
+        if label is None:
+            raise Unresolved("φ outside the entry point")
+        out: Array | None = None
+        for value, pred in zip(ins.operands[1::2], ins.operands[2::2]):
+            v = self.value(value)
+            mask = self.edge(pred, label)
+            v = np.broadcast_to(v, (self.points, v.shape[-1]))
+            out = np.where(mask, v, out if out is not None else np.zeros_like(v))
+        if out is None:
+            raise Unresolved("empty φ")
+        return out
 
     def _scalar_type(self, type_id: str) -> str:
         t = self.defs[type_id]
@@ -97,6 +157,8 @@ class Evaluator:
         op, ops = ins.op, ins.operands
         if op.startswith("OpConstant"):
             return self._constant(ins)
+        if op == "OpPhi":
+            return self._phi(id_, ins)
         if op == "OpLoad":
             name = self.names.get(ops[1])
             if name not in self.inputs:
@@ -119,8 +181,9 @@ class Evaluator:
             return np.concatenate([np.broadcast_to(a, (self.points, a.shape[-1])) for a in args],
                                   axis=-1)
         if op == "OpMatrixTimesVector":  # Σ_c column_c · v_c
-            return np.einsum("pcr,pc->pr", np.broadcast_to(args[0], (self.points,) + args[0].shape[1:]),
-                             np.broadcast_to(args[1], (self.points, args[1].shape[-1])))
+            m, v = args
+            return np.einsum("pcr,pc->pr", np.broadcast_to(m, (self.points, *m.shape[1:])),
+                             np.broadcast_to(v, (self.points, v.shape[-1])))
         if op == "OpCompositeExtract":
             whole = self.value(ops[1])
             if whole.ndim != 2 or len(ops) != 3:
@@ -144,7 +207,7 @@ def taken_paths(text: str, inputs: Mapping[str, Array]
     from bandlimit.render.spirv import module
 
     m = module(text)
-    ev = Evaluator(text, inputs)
+    ev = Evaluator(text, inputs, m.functions.get(m.entry, []))
     labels: list[tuple[str, tuple[str, str]]] = []
     columns: list[Array] = []
     with np.errstate(all="ignore"):
@@ -154,7 +217,7 @@ def taken_paths(text: str, inputs: Mapping[str, Array]
                 continue
             try:
                 cond = ev.value(last.operands[0])
-            except (Unresolved, KeyError, ValueError, IndexError):
+            except (Unresolved, KeyError, ValueError, IndexError, RecursionError):
                 continue
             labels.append((block.label, (last.operands[1], last.operands[2])))
             columns.append(np.broadcast_to(cond, (ev.points, 1))[:, 0].astype(bool))

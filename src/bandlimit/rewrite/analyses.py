@@ -29,8 +29,8 @@ from types import MappingProxyType
 
 from bandlimit.analysis.candidates import Site
 from bandlimit.analysis.dependence import input_dependence
-from bandlimit.analysis.gabor import gabor_kernels
 from bandlimit.analysis.footprint import Footprint, NoiseCap, ScreenInputs, make_footprint
+from bandlimit.analysis.gabor import gabor_kernels
 from bandlimit.analysis.lattice import NoiseStats, calibrate, lattice_noises
 from bandlimit.analysis.ranges import value_ranges
 from bandlimit.analysis.value_structure import ValueStructure, value_structure

@@ -30,8 +30,8 @@ from __future__ import annotations
 
 import bandlimit.ir as ir
 from bandlimit.analysis.candidates import Site
-from bandlimit.analysis.gabor import GaborKernel
 from bandlimit.analysis.footprint import fade_gain, fade_live
+from bandlimit.analysis.gabor import GaborKernel
 from bandlimit.analysis.lattice import LatticeNoise, calibrate
 from bandlimit.ir import Node
 from bandlimit.ir.build import branch

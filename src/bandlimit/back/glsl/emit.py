@@ -19,7 +19,7 @@ from dataclasses import dataclass
 from bandlimit.back.glsl.branches import Group, place
 from bandlimit.back.glsl.expressions import Expr, expression, literal, name_expr
 from bandlimit.back.glsl.namer import Namer
-from bandlimit.ir.node import Node, topological, use_counts
+from bandlimit.ir.node import Node, use_counts
 from bandlimit.ir.ops import Op
 from bandlimit.ir.types import Type
 
