@@ -102,3 +102,17 @@ def test_a_pixel_that_skips_the_branch_pays_only_the_test() -> None:
     heaviest = weigh(text, SINK).ops
     # skipped: extract dpdx.x, compare, branch; taken: those and the octave
     assert weights[0] == 3 and weights[1] == heaviest > 3
+
+
+def test_faded_perlin_octaves_cost_nothing_at_the_far_views() -> None:
+    from bandlimit.compiler import CompileOptions, compile_program
+    from bandlimit.front.glsl import load_shader
+    from bandlimit.render.cost import dynamic_cost, shader_cost
+    from bandlimit.shaders import builtin_path
+
+    glsl = compile_program(load_shader(builtin_path("perlin")), CompileOptions(as_shade=True)).glsl
+    assert glsl.count("if (_t") >= 4  # one `if` per octave (value and slopes together)
+    far = dynamic_cost(glsl)
+    assert far.paths > 1
+    # measured 355 of 1208: only the first octave shows in most of the far half
+    assert far.ops < 0.6 * shader_cost(glsl).ops
