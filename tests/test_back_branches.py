@@ -116,3 +116,18 @@ def test_faded_perlin_octaves_cost_nothing_at_the_far_views() -> None:
     assert far.paths > 1
     # measured 355 of 1208: only the first octave shows in most of the far half
     assert far.ops < 0.6 * shader_cost(glsl).ops
+
+
+def test_a_condition_may_read_a_uniform_the_renderer_sets() -> None:
+    body = """uniform vec2 u_resolution;
+float shade_bl(vec2 p, vec2 dpdx, vec2 dpdy) {
+    float r = 0.25;
+    if (dpdx.x * u_resolution.x > 256.0) { r = sin(p.x) * cos(p.y) + exp(p.x); }
+    return r;
+}"""
+    text = spirv_text(cost_program(body))
+    inputs = {"blc_p": np.zeros((4, 2)), "blc_dpdy": np.zeros((4, 2)),
+              "blc_dpdx": np.array([[0.25, 0.0], [0.75, 0.0], [1.0, 0.0], [0.0, 0.0]])}
+    assert taken_paths(text, inputs) == [({}, 4)]  # u_resolution unknown: unresolved
+    paths = taken_paths(text, inputs, {"u_resolution": (512.0, 512.0)})
+    assert sorted(n for _, n in paths) == [2, 2]  # 0.75 and 1.0 (× 512 > 256) take it

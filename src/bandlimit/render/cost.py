@@ -34,6 +34,7 @@ from pathlib import Path
 from typing import Any
 
 from bandlimit.defaults import BASELINE_SEED, BASELINE_SPP
+from bandlimit.defaults import RESOLUTION as SCENE_RESOLUTION
 from bandlimit.diagnostics import BandlimitError, Diagnostic
 from bandlimit.render.spirv import Weight, weigh
 from bandlimit.render.wrapper import _VERSION_RE, implicit_declarations
@@ -199,10 +200,11 @@ class DynamicCost:
 FAR_ROWS = 0.5  # the far views: the upper half of the rows of every training view
 
 
-def far_inputs(rows: float = FAR_ROWS, stride: int = 4) -> dict[str, Any]:
+def far_inputs(rows: float = FAR_ROWS, stride: int = 4, scale: float = 1.0) -> dict[str, Any]:
     """`p`, `dpdx`, `dpdy` (the wrapper's inputs) at every `stride`-th pixel of the upper
     `rows` of the rows of each training view (`render.scene`): the minified far half, where
-    octaves fade."""
+    octaves fade. `scale` multiplies all three (a screen-space shader's `p` is in pixels of
+    the renderer's fixed screen, `render.wrapper`)."""
     import numpy as np
 
     from bandlimit.render.scene import SCENE, pixel_centres
@@ -217,8 +219,21 @@ def far_inputs(rows: float = FAR_ROWS, stride: int = 4) -> dict[str, Any]:
         jac = view.jacobian(sx, sy, n, n)
         jx.append(jac[..., :, 0])
         jy.append(jac[..., :, 1])
-    return {"blc_p": np.concatenate(ps), "blc_dpdx": np.concatenate(jx),
-            "blc_dpdy": np.concatenate(jy)}
+    return {"blc_p": scale * np.concatenate(ps), "blc_dpdx": scale * np.concatenate(jx),
+            "blc_dpdy": scale * np.concatenate(jy)}
+
+
+def still_uniforms(source: str) -> dict[str, object]:
+    """The uniforms the renderer sets on its own in a still frame (Shadertoy's and glslCanvas'
+    inputs, the screen of a screen-space shader as their resolution): what a far-view
+    condition may read besides the footprint."""
+    from bandlimit.shadertoy import still_frame
+    from bandlimit.sources import SCREEN_RESOLUTION, screen_space
+
+    n = SCREEN_RESOLUTION if screen_space(source) else float(SCENE_RESOLUTION)
+    values: dict[str, object] = dict(still_frame(int(n), int(n)))
+    values.update(u_resolution=(n, n, 1.0), u_time=0.0, u_mouse=(0.0, 0.0, 0.0, 0.0))
+    return values
 
 
 @functools.lru_cache(maxsize=64)
@@ -226,10 +241,11 @@ def dynamic_cost(source: str) -> DynamicCost:
     """The mean path cost of the band-limited text `source` over the far views' pixels
     (`far_inputs`): each pixel's branches resolved at its own `p`, `dpdx`, `dpdy`."""
     from bandlimit.render.spirv_eval import taken_paths
+    from bandlimit.sources import SCREEN_RESOLUTION, screen_space
 
     text = spirv_text(cost_program(source))
-    inputs = far_inputs()
-    patterns = taken_paths(text, inputs)
+    inputs = far_inputs(scale=SCREEN_RESOLUTION if screen_space(source) else 1.0)
+    patterns = taken_paths(text, inputs, still_uniforms(source))
     pixels = sum(n for _, n in patterns)
     weights = [(weigh(text, SINK, taken), n) for taken, n in patterns]
     return DynamicCost(sum(w.ops * n for w, n in weights) / pixels,

@@ -54,7 +54,10 @@ class Evaluator:
     """Values of a module's result ids at `inputs` (Input variable name → (points, n) array)."""
 
     def __init__(self, text: str, inputs: Mapping[str, Array],
-                 blocks: Sequence[Block] = ()) -> None:
+                 blocks: Sequence[Block] = (), uniforms: Mapping[str, object] | None = None
+                 ) -> None:
+        self.uniforms = dict(uniforms or {})  # a uniform's name -> its value (the renderer's)
+        self.members: dict[tuple[str, int], str] = {}
         self.blocks = {b.label: b for b in blocks}  # the entry point's, for φ and edges
         self.preds: dict[str, list[str]] = {}
         self.phi_block: dict[str, str] = {}
@@ -70,6 +73,9 @@ class Evaluator:
         for ins in parse(text):
             if ins.op == "OpName":
                 self.names[ins.operands[0]] = " ".join(ins.operands[1:]).strip('"')
+            elif ins.op == "OpMemberName":
+                self.members[(ins.operands[0], int(ins.operands[1]))] = (
+                    " ".join(ins.operands[2:]).strip('"'))
             elif ins.result is not None:
                 self.defs[ins.result] = ins
         self.inputs = {k: np.asarray(v, dtype=np.float32) for k, v in inputs.items()}
@@ -114,6 +120,29 @@ class Evaluator:
             else:
                 raise Unresolved(last.op)
         return self.edges[key]
+
+    def _uniform(self, type_id: str, pointer: str) -> Array:
+        """A load of a member of the default uniform block (`-R`) whose value is known."""
+        chain = self.defs.get(pointer)
+        if (chain is None or not chain.op.endswith("AccessChain")
+                or len(chain.operands) not in (3, 4)):
+            raise Unresolved(f"load through {pointer}")
+        var = self.defs.get(chain.operands[1])
+        ptr = self.defs.get(var.operands[0]) if var is not None else None
+        indices = [self.defs.get(i) for i in chain.operands[2:]]
+        if ptr is None or any(i is None or i.op != "OpConstant" for i in indices):
+            raise Unresolved("a load that is no uniform")
+        picks = [int(i.operands[1]) for i in indices if i is not None]
+        name = self.members.get((ptr.operands[1], picks[0]))
+        if name not in self.uniforms:
+            raise Unresolved(f"uniform {name}")
+        value = np.atleast_1d(np.asarray(self.uniforms[name], dtype=np.float64))
+        if len(picks) == 2:  # a component of a vector member
+            value = value[picks[1]:picks[1] + 1]
+        t = self.defs[type_id]
+        value = value[:int(t.operands[1]) if t.op == "OpTypeVector" else 1]
+        kind = self._scalar_type(type_id)
+        return value.reshape(1, -1).astype(np.float32 if kind == "f" else np.int64)
 
     def _phi(self, id_: str, ins: Instruction) -> Array:
         label = self.phi_block.get(id_)
@@ -161,9 +190,9 @@ class Evaluator:
             return self._phi(id_, ins)
         if op == "OpLoad":
             name = self.names.get(ops[1])
-            if name not in self.inputs:
-                raise Unresolved(f"load of {name}")
-            return self.inputs[name]
+            if name in self.inputs:
+                return self.inputs[name]
+            return self._uniform(ops[0], ops[1])
         args = [self.value(a) for a in ops[1:]] if op not in ("OpExtInst", "OpCompositeExtract",
                                                                 "OpVectorShuffle") else []
         if op in _BINARY:
@@ -200,14 +229,16 @@ class Evaluator:
         raise Unresolved(op)
 
 
-def taken_paths(text: str, inputs: Mapping[str, Array]
+def taken_paths(text: str, inputs: Mapping[str, Array],
+                uniforms: Mapping[str, object] | None = None
                 ) -> list[tuple[dict[str, str], int]]:
     """The distinct patterns of decisions the points of `inputs` take — each a map from a
-    block's label to the successor it branches to — with how many points take each."""
+    block's label to the successor it branches to — with how many points take each;
+    `uniforms` gives the values of uniforms the conditions may read."""
     from bandlimit.render.spirv import module
 
     m = module(text)
-    ev = Evaluator(text, inputs, m.functions.get(m.entry, []))
+    ev = Evaluator(text, inputs, m.functions.get(m.entry, []), uniforms)
     labels: list[tuple[str, tuple[str, str]]] = []
     columns: list[Array] = []
     with np.errstate(all="ignore"):
