@@ -1,67 +1,6 @@
 // Band-limited by bandlimit 0.1.0 from circles1.glsl
 // footprint=jacobian fract=default sigma=1 sites=5/5
 
-// bl_erfc(x): the complementary error function, float32-accurate on all reals.
-// Numerical Recipes' Chebyshev fit (Press et al., "erfcc", section 6.2): relative error < 1.2e-7
-// for x >= 0, so tails keep their relative accuracy; erfc(-x) = 2 - erfc(x).
-float bl_erfc(float x) {
-    float z = abs(x);
-    float t = 1.0 / (1.0 + 0.5 * z);
-    float p = -1.26551223 + t * (1.00002368 + t * (0.37409196 + t * (0.09678418
-        + t * (-0.18628806 + t * (0.27886807 + t * (-1.13520398 + t * (1.48851587
-        + t * (-0.82215223 + t * 0.17087277))))))));
-    float r = t * exp(p - z * z);
-    return mix(r, 2.0 - r, bool(step(0.0, -x)));
-}
-
-vec2 bl_erfc(vec2 x) {
-    vec2 z = abs(x);
-    vec2 t = 1.0 / (1.0 + 0.5 * z);
-    vec2 p = -1.26551223 + t * (1.00002368 + t * (0.37409196 + t * (0.09678418
-        + t * (-0.18628806 + t * (0.27886807 + t * (-1.13520398 + t * (1.48851587
-        + t * (-0.82215223 + t * 0.17087277))))))));
-    vec2 r = t * exp(p - z * z);
-    return mix(r, 2.0 - r, bvec2(step(0.0, -x)));
-}
-
-vec3 bl_erfc(vec3 x) {
-    vec3 z = abs(x);
-    vec3 t = 1.0 / (1.0 + 0.5 * z);
-    vec3 p = -1.26551223 + t * (1.00002368 + t * (0.37409196 + t * (0.09678418
-        + t * (-0.18628806 + t * (0.27886807 + t * (-1.13520398 + t * (1.48851587
-        + t * (-0.82215223 + t * 0.17087277))))))));
-    vec3 r = t * exp(p - z * z);
-    return mix(r, 2.0 - r, bvec3(step(0.0, -x)));
-}
-
-vec4 bl_erfc(vec4 x) {
-    vec4 z = abs(x);
-    vec4 t = 1.0 / (1.0 + 0.5 * z);
-    vec4 p = -1.26551223 + t * (1.00002368 + t * (0.37409196 + t * (0.09678418
-        + t * (-0.18628806 + t * (0.27886807 + t * (-1.13520398 + t * (1.48851587
-        + t * (-0.82215223 + t * 0.17087277))))))));
-    vec4 r = t * exp(p - z * z);
-    return mix(r, 2.0 - r, bvec4(step(0.0, -x)));
-}
-
-// bl_normcdf(z): the standard normal CDF, 0.5 * erfc(-z / sqrt(2)): relative accuracy in the
-// lower tail, absolute accuracy 1e-7 everywhere.
-float bl_normcdf(float z) {
-    return 0.5 * bl_erfc(-0.70710678119 * z);
-}
-
-vec2 bl_normcdf(vec2 z) {
-    return 0.5 * bl_erfc(-0.70710678119 * z);
-}
-
-vec3 bl_normcdf(vec3 z) {
-    return 0.5 * bl_erfc(-0.70710678119 * z);
-}
-
-vec4 bl_normcdf(vec4 z) {
-    return 0.5 * bl_erfc(-0.70710678119 * z);
-}
-
 // bl_normpdf(z): the standard normal density exp(-z^2 / 2) / sqrt(2 pi).
 float bl_normpdf(float z) {
     return 0.39894228040 * exp(-0.5 * z * z);
@@ -77,70 +16,6 @@ vec3 bl_normpdf(vec3 z) {
 
 vec4 bl_normpdf(vec4 z) {
     return 0.39894228040 * exp(-0.5 * z * z);
-}
-
-// bl_zscore(x, w): x / w, safe for w = 0: clamped to +-30, where the normal CDF is 0 or 1 and
-// the density 0 in float32, so no helper divides by zero or multiplies infinity by zero.
-float bl_zscore(float x, float w) {
-    return clamp(x / max(w, float(1e-30)), -30.0, 30.0);
-}
-
-vec2 bl_zscore(vec2 x, vec2 w) {
-    return clamp(x / max(w, vec2(1e-30)), -30.0, 30.0);
-}
-
-vec3 bl_zscore(vec3 x, vec3 w) {
-    return clamp(x / max(w, vec3(1e-30)), -30.0, 30.0);
-}
-
-vec4 bl_zscore(vec4 x, vec4 w) {
-    return clamp(x / max(w, vec4(1e-30)), -30.0, 30.0);
-}
-
-// bl_fract_moments(x, w): (E[f], E[f^2], E[f^3], E[f^4]) for f = fract(X), X ~ N(x, w^2), in
-// one pass: the compiler's variance model needs all four, and they share every normal CDF and
-// harmonic (four separate helpers cost about three times as much on llvmpipe). Each component
-// equals bl_fract, bl_fract_sq, bl_fract_cube, bl_fract_pow4 (same derivation: truncated normal
-// moments at the three jumps near u = x - floor(x + 1/2) for w <= 0.27, where
-// f^k = X^k - [X >= 1] D_k(X - 1) + [X < 0] D_k(X) + [X < -1] D_k(X + 1) with
-// D_k(y) = (y + 1)^k - y^k, the rows of D below; three Fourier harmonics above).
-vec4 bl_fract_moments(float x, float w) {
-    float u = x - floor(x + 0.5);
-    if (w <= 0.27) {
-        float w2 = w * w;
-        float u2 = u * u;
-        vec4 near = vec4(u, u2 + w2, u * (u2 + 3.0 * w2), u2 * u2 + w2 * (6.0 * u2 + 3.0 * w2));
-        // column j holds the coefficient of y^j in D_1 .. D_4
-        const mat4 D = mat4(1.0, 1.0, 1.0, 1.0, 0.0, 2.0, 3.0, 4.0, 0.0, 0.0, 3.0, 6.0,
-                            0.0, 0.0, 0.0, 4.0);
-        for (int i = -1; i <= 1; ++i) {
-            float g = i <= 0 ? 1.0 : -1.0;  // +1 below a rising jump, -1 above the falling one
-            float m = g * (float(i) - u);
-            float z = bl_zscore(m, w);
-            float t0 = bl_normcdf(z);  // E[V^j; V >= 0], V ~ N(m, w^2)
-            float t1 = m * t0 + w * bl_normpdf(z);
-            float t2 = m * t1 + w2 * t0;
-            float t3 = m * t2 + 2.0 * w2 * t1;
-            near += g * (D * vec4(t0, -g * t1, t2, -g * t3));
-        }
-        return near;
-    }
-    float s1 = sin(6.28318530718 * u);
-    float c1 = cos(6.28318530718 * u);
-    float s2 = 2.0 * s1 * c1;
-    float c2 = 2.0 * c1 * c1 - 1.0;
-    float s3 = s2 * c1 + c2 * s1;
-    float c3 = c2 * c1 - s2 * s1;
-    float q = exp(-19.7392088022 * w * w);
-    float q4 = q * q * q * q;
-    float q9 = q4 * q4 * q;
-    return vec4(0.5, 1.0 / 3.0, 0.25, 0.2)
-        + q * (vec4(0.0, 0.10132118364, 0.15198177546, 0.17184442052) * c1
-               - vec4(0.31830988618, 0.31830988618, 0.26993258453, 0.22155528288) * s1)
-        + q4 * (vec4(0.0, 0.02533029591, 0.03799544387, 0.04873572015) * c2
-                - vec4(0.15915494309, 0.15915494309, 0.15310778039, 0.14706061768) * s2)
-        + q9 * (vec4(0.0, 0.01125790929, 0.01688686394, 0.02213559702) * c3
-                - vec4(0.10610329539, 0.10610329539, 0.10431154348, 0.10251979157) * s3);
 }
 
 // bl_tailratio(z): (1 - Phi(z)) / phi(z) for z >= 0 as bl_normtail fits it (Abramowitz &
@@ -168,6 +43,77 @@ vec4 bl_tailratio(vec4 z) {
     vec4 t = 1.0 / (1.0 + 0.2316419 * z);
     return t * (0.319381530 + t * (-0.356563782 + t * (1.781477937
         + t * (-1.821255978 + t * 1.330274429))));
+}
+
+// bl_zscore(x, w): x / w, safe for w = 0: clamped to +-30, where the normal CDF is 0 or 1 and
+// the density 0 in float32, so no helper divides by zero or multiplies infinity by zero.
+float bl_zscore(float x, float w) {
+    return clamp(x / max(w, float(1e-30)), -30.0, 30.0);
+}
+
+vec2 bl_zscore(vec2 x, vec2 w) {
+    return clamp(x / max(w, vec2(1e-30)), -30.0, 30.0);
+}
+
+vec3 bl_zscore(vec3 x, vec3 w) {
+    return clamp(x / max(w, vec3(1e-30)), -30.0, 30.0);
+}
+
+vec4 bl_zscore(vec4 x, vec4 w) {
+    return clamp(x / max(w, vec4(1e-30)), -30.0, 30.0);
+}
+
+// bl_fract_moments(x, w): (E[f], E[f^2], E[f^3], E[f^4]) for f = fract(X), X ~ N(x, w^2), in
+// one pass: the compiler's variance model needs all four, and they share every normal CDF and
+// harmonic (four separate helpers cost about three times as much on llvmpipe). Each component
+// equals bl_fract, bl_fract_sq, bl_fract_cube, bl_fract_pow4 (same derivation: truncated normal
+// moments at the jumps near u = x - floor(x + 1/2) for w <= 0.2, where
+// f^k = X^k - [X >= 1] D_k(X - 1) + [X < 0] D_k(X) + [X < -1] D_k(X + 1) with
+// D_k(y) = (y + 1)^k - y^k, the rows of D below; three Fourier harmonics above). Of the jumps
+// at -1 and 1 only the nearer counts: the other is at least 1 = 5 w away, a tail under 3e-7;
+// and from w = 0.2 up the fourth harmonic is under 3e-7 (q^16, q = exp(-2 pi^2 w^2)).
+vec4 bl_fract_moments(float x, float w) {
+    float u = x - floor(x + 0.5);
+    if (w <= 0.2) {
+        float w2 = w * w;
+        float u2 = u * u;
+        vec4 near = vec4(u, u2 + w2, u * (u2 + 3.0 * w2), u2 * u2 + w2 * (6.0 * u2 + 3.0 * w2));
+        // column j holds the coefficient of y^j in D_1 .. D_4
+        const mat4 D = mat4(1.0, 1.0, 1.0, 1.0, 0.0, 2.0, 3.0, 4.0, 0.0, 0.0, 3.0, 6.0,
+                            0.0, 0.0, 0.0, 4.0);
+        float side = u < 0.0 ? -1.0 : 1.0;  // the nearer of the jumps at -1 and 1
+        for (int k = 0; k < 2; ++k) {
+            float i = float(k) * side;
+            float g = i <= 0.0 ? 1.0 : -1.0;  // +1 below a rising jump, -1 above the falling one
+            float m = g * (i - u);
+            float z = bl_zscore(m, w);
+            // Phi(z) and phi(z) from one exp: the tail is phi times its ratio (bl_tailratio)
+            float phi = bl_normpdf(z);
+            float tail = phi * bl_tailratio(abs(z));
+            float t0 = z < 0.0 ? tail : 1.0 - tail;  // E[V^j; V >= 0], V ~ N(m, w^2)
+            float t1 = m * t0 + w * phi;
+            float t2 = m * t1 + w2 * t0;
+            float t3 = m * t2 + 2.0 * w2 * t1;
+            near += g * (D * vec4(t0, -g * t1, t2, -g * t3));
+        }
+        return near;
+    }
+    float s1 = sin(6.28318530718 * u);
+    float c1 = cos(6.28318530718 * u);
+    float s2 = 2.0 * s1 * c1;
+    float c2 = 2.0 * c1 * c1 - 1.0;
+    float s3 = s2 * c1 + c2 * s1;
+    float c3 = c2 * c1 - s2 * s1;
+    float q = exp(-19.7392088022 * w * w);
+    float q4 = q * q * q * q;
+    float q9 = q4 * q4 * q;
+    return vec4(0.5, 1.0 / 3.0, 0.25, 0.2)
+        + q * (vec4(0.0, 0.10132118364, 0.15198177546, 0.17184442052) * c1
+               - vec4(0.31830988618, 0.31830988618, 0.26993258453, 0.22155528288) * s1)
+        + q4 * (vec4(0.0, 0.02533029591, 0.03799544387, 0.04873572015) * c2
+                - vec4(0.15915494309, 0.15915494309, 0.15310778039, 0.14706061768) * s2)
+        + q9 * (vec4(0.0, 0.01125790929, 0.01688686394, 0.02213559702) * c3
+                - vec4(0.10610329539, 0.10610329539, 0.10431154348, 0.10251979157) * s3);
 }
 
 // bl_normtail(z): the upper tail 1 - Phi(z) of the standard normal for z >= 0, |error| < 3e-7

@@ -2,26 +2,33 @@
 // one pass: the compiler's variance model needs all four, and they share every normal CDF and
 // harmonic (four separate helpers cost about three times as much on llvmpipe). Each component
 // equals bl_fract, bl_fract_sq, bl_fract_cube, bl_fract_pow4 (same derivation: truncated normal
-// moments at the three jumps near u = x - floor(x + 1/2) for w <= 0.27, where
+// moments at the jumps near u = x - floor(x + 1/2) for w <= 0.2, where
 // f^k = X^k - [X >= 1] D_k(X - 1) + [X < 0] D_k(X) + [X < -1] D_k(X + 1) with
-// D_k(y) = (y + 1)^k - y^k, the rows of D below; three Fourier harmonics above).
+// D_k(y) = (y + 1)^k - y^k, the rows of D below; three Fourier harmonics above). Of the jumps
+// at -1 and 1 only the nearer counts: the other is at least 1 = 5 w away, a tail under 3e-7;
+// and from w = 0.2 up the fourth harmonic is under 3e-7 (q^16, q = exp(-2 pi^2 w^2)).
 // generic: no
-// requires: bl_normcdf bl_normpdf bl_zscore
+// requires: bl_normpdf bl_tailratio bl_zscore
 vec4 bl_fract_moments(float x, float w) {
     float u = x - floor(x + 0.5);
-    if (w <= 0.27) {
+    if (w <= 0.2) {
         float w2 = w * w;
         float u2 = u * u;
         vec4 near = vec4(u, u2 + w2, u * (u2 + 3.0 * w2), u2 * u2 + w2 * (6.0 * u2 + 3.0 * w2));
         // column j holds the coefficient of y^j in D_1 .. D_4
         const mat4 D = mat4(1.0, 1.0, 1.0, 1.0, 0.0, 2.0, 3.0, 4.0, 0.0, 0.0, 3.0, 6.0,
                             0.0, 0.0, 0.0, 4.0);
-        for (int i = -1; i <= 1; ++i) {
-            float g = i <= 0 ? 1.0 : -1.0;  // +1 below a rising jump, -1 above the falling one
-            float m = g * (float(i) - u);
+        float side = u < 0.0 ? -1.0 : 1.0;  // the nearer of the jumps at -1 and 1
+        for (int k = 0; k < 2; ++k) {
+            float i = float(k) * side;
+            float g = i <= 0.0 ? 1.0 : -1.0;  // +1 below a rising jump, -1 above the falling one
+            float m = g * (i - u);
             float z = bl_zscore(m, w);
-            float t0 = bl_normcdf(z);  // E[V^j; V >= 0], V ~ N(m, w^2)
-            float t1 = m * t0 + w * bl_normpdf(z);
+            // Phi(z) and phi(z) from one exp: the tail is phi times its ratio (bl_tailratio)
+            float phi = bl_normpdf(z);
+            float tail = phi * bl_tailratio(abs(z));
+            float t0 = z < 0.0 ? tail : 1.0 - tail;  // E[V^j; V >= 0], V ~ N(m, w^2)
+            float t1 = m * t0 + w * phi;
             float t2 = m * t1 + w2 * t0;
             float t3 = m * t2 + 2.0 * w2 * t1;
             near += g * (D * vec4(t0, -g * t1, t2, -g * t3));
