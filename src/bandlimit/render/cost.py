@@ -34,6 +34,7 @@ from pathlib import Path
 from typing import Any
 
 from bandlimit.defaults import BASELINE_SEED, BASELINE_SPP
+from bandlimit.defaults import RESOLUTION as SCENE_RESOLUTION
 from bandlimit.diagnostics import BandlimitError, Diagnostic
 from bandlimit.render.spirv import Weight, weigh
 from bandlimit.render.wrapper import _VERSION_RE, implicit_declarations
@@ -187,6 +188,73 @@ def cost_report(original: str, ours: str | None = None,
     """`original` (shade form) at one and at `samples` samples, and `ours` (compiled)."""
     return CostReport(shader_cost(original), shader_cost(original, samples),
                       shader_cost(ours) if ours is not None else None, samples)
+
+
+@dataclass(frozen=True)
+class DynamicCost:
+    """The mean over a set of pixels of the ops (and transcendentals) on the path each takes
+    (`spirv_eval`), and how many distinct paths they take."""
+
+    ops: float
+    transcendentals: float
+    paths: int
+    pixels: int
+
+
+FAR_ROWS = 0.5  # the far views: the upper half of the rows of every training view
+
+
+def far_inputs(rows: float = FAR_ROWS, stride: int = 4, scale: float = 1.0) -> dict[str, Any]:
+    """`p`, `dpdx`, `dpdy` (the wrapper's inputs) at every `stride`-th pixel of the upper
+    `rows` of the rows of each training view (`render.scene`): the minified far half, where
+    octaves fade. `scale` multiplies all three (a screen-space shader's `p` is in pixels of
+    the renderer's fixed screen, `render.wrapper`)."""
+    import numpy as np
+
+    from bandlimit.render.scene import SCENE, pixel_centres
+
+    n = SCENE.resolution
+    sx, sy = pixel_centres(n, n)
+    keep = (sy > n * (1.0 - rows))[::stride, ::stride]
+    sx, sy = sx[::stride, ::stride][keep], sy[::stride, ::stride][keep]
+    ps, jx, jy = [], [], []
+    for view in SCENE.views("train"):
+        ps.append(view.plane_points(sx, sy, n, n))
+        jac = view.jacobian(sx, sy, n, n)
+        jx.append(jac[..., :, 0])
+        jy.append(jac[..., :, 1])
+    return {"blc_p": scale * np.concatenate(ps), "blc_dpdx": scale * np.concatenate(jx),
+            "blc_dpdy": scale * np.concatenate(jy)}
+
+
+def still_uniforms(source: str) -> dict[str, object]:
+    """The uniforms the renderer sets on its own in a still frame (Shadertoy's and glslCanvas'
+    inputs, the screen of a screen-space shader as their resolution): what a far-view
+    condition may read besides the footprint."""
+    from bandlimit.shadertoy import still_frame
+    from bandlimit.sources import SCREEN_RESOLUTION, screen_space
+
+    n = SCREEN_RESOLUTION if screen_space(source) else float(SCENE_RESOLUTION)
+    values: dict[str, object] = dict(still_frame(int(n), int(n)))
+    values.update(u_resolution=(n, n, 1.0), u_time=0.0, u_mouse=(0.0, 0.0, 0.0, 0.0))
+    return values
+
+
+@functools.lru_cache(maxsize=64)
+def dynamic_cost(source: str) -> DynamicCost:
+    """The mean path cost of the band-limited text `source` over the far views' pixels
+    (`far_inputs`): each pixel's branches resolved at its own `p`, `dpdx`, `dpdy`."""
+    from bandlimit.render.spirv_eval import taken_paths
+    from bandlimit.sources import SCREEN_RESOLUTION, screen_space
+
+    text = spirv_text(cost_program(source))
+    inputs = far_inputs(scale=SCREEN_RESOLUTION if screen_space(source) else 1.0)
+    patterns = taken_paths(text, inputs, still_uniforms(source))
+    pixels = sum(n for _, n in patterns)
+    weights = [(weigh(text, SINK, taken), n) for taken, n in patterns]
+    return DynamicCost(sum(w.ops * n for w, n in weights) / pixels,
+                       sum(w.transcendentals * n for w, n in weights) / pixels,
+                       len(patterns), pixels)
 
 
 def method_costs(original: str, sources: Mapping[str, str],
