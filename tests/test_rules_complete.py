@@ -55,6 +55,8 @@ def _call_of(r: Rule) -> str:
     """A call of the rule's built-in that it matches: the smoothed argument varies, the others
     are its sample's values (or the constants the match requires)."""
     assert r.call is not None
+    if getattr(r.call, "example", ""):  # a match with a condition of its own (idioms.py)
+        return str(getattr(r.call, "example"))
     values = dict(r.call.consts)
     others = iter(r.samples[-1])  # (clamp: not the saturate sample (0, 1))
     arity = max([r.call.smooth, *r.call.uniform, *values, *(r.call.keep or ()), r.call.edge or 0]) + 1

@@ -39,6 +39,7 @@ import numpy as np
 from bandlimit.ir import Node
 from bandlimit.ir.ops import Op
 from bandlimit.rewrite import closed_forms as cf
+from bandlimit.rewrite import idioms
 from bandlimit.rewrite import originals as og
 from bandlimit.rewrite import periodic_forms as pf
 from bandlimit.rewrite.rule import (
@@ -225,6 +226,31 @@ RULES: tuple[Rule, ...] = (
           "the jumps at 0 and −1; 1/5 + Σ_{n≤3} e^{−2π²n²w²}(A_n cos 2πnx + B_n sin 2πnx), (A_n, "
           "B_n) = 2(Re, −Im) ∫_0^1 t⁴e^{−2πint} dt, above", original=og.fract_pow4,
           pattern="fract(x) * fract(x) * fract(x) * fract(x)", cost=21.0, breaks=_unit),
+    # --- idioms of real shaders (idioms.py; docs/builtins.md, "Idioms of real shaders") -------
+    idioms.idiom_rule(
+        "smoothstep_edge", "e0, e1, x", "smoothstep(f + c0, f + c1, x) = S((x − e0)/(c1 − c0)) "
+        "depends on x − e0 alone: the uniform-edge form with w the footprint of x − e0",
+        ref="smoothstep", smooth_arg=2, original=og.smoothstep, pattern="smoothstep(e0, e1, x)",
+        call=idioms.MovingEdges("smoothstep", smooth=2, edge=0,
+                                example="smoothstep(p.y - 0.25, p.y + 0.25, p.x * 3.0)"),
+        samples=((0.0, 1.0), (-0.5, 1.5), (2.0, -1.0), (0.3, 0.31)), cost=20.0, bounded=True,
+        breaks=_at),
+    idioms.idiom_rule(
+        "pown", "x, n", "E[Xⁿ] = Mₙ, Mⱼ = x·Mⱼ₋₁ + (j − 1)w²·Mⱼ₋₂, M₀ = 1, M₁ = x (n = 5..8)",
+        original=idioms.idiom_forms.pown_original, pattern="pow(x, n)",
+        call=idioms.ConstExponent("pow", above=4.5, below=8.5, integer=True),
+        samples=((5.0,), (6.0,), (8.0,)), cost=2.0, breaks=lambda n: SMOOTH),
+    idioms.idiom_rule(
+        "powp", "x, p", "E[max(X, 0)^p] ≈ Φ(z)·m₁^p·R^{p(p−1)/2}, z = x/w, m₁ = x + wλ, "
+        "λ = φ(z)/Φ(z), R = 1 + (1 − λ(z + λ))/(z + λ)² (0 < p < 2, z clamped to [−3, 10⁶])",
+        original=idioms.idiom_forms.powp_original, pattern="pow(x, p)", exact=False,
+        tolerance=3e-2, call=idioms.ConstExponent("pow", above=0.0, below=2.0),
+        samples=((0.5,), (0.25,), (1.5,), (1.0 / 2.2,)), cost=12.0,
+        breaks=lambda p: _at_zero()),
+    idioms.idiom_rule(
+        "sqrt", "x", "powp̂(x, ½, w); not for sums of squares (distances)",
+        original=idioms.idiom_forms.sqrt_original, pattern="sqrt(x)", exact=False,
+        tolerance=3e-2, call=idioms.NotADistance("sqrt"), cost=12.0, breaks=_at_zero),
 )
 
 RULES_BY_NAME: Mapping[str, Rule] = MappingProxyType({r.name: r for r in RULES})

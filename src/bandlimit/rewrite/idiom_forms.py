@@ -1,0 +1,132 @@
+"""Numpy originals, references and derivatives of the idiom rules (`idioms.py`, rows of
+`rules.py`): powers of a varying base and a varying exponent of a constant base.
+
+Each reference `f(..., w)` is the Gaussian average of its original for the band-limited
+argument `x ~ N(x, w²)`, in the helper's argument order (docs/builtins.md, "Idioms of real
+shaders", derives them):
+
+- `pown(x, n)`, integer n: E[Xⁿ] by the Gaussian moment recurrence Mⱼ = x·Mⱼ₋₁ + (j−1)w²·Mⱼ₋₂
+  (exact);
+- `powp(x, p)`, 0 < p < 2, and `sqrt` (p = ½): E[max(X, 0)^p] by a two-moment fit: the mass
+  P = Φ(x/w) above 0 times a log-normal matched to the conditional mean and variance of X there
+  (approximate; within 1.7e-2·w^p of the exact parabolic-cylinder form, 0 for p ∈ {1});
+- `pow_base(c, y)`: c^y = e^{y ln c}, a log-normal mean: c^y·e^{(w ln c)²/2} (exact).
+
+GLSL leaves `pow(x, p)` undefined for x < 0; the originals here take the positive part for a
+fractional p (what a clamped base gives), and xⁿ itself for an integer n (as `cube`, `pow4`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import numpy.typing as npt
+
+from bandlimit.rewrite.closed_forms import TINY, Array, f64, normcdf, normpdf, zscore
+
+# the conditional moments above 0 are taken at z ≥ −3: below, the mass Φ(z) < 1.4e-3 carries
+# the value, and the float32 helper's Φ(z)-ratios would cancel (docs/builtins.md)
+POWP_Z_FLOOR = -3.0
+POWP_Z_CEIL = 1e6  # beyond, the conditional variance term (1/z²) is below float precision
+
+
+# --- originals ----------------------------------------------------------------------------------
+def pown_original(x: npt.ArrayLike, n: npt.ArrayLike) -> Array:
+    return np.power(f64(x), np.rint(f64(n)))
+
+
+def powp_original(x: npt.ArrayLike, p: npt.ArrayLike) -> Array:
+    return np.power(np.maximum(f64(x), 0.0), f64(p))
+
+
+def sqrt_original(x: npt.ArrayLike) -> Array:
+    return np.sqrt(np.maximum(f64(x), 0.0))
+
+
+def pow_base_original(c: npt.ArrayLike, y: npt.ArrayLike) -> Array:
+    with np.errstate(over="ignore"):
+        return np.power(f64(c), f64(y))
+
+
+# --- integer powers: Gaussian moments ------------------------------------------------------------
+def _moments(x: Array, w: Array, n: int) -> list[Array]:
+    """E[X^j], j = 0..n, for X ~ N(x, w²) (Stein's identity: E[Z·g(Z)] = E[g'(Z)])."""
+    out = [np.ones_like(x), x]
+    for j in range(2, n + 1):
+        out.append(x * out[j - 1] + (j - 1) * w * w * out[j - 2])
+    return out
+
+
+def pown(x: npt.ArrayLike, n: npt.ArrayLike, w: npt.ArrayLike) -> Array:
+    x, w = np.broadcast_arrays(f64(x), f64(w))
+    k = int(np.rint(float(np.max(n))))
+    return _moments(x, w, k)[k]
+
+
+def pown_dx(x: npt.ArrayLike, n: npt.ArrayLike, w: npt.ArrayLike) -> Array:
+    x, w = np.broadcast_arrays(f64(x), f64(w))
+    k = int(np.rint(float(np.max(n))))
+    return k * _moments(x, w, k)[k - 1]
+
+
+# --- fractional powers of the positive part: a two-moment fit -------------------------------------
+def _powp_parts(x: Array, w: Array) -> tuple[Array, ...]:
+    """(P, m1, R, λ, zc, inside): the mass above 0, the conditional mean of X there, the ratio of
+    its second moment to the mean squared, the inverse Mills ratio at the clamped z, that z, and
+    where z is inside the clamp (the conditional moments move with x there)."""
+    ws = np.maximum(w, TINY)
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        z = np.clip(x / ws, POWP_Z_FLOOR, POWP_Z_CEIL)
+    inside = (x > POWP_Z_FLOOR * ws) & (x < POWP_Z_CEIL * ws)
+    lam = normpdf(z) / normcdf(z)
+    u = z + lam
+    ratio = 1.0 + (1.0 - lam * u) / (u * u)
+    m1 = np.maximum(np.maximum(x, POWP_Z_FLOOR * ws) + ws * lam, 0.0)
+    return normcdf(zscore(x, w)), m1, np.maximum(ratio, 1.0), lam, z, inside
+
+
+def powp(x: npt.ArrayLike, p: npt.ArrayLike, w: npt.ArrayLike) -> Array:
+    """P·m1^p·R^{p(p−1)/2}: the Bernoulli mass above 0 times the log-normal with the
+    conditional mean m1 and second moment R·m1²."""
+    x, p, w = np.broadcast_arrays(f64(x), f64(p), f64(w))
+    mass, m1, ratio, _, _, _ = _powp_parts(x, w)
+    return mass * np.power(m1, p) * np.power(ratio, 0.5 * p * (p - 1.0))
+
+
+def powp_dx(x: npt.ArrayLike, p: npt.ArrayLike, w: npt.ArrayLike) -> Array:
+    """d/dx of `powp` (the fit's own slope, term by term)."""
+    x, p, w = np.broadcast_arrays(f64(x), f64(p), f64(w))
+    ws = np.maximum(w, TINY)
+    mass, m1, ratio, lam, z, inside = _powp_parts(x, w)
+    e = 0.5 * p * (p - 1.0)
+    u = z + lam
+    du = 1.0 - lam * u  # d/dz (z + λ), λ' = −λ(z + λ)
+    dq = lam * u * u - lam + lam * lam * u  # d/dz (1 − λu)
+    dratio = (dq * u - 2.0 * (1.0 - lam * u) * du) / u**3
+    dm1 = np.where(inside, du, np.where(x >= POWP_Z_CEIL * ws, 1.0, 0.0))
+    dr = np.where(inside, dratio / ws, 0.0)
+    m1s = np.maximum(m1, TINY)
+    core = np.power(m1, p) * np.power(ratio, e)
+    zr = zscore(x, w)
+    dmass = np.where(np.abs(zr) < 30.0, normpdf(zr) / ws, 0.0)
+    return (dmass * core + mass * p * np.power(m1s, p - 1.0) * dm1 * np.power(ratio, e)
+            + mass * core * e * dr / ratio)
+
+
+def sqrt(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
+    return powp(x, 0.5, w)
+
+
+def sqrt_dx(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
+    return powp_dx(x, 0.5, w)
+
+
+# --- a constant base to a varying power: a log-normal mean ----------------------------------------
+def pow_base(c: npt.ArrayLike, y: npt.ArrayLike, w: npt.ArrayLike) -> Array:
+    """c^y·e^{(w ln c)²/2} (c > 0)."""
+    k = np.log(f64(c))
+    with np.errstate(over="ignore"):
+        return np.exp(k * f64(y) + 0.5 * (k * f64(w)) ** 2)
+
+
+def pow_base_dx(c: npt.ArrayLike, y: npt.ArrayLike, w: npt.ArrayLike) -> Array:
+    return np.log(f64(c)) * pow_base(c, y, w)
