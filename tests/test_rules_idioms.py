@@ -12,14 +12,13 @@ import numpy as np
 import pytest
 from scipy import special
 
-from bandlimit.back.glsl import emitted_errors
 from bandlimit.compiler import CompileOptions, compile_program
 from bandlimit.front.glsl import parse_shader
+from bandlimit.glslang import errors
 from bandlimit.render.evaluate import evaluate
 from bandlimit.rewrite import closed_forms as cf
 from bandlimit.rewrite import idiom_forms as forms
 from bandlimit.rewrite.options import RewriteOptions
-from bandlimit.rewrite.rules import rule
 from bandlimit.rewrite.sites import find_sites
 
 
@@ -100,7 +99,7 @@ def test_fractional_power_is_within_its_bound_of_the_parabolic_cylinder_form(p: 
     assert worst > 1e-3  # and not vacuous: it is a fit, not the exact form
 
 
-def test_fractional_power_fit_is_exact_for_the_mean_and_second_moment_of_the_positive_part() -> None:
+def test_fractional_power_fit_is_exact_for_the_two_moments_of_the_positive_part() -> None:
     """At p = 1 and p = 2 the fit reproduces E[X₊] and E[X₊²] (its two matched moments), where
     z is inside the clamp of its conditional moments."""
     for w in (0.1, 0.7, 2.0):
@@ -180,10 +179,11 @@ vec3 shade(vec2 p) {
 def test_a_plotted_curve_validates_and_beats_one_sample() -> None:
     program = parse_shader(PLOT, "plot.glsl")
     result = compile_program(program, CompileOptions(as_shade=True))
+    entry = "out vec4 bl_o;\nvoid main() { bl_o = vec4(shade_bl(gl_FragCoord.xy), 1.0); }\n"
+    assert errors("#version 330\n" + result.glsl + entry) == []
     rules = {s.rule for s in result.sites}
     assert {"smoothstep_edge", "pown", "sqrt"} <= rules
     assert "bl_smoothstep_edge" in result.glsl and "bl_pown" in result.glsl
-    assert emitted_errors(result.glsl, program) == []
     scores = evaluate(PLOT, result.glsl, resolution=64, gt_spp=256, frames=1,
                       timing_resolution=None, progress=False).methods
     assert scores["bandlimited"].l2 < 0.8 * scores["1spp"].l2

@@ -56,20 +56,30 @@ def _moments(x: Array, w: Array, n: int) -> list[Array]:
     return out
 
 
+def _moment_of_order(x: npt.ArrayLike, n: npt.ArrayLike, w: npt.ArrayLike, less: int) -> Array:
+    """E[X^(n − less)] for each element's own integer n."""
+    x, n, w = np.broadcast_arrays(f64(x), np.rint(f64(n)), f64(w))
+    k = n.astype(np.int64) - less
+    moments = _moments(x, w, max(int(k.max(initial=0)), 1))
+    out = np.zeros_like(x)
+    for j, m in enumerate(moments):
+        out = np.where(k == j, m, out)
+    return out
+
+
 def pown(x: npt.ArrayLike, n: npt.ArrayLike, w: npt.ArrayLike) -> Array:
-    x, w = np.broadcast_arrays(f64(x), f64(w))
-    k = int(np.rint(float(np.max(n))))
-    return _moments(x, w, k)[k]
+    return _moment_of_order(x, n, w, 0)
 
 
 def pown_dx(x: npt.ArrayLike, n: npt.ArrayLike, w: npt.ArrayLike) -> Array:
-    x, w = np.broadcast_arrays(f64(x), f64(w))
-    k = int(np.rint(float(np.max(n))))
-    return k * _moments(x, w, k)[k - 1]
+    return np.rint(f64(n)) * _moment_of_order(x, n, w, 1)
 
 
 # --- fractional powers of the positive part: a two-moment fit -------------------------------------
-def _powp_parts(x: Array, w: Array) -> tuple[Array, ...]:
+Mask = npt.NDArray[np.bool_]
+
+
+def _powp_parts(x: Array, w: Array) -> tuple[Array, Array, Array, Array, Array, Mask]:
     """(P, m1, R, λ, zc, inside): the mass above 0, the conditional mean of X there, the ratio of
     its second moment to the mean squared, the inverse Mills ratio at the clamped z, that z, and
     where z is inside the clamp (the conditional moments move with x there)."""
@@ -81,7 +91,7 @@ def _powp_parts(x: Array, w: Array) -> tuple[Array, ...]:
     u = z + lam
     ratio = 1.0 + (1.0 - lam * u) / (u * u)
     m1 = np.maximum(np.maximum(x, POWP_Z_FLOOR * ws) + ws * lam, 0.0)
-    return normcdf(zscore(x, w)), m1, np.maximum(ratio, 1.0), lam, z, inside
+    return normcdf(zscore(x, w)), f64(m1), f64(np.maximum(ratio, 1.0)), lam, f64(z), inside
 
 
 def powp(x: npt.ArrayLike, p: npt.ArrayLike, w: npt.ArrayLike) -> Array:

@@ -1,15 +1,17 @@
 // bl_pown_dx(x, n, w): d/dx of bl_pown: n E[X^(n-1)] (the recurrence one step short).
-// requires: bl_maxc
+// requires: bl_pown_step
 T bl_pown_dx(T x, P n, T w) {
-    int k = int(bl_maxc(T(n)) + 0.5);
-    T w2 = w * w;
+    T k = floor(T(n) + 0.5);
+    T v = min(w, T(1e18));
+    T w2 = v * v;
     T a = T(1.0);
     T b = x;
-    for (int j = 2; j <= 8; j++) {
-        if (j > k - 1) break;
-        T c = x * b + float(j - 1) * w2 * a;
+    T r = mix(x, T(1.0), BT(1.0 - step(0.5, abs(k - 1.0))));  // n = 1: M_0
+    for (int j = 2; j <= 7; j++) {
+        T c = bl_pown_step(x, a, b, w2, float(j));
         a = b;
         b = c;
+        r = mix(r, b, BT(1.0 - step(0.5, abs(k - 1.0 - float(j)))));
     }
-    return float(k) * b;
+    return clamp(k * r, -3e38, 3e38);
 }
