@@ -37,6 +37,11 @@ def _rules(body: str, uniforms: str = "") -> list[str]:
     ("return smoothstep(0.2, 0.3, p.x);", ["smoothstep"]),  # uniform edges: the plain rule
     ("float f = p.y; return smoothstep(0.9 * f, 1.1 * f, p.x);", []),  # the gap varies
     ("float f = p.y; return smoothstep(f, f, p.x);", []),  # no gap: a step of measure zero
+    ("float d = p.x - 0.3; float w = fwidth(d); return smoothstep(w, -w, d);",
+     ["smoothstep_aa"]),
+    ("float d = p.x; float w = 0.7 * length(vec2(dFdx(d), dFdy(d)));"
+     " return smoothstep(0.5 - w, 0.5 + w, d);", ["smoothstep_aa"]),
+    ("float w = fwidth(p.x) + p.y; return smoothstep(-w, w, p.x);", []),  # p.y moves it
     ("return pow(p.x, 5.0);", ["pown"]),
     ("return pow(p.x, 8.0);", ["pown"]),
     ("return pow(p.x, 9.0);", []),

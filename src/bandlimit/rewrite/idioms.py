@@ -10,6 +10,13 @@ edge). Edges that both move as `f + c0`, `f + c1` (`smoothstep(pct − 0.02, pct
 `smoothstep(f, f + 0.02, r)`) have that gap; the shader's own narrow transition is widened by
 the kernel once, rather than the edge's variation being ignored.
 
+The hand-written antialiasing step, `smoothstep(-fwidth(d), fwidth(d), d)` (or `±k·fwidth`,
+`length(vec2(dFdx(d), dFdy(d)))`), has edges that move only through screen derivatives: the
+hardware's, which are the same at one sample per pixel and in the supersampled ground truth, and
+constant across a pixel for an affine `d`. Those edges are held, and the call is the
+uniform-edge smoothstep of `d` with `d`'s own footprint: the shader's ramp widened once by the
+kernel.
+
 `pow(x, c)` with a constant exponent is an integer power (5..8; 2..4 are `square`, `cube`,
 `pow4`) or a fractional one (0 < c < 2); `sqrt(x)` is the fractional power ½ unless its argument
 is a sum of squares (a distance: the distance rules' and the variance model's, `moments.py`).
@@ -88,6 +95,50 @@ class NotADistance(CallMatch):
         if len(args) != 1 or not varies(args[0]) or _sum_of_squares(args[0]):
             return None
         return 0, (0,)
+
+
+_SCREEN_DERIVATIVES = frozenset({"dFdx", "dFdy", "fwidth", "dFdxFine", "dFdyFine", "dFdxCoarse",
+                                 "dFdyCoarse", "fwidthFine", "fwidthCoarse"})
+
+
+def screen_derivative_only(n: Node) -> bool:
+    """Whether every path from `n` to the spatial input passes through a screen derivative
+    (`fwidth(d)`, `0.7 * length(vec2(dFdx(d), dFdy(d)))`): constant across a pixel to first
+    order, and the same at one sample per pixel as under supersampling."""
+    seen: dict[Node, bool] = {}
+    stack = [n]
+    while stack:  # post-order without recursion (expressions can be deep)
+        m = stack[-1]
+        if m in seen:
+            stack.pop()
+            continue
+        if m.op == Op.CALL and m.attr in _SCREEN_DERIVATIVES:
+            seen[m] = True
+        elif m.op == Op.INPUT:
+            seen[m] = False
+        elif all(a in seen for a in m.args):
+            seen[m] = all(seen[a] for a in m.args)
+        else:
+            stack.extend(a for a in m.args if a not in seen)
+            continue
+        stack.pop()
+    return seen[n]
+
+
+@dataclass(frozen=True, slots=True)
+class ScreenEdges(CallMatch):
+    """`smoothstep(e0, e1, x)` whose varying edges depend on the input only through screen
+    derivatives (`screen_derivative_only`): the edges are held over the pixel and `x` is
+    smoothed with its own footprint. `example` is a call this match accepts."""
+
+    example: str = ""
+
+    def positions(self, args: Sequence[Node], varies: Varies) -> tuple[int, tuple[int, ...]] | None:
+        if len(args) != 3 or not varies(args[2]) or not (varies(args[0]) or varies(args[1])):
+            return None
+        if not all(screen_derivative_only(e) for e in args[:2] if varies(e)):
+            return None
+        return self.smooth, (0, 1, 2)
 
 
 def idiom_rule(name: str, params: str, doc: str, original: NumpyFn, *, cost: float,

@@ -236,6 +236,14 @@ RULES: tuple[Rule, ...] = (
         samples=((0.0, 1.0), (-0.5, 1.5), (2.0, -1.0), (0.3, 0.31)), cost=20.0, bounded=True,
         breaks=_at),
     idioms.idiom_rule(
+        "smoothstep_aa", "e0, e1, x", "smoothstep(−k·fwidth(d), k·fwidth(d), d): the edges move "
+        "only through screen derivatives, held over the pixel: the uniform-edge form of d",
+        ref="smoothstep", smooth_arg=2, original=og.smoothstep, pattern="smoothstep(e0, e1, x)",
+        call=idioms.ScreenEdges("smoothstep", smooth=2,
+                                example="smoothstep(-fwidth(p.x), fwidth(p.x), p.x * 3.0)"),
+        samples=((0.0, 1.0), (-0.5, 1.5), (2.0, -1.0), (0.3, 0.31)), cost=20.0, bounded=True,
+        breaks=_at),
+    idioms.idiom_rule(
         "pown", "x, n", "E[Xⁿ] = Mₙ, Mⱼ = x·Mⱼ₋₁ + (j − 1)w²·Mⱼ₋₂, M₀ = 1, M₁ = x (n = 5..8)",
         original=idioms.idiom_forms.pown_original, pattern="pow(x, n)",
         call=idioms.ConstExponent("pow", uniform=(1,), above=4.5, below=8.5, integer=True),
