@@ -68,6 +68,11 @@ def _call(name: str, r: list[Interval], n: Node) -> Interval:
         return _hull(r[0], r[1])
     if name == "mod" and r[1][0] > 0.0:
         return (0.0, r[1][1])
+    if name == "pow" and r[0][0] >= 0.0 and r[1][0] == r[1][1] and r[1][0] > 0.0:
+        try:  # increasing in a non-negative base for a constant positive exponent
+            return (r[0][0] ** r[1][0], r[0][1] ** r[1][0])
+        except OverflowError:
+            return (r[0][0] ** r[1][0] if r[0][0] <= 1.0 else 0.0, math.inf)
     return FULL
 
 
