@@ -192,3 +192,16 @@ def test_a_plotted_curve_validates_and_beats_one_sample() -> None:
     scores = evaluate(PLOT, result.glsl, resolution=64, gt_spp=256, frames=1,
                       timing_resolution=None, progress=False).methods
     assert scores["bandlimited"].l2 < 0.8 * scores["1spp"].l2
+
+
+def test_a_power_of_a_bounded_base_has_a_bounded_range() -> None:
+    """So a band-limited `pow` under a footprint wider than its base's range is clamped to the
+    original's values (`rewrite/bandlimit.BandLimiter._bounded`), not left at E[X⁸] ~ 105w⁸."""
+    from bandlimit.analysis.ranges import value_ranges
+
+    for body, expected in (("pow(1.0 - abs(sin(p.x)), 8.0)", (0.0, 1.0)),
+                           ("pow(fract(p.x) * 2.0, 0.5)", (0.0, np.sqrt(2.0))),
+                           ("pow(p.x, 5.0)", (-np.inf, np.inf))):
+        program = parse_shader(f"float shade(vec2 p) {{\n    return {body};\n}}\n", "t.glsl")
+        lo, hi = value_ranges(program.result)[program.result]
+        assert (lo, hi) == pytest.approx(expected), body
