@@ -247,19 +247,19 @@ RULES: tuple[Rule, ...] = (
         "pown", "x, n", "E[Xⁿ] = Mₙ, Mⱼ = x·Mⱼ₋₁ + (j − 1)w²·Mⱼ₋₂, M₀ = 1, M₁ = x (n = 5..8)",
         original=idioms.idiom_forms.pown_original, pattern="pow(x, n)",
         call=idioms.ConstExponent("pow", uniform=(1,), above=4.5, below=8.5, integer=True),
-        samples=((5.0,), (6.0,), (8.0,)), cost=2.0, breaks=lambda n: SMOOTH),
+        samples=((5.0,), (6.0,), (8.0,)), cost=1.6, breaks=lambda n: SMOOTH),
     idioms.idiom_rule(
         "powp", "x, p", "E[max(X, 0)^p] ≈ Φ(z)·m₁^p·R^{p(p−1)/2}, z = x/w, m₁ = x + wλ, "
         "λ = φ(z)/Φ(z), R = 1 + (1 − λ(z + λ))/(z + λ)² (0 < p < 2, z clamped to [−3, 10⁶])",
         original=idioms.idiom_forms.powp_original, pattern="pow(x, p)", exact=False,
         tolerance=3e-2, call=idioms.ConstExponent("pow", uniform=(1,), above=0.0,
                                                    below=2.0),
-        samples=((0.5,), (0.25,), (1.5,), (1.0 / 2.2,)), cost=12.0,
+        samples=((0.5,), (0.25,), (1.5,), (1.0 / 2.2,)), cost=6.2,
         breaks=lambda p: _at_zero()),
     idioms.idiom_rule(
         "sqrt", "x", "powp̂(x, ½, w); not for sums of squares (distances)",
         original=idioms.idiom_forms.sqrt_original, pattern="sqrt(x)", exact=False,
-        tolerance=3e-2, call=idioms.NotADistance("sqrt"), cost=12.0, breaks=_at_zero),
+        tolerance=3e-2, call=idioms.NotADistance("sqrt"), cost=18.0, breaks=_at_zero),
 )
 
 RULES_BY_NAME: Mapping[str, Rule] = MappingProxyType({r.name: r for r in RULES})
