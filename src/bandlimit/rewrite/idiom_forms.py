@@ -1,5 +1,5 @@
 """Numpy originals, references and derivatives of the idiom rules (`idioms.py`, rows of
-`rules.py`): powers of a varying base and a varying exponent of a constant base.
+`rules.py`): powers of a varying base.
 
 Each reference `f(..., w)` is the Gaussian average of its original for the band-limited
 argument `x ~ N(x, w²)`, in the helper's argument order (docs/builtins.md, "Idioms of real
@@ -9,8 +9,8 @@ shaders", derives them):
   (exact);
 - `powp(x, p)`, 0 < p < 2, and `sqrt` (p = ½): E[max(X, 0)^p] by a two-moment fit: the mass
   P = Φ(x/w) above 0 times a log-normal matched to the conditional mean and variance of X there
-  (approximate; within 1.7e-2·w^p of the exact parabolic-cylinder form, 0 for p ∈ {1});
-- `pow_base(c, y)`: c^y = e^{y ln c}, a log-normal mean: c^y·e^{(w ln c)²/2} (exact).
+  (approximate; within 3e-2 of the exact parabolic-cylinder form, relative above 1; exact for
+  p = 1 and 2 where z ≥ −3).
 
 GLSL leaves `pow(x, p)` undefined for x < 0; the originals here take the positive part for a
 fractional p (what a clamped base gives), and xⁿ itself for an integer n (as `cube`, `pow4`).
@@ -40,11 +40,6 @@ def powp_original(x: npt.ArrayLike, p: npt.ArrayLike) -> Array:
 
 def sqrt_original(x: npt.ArrayLike) -> Array:
     return np.sqrt(np.maximum(f64(x), 0.0))
-
-
-def pow_base_original(c: npt.ArrayLike, y: npt.ArrayLike) -> Array:
-    with np.errstate(over="ignore"):
-        return np.power(f64(c), f64(y))
 
 
 # --- integer powers: Gaussian moments ------------------------------------------------------------
@@ -128,15 +123,3 @@ def sqrt(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
 
 def sqrt_dx(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
     return powp_dx(x, 0.5, w)
-
-
-# --- a constant base to a varying power: a log-normal mean ----------------------------------------
-def pow_base(c: npt.ArrayLike, y: npt.ArrayLike, w: npt.ArrayLike) -> Array:
-    """c^y·e^{(w ln c)²/2} (c > 0)."""
-    k = np.log(f64(c))
-    with np.errstate(over="ignore"):
-        return np.exp(k * f64(y) + 0.5 * (k * f64(w)) ** 2)
-
-
-def pow_base_dx(c: npt.ArrayLike, y: npt.ArrayLike, w: npt.ArrayLike) -> Array:
-    return np.log(f64(c)) * pow_base(c, y, w)
