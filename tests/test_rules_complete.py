@@ -62,10 +62,14 @@ def _call_of(r: Rule) -> str:
     for i in range(arity):
         if i == r.call.smooth:
             args.append("p.x * 3.0")
+        elif i == r.call.edge:  # an edge may vary (min/max of two varying values: it must)
+            args.append("p.y * 2.0")
         elif i in values:
             args.append(f"{values[i]:.1f}")
         else:
             args.append(f"{next(others, 0.5):.2f}")
+    if r.call.same:  # dot(q, q): one node twice
+        args = [args[0], args[0]]
     return f"{r.call.builtin}({', '.join(args)})"
 
 

@@ -22,6 +22,8 @@ This model tracks the actual distribution where it can, exactly or by a stated a
 - **Constant scales** and negation: `c²·v`.
 - **Square roots** of a modelled node (distances): `v/4m` to first order about its mean `m`,
   capped at `m` (Var √a ≤ E[a]).
+- **Distances and SDF combinators** of modelled nodes — `length`, `distance`, `dot(q, q)`,
+  `abs`, two-argument `min`/`max`: `distance_moments.py`.
 
 Nodes with no `fract` polynomial under them have no model here (`variance` returns None) and
 keep the footprint: nothing changes for affine arguments. The model describes the original
@@ -38,6 +40,7 @@ from bandlimit.ir import Node
 from bandlimit.ir.node import demanded
 from bandlimit.ir.ops import Op
 from bandlimit.rewrite.context import RewriteContext
+from bandlimit.rewrite.distance_moments import DISTANCE_CALLS, distance_variance
 from bandlimit.rewrite.polynomials import MAX_DEGREE, FractPolynomials, Poly
 
 __all__ = ["MAX_DEGREE", "MOMENTS_HELPER", "MOMENT_RULES", "Moments", "Poly"]
@@ -112,6 +115,8 @@ class Moments:
             return ()
         if n.op == Op.NEG or (n.op == Op.CALL and n.attr == "sqrt"):
             return n.args[:1]
+        if n.op == Op.CALL and n.attr in DISTANCE_CALLS:
+            return n.args
         if n.op in (Op.ADD, Op.SUB):
             return n.args if len(n.args) == 2 else ()
         if n.op in (Op.MUL, Op.DIV) and len(n.args) == 2:
@@ -149,7 +154,7 @@ class Moments:
             return self._scaled_or_square(n)
         if n.op == Op.CALL and n.attr == "sqrt":
             return self._sqrt(n.args[0])
-        return None
+        return distance_variance(self, n)  # length, dot, abs, min, max (distance_moments.py)
 
     def _sqrt(self, a: Node) -> Node | None:
         """Var √a ≈ v / 4m (first order about the mean m of a ≥ 0), and never above m itself,

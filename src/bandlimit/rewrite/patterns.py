@@ -158,6 +158,8 @@ def build_pattern(ctx: RewriteContext, site: Site, n: Node, m: PatternMatch) -> 
     the inner sites are constant off (the caller composes)."""
     ctx.record(site, m.pattern.name, m.smoothed)
     value = m.pattern.build(ctx, site, n, m)
+    if not m.inner:  # the form is the site's own (a vector distance): no composition to fall to
+        return value
     on = ctx.switches.on(m.inner[0])
     for other in m.inner[1:]:
         on = ir.binary("and", on, ctx.switches.on(other))

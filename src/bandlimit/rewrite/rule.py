@@ -67,7 +67,7 @@ class CallMatch:
 
     `edge` (step): the smoothed value is `args[smooth] − args[edge]` and either may vary.
     `commutes` (min, max): exactly one of the two arguments varies; it is the smoothed one and
-    goes first to the helper."""
+    goes first to the helper. `same` (dot(q, q)): the first two arguments are one node."""
 
     builtin: str
     smooth: int = 0
@@ -76,11 +76,14 @@ class CallMatch:
     keep: tuple[int, ...] | None = None
     edge: int | None = None
     commutes: bool = False
+    same: bool = False
 
     def positions(self, args: Sequence[Node], varies: Varies) -> tuple[int, tuple[int, ...]] | None:
         """(the smoothed argument's position, the helper's argument positions), or None when
         the call does not match."""
         order = tuple(range(len(args))) if self.keep is None else self.keep
+        if self.same and args[0] != args[1]:
+            return None
         if self.commutes:
             if varies(args[0]) == varies(args[1]):
                 return None

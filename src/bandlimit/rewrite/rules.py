@@ -39,6 +39,7 @@ import numpy as np
 from bandlimit.ir import Node
 from bandlimit.ir.ops import Op
 from bandlimit.rewrite import closed_forms as cf
+from bandlimit.rewrite import distance_forms as df
 from bandlimit.rewrite import originals as og
 from bandlimit.rewrite import periodic_forms as pf
 from bandlimit.rewrite.rule import (
@@ -198,6 +199,37 @@ RULES: tuple[Rule, ...] = (
     _rule("pulse", "a, b, x", "Φ((x − a)/w) − Φ((x − b)/w)", smooth_arg=2, original=og.pulse,
           pattern="step(a, x) - step(b, x)", samples=((-1.0, 0.5), (0.2, 0.3), (2.0, 5.0)),
           cost=8.8, breaks=_at),
+    # --- SDF combinators of two varying values (distance_moments.py: their variances) -------
+    # After the one-varying min/max rows (which match first); `edge` makes the smoothed value
+    # a − b, whose footprint is θ = sd(a − b): the correlation of a and b is in it.
+    _rule("max2", "a, b", "E[max(A, B)] = E[B] + E[relu(A − B)] = max(a, b) + kink(a − b) with "
+          "w = θ = sd(A − B) (Clark 1961: aΦ(α) + bΦ(−α) + θφ(α), α = (a − b)/θ), exact for "
+          "Gaussian A − B", ref="max_", original=og.max_,
+          call=CallMatch("max", smooth=0, edge=1), pattern="max(a, b)",
+          samples=((-1.0,), (0.0,), (2.5,)), cost=6.8, breaks=_at),
+    _rule("min2", "a, b", "E[min(A, B)] = E[A] − E[relu(A − B)] = min(a, b) − kink(a − b) with "
+          "w = θ = sd(A − B), exact for Gaussian A − B", ref="min_", original=og.min_,
+          call=CallMatch("min", smooth=0, edge=1), pattern="min(a, b)",
+          samples=((-1.0,), (0.0,), (2.5,)), cost=6.8, breaks=_at),
+    # distances: componentwise helpers; a vector argument's call is built from the squared
+    # distance's moments (distance_sites.py), its width from the variance model
+    Rule(name="length", helper="bl_length", params=("x",), smooth_arg=0, original=np.abs,
+         reference=df.length, derivative=df.length_dx, exact=False, cost=3.0,
+         self_bounded=False, breaks=_at_zero, call=CallMatch("length"), pattern="length(x)",
+         tolerance=0.04,
+         doc="E[√D] by the gamma match of D = dot(q, q): √E[D]·r(E[D]²/Var D), r(k) = "
+             "Γ(k + ½)/(Γ(k)√k), E[D] = Σ(m_i² + w_i²); exact for a Rayleigh distance"),
+    Rule(name="distance", helper="bl_distance", params=("a", "b"), smooth_arg=0,
+         original=df.distance_original, reference=df.distance, derivative=df.distance_dx,
+         exact=False, cost=3.0, self_bounded=False, breaks=_at,
+         call=CallMatch("distance", smooth=0, edge=1), pattern="distance(a, b)",
+         tolerance=0.04, samples=((-1.0,), (0.0,), (2.5,)),
+         doc="lengtĥ(a − b) with w the footprint of a − b"),
+    Rule(name="dot_self", helper="bl_dot_self", params=("x",), smooth_arg=0,
+         original=df.dot_self_original, reference=df.dot_self, derivative=df.dot_self_dx,
+         exact=True, cost=1.2, self_bounded=False, breaks=_smooth,
+         call=CallMatch("dot", same=True, keep=(0,)), pattern="dot(x, x)",
+         doc="E[dot(Q, Q)] = dot(q, q) + Σ w_i², exact for any distribution of q"),
     # --- composite patterns (patterns.py matches them before general composition) ----------
     _rule("pulsetrain", "x, c", "step(fract(x), c) = floor(x) − floor(x − c) = c − fract(x) + "
           "fract(x − c), c ∈ [0, 1]: c − fract̂(x, w) + fract̂(x − c, w)", original=og.pulsetrain,

@@ -41,6 +41,7 @@ from bandlimit.ir import Node
 from bandlimit.ir.node import topological
 from bandlimit.ir.ops import Op
 from bandlimit.ir.program import InlinedCall
+from bandlimit.rewrite.distance_sites import match_distance
 from bandlimit.rewrite.discrete import affine_over_range, constant_per_cell, frozen, site_form
 from bandlimit.rewrite.options import RewriteOptions
 from bandlimit.rewrite.patterns import match_pattern
@@ -185,7 +186,8 @@ def _with_patterns(sites: list[Site], varies: Varies) -> list[Site]:
     out = []
     for s in sites:
         if isinstance(s.matched, Matched):
-            found = match_pattern(s.rule, s.node, varies, site_at)
+            found = (match_pattern(s.rule, s.node, varies, site_at)
+                     or match_distance(s.rule, s.node, varies, site_at))
             if found is not None:
                 s = replace(s, matched=replace(s.matched, pattern=found))
         out.append(s)

@@ -1,0 +1,85 @@
+"""Distance sites of vector arguments: `length(q)`, `distance(a, b)`, `dot(q, q)` (issue 14,
+item 3), built from the moments of the squared distance `D = dot(q, q)`.
+
+The rule-table helpers (`bl_length`, `bl_distance`, `bl_dot_self`) are componentwise, for float
+arguments; a vector call reduces its components, so it rides on its site as a composite form
+(`patterns.PatternMatch`, no inner sites: the form is the site's own) built here:
+
+| call          | form                                                              |
+|---------------|-------------------------------------------------------------------|
+| `dot(q, q)`   | `E[D] = dot(q̂, q̂) + dot(w, w)`, w = the width of q (componentwise) |
+| `length(q)`   | `bl_sqrt_mean(E[D], w_D²)`, w_D = the width of D                     |
+| `distance(a, b)` | `length(a − b)`                                                  |
+
+The widths are the variance model's where it has them (`distance_moments.py`: exact moments of
+fract polynomials, so `length(fract(p) − 0.5)` far from the dots averages to 0.388 against the
+true 0.383 instead of collapsing to 0), else the footprint's: for affine `q` the squared
+distance's footprint is `2|q̂·∇q|σ`, and E[L] → |q̂| wherever the pixel is small against it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import bandlimit.ir as ir
+from bandlimit.analysis.candidates import Site
+from bandlimit.ir import Node
+from bandlimit.ir.ops import Op
+from bandlimit.rewrite.context import RewriteContext
+from bandlimit.rewrite.distance_moments import SQRT_MEAN_HELPER
+from bandlimit.rewrite.patterns import Pattern, PatternMatch
+
+Varies = Callable[[Node], bool]
+SiteAt = Callable[[Node, str], "Site | None"]
+
+
+def _vector_of(n: Node) -> Node | None:
+    """The original vector whose length (or squared length) call `n` takes, or None."""
+    if n.op != Op.CALL or n.type != ir.FLOAT:
+        return None
+    q: Node | None = None
+    if n.attr in ("length", "dot") and (n.attr == "length" or n.args[0] == n.args[1]):
+        q = n.args[0]
+    elif n.attr == "distance" and n.args[0].type == n.args[1].type:
+        q = ir.sub(n.args[0], n.args[1])
+    return q if q is not None and q.type.is_vector else None
+
+
+def match_distance(rule: str, n: Node, varies: Varies, site_at: SiteAt) -> PatternMatch | None:
+    """The vector form of a `length`, `distance` or `dot_self` site, or None (a float argument:
+    the rule's own componentwise helper)."""
+    pattern = _BY_RULE.get(rule)
+    q = _vector_of(n) if pattern is not None else None
+    if pattern is None or q is None:
+        return None
+    return PatternMatch(pattern, (), q, (q,))
+
+
+def _width(ctx: RewriteContext, site: Site, x: Node) -> Node:
+    w = ctx.width(x, site)
+    return w if w.type == x.type else ir.construct(x.type, [w])
+
+
+def squared_length(ctx: RewriteContext, site: Site, q: Node) -> Node:
+    """E[dot(q, q)] = dot(q̂, q̂) + dot(w, w)."""
+    qn, w = ctx.rebuilt(q), _width(ctx, site, q)
+    return ir.add(ir.call("dot", [qn, qn]), ir.call("dot", [w, w]))
+
+
+def _build_dot(ctx: RewriteContext, site: Site, n: Node, m: PatternMatch) -> Node:
+    return squared_length(ctx, site, m.parts[0])
+
+
+def _build_length(ctx: RewriteContext, site: Site, n: Node, m: PatternMatch) -> Node:
+    (q,) = m.parts
+    wd = ctx.width(ir.call("dot", [q, q]), site)
+    value = ir.helper(SQRT_MEAN_HELPER, ir.FLOAT, [squared_length(ctx, site, q), ir.mul(wd, wd)])
+    # its slope for covariance terms: that of the plain length of the mean vector
+    ctx.chain_rule(value, ir.fconst(1.0), ir.call("length", [ctx.rebuilt(q)]))
+    return value
+
+
+LENGTH = Pattern("length", "length", lambda n, v, s: None, _build_length)
+DISTANCE = Pattern("distance", "distance", lambda n, v, s: None, _build_length)
+DOT_SELF = Pattern("dot_self", "dot", lambda n, v, s: None, _build_dot)
+_BY_RULE = {"length": LENGTH, "distance": DISTANCE, "dot_self": DOT_SELF}
