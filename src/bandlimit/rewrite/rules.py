@@ -214,16 +214,16 @@ RULES: tuple[Rule, ...] = (
     # distances: componentwise helpers; a vector argument's call is built from the squared
     # distance's moments (distance_sites.py), its width from the variance model
     Rule(name="length", helper="bl_length", params=("x",), smooth_arg=0, original=np.abs,
-         reference=df.length, derivative=df.length_dx, exact=False, cost=3.0,
+         reference=cf.abs_, derivative=cf.abs_dx, exact=True, cost=7.4,
          self_bounded=False, breaks=_at_zero, call=CallMatch("length"), pattern="length(x)",
-         tolerance=0.04,
-         doc="E[√D] by the gamma match of D = dot(q, q): √E[D]·r(E[D]²/Var D), r(k) = "
-             "Γ(k + ½)/(Γ(k)√k), E[D] = Σ(m_i² + w_i²); exact for a Rayleigh distance"),
+         doc="float: the folded normal |x| + 2·kink(x); vector q: E[√D] by the gamma match of "
+             "D = dot(q, q), √E[D]·r(E[D]²/Var D), r(k) = Γ(k + ½)/(Γ(k)√k), "
+             "E[D] = Σ(m_i² + w_i²)"),
     Rule(name="distance", helper="bl_distance", params=("a", "b"), smooth_arg=0,
          original=df.distance_original, reference=df.distance, derivative=df.distance_dx,
-         exact=False, cost=3.0, self_bounded=False, breaks=_at,
+         exact=True, cost=7.4, self_bounded=False, breaks=_at,
          call=CallMatch("distance", smooth=0, edge=1), pattern="distance(a, b)",
-         tolerance=0.04, samples=((-1.0,), (0.0,), (2.5,)),
+         samples=((-1.0,), (0.0,), (2.5,)),
          doc="lengtĥ(a − b) with w the footprint of a − b"),
     Rule(name="dot_self", helper="bl_dot_self", params=("x",), smooth_arg=0,
          original=df.dot_self_original, reference=df.dot_self, derivative=df.dot_self_dx,

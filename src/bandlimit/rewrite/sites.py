@@ -41,8 +41,8 @@ from bandlimit.ir import Node
 from bandlimit.ir.node import topological
 from bandlimit.ir.ops import Op
 from bandlimit.ir.program import InlinedCall
-from bandlimit.rewrite.distance_sites import match_distance
 from bandlimit.rewrite.discrete import affine_over_range, constant_per_cell, frozen, site_form
+from bandlimit.rewrite.distance_sites import match_distance
 from bandlimit.rewrite.options import RewriteOptions
 from bandlimit.rewrite.patterns import match_pattern
 from bandlimit.rewrite.rules import Matched, match_call

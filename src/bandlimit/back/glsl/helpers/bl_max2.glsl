@@ -4,6 +4,6 @@
 // w^2 = s_a^2 + s_b^2 - 2 rho s_a s_b), written max(a, b) + kink(a - b) so that it stays exact
 // in float32 for |a - b| >> w and returns max(a, b) at w = 0.
 // requires: bl_kink
-T bl_max2(T a, T b, T w) {
-    return max(a, b) + bl_kink(a - b, w);
+T bl_max2(T a, P b, T w) {
+    return max(a, T(b)) + bl_kink(a - T(b), w);
 }
