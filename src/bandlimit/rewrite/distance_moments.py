@@ -12,7 +12,8 @@ stays within [0, √2/2]. Here, for a vector `q` whose variance the model has (c
   rest of the model.
 - **Distance** `L = length(q) = √D` (`distance(a, b)` is `length(a − b)`): D is matched to a
   gamma distribution of the same mean and variance (Patnaik), so `E[L] = √E[D]·r(k)`,
-  `k = E[D]²/Var D`, `r(k) = Γ(k + ½)/(Γ(k)√k)` (`bl_sqrt_mean`), and `Var L = E[D] − E[L]²`:
+  `k = E[D]²/Var D`, `r(k) = Γ(k + ½)/(Γ(k)√k)` (`bl_sqrt_mean`), and `Var L = E[D] − E[L]²`
+  (`bl_sqrt_var`, as `E[D](1 − r²)` of the fit: no cancellation for a narrow D):
   exact for a centred isotropic 2D Gaussian (Rayleigh) and for large k; far from the dots, for
   `q = fract(p) − ½`, E[L] = 0.388 against the true 0.383.
 - **Folded normal** `abs(x)` (rings, outlines): `E|X| = bl_abs(m, s)`, `Var|X| = m² + v − E|X|²`.
@@ -39,6 +40,7 @@ if TYPE_CHECKING:
 # the calls whose variance this module models (moments.py asks about their arguments first)
 DISTANCE_CALLS = frozenset({"length", "distance", "dot", "abs", "min", "max"})
 SQRT_MEAN_HELPER = "bl_sqrt_mean"
+SQRT_VAR_HELPER = "bl_sqrt_var"
 
 
 def distance_variance(model: Moments, n: Node) -> Node | None:
@@ -85,21 +87,10 @@ def squared_distance(model: Moments, q: Node) -> tuple[Node, Node] | None:
     return ed, _total(square)
 
 
-def length_mean(model: Moments, q: Node) -> tuple[Node, Node] | None:
-    """(E[L], E[D]) of `L = length(q)` by the gamma match of D, or None (no model of `q`)."""
-    found = squared_distance(model, q)
-    if found is None:
-        return None
-    ed, vd = found
-    return ir.helper(SQRT_MEAN_HELPER, ir.FLOAT, [ed, vd]), ed
-
-
 def _length_variance(model: Moments, q: Node) -> Node | None:
-    found = length_mean(model, q)
-    if found is None:
-        return None
-    el, ed = found
-    return ir.call("max", [ir.sub(ed, ir.mul(el, el)), ir.fconst(0.0)])
+    """Var L = E[D] − E[L]², as `bl_sqrt_var` writes it without the cancellation."""
+    found = squared_distance(model, q)
+    return None if found is None else ir.helper(SQRT_VAR_HELPER, ir.FLOAT, list(found))
 
 
 def _folded(model: Moments, x: Node) -> Node | None:
