@@ -96,6 +96,10 @@ _CORNERS = [  # (helper call, expected, absolute tolerance)
     ("bl_sqrt_mean(1e8, 1e-6)", 1e4, 1.0),
     ("bl_sqrt_mean(1e-30, 1e30)", 0.0, 1e-6),  # huge w against a tiny mean
     ("bl_sqrt_mean(2e12, 4e24)", 1.2533141e6, 2e3),  # w = 1e6
+    ("bl_sqrt_var(2.0, 4.0)", 2.0 - np.pi / 2.0, 2e-3),  # Rayleigh (2 − π/2)σ², to m·9e-4
+    ("bl_sqrt_var(1.0, 1e-6)", 2.5e-7, 1e-9),  # narrow D: the delta method's v/4m, no cancellation
+    ("bl_sqrt_var(0.0, 1.0)", 0.0, 1e-6),
+    ("bl_sqrt_var(1e-30, 1e30)", 0.0, 1e-6),
     ("bl_max2(0.3, -0.2, 0.0)", 0.3, 0.0),  # θ → 0: max itself
     ("bl_max2(0.3, 0.3, 1e-30)", 0.3, 1e-6),
     ("bl_min2(0.3, -0.2, 0.0)", -0.2, 0.0),
@@ -108,7 +112,7 @@ _CORNERS = [  # (helper call, expected, absolute tolerance)
 
 
 def test_helpers_float32_corners() -> None:
-    names = ["bl_sqrt_mean", "bl_max2", "bl_min2", "bl_length", "bl_dot_self"]
+    names = ["bl_sqrt_mean", "bl_sqrt_var", "bl_max2", "bl_min2", "bl_length", "bl_dot_self"]
     rows = "\n".join(f"    if (i == {k}) v = {call};" for k, (call, _, _) in enumerate(_CORNERS))
     source = ("#version 330\nout vec4 bl_out;\n" + helper_source(names) + "\nvoid main() {\n"
               "    int i = int(gl_FragCoord.x);\n    float v = 0.0;\n" + rows +
