@@ -80,8 +80,10 @@ def squared_distance(model: Moments, q: Node) -> tuple[Node, Node] | None:
         return None
     m = mean_of(model, q)
     ed = ir.add(_total(ir.mul(m, m)), _total(v))
-    square = model.variance(ir.mul(q, q))
-    if square is None:  # Gaussian components: Var(q²) = 4m²v + 2v²
+    # exact for a fract polynomial; the model's square of any other node takes it from the
+    # rewrite, which a built `a − b` (distance) is not part of: Gaussian components here
+    square = model.variance(ir.mul(q, q)) if model.poly(q) is not None else None
+    if square is None:  # Var(q²) = 4m²v + 2v²
         square = ir.add(ir.mul(ir.fconst(4.0), ir.mul(ir.mul(m, m), v)),
                         ir.mul(ir.fconst(2.0), ir.mul(v, v)))
     return ed, _total(square)
