@@ -57,4 +57,4 @@ def test_site_kinds_of_the_suite() -> None:
     assert {"noise", "fract", "smoothstep"} <= kinds("wood")
     assert {"gabor", "texture", "step"} <= kinds("brick")
     assert kinds("perlin") >= {"noise"} and "floor" not in kinds("perlin")
-    assert kinds("circles2") == {"select"}
+    assert kinds("circles2") == {"select", "length"}  # length(q − centre): a distance site
