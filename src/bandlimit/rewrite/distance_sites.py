@@ -79,7 +79,7 @@ def _build_length(ctx: RewriteContext, site: Site, n: Node, m: PatternMatch) -> 
     return value
 
 
-LENGTH = Pattern("length", "length", lambda n, v, s: None, _build_length)
-DISTANCE = Pattern("distance", "distance", lambda n, v, s: None, _build_length)
+LENGTH = Pattern("length_moments", "length", lambda n, v, s: None, _build_length)
+DISTANCE = Pattern("distance_moments", "distance", lambda n, v, s: None, _build_length)
 DOT_SELF = Pattern("dot_self", "dot", lambda n, v, s: None, _build_dot)
 _BY_RULE = {"length": LENGTH, "distance": DISTANCE, "dot_self": DOT_SELF}
