@@ -171,3 +171,11 @@ def test_compiled_dots_and_rings_beat_16_spp(source: str) -> None:
                       timing_resolution=None, progress=False)
     l2 = result.methods["bandlimited"].l2
     assert l2 < result.methods["16spp"].l2, l2
+
+
+def test_a_running_min_is_no_pair_of_sdfs() -> None:
+    """min(md, d) over unrolled cells (Voronoi): the links of the chain are no min2 sites."""
+    body = ("    float md = 10.0;\n    for (int i = 0; i < 3; i++) {\n"
+            "        md = min(md, length(p - vec2(float(i), 0.5)));\n    }\n    return md;")
+    assert "min2" not in _rules(body)
+    assert "min2" in _rules("    return min(length(p), p.x - 0.5);")

@@ -18,6 +18,7 @@ import numpy as np
 
 import bandlimit.ir as ir
 from bandlimit.ir import Node
+from bandlimit.ir.ops import Op
 
 if TYPE_CHECKING:
     from bandlimit.rewrite.patterns import PatternMatch
@@ -67,7 +68,10 @@ class CallMatch:
 
     `edge` (step): the smoothed value is `args[smooth] − args[edge]` and either may vary.
     `commutes` (min, max): exactly one of the two arguments varies; it is the smoothed one and
-    goes first to the helper. `same` (dot(q, q)): the first two arguments are one node."""
+    goes first to the helper. `same` (dot(q, q)): the first two arguments are one node.
+    `unchained` (min/max of two varying values): neither argument is itself a call of the same
+    built-in — a running minimum over cells (Voronoi) is no pair of SDFs, and smoothing each
+    link of it measured worse (corpus `voronoi_manhattan`)."""
 
     builtin: str
     smooth: int = 0
@@ -77,12 +81,15 @@ class CallMatch:
     edge: int | None = None
     commutes: bool = False
     same: bool = False
+    unchained: bool = False
 
     def positions(self, args: Sequence[Node], varies: Varies) -> tuple[int, tuple[int, ...]] | None:
         """(the smoothed argument's position, the helper's argument positions), or None when
         the call does not match."""
         order = tuple(range(len(args))) if self.keep is None else self.keep
         if self.same and args[0] != args[1]:
+            return None
+        if self.unchained and any(a.op == Op.CALL and a.attr == self.builtin for a in args[:2]):
             return None
         if self.commutes:
             if varies(args[0]) == varies(args[1]):

@@ -205,11 +205,11 @@ RULES: tuple[Rule, ...] = (
     _rule("max2", "a, b", "E[max(A, B)] = E[B] + E[relu(A − B)] = max(a, b) + kink(a − b) with "
           "w = θ = sd(A − B) (Clark 1961: aΦ(α) + bΦ(−α) + θφ(α), α = (a − b)/θ), exact for "
           "Gaussian A − B", ref="max_", original=og.max_,
-          call=CallMatch("max", smooth=0, edge=1), pattern="max(a, b)",
+          call=CallMatch("max", smooth=0, edge=1, unchained=True), pattern="max(a, b)",
           samples=((-1.0,), (0.0,), (2.5,)), cost=6.8, breaks=_at),
     _rule("min2", "a, b", "E[min(A, B)] = E[A] − E[relu(A − B)] = min(a, b) − kink(a − b) with "
           "w = θ = sd(A − B), exact for Gaussian A − B", ref="min_", original=og.min_,
-          call=CallMatch("min", smooth=0, edge=1), pattern="min(a, b)",
+          call=CallMatch("min", smooth=0, edge=1, unchained=True), pattern="min(a, b)",
           samples=((-1.0,), (0.0,), (2.5,)), cost=6.8, breaks=_at),
     # distances: componentwise helpers; a vector argument's call is built from the squared
     # distance's moments (distance_sites.py), its width from the variance model
