@@ -28,6 +28,13 @@ VALUE_NOISE = HASH + """float shade(vec2 p) {
 """
 CHECKER = "float shade(vec2 p) { return mod(floor(p.x) + floor(p.y), 2.0); }\n"
 THRESHOLD = HASH + "float shade(vec2 p) { return hash(vec2(float(p.x > 0.5), 0.0)); }\n"
+CENTRES = HASH + """float shade(vec2 p) {
+    vec2 q = p * 3.0;
+    vec2 centre = floor(q) + vec2(hash(floor(q)), hash(floor(q) + 7.0));
+    return step(length(q - centre), 0.3);
+}
+"""
+GRADIENT = HASH + "float shade(vec2 p) { return hash(floor(p * 4.0)) * p.y; }\n"
 
 
 def _cell_sites(source: str) -> list[str]:
@@ -36,16 +43,19 @@ def _cell_sites(source: str) -> list[str]:
 
 
 def test_a_colour_per_tile_is_one_cell_site() -> None:
+    """Also times a gradient in p.y: p.y is no position inside the cells of `p * 4.0`."""
     assert _cell_sites(TILES) == ["cell"]
     assert _cell_sites(STRIPES) == ["cell"]
+    assert _cell_sites(GRADIENT) == ["cell"]
 
 
-@pytest.mark.parametrize("source", [VALUE_NOISE, CHECKER, THRESHOLD],
-                         ids=["interpolated-by-fract", "checker-pattern", "comparison-cell"])
+@pytest.mark.parametrize("source", [VALUE_NOISE, CENTRES, CHECKER, THRESHOLD],
+                         ids=["interpolated-by-fract", "offset-from-a-centre", "checker-pattern",
+                              "comparison-cell"])
 def test_what_is_no_per_cell_function_is_left_to_other_rules(source: str) -> None:
-    """Value noise's corners are interpolated by the position inside the cell (their own
-    average is not what is drawn); a checker keeps its exact pattern; a cell id made by a
-    comparison is not a `floor` cell."""
+    """Value noise's corners are interpolated by the position inside the cell, and a random
+    centre is measured from it (their own average is not what is drawn); a checker keeps its
+    exact pattern; a cell id made by a comparison is not a `floor` cell."""
     assert _cell_sites(source) == []
 
 

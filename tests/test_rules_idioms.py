@@ -52,7 +52,7 @@ def _rules(body: str, uniforms: str = "") -> list[str]:
     ("return pow(2.0, p.x);", []),
     ("return sqrt(p.x);", ["sqrt"]),
     ("return sqrt(p.x * p.x + p.y * p.y);", []),  # a distance: not this rule's
-    ("return sqrt(dot(p, p));", []),
+    ("return sqrt(dot(p, p));", ["dot_self"]),  # the distance rules' dot(q, q), not sqrt
 ])
 def test_the_idioms_match_what_they_mean(body: str, expected: list[str]) -> None:
     got = [r for r in _rules(body) if r not in ("product", "square")]

@@ -101,43 +101,57 @@ def cell_functions(root: Node, structure: ValueStructure, sites: Collection[Node
         if (fn.cells and fn.components <= MAX_COMPONENTS
                 and n not in inside and not any(a in sites for a in (*above, *cells))):
             out.append(fn)
-    mixed = _mixed_with_local(order, {f.node for f in out}, structure)
+    mixed = _mixed_within_cells(order, out, structure)
     return [f for f in out if f.node not in mixed]
 
 
-def _local(n: Node, structure: ValueStructure) -> bool:
-    """A position inside a cell: `fract`/`mod` of a varying non-piecewise value, or a varying
-    value less a cell id (`x − floor(x)`, simplex noise's `v − floor(v + dot(v, C.yy))`)."""
-    if n.op == Op.CALL and n.attr in ("fract", "mod"):
-        return structure.of(n.args[0]) > Structure.PIECEWISE
-    x, y = n.args if n.op == Op.SUB else (None, None)
-    return (x is not None and y is not None and _is_cell(y, structure)
-            and structure.of(x) > Structure.PIECEWISE)
-
-
-def _mixed_with_local(order: list[Node], candidates: set[Node],
-                      structure: ValueStructure) -> set[Node]:
-    """The candidates whose value meets a position inside a cell on its way to the output
-    (value noise's corners interpolated by `fract`, Voronoi points offset by it, a truchet
-    tile's orientation choosing its arcs): the per-cell value is then an ingredient of a
-    pattern inside the cell, and its own average is not the average of what is drawn."""
-    local: set[Node] = set()
-    carries: dict[Node, frozenset[Node]] = {}
-    mixed: set[Node] = set()
+def _mixed_within_cells(order: list[Node], functions: list[CellFunction],
+                        structure: ValueStructure) -> set[Node]:
+    """The functions whose value meets a position inside its cell on the way to the output: a
+    node that depends both on a cell id `floor(a)` and on `a` (or a part of it) other than
+    through it
+    (value noise's corners interpolated by `fract(a)`, a Voronoi point's offset `a − centre`,
+    a truchet tile's orientation choosing its arcs). The per-cell value is then an ingredient
+    of a pattern inside the cell, and its own average is not the average of what is drawn.
+    (A tile colour times a gradient in `p.y` is no such mix: `p.y` does not pass through `a`.)"""
+    nodes = {f.node for f in functions}
+    carries: dict[Node, set[Node]] = {}
     for n in order:
-        from_args = [carries.get(a, frozenset()) for a in n.args]
-        here = frozenset().union(*from_args) | ({n} if n in candidates else frozenset())
+        here = {c for a in n.args for c in carries.get(a, ())}
+        if n in nodes:
+            here.add(n)
         if here:
             carries[n] = here
-        if structure.of(n) <= Structure.PIECEWISE:
-            continue  # a cell's own values (its id, its hashes) are no position inside it
-        if _local(n, structure) or any(a in local for a in n.args):
-            local.add(n)
-            if n.args and any(a in local for a in n.args):
-                # a user of a local value and of a candidate's value (through another argument)
-                mixed.update(c for a, cs in zip(n.args, from_args, strict=True)
-                             if a not in local for c in cs)
+    mixed: set[Node] = set()
+    for cell in {c for f in functions for c in f.cells}:
+        # `a` and what it is made of (simplex noise skews `v` into `a = v + dot(v, C.yy)` and
+        # measures `v − floor(a)`), but neither the input below `a` (other uses of `p` are no
+        # position inside this lattice's cells) nor another lattice's cell id in it (a row's
+        # offset, `floor(p.x + hash(floor(p.y)))`)
+        direct = _general_below(cell.args[0], structure)
+        via: set[Node] = {cell}
+        for n in order:
+            if n is cell:
+                continue
+            if structure.of(n) > Structure.PIECEWISE and any(a in direct for a in n.args):
+                direct.add(n)
+            if any(a in via for a in n.args):
+                via.add(n)
+        users = {f.node for f in functions if cell in f.cells}
+        for n in direct & via:
+            mixed |= carries.get(n, set()) & users
     return mixed
+
+
+def _general_below(a: Node, structure: ValueStructure) -> set[Node]:
+    """`a` and the non-leaf nodes it is made of, down to the first piecewise-constant ones."""
+    out, stack = {a}, [a]
+    while stack:
+        for b in stack.pop().args:
+            if b.args and b not in out and structure.of(b) > Structure.PIECEWISE:
+                out.add(b)
+                stack.append(b)
+    return out
 
 
 @functools.lru_cache(maxsize=256)
