@@ -56,6 +56,7 @@ class CompileOptions:
     target: Target = "glsl330"
     search_variant: bool = False  # site switches and coefficients as uniforms
     as_shade: bool = False  # emit the `shade_bl` form whatever the input's entry point
+    samples: Mapping[int, int] = field(default_factory=dict)  # sampled sites' k, if not default
 
 
 @dataclass(frozen=True)
@@ -140,8 +141,8 @@ def compile_program(program: Program, options: CompileOptions = CompileOptions()
     sites = bundle.sites
     chosen = chosen_indices(options.sites, sites)
     coefs = {i: float(options.coefficients.get(i, 1.0)) for i in range(len(sites))}
-    switches = (UniformSwitches(len(sites)) if options.search_variant
-                else Switches(chosen, coefs))
+    switches = (UniformSwitches(len(sites), options.samples) if options.search_variant
+                else Switches(chosen, coefs, options.samples))
     rewritten = band_limit(program.result, program.input, options.rewrite, switches, lines,
                            program.names, program.calls, analyses=bundle)
     verify(rewritten.result)

@@ -26,8 +26,8 @@ from bandlimit.ir import Node
 from bandlimit.ir.node import topological
 from bandlimit.ir.ops import Op
 
-# the rewrite adds "texture", "gabor" and "noise" sites (rewrite/sites.py)
-SiteKind = Literal["call", "product", "select", "texture", "gabor", "noise"]
+# the rewrite adds "texture", "gabor", "noise" and "sampled" sites (rewrite/sites.py)
+SiteKind = Literal["call", "product", "select", "texture", "gabor", "noise", "sampled"]
 
 # The built-ins of the paper's Table 1 (`bandlimit check` counts these and squares).
 TABLE1_CALLS = frozenset({"fract", "abs", "floor", "ceil", "cos", "sin", "clamp", "step", "trunc"})

@@ -20,6 +20,7 @@ from bandlimit.cli.arguments import (
     print_warnings,
     resolve_shader_path,
 )
+from bandlimit.rewrite.sampled import DEFAULT_SAMPLES, MAX_SAMPLES, MIN_SAMPLES, check_samples
 from bandlimit.stages import STAGES
 
 
@@ -91,7 +92,9 @@ def run_compile(args: argparse.Namespace, out: Console) -> int:
     program = load_shader(path, entry=args.entry)
     translated = args.target in TRANSLATED  # through SPIR-V from the `shade_bl` form
     options = CompileOptions(
-        rewrite=RewriteOptions(footprint=args.footprint, fract=args.fract, sigma=args.sigma),
+        rewrite=RewriteOptions(footprint=args.footprint, fract=args.fract, sigma=args.sigma,
+                               sampled=args.sampled is not None,
+                               samples=args.sampled or DEFAULT_SAMPLES),
         sites=args.sites, target="glsl330" if translated else args.target, as_shade=translated)
     result = verified_compile(program, options, None if args.no_verify else VerifyOptions())
     data = translate(result.glsl, args.target).data if translated else result.glsl
@@ -140,4 +143,16 @@ def add_compile(sub: Subparsers) -> None:
     p.add_argument("--dump", choices=STAGES, default=None,
                    help="print a pipeline stage (candidate sites, their footprints, the input IR, "
                    "the band-limited IR) instead of the report")
+    p.add_argument("--sampled", type=_sample_count, nargs="?", const=DEFAULT_SAMPLES,
+                   default=None, metavar="K",
+                   help="also offer the sampled rule: a residue with no closed form (a Voronoi "
+                   f"min-distance loop, a per-cell hash value) averaged at K offsets ({MIN_SAMPLES}"
+                   f"-{MAX_SAMPLES}, default {DEFAULT_SAMPLES}) inside its footprint")
     p.set_defaults(func=run_compile)
+
+
+def _sample_count(text: str) -> int:
+    try:
+        return check_samples(int(text))
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None

@@ -15,8 +15,9 @@ times the site's coefficient. What each site does:
 - `select` sites: both branches blended by the band-limited step of the condition (paper §6).
 - `texture`, `gabor`, `noise` sites (`sites.py`): `textureGrad` with the coordinate's footprint
   (`texture.py`), the exact convolution of a Gabor kernel and the Gaussian attenuation of a
-  lattice-noise call (`noise.py`). The `adhoc` configuration turns `step` sites into
-  `smoothstep` over `fwidth` instead.
+  lattice-noise call (`noise.py`); a `sampled` site is the average of its original
+  sub-expression at k offsets inside the footprint (`sampled.py`). The `adhoc` configuration
+  turns `step` sites into `smoothstep` over `fwidth` instead.
 
 `Switches` (`switches.py`) decide how a site's on/off bit and coefficient enter the IR. The pass
 reads the analyses' bundle (`analyses.py`) and matches nothing itself: each site carries its
@@ -46,6 +47,7 @@ from bandlimit.rewrite.noise import gabor_kernel, lattice_noise
 from bandlimit.rewrite.options import FractVariant, RewriteOptions
 from bandlimit.rewrite.patterns import build_pattern
 from bandlimit.rewrite.rules import Matched, helper_name
+from bandlimit.rewrite.sampled import sampled_mean
 from bandlimit.rewrite.sites import find_sites
 from bandlimit.rewrite.switches import SITE_COEF, SITE_ON, Switches, UniformSwitches
 from bandlimit.rewrite.texture import adhoc_step, texture_lookup
@@ -200,6 +202,10 @@ class BandLimiter:
             return gabor_kernel(self, site, table.gabor[n])
         if site.kind == "noise":
             return lattice_noise(self, site, plain, table.noise[n])
+        if site.kind == "sampled":
+            spread = ir.mul(ir.fconst(self.options.sigma), self.switches.coefficient(site))
+            return sampled_mean(n, self.analyses.screen, spread,
+                                self._switches.samples_at(site, self.options.samples))
         if site.kind == "call" and self.options.adhoc:
             return adhoc_step(plain.args)
         if site.kind == "call":

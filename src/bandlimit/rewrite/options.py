@@ -7,6 +7,7 @@ from typing import Literal
 
 from bandlimit.analysis.footprint import FootprintModel
 from bandlimit.defaults import SIGMA
+from bandlimit.rewrite.sampled import DEFAULT_SAMPLES, check_samples
 
 FractVariant = Literal["fourier", "box", "tent"]
 
@@ -26,3 +27,8 @@ class RewriteOptions:
     noise: bool = True  # lattice-noise calls → their Gaussian attenuation (one site per call)
     hashes: bool = True  # nothing that feeds a hash is a site
     adhoc: bool = False  # only step sites, as smoothstep over fwidth (the hand-written idiom)
+    sampled: bool = False  # residues with no closed form are sites of the sampled rule
+    samples: int = DEFAULT_SAMPLES  # a sampled site's default k (2-8; rewrite/sampled.py)
+
+    def __post_init__(self) -> None:
+        check_samples(self.samples)

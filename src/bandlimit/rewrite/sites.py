@@ -4,7 +4,9 @@ Beyond the generic kinds of `analysis/candidates.py` (built-in calls, products, 
 
 - `texture`: `texture(sampler, uv)` with a varying `uv` (→ `textureGrad` with the footprint);
 - `gabor`: a Gabor kernel product (`analysis/gabor.py`; → its exact Gaussian convolution);
-- `noise`: an inlined call that is lattice noise (`analysis/lattice.py`; → its attenuation).
+- `noise`: an inlined call that is lattice noise (`analysis/lattice.py`; → its attenuation);
+- `sampled` (with `RewriteOptions.sampled`): a residue with no closed form, a loop's min-distance
+  reduction or a per-cell hash value (`sampled.py`; → its average at k offsets), numbered last.
 
 A Gabor or noise site stands for everything it is made of: the sites inside it (reachable
 from the result only through it) are not candidates of their own. Nodes that feed a hash are
@@ -45,6 +47,7 @@ from bandlimit.rewrite.discrete import affine_over_range, constant_per_cell, fro
 from bandlimit.rewrite.options import RewriteOptions
 from bandlimit.rewrite.patterns import match_pattern
 from bandlimit.rewrite.rules import Matched, match_call
+from bandlimit.rewrite.sampled import sampled_roots
 
 Varies = Callable[[Node], bool]
 Dependence = Mapping[Node, frozenset[int]]
@@ -158,6 +161,10 @@ def site_table(root: Node, point: Node, options: RewriteOptions,
         numbered = _with_patterns(numbered, lambda n: bool(dependence[n]))
     if structure is not None:
         numbered = _with_forms(numbered, structure)
+    if options.sampled:  # numbered last: the other sites keep their indices
+        roots = sampled_roots(root, lambda n: bool(dependence[n]), structure, special | inside)
+        numbered += [Site(len(numbered) + i, n, "sampled", "sampled")
+                     for i, n in enumerate(roots)]
     live = {s.node for s in numbered}
     return SiteTable(numbered, {n: k for n, k in gabor.items() if n in live},
                      {n: f for n, f in noise.items() if n in live})
@@ -287,6 +294,8 @@ def site_argument(site: Site, table: SiteTable) -> Node:
         return table.gabor[site.node].d
     if site.kind == "noise":
         return table.noise[site.node].lattice
+    if site.kind == "sampled":
+        return site.node
     if isinstance(site.matched, Matched):
         return site.matched.smoothed
     return site.node.args[0]

@@ -21,9 +21,15 @@ SITE_COEF = "bl_site_coef"
 class Switches:
     """Constant switches: the sites in `chosen` are on, with their coefficients."""
 
-    def __init__(self, chosen: Sequence[int], coefficients: Mapping[int, float] | None = None):
+    def __init__(self, chosen: Sequence[int], coefficients: Mapping[int, float] | None = None,
+                 samples: Mapping[int, int] | None = None):
         self.chosen = frozenset(chosen)
         self.coefficients = dict(coefficients or {})
+        self.samples = dict(samples or {})  # a sampled site's k, where not the default
+
+    def samples_at(self, site: Site, default: int) -> int:
+        """How many offsets a sampled site averages (a count, not a uniform: it shapes the IR)."""
+        return self.samples.get(site.index, default)
 
     def on(self, site: Site) -> Node:
         return ir.bconst(site.index in self.chosen)
@@ -35,8 +41,8 @@ class Switches:
 class UniformSwitches(Switches):
     """Every site's bit and coefficient read from `uniform float bl_site_on[N], bl_site_coef[N]`."""
 
-    def __init__(self, count: int):
-        super().__init__(())
+    def __init__(self, count: int, samples: Mapping[int, int] | None = None):
+        super().__init__((), samples=samples)
         n = max(count, 1)
         self.on_array = ir.uniform(SITE_ON, ir.FLOAT.array_of(n))
         self.coef_array = ir.uniform(SITE_COEF, ir.FLOAT.array_of(n))
