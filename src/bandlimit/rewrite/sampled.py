@@ -26,7 +26,12 @@ Eligible sites (`sampled_roots`), found only under `RewriteOptions.sampled`:
   ends a chain of at least `MIN_CHAIN` such nodes (a loop's running minimum; a single
   `min(a, b)` of two SDFs is not one) and feeds no further one;
 - *per-cell values*: a maximal piecewise-constant float value built on a hash
-  (`analysis/value_structure.py`), e.g. a random colour per tile, not under a reduction.
+  (`analysis/value_structure.py`), e.g. a random colour per tile, not under a reduction;
+- *their downstream*: a maximal value that depends on the input only through those and is not
+  affine in them (the crack line `smoothstep(0.0, 0.1, sqrt(f2) − sqrt(f1))`): a second,
+  heavier choice for the same residue, since a smooth rule on the sampled mean of F2 − F1 still
+  double-counts the spread; when that value is the whole output, the site is k-sample
+  supersampling with the stratified offsets, at k/16 of the baseline's cost.
 
 Their sites are numbered after every other site, so turning the rule on leaves the other
 sites' indices (and the search's genomes) as they were.
@@ -99,12 +104,13 @@ def substitute(node: Node, point: Node, moved: Node) -> Node:
 
 def sampled_mean(node: Node, screen: ScreenInputs, spread: Node, k: int) -> Node:
     """The average of `node` at `offsets(k)` scaled by `spread` (σ times the site's
-    coefficient) along the input's screen derivatives."""
+    coefficient) along the input's screen derivatives (any k ≥ 2: the rewrite checks that a
+    site's k is one the rule allows, `check_samples`)."""
     point = screen.point
     dx = ir.mul(screen.seed(screen.dpdx), spread)
     dy = ir.mul(screen.seed(screen.dpdy), spread)
     total: Node | None = None
-    for ox, oy in offsets(check_samples(k)):
+    for ox, oy in offsets(k):
         moved = ir.add(point, ir.add(ir.mul(dx, ir.fconst(ox)), ir.mul(dy, ir.fconst(oy))))
         value = substitute(node, point, moved)
         total = value if total is None else ir.add(total, value)
@@ -158,15 +164,34 @@ def per_cell_roots(order: Sequence[Node], users: Mapping[Node, list[Node]],
             and not any(u in hashy for u in users[n])]
 
 
+def downstream_roots(order: Sequence[Node], users: Mapping[Node, list[Node]],
+                     roots: Collection[Node], varies: Varies) -> list[Node]:
+    """The maximal float values that depend on the spatial input only through `roots` and are
+    not affine in them (`smoothstep(0.0, 0.1, sqrt(f2) − sqrt(f1))`): sampling such a value
+    averages the nonlinear function too, not only its argument."""
+    through: set[Node] = set()
+    bent: set[Node] = set()  # through nodes with a call or φ-merge between them and the roots
+    for n in order:
+        moving = [a for a in n.args if varies(a)]
+        if n in roots or not moving or not all(a in roots or a in through for a in moving):
+            continue
+        through.add(n)
+        if n.op in (Op.CALL, Op.SELECT) or any(a in bent for a in moving):
+            bent.add(n)
+    return [n for n in order if n in bent and _float(n)
+            and not any(u in through for u in users[n])]
+
+
 def sampled_roots(root: Node, varies: Varies, structure: ValueStructure | None,
                   taken: Collection[Node]) -> list[Node]:
-    """The sampled sites' nodes under `root`, in topological order: reductions, and (with the
-    value structure) per-cell values not under a reduction; none of them in `taken` (the
-    special sites and what lies inside them)."""
+    """The sampled sites' nodes under `root`, in topological order: reductions, (with the
+    value structure) per-cell values not under a reduction, and what depends on the input only
+    through those; none of them in `taken` (the special sites and what lies inside them)."""
     order = topological(root)
     users = _users(order)
     chains = [n for n in reduction_roots(order, users, varies) if n not in taken]
     cells = per_cell_roots(order, users, structure) if structure is not None else []
     under = interior(root, chains) if chains else frozenset()
     found = set(chains) | {n for n in cells if n not in under and n not in taken}
+    found |= {n for n in downstream_roots(order, users, found, varies) if n not in taken}
     return [n for n in order if n in found]

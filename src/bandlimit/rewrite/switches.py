@@ -13,6 +13,7 @@ from collections.abc import Mapping, Sequence
 import bandlimit.ir as ir
 from bandlimit.analysis.candidates import Site
 from bandlimit.ir import Node
+from bandlimit.rewrite.sampled import check_samples
 
 SITE_ON = "bl_site_on"
 SITE_COEF = "bl_site_coef"
@@ -29,7 +30,7 @@ class Switches:
 
     def samples_at(self, site: Site, default: int) -> int:
         """How many offsets a sampled site averages (a count, not a uniform: it shapes the IR)."""
-        return self.samples.get(site.index, default)
+        return check_samples(self.samples.get(site.index, default))
 
     def on(self, site: Site) -> Node:
         return ir.bconst(site.index in self.chosen)
