@@ -82,6 +82,21 @@ float shade(vec2 p) {
     return step(0.0, min(a, b));
 }
 """
+SORTED = """
+float shade(vec2 p) {
+    vec2 c = floor(p * 5.0);
+    vec2 f = fract(p * 5.0);
+    vec4 h = fract(sin(vec4(c.x, c.x + 1.0, c.x, c.x + 1.0) * 12.9898
+                       + vec4(c.y, c.y, c.y + 1.0, c.y + 1.0) * 78.233) * 43758.5453);
+    vec4 dx = f.x - vec4(0.5, 1.5, 0.5, 1.5) + 0.8 * h;
+    vec4 dy = f.y - vec4(0.5, 0.5, 1.5, 1.5) + 0.8 * h.wzyx;
+    vec4 d = dx * dx + dy * dy;
+    d.xy = (d.x < d.y) ? d.xy : d.yx;
+    d.xz = (d.x < d.z) ? d.xz : d.zx;
+    d.xw = (d.x < d.w) ? d.xw : d.wx;
+    return sqrt(d.x);
+}
+"""
 ON = RewriteOptions(sampled=True)
 
 
@@ -186,6 +201,14 @@ def test_off_by_default_and_numbered_after_every_other_site() -> None:
     assert [s.kind for s in extra] == ["sampled"] * 3
     d1, d2, colour = (s.node for s in extra)  # the two reductions, and the crack line on them
     assert d1.op == d2.op == "select" and colour.type == ir.VEC3
+
+
+def test_a_chain_runs_through_swizzles() -> None:
+    """Sorting a vector of squared distances in place (`d.xy = d.x < d.y ? d.xy : d.yx`, the
+    cellular-noise idiom) rebuilds the vector around each φ-merge: still one chain."""
+    nodes = _sampled(_program(SORTED))
+    assert [n.op for n in nodes] == ["select", "call"]  # the last merge, and sqrt of its F1
+    assert nodes[0].type == ir.VEC2 and nodes[1].attr == "sqrt"
 
 
 def test_a_single_sdf_union_is_not_a_sampled_site() -> None:

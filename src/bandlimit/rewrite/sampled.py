@@ -24,7 +24,7 @@ Eligible sites (`sampled_roots`), found only under `RewriteOptions.sampled`:
 
 - *reductions*: a `min`/`max` of two varying floats or a φ-merge on a varying condition that
   ends a chain of at least `MIN_CHAIN` such nodes (a loop's running minimum; a single
-  `min(a, b)` of two SDFs is not one) and feeds no further one;
+  `min(a, b)` of two SDFs is not one) and whose value is used outside the chain;
 - *per-cell values*: a maximal piecewise-constant float value built on a hash
   (`analysis/value_structure.py`), e.g. a random colour per tile, not under a reduction;
 - *their downstream*: a maximal value that depends on the input only through those and is not
@@ -57,6 +57,7 @@ _GOLDEN = math.pi * (3.0 - math.sqrt(5.0))  # the golden angle, in radians
 _TURN = math.atan(0.5)  # the first ring's rotation: no two points on one row or column (RGSS)
 
 Varies = Callable[[Node], bool]
+_CARRIERS = frozenset({Op.SWIZZLE, Op.CONSTRUCT, Op.LT, Op.LE, Op.GT, Op.GE})
 
 
 def check_samples(k: int) -> int:
@@ -143,13 +144,33 @@ def _users(order: Sequence[Node]) -> dict[Node, list[Node]]:
 
 def reduction_roots(order: Sequence[Node], users: Mapping[Node, list[Node]],
                     varies: Varies) -> list[Node]:
-    """The ends of chains of at least `MIN_CHAIN` reductions that feed no further one."""
+    """The reductions that end chains of at least `MIN_CHAIN` and whose value leaves them. A
+    chain runs through swizzles, constructors and comparisons too: `d.xy = min(d.xy, d.zw)`
+    rebuilds the vector around the reduction (webgl-noise's cellular2x2), and a running F1
+    feeds the next φ-merge's condition (`if (d < f1)`)."""
     depth: dict[Node, int] = {}
+    carried: dict[Node, int] = {}  # swizzles, constructors, comparisons of reductions
     for n in order:
+        below = max((depth.get(a, carried.get(a, 0)) for a in n.args), default=0)
         if _reduction(n, varies):
-            depth[n] = 1 + max((depth.get(a, 0) for a in n.args), default=0)
-    return [n for n, d in depth.items()
-            if d >= MIN_CHAIN and not any(u in depth for u in users[n])]
+            depth[n] = 1 + below
+        elif n.op in _CARRIERS and below:
+            carried[n] = below
+
+    def leaves_the_chain(n: Node) -> bool:
+        stack, seen = list(users[n]), set()
+        if not stack:
+            return True  # the result itself
+        while stack:
+            u = stack.pop()
+            if u not in depth and u not in carried or not users[u]:
+                return True
+            if u in carried and u not in seen:
+                seen.add(u)
+                stack.extend(users[u])
+        return False
+
+    return [n for n, d in depth.items() if d >= MIN_CHAIN and leaves_the_chain(n)]
 
 
 def per_cell_roots(order: Sequence[Node], users: Mapping[Node, list[Node]],
@@ -179,7 +200,7 @@ def downstream_roots(order: Sequence[Node], users: Mapping[Node, list[Node]],
         if n.op in (Op.CALL, Op.SELECT) or any(a in bent for a in moving):
             bent.add(n)
     return [n for n in order if n in bent and _float(n)
-            and not any(u in through for u in users[n])]
+            and not any(u in through or u in roots for u in users[n])]
 
 
 def sampled_roots(root: Node, varies: Varies, structure: ValueStructure | None,

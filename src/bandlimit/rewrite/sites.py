@@ -162,7 +162,10 @@ def site_table(root: Node, point: Node, options: RewriteOptions,
     if structure is not None:
         numbered = _with_forms(numbered, structure)
     if options.sampled:  # numbered last: the other sites keep their indices
-        roots = sampled_roots(root, lambda n: bool(dependence[n]), structure, special | inside)
+        # not inside an exact Gabor form; inside a lattice noise a sampled site is the
+        # alternative to its attenuation model (cellular noise is not band-limited by it)
+        exact = set(gabor) | (interior(root, gabor) if gabor else frozenset())
+        roots = sampled_roots(root, lambda n: bool(dependence[n]), structure, exact)
         numbered += [Site(len(numbered) + i, n, "sampled", "sampled")
                      for i, n in enumerate(roots)]
     live = {s.node for s in numbered}
