@@ -20,7 +20,7 @@ from bandlimit.cli.arguments import (
     print_warnings,
     resolve_shader_path,
 )
-from bandlimit.rewrite.sampled import DEFAULT_SAMPLES, MAX_SAMPLES, MIN_SAMPLES, check_samples
+from bandlimit.defaults import SAMPLES_DEFAULT, SAMPLES_MAX, SAMPLES_MIN
 from bandlimit.stages import STAGES
 
 
@@ -94,7 +94,7 @@ def run_compile(args: argparse.Namespace, out: Console) -> int:
     options = CompileOptions(
         rewrite=RewriteOptions(footprint=args.footprint, fract=args.fract, sigma=args.sigma,
                                sampled=args.sampled is not None,
-                               samples=args.sampled or DEFAULT_SAMPLES),
+                               samples=args.sampled or SAMPLES_DEFAULT),
         sites=args.sites, target="glsl330" if translated else args.target, as_shade=translated)
     result = verified_compile(program, options, None if args.no_verify else VerifyOptions())
     data = translate(result.glsl, args.target).data if translated else result.glsl
@@ -143,16 +143,17 @@ def add_compile(sub: Subparsers) -> None:
     p.add_argument("--dump", choices=STAGES, default=None,
                    help="print a pipeline stage (candidate sites, their footprints, the input IR, "
                    "the band-limited IR) instead of the report")
-    p.add_argument("--sampled", type=_sample_count, nargs="?", const=DEFAULT_SAMPLES,
+    p.add_argument("--sampled", type=_sample_count, nargs="?", const=SAMPLES_DEFAULT,
                    default=None, metavar="K",
                    help="also offer the sampled rule: a residue with no closed form (a Voronoi "
-                   f"min-distance loop, a per-cell hash value) averaged at K offsets ({MIN_SAMPLES}"
-                   f"-{MAX_SAMPLES}, default {DEFAULT_SAMPLES}) inside its footprint")
+                   f"min-distance loop, a per-cell hash value) averaged at K offsets ({SAMPLES_MIN}"
+                   f"-{SAMPLES_MAX}, default {SAMPLES_DEFAULT}) inside its footprint")
     p.set_defaults(func=run_compile)
 
 
 def _sample_count(text: str) -> int:
-    try:
-        return check_samples(int(text))
-    except ValueError as exc:
-        raise argparse.ArgumentTypeError(str(exc)) from None
+    k = int(text) if text.strip().lstrip("+-").isdigit() else None
+    if k is None or not SAMPLES_MIN <= k <= SAMPLES_MAX:
+        raise argparse.ArgumentTypeError(f"a sampled site takes {SAMPLES_MIN} to {SAMPLES_MAX} "
+                                         f"samples, got {text!r}")
+    return k

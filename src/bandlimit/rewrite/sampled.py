@@ -46,12 +46,13 @@ import bandlimit.ir as ir
 from bandlimit.analysis.footprint import ScreenInputs
 from bandlimit.analysis.lattice import interior
 from bandlimit.analysis.value_structure import Structure, ValueStructure
+from bandlimit.defaults import SAMPLES_DEFAULT, SAMPLES_MAX, SAMPLES_MIN
 from bandlimit.ir import Node
 from bandlimit.ir.node import rebuild, topological
 from bandlimit.ir.ops import Op
 
-MIN_SAMPLES, MAX_SAMPLES = 2, 8  # the per-site choice the search may make
-DEFAULT_SAMPLES = 4  # measured: see docs/builtins.md, "Sampled sites"
+MIN_SAMPLES, MAX_SAMPLES = SAMPLES_MIN, SAMPLES_MAX  # the per-site choice
+DEFAULT_SAMPLES = SAMPLES_DEFAULT  # measured: docs/builtins.md, "Sampled sites"
 MIN_CHAIN = 3  # reductions shorter than this are SDF combinators, not loops
 _GOLDEN = math.pi * (3.0 - math.sqrt(5.0))  # the golden angle, in radians
 _TURN = math.atan(0.5)  # the first ring's rotation: no two points on one row or column (RGSS)
