@@ -162,15 +162,21 @@ def site_table(root: Node, point: Node, options: RewriteOptions,
     if structure is not None:
         numbered = _with_forms(numbered, structure)
     if options.sampled:  # numbered last: the other sites keep their indices
-        # not inside an exact Gabor form; inside a lattice noise a sampled site is the
-        # alternative to its attenuation model (cellular noise is not band-limited by it)
-        exact = set(gabor) | (interior(root, gabor) if gabor else frozenset())
-        roots = sampled_roots(root, lambda n: bool(dependence[n]), structure, exact)
-        numbered += [Site(len(numbered) + i, n, "sampled", "sampled")
-                     for i, n in enumerate(roots)]
+        numbered += _sampled_sites(root, len(numbered), dependence, structure, gabor)
     live = {s.node for s in numbered}
     return SiteTable(numbered, {n: k for n, k in gabor.items() if n in live},
                      {n: f for n, f in noise.items() if n in live})
+
+
+def _sampled_sites(root: Node, first: int, dependence: Dependence,
+                   structure: ValueStructure | None,
+                   gabor: Mapping[Node, GaborKernel]) -> list[Site]:
+    """The sampled rule's sites (`sampled.py`), numbered from `first`: not inside an exact
+    Gabor form; inside a lattice noise they are the alternative to its attenuation model,
+    which cellular noise does not fit."""
+    exact = set(gabor) | (interior(root, gabor) if gabor else frozenset())
+    roots = sampled_roots(root, lambda n: bool(dependence[n]), structure, exact)
+    return [Site(first + i, n, "sampled", "sampled") for i, n in enumerate(roots)]
 
 
 def _noises(root: Node, point: Node, options: RewriteOptions,
