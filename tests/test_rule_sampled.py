@@ -72,7 +72,13 @@ vec3 shade(vec2 p) {
 CELL_COLOUR = HASH + """
 vec3 shade(vec2 p) {
     vec2 r = h2(floor(p * 4.0));
-    return vec3(r, 0.5) * (0.75 + 0.25 * sin(p.x));
+    return vec3(r, 0.5) * 0.8 + 0.1 * sin(p.x);
+}
+"""
+CELL_CIRCLES = HASH + """
+float shade(vec2 p) {
+    vec2 c = 0.3 + 0.4 * h2(floor(p));
+    return step(length(fract(p) - c), 0.2);
 }
 """
 SDF_UNION = """
@@ -219,6 +225,12 @@ def test_a_per_cell_value_is_one_site_and_what_is_under_a_loop_is_not() -> None:
     (cell,) = _sampled(_program(CELL_COLOUR))
     assert cell.type == ir.VEC3  # the whole per-cell colour, not each hash component
     assert len(_sampled(_program(VORONOI))) == 1  # the loop's minimum, not its nine hashes
+
+
+def test_a_per_cell_value_that_meets_the_point_in_its_cell_is_not_a_site() -> None:
+    """`length(fract(p) − c)` with a per-cell centre c: the mean of c alone would blend two
+    cells' circles; the product of a neighbour's value and its distance weight is the same."""
+    assert _sampled(_program(CELL_CIRCLES)) == []
 
 
 # -- emitted shaders, cost and a render -------------------------------------------------------

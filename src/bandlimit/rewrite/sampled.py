@@ -58,6 +58,7 @@ _GOLDEN = math.pi * (3.0 - math.sqrt(5.0))  # the golden angle, in radians
 _TURN = math.atan(0.5)  # the first ring's rotation: no two points on one row or column (RGSS)
 
 Varies = Callable[[Node], bool]
+_LINEAR = frozenset({Op.ADD, Op.SUB, Op.NEG, Op.SWIZZLE, Op.CONSTRUCT})
 _CARRIERS = frozenset({Op.SWIZZLE, Op.CONSTRUCT, Op.LT, Op.LE, Op.GT, Op.GE})
 
 
@@ -176,14 +177,40 @@ def reduction_roots(order: Sequence[Node], users: Mapping[Node, list[Node]],
 
 def per_cell_roots(order: Sequence[Node], users: Mapping[Node, list[Node]],
                    structure: ValueStructure) -> list[Node]:
-    """Maximal piecewise-constant (not integer) float values with a hash under them."""
+    """Maximal piecewise-constant float values with a hash under them (a step of one, a
+    truchet tile's orientation, is one too) that meet no point inside their cell."""
     hashy: set[Node] = set()
     for n in order:
         if n in structure.hashes or any(a in hashy for a in n.args):
-            if structure.of(n) == Structure.PIECEWISE:
+            if Structure.UNIFORM < structure.of(n) <= Structure.PIECEWISE:
                 hashy.add(n)
     return [n for n in order if n in hashy and _float(n)
-            and not any(u in hashy for u in users[n])]
+            and not any(u in hashy for u in users[n])
+            and not _meets_position(n, users, structure)]
+
+
+def _meets_position(value: Node, users: Mapping[Node, list[Node]],
+                    structure: ValueStructure) -> bool:
+    """Whether a per-cell value reaches anything but sums, uniform scalings, constructors and
+    φ-branches on its way to the output: a call, a comparison or a product with a varying
+    value. There it meets the point inside the cell (`length(fract(p) − c)`, a Voronoi
+    neighbour's weight), and its mean alone mixes neighbouring cells' geometry: on the Book of
+    Shaders' voronoise (50 such values, `o.z * ww`) sampling them made L2 0.86 from 0.41."""
+    stack, seen = list(users[value]), set()
+    while stack:
+        u = stack.pop()
+        if u in seen:
+            continue
+        seen.add(u)
+        if u.op in (Op.MUL, Op.DIV):
+            linear = all(a in seen or a is value or structure.of(a) == Structure.UNIFORM
+                         for a in u.args)
+            if not linear:
+                return True
+        elif u.op not in _LINEAR and u.op != Op.SELECT:  # a float reaches a φ by a branch
+            return True
+        stack.extend(users[u])
+    return False
 
 
 def downstream_roots(order: Sequence[Node], users: Mapping[Node, list[Node]],
