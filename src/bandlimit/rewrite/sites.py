@@ -21,7 +21,7 @@ it smooths (`rules.Matched`), and the composite pattern rooted at it (`patterns.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Collection, Mapping
 from dataclasses import dataclass, field, replace
 
 import bandlimit.ir as ir
@@ -162,20 +162,20 @@ def site_table(root: Node, point: Node, options: RewriteOptions,
     if structure is not None:
         numbered = _with_forms(numbered, structure)
     if options.sampled:  # numbered last: the other sites keep their indices
-        numbered += _sampled_sites(root, len(numbered), dependence, structure, gabor)
+        numbered += _sampled_sites(root, len(numbered), dependence, structure,
+                                   special | inside)
     live = {s.node for s in numbered}
     return SiteTable(numbered, {n: k for n, k in gabor.items() if n in live},
                      {n: f for n, f in noise.items() if n in live})
 
 
 def _sampled_sites(root: Node, first: int, dependence: Dependence,
-                   structure: ValueStructure | None,
-                   gabor: Mapping[Node, GaborKernel]) -> list[Site]:
-    """The sampled rule's sites (`sampled.py`), numbered from `first`: not inside an exact
-    Gabor form; inside a lattice noise they are the alternative to its attenuation model,
-    which cellular noise does not fit."""
-    exact = set(gabor) | (interior(root, gabor) if gabor else frozenset())
-    roots = sampled_roots(root, lambda n: bool(dependence[n]), structure, exact)
+                   structure: ValueStructure | None, taken: Collection[Node]) -> list[Site]:
+    """The sampled rule's sites (`sampled.py`), numbered from `first`, none inside a Gabor or
+    lattice-noise site (`taken`). Inside a noise that verification keeps, a sampled site
+    changes nothing the attenuation leaves and costs k copies, and verification keeps such
+    ties (Book of Shaders 3d-cnoise: 774 → 6766 instructions, above 16 spp's 5474)."""
+    roots = sampled_roots(root, lambda n: bool(dependence[n]), structure, taken)
     return [Site(first + i, n, "sampled", "sampled") for i, n in enumerate(roots)]
 
 
