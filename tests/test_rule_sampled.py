@@ -81,6 +81,24 @@ float shade(vec2 p) {
     return step(length(fract(p) - c), 0.2);
 }
 """
+IN_NOISE = HASH + """
+float cellular(vec2 q) {
+    vec2 i = floor(q);
+    vec2 f = fract(q);
+    float m = 8.0;
+    for (int y = -1; y <= 1; y++) {
+        for (int x = -1; x <= 1; x++) {
+            vec2 g = vec2(float(x), float(y));
+            m = min(m, length(g + h2(i + g) - f));
+        }
+    }
+    return m;
+}
+
+vec3 shade(vec2 p) {
+    return vec3(smoothstep(0.2, 0.25, cellular(p * 3.0)));
+}
+"""
 SDF_UNION = """
 float shade(vec2 p) {
     float a = length(p - vec2(0.3)) - 0.2;
@@ -215,6 +233,15 @@ def test_a_chain_runs_through_swizzles() -> None:
     nodes = _sampled(_program(SORTED))
     assert [n.op for n in nodes] == ["select", "call"]  # the last merge, and sqrt of its F1
     assert nodes[0].type == ir.VEC2 and nodes[1].attr == "sqrt"
+
+
+def test_inside_a_noise_site_only_what_lies_beyond_the_noise_is_sampled() -> None:
+    """A reduction inside a lattice-noise site would change nothing the noise's attenuation
+    leaves (and verification keeps ties at k times the cost); what depends on the input only
+    through it, beyond the noise, is sampled from the original: a real alternative."""
+    sites = analyses_of(_program(IN_NOISE), ON).sites
+    assert [s.kind for s in sites] == ["noise", "call", "sampled"]
+    assert sites[2].node.type == ir.VEC3  # the whole smoothstep of the noise
 
 
 def test_a_single_sdf_union_is_not_a_sampled_site() -> None:

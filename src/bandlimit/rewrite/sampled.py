@@ -238,9 +238,14 @@ def sampled_roots(root: Node, varies: Varies, structure: ValueStructure | None,
     through those; none of them in `taken` (the special sites and what lies inside them)."""
     order = topological(root)
     users = _users(order)
-    chains = [n for n in reduction_roots(order, users, varies) if n not in taken]
+    every = reduction_roots(order, users, varies)
+    chains = [n for n in every if n not in taken]
     cells = per_cell_roots(order, users, structure) if structure is not None else []
     under = interior(root, chains) if chains else frozenset()
     found = set(chains) | {n for n in cells if n not in under and n not in taken}
-    found |= {n for n in downstream_roots(order, users, found, varies) if n not in taken}
+    # a reduction inside a noise site is no site itself, but what depends on the input only
+    # through it is, outside the noise: sampled from the original, it replaces the noise's
+    # form (a real alternative for verification, not a tie)
+    found |= {n for n in downstream_roots(order, users, found | set(every), varies)
+              if n not in taken}
     return [n for n in order if n in found]
