@@ -32,4 +32,4 @@ BENCH_TUNE_S: Final = 90.0  # `bench`: seconds per tune of a 16-site shader (sca
 # --- the sampled rule (rewrite/sampled.py; docs/builtins.md, "Sampled sites") ---------------
 SAMPLES_MIN: Final = 2  # offsets a sampled site may average: the search's per-site choice
 SAMPLES_MAX: Final = 8
-SAMPLES_DEFAULT: Final = 8  # the smallest k within 1.4x of 16 spp's L2 on most cellular shaders
+SAMPLES_DEFAULT: Final = 8  # 0.83-1.5x 16 spp's L2 at about half its instructions
