@@ -26,15 +26,18 @@ Eligible sites (`sampled_roots`), found only under `RewriteOptions.sampled`:
   ends a chain of at least `MIN_CHAIN` such nodes (a loop's running minimum; a single
   `min(a, b)` of two SDFs is not one) and whose value is used outside the chain;
 - *per-cell values*: a maximal piecewise-constant float value built on a hash
-  (`analysis/value_structure.py`), e.g. a random colour per tile, not under a reduction;
+  (`analysis/value_structure.py`), e.g. a random colour per tile, not under a reduction and
+  not meeting the point inside its cell (`_meets_position`);
 - *their downstream*: a maximal value that depends on the input only through those and is not
   affine in them (the crack line `smoothstep(0.0, 0.1, sqrt(f2) − sqrt(f1))`): a second,
   heavier choice for the same residue, since a smooth rule on the sampled mean of F2 − F1 still
   double-counts the spread; when that value is the whole output, the site is k-sample
   supersampling with the stratified offsets, at k/16 of the baseline's cost.
 
-Their sites are numbered after every other site, so turning the rule on leaves the other
-sites' indices (and the search's genomes) as they were.
+None lies inside a Gabor or lattice-noise site (`rewrite/sites.py`); a reduction inside a
+noise still gives its downstream beyond the noise. The sites are numbered after every other
+site, so turning the rule on leaves the other sites' indices (and the search's genomes) as
+they were.
 """
 
 from __future__ import annotations
