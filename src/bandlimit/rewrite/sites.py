@@ -4,7 +4,9 @@ Beyond the generic kinds of `analysis/candidates.py` (built-in calls, products, 
 
 - `texture`: `texture(sampler, uv)` with a varying `uv` (→ `textureGrad` with the footprint);
 - `gabor`: a Gabor kernel product (`analysis/gabor.py`; → its exact Gaussian convolution);
-- `noise`: an inlined call that is lattice noise (`analysis/lattice.py`; → its attenuation).
+- `noise`: an inlined call that is lattice noise (`analysis/lattice.py`; → its attenuation);
+- `sampled` (with `RewriteOptions.sampled`): a residue with no closed form, a loop's min-distance
+  reduction or a per-cell hash value (`sampled.py`; → its average at k offsets), numbered last.
 
 A Gabor or noise site stands for everything it is made of: the sites inside it (reachable
 from the result only through it) are not candidates of their own. Nodes that feed a hash are
@@ -19,7 +21,7 @@ it smooths (`rules.Matched`), and the composite pattern rooted at it (`patterns.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Collection, Mapping
 from dataclasses import dataclass, field, replace
 
 import bandlimit.ir as ir
@@ -53,6 +55,7 @@ from bandlimit.rewrite.distance_sites import match_distance
 from bandlimit.rewrite.options import RewriteOptions
 from bandlimit.rewrite.patterns import match_pattern
 from bandlimit.rewrite.rules import Matched, match_call
+from bandlimit.rewrite.sampled import sampled_roots
 
 Varies = Callable[[Node], bool]
 Dependence = Mapping[Node, frozenset[int]]
@@ -168,8 +171,17 @@ def site_table(root: Node, point: Node, options: RewriteOptions,
         numbered = _with_patterns(numbered, lambda n: bool(dependence[n]))
     if structure is not None:
         numbered = _with_forms(numbered, structure)
-    live = {s.node for s in numbered}
-    return SiteTable(numbered, {n: k for n, k in gabor.items() if n in live},
+    if options.sampled:  # numbered last: the other sites keep their indices
+        numbered += _sampled_sites(root, len(numbered), dependence, structure,
+                                   special | inside, cells)
+    return _table(numbered, gabor, noise, cells)
+
+
+def _table(sites: list[Site], gabor: Mapping[Node, GaborKernel],
+           noise: Mapping[Node, LatticeNoise], cells: Mapping[Node, CellFunction]) -> SiteTable:
+    """The sites and what their special kinds matched, for the sites that are left."""
+    live = {s.node for s in sites}
+    return SiteTable(sites, {n: k for n, k in gabor.items() if n in live},
                      {n: f for n, f in noise.items() if n in live},
                      {n: f for n, f in cells.items() if n in live})
 
@@ -186,6 +198,19 @@ def _structured(root: Node, sites: list[Site], structure: ValueStructure,
     sites = sorted(sites + [Site(0, n, "cell", "cell") for n in cells], key=_order(root))
     soft = past_hard_edges(root, [s.node for s in sites if s.kind == "select"])
     return [s for s in sites if s.node in soft], cells
+
+
+def _sampled_sites(root: Node, first: int, dependence: Dependence,
+                   structure: ValueStructure | None, taken: Collection[Node],
+                   cells: Collection[Node]) -> list[Site]:
+    """The sampled rule's sites (`sampled.py`), numbered from `first`, none inside a Gabor or
+    lattice-noise site (`taken`). Inside a noise that verification keeps, a sampled site
+    changes nothing the attenuation leaves and costs k copies, and verification keeps such
+    ties (Book of Shaders 3d-cnoise: 774 → 6766 instructions, above 16 spp's 5474). A per-cell
+    value that is a `cell` site already (`cells`: its kernel-weighted average) is not offered."""
+    roots = [n for n in sampled_roots(root, lambda n: bool(dependence[n]), structure, taken)
+             if n not in cells]  # a per-cell value that is a `cell` site already
+    return [Site(first + i, n, "sampled", "sampled") for i, n in enumerate(roots)]
 
 
 def _noises(root: Node, point: Node, options: RewriteOptions,
@@ -327,6 +352,8 @@ def site_argument(site: Site, table: SiteTable) -> Node:
         return table.gabor[site.node].d
     if site.kind == "noise":
         return table.noise[site.node].lattice
+    if site.kind == "sampled":
+        return site.node
     if isinstance(site.matched, Matched):
         return site.matched.smoothed
     return site.node.args[0]
