@@ -122,6 +122,9 @@ class Rendered:
     values: dict[str, np.ndarray]  # (n, 4): the four lanes
 
 
+CHUNK = 32
+
+
 @functools.cache
 def rendered() -> Rendered:
     rng = np.random.default_rng(3)
@@ -131,7 +134,11 @@ def rendered() -> Rendered:
     for i, case in enumerate(CASES):
         args, _ = per_rule[case.rule.name]
         data[i, :, : args.shape[1]] = args
-    out = draw_with_data(fragment_source(CASES), data)
+    # Drawn in chunks: one program with all 82 cases gave wrong bl_powp/bl_sqrt values on
+    # llvmpipe (426 off at x = 1e4), while every program of up to 78 of them, or of the two
+    # alone, is right; not diagnosed further (issue 14's note).
+    out = np.concatenate([draw_with_data(fragment_source(CASES[k:k + CHUNK]), data[k:k + CHUNK])
+                          for k in range(0, len(CASES), CHUNK)])
     return Rendered(
         {c.helper: per_rule[c.rule.name][0] for c in CASES},
         {c.helper: per_rule[c.rule.name][1] for c in CASES},

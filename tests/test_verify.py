@@ -87,8 +87,9 @@ def _kept(result: object) -> tuple[int, ...]:
     return tuple(s.index for s in result.sites if s.kept)  # type: ignore[attr-defined]
 
 
-@pytest.mark.parametrize("name, text", [("floor_fract", FLOOR_FRACT), ("ceil_fract", CEIL_FRACT),
-                                        ("dots3", DOTS3)])
+# (dots3 was a third: since the distance rules, `dot(pos, pos)` of a fract polynomial has its
+# moments, and its unverified output is no longer worse: 0.052 against 1 spp's 0.38 unseen.)
+@pytest.mark.parametrize("name, text", [("floor_fract", FLOOR_FRACT), ("ceil_fract", CEIL_FRACT)])
 def test_shaders_the_compiler_makes_worse_are_not_worse_on_unseen_views(name: str, text: str) -> None:
     program = _program(text, name)
     every = tuple(s.index for s in compile_program(program).sites)
@@ -188,15 +189,15 @@ def test_compile_json_reports_sites_decisions_l2s_and_timings(
 
 def test_no_verify_gives_the_unverified_output_byte_for_byte(
         tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    shader = tmp_path / "dots3.glsl"
-    shader.write_text(DOTS3)
+    shader = tmp_path / "clamp_pulse.glsl"
+    shader.write_text(CLAMP_PULSE)
     plain, verified = tmp_path / "plain.glsl", tmp_path / "verified.glsl"
     assert main(["compile", str(shader), "-o", str(plain), "--no-verify"]) == 0
     text = capsys.readouterr().out
-    assert "verified" not in text and "2 candidate sites, 2 replaced" in text
+    assert "verified" not in text and "4 candidate sites, 4 replaced" in text
     assert plain.read_text() == compile_program(load_shader(shader)).glsl
     assert main(["compile", str(shader), "-o", str(verified)]) == 0
-    assert verified.read_text() != plain.read_text()  # verification dropped the fract
+    assert verified.read_text() != plain.read_text()  # verification dropped the harmful fract
 
 
 def test_selection_drops_a_harmful_site_and_keeps_the_rest() -> None:
