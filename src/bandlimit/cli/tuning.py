@@ -206,7 +206,6 @@ def run_bench(args: argparse.Namespace, out: Console) -> int:
 
     from bandlimit.bench import run_bench
     from bandlimit.bench.table import markdown, to_json
-    from bandlimit.files import write_atomic
     from bandlimit.shaders import suite
 
     names = tuple(n.strip() for n in args.shaders.split(",") if n.strip()) if args.shaders else ()
@@ -239,13 +238,7 @@ def run_bench(args: argparse.Namespace, out: Console) -> int:
         documents.append(to_json(result))  # its options name the geometry
     table = "\n".join(tables)
     document = json.dumps(documents[0] if len(documents) == 1 else documents, indent=1) + "\n"
-    if args.out:
-        write_atomic(Path(args.out) / "table.md", table)
-        write_atomic(Path(args.out) / "bench.json", document)
-    if args.json:
-        write_atomic(args.json, document)
-    out.print(table, markup=False, highlight=False, soft_wrap=True)
-    return 0
+    return _write_bench(args, table, document, out)
 
 
 def _bench_options(args: argparse.Namespace, names: tuple[str, ...], geometry: GeometryName
@@ -279,7 +272,6 @@ def run_corpus_bench(args: argparse.Namespace, out: Console, names: tuple[str, .
     from bandlimit.bench.corpus import CorpusOptions, run_corpus
     from bandlimit.bench.corpus_table import markdown, to_json
     from bandlimit.bench.pool import Placement
-    from bandlimit.files import write_atomic
 
     options = CorpusOptions.quick() if args.quick else CorpusOptions()
     if args.tune_s is not None or args.no_tune:
@@ -289,13 +281,7 @@ def run_corpus_bench(args: argparse.Namespace, out: Console, names: tuple[str, .
                         placement=Placement(args.jobs, args.ray))
     table = markdown(result)
     document = json.dumps(to_json(result), indent=1) + "\n"
-    if args.out:
-        write_atomic(Path(args.out) / "table.md", table)
-        write_atomic(Path(args.out) / "bench.json", document)
-    if args.json:
-        write_atomic(args.json, document)
-    out.print(table, markup=False, highlight=False, soft_wrap=True)
-    return 0
+    return _write_bench(args, table, document, out)
 
 
 def add_bench(sub: Subparsers) -> None:
@@ -327,3 +313,16 @@ def add_bench(sub: Subparsers) -> None:
     p.add_argument("--out", metavar="DIR",
                    help="write table.md, bench.json and one figure per shader")
     p.set_defaults(func=run_bench)
+
+
+def _write_bench(args: argparse.Namespace, table: str, document: str, out: Console) -> int:
+    """A bench's table and JSON to --out and --json, and the table to the console."""
+    from bandlimit.files import write_atomic
+
+    if args.out:
+        write_atomic(Path(args.out) / "table.md", table)
+        write_atomic(Path(args.out) / "bench.json", document)
+    if args.json:
+        write_atomic(args.json, document)
+    out.print(table, markup=False, highlight=False, soft_wrap=True)
+    return 0

@@ -97,6 +97,11 @@ def error_time_plot(results: ShaderResults, dpi: int = 110) -> bytes:
     ax.set_xlabel(f"frame time (ms, {results.clock} clock{size})")
     ax.set_ylabel("L2 error vs ground truth")
     ax.set_title(f"{results.name}: error vs run time", fontsize=10)
+    return _png(fig, ax)
+
+
+def _png(fig: Figure, ax: Any) -> bytes:
+    """The figure as PNG bytes, with the grid and legend every plot here draws."""
     ax.grid(True, which="both", linewidth=0.3, alpha=0.5)
     ax.legend(fontsize=7, loc="best")
     fig.tight_layout()
@@ -150,9 +155,4 @@ def pareto_plot(data: ParetoData, title: str, dpi: int = 110) -> bytes:
     ax.set_xlabel("static cost / 16 spp (SPIR-V ops, heaviest path)")
     ax.set_ylabel("L2 error (training views)")
     ax.set_title(f"{title}: error vs static cost", fontsize=10)
-    ax.grid(True, which="both", linewidth=0.3, alpha=0.5)
-    ax.legend(fontsize=7, loc="best")
-    fig.tight_layout()
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png")
-    return buf.getvalue()
+    return _png(fig, ax)
