@@ -147,6 +147,8 @@ def test_rendered_output_is_finite_and_no_worse_than_one_sample() -> None:
 # linearised footprint width of `a` there spans −1..1 and the band-limited clamp gives 0.39
 # instead of π/2. No verification view has that defect in sight (docs/compiler.md,
 # "Verification"); the footprint model at grazing angles is the root cause, not verification.
+# It passed in the fourth session's `scripts/fuzz_programs.py 2000 --unseen` (tree b4d9a37);
+# it stays excused here until CI has seen it pass, since the cause is not fixed.
 KNOWN_UNSEEN = {"seed 92"}
 
 
