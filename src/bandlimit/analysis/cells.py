@@ -12,10 +12,11 @@ A *cell function* here is a maximal such sub-expression: float-valued, varying, 
 constant, whose every path to the input passes through a `floor` of a non-piecewise value
 (its `cells`), with at most `MAX_COMPONENTS` cell components in all (3 cells per component:
 9 evaluations of `f` in 2D) and at most `MAX_NODES` nodes above the cells (the cost of one
-evaluation). Anything else that makes a piecewise value from a varying one (a comparison,
-`step`, `ceil` of a varying value) is not a cell id this rule knows: such a value is left
-alone. `mean` samples `f` over random cells (numpy, `numeric.py`), where `f` can be evaluated,
-for the fade to the mean under wide footprints.
+evaluation), and which meets no position inside its cell on the way to the output
+(`_mixed_within_cells`). Anything else that makes a piecewise value from a varying one (a
+comparison, `step`, `ceil` of a varying value) is not a cell id this rule knows: such a value
+is left alone. `mean` samples `f` over random cells (numpy, `numeric.py`), where `f` can be
+evaluated, for the fade to the mean under wide footprints.
 """
 
 from __future__ import annotations
@@ -109,11 +110,13 @@ def _mixed_within_cells(order: list[Node], functions: list[CellFunction],
                         structure: ValueStructure) -> set[Node]:
     """The functions whose value meets a position inside its cell on the way to the output: a
     node that depends both on a cell id `floor(a)` and on `a` (or a part of it) other than
-    through it
-    (value noise's corners interpolated by `fract(a)`, a Voronoi point's offset `a − centre`,
-    a truchet tile's orientation choosing its arcs). The per-cell value is then an ingredient
-    of a pattern inside the cell, and its own average is not the average of what is drawn.
-    (A tile colour times a gradient in `p.y` is no such mix: `p.y` does not pass through `a`.)"""
+    through it (value noise's corners interpolated by `fract(a)`, a Voronoi point's offset
+    `a − centre`, a truchet tile's orientation choosing its arcs). The per-cell value is then
+    an ingredient of a pattern inside the cell, and its own average is not the average of what
+    is drawn. (A tile colour times a gradient in `p.y` is no such mix: `p.y` does not pass
+    through `a`.)"""
+    if not functions:
+        return set()
     nodes = {f.node for f in functions}
     carries: dict[Node, set[Node]] = {}
     for n in order:
