@@ -317,3 +317,14 @@ def test_an_animated_shader_is_verified_at_several_times() -> None:
     assert output <= 1.02 * one_spp + 1e-3
     json_times = verified.to_json()["settings"]["times"]  # type: ignore[index]
     assert json_times == list(times)
+
+
+def test_a_site_kept_by_its_unit_but_under_a_dropped_select_says_why() -> None:
+    """The selection kept the unit, but the emitted set leaves the site out (it sits only under
+    the condition of a select the set drops: `rewrite.sites.past_hard_selects`)."""
+    from bandlimit.search.prune import Comparison
+    from bandlimit.search.verdict import _reason
+    d = Comparison(True, Score(0.1, 0), Score(0.2, 0), "forward")
+    assert _reason(d, False, False).startswith("dropped: it reaches the output only through")
+    assert _reason(d, True, False) == "kept: lower error with it"
+    assert _reason(d, False, True) == "dropped: the output is the original"

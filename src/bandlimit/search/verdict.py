@@ -76,6 +76,8 @@ def _reason(d: Comparison | None, kept: bool, fell_back: bool) -> str:
         return "not verified"
     if not kept and d.kept and fell_back:
         return "dropped: the output is the original"
+    if not kept and d.kept:  # its unit stayed, but the site sits under a select left hard
+        return "dropped: it reaches the output only through the condition of a dropped select"
     w = d.with_unit
     if kept:
         return "kept: lower error with it" if d.phase == "forward" else "kept: no better without it"
