@@ -67,7 +67,7 @@ def _slice(node: Node, structure: ValueStructure) -> tuple[list[Node], list[Node
         kind = structure.of(n)
         if kind == Structure.UNIFORM:
             continue
-        if kind > Structure.PIECEWISE or n.op in (Op.INPUT, Op.UNIFORM):
+        if kind > Structure.PIECEWISE:  # the input itself is general
             return None
         above.append(n)
         if len(above) > MAX_NODES:
@@ -98,7 +98,7 @@ def cell_functions(root: Node, structure: ValueStructure, sites: Collection[Node
         if found is None:
             continue
         above, cells = found
-        fn = CellFunction(n, tuple(sorted(set(cells), key=position.__getitem__)))
+        fn = CellFunction(n, tuple(sorted(cells, key=position.__getitem__)))  # distinct: `seen`
         if (fn.cells and fn.components <= MAX_COMPONENTS
                 and n not in inside and not any(a in sites for a in (*above, *cells))):
             out.append(fn)

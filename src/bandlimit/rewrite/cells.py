@@ -35,9 +35,10 @@ FADE_START = 1.0
 FADE_END = 3.0
 
 
-def _weights(lim: RewriteContext, site: Site, cell: Node) -> tuple[Node, list[list[Node]]]:
+def _weights(lim: RewriteContext, site: Site, cell: Node
+             ) -> tuple[Node, list[list[Node]], list[Node]]:
     """The pixel's cell `k₀` of one `floor(a)` node and, per component, the weights of the
-    cells k₀ − 1, k₀, k₀ + 1."""
+    cells k₀ − 1, k₀, k₀ + 1 and the width of `a` (which the fade reads)."""
     a = cell.args[0]
     a_new = lim.rewritten(a)
     k0 = ir.call("floor", [a_new])
@@ -46,11 +47,13 @@ def _weights(lim: RewriteContext, site: Site, cell: Node) -> tuple[Node, list[li
     below = lim.helper("step", a.type, [k0, a_new], w, ir.sub(a_new, k0))
     above = lim.helper("step", a.type, [ir.add(k0, one), a_new], w, ir.sub(a_new, k0))
     per: list[list[Node]] = []
+    widths: list[Node] = []
     for i in range(a.type.components):
         s0 = ir.component(below, i) if a.type.is_vector else below
         s1 = ir.component(above, i) if a.type.is_vector else above
         per.append([ir.sub(ir.fconst(1.0), s0), ir.sub(s0, s1), s1])
-    return k0, per
+        widths.append(ir.component(w, i) if w.type.is_vector else w)
+    return k0, per, widths
 
 
 def _at(fn: CellFunction, cells: dict[Node, Node]) -> Node:
@@ -62,26 +65,17 @@ def _at(fn: CellFunction, cells: dict[Node, Node]) -> Node:
     return new[fn.node]
 
 
-def _widest(lim: RewriteContext, site: Site, fn: CellFunction) -> Node:
-    widths = []
-    for cell in fn.cells:
-        w = lim.width(cell.args[0], site)
-        widths += ([ir.component(w, i) for i in range(w.type.n)] if w.type.is_vector else [w])
-    out = widths[0]
-    for w in widths[1:]:
-        out = ir.call("max", [out, w])
-    return out
-
-
 def cell_average(lim: RewriteContext, site: Site, fn: CellFunction) -> Node:
     """Σ over the neighbouring cells of P(cell) · f(cell), faded to f's mean when wide."""
     centres: list[Node] = []
     weights: list[list[Node]] = []  # per component, over the offsets −1, 0, 1
     slots: list[tuple[int, int]] = []  # (cell index, component) of each weight row
+    widths: list[Node] = []
     for j, cell in enumerate(fn.cells):
-        k0, per = _weights(lim, site, cell)
+        k0, per, cell_widths = _weights(lim, site, cell)
         centres.append(k0)
         weights += per
+        widths += cell_widths
         slots += [(j, i) for i in range(len(per))]
     total: Node | None = None
     for offsets in itertools.product((-1.0, 0.0, 1.0), repeat=len(weights)):
@@ -100,7 +94,10 @@ def cell_average(lim: RewriteContext, site: Site, fn: CellFunction) -> Node:
     if m is None:
         return total
     average = ir.const(m if len(m) > 1 else m[0], fn.node.type)
-    fade = ir.call("clamp", [ir.div(ir.sub(ir.fconst(FADE_END), _widest(lim, site, fn)),
+    widest = widths[0]
+    for w in widths[1:]:
+        widest = ir.call("max", [widest, w])
+    fade = ir.call("clamp", [ir.div(ir.sub(ir.fconst(FADE_END), widest),
                                     ir.fconst(FADE_END - FADE_START)),
                              ir.fconst(0.0), ir.fconst(1.0)])
     return ir.call("mix", [average, total, fade if fn.node.type.is_scalar
