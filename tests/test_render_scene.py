@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from bandlimit.render.sampling import Sampling, sample_table
-from bandlimit.render.scene import SCENE, View, footprint, pixel_centres
+from bandlimit.render.scene import GEOMETRIES, SCENE, View, footprint, pixel_centres, scene_for, training_scene
 
 ALL = SCENE.views("all")
 
@@ -35,6 +35,23 @@ def test_plane_fills_the_image_and_no_ground_truth_sample_sees_the_sky(view: Vie
     for seed in (1, 2):  # evaluate's two ground-truth seeds: every offset stays below the horizon
         table = sample_table(Sampling("gaussian", 2048, seed))
         assert np.hypot(table[..., 0], table[..., 1]).max() < margin + 0.5
+
+
+@pytest.mark.parametrize("geometry", GEOMETRIES)
+def test_tune_trains_on_varied_views_none_of_which_the_bench_scores(geometry: str) -> None:
+    training, held_out = training_scene(geometry), scene_for(geometry)  # type: ignore[arg-type]
+    assert len(training.train) == len(training.validation) == 5
+    mine = {v.key() for v in training.views("all")}
+    assert len(mine) == 10 and mine.isdisjoint(v.key() for v in held_out.views("all"))
+    for views in (training.train, training.validation):  # tilt and height vary within each set
+        assert len({v.pitch_deg for v in views}) >= 4 and len({v.height for v in views}) == 5
+    assert all(v.geometry == geometry for v in training.views("all"))
+
+
+@pytest.mark.parametrize("view", training_scene().views("all"),
+                         ids=lambda v: f"yaw{v.yaw_deg:g}h{v.height:g}p{v.pitch_deg:g}")
+def test_no_training_view_of_the_plane_sees_the_sky(view: View) -> None:
+    assert view.horizon_margin(256, 256) > 0
 
 
 def test_rays_above_the_horizon_are_rejected() -> None:

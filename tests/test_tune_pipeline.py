@@ -22,7 +22,7 @@ from bandlimit.render.context import gl_context
 from bandlimit.render.groundtruth import GroundTruthCache, ground_truth
 from bandlimit.render.metrics import score
 from bandlimit.render.sampling import Renderer
-from bandlimit.render.scene import SCENE
+from bandlimit.render.scene import training_scene
 from bandlimit.sources import shade_source
 from bandlimit.search.genetic import GeneticOptions
 from bandlimit.search.log import tune_log
@@ -133,7 +133,7 @@ def test_specialized_output_scores_what_the_log_says(cache: GroundTruthCache) ->
     original = Renderer(shade_source(path), SMALL.resolution)
     specialized = Renderer(result.glsl, SMALL.resolution)  # shade input: shade_bl output
     for which in ("train", "validation"):
-        views = SCENE.views(which)
+        views = training_scene().views(which)  # what tune fits and guards on
         truth = [ground_truth(original, v, SMALL.gt_spp, SMALL.gt_seed, cache=cache) for v in views]
         l2 = score([specialized.render(v) for v in views], truth).l2
         logged = getattr(result.errors["tuned"], which)

@@ -40,7 +40,7 @@ from bandlimit.render.evaluate import HARNESS_SHADER
 from bandlimit.render.groundtruth import GroundTruthCache, ground_truth
 from bandlimit.render.metrics import noise_floor, score
 from bandlimit.render.sampling import Renderer, Sampling
-from bandlimit.render.scene import View, scene_for
+from bandlimit.render.scene import View, scene_for, training_scene
 from bandlimit.render.timing import time_methods
 from bandlimit.search.budget import CostBound
 from bandlimit.search.genetic import GeneticOptions
@@ -171,7 +171,7 @@ def _tune(program: Program, config: str, options: BenchOptions, budget: float,
         baseline_spp=SPP, rewrite=CONFIGS[config],
         cost=CostBound(options.max_cost, options.max_cost_16spp) if config == "ours"
         else CostBound()), textures=textures, cache=cache,
-        scene=scene_for(options.geometry))
+        scene=training_scene(options.geometry))
 
 
 def _summary(result: TuneResult) -> TuneSummary:

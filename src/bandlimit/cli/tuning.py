@@ -62,7 +62,7 @@ def tune_options(args: argparse.Namespace) -> TuneOptions:
 def run_tune(args: argparse.Namespace, out: Console) -> int:
     from bandlimit.files import STDOUT, check_output_path, write_atomic
     from bandlimit.front.glsl import load_shader
-    from bandlimit.render.scene import scene_for
+    from bandlimit.render.scene import training_scene
     from bandlimit.search.log import write_log
     from bandlimit.search.progress import RichProgress
     from bandlimit.search.tune import tune
@@ -89,7 +89,7 @@ def run_tune(args: argparse.Namespace, out: Console) -> int:
     program = load_shader(path, entry=args.entry)
     uniforms = frozenset(summarize(program).uniforms)
     with RichProgress(plain_console(stderr=True)) as bars:
-        result = tune(program, options, progress=bars, scene=scene_for(args.geometry),
+        result = tune(program, options, progress=bars, scene=training_scene(args.geometry),
                       **render_inputs(args, declared=uniforms))  # type: ignore[arg-type]
     write_atomic(args.output, result.glsl, inputs=[path])
     write_log(log_path, result, str(path), inputs=(path,))

@@ -19,8 +19,9 @@ intersections and attributes are `render/geometry.py`'s GLSL) are seen from an *
 a view's `geometry` names the surface, and then `height` is the eye's distance from the
 object's centre (the origin), `pitch_deg` its elevation above the z = 0 plane and `yaw_deg`
 its azimuth; the camera looks at the centre (`origin` is unused). `scene_for(geometry)` gives
-each geometry's ten views. A plane view's key is what it was before geometries existed, so
-the plane's cached ground truths stay valid.
+each geometry's ten views, `training_scene(geometry)` the ten other views `tune` fits on
+(the bench and `eval` score on `scene_for`'s, held out). A plane view's key is what it was
+before geometries existed, so the plane's cached ground truths stay valid.
 """
 
 from __future__ import annotations
@@ -189,6 +190,39 @@ _ORBITS: dict[GeometryName, tuple[tuple[float, float], tuple[float, float]]] = {
     "hyperboloid": ((6.0, 20.0), (6.4, 35.0)),
     "torus": ((4.6, 35.0), (5.0, 50.0)),
 }
+
+
+# What `tune` fits on (issue 14, item 6): views that vary the tilt and the height (or, on an
+# object, the elevation and the distance) as well as the yaw, and share no view with
+# `scene_for`'s, so that the bench's and `eval`'s views are never used in training and score
+# the tuned output held out. Fitting on `SCENE`'s five yaws at one height and pitch overfit it:
+# tuned coefficients that helped there made other scenes worse than the untuned compile.
+# Each entry: (height or distance factor, pitch or elevation in degrees) of view k, yaw
+# 5 + 72k for training and 41 + 72k for the validation guard. Pitches stay ≥ 21.14° (the plane's
+# default, the horizon just above the image), so no view shows sky.
+_PLANE_TRAINING = ((16.0, 21.14), (8.0, 32.0), (28.0, 23.0), (5.0, 50.0), (12.0, 38.0))
+_PLANE_GUARD = ((12.0, 21.14), (20.0, 27.0), (7.0, 40.0), (36.0, 22.0), (10.0, 60.0))
+_ORBIT_TRAINING = ((1.0, 5.0), (1.2, 20.0), (0.95, 35.0), (1.1, 50.0), (1.3, 65.0))
+_ORBIT_GUARD = ((1.15, 12.0), (1.0, 28.0), (1.25, 42.0), (0.95, 58.0), (1.05, 0.0))
+
+
+def training_scene(geometry: GeometryName = "plane") -> Scene:
+    """The views `tune` trains on and guards with (its `train` and `validation`): other
+    yaws, tilts and heights than `scene_for(geometry)`'s, which stay held out."""
+    if geometry == "plane":
+        def plane(yaw0: float, rows: tuple[tuple[float, float], ...]) -> tuple[View, ...]:
+            return tuple(View(yaw_deg=yaw0 + 72.0 * k, height=h, pitch_deg=e)
+                         for k, (h, e) in enumerate(rows))
+        return Scene(train=plane(5.0, _PLANE_TRAINING), validation=plane(41.0, _PLANE_GUARD))
+    if geometry not in _ORBITS:
+        raise ValueError(f"unknown geometry {geometry!r} ({', '.join(GEOMETRIES)})")
+    (train_d, _), (val_d, _) = _ORBITS[geometry]
+
+    def orbit(yaw0: float, d: float, rows: tuple[tuple[float, float], ...]) -> tuple[View, ...]:
+        return tuple(View(yaw_deg=yaw0 + 72.0 * k, height=d * f, pitch_deg=e, geometry=geometry)
+                     for k, (f, e) in enumerate(rows))
+    return Scene(train=orbit(5.0, train_d, _ORBIT_TRAINING),
+                 validation=orbit(41.0, val_d, _ORBIT_GUARD))
 
 
 def scene_for(geometry: GeometryName = "plane") -> Scene:

@@ -45,7 +45,7 @@ from bandlimit.render.groundtruth import GroundTruthCache, ground_truth
 from bandlimit.render.metrics import score
 from bandlimit.render.quad import UniformValue
 from bandlimit.render.sampling import Renderer, Sampling
-from bandlimit.render.scene import SCENE, Scene, View
+from bandlimit.render.scene import Scene, View, training_scene
 from bandlimit.rewrite.bandlimit import RewriteOptions
 from bandlimit.rewrite.liveness import SiteLiveness
 from bandlimit.search.budget import (
@@ -191,9 +191,12 @@ class _Space:
 
 def tune(program: Program, options: TuneOptions = TuneOptions(), *,
          uniforms: Mapping[str, UniformValue] | None = None,
-         textures: Mapping[str, np.ndarray] | None = None, scene: Scene = SCENE,
+         textures: Mapping[str, np.ndarray] | None = None, scene: Scene | None = None,
          cache: GroundTruthCache | None = None, progress: TuneProgress | None = None) -> TuneResult:
-    """Search sites and coefficients of a lowered program against its ground truth."""
+    """Search sites and coefficients of a lowered program against its ground truth, on
+    `scene`'s training views with its validation views as the guard (default: the plane's
+    `training_scene`, which shares no view with the bench's and `eval`'s)."""
+    scene = scene or training_scene()
     report = progress or TuneProgress()
     clock = _Clock(options.budget_s)
     ctx = gl_context()
