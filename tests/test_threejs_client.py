@@ -17,9 +17,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from bandlimit.compiler import CompileOptions, compile_program
-from bandlimit.front.glsl import load_shader
 from bandlimit.glslang import errors
+from bandlimit.inputs import THREE_FRAGMENT_PRELUDE
 from bandlimit.report.browser import OpenPage
 from bandlimit.report.threejs import (
     GEOMETRIES,
@@ -29,10 +28,12 @@ from bandlimit.report.threejs import (
     MissingThreeJs,
     ThreeOptions,
     check_page,
-    fragment_shader,
+    bandlimited_material,
+    material_shader,
     measure,
     measured_pixels,
     page_config,
+    scale_of,
     write_page,
 )
 from bandlimit.shaders import builtin_path
@@ -65,16 +66,19 @@ def test_the_pinned_version_is_installed() -> None:
         assert installed["version"] == pinned
 
 
-def test_page_shaders_are_the_compilers_and_validate() -> None:
+def test_page_shaders_are_the_compilers_drop_ins_and_validate() -> None:
     config = page_config(ThreeOptions(materials=("checker2",)))
-    ours = compile_program(load_shader(builtin_path("checker2")),
-                           CompileOptions(target="es300", as_shade=True)).glsl
+    original = config["materials"]["checker2/original"]["fragment"]
+    assert original == material_shader("checker2") and "varying vec2 vUv;" in original
+    ours = bandlimited_material("checker2", original, scale_of(GEOMETRIES["sphere"], "checker2"))
     fragment = config["materials"]["checker2/bandlimited"]["fragment"]
-    assert fragment == fragment_shader(ours, True)
-    assert "shade_bl(p, dFdx(p), dFdy(p))" in fragment
+    assert fragment == ours.glsl  # the compiler's output as it is: no adapter around it
+    assert "gl_FragColor = shade_bl(vUv, dFdx(vUv), dFdy(vUv));" in fragment
+    assert config["materials"]["checker2/bandlimited"]["sites"]  # verification kept sites
+    assert "varying vec2 vUv;" in config["vertexShader"]
     for material in config["materials"].values():
-        # three.js prepends `#version 300 es` and the precision for glslVersion: GLSL3
-        assert errors("#version 300 es\nprecision highp float;\n" + material["fragment"]) == []
+        # three.js's ShaderMaterial prefix: `#version 300 es`, `varying` as `in`, precision
+        assert errors(THREE_FRAGMENT_PRELUDE + material["fragment"]) == []
 
 
 def test_measured_pixels_mask_uv_jumps_not_seams() -> None:

@@ -14,10 +14,12 @@ from bandlimit.back.targets import TRANSLATED
 from bandlimit.cli.arguments import (
     Subparsers,
     add_entry,
+    add_render_inputs,
     add_shader,
     add_sigma,
     add_target,
     print_warnings,
+    render_inputs,
     resolve_shader_path,
 )
 from bandlimit.defaults import SAMPLES_DEFAULT, SAMPLES_MAX, SAMPLES_MIN
@@ -85,6 +87,7 @@ def run_compile(args: argparse.Namespace, out: Console) -> int:
     from bandlimit.files import check_output_path, write_atomic
     from bandlimit.front.glsl import load_shader
     from bandlimit.search.verify import VerifyOptions, verified_compile
+    from bandlimit.summary import summarize
 
     note_missing_glslang()
     path = resolve_shader_path(args.shader)
@@ -96,7 +99,9 @@ def run_compile(args: argparse.Namespace, out: Console) -> int:
                                sampled=args.sampled is not None,
                                samples=args.sampled or SAMPLES_DEFAULT),
         sites=args.sites, target="glsl330" if translated else args.target, as_shade=translated)
-    result = verified_compile(program, options, None if args.no_verify else VerifyOptions())
+    inputs = render_inputs(args, declared=frozenset(summarize(program).uniforms))
+    result = verified_compile(program, options, None if args.no_verify else VerifyOptions(),
+                              **inputs)  # type: ignore[arg-type]
     data = translate(result.glsl, args.target).data if translated else result.glsl
     write_atomic(args.output, data, inputs=[path])
     print_warnings(result.warnings)
@@ -139,6 +144,7 @@ def add_compile(sub: Subparsers) -> None:
     p.add_argument("--no-verify", action="store_true",
                    help="skip verification (a quick render that switches off sites "
                         "that make it worse)")
+    add_render_inputs(p)  # the values verification draws with (the host's)
     p.add_argument("--json", action="store_true", help="print the report as one JSON object")
     p.add_argument("--dump", choices=STAGES, default=None,
                    help="print a pipeline stage (candidate sites, their footprints, the input IR, "

@@ -76,7 +76,7 @@ function materialFor(key) {
     const uniforms = {bl_scale: {value: new THREE.Vector2(0, 0)}};
     for (const t of m.textures) uniforms[t.uniform] = {value: textures[t.texture]};
     materials[key] = new THREE.ShaderMaterial({
-      glslVersion: THREE.GLSL3, vertexShader: config.vertexShader, fragmentShader: m.fragment,
+      vertexShader: config.vertexShader, fragmentShader: m.fragment,  // the ShaderMaterial form
       uniforms, side: THREE.FrontSide});
   }
   return materials[key];

@@ -29,15 +29,16 @@ import numpy as np
 from scipy.ndimage import binary_dilation
 
 from bandlimit.back.glsl import EmitOptions, emit_program
-from bandlimit.compiler import CompileOptions, compile_program
+from bandlimit.compiler import CompileOptions
 from bandlimit.defaults import BASELINE_SPP, GROUND_TRUTH_SEED, SIGMA
 from bandlimit.files import write_atomic
-from bandlimit.front.glsl import load_shader
+from bandlimit.front.glsl import load_shader, parse_shader
 from bandlimit.render.images import write_png
 from bandlimit.render.metrics import l2_error
 from bandlimit.render.sampling import Sampling, sample_table
 from bandlimit.render.scene import Camera
 from bandlimit.report.browser import OpenPage, chromium, open_page
+from bandlimit.search.verify import VerifiedResult, VerifyOptions, verified_compile
 from bandlimit.shaders import builtin_path
 from bandlimit.textures import SHADER_TEXTURES, generated_texture
 
@@ -46,36 +47,31 @@ MATERIALS = ("checker2", "circles1", "brick")
 # p-units per period of each material's pattern: bl_scale = the geometry's periods × this
 MATERIAL_PERIOD: Mapping[str, float] = {"checker2": 1.0, "circles1": 0.1, "brick": 1.0}
 METHODS = ("1spp", f"{BASELINE_SPP}spp", "bandlimited")
-VERTEX_SHADER = """out vec2 vUv;
+# three.js `ShaderMaterial` form (no `glslVersion`): three.js prepends `#version 300 es` and
+# maps `varying`/`gl_FragColor` (`bandlimit.inputs.THREE_FRAGMENT_PRELUDE`), the form the
+# compiler reads and writes back as a drop-in.
+VERTEX_SHADER = """varying vec2 vUv;
 void main() {
     vUv = uv;
     gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
 }
 """
 # the UV parametrisation itself, for the mask of its jumps
-UV_FRAGMENT = """in vec2 vUv;
-out highp vec4 bl_fragColor;
-void main() { bl_fragColor = vec4(vUv, 0.0, 1.0); }
+UV_FRAGMENT = """varying vec2 vUv;
+void main() { gl_FragColor = vec4(vUv, 0.0, 1.0); }
 """
 UV_JUMP = 0.05  # a neighbour this far in u or v (periodically) is another part of the surface
-
-
-def fragment_shader(shade_glsl: str, bandlimited: bool) -> str:
-    """The ShaderMaterial adapter: the shade-form GLSL ES 3.00 source, then main() reading
-    `p = vUv * bl_scale` and the footprint from the hardware's derivatives of p. (The one place
-    to change when the compiler emits `in vec2 vUv` materials itself.)"""
-    call = "shade_bl(p, dFdx(p), dFdy(p))" if bandlimited else "shade(p)"
-    return f"""{shade_glsl}
+# The original material: a built-in's `shade(p)` read at `p = vUv * bl_scale`.
+MATERIAL_MAIN = """
 uniform vec2 bl_scale;
-in vec2 vUv;
-out highp vec4 bl_fragColor;
-vec4 bl_rgba(float c) {{ return vec4(vec3(c), 1.0); }}
-vec4 bl_rgba(vec3 c) {{ return vec4(c, 1.0); }}
-vec4 bl_rgba(vec4 c) {{ return vec4(c.rgb, 1.0); }}
-void main() {{
+varying vec2 vUv;
+vec4 bl_rgba(float c) { return vec4(vec3(c), 1.0); }
+vec4 bl_rgba(vec3 c) { return vec4(c, 1.0); }
+vec4 bl_rgba(vec4 c) { return vec4(c.rgb, 1.0); }
+void main() {
     vec2 p = vUv * bl_scale;
-    bl_fragColor = bl_rgba({call});
-}}
+    gl_FragColor = bl_rgba(shade(p));
+}
 """
 
 
@@ -183,23 +179,45 @@ def three_import_map(three_dir: Path) -> str:
     return json.dumps({"imports": {"three": url(module), "three/core": url(core)}})
 
 
+def material_shader(name: str) -> str:
+    """Built-in `name` as a three.js `ShaderMaterial` fragment shader: what a user hands the
+    compiler (its ES 3.00 `shade` form, then a `main()` reading the mesh's `vUv`)."""
+    path = builtin_path(name)
+    if path is None:
+        raise ValueError(f"no built-in shader {name!r}")
+    return emit_program(load_shader(path), EmitOptions(target="es300", as_kind="shade")) \
+        + MATERIAL_MAIN
+
+
+def scale_of(geometry: Geometry, material: str) -> tuple[float, float]:
+    """`bl_scale` of `material` on `geometry`: whole periods around u and v."""
+    return (geometry.periods[0] * MATERIAL_PERIOD[material],
+            geometry.periods[1] * MATERIAL_PERIOD[material])
+
+
+def bandlimited_material(name: str, material: str, scale: tuple[float, float]) -> VerifiedResult:
+    """The compiler's drop-in for `material`, as `bandlimit compile --entry main --uniform
+    bl_scale=…` writes it: verified with the host's `bl_scale` and the material's textures;
+    the output reads `vUv` and takes its footprint from `dFdx`/`dFdy` of it."""
+    textures = {u: generated_texture(t) for u, t in SHADER_TEXTURES.get(name, {}).items()}
+    return verified_compile(parse_shader(material, f"{name}.frag", "main"), CompileOptions(),
+                            VerifyOptions(), uniforms={"bl_scale": scale}, textures=textures)
+
+
 def page_config(options: ThreeOptions) -> dict[str, Any]:
     """Everything the page draws, from Python: shader strings, geometries, cameras, textures."""
     materials: dict[str, Any] = {"uv": {"fragment": UV_FRAGMENT, "textures": []}}
     texture_names: set[str] = set()
     for name in options.materials:
-        path = builtin_path(name)
-        if path is None:
-            raise ValueError(f"no built-in shader {name!r}")
-        program = load_shader(path)
-        original = emit_program(program, EmitOptions(target="es300", as_kind="shade"))
-        ours = compile_program(program, CompileOptions(target="es300", as_shade=True))
+        original = material_shader(name)
+        first = GEOMETRIES[options.geometries[0]] if options.geometries else GEOMETRIES["sphere"]
+        ours = bandlimited_material(name, original, scale_of(first, name))
         bound = [{"uniform": u, "texture": t} for u, t in SHADER_TEXTURES.get(name, {}).items()]
         texture_names.update(b["texture"] for b in bound)
-        materials[f"{name}/original"] = {"fragment": fragment_shader(original, False),
-                                         "textures": bound}
-        materials[f"{name}/bandlimited"] = {"fragment": fragment_shader(ours.glsl, True),
-                                            "textures": bound}
+        materials[f"{name}/original"] = {"fragment": original, "textures": bound}
+        materials[f"{name}/bandlimited"] = {"fragment": ours.glsl, "textures": bound,
+                                            "sites": [s.index for s in ours.result.sites
+                                                      if s.chosen]}
     textures = {}
     for name in sorted(texture_names):
         image = generated_texture(name)[::-1]  # row 0 at the bottom, as upload_texture sends it
@@ -273,8 +291,7 @@ class _Page:
 def _case(page: _Page, geometry: str, material: str, mask_uv: np.ndarray,
           images_dir: Path | None) -> CaseResult:
     opts = page.options
-    g = GEOMETRIES[geometry]
-    scale = (g.periods[0] * MATERIAL_PERIOD[material], g.periods[1] * MATERIAL_PERIOD[material])
+    scale = scale_of(GEOMETRIES[geometry], material)
     truth_offsets = offsets("gaussian", opts.gt_frames, GROUND_TRUTH_SEED, opts.sigma)
     truth, even, odd = page.images(geometry, f"{material}/original", scale, truth_offsets)
     mask = measured_pixels(truth[..., 3], mask_uv, opts.mask_radius)

@@ -360,7 +360,25 @@ def verified_compile(program: Program, options: CompileOptions = CompileOptions(
         reason = _first_line(exc)
         return _skipped(compiled, verify, reason,
                         f"cannot verify the output ({reason}); wrote it unverified", timings)
-    return _decide(program, options, compiled, verify, bench, chosen, timings, start, analyses)
+    decided = _decide(program, options, compiled, verify, bench, chosen, timings, start, analyses)
+    unset = _unset_uniforms(program, uniforms)
+    if decided.verdict is not None and decided.verdict.fell_back and unset:
+        # a scale or a colour left at 0 can make the original flat on every view, and then no
+        # site can help: say which uniforms verification drew at 0
+        names = ", ".join(f"'{n}'" for n in unset)
+        return replace(decided, warnings=decided.warnings + (
+            f"verified with uniform {names} at 0 (not given): give the values the host sets "
+            "with --uniform NAME=V",))
+    return decided
+
+
+def _unset_uniforms(program: Program, uniforms: Mapping[str, UniformValue] | None) -> list[str]:
+    """The numeric uniforms verification draws at 0: neither given, nor time-like (drawn at
+    several times), nor Shadertoy's inputs (given still-frame values), nor samplers."""
+    from bandlimit.shadertoy import INPUTS
+    given = set(uniforms or ()) | TIME_UNIFORMS | set(INPUTS)
+    return [u.name for u in program.uniforms
+            if u.name not in given and u.type.scalar in ("float", "int", "uint")]
 
 
 @dataclass(frozen=True)
