@@ -2,8 +2,9 @@
 
 One page (`threejs.html` + `threejs.js`, three.js from `clients/threejs/node_modules`, pinned
 by its package-lock.json and inlined: no network when it runs) draws a UV sphere and a torus
-knot with each material twice: the original `shade(p)` and the compiled `shade_bl(p, dpdx,
-dpdy)`, both behind one adapter (`fragment_shader`) that reads `p = vUv * bl_scale`. Every
+knot with each material twice: the original, a `ShaderMaterial` whose `main()` reads
+`p = vUv * bl_scale` and calls the built-in's `shade(p)`, and the compiler's drop-in for it
+(`bandlimit compile --entry main`: `shade_bl(vUv, dFdx(vUv), dFdy(vUv))`), used as it is. Every
 image is a mean of frames rendered with sub-pixel offsets of the projection into a float32
 target, read back as float32: the ground truth with `gt_frames` Gaussian offsets of the
 renderer's σ, the baseline with 16 of them (`render.sampling.sample_table`, the renderer's own
