@@ -76,3 +76,28 @@ def test_shadertoy_and_main_inputs_keep_their_entry_points() -> None:
                            options=CompileOptions(target="es300"))
     assert plain.glsl.startswith("#version 300 es") and "void main()" in plain.glsl
     assert errors(plain.glsl) == []
+
+
+SCALED_MATERIAL = """uniform vec2 scale;
+varying vec2 vUv;
+void main() {
+    vec2 p = vUv * scale;
+    float c = step(fract(p.x), 0.5) * step(fract(p.y), 0.5);
+    gl_FragColor = vec4(vec3(c), 1.0);
+}
+"""
+
+
+def test_verification_draws_with_the_uniforms_given(tmp_path: Path,
+                                                    capsys: pytest.CaptureFixture[str]) -> None:
+    # a material whose uniform scale is 0 unless given: flat on every view, nothing helps
+    src, out = tmp_path / "m.frag", tmp_path / "m_bl.frag"
+    src.write_text(SCALED_MATERIAL)
+    assert main(["compile", str(src), "-o", str(out)]) == 0
+    err = capsys.readouterr().err
+    assert "verified with uniform 'scale' at 0 (not given)" in err and "bl_" not in out.read_text()
+    assert main(["compile", str(src), "-o", str(out), "--uniform", "scale=8,8"]) == 0
+    captured = capsys.readouterr()
+    assert "not given" not in captured.err and "gl_FragColor = shade_bl(vUv, dFdx(vUv)" in \
+        out.read_text()
+    assert main(["compile", str(src), "-o", str(out), "--uniform", "nosuch=1"]) == 2

@@ -33,7 +33,6 @@ from bandlimit.report.threejs import (
     measure,
     measured_pixels,
     page_config,
-    scale_of,
     write_page,
 )
 from bandlimit.shaders import builtin_path
@@ -70,11 +69,11 @@ def test_page_shaders_are_the_compilers_drop_ins_and_validate() -> None:
     config = page_config(ThreeOptions(materials=("checker2",)))
     original = config["materials"]["checker2/original"]["fragment"]
     assert original == material_shader("checker2") and "varying vec2 vUv;" in original
-    ours = bandlimited_material("checker2", original, scale_of(GEOMETRIES["sphere"], "checker2"))
+    ours = bandlimited_material(original, "checker2")
     fragment = config["materials"]["checker2/bandlimited"]["fragment"]
     assert fragment == ours.glsl  # the compiler's output as it is: no adapter around it
     assert "gl_FragColor = shade_bl(vUv, dFdx(vUv), dFdy(vUv));" in fragment
-    assert config["materials"]["checker2/bandlimited"]["sites"]  # verification kept sites
+    assert all(site.chosen for site in ours.sites)  # every site replaced
     assert "varying vec2 vUv;" in config["vertexShader"]
     for material in config["materials"].values():
         # three.js's ShaderMaterial prefix: `#version 300 es`, `varying` as `in`, precision

@@ -30,7 +30,7 @@ import numpy as np
 from scipy.ndimage import binary_dilation
 
 from bandlimit.back.glsl import EmitOptions, emit_program
-from bandlimit.compiler import CompileOptions
+from bandlimit.compiler import CompileOptions, Result, compile_program
 from bandlimit.defaults import BASELINE_SPP, GROUND_TRUTH_SEED, SIGMA
 from bandlimit.files import write_atomic
 from bandlimit.front.glsl import load_shader, parse_shader
@@ -39,7 +39,6 @@ from bandlimit.render.metrics import l2_error
 from bandlimit.render.sampling import Sampling, sample_table
 from bandlimit.render.scene import Camera
 from bandlimit.report.browser import OpenPage, chromium, open_page
-from bandlimit.search.verify import VerifiedResult, VerifyOptions, verified_compile
 from bandlimit.shaders import builtin_path
 from bandlimit.textures import SHADER_TEXTURES, generated_texture
 
@@ -196,13 +195,12 @@ def scale_of(geometry: Geometry, material: str) -> tuple[float, float]:
             geometry.periods[1] * MATERIAL_PERIOD[material])
 
 
-def bandlimited_material(name: str, material: str, scale: tuple[float, float]) -> VerifiedResult:
-    """The compiler's drop-in for `material`, as `bandlimit compile --entry main --uniform
-    bl_scale=…` writes it: verified with the host's `bl_scale` and the material's textures;
-    the output reads `vUv` and takes its footprint from `dFdx`/`dFdy` of it."""
-    textures = {u: generated_texture(t) for u, t in SHADER_TEXTURES.get(name, {}).items()}
-    return verified_compile(parse_shader(material, f"{name}.frag", "main"), CompileOptions(),
-                            VerifyOptions(), uniforms={"bl_scale": scale}, textures=textures)
+def bandlimited_material(material: str, name: str) -> Result:
+    """The compiler's drop-in for `material` with every site replaced, as `bandlimit compile
+    material.frag --entry main --no-verify` writes it: the output reads `vUv` and takes its
+    footprint from `dFdx`/`dFdy` of it. (Unverified, as before: the page measures the rules,
+    not verification's choice of sites, and the report layer does not render through search.)"""
+    return compile_program(parse_shader(material, f"{name}.frag", "main"), CompileOptions())
 
 
 def page_config(options: ThreeOptions) -> dict[str, Any]:
@@ -211,14 +209,11 @@ def page_config(options: ThreeOptions) -> dict[str, Any]:
     texture_names: set[str] = set()
     for name in options.materials:
         original = material_shader(name)
-        first = GEOMETRIES[options.geometries[0]] if options.geometries else GEOMETRIES["sphere"]
-        ours = bandlimited_material(name, original, scale_of(first, name))
+        ours = bandlimited_material(original, name)
         bound = [{"uniform": u, "texture": t} for u, t in SHADER_TEXTURES.get(name, {}).items()]
         texture_names.update(b["texture"] for b in bound)
         materials[f"{name}/original"] = {"fragment": original, "textures": bound}
-        materials[f"{name}/bandlimited"] = {"fragment": ours.glsl, "textures": bound,
-                                            "sites": [s.index for s in ours.result.sites
-                                                      if s.chosen]}
+        materials[f"{name}/bandlimited"] = {"fragment": ours.glsl, "textures": bound}
     textures = {}
     for name in sorted(texture_names):
         image = generated_texture(name)[::-1]  # row 0 at the bottom, as upload_texture sends it
