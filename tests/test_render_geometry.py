@@ -286,3 +286,33 @@ def test_the_tune_objective_scores_covered_pixels_as_score_does(tmp_path: Path) 
     assert objective.evaluate([]).per_view == pytest.approx(expected.per_view_l2, rel=1e-5)
     unmasked = np.mean([l2_error(a, b) for a, b in zip(images, truth, strict=True)])
     assert abs(unmasked - expected.l2) > 1e-3  # the mask matters on this view
+
+
+SOLID_POSITION = "vec3 shade(vec3 p) { return 0.5 + 0.5 * p; }"
+NORMAL_MATERIAL = """varying vec3 vNormal;
+void main() { gl_FragColor = vec4(0.5 + 0.5 * vNormal, 1.0); }
+"""
+UV_MATERIAL = """varying vec2 vUv;
+void main() { gl_FragColor = vec4(fract(vUv), 0.0, 1.0); }
+"""
+
+
+def test_objects_bind_solid_textures_and_varyings_to_their_surface() -> None:
+    # on the unit sphere seen from outside the hit point is its outward normal, and a UV
+    # varying is the classic entry's p
+    from bandlimit.back.glsl import EmitOptions, emit_program
+    from bandlimit.front.glsl import parse_shader
+
+    def shade_form(text: str) -> str:  # as `render` and `eval` draw a shader
+        return emit_program(parse_shader(text, "m.frag"), EmitOptions(as_kind="shade"))
+    view = scene_for("sphere").train[0]
+    position, normal = (Renderer(shade_form(s), 48).render(view)
+                        for s in (SOLID_POSITION, NORMAL_MATERIAL))
+    covered = position[..., 3] == 1.0
+    assert covered.sum() > 500 and np.array_equal(covered, normal[..., 3] == 1.0)
+    assert np.allclose(position[covered], normal[covered], atol=1e-4)
+    uv = Renderer(shade_form(UV_MATERIAL), 48).render(view)
+    classic = Renderer("vec3 shade(vec2 p) { return vec3(fract(p), 0.0); }", 48).render(view)
+    assert np.allclose(uv[covered], classic[covered], atol=1e-5)
+    for geometry in OBJECTS:  # every object binds all three roles
+        Renderer(SOLID_POSITION, 16).render(scene_for(geometry).train[0])

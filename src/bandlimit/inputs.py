@@ -1,14 +1,16 @@
 """Per-pixel inputs a host gives a fragment shader, and how our scenes bind them.
 
-Two tables, in one place so that every scene (the plane today; the sphere, torus and mesh of
-`render/scene.py` later) extends them rather than re-deciding:
+Two tables, in one place so that every scene (the plane, the sphere, hyperboloid and torus of
+`render/scene.py`; a mesh later) extends them rather than re-deciding:
 
 - `THREE_FRAGMENT_UNIFORMS`: what three.js injects before a `ShaderMaterial` fragment shader
   (`WebGLProgram`'s fragment prefix). Such a shader uses them undeclared; the front end
   declares them for itself, and the drop-in output leaves them to three.js again.
 - `role_of` and `PLANE`: a varying's *role* (uv, position, normal) from its name and type,
   and, per role, the GLSL expressions of its value and screen derivatives on the plane, in
-  the plane's coordinate `p` and its derivatives `dpdx`, `dpdy` (vec2; `render/wrapper.py`).
+  the plane's coordinate `p` and its derivatives `dpdx`, `dpdy` (vec2; `render/wrapper.py`);
+  `OBJECT`, the same on the analytic objects, read from the wrapper's surface record (so a
+  solid texture `shade(vec3 p)` draws on a sphere at its hit points, `vNormal` is its normal).
 
 A varying with no role, or a role the scene does not bind, has no value to render with: the
 caller reports it (`sources.py`: a diagnostic at its declaration).
@@ -93,7 +95,19 @@ PLANE: Mapping[Role, Binding] = {
     "normal": Binding("vec3(0.0, 0.0, 1.0)", "vec3(0.0)", "vec3(0.0)"),
 }
 
-SCENE_BINDINGS: Mapping[str, Mapping[Role, Binding]] = {"plane": PLANE}
+# The objects (sphere, hyperboloid, torus: `render/geometry.py`): every attribute is a field of
+# the surface record the wrapper looks up once per ray (`blr_Surface blr_a = blr_surface(d)`),
+# with its analytic screen derivatives; uv is the object's parametrisation, position the hit
+# point, normal the unit normal facing the eye.
+SURFACE_RECORD = "blr_a"
+OBJECT: Mapping[Role, Binding] = {
+    role: Binding(f"{SURFACE_RECORD}.{role}", f"{SURFACE_RECORD}.d{role}dx",
+                  f"{SURFACE_RECORD}.d{role}dy")
+    for role in ("position", "normal")} | {
+    "uv": Binding(f"{SURFACE_RECORD}.uv", f"{SURFACE_RECORD}.duvdx", f"{SURFACE_RECORD}.duvdy")}
+
+SCENE_BINDINGS: Mapping[str, Mapping[Role, Binding]] = {
+    "plane": PLANE, "sphere": OBJECT, "hyperboloid": OBJECT, "torus": OBJECT}
 
 
 def binding(name: str, glsl_type: str, scene: str = "plane") -> Binding | None:

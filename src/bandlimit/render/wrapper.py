@@ -28,7 +28,7 @@ import moderngl
 import numpy as np
 
 from bandlimit.diagnostics import BandlimitError, Diagnostic
-from bandlimit.inputs import THREE_FRAGMENT_UNIFORMS, binding, unbound_hint
+from bandlimit.inputs import SURFACE_RECORD, THREE_FRAGMENT_UNIFORMS, binding, unbound_hint
 from bandlimit.render.geometry import surface_glsl
 from bandlimit.render.quad import QuadProgram, UniformValue, compile_quad
 from bandlimit.render.scene import GeometryName, View
@@ -110,9 +110,13 @@ def eval_function(source: str, scale: str, scene: str = "plane") -> str:
     assert first is not None
     args = [first.value, *((first.dx, first.dy) if explicit else ())]
     args += [b.value for _, b in bound[1:] if b is not None]
-    frame = ("    vec2 p, dpdx, dpdy;\n    blr_plane_jacobian_ray(d, p, dpdx, dpdy);\n"
-             f"    p = {scale}p;\n    dpdx = {scale}dpdx;\n    dpdy = {scale}dpdy;\n"
-             if explicit else f"    vec2 p = {scale}blr_plane_ray(d);\n")
+    if scene != "plane":  # every binding reads the surface record (`inputs.OBJECT`)
+        frame = f"    blr_Surface {SURFACE_RECORD} = blr_surface(d);\n"
+    elif explicit:
+        frame = ("    vec2 p, dpdx, dpdy;\n    blr_plane_jacobian_ray(d, p, dpdx, dpdy);\n"
+                 f"    p = {scale}p;\n    dpdx = {scale}dpdx;\n    dpdy = {scale}dpdy;\n")
+    else:
+        frame = f"    vec2 p = {scale}blr_plane_ray(d);\n"
     return (f"vec3 blr_eval_ray(vec3 d) {{\n{frame}"
             f"    return blr_rgb({kind}({', '.join(args)}));\n}}\n")
 
