@@ -223,3 +223,36 @@ def test_the_baselines_are_not_normalised(config: str) -> None:
     program = parse_shader(SPELLINGS["checker"][0][1], "x.glsl")
     assert normalize_program(program, CONFIGS[config]) is program
     assert normalize_program(program, RewriteOptions()) is not program
+
+
+# The solid (3-D) checker: the parity of three floors, in three spellings. On the plane the
+# third coordinate is a combination of the other two, so the covariance terms matter.
+SOLID_CHECKER = [
+    "vec3 shade(vec2 p) {{ vec3 q = vec3(p, 0.7 * p.x - 0.4 * p.y) * 2.0; {body} }}".format(
+        body=body) for body in (
+        "return vec3(mod(floor(q.x) + floor(q.y) + floor(q.z), 2.0));",
+        "vec3 c = floor(q); return vec3(mod(c.x + c.y + c.z, 2.0));",
+        "vec3 c = floor(q); return vec3(mod(c.x - c.y + c.z, 2.0));",
+    )]
+
+
+def test_the_solid_checker_is_one_pattern_in_every_spelling() -> None:
+    forms = []
+    for i, text in enumerate(SOLID_CHECKER):
+        result = compile_program(parse_shader(text, f"solid_{i}.glsl"), CompileOptions(as_shade=True))
+        assert [s.rule for s in result.sites] == ["floor", "floor", "floor", "mod"]
+        forms.append(dump_node(result.rewritten.result))
+    assert forms[1] == forms[2]  # a difference of floors has the sum's parity
+
+
+@pytest.mark.slow
+def test_the_solid_checker_beats_one_sample_in_every_spelling() -> None:
+    found = []
+    for i, text in enumerate(SOLID_CHECKER):
+        glsl = compile_program(parse_shader(text, f"solid_{i}.glsl"),
+                               CompileOptions(as_shade=True)).glsl
+        result = evaluate(SOLID_CHECKER[0], glsl, resolution=48, gt_spp=128, frames=1,
+                          timing_resolution=None, progress=False)
+        found.append((result.methods["bandlimited"].l2, result.methods["1spp"].l2))
+    for l2, one_spp in found:
+        assert l2 < 0.2 * one_spp and abs(l2 - found[0][0]) < 1e-3, found

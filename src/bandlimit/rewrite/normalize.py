@@ -14,7 +14,7 @@ zero, the edges of a step, where the original's value is itself a matter of roun
 | `&&`, `||`, `!=`, `!` of such comparisons        | products and sums of the pulses        |
 | `abs(k·fract(u) − k/2)`, `abs(mod(x, 2.0) − 1)`  | `|k|·abs(fract(u) − 0.5)`              |
 | `min(fract(u), 1.0 − fract(u))`                  | `0.5 − abs(fract(u) − 0.5)`            |
-| `mod(c.x ± c.y, 2.0)`, `c = floor(v)`            | `mod(floor(v.x) + floor(v.y), 2.0)`    |
+| `mod(c.x ± c.y [± c.z], 2.0)`, `c = floor(v)`    | `mod(floor(v.x) + floor(v.y) …, 2.0)`  |
 | `max(P, Q)`, `min(P, Q)`, `abs(P − Q)` of pulses | `P + Q − PQ`, `PQ`, `P + Q − 2PQ`      |
 | `K > 0.5`, `K == 1.0`, `step(0.5, K)`, K 0/1     | `K` (checkers and pulses, strictness kept) |
 
@@ -91,7 +91,8 @@ def threshold(x: Node, e: Node, above: bool) -> Node | None:
 
 def _is_checker(n: Node) -> bool:
     return (is_call(n, "mod") and n.type == ir.FLOAT and scalar_const(n.args[1]) == 2.0
-            and n.args[0].op == Op.ADD and all(is_call(a, "floor") for a in n.args[0].args))
+            and n.args[0].op == Op.ADD and all(is_call(a, "floor")
+                                               for a in _parity_terms(n.args[0])))
 
 
 def two_valued(x: Node, e: Node, above: bool, strict: bool) -> Node | None:
@@ -315,16 +316,26 @@ def _fold_min(n: Node) -> Node | None:
 
 
 # -- checkers and unions of pulses ----------------------------------------------------------------
+def _parity_terms(x: Node) -> list[Node]:
+    """The terms of a tree of additions and subtractions (the sign does not change a sum's
+    parity)."""
+    if x.op in (Op.ADD, Op.SUB):
+        return [t for a in x.args for t in _parity_terms(a)]
+    return [x]
+
+
 def _checker(n: Node) -> Node | None:
     if not is_call(n, "mod") or n.type != ir.FLOAT or scalar_const(n.args[1]) != 2.0:
         return None
     x = n.args[0]
     if x.op not in (Op.ADD, Op.SUB):
         return None
-    a, b = floored(x.args[0]), floored(x.args[1])
-    if a is None or b is None or a.type != ir.FLOAT or b.type != ir.FLOAT:
+    terms = [floored(t) for t in _parity_terms(x)]
+    if len(terms) > 3 or any(t is None or t.type != ir.FLOAT for t in terms):
         return None
-    total = ir.add(ir.call("floor", [a]), ir.call("floor", [b]))
+    total = ir.call("floor", [terms[0]])  # type: ignore[list-item]
+    for t in terms[1:]:
+        total = ir.add(total, ir.call("floor", [t]))  # type: ignore[list-item]
     out = ir.call("mod", [total, n.args[1]])
     return out if out is not n else None
 

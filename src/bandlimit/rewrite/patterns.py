@@ -11,7 +11,7 @@ rule composes over whatever the inner site became):
 | `step(fract(u), c)`           | 1 where `fract(u) <= c`: pulses   | `bl_pulsetrain(u, c, w)`     |
 | `step(c, fract(u))`           | 1 where `fract(u) >= c`           | `1 − bl_pulsetrain(u, c, w)` |
 | `abs(fract(u) − 0.5)`         | triangle wave                     | `bl_triangle(u, w)`          |
-| `mod(floor(a) + floor(b), 2)` | checker                           | `(1 − s(a)s(b))/2` (below)   |
+| `mod(Σ floor(aᵢ), 2)`, 2 or 3 terms | checker (2-D; solid, 3-D)  | `(1 − Π s(aᵢ))/2` (below)  |
 
 (the checker's s = 2·pulsetrain(·/2, ½) − 1, plus the covariance term Cov)
 
@@ -103,16 +103,22 @@ def _build_triangle(ctx: RewriteContext, site: Site, n: Node, m: PatternMatch) -
     return ctx.helper("triangle", n.type, [u_new], ctx.width(u, site), u_new)
 
 
-# -- mod(floor(a) + floor(b), 2) -----------------------------------------------------------------
+# -- mod(floor(a) + floor(b) [+ floor(c) ...], 2) -------------------------------------------------
+def _summands(x: Node) -> list[Node]:
+    """The terms of a tree of additions, left to right."""
+    return [t for a in x.args for t in _summands(a)] if x.op == Op.ADD else [x]
+
+
 def _match_checker(n: Node, varies: Varies, site_at: SiteAt) -> PatternMatch | None:
     x, c = n.args
     if x.op != Op.ADD or not (c.op == Op.CONST and c.attr == (2.0,)) or n.type != ir.FLOAT:
         return None
-    fa, fb = x.args
-    sa, sb = site_at(fa, "floor"), site_at(fb, "floor")
-    if sa is None or sb is None or fa.type != ir.FLOAT or fb.type != ir.FLOAT:
+    floors = _summands(x)  # two: the checkerboard; three: the solid (3-D) checker
+    sites = [site_at(f, "floor") for f in floors]
+    if len(floors) > 3 or any(s is None or f.type != ir.FLOAT for s, f in zip(sites, floors)):
         return None
-    return PatternMatch(CHECKER, (sa, sb), x, (fa.args[0], fb.args[0]))
+    return PatternMatch(CHECKER, tuple(s for s in sites if s is not None), x,
+                        tuple(f.args[0] for f in floors))
 
 
 def _square_wave(ctx: RewriteContext, site: Site, a: Node) -> Node:
@@ -124,15 +130,25 @@ def _square_wave(ctx: RewriteContext, site: Site, a: Node) -> Node:
 
 
 def _build_checker(ctx: RewriteContext, site: Site, n: Node, m: PatternMatch) -> Node:
-    """(1 − s(a)·s(b)) / 2 with s the ±1 square wave; the product of the two band-limited waves
-    gets the covariance term of correlated factors."""
-    a, b = m.parts
-    sa, sb = _square_wave(ctx, site, a), _square_wave(ctx, site, b)
-    product = ir.mul(sa, sb)
+    """(1 − Π s(aᵢ)) / 2 with s the ±1 square wave (the parity of a sum of floors); the
+    product gets the first-order covariance of its correlated factors: E[XY] = μxμy + cov,
+    and for three E[XYZ] ≈ μxμyμz + μz·cov(x, y) + μy·cov(x, z) + μx·cov(y, z)."""
+    waves = [_square_wave(ctx, site, a) for a in m.parts]
     options = ctx.options
-    cov = ctx.covariance(sa, sb) if options.covariance and options.footprint == "jacobian" else None
-    if cov is not None:
-        product = ir.add(product, cov)
+    with_cov = options.covariance and options.footprint == "jacobian"
+    product = waves[0]
+    for w in waves[1:]:
+        product = ir.mul(product, w)
+    if with_cov:
+        for i in range(len(waves)):
+            for j in range(i + 1, len(waves)):
+                cov = ctx.covariance(waves[i], waves[j])
+                if cov is None:
+                    continue
+                for k in range(len(waves)):  # the other factors' means
+                    if k not in (i, j):
+                        cov = ir.mul(cov, waves[k])
+                product = ir.add(product, cov)
     half = ir.fconst(0.5)
     return ir.sub(half, ir.mul(half, product))
 
