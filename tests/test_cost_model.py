@@ -146,6 +146,20 @@ def test_the_wrapper_keeps_inputs_unknown_and_the_users_main_out_of_the_way() ->
     assert shader_cost(text) == shader_cost(SPLIT)
 
 
+def test_a_solid_texture_and_a_held_input_are_inputs_of_the_counted_shader() -> None:
+    # vec3 p.x * 2.0: extract, multiply, construct (as the vec2 case); a held vNormal's z: one
+    # more extract and one fma with it
+    solid = "vec3 shade(vec3 p) { return vec3(p.x * 2.0); }"
+    assert shader_cost(solid) == ShaderCost(3, 0, 3)
+    assert "in vec3 blc_dpdx;" in cost_program(solid)
+    held = "vec3 shade(vec2 vUv, vec3 vNormal) { return vec3(vUv.x * 2.0 + vNormal.z); }"
+    assert "layout(location = 3) in vec3 blc_held0;" in cost_program(held)
+    assert shader_cost(held) == ShaderCost(4, 0, 4)
+    # the samples move the coordinate only: a vec3 position costs a 3-vector's adds per sample
+    sixteen = shader_cost(solid, 16)
+    assert sixteen.ops == 16 * 3 + 16 * SAMPLE_OVERHEAD
+
+
 def test_weigh_reads_a_hand_written_module() -> None:
     """`weigh` alone: two arms of one branch, interface traffic free."""
     text = """OpEntryPoint Fragment %4 "main" %9

@@ -38,21 +38,22 @@ from bandlimit.defaults import RESOLUTION as SCENE_RESOLUTION
 from bandlimit.diagnostics import BandlimitError, Diagnostic
 from bandlimit.render.spirv import Weight, weigh
 from bandlimit.render.wrapper import _VERSION_RE, implicit_declarations
-from bandlimit.sources import CLASSIC, entry_inputs, entry_kind
+from bandlimit.sources import entry_inputs, entry_kind
 
 SINK = "blc_sink"  # the wrapper's result variable; every wrapper name starts with blc_
 OPTIMISE = ("-O", "--loop-unroll", "-O")  # unrolling needs the SSA form -O makes first
 _HEAD = """#version 450
 #extension GL_EXT_control_flow_attributes : require
-layout(location = 0) in vec2 blc_p;
-layout(location = 1) in vec2 blc_dpdx;
-layout(location = 2) in vec2 blc_dpdy;
-layout(std430, set = 7, binding = 0) buffer blc_result {{ {t} blc_value; }} blc_sink;
+layout(location = 0) in {p} blc_p;
+layout(location = 1) in {p} blc_dpdx;
+layout(location = 2) in {p} blc_dpdy;
+{held}layout(std430, set = 7, binding = 0) buffer blc_result {{ {t} blc_value; }} blc_sink;
 """
+_INPUT_TYPES = frozenset({"float", "vec2", "vec3", "vec4"})
 _FOR = re.compile(r"\bfor\s*\(")
 _RETURN_TYPE = {"shade": re.compile(r"\b(float|vec2|vec3|vec4)\s+shade\s*\("),
                 "shade_bl": re.compile(r"\b(float|vec2|vec3|vec4)\s+shade_bl\s*\(\s*(?:highp\s+)?"
-                                       r"vec2\s+\w+\s*,")}
+                                       r"(?:float|vec2|vec3|vec4)\s+\w+\s*,")}
 
 
 @dataclass(frozen=True)
@@ -118,15 +119,17 @@ def _offsets(samples: int) -> list[tuple[float, float]]:
     return [(float(x), float(y)) for x, y in table[:, :2].tolist()]
 
 
-def _main(kind: str, t: str, samples: int) -> str:
+def _main(kind: str, t: str, samples: int, held: str) -> str:
+    """`held`: the held inputs' arguments after the coordinate (", blc_held0, ..." or "")."""
     if kind == "shade_bl":
-        return "void main() { blc_sink.blc_value = shade_bl(blc_p, blc_dpdx, blc_dpdy); }\n"
+        return ("void main() { blc_sink.blc_value = "
+                f"shade_bl(blc_p, blc_dpdx, blc_dpdy{held}); }}\n")
     if samples == 1:
-        return "void main() { blc_sink.blc_value = shade(blc_p); }\n"
+        return f"void main() {{ blc_sink.blc_value = shade(blc_p{held}); }}\n"
     # The sample loop written out: what unrolling it makes, also where spirv-opt could not
     # unroll it (a helper inside keeping a loop with a `break` of its own).
-    calls = "".join(f"    blc_sum += shade(blc_p + {x:.9g} * blc_dpdx + {y:.9g} * blc_dpdy);\n"
-                    for x, y in _offsets(samples))
+    calls = "".join(f"    blc_sum += shade(blc_p + {x:.9g} * blc_dpdx + {y:.9g} * blc_dpdy"
+                    f"{held});\n" for x, y in _offsets(samples))
     return (f"void main() {{\n    {t} blc_sum = {t}(0.0);\n{calls}"
             f"    blc_sink.blc_value = blc_sum / {float(samples)!r};\n}}\n")
 
@@ -136,10 +139,16 @@ def cost_program(source: str, samples: int = 1) -> str:
     point called once (`samples` = 1) or in the supersampling loop (shade form only)."""
     user = _VERSION_RE.sub("", source)  # the wrapper's own #version comes first
     kind = entry_kind(user)
-    if tuple(i.type for i in entry_inputs(user)) != CLASSIC[kind]:
-        raise BandlimitError([Diagnostic(  # over varyings or a vec3 point (docs/frontend.md)
-            "the static cost model takes shaders over one vec2 coordinate; this one reads "
-            "in/varying inputs or a vec3 point", path="<cost>")])
+    params = entry_inputs(user)
+    # the coordinate (a vec2 p, a vec3 point, a drop-in's spatial varying), its two
+    # derivatives for shade_bl, then the held inputs (docs/frontend.md, "Per-pixel inputs"),
+    # each an input of the counted fragment shader
+    held = params[3:] if kind == "shade_bl" else params[1:]
+    types = [params[0].type, *(h.type for h in held)] if params else []
+    if not params or any(t not in _INPUT_TYPES for t in types):
+        raise BandlimitError([Diagnostic(
+            "the static cost model takes shaders over float or vector inputs; this one's "
+            f"entry reads ({', '.join(i.type for i in params)})", path="<cost>")])
     m = _RETURN_TYPE[kind].search(user)
     if m is None:
         raise BandlimitError([Diagnostic(f"no {kind}(vec2 p ...) returning float or a vector",
@@ -147,9 +156,12 @@ def cost_program(source: str, samples: int = 1) -> str:
     if kind == "shade_bl" and samples != 1:
         raise ValueError("a band-limited shader is costed at one sample")
     t = m.group(1)
-    return (_HEAD.format(t=t) + implicit_declarations(user) + "#define main blc_user_main\n"
-            + "#line 1 0\n" + unrolled(user) + "\n#undef main\n#line 1 1\n"
-            + _main(kind, t, samples))
+    declared = "".join(f"layout(location = {3 + k}) in {h.type} blc_held{k};\n"
+                       for k, h in enumerate(held))
+    args = "".join(f", blc_held{k}" for k in range(len(held)))
+    return (_HEAD.format(t=t, p=params[0].type, held=declared) + implicit_declarations(user)
+            + "#define main blc_user_main\n" + "#line 1 0\n" + unrolled(user)
+            + "\n#undef main\n#line 1 1\n" + _main(kind, t, samples, args))
 
 
 def _run(args: list[str], what: str) -> str:
