@@ -93,7 +93,15 @@ PLANE: Mapping[Role, Binding] = {
     "normal": Binding("vec3(0.0, 0.0, 1.0)", "vec3(0.0)", "vec3(0.0)"),
 }
 
-SCENE_BINDINGS: Mapping[str, Mapping[Role, Binding]] = {"plane": PLANE}
+# The objects (sphere, hyperboloid, torus): the fields of the wrapper's `blr_Surface blr_a`
+# (`render/geometry.py`, `blr_surface(d)`), which the wrapper looks up once per sample.
+SURFACE: Mapping[Role, Binding] = {
+    role: Binding(f"blr_a.{role}", f"blr_a.d{role}dx", f"blr_a.d{role}dy")
+    for role in ("uv", "position", "normal")
+}
+
+SCENE_BINDINGS: Mapping[str, Mapping[Role, Binding]] = {
+    "plane": PLANE, "sphere": SURFACE, "hyperboloid": SURFACE, "torus": SURFACE}
 
 
 def binding(name: str, glsl_type: str, scene: str = "plane") -> Binding | None:

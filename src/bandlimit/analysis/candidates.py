@@ -26,8 +26,10 @@ from bandlimit.ir import Node
 from bandlimit.ir.node import demanded, topological
 from bandlimit.ir.ops import Op
 
-# the rewrite adds "texture", "gabor", "noise", "cell" and "sampled" sites (rewrite/sites.py)
-SiteKind = Literal["call", "product", "select", "texture", "gabor", "noise", "cell", "sampled"]
+# the rewrite adds "texture", "gabor", "noise", "cell", "sampled" and "lighting" sites
+# (rewrite/sites.py)
+SiteKind = Literal["call", "product", "select", "texture", "gabor", "noise", "cell", "sampled",
+                   "lighting"]
 
 # The built-ins of the paper's Table 1 (`bandlimit check` counts these and squares).
 TABLE1_CALLS = frozenset({"fract", "abs", "floor", "ceil", "cos", "sin", "clamp", "step", "trunc"})

@@ -113,6 +113,8 @@ def eval_function(source: str, scale: str, scene: str = "plane") -> str:
     frame = ("    vec2 p, dpdx, dpdy;\n    blr_plane_jacobian_ray(d, p, dpdx, dpdy);\n"
              f"    p = {scale}p;\n    dpdx = {scale}dpdx;\n    dpdy = {scale}dpdy;\n"
              if explicit else f"    vec2 p = {scale}blr_plane_ray(d);\n")
+    if scene != "plane":  # the object's attributes (`inputs.SURFACE`), looked up once
+        frame = "    blr_Surface blr_a = blr_surface(d);\n"
     return (f"vec3 blr_eval_ray(vec3 d) {{\n{frame}"
             f"    return blr_rgb({kind}({', '.join(args)}));\n}}\n")
 

@@ -15,7 +15,8 @@ times the site's coefficient. What each site does:
 - `select` sites: both branches blended by the band-limited step of the condition (paper §6).
 - `texture`, `gabor`, `noise` sites (`sites.py`): `textureGrad` with the coordinate's footprint
   (`texture.py`), the exact convolution of a Gabor kernel and the Gaussian attenuation of a
-  lattice-noise call (`noise.py`); a `sampled` site is the average of its original
+  lattice-noise call (`noise.py`), a lighting term's average over the normals of the pixel
+  (`lighting.py`); a `sampled` site is the average of its original
   sub-expression at k offsets inside the footprint (`sampled.py`). The `adhoc` configuration
   turns `step` sites into `smoothstep` over `fwidth` instead.
 
@@ -43,6 +44,7 @@ from bandlimit.ir.program import InlinedCall
 from bandlimit.rewrite.analyses import Analyses, analyse
 from bandlimit.rewrite.cells import cell_average
 from bandlimit.rewrite.fusion import fuse_helpers
+from bandlimit.rewrite.lighting import light_form
 from bandlimit.rewrite.moments import MOMENT_RULES, Moments
 from bandlimit.rewrite.noise import gabor_kernel, lattice_noise
 from bandlimit.rewrite.options import FractVariant, RewriteOptions
@@ -210,6 +212,8 @@ class BandLimiter:
             return lattice_noise(self, site, plain, table.noise[n])
         if site.kind == "cell":
             return cell_average(self, site, table.cells[n])
+        if site.kind == "lighting":
+            return light_form(self, site, table.lighting[n])
         if site.kind == "sampled":
             spread = ir.mul(ir.fconst(self.options.sigma), self.switches.coefficient(site))
             return sampled_mean(n, self.analyses.screen, spread,

@@ -5,11 +5,13 @@ Beyond the generic kinds of `analysis/candidates.py` (built-in calls, products, 
 - `texture`: `texture(sampler, uv)` with a varying `uv` (→ `textureGrad` with the footprint);
 - `gabor`: a Gabor kernel product (`analysis/gabor.py`; → its exact Gaussian convolution);
 - `noise`: an inlined call that is lattice noise (`analysis/lattice.py`; → its attenuation);
+- `lighting`: a Blinn–Phong lobe or Lambert ramp of a varying unit normal (`lighting.py`; → its
+  average over the normals of the pixel), under the jacobian footprint;
 - `sampled` (with `RewriteOptions.sampled`): a residue with no closed form, a loop's min-distance
   reduction or a per-cell hash value (`sampled.py`; → its average at k offsets), numbered last.
 
-A Gabor or noise site stands for everything it is made of: the sites inside it (reachable
-from the result only through it) are not candidates of their own. Nodes that feed a hash are
+A Gabor, noise or lighting site stands for everything it is made of: the sites inside it
+(reachable from the result only through it) are not candidates of their own. Nodes that feed a hash are
 never sites, nor are the hash outputs themselves (`hashes`): a band-limited cell index hashes
 to garbage, and a band-limited hash is its mean. Under the jacobian footprint, a call or select
 whose argument has no slope at all (a function of hash outputs) is not a site either. The `adhoc`
@@ -50,6 +52,7 @@ from bandlimit.ir import Node
 from bandlimit.ir.node import topological
 from bandlimit.ir.ops import Op
 from bandlimit.ir.program import InlinedCall
+from bandlimit.rewrite.lighting import LightTerm, light_terms
 from bandlimit.rewrite.discrete import affine_over_range, constant_per_cell, frozen, site_form
 from bandlimit.rewrite.distance_sites import match_distance
 from bandlimit.rewrite.options import RewriteOptions
@@ -69,6 +72,7 @@ class SiteTable:
     gabor: Mapping[Node, GaborKernel] = field(default_factory=dict)
     noise: Mapping[Node, LatticeNoise] = field(default_factory=dict)
     cells: Mapping[Node, CellFunction] = field(default_factory=dict)
+    lighting: Mapping[Node, LightTerm] = field(default_factory=dict)
 
 
 def is_texture_site(node: Node, varies: Varies) -> bool:
@@ -150,7 +154,9 @@ def site_table(root: Node, point: Node, options: RewriteOptions,
 
     gabor = {k.node: k for k in gabor_kernels(root, point)} if options.gabor else {}
     noise = _noises(root, point, options, calls, dependence, gabor, structure)
-    special = set(gabor) | set(noise)
+    lights = (light_terms(root, lambda n: bool(dependence[n]))
+              if options.footprint == "jacobian" and not options.table1_only else {})
+    special = set(gabor) | set(noise) | set(lights)
     inside = interior(root, special) if special else frozenset()
     hashed = hashed_nodes(root) | hash_nodes(root) if options.hashes else frozenset()
     if structure is not None:
@@ -161,6 +167,7 @@ def site_table(root: Node, point: Node, options: RewriteOptions,
         kept = [s for s in kept if _has_footprint(s, footprint)]
     kept += [Site(0, n, "gabor", "gabor") for n in gabor if n not in inside]
     kept += [Site(0, n, "noise", "noise") for n in noise if n not in inside]
+    kept += [Site(0, n, "lighting", t.kind) for n, t in lights.items() if n not in inside]
     merged = sorted(kept, key=_order(root))
     cells: dict[Node, CellFunction] = {}
     if structure is not None:
@@ -174,16 +181,18 @@ def site_table(root: Node, point: Node, options: RewriteOptions,
     if options.sampled:  # numbered last: the other sites keep their indices
         numbered += _sampled_sites(root, len(numbered), dependence, structure,
                                    special | inside, cells)
-    return _table(numbered, gabor, noise, cells)
+    return _table(numbered, gabor, noise, cells, lights)
 
 
 def _table(sites: list[Site], gabor: Mapping[Node, GaborKernel],
-           noise: Mapping[Node, LatticeNoise], cells: Mapping[Node, CellFunction]) -> SiteTable:
+           noise: Mapping[Node, LatticeNoise], cells: Mapping[Node, CellFunction],
+           lights: Mapping[Node, LightTerm]) -> SiteTable:
     """The sites and what their special kinds matched, for the sites that are left."""
     live = {s.node for s in sites}
     return SiteTable(sites, {n: k for n, k in gabor.items() if n in live},
                      {n: f for n, f in noise.items() if n in live},
-                     {n: f for n, f in cells.items() if n in live})
+                     {n: f for n, f in cells.items() if n in live},
+                     {n: t for n, t in lights.items() if n in live})
 
 
 def _structured(root: Node, sites: list[Site], structure: ValueStructure,
@@ -352,6 +361,8 @@ def site_argument(site: Site, table: SiteTable) -> Node:
         return table.gabor[site.node].d
     if site.kind == "noise":
         return table.noise[site.node].lattice
+    if site.kind == "lighting":
+        return table.lighting[site.node].normal
     if site.kind == "sampled":
         return site.node
     if isinstance(site.matched, Matched):

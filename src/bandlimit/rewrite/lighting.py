@@ -1,0 +1,225 @@
+"""Lighting terms band-limited through the footprint of the normal (issue 16, item 2).
+
+A material lit through its normal, `n = normalize(vNormal)`, has two kinds of terms that the
+componentwise rules get wrong:
+
+- the Blinn–Phong lobe `pow(max(dot(n, h), 0.0), k)` (or `clamp(dot(n, h), 0.0, 1.0)` as its
+  base): its argument's linearised footprint vanishes at the highlight's centre, where
+  `dot(n, h)` is stationary, so a highlight narrower than a pixel stays aliased. Its form is the
+  expectation over the normals inside the pixel, `N' = normalize(n + δ)` with δ Gaussian in the
+  tangent plane of covariance Σ = σ²(a aᵀ + b bᵀ), a and b the screen derivatives of n: a
+  widened lobe, `det(I + kΣ)^{-1/2} · max(dot(n, h), 0)^{k·q}` (`bl_specular`;
+  docs/builtins.md, "Lighting", derives q and checks it against sampling);
+- the Lambert ramp `max(dot(n, l), 0.0)`: smoothed as the max rule does, with the width of
+  `dot(n, l)` (σ·√((a·l)² + (b·l)²)), and its argument shrunk by the second-order mean of a
+  perturbed unit vector, E[N'·l] = (n·l)(1 − tr Σ / 2).
+
+A lighting site stands for everything it is made of (as a Gabor or noise site does): the max
+call inside a lobe is no candidate of its own. `h`, `l` and `k` must be uniform over the image
+(constants or uniforms) and `n` a `normalize` of something that varies; a lobe whose half-vector
+varies with the input (a position-dependent view vector) is left to the general rules.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+
+import bandlimit.ir as ir
+from bandlimit.analysis.candidates import Site
+from bandlimit.analysis.lattice import interior
+from bandlimit.ir import Node
+from bandlimit.ir.node import topological
+from bandlimit.ir.ops import Op
+from bandlimit.rewrite.context import RewriteContext
+
+Varies = Callable[[Node], bool]
+LightKind = Literal["specular", "lambert"]
+SPECULAR_HELPER = "bl_specular"
+
+
+@dataclass(frozen=True, slots=True)
+class LightTerm:
+    """A matched lighting term: its kind, the unit normal `n`, the direction it is dotted with
+    (`h` or `l`), the ramp `max(dot(n, ·), 0)` (or the clamp) and the lobe's exponent."""
+
+    kind: LightKind
+    normal: Node
+    towards: Node
+    ramp: Node
+    exponent: Node | None = None
+
+
+def _unit_normal(n: Node, varies: Varies) -> bool:
+    return n.op == Op.CALL and n.attr == "normalize" and n.type == ir.VEC3 and varies(n)
+
+
+def _dotted(d: Node, varies: Varies) -> tuple[Node, Node] | None:
+    """(n, t) for `dot(n, t)` or `dot(t, n)` with n a varying unit normal and t uniform."""
+    if d.op != Op.CALL or d.attr != "dot" or d.args[0].type != ir.VEC3:
+        return None
+    a0, a1 = d.args
+    for n, t in ((a0, a1), (a1, a0)):
+        if _unit_normal(n, varies) and not varies(t):
+            return n, t
+    return None
+
+
+def _ramp(m: Node, varies: Varies, clamp: bool) -> tuple[Node, Node] | None:
+    """(n, t) for `max(dot(n, t), 0)`, `max(0, dot(n, t))` and, with `clamp`,
+    `clamp(dot(n, t), 0, 1)`."""
+    if m.op != Op.CALL or m.type != ir.FLOAT:
+        return None
+    if m.attr == "max" and len(m.args) == 2:
+        b0, b1 = m.args
+        for d, zero in ((b0, b1), (b1, b0)):
+            if ir.splat_value(zero) == 0.0:
+                return _dotted(d, varies)
+    if clamp and m.attr == "clamp" and len(m.args) == 3 and ir.splat_value(m.args[1]) == 0.0 \
+            and ir.splat_value(m.args[2]) == 1.0:
+        return _dotted(m.args[0], varies)
+    return None
+
+
+def _exponent(k: Node, varies: Varies) -> bool:
+    """A lobe's exponent: a float uniform over the image, positive where it is a constant."""
+    if k.type != ir.FLOAT or varies(k):
+        return False
+    value = ir.splat_value(k)
+    return value is None or value > 0.0
+
+
+def light_terms(root: Node, varies: Varies) -> dict[Node, LightTerm]:
+    """Every lobe `pow(ramp, k)` and every Lambert ramp `max(dot(n, l), 0)` under `root`."""
+    out: dict[Node, LightTerm] = {}
+    for n in topological(root):
+        if n.op != Op.CALL or n.type != ir.FLOAT:
+            continue
+        if n.attr == "pow" and _exponent(n.args[1], varies):
+            found = _ramp(n.args[0], varies, clamp=True)
+            if found is not None:
+                out[n] = LightTerm("specular", *found, n.args[0], n.args[1])
+                continue
+        found = _ramp(n, varies, clamp=False)
+        if found is not None:
+            out[n] = LightTerm("lambert", *found, n)
+    # a ramp read only by its lobe is the lobe's, not a site of its own
+    inside = interior(root, [n for n, t in out.items() if t.kind == "specular"])
+    return {n: t for n, t in out.items() if t.kind == "specular" or n not in inside}
+
+
+@dataclass(frozen=True, slots=True)
+class _Spread:
+    """The normal's covariance Σ = σ²(a aᵀ + b bᵀ) in its tangent plane, as the GLSL of
+    σ·a and σ·b (None: no slope along that axis)."""
+
+    a: Node | None
+    b: Node | None
+
+    def trace(self) -> Node:
+        terms = [ir.call("dot", [v, v]) for v in (self.a, self.b) if v is not None]
+        return terms[0] if len(terms) == 1 else ir.add(terms[0], terms[1])
+
+    def along(self, r: Node) -> Node:
+        """rᵀΣr."""
+        terms = [ir.mul(d, d) for d in (ir.call("dot", [v, r]) for v in (self.a, self.b)
+                                         if v is not None)]
+        return terms[0] if len(terms) == 1 else ir.add(terms[0], terms[1])
+
+    def determinant(self) -> Node:
+        """det Σ on the tangent plane: the Gram determinant |a|²|b|² − (a·b)²."""
+        if self.a is None or self.b is None:
+            return ir.fconst(0.0)
+        aa, bb = ir.call("dot", [self.a, self.a]), ir.call("dot", [self.b, self.b])
+        ab = ir.call("dot", [self.a, self.b])
+        return ir.sub(ir.mul(aa, bb), ir.mul(ab, ab))
+
+
+def _spread(ctx: RewriteContext, site: Site, normal: Node) -> _Spread | None:
+    dx, dy = ctx.slopes(normal)
+    if dx is None and dy is None:
+        return None
+    scale = ir.mul(ir.fconst(ctx.options.sigma), ctx.switches.coefficient(site))
+    if scale.op == Op.CONST and scale.attr == (1.0,):  # σ = 1 and no coefficient: as it is
+        return _Spread(dx, dy)
+    return _Spread(*(ir.mul(d, scale) if d is not None else None for d in (dx, dy)))
+
+
+def light_form(ctx: RewriteContext, site: Site, term: LightTerm) -> Node:
+    """The band-limited value of a lighting site (module docstring)."""
+    n, t = ctx.rewritten(term.normal), ctx.rewritten(term.towards)
+    spread = _spread(ctx, site, n)
+    plain = Node(term.ramp.op, term.ramp.type, tuple(ctx.rewritten(a) for a in term.ramp.args),
+                 term.ramp.attr)
+    if term.kind == "lambert":
+        if spread is None:
+            return plain
+        c = ir.call("dot", [n, t])
+        shrink = ir.call("max", [ir.sub(ir.fconst(1.0), ir.mul(ir.fconst(0.5), spread.trace())),
+                                 ir.fconst(0.0)])
+        width = ir.call("sqrt", [spread.along(t)])
+        return ctx.helper("max", ir.FLOAT, [ir.mul(c, shrink), ir.fconst(0.0)], width,
+                          ir.mul(c, shrink))
+    assert term.exponent is not None
+    k = ctx.rewritten(term.exponent)
+    if spread is None:
+        return ir.call("pow", [plain, k])
+    unit = term.towards.op == Op.CALL and term.towards.attr == "normalize"
+    if not unit:  # E[(N'·H)^k] = |H|^k·E[(N'·ĥ)^k]: the lobe of ĥ, scaled
+        t = ir.call("normalize", [t])
+        plain = Node(term.ramp.op, term.ramp.type,
+                     (ir.call("dot", [n, t]), *plain.args[1:]), term.ramp.attr)
+    # r: h's direction in n's tangent plane (unnormalised; the helper divides by |r|²)
+    r = ir.sub(t, ir.mul(n, ir.call("dot", [n, t])))
+    value = ir.helper(SPECULAR_HELPER, ir.FLOAT,
+                      [plain, k, spread.trace(), spread.along(r), ir.call("dot", [r, r]),
+                       spread.determinant()])
+    if unit:
+        return value
+    return ir.mul(value, ir.call("pow", [ir.call("length", [ctx.rewritten(term.towards)]), k]))
+
+
+# -- numpy references (tests, docs) ------------------------------------------------------------
+def specular_reference(c: np.ndarray, k: np.ndarray | float, trace: np.ndarray,
+                       along: np.ndarray, rr: np.ndarray, det: np.ndarray) -> np.ndarray:
+    """`bl_specular` in float64: det(I + kΣ)^{-1/2}·max(c, 0)^{k·q},
+    q = (1 + k(tr Σ − r̂ᵀΣr̂)) / det(I + kΣ)."""
+    k = np.asarray(k, dtype=np.float64)
+    s = np.where(rr > 1e-30, along / np.maximum(rr, 1e-30), 0.0)
+    m = 1.0 + k * trace + k * k * np.maximum(det, 0.0)
+    q = (1.0 + k * np.maximum(trace - s, 0.0)) / m
+    return np.asarray(np.maximum(c, 0.0) ** (k * q) / np.sqrt(m))
+
+
+def specular_of_normal(n: np.ndarray, a: np.ndarray, b: np.ndarray, h: np.ndarray,
+                       k: float) -> np.ndarray:
+    """The lobe's band-limited value for unit normals n (…, 3) with σ-scaled derivatives a, b
+    and a unit h: what the emitted GLSL computes, in float64."""
+    def dot(u: np.ndarray, v: np.ndarray) -> np.ndarray:
+        return np.asarray(np.sum(u * v, axis=-1))
+    r = h - n * dot(n, h)[..., None]
+    trace = dot(a, a) + dot(b, b)
+    along = dot(a, r) ** 2 + dot(b, r) ** 2
+    det = dot(a, a) * dot(b, b) - dot(a, b) ** 2
+    return specular_reference(dot(n, h), k, trace, along, dot(r, r), det)
+
+
+def lambert_of_normal(n: np.ndarray, a: np.ndarray, b: np.ndarray, l: np.ndarray) -> np.ndarray:
+    """The Lambert ramp's band-limited value (module docstring), in float64."""
+    from bandlimit.rewrite.closed_forms import max_  # the max rule's own reference
+
+    def dot(u: np.ndarray, v: np.ndarray) -> np.ndarray:
+        return np.asarray(np.sum(u * v, axis=-1))
+    c = dot(n, l) * np.maximum(1.0 - 0.5 * (dot(a, a) + dot(b, b)), 0.0)
+    w = np.sqrt(dot(a, l) ** 2 + dot(b, l) ** 2)
+    return np.asarray(max_(c, 0.0, w))
+
+
+LIGHT_FORMS: Mapping[LightKind, str] = {
+    "specular": "E[max(N'·h, 0)^k] ≈ det(I + kΣ)^{-1/2}·max(n·h, 0)^{k·q}, "
+                "q = (1 + k(tr Σ − r̂ᵀΣr̂)) / det(I + kΣ)",
+    "lambert": "E[max(N'·l, 0)] ≈ maxˆ((n·l)(1 − tr Σ/2), 0, σ√((a·l)² + (b·l)²))",
+}
