@@ -11,8 +11,9 @@ componentwise rules get wrong:
   widened lobe, `det(I + kΣ)^{-1/2} · max(dot(n, h), 0)^{k·q}` (`bl_specular`;
   docs/builtins.md, "Lighting", derives q and checks it against sampling);
 - the Lambert ramp `max(dot(n, l), 0.0)`: smoothed as the max rule does, with the width of
-  `dot(n, l)` (σ·√((a·l)² + (b·l)²)), and its argument shrunk by the second-order mean of a
-  perturbed unit vector, E[N'·l] = (n·l)(1 − tr Σ / 2).
+  `dot(n, l)` (σ·√((a·l)² + (b·l)²), capped at |l|/√2, the spread of a random direction's
+  component), and its argument shrunk by the second-order mean of a perturbed unit vector,
+  E[N'·l] = (n·l)(1 − tr Σ / 2).
 
 A lighting site stands for everything it is made of (as a Gabor or noise site does): the max
 call inside a lobe is no candidate of its own. `h`, `l` and `k` must be uniform over the image
@@ -148,6 +149,13 @@ def _spread(ctx: RewriteContext, site: Site, normal: Node) -> _Spread | None:
     return _Spread(*(ir.mul(d, scale) if d is not None else None for d in (dx, dy)))
 
 
+_HALF_SQRT2 = 0.7071067811865476
+
+
+def _is_unit(t: Node) -> bool:
+    return t.op == Op.CALL and t.attr == "normalize"
+
+
 def light_form(ctx: RewriteContext, site: Site, term: LightTerm) -> Node:
     """The band-limited value of a lighting site (module docstring)."""
     n, t = ctx.rewritten(term.normal), ctx.rewritten(term.towards)
@@ -160,14 +168,18 @@ def light_form(ctx: RewriteContext, site: Site, term: LightTerm) -> Node:
         c = ir.call("dot", [n, t])
         shrink = ir.call("max", [ir.sub(ir.fconst(1.0), ir.mul(ir.fconst(0.5), spread.trace())),
                                  ir.fconst(0.0)])
-        width = ir.call("sqrt", [spread.along(t)])
+        # N'·l stays within ±|l|: past the spread of a uniformly random direction's component
+        # (|l|/√2) the linearised width would grow without bound
+        cap = ir.fconst(_HALF_SQRT2) if _is_unit(term.towards) else ir.mul(
+            ir.fconst(_HALF_SQRT2), ir.call("length", [t]))
+        width = ir.call("min", [ir.call("sqrt", [spread.along(t)]), cap])
         return ctx.helper("max", ir.FLOAT, [ir.mul(c, shrink), ir.fconst(0.0)], width,
                           ir.mul(c, shrink))
     assert term.exponent is not None
     k = ctx.rewritten(term.exponent)
     if spread is None:
         return ir.call("pow", [plain, k])
-    unit = term.towards.op == Op.CALL and term.towards.attr == "normalize"
+    unit = _is_unit(term.towards)
     if not unit:  # E[(N'·H)^k] = |H|^k·E[(N'·ĥ)^k]: the lobe of ĥ, scaled
         t = ir.call("normalize", [t])
         plain = Node(term.ramp.op, term.ramp.type,
@@ -207,19 +219,21 @@ def specular_of_normal(n: np.ndarray, a: np.ndarray, b: np.ndarray, h: np.ndarra
     return specular_reference(dot(n, h), k, trace, along, dot(r, r), det)
 
 
-def lambert_of_normal(n: np.ndarray, a: np.ndarray, b: np.ndarray, l: np.ndarray) -> np.ndarray:
+def lambert_of_normal(n: np.ndarray, a: np.ndarray, b: np.ndarray,
+                      light: np.ndarray) -> np.ndarray:
     """The Lambert ramp's band-limited value (module docstring), in float64."""
     from bandlimit.rewrite.closed_forms import max_  # the max rule's own reference
 
     def dot(u: np.ndarray, v: np.ndarray) -> np.ndarray:
         return np.asarray(np.sum(u * v, axis=-1))
-    c = dot(n, l) * np.maximum(1.0 - 0.5 * (dot(a, a) + dot(b, b)), 0.0)
-    w = np.sqrt(dot(a, l) ** 2 + dot(b, l) ** 2)
+    c = dot(n, light) * np.maximum(1.0 - 0.5 * (dot(a, a) + dot(b, b)), 0.0)
+    w = np.minimum(np.sqrt(dot(a, light) ** 2 + dot(b, light) ** 2),
+                   _HALF_SQRT2 * np.linalg.norm(light, axis=-1))
     return np.asarray(max_(c, 0.0, w))
 
 
 LIGHT_FORMS: Mapping[LightKind, str] = {
     "specular": "E[max(N'·h, 0)^k] ≈ det(I + kΣ)^{-1/2}·max(n·h, 0)^{k·q}, "
                 "q = (1 + k(tr Σ − r̂ᵀΣr̂)) / det(I + kΣ)",
-    "lambert": "E[max(N'·l, 0)] ≈ maxˆ((n·l)(1 − tr Σ/2), 0, σ√((a·l)² + (b·l)²))",
+    "lambert": "E[max(N'·l, 0)] ≈ maxˆ((n·l)(1 − tr Σ/2), 0, min(σ√((a·l)² + (b·l)²), |l|/√2))",
 }

@@ -11,11 +11,11 @@ Beyond the generic kinds of `analysis/candidates.py` (built-in calls, products, 
   reduction or a per-cell hash value (`sampled.py`; → its average at k offsets), numbered last.
 
 A Gabor, noise or lighting site stands for everything it is made of: the sites inside it
-(reachable from the result only through it) are not candidates of their own. Nodes that feed a hash are
-never sites, nor are the hash outputs themselves (`hashes`): a band-limited cell index hashes
-to garbage, and a band-limited hash is its mean. Under the jacobian footprint, a call or select
-whose argument has no slope at all (a function of hash outputs) is not a site either. The `adhoc`
-configuration has only `step` sites (the hand-written `smoothstep`/`fwidth` idiom).
+(reachable from the result only through it) are not candidates of their own. Nodes that feed a
+hash are never sites, nor are the hash outputs themselves (`hashes`): a band-limited cell index
+hashes to garbage, and a band-limited hash is its mean. Under the jacobian footprint, a call or
+select whose argument has no slope at all (a function of hash outputs) is not a site either. The
+`adhoc` configuration has only `step` sites (the hand-written `smoothstep`/`fwidth` idiom).
 
 Each call site is matched here, once: it carries its rule-table record and the original argument
 it smooths (`rules.Matched`), and the composite pattern rooted at it (`patterns.py`) if any.
@@ -52,9 +52,9 @@ from bandlimit.ir import Node
 from bandlimit.ir.node import topological
 from bandlimit.ir.ops import Op
 from bandlimit.ir.program import InlinedCall
-from bandlimit.rewrite.lighting import LightTerm, light_terms
 from bandlimit.rewrite.discrete import affine_over_range, constant_per_cell, frozen, site_form
 from bandlimit.rewrite.distance_sites import match_distance
+from bandlimit.rewrite.lighting import LightTerm, light_terms
 from bandlimit.rewrite.options import RewriteOptions
 from bandlimit.rewrite.patterns import match_pattern
 from bandlimit.rewrite.rules import Matched, match_call
