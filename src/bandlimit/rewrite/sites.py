@@ -154,8 +154,7 @@ def site_table(root: Node, point: Node, options: RewriteOptions,
 
     gabor = {k.node: k for k in gabor_kernels(root, point)} if options.gabor else {}
     noise = _noises(root, point, options, calls, dependence, gabor, structure)
-    lights = (light_terms(root, lambda n: bool(dependence[n]))
-              if options.footprint == "jacobian" and not options.table1_only else {})
+    lights = _lights(root, options, dependence)
     special = set(gabor) | set(noise) | set(lights)
     inside = interior(root, special) if special else frozenset()
     hashed = hashed_nodes(root) | hash_nodes(root) if options.hashes else frozenset()
@@ -231,6 +230,13 @@ def _noises(root: Node, point: Node, options: RewriteOptions,
     return {f.node: f for f in lattice_noises(root, point, calls, lambda n: bool(dependence[n]),
                                               exclude=gabor,
                                               hashed=feeding_hashes(root, structure))}
+
+
+def _lights(root: Node, options: RewriteOptions, dependence: Dependence) -> dict[Node, LightTerm]:
+    """The lighting terms (`lighting.py`): their forms need the normal's slopes."""
+    if options.footprint != "jacobian" or options.table1_only:
+        return {}
+    return light_terms(root, lambda n: bool(dependence[n]))
 
 
 def _with_patterns(sites: list[Site], varies: Varies) -> list[Site]:
