@@ -15,10 +15,16 @@ componentwise rules get wrong:
   component), and its argument shrunk by the second-order mean of a perturbed unit vector,
   E[N'·l] = (n·l)(1 − tr Σ / 2).
 
-A lighting site stands for everything it is made of (as a Gabor or noise site does): the max
-call inside a lobe is no candidate of its own. `h`, `l` and `k` must be uniform over the image
-(constants or uniforms) and `n` a `normalize` of something that varies; a lobe whose half-vector
-varies with the input (a position-dependent view vector) is left to the general rules.
+Unlike a Gabor or noise site, a lighting site does not stand for what it is made of: the sites
+that build the normal (a bump map's `sin`, `cos` and products) stay candidates, so the mean
+normal is the band-limited one (Toksvig's averaged normal: a bump pattern many times smaller
+than the pixel flattens to the base normal) and the lobe widens by the slopes that remain. Only
+the ramp inside a lobe, which the lobe's form replaces, is no candidate of its own. On a
+bump-mapped sphere keeping them took L2 from 0.0184 to 0.0062 (docs/builtins.md, "Lighting").
+
+`h`, `l` and `k` must be uniform over the image (constants or uniforms) and `n` a `normalize`
+of something that varies; a lobe whose half-vector varies with the input (a position-dependent
+view vector) is left to the general rules.
 """
 
 from __future__ import annotations
@@ -108,8 +114,14 @@ def light_terms(root: Node, varies: Varies) -> dict[Node, LightTerm]:
         if found is not None:
             out[n] = LightTerm("lambert", *found, n)
     # a ramp read only by its lobe is the lobe's, not a site of its own
-    inside = interior(root, [n for n, t in out.items() if t.kind == "specular"])
+    inside = lobe_ramps(root, out)
     return {n: t for n, t in out.items() if t.kind == "specular" or n not in inside}
+
+
+def lobe_ramps(root: Node, terms: Mapping[Node, LightTerm]) -> frozenset[Node]:
+    """The ramps that only their lobes read: a site there (the max rule's) would be dead."""
+    inside = interior(root, [n for n, t in terms.items() if t.kind == "specular"])
+    return frozenset(t.ramp for t in terms.values() if t.kind == "specular" and t.ramp in inside)
 
 
 @dataclass(frozen=True, slots=True)

@@ -10,7 +10,7 @@ Beyond the generic kinds of `analysis/candidates.py` (built-in calls, products, 
 - `sampled` (with `RewriteOptions.sampled`): a residue with no closed form, a loop's min-distance
   reduction or a per-cell hash value (`sampled.py`; → its average at k offsets), numbered last.
 
-A Gabor, noise or lighting site stands for everything it is made of: the sites inside it
+A Gabor or noise site stands for everything it is made of: the sites inside it
 (reachable from the result only through it) are not candidates of their own. Nodes that feed a
 hash are never sites, nor are the hash outputs themselves (`hashes`): a band-limited cell index
 hashes to garbage, and a band-limited hash is its mean. Under the jacobian footprint, a call or
@@ -54,7 +54,7 @@ from bandlimit.ir.ops import Op
 from bandlimit.ir.program import InlinedCall
 from bandlimit.rewrite.discrete import affine_over_range, constant_per_cell, frozen, site_form
 from bandlimit.rewrite.distance_sites import match_distance
-from bandlimit.rewrite.lighting import LightTerm, light_terms
+from bandlimit.rewrite.lighting import LightTerm, light_terms, lobe_ramps
 from bandlimit.rewrite.options import RewriteOptions
 from bandlimit.rewrite.patterns import match_pattern
 from bandlimit.rewrite.rules import Matched, match_call
@@ -156,7 +156,9 @@ def site_table(root: Node, point: Node, options: RewriteOptions,
     noise = _noises(root, point, options, calls, dependence, gabor, structure)
     lights = _lights(root, options, dependence)
     special = set(gabor) | set(noise) | set(lights)
-    inside = interior(root, special) if special else frozenset()
+    # what builds a lit normal stays a candidate (lighting.py); a lobe's own ramp does not
+    inside = interior(root, set(gabor) | set(noise)) if gabor or noise else frozenset()
+    inside |= lobe_ramps(root, lights)
     hashed = hashed_nodes(root) | hash_nodes(root) if options.hashes else frozenset()
     if structure is not None:
         hashed = hashed | structure.hashed | structure.hashes
