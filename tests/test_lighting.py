@@ -9,6 +9,8 @@ bit for bit, k up to 1e4), the validator, and what is not a lighting term.
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -210,3 +212,17 @@ def test_plane_normal_has_no_footprint_and_changes_nothing() -> None:
     got = _rendered(MATERIAL, np.stack([n, zero, zero], axis=1))
     want = 0.1 + 0.6 * max(LIGHT[2], 0.0) + max(HALF[2], 0.0) ** SHININESS
     assert np.allclose(got[:, 0], want, rtol=1e-6)
+
+
+INPUTS = Path(__file__).resolve().parent / "inputs"
+
+
+def test_a_bump_mapped_normal_keeps_its_own_sites() -> None:
+    """A normal built from a procedural height's gradient (tests/inputs/lit_bumpy.glsl): the
+    lobes and ramps are lighting sites, and the bump's sin/cos and products stay candidates
+    (the band-limited bump is the mean normal); no dead max site under a lobe."""
+    result = compile_shader((INPUTS / "lit_bumpy.glsl").read_text(), "lit_bumpy.glsl")
+    rules = [s.rule for s in result.sites]
+    assert rules.count("specular") == 3 and rules.count("lambert") == 3
+    assert {"sin", "cos"} <= set(rules) and "max" not in rules
+    assert emitted_errors(result.glsl, result.program) == []
