@@ -226,3 +226,28 @@ def test_a_bump_mapped_normal_keeps_its_own_sites() -> None:
     assert rules.count("specular") == 3 and rules.count("lambert") == 3
     assert {"sin", "cos"} <= set(rules) and "max" not in rules
     assert emitted_errors(result.glsl, result.program) == []
+
+
+@pytest.mark.slow
+def test_glossy_sphere_beats_one_sample_against_ground_truth(tmp_path: Path) -> None:
+    """On the sphere (vNormal bound to the surface normal and its analytic derivatives), the
+    compiled glossy material is closer to a 256-spp ground truth than one sample per pixel is,
+    by more than half (docs/builtins.md measures it at 128²)."""
+    from bandlimit.render.groundtruth import GroundTruthCache, ground_truth
+    from bandlimit.render.metrics import score
+    from bandlimit.render.sampling import Renderer
+    from bandlimit.render.scene import scene_for
+
+    from bandlimit.back.glsl import EmitOptions, emit_program
+    from bandlimit.front.glsl import parse_shader
+
+    source = (INPUTS / "lit_glossy.glsl").read_text()
+    plain = emit_program(parse_shader(source, "lit_glossy.glsl"), EmitOptions(as_kind="shade"))
+    compiled = compile_shader(source, "lit_glossy.glsl", CompileOptions(as_shade=True)).glsl
+    original, ours = Renderer(plain, 48), Renderer(compiled, 48)
+    views = scene_for("sphere").train[:2]
+    cache = GroundTruthCache(str(tmp_path))
+    truth = [ground_truth(original, v, 256, 1, cache=cache) for v in views]
+    one = score([original.render(v) for v in views], truth).l2
+    band = score([ours.render(v) for v in views], truth).l2
+    assert band < 0.5 * one, (band, one)
