@@ -14,8 +14,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from bandlimit.back.glsl import emitted_errors
+from bandlimit.back.glsl import EmitOptions, emit_program, emitted_errors
 from bandlimit.compiler import CompileOptions, compile_shader
+from bandlimit.front.glsl import parse_shader
 from bandlimit.rewrite.lighting import lambert_of_normal, specular_of_normal
 
 RNG_SEED = 16
@@ -237,9 +238,6 @@ def test_glossy_sphere_beats_one_sample_against_ground_truth(tmp_path: Path) -> 
     from bandlimit.render.metrics import score
     from bandlimit.render.sampling import Renderer
     from bandlimit.render.scene import scene_for
-
-    from bandlimit.back.glsl import EmitOptions, emit_program
-    from bandlimit.front.glsl import parse_shader
 
     source = (INPUTS / "lit_glossy.glsl").read_text()
     plain = emit_program(parse_shader(source, "lit_glossy.glsl"), EmitOptions(as_kind="shade"))

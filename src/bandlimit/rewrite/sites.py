@@ -154,11 +154,9 @@ def site_table(root: Node, point: Node, options: RewriteOptions,
 
     gabor = {k.node: k for k in gabor_kernels(root, point)} if options.gabor else {}
     noise = _noises(root, point, options, calls, dependence, gabor, structure)
-    lights = _lights(root, options, dependence)
+    lights, ramps = _lights(root, options, dependence)
     special = set(gabor) | set(noise) | set(lights)
-    # what builds a lit normal stays a candidate (lighting.py); a lobe's own ramp does not
-    inside = interior(root, set(gabor) | set(noise)) if gabor or noise else frozenset()
-    inside |= lobe_ramps(root, lights)
+    inside = (interior(root, set(gabor) | set(noise)) if gabor or noise else frozenset()) | ramps
     hashed = hashed_nodes(root) | hash_nodes(root) if options.hashes else frozenset()
     if structure is not None:
         hashed = hashed | structure.hashed | structure.hashes
@@ -234,11 +232,15 @@ def _noises(root: Node, point: Node, options: RewriteOptions,
                                               hashed=feeding_hashes(root, structure))}
 
 
-def _lights(root: Node, options: RewriteOptions, dependence: Dependence) -> dict[Node, LightTerm]:
-    """The lighting terms (`lighting.py`): their forms need the normal's slopes."""
+def _lights(root: Node, options: RewriteOptions,
+            dependence: Dependence) -> tuple[dict[Node, LightTerm], frozenset[Node]]:
+    """The lighting terms (`lighting.py`; their forms need the normal's slopes) and the ramps
+    only their lobes read. Unlike a Gabor or noise site's, what builds a lit normal stays a
+    candidate: the band-limited bump is the mean normal."""
     if options.footprint != "jacobian" or options.table1_only:
-        return {}
-    return light_terms(root, lambda n: bool(dependence[n]))
+        return {}, frozenset()
+    lights = light_terms(root, lambda n: bool(dependence[n]))
+    return lights, lobe_ramps(root, lights)
 
 
 def _with_patterns(sites: list[Site], varies: Varies) -> list[Site]:
