@@ -17,7 +17,7 @@ import pytest
 from bandlimit.back.glsl import EmitOptions, emit_program, emitted_errors
 from bandlimit.compiler import CompileOptions, compile_shader
 from bandlimit.front.glsl import parse_shader
-from bandlimit.rewrite.lighting import lambert_of_normal, specular_of_normal
+from bandlimit.rewrite.lighting import lambert_of_normal, phong_of_normal, specular_of_normal
 
 RNG_SEED = 16
 DRAWS = 200_000
@@ -74,6 +74,40 @@ def test_the_lobe_at_a_sharp_highlight_is_its_energy_spread() -> None:
     assert abs(float(specular_of_normal(n, a, b, H, 2000.0)) - truth) < 1e-3
 
 
+@pytest.mark.parametrize("k", [16.0, 300.0])
+def test_phong_lobe_matches_sampling(k: float) -> None:
+    """Phong's `max(dot(reflect(-l, n), v), 0)^k`: the reflected direction spreads about twice
+    as fast as the normal; the form over it is within 4e-3 of sampling (σ ≤ 0.03) and at least
+    10x closer than the original where that is off by 0.05."""
+    rng = np.random.default_rng(RNG_SEED)
+    light = _unit(np.array([0.3, 0.2, 1.0]))
+    view = _unit(np.array([-0.2, 0.1, 1.0]))
+    lobe = lambda m: np.maximum(  # noqa: E731
+        (-light - 2.0 * (m @ -light)[:, None] * m) @ view, 0.0) ** k
+    ideal = _unit(light + view)  # the normal that reflects the light into the eye
+    for spread in (0.01, 0.03):
+        for theta in np.linspace(0.0, 1.5 / np.sqrt(k) + spread, 4):
+            for anisotropy, turn in ((1.0, 0.0), (0.3, 0.7)):
+                n, a, b = _frame(theta, anisotropy, spread, turn)
+                n, a, b = (_rotate_to(v, ideal) for v in (n, a, b))
+                truth = _sampled(lobe, n, a, b, rng)
+                ours = float(phong_of_normal(n, a, b, -light, view, k))
+                plain = float(max((-light - 2.0 * (n @ -light) * n) @ view, 0.0) ** k)
+                assert abs(ours - truth) < 4e-3, (spread, theta, ours, truth)
+                if abs(plain - truth) > 0.05:
+                    assert abs(ours - truth) < 0.1 * abs(plain - truth)
+
+
+def _rotate_to(v: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """`v` under the rotation taking e_z to the unit `target` (Rodrigues)."""
+    axis = np.cross([0.0, 0.0, 1.0], target)
+    s, c = np.linalg.norm(axis), target[2]
+    if s < 1e-12:
+        return v
+    k = axis / s
+    return v * c + np.cross(k, v) * s + k * (k @ v) * (1.0 - c)
+
+
 @pytest.mark.parametrize("spread", [0.02, 0.1, 0.3])
 def test_lambert_ramp_matches_sampling_at_the_terminator(spread: float) -> None:
     rng = np.random.default_rng(RNG_SEED)
@@ -97,7 +131,8 @@ void main() {
     vec3 h = normalize(l + vec3(0.0, 0.0, 1.0));
     float diff = max(dot(n, l), 0.0);
     float spec = pow(max(dot(h, n), 0.0), shininess);
-    fragColor = vec4(vec3(0.1 + 0.6 * diff) + vec3(spec), 1.0);
+    float phong = pow(clamp(dot(reflect(-l, n), vec3(0.0, 0.0, 1.0)), 0.0, 1.0), 40.0);
+    fragColor = vec4(vec3(0.1 + 0.6 * diff) + vec3(spec), phong);
 }
 """
 
@@ -105,9 +140,11 @@ void main() {
 def test_a_lit_material_compiles_to_lighting_sites_and_validates() -> None:
     result = compile_shader(MATERIAL, "m.glsl")
     assert [(s.kind, s.rule) for s in result.sites] == [("lighting", "lambert"),
+                                                       ("lighting", "specular"),
                                                        ("lighting", "specular")]
     assert all(s.chosen for s in result.sites)
-    assert "bl_specular(" in result.glsl and "bl_max(" in result.glsl
+    # the helper's comment and definition, and one call per lobe
+    assert result.glsl.count("bl_specular(") == 4 and "bl_max(" in result.glsl
     assert emitted_errors(result.glsl, result.program) == []
     assert compile_shader(MATERIAL, "m.glsl", CompileOptions(target="es300")).glsl.count(
         "bl_specular(") >= 2  # the definition and the call
@@ -166,8 +203,9 @@ HALF = _unit(LIGHT + np.array([0.0, 0.0, 1.0]))
 
 def _expected(n: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
     diff = lambert_of_normal(n, a, b, LIGHT)
-    return np.clip(0.1 + 0.6 * diff, 0.0, None) + np.maximum(specular_of_normal(n, a, b, HALF,
-                                                                               SHININESS), 0.0)
+    spec = np.maximum(specular_of_normal(n, a, b, HALF, SHININESS), 0.0)
+    phong = phong_of_normal(n, a, b, -LIGHT, np.array([0.0, 0.0, 1.0]), 40.0)
+    return np.stack([np.clip(0.1 + 0.6 * diff, 0.0, None) + spec, np.clip(phong, 0.0, 1.0)], -1)
 
 
 def _tangent(n: np.ndarray, v: np.ndarray) -> np.ndarray:
@@ -188,7 +226,7 @@ def test_emitted_glsl_is_the_form_in_float32() -> None:
     got = _rendered(MATERIAL, np.stack([n, a, b], axis=1))
     want = _expected(n, a, b)
     assert np.isfinite(got).all()
-    err = np.abs(got[:, 0] - want) / np.maximum(1.0, np.abs(want))
+    err = np.abs(got[:, [0, 3]] - want) / np.maximum(1.0, np.abs(want))
     assert err.max() < 2e-4, (err.max(), n[np.argmax(err)])
 
 
@@ -213,6 +251,8 @@ def test_plane_normal_has_no_footprint_and_changes_nothing() -> None:
     got = _rendered(MATERIAL, np.stack([n, zero, zero], axis=1))
     want = 0.1 + 0.6 * max(LIGHT[2], 0.0) + max(HALF[2], 0.0) ** SHININESS
     assert np.allclose(got[:, 0], want, rtol=1e-6)
+    mirrored = -LIGHT - 2.0 * (n[0] @ -LIGHT) * n[0]
+    assert np.allclose(got[:, 3], min(max(mirrored[2], 0.0), 1.0) ** 40.0, rtol=1e-5)
 
 
 INPUTS = Path(__file__).resolve().parent / "inputs"

@@ -10,6 +10,9 @@ componentwise rules get wrong:
   tangent plane of covariance Σ = σ²(a aᵀ + b bᵀ), a and b the screen derivatives of n: a
   widened lobe, `det(I + kΣ)^{-1/2} · max(dot(n, h), 0)^{k·q}` (`bl_specular`;
   docs/builtins.md, "Lighting", derives q and checks it against sampling);
+- Phong's lobe `pow(max(dot(reflect(i, n), v), 0.0), k)` (a uniform unit `i`, usually `-l`):
+  the same form over the reflected direction R, whose spread is the normal's mapped through
+  dR = −2((dn·i)n + (n·i)dn) (about twice the normal's);
 - the Lambert ramp `max(dot(n, l), 0.0)`: smoothed as the max rule does, with the width of
   `dot(n, l)` (σ·√((a·l)² + (b·l)²), capped at |l|/√2, the spread of a random direction's
   component), and its argument shrunk by the second-order mean of a perturbed unit vector,
@@ -51,31 +54,51 @@ SPECULAR_HELPER = "bl_specular"
 @dataclass(frozen=True, slots=True)
 class LightTerm:
     """A matched lighting term: its kind, the unit normal `n`, the direction it is dotted with
-    (`h` or `l`), the ramp `max(dot(n, ·), 0)` (or the clamp) and the lobe's exponent."""
+    (`h` or `l`; Phong's `v`), the ramp `max(dot(n, ·), 0)` (or the clamp), the lobe's exponent
+    and, for Phong's lobe `dot(reflect(i, n), v)`, the incident direction `i`."""
 
     kind: LightKind
     normal: Node
     towards: Node
     ramp: Node
     exponent: Node | None = None
+    incident: Node | None = None
+
+
+def _is_unit(t: Node) -> bool:
+    """A unit vector by construction: `normalize(…)`, its negation, or a unit constant."""
+    if t.op == Op.NEG:
+        return _is_unit(t.args[0])
+    if t.op == Op.CONST and t.type.is_vector:
+        return abs(sum(float(x) ** 2 for x in t.attr) - 1.0) < 1e-6
+    return t.op == Op.CALL and t.attr == "normalize"
 
 
 def _unit_normal(n: Node, varies: Varies) -> bool:
     return n.op == Op.CALL and n.attr == "normalize" and n.type == ir.VEC3 and varies(n)
 
 
-def _dotted(d: Node, varies: Varies) -> tuple[Node, Node] | None:
-    """(n, t) for `dot(n, t)` or `dot(t, n)` with n a varying unit normal and t uniform."""
+Dotted = tuple[Node, Node, "Node | None"]
+
+
+def _dotted(d: Node, varies: Varies) -> Dotted | None:
+    """(n, t, None) for `dot(n, t)` or `dot(t, n)` with n a varying unit normal and t uniform;
+    (n, t, i) for `dot(reflect(i, n), t)` with a uniform unit `i` (Phong)."""
     if d.op != Op.CALL or d.attr != "dot" or d.args[0].type != ir.VEC3:
         return None
     a0, a1 = d.args
     for n, t in ((a0, a1), (a1, a0)):
-        if _unit_normal(n, varies) and not varies(t):
-            return n, t
+        if varies(t):
+            continue
+        if _unit_normal(n, varies):
+            return n, t, None
+        if n.op == Op.CALL and n.attr == "reflect" and _unit_normal(n.args[1], varies) \
+                and not varies(n.args[0]) and _is_unit(n.args[0]):
+            return n.args[1], t, n.args[0]
     return None
 
 
-def _ramp(m: Node, varies: Varies, clamp: bool) -> tuple[Node, Node] | None:
+def _ramp(m: Node, varies: Varies, clamp: bool) -> Dotted | None:
     """(n, t) for `max(dot(n, t), 0)`, `max(0, dot(n, t))` and, with `clamp`,
     `clamp(dot(n, t), 0, 1)`."""
     if m.op != Op.CALL or m.type != ir.FLOAT:
@@ -108,11 +131,12 @@ def light_terms(root: Node, varies: Varies) -> dict[Node, LightTerm]:
         if n.attr == "pow" and _exponent(n.args[1], varies):
             found = _ramp(n.args[0], varies, clamp=True)
             if found is not None:
-                out[n] = LightTerm("specular", *found, n.args[0], n.args[1])
+                normal, towards, incident = found
+                out[n] = LightTerm("specular", normal, towards, n.args[0], n.args[1], incident)
                 continue
         found = _ramp(n, varies, clamp=False)
-        if found is not None:
-            out[n] = LightTerm("lambert", *found, n)
+        if found is not None and found[2] is None:
+            out[n] = LightTerm("lambert", found[0], found[1], n)
     # a ramp read only by its lobe is the lobe's, not a site of its own
     inside = lobe_ramps(root, out)
     return {n: t for n, t in out.items() if t.kind == "specular" or n not in inside}
@@ -151,6 +175,19 @@ class _Spread:
         return ir.sub(ir.mul(aa, bb), ir.mul(ab, ab))
 
 
+def _reflected(i: Node, n: Node, spread: _Spread) -> tuple[Node, _Spread]:
+    """R = reflect(i, n) = i − 2(n·i)n and its spread: dR = −2((dn·i)n + (n·i)dn), tangent to
+    R (a reflection keeps |R| = |i| = 1)."""
+    ni = ir.call("dot", [n, i])
+    two = ir.fconst(-2.0)
+
+    def d(v: Node | None) -> Node | None:
+        if v is None:
+            return None
+        return ir.mul(two, ir.add(ir.mul(n, ir.call("dot", [v, i])), ir.mul(v, ni)))
+    return ir.call("reflect", [i, n]), _Spread(d(spread.a), d(spread.b))
+
+
 def _spread(ctx: RewriteContext, site: Site, normal: Node) -> _Spread | None:
     dx, dy = ctx.slopes(normal)
     if dx is None and dy is None:
@@ -162,10 +199,6 @@ def _spread(ctx: RewriteContext, site: Site, normal: Node) -> _Spread | None:
 
 
 _HALF_SQRT2 = 0.7071067811865476
-
-
-def _is_unit(t: Node) -> bool:
-    return t.op == Op.CALL and t.attr == "normalize"
 
 
 def light_form(ctx: RewriteContext, site: Site, term: LightTerm) -> Node:
@@ -191,6 +224,8 @@ def light_form(ctx: RewriteContext, site: Site, term: LightTerm) -> Node:
     k = ctx.rewritten(term.exponent)
     if spread is None:
         return ir.call("pow", [plain, k])
+    if term.incident is not None:  # Phong: the lobe of R = reflect(i, n) about v
+        n, spread = _reflected(ctx.rewritten(term.incident), n, spread)
     unit = _is_unit(term.towards)
     if not unit:  # E[(N'·H)^k] = |H|^k·E[(N'·ĥ)^k]: the lobe of ĥ, scaled
         t = ir.call("normalize", [t])
@@ -231,6 +266,17 @@ def specular_of_normal(n: np.ndarray, a: np.ndarray, b: np.ndarray, h: np.ndarra
     return specular_reference(dot(n, h), k, trace, along, dot(r, r), det)
 
 
+def phong_of_normal(n: np.ndarray, a: np.ndarray, b: np.ndarray, i: np.ndarray, v: np.ndarray,
+                    k: float) -> np.ndarray:
+    """Phong's lobe max(reflect(i, n)·v, 0)^k band-limited, in float64 (unit i and v)."""
+    ni = np.sum(n * i, axis=-1, keepdims=True)
+    reflected = i - 2.0 * ni * n
+
+    def d(t: np.ndarray) -> np.ndarray:
+        return -2.0 * (np.sum(t * i, axis=-1, keepdims=True) * n + ni * t)
+    return specular_of_normal(reflected, d(a), d(b), v, k)
+
+
 def lambert_of_normal(n: np.ndarray, a: np.ndarray, b: np.ndarray,
                       light: np.ndarray) -> np.ndarray:
     """The Lambert ramp's band-limited value (module docstring), in float64."""
@@ -246,6 +292,7 @@ def lambert_of_normal(n: np.ndarray, a: np.ndarray, b: np.ndarray,
 
 LIGHT_FORMS: Mapping[LightKind, str] = {
     "specular": "E[max(N'·h, 0)^k] ≈ det(I + kΣ)^{-1/2}·max(n·h, 0)^{k·q}, "
-                "q = (1 + k(tr Σ − r̂ᵀΣr̂)) / det(I + kΣ)",
+                "q = (1 + k(tr Σ − r̂ᵀΣr̂)) / det(I + kΣ); Phong's dot(reflect(i, n), v): "
+                "the same over R = reflect(i, n), Σ_R from dR = −2((dn·i)n + (n·i)dn)",
     "lambert": "E[max(N'·l, 0)] ≈ maxˆ((n·l)(1 − tr Σ/2), 0, min(σ√((a·l)² + (b·l)²), |l|/√2))",
 }
