@@ -289,3 +289,29 @@ def test_glossy_sphere_beats_one_sample_against_ground_truth(tmp_path: Path) -> 
     one = score([original.render(v) for v in views], truth).l2
     band = score([ours.render(v) for v in views], truth).l2
     assert band < 0.5 * one, (band, one)
+
+
+def test_a_lit_normal_is_verified_on_the_sphere() -> None:
+    """On the plane a normal is constant and verification could see nothing (every lighting
+    site would be dropped as no better); a program band-limited over a normal is verified on
+    the sphere, a UV one on the plane as before."""
+    from bandlimit.search.verify import verification_geometry
+
+    lit = parse_shader((INPUTS / "lit_glossy.glsl").read_text(), "lit_glossy.glsl")
+    assert verification_geometry(lit) == "sphere"
+    uv = parse_shader("in vec2 vUv;\nout vec4 c;\nvoid main() { c = vec4(fract(vUv * 8.0), 0.0, "
+                      "1.0); }\n", "uv.glsl")
+    assert verification_geometry(uv) == "plane"
+
+
+@pytest.mark.slow
+def test_default_compile_keeps_the_lighting_sites_that_verification_measures() -> None:
+    from bandlimit.search.verify import verified_compile
+
+    program = parse_shader((INPUTS / "lit_glossy.glsl").read_text(), "lit_glossy.glsl")
+    verified = verified_compile(program)
+    assert verified.verified and verified.options.geometry == "sphere"
+    kept = [s for s in verified.result.sites if s.chosen]
+    assert len(kept) >= 10 and all(s.kind == "lighting" for s in kept)
+    assert verified.verdict is not None
+    assert "bl_specular(" in verified.glsl

@@ -38,13 +38,14 @@ import numpy as np
 from bandlimit.back.glsl import EmitOptions, emit_program
 from bandlimit.compiler import CompileOptions, Result, analyses_of, compile_program
 from bandlimit.diagnostics import BandlimitError
+from bandlimit.inputs import role_of
 from bandlimit.ir.program import Program
 from bandlimit.render.context import device_name, gl_context
 from bandlimit.render.groundtruth import GroundTruthCache, ground_truth
 from bandlimit.render.metrics import nonfinite_pixels
 from bandlimit.render.quad import ShaderCompileError, UniformValue
 from bandlimit.render.sampling import Renderer
-from bandlimit.render.scene import View
+from bandlimit.render.scene import GeometryName, View, scene_for
 from bandlimit.rewrite.analyses import Analyses
 from bandlimit.rewrite.sites import past_hard_selects
 from bandlimit.search.objective import Objective, view_error
@@ -116,6 +117,9 @@ class VerifyOptions:
     wide_times: tuple[float, ...] = WIDE_TIMES
     margin: float = 1.0  # the output must have L2 < margin × the original's 1-spp L2 ...
     view_slack: float = 0.02  # ... and no view's L2 above the original's by 2% of that L2
+    # an object instead of the plane's views: its first validation views at `resolution`, all
+    # ten at `wide_resolution` (`verification_geometry` picks the sphere for a lit normal)
+    geometry: GeometryName = "plane"
 
     def __post_init__(self) -> None:
         if min(self.resolution, self.wide_resolution, self.gt_spp, self.max_units,
@@ -128,11 +132,15 @@ class VerifyOptions:
     @property
     def views(self) -> tuple[View, ...]:
         """The views at `resolution` (footprints as at 256²)."""
+        if self.geometry != "plane":
+            return scene_for(self.geometry).validation[:len(self.view_set)]
         return verification_views(self.resolution, self.view_set)
 
     @property
     def wide_views(self) -> tuple[View, ...]:
         """The views at `wide_resolution`, heights as given (footprints 256/size times wider)."""
+        if self.geometry != "plane":
+            return scene_for(self.geometry).views("all")
         return tuple(View(yaw_deg=y, pitch_deg=pitch, height=h)
                      for y, pitch, h in self.wide_view_set)
 
@@ -145,8 +153,7 @@ class VerifyOptions:
         """The time each of `all_views` is drawn at (cycling through `times` and `wide_times`)."""
         def cycle(times: tuple[float, ...], n: int) -> tuple[float, ...]:
             return tuple(times[i % len(times)] for i in range(n))
-        return cycle(self.times, len(self.view_set)) + cycle(self.wide_times,
-                                                              len(self.wide_view_set))
+        return cycle(self.times, len(self.views)) + cycle(self.wide_times, len(self.wide_views))
 
 
 @dataclass(frozen=True)
@@ -232,16 +239,21 @@ class _Bench:
     def references(self) -> tuple[np.ndarray, ...]:
         return tuple(r for g in self.groups for r in g.objective.references)
 
+    @property
+    def masks(self) -> tuple[np.ndarray | None, ...]:
+        """Each view's covered pixels on an object (None on the plane: every pixel)."""
+        return tuple(m for g in self.groups for m in g.objective.masks)
+
     def original_score(self) -> Score:
         images = tuple(g.original.render(v) for g in self.groups for v in g.objective.views)
-        return _score(images, self.references)
+        return _score(images, self.references, self.masks)
 
     def measure(self, units: frozenset[Unit]) -> Score:
         on = self.effective(frozenset(i for unit in units for i in unit))
         genome = tuple(i in on for i in range(self.n_sites))
         images = tuple(im for g in self.groups
                        for im in g.objective.images(genome, self.coefficients))
-        return _score(images, self.references)
+        return _score(images, self.references, self.masks)
 
 
 def _renderers(program: Program, search: Result, size: int, first: View, ctx: moderngl.Context,
@@ -328,6 +340,13 @@ def _skipped(compiled: Result, options: VerifyOptions, reason: str, warning: str
                           reason, options, timings)
 
 
+def verification_geometry(program: Program) -> GeometryName:
+    """Where a program is verified: on the plane, or on the sphere when it is band-limited over
+    a normal (constant on the plane, where no site could change anything)."""
+    point = program.input
+    return "sphere" if role_of(str(point.attr), point.type.glsl) == "normal" else "plane"
+
+
 def verified_compile(program: Program, options: CompileOptions = CompileOptions(),
                      verify: VerifyOptions | None = VerifyOptions(), *,
                      uniforms: Mapping[str, UniformValue] | None = None,
@@ -344,6 +363,8 @@ def verified_compile(program: Program, options: CompileOptions = CompileOptions(
     timings = {"compile": time.perf_counter() - start}
     if verify is None:
         return _skipped(compiled, VerifyOptions(), "--no-verify", None, timings)
+    if verify.geometry == "plane":
+        verify = replace(verify, geometry=verification_geometry(program))
     chosen = sorted(s.index for s in compiled.sites if s.chosen)
     if options.search_variant:
         return _skipped(compiled, verify, "search variant", None, timings)
