@@ -132,19 +132,19 @@ void main() {
     float diff = max(dot(n, l), 0.0);
     float spec = pow(max(dot(h, n), 0.0), shininess);
     float phong = pow(clamp(dot(reflect(-l, n), vec3(0.0, 0.0, 1.0)), 0.0, 1.0), 40.0);
-    fragColor = vec4(vec3(0.1 + 0.6 * diff) + vec3(spec), phong);
+    float dim = pow(max(0.0, dot(vec3(0.1, 0.5, 0.75), n)), 60.0);  // a non-unit h
+    fragColor = vec4(0.1 + 0.6 * diff + spec, dim, 0.0, phong);
 }
 """
 
 
 def test_a_lit_material_compiles_to_lighting_sites_and_validates() -> None:
     result = compile_shader(MATERIAL, "m.glsl")
-    assert [(s.kind, s.rule) for s in result.sites] == [("lighting", "lambert"),
-                                                       ("lighting", "specular"),
-                                                       ("lighting", "specular")]
+    assert [(s.kind, s.rule) for s in result.sites] == [("lighting", "lambert")] + [
+        ("lighting", "specular")] * 3
     assert all(s.chosen for s in result.sites)
     # the helper's comment and definition, and one call per lobe
-    assert result.glsl.count("bl_specular(") == 4 and "bl_max(" in result.glsl
+    assert result.glsl.count("bl_specular(") == 5 and "bl_max(" in result.glsl
     assert emitted_errors(result.glsl, result.program) == []
     assert compile_shader(MATERIAL, "m.glsl", CompileOptions(target="es300")).glsl.count(
         "bl_specular(") >= 2  # the definition and the call
@@ -205,7 +205,10 @@ def _expected(n: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
     diff = lambert_of_normal(n, a, b, LIGHT)
     spec = np.maximum(specular_of_normal(n, a, b, HALF, SHININESS), 0.0)
     phong = phong_of_normal(n, a, b, -LIGHT, np.array([0.0, 0.0, 1.0]), 40.0)
-    return np.stack([np.clip(0.1 + 0.6 * diff, 0.0, None) + spec, np.clip(phong, 0.0, 1.0)], -1)
+    dim_h = np.array([0.1, 0.5, 0.75])
+    dim = np.linalg.norm(dim_h) ** 60.0 * specular_of_normal(n, a, b, _unit(dim_h), 60.0)
+    return np.stack([np.clip(0.1 + 0.6 * diff, 0.0, None) + spec, np.maximum(dim, 0.0),
+                     np.clip(phong, 0.0, 1.0)], -1)
 
 
 def _tangent(n: np.ndarray, v: np.ndarray) -> np.ndarray:
@@ -226,22 +229,26 @@ def test_emitted_glsl_is_the_form_in_float32() -> None:
     got = _rendered(MATERIAL, np.stack([n, a, b], axis=1))
     want = _expected(n, a, b)
     assert np.isfinite(got).all()
-    err = np.abs(got[:, [0, 3]] - want) / np.maximum(1.0, np.abs(want))
+    err = np.abs(got[:, [0, 1, 3]] - want) / np.maximum(1.0, np.abs(want))
     assert err.max() < 2e-4, (err.max(), n[np.argmax(err)])
 
 
 def test_float32_corners_give_the_original() -> None:
     """σ = 0 (a flat patch) is the original bit for bit (the lobe's det is 1 and q 1; the
-    ramp's width 0), at the lobe's centre (r = 0) too; for a huge spread the value stays finite
-    and within the original's range."""
+    ramp's width 0), at the lobe's centre (r = 0) too — to float rounding for a non-unit h,
+    which is |h|^k·(n·ĥ)^k there; for a huge spread the value stays finite and within the
+    original's range."""
     n = np.array([HALF, _unit(HALF + [0.01, 0.0, 0.0]), _unit(HALF + [0.0, 1e-4, 0.0]),
                   _unit([1.0, 0.0, 0.0]), _unit(LIGHT * [1.0, 1.0, -1.0])])
     zero = np.zeros_like(n)
     rows = np.stack([n, zero, zero], axis=1)
-    assert np.array_equal(_rendered(MATERIAL, rows), _rendered(MATERIAL, rows, replaced=False))
+    ours, original = _rendered(MATERIAL, rows), _rendered(MATERIAL, rows, replaced=False)
+    assert np.array_equal(ours[:, [0, 2, 3]], original[:, [0, 2, 3]])
+    assert np.allclose(ours[:, 1], original[:, 1], rtol=1e-5, atol=1e-12)
     a = np.array([_tangent(v[None], np.array([[0.0, 1.0, 0.0]]))[0] for v in n]) * 1e3
     wide = _rendered(MATERIAL, np.stack([n, a, np.zeros_like(a)], axis=1))
     assert np.isfinite(wide).all() and (wide[:, 0] >= 0.1).all() and (wide[:, 0] <= 1.71).all()
+    assert (wide[:, [1, 3]] >= 0.0).all() and (wide[:, [1, 3]] <= 1.0).all()
 
 
 def test_plane_normal_has_no_footprint_and_changes_nothing() -> None:

@@ -227,10 +227,9 @@ def light_form(ctx: RewriteContext, site: Site, term: LightTerm) -> Node:
     if term.incident is not None:  # Phong: the lobe of R = reflect(i, n) about v
         n, spread = _reflected(ctx.rewritten(term.incident), n, spread)
     unit = _is_unit(term.towards)
-    if not unit:  # E[(N'·H)^k] = |H|^k·E[(N'·ĥ)^k]: the lobe of ĥ, scaled
+    if not unit:  # E[(N'·H)^k] = |H|^k·E[(N'·ĥ)^k]: the lobe of ĥ (n·ĥ ≤ 1), scaled
         t = ir.call("normalize", [t])
-        plain = Node(term.ramp.op, term.ramp.type,
-                     (ir.call("dot", [n, t]), *plain.args[1:]), term.ramp.attr)
+        plain = ir.call("max", [ir.call("dot", [n, t]), ir.fconst(0.0)])
     # r: h's direction in n's tangent plane (unnormalised; the helper divides by |r|²)
     r = ir.sub(t, ir.mul(n, ir.call("dot", [n, t])))
     value = ir.helper(SPECULAR_HELPER, ir.FLOAT,
