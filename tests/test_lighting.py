@@ -129,7 +129,7 @@ void main() {
     vec3 n = normalize(vNormal);
     vec3 l = normalize(vec3(0.3, 0.4, 0.87));
     vec3 h = normalize(l + vec3(0.0, 0.0, 1.0));
-    float diff = max(dot(n, l), 0.0);
+    float diff = clamp(dot(n, l), 0.0, 1.0);
     float spec = pow(max(dot(h, n), 0.0), shininess);
     float phong = pow(clamp(dot(reflect(-l, n), vec3(0.0, 0.0, 1.0)), 0.0, 1.0), 40.0);
     float dim = pow(max(0.0, dot(vec3(0.1, 0.5, 0.75), n)), 60.0);  // a non-unit h

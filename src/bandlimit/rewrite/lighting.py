@@ -13,10 +13,10 @@ componentwise rules get wrong:
 - Phong's lobe `pow(max(dot(reflect(i, n), v), 0.0), k)` (a uniform unit `i`, usually `-l`):
   the same form over the reflected direction R, whose spread is the normal's mapped through
   dR = −2((dn·i)n + (n·i)dn) (about twice the normal's);
-- the Lambert ramp `max(dot(n, l), 0.0)`: smoothed as the max rule does, with the width of
-  `dot(n, l)` (σ·√((a·l)² + (b·l)²), capped at |l|/√2, the spread of a random direction's
-  component), and its argument shrunk by the second-order mean of a perturbed unit vector,
-  E[N'·l] = (n·l)(1 − tr Σ / 2).
+- the Lambert ramp `max(dot(n, l), 0.0)` (or `clamp(dot(n, l), 0.0, 1.0)` for a unit l):
+  smoothed as the max rule does, with the width of `dot(n, l)` (σ·√((a·l)² + (b·l)²), capped
+  at |l|/√2, the spread of a random direction's component), and its argument shrunk by the
+  second-order mean of a perturbed unit vector, E[N'·l] = (n·l)(1 − tr Σ / 2).
 
 Unlike a Gabor or noise site, a lighting site does not stand for what it is made of: the sites
 that build the normal (a bump map's `sin`, `cos` and products) stay candidates, so the mean
@@ -123,7 +123,7 @@ def _exponent(k: Node, varies: Varies) -> bool:
 
 
 def light_terms(root: Node, varies: Varies) -> dict[Node, LightTerm]:
-    """Every lobe `pow(ramp, k)` and every Lambert ramp `max(dot(n, l), 0)` under `root`."""
+    """Every lobe `pow(ramp, k)` and every Lambert ramp (`max(dot(n, l), 0)`) under `root`."""
     out: dict[Node, LightTerm] = {}
     for n in topological(root):
         if n.op != Op.CALL or n.type != ir.FLOAT:
@@ -134,8 +134,9 @@ def light_terms(root: Node, varies: Varies) -> dict[Node, LightTerm]:
                 normal, towards, incident = found
                 out[n] = LightTerm("specular", normal, towards, n.args[0], n.args[1], incident)
                 continue
-        found = _ramp(n, varies, clamp=False)
-        if found is not None and found[2] is None:
+        # clamp(dot(n, l), 0, 1) is max(dot(n, l), 0) for a unit l (N'·l ≤ 1 everywhere)
+        found = _ramp(n, varies, clamp=True)
+        if found is not None and found[2] is None and (n.attr == "max" or _is_unit(found[1])):
             out[n] = LightTerm("lambert", found[0], found[1], n)
     # a ramp read only by its lobe is the lobe's, not a site of its own
     inside = lobe_ramps(root, out)
