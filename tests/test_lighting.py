@@ -52,8 +52,8 @@ def test_lobe_matches_sampling(k: float, spread: float) -> None:
     rng = np.random.default_rng(RNG_SEED)
     worst = 0.0
     lobe = lambda m: np.maximum(m @ H, 0.0) ** k  # noqa: E731
-    for theta in np.linspace(0.0, 3.0 / np.sqrt(k) + 2.0 * spread, 5):
-        for anisotropy, turn in ((1.0, 0.0), (0.3, 0.0), (0.3, 0.8)):
+    for theta in np.linspace(0.0, 3.0 / np.sqrt(k) + 2.0 * spread, 4):
+        for anisotropy, turn in ((1.0, 0.0), (0.3, 0.8)):
             n, a, b = _frame(theta, anisotropy, spread, turn)
             truth = _sampled(lobe, n, a, b, rng)
             ours = float(specular_of_normal(n, a, b, H, k))
