@@ -22,6 +22,7 @@ from typing import Literal
 from bandlimit import __version__
 from bandlimit.analysis.candidates import Site
 from bandlimit.analysis.exactness import exact_nodes
+from bandlimit.analysis.footprint import JacobianFootprint
 from bandlimit.back.glsl import EmitOptions, Target
 from bandlimit.back.glsl.bandlimited import emit_bandlimited
 from bandlimit.back.glsl.helper_library import helper_source
@@ -79,6 +80,7 @@ class Result:
     rewritten: Rewritten
     sites: tuple[SiteReport, ...]
     exact: bool  # the whole output is exactly band-limited (for axis-aligned footprints)
+    shutter: str | None = None  # with --shutter: which uniform is averaged over which interval
 
     @cached_property
     def liveness(self) -> SiteLiveness:
@@ -98,6 +100,8 @@ class Result:
             lines.append(f"  [{s.index}] {s.rule:<11} {where:<8} {mark:<8} {exact}")
         lines += [f"  input '{n.attr}' held constant: what varies only with it is left unchanged"
                   for n in self.program.held]  # one spatial input per program (docs/frontend.md)
+        if self.shutter:
+            lines.append(f"  {self.shutter}")
         return "\n".join(lines)
 
 
@@ -124,7 +128,8 @@ def _header(program: Program, options: CompileOptions, chosen: Sequence[int], to
     source = next(iter(program.spans.values())).file.path if program.spans else "<input>"
     return (f"// Band-limited by bandlimit {__version__} from {Path(source).name}\n"
             f"// footprint={r.footprint} fract={r.fract or 'default'} sigma={r.sigma:g} "
-            f"sites={len(chosen)}/{total}\n")
+            f"sites={len(chosen)}/{total}"
+            + (f" shutter={r.shutter:g}" if r.shutter else "") + "\n")
 
 
 def analyses_of(program: Program, options: RewriteOptions) -> Analyses:
@@ -158,8 +163,20 @@ def compile_program(program: Program, options: CompileOptions = CompileOptions()
     picked = frozenset(chosen)
     reports = tuple(SiteReport(s.index, s.rule, s.kind, lines.get(s.node), s.index in picked,
                                exact[s.node], coefs[s.index]) for s in sites)
-    # A held input's variation is not band-limited, so nothing reading one is exact.
-    return Result(glsl, program, rewritten, reports, exact[program.result] and not program.held)
+    # A held input's variation is not band-limited, so nothing reading one is exact; nor is a
+    # motion blur, whose box in time the closed forms take as the Gaussian of its variance.
+    return Result(glsl, program, rewritten, reports,
+                  exact[program.result] and not program.held and not options.rewrite.shutter,
+                  shutter=_shutter_line(bundle))
+
+
+def _shutter_line(bundle: Analyses) -> str | None:
+    clock = bundle.footprint.time if isinstance(bundle.footprint, JacobianFootprint) else None
+    if clock is None:
+        return None
+    return (f"time '{clock.uniform.attr}' averaged over a shutter of {clock.shutter:g} "
+            f"(Gaussian of the box's std {clock.std:.4g}); what varies with time alone is left "
+            "unchanged")
 
 
 def site_exactness(program: Program, rewritten: Rewritten, chosen: Sequence[int],

@@ -95,6 +95,12 @@ PLANE: Mapping[Role, Binding] = {
 
 SCENE_BINDINGS: Mapping[str, Mapping[Role, Binding]] = {"plane": PLANE}
 
+# The names animated shaders give their clock, a float uniform: Shadertoy (`iTime`, the older
+# `iGlobalTime`), glslCanvas / the Book of Shaders (`u_time`), three.js examples (`uTime`,
+# `time`). Verification draws such a shader at several times; `--shutter` averages over one
+# interval of it (`analysis/time_kernel.py`, `render/sampling.py`).
+TIME_UNIFORMS: tuple[str, ...] = ("iTime", "iGlobalTime", "u_time", "uTime", "time")
+
 
 def binding(name: str, glsl_type: str, scene: str = "plane") -> Binding | None:
     """How `scene` binds the input `glsl_type name`, or None when it cannot (a scene with no

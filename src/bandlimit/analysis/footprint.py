@@ -13,6 +13,9 @@ screen-space gradient (`∂a/∂x`, `∂a/∂y`). Two models (DESIGN §3):
   of the non-zero input spacings for everything else.
 
 Both return IR nodes (componentwise for vectors), so the width is computed in the emitted shader.
+
+With a shutter (`time_kernel.py`) the jacobian footprint has a third, independent dimension:
+`w² = σ²·|∇a|² + (∂a/∂t)²·T²/12`, `∂a/∂t` seeded with 1 at the time uniform.
 """
 
 from __future__ import annotations
@@ -23,6 +26,7 @@ from typing import Literal
 
 import bandlimit.ir as ir
 from bandlimit.analysis.derivatives import Derivatives, average
+from bandlimit.analysis.time_kernel import TimeKernel
 from bandlimit.ir import Node
 from bandlimit.ir.build import branch
 from bandlimit.ir.node import unvisited
@@ -108,44 +112,73 @@ class JacobianFootprint:
     sigma: float = 1.0
     cells: frozenset[Node] = frozenset()
     caps: tuple[NoiseCap, ...] = ()
+    time: TimeKernel | None = None  # motion blur: the clock's derivative is a third axis
     dx: Derivatives = field(init=False)
     dy: Derivatives = field(init=False)
+    dt: Derivatives | None = field(init=False)
 
     def __post_init__(self) -> None:
         zero: dict[Node, Node | None] = {c: None for c in self.cells}
         self.dx = Derivatives({**zero, self.screen.point: self.screen.seed(self.screen.dpdx)})
         self.dy = Derivatives({**zero, self.screen.point: self.screen.seed(self.screen.dpdy)})
+        self.dt = (Derivatives({**zero, self.time.uniform: ir.fconst(1.0)})
+                   if self.time is not None else None)
         for cap in self.caps:  # inner noises first (the caller orders them)
             self._cap(cap)
 
     def _cap(self, cap: NoiseCap) -> None:
         node = cap.node
         dx, dy = self.dx.of(node), self.dy.of(node)
-        if dx is None and dy is None:
+        dt = self.dt.of(node) if self.dt is not None else None
+        if dx is None and dy is None and dt is None:
             return
         live = (fade_live(fade_gain(self.width(cap.lattice), cap.frequency))
                 if cap.lattice is not None else None)  # before this node's slopes change
         if math.isfinite(cap.std):
-            width = _hypot(dx, dy, node)
-            width = width if self.sigma == 1.0 else ir.mul(width, ir.fconst(self.sigma))
+            width = self.width(node)
             limit = ir.const(cap.std, node.type)
             scale = ir.call("min", [ir.const(1.0, node.type), ir.div(
                 limit, ir.call("max", [width, ir.const(1e-30, node.type)]))])
             dx = ir.mul(dx, scale) if dx is not None else None
             dy = ir.mul(dy, scale) if dy is not None else None
+            dt = ir.mul(dt, scale) if dt is not None else None
         if live is not None:
             dx = branch(live, dx, ir.const(0.0, dx.type)) if dx is not None else None
             dy = branch(live, dy, ir.const(0.0, dy.type)) if dy is not None else None
+            dt = branch(live, dt, ir.const(0.0, dt.type)) if dt is not None else None
         self.dx.memo[node], self.dy.memo[node] = dx, dy
+        if self.dt is not None:
+            self.dt.memo[node] = dt
 
     def gradient(self, node: Node) -> tuple[Node | None, Node | None]:
         return self.dx.of(node), self.dy.of(node)
 
+    def slope_in_time(self, node: Node) -> Node | None:
+        """∂node/∂t (None without a shutter, or where it is identically zero)."""
+        return self.dt.of(node) if self.dt is not None else None
+
     def width(self, node: Node) -> Node:
-        """σ·|∇node|, componentwise."""
+        """σ·|∇node|, componentwise; with a shutter sqrt(σ²|∇node|² + (∂node/∂t)²·Var(t))."""
         dx, dy = self.gradient(node)
+        dt = self.slope_in_time(node)
+        if dt is not None:
+            assert self.time is not None
+            s, tau = ir.fconst(self.sigma), ir.fconst(self.time.std)
+            scaled = [ir.mul(d, s) if self.sigma != 1.0 else d for d in (dx, dy) if d is not None]
+            return _hypot_all([*scaled, ir.mul(dt, tau)], node)
         w = _hypot(dx, dy, node)
         return w if self.sigma == 1.0 else ir.mul(w, ir.fconst(self.sigma))
+
+
+def _hypot_all(terms: list[Node], like: Node) -> Node:
+    """sqrt(Σ t²) of the present terms (broadcast to `like`'s type)."""
+    total: Node | None = None
+    for t in terms:
+        sq = ir.mul(t, t)
+        sq = sq if sq.type == like.type or not like.type.is_vector else ir.construct(
+            like.type, [sq])
+        total = sq if total is None else ir.add(total, sq)
+    return ir.call("sqrt", [total]) if total is not None else ir.const(0.0, like.type)
 
 
 @dataclass
@@ -217,9 +250,11 @@ Footprint = JacobianFootprint | PaperFootprint
 
 def make_footprint(model: FootprintModel, screen: ScreenInputs, sigma: float = 1.0,
                    cells: frozenset[Node] = frozenset(),
-                   caps: tuple[NoiseCap, ...] = ()) -> Footprint:
+                   caps: tuple[NoiseCap, ...] = (), time: TimeKernel | None = None) -> Footprint:
     if model == "jacobian":
-        return JacobianFootprint(screen, sigma, cells, caps)
+        return JacobianFootprint(screen, sigma, cells, caps, time)
+    if time is not None:
+        raise ValueError("a shutter needs the jacobian footprint")
     if model == "paper":
         return PaperFootprint(screen, sigma)
     raise ValueError(f"unknown footprint model {model!r}")

@@ -103,6 +103,7 @@ seed = bounded(int, 0, MAX_SEED, "a non-negative seed")
 frames = bounded(int, 1, MAX_FRAMES, "a number of frames")
 jobs = bounded(int, 1, MAX_JOBS, "a number of worker processes")
 cost_ratio = bounded(float, 0, 1e6, "a cost ratio", low_open=True)
+shutter = bounded(float, 0, 1e4, "a shutter interval in the clock's units", low_open=True)
 
 
 def ray_address(text: str) -> str:
@@ -177,6 +178,16 @@ def add_ground_truth_spp(p: argparse.ArgumentParser) -> None:
 def add_sigma(p: argparse.ArgumentParser) -> None:
     p.add_argument("--sigma", type=sigma, default=defaults.SIGMA,
                    help=f"pixel filter std. dev. in pixels (default {defaults.SIGMA:g})")
+
+
+def add_shutter(p: argparse.ArgumentParser, what: str) -> None:
+    """--shutter T: motion blur over [t0 − T/2, t0 + T/2] of the time uniform (docs/compiler.md,
+    "Motion blur"); t0 is the uniform's value (--uniform iTime=…, default 0)."""
+    from bandlimit.inputs import TIME_UNIFORMS
+
+    p.add_argument("--shutter", type=shutter, default=0.0, metavar="T",
+                   help=f"motion blur: {what} over a shutter of T (in the clock's units) about "
+                   f"the time uniform's value ({', '.join(TIME_UNIFORMS)}; default: none)")
 
 
 def add_view(p: argparse.ArgumentParser, what: str) -> None:

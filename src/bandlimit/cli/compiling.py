@@ -15,8 +15,10 @@ from bandlimit.cli.arguments import (
     Subparsers,
     add_entry,
     add_shader,
+    add_shutter,
     add_sigma,
     add_target,
+    argument_error,
     print_warnings,
     resolve_shader_path,
 )
@@ -91,10 +93,13 @@ def run_compile(args: argparse.Namespace, out: Console) -> int:
     check_output_path(args.output, inputs=[path])
     program = load_shader(path, entry=args.entry)
     translated = args.target in TRANSLATED  # through SPIR-V from the `shade_bl` form
+    if args.shutter and args.footprint != "jacobian":
+        raise argument_error("--shutter needs --footprint jacobian: the time derivative is a "
+                             "forward-mode derivative, which the paper's widths do not take")
     options = CompileOptions(
         rewrite=RewriteOptions(footprint=args.footprint, fract=args.fract, sigma=args.sigma,
                                sampled=args.sampled is not None,
-                               samples=args.sampled or SAMPLES_DEFAULT),
+                               samples=args.sampled or SAMPLES_DEFAULT, shutter=args.shutter),
         sites=args.sites, target="glsl330" if translated else args.target, as_shade=translated)
     result = verified_compile(program, options, None if args.no_verify else VerifyOptions())
     data = translate(result.glsl, args.target).data if translated else result.glsl
@@ -134,6 +139,7 @@ def add_compile(sub: Subparsers) -> None:
                    help="which candidate sites to replace: all (default), none, or a "
                         "list like 0,2,5")
     add_sigma(p)
+    add_shutter(p, "the time uniform averaged")
     add_target(p, "output: a GLSL dialect, or SPIR-V, HLSL, MSL or WGSL (through SPIR-V; "
                "docs/targets in README)", TRANSLATED)
     p.add_argument("--no-verify", action="store_true",

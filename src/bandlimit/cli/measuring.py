@@ -21,6 +21,7 @@ from bandlimit.cli.arguments import (
     add_render_inputs,
     add_resolution,
     add_shader,
+    add_shutter,
     add_sigma,
     add_view,
     argument_error,
@@ -54,7 +55,10 @@ def run_render(args: argparse.Namespace, out: Console) -> int:
     kind: SamplingKind = ("center" if args.spp == 1
                           else "stratified" if args.stratified else "gaussian")
     try:
-        sampling = Sampling(kind, args.spp, args.seed, args.sigma)
+        if args.shutter and kind == "center":
+            raise argument_error("--shutter samples time: it needs --spp of 2 or more (1 spp "
+                                 "is a still frame)")
+        sampling = Sampling(kind, args.spp, args.seed, args.sigma, args.shutter)
     except ValueError as exc:
         raise argument_error(str(exc)) from exc
     source = render_source(path, args.entry)
@@ -85,6 +89,7 @@ def add_render(sub: Subparsers) -> None:
     p.add_argument("--seed", type=seed, default=defaults.GROUND_TRUTH_SEED,
                    help=f"sample seed (default {defaults.GROUND_TRUTH_SEED}, the ground truth's)")
     add_sigma(p)
+    add_shutter(p, "each sample at its own time")
     add_entry(p)
     add_render_inputs(p)
     p.set_defaults(func=run_render)
@@ -106,6 +111,7 @@ def run_eval(args: argparse.Namespace, out: Console) -> int:
     shade = shade_source(original, args.entry)
     measure = {"views": args.views, "resolution": args.res, "gt_spp": args.gt_spp,
                "frames": args.frames, "scene": scene_for(args.geometry),
+               **({"shutter": args.shutter} if args.shutter else {}),
                **render_inputs(args, [shade] + ([candidate] if candidate else []))}
     if args.results:
         result = write_results(shade, candidate, args.results, name=original.stem, inputs=inputs,
@@ -134,8 +140,9 @@ def print_evaluation(args: argparse.Namespace, out: Console, result: EvalResult,
                                    "cost": cost}) + "\n")
         return 0
     on = "" if args.geometry == "plane" else f" on the {args.geometry} (covered pixels)"
+    blur = f" over a shutter of {args.shutter:g}" if getattr(args, "shutter", 0.0) else ""
     table = Table(title=f"{original.name}: {args.views} views{on}, {args.res}², ground truth "
-                  f"{args.gt_spp} spp; {result.device}")
+                  f"{args.gt_spp} spp{blur}; {result.device}")
     for column in ("method", "L2", "PSNR (dB)", "ms", "time / 1spp"):
         table.add_column(column, justify="left" if column == "method" else "right")
     for name, m in result.methods.items():
@@ -175,6 +182,7 @@ def add_eval(sub: Subparsers) -> None:
     p.add_argument("--results", metavar="DIR",
                    help="also measure supersampling at 1-64 spp and write "
                    "a result directory (results.json, images) for `bandlimit report`")
+    add_shutter(p, "the ground truth and the supersampled baselines sample time")
     add_entry(p, whose="the original's ")
     add_render_inputs(p)
     p.set_defaults(func=run_eval)

@@ -103,15 +103,17 @@ class _Setup:
 
 def _setup(original: str, candidate: str | None, size: tuple[int, int], spp: int, seed: int,
            sigma: float, supersampling: Sequence[int], uniforms: Mapping[str, UniformValue] | None,
-           textures: Mapping[str, np.ndarray] | None) -> _Setup:
+           textures: Mapping[str, np.ndarray] | None, shutter: float = 0.0) -> _Setup:
     ctx = gl_context()
     base = Renderer(original, size, uniforms=uniforms, textures=textures, ctx=ctx)
     renderers = {"1spp": base, f"{spp}spp": base, f"{spp}spp_stratified": base}
-    samplings = {"1spp": Sampling(), f"{spp}spp": Sampling("gaussian", spp, seed, sigma),
-                 f"{spp}spp_stratified": Sampling("stratified", spp, seed, sigma)}
+    # with a shutter the supersampled baselines sample space × time; 1 spp stays a still frame
+    samplings = {"1spp": Sampling(), f"{spp}spp": Sampling("gaussian", spp, seed, sigma, shutter),
+                 f"{spp}spp_stratified": Sampling("stratified", spp, seed, sigma, shutter)}
     for k in supersampling:
         if k > 1 and f"{k}spp" not in samplings:
-            renderers[f"{k}spp"], samplings[f"{k}spp"] = base, Sampling("gaussian", k, seed, sigma)
+            renderers[f"{k}spp"], samplings[f"{k}spp"] = base, Sampling("gaussian", k, seed, sigma,
+                                                                        shutter)
     if candidate is not None:
         renderers[CANDIDATE] = Renderer(candidate, size, uniforms=uniforms, textures=textures,
                                         ctx=ctx)
@@ -144,7 +146,7 @@ def evaluate(original: str, candidate: str | None = None, *, views: ViewSet = "t
              scene: Scene = SCENE, cache: GroundTruthCache | None = None,
              keep_images: bool = False, progress: bool = True,
              timing_resolution: int | None = TIMING_RESOLUTION,
-             supersampling: Sequence[int] = ()) -> EvalResult:
+             supersampling: Sequence[int] = (), shutter: float = 0.0) -> EvalResult:
     """Score and time the baselines (and `candidate`) against `original`'s ground truth.
 
     `original` is GLSL in shade form (`shade(vec2 p)`), `candidate` compiled output defining
@@ -156,17 +158,19 @@ def evaluate(original: str, candidate: str | None = None, *, views: ViewSet = "t
     about. `None` times at the evaluation resolution.
     `supersampling` adds a method `{k}spp` (k Gaussian samples, `seed`) for each count k > 1,
     scored and timed with the others: the error-versus-time curve of the report.
+    `shutter` T > 0: motion blur; the ground truths and the supersampled baselines sample the
+    shader's time uniform over [t0 − T/2, t0 + T/2] too (`sampling.py`), 1 spp does not.
     """
     if seed in (gt_seed, gt_seed + 1):
         raise ValueError("the baselines' seed must differ from both ground-truth seeds")
     chosen = scene.views(views)
     cache = cache or GroundTruthCache()
     setup = _setup(original, candidate, (resolution, resolution), spp, seed, sigma, supersampling,
-                   uniforms, textures)
+                   uniforms, textures, shutter)
     timing_size = timing_resolution or resolution
     with _progress(progress) as bars:
         step = _advancer(bars, "ground truth", 2 * len(chosen) * gt_spp)
-        truth = [tuple(ground_truth(setup.original, v, gt_spp, s, sigma, cache, step)
+        truth = [tuple(ground_truth(setup.original, v, gt_spp, s, sigma, cache, step, shutter)
                        for v in chosen)
                  for s in (gt_seed, gt_seed + 1)]
         step = _advancer(bars, "methods", len(setup.samplings) * len(chosen))
@@ -223,5 +227,5 @@ def render_view(source: str, view: View, sampling: Sampling = Sampling(), *,
                 bars.advance(task, n)
         if sampling.kind == "gaussian":
             return ground_truth(renderer, view, sampling.count, sampling.seed, sampling.sigma,
-                                cache, step)
+                                cache, step, sampling.shutter)
         return renderer.render(view, sampling, step)

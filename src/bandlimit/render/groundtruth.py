@@ -1,5 +1,5 @@
 """Ground-truth images: the original shader with many Gaussian samples per pixel (by default
-`defaults.GROUND_TRUTH_SPP`, 2048), cached on disk.
+`defaults.GROUND_TRUTH_SPP`, 2048), cached on disk; with a shutter, time-supersampled too.
 
 A cache entry is one view's image, keyed by everything that changes its pixels: the shader
 text, the view, the sampling (kind, spp, seed, σ), the resolution, user uniforms and textures,
@@ -163,10 +163,13 @@ class GroundTruthCache:
 def ground_truth(renderer: Renderer, view: View, spp: int = GROUND_TRUTH_SPP,
                  seed: int = GROUND_TRUTH_SEED,
                  sigma: float = SIGMA, cache: GroundTruthCache | None = None,
-                 on_chunk: Callable[[int], None] | None = None) -> np.ndarray:
+                 on_chunk: Callable[[int], None] | None = None,
+                 shutter: float = 0.0) -> np.ndarray:
     """One view of `renderer`'s shader with `spp` Gaussian samples per pixel, from the cache
-    when it holds it. `on_chunk(samples)` reports progress (all `spp` at once on a hit)."""
-    sampling = Sampling("gaussian", spp, seed, sigma)
+    when it holds it. `on_chunk(samples)` reports progress (all `spp` at once on a hit).
+    `shutter` T > 0: each sample also at its own time in [t0 − T/2, t0 + T/2] of the shader's
+    time uniform (stratified; `sampling.py`), the motion-blurred truth (its key says so)."""
+    sampling = Sampling("gaussian", spp, seed, sigma, shutter)
     key = cache_key(renderer.source, view, sampling, (renderer.width, renderer.height),
                     renderer.uniforms, renderer.textures)
     cache = cache or GroundTruthCache()

@@ -22,12 +22,21 @@ nothing, not even its weight, so the accumulated alpha is the covered weight: a 
 then (height, width, 4), colour composited over black and alpha the covered fraction of the
 pixel's samples (`metrics` scores only the pixels a reference covers fully). The plane is
 never missed and its renders stay (height, width, 3).
+
+Motion blur. With `Sampling.shutter` T > 0 every sample also has a time: the table's fourth
+column holds an offset in [−T/2, T/2] and the shader's time uniform (`time_uniform`) becomes a
+private global set to `t0 + offset` before each sample (`wrapper.time_sampled`), t0 the value
+the uniform is given (0 by default). The offsets are stratified in time — one per stratum of
+[−T/2, T/2] divided into `count` equal parts, jittered, in random order against the spatial
+offsets (a Latin hypercube in (x, y, t)) — an unbiased estimate of the pixel kernel × the
+shutter's *box*, the shutter a real camera has. The spatial offsets are those without a shutter.
 """
 
 from __future__ import annotations
 
 import copy
 import math
+import re
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Literal, cast
@@ -37,11 +46,15 @@ import numpy as np
 from scipy.special import ndtri
 
 from bandlimit.defaults import RESOLUTION, SIGMA
+from bandlimit.diagnostics import BandlimitError, Diagnostic
+from bandlimit.inputs import TIME_UNIFORMS
 from bandlimit.render.context import gl_context
 from bandlimit.render.geometry import COVERED_SAMPLE
 from bandlimit.render.quad import FloatTarget, UniformValue, draw, float_target
 from bandlimit.render.scene import GeometryName, View
 from bandlimit.render.wrapper import WrappedProgram, wrap
+from bandlimit.shadertoy import INPUTS
+from bandlimit.sources import declared_uniforms
 
 SamplingKind = Literal["center", "gaussian", "stratified"]
 
@@ -57,8 +70,14 @@ class Sampling:
     count: int = 1
     seed: int = 0
     sigma: float = SIGMA  # the Gaussian pixel kernel's standard deviation, in pixels
+    shutter: float = 0.0  # motion blur: samples over [t0 − T/2, t0 + T/2] of the time uniform
 
     def __post_init__(self) -> None:
+        if not (math.isfinite(self.shutter) and self.shutter >= 0.0):
+            raise ValueError(f"the shutter interval must be finite and >= 0, not {self.shutter}")
+        if self.shutter and self.kind == "center":
+            raise ValueError("one sample at the pixel centre takes no time samples (a shutter "
+                             "needs gaussian or stratified sampling)")
         if self.kind not in _KIND_IDS:
             raise ValueError(f"unknown sampling kind {self.kind!r}")
         if self.count < 1 or (self.kind == "center" and self.count != 1):
@@ -69,7 +88,9 @@ class Sampling:
             raise ValueError(f"stratified sampling needs a square sample count, not {self.count}")
 
     def key(self) -> str:
-        return f"{self.kind}:{self.count}:{self.seed}:{self.sigma!r}"
+        # without a shutter the key is what it was before shutters existed (caches stay valid)
+        shutter = f":shutter={self.shutter!r}" if self.shutter else ""
+        return f"{self.kind}:{self.count}:{self.seed}:{self.sigma!r}{shutter}"
 
     @property
     def sets(self) -> int:
@@ -102,7 +123,26 @@ def sample_table(sampling: Sampling) -> np.ndarray:
         u = (cells[None] + rng.random((sets, n, 2))) / m
         table[..., :2] = ndtri(np.clip(u, 1e-12, 1.0 - 1e-12)) * sampling.sigma
         table[..., 2] = 1.0
+    if sampling.shutter:  # drawn after the spatial offsets, which therefore stay as they were
+        table[..., 3] = time_offsets(rng, sets, n, sampling.shutter)
     return table.astype(np.float32)
+
+
+def time_offsets(rng: np.random.Generator, sets: int, n: int, shutter: float) -> np.ndarray:
+    """(sets, n) offsets in [−T/2, T/2]: one jittered sample per 1/n of the shutter, in random
+    order per set (so no spatial offset is tied to a time)."""
+    strata = np.argsort(rng.random((sets, n)), axis=1)
+    return ((strata + rng.random((sets, n))) / n - 0.5) * shutter
+
+
+def time_uniform(source: str) -> str | None:
+    """The time uniform `source` reads (declared, or Shadertoy's implicit `iTime`): the first
+    of `TIME_UNIFORMS` that it names, or None."""
+    declared = declared_uniforms(source)
+    for name in TIME_UNIFORMS:
+        if (name in declared or name in INPUTS) and re.search(rf"\b{name}\b", source):
+            return name
+    return None
 
 
 def total_weight(table: np.ndarray) -> float:
@@ -162,11 +202,17 @@ COVERED_SAMPLES_MAIN = COVERED_SAMPLE + SAMPLES_MAIN.replace(
     "vec4(blr_eval_ray(d0 + o.x * ax + o.y * ay), 1.0)", "blr_sample(d0 + o.x * ax + o.y * ay)")
 
 
-def main_text(kind: str, geometry: GeometryName) -> str:
-    """The `main` of a centre-sampled (`kind` "center") or sample-set program on `geometry`."""
+def main_text(kind: str, geometry: GeometryName, timed: bool = False) -> str:
+    """The `main` of a centre-sampled (`kind` "center") or sample-set program on `geometry`;
+    `timed`: each sample sets the shader's clock to `blr_t0 + o.w` first (a shutter)."""
     if geometry == "plane":
-        return CENTER_MAIN if kind == "center" else SAMPLES_MAIN
-    return COVERED_CENTER_MAIN if kind == "center" else COVERED_SAMPLES_MAIN
+        text = CENTER_MAIN if kind == "center" else SAMPLES_MAIN
+    else:
+        text = COVERED_CENTER_MAIN if kind == "center" else COVERED_SAMPLES_MAIN
+    if not timed:
+        return text
+    fetch = "vec4 o = blr_table[base + i];"
+    return text.replace(fetch, fetch + "\n        blr_time = blr_t0 + o.w;")
 
 
 @dataclass
@@ -243,7 +289,7 @@ class Renderer:
         self._ctx = ctx or gl_context()
         # vec4 entries of the uniform block: GL guarantees 16 KiB (1024), most devices 64 KiB
         self.capacity = min(4096, int(self._ctx.info["GL_MAX_UNIFORM_BLOCK_SIZE"]) // 16)
-        self._programs: dict[tuple[str, GeometryName], WrappedProgram] = {}
+        self._programs: dict[tuple[str, GeometryName, str | None], WrappedProgram] = {}
         self._tables: dict[Sampling, np.ndarray] = {}
         self._target: FloatTarget | None = None
         self._block: moderngl.Buffer | None = None
@@ -257,23 +303,39 @@ class Renderer:
         other._target, other._block = None, None
         return other
 
-    def _program(self, kind: str, geometry: GeometryName = "plane") -> WrappedProgram:
-        """The program of one sampling kind on one geometry (compiled on first use)."""
-        if (kind, geometry) not in self._programs:
+    def _program(self, kind: str, geometry: GeometryName = "plane",
+                 clock: str | None = None) -> WrappedProgram:
+        """The program of one sampling kind on one geometry, the time uniform `clock` set per
+        sample when given (compiled on first use)."""
+        if (kind, geometry, clock) not in self._programs:
             decls = ("" if kind == "center"
                      else SAMPLES_DECLS.replace("BLR_CAPACITY", str(self.capacity)))
-            program = wrap(self.source, main_text(kind, geometry), decls, self.textures,
-                           ctx=self._ctx, geometry=geometry)
+            program = wrap(self.source, main_text(kind, geometry, clock is not None), decls,
+                           self.textures, ctx=self._ctx, geometry=geometry, clock=clock)
             if kind != "center":
                 # the stubs' union of member kinds: blr_samples is the sample block
                 cast(moderngl.UniformBlock, program.quad.program["blr_samples"]).binding = 0
-            self._programs[kind, geometry] = program
-        return self._programs[kind, geometry]
+            self._programs[kind, geometry, clock] = program
+        return self._programs[kind, geometry, clock]
+
+    def clock(self, sampling: Sampling) -> str | None:
+        """The time uniform a sampling with a shutter sets per sample (None without one); a
+        shader that reads none cannot be motion-blurred (a clear error, not a still frame)."""
+        if not sampling.shutter:
+            return None
+        name = time_uniform(self.source)
+        if name is None:
+            raise BandlimitError([Diagnostic(
+                "the shader reads no time uniform, so a shutter has no motion to sample",
+                path="--shutter",
+                hint=f"a time uniform is a float named {', '.join(TIME_UNIFORMS)}")])
+        return name
 
     def frame(self, view: View, sampling: Sampling = Sampling(),
               samples_per_draw: int = MAX_SAMPLES_PER_DRAW) -> Frame:
+        clock = self.clock(sampling)
         program = self._program("center" if sampling.kind == "center" else "samples",
-                                view.geometry)
+                                view.geometry, clock)
         if self._target is None:
             self._target = float_target(self.width, self.height, self._ctx)
         user = active_arrays(program, self.uniforms)
@@ -291,6 +353,9 @@ class Renderer:
                    np.ascontiguousarray(table[:, i:i + step]).tobytes())
                   for i in range(0, sampling.count, step)]
         uniforms = {**user, "blr_sets": sampling.sets, "blr_salt": hash_salt(sampling)}
+        if clock is not None:  # the shutter opens about the time the clock is given
+            start = self.uniforms.get(clock, 0.0)  # every clock stands at 0 in a still frame
+            uniforms["blr_t0"] = float(start) if isinstance(start, (int, float)) else 0.0
         return Frame(program, self._target, view, uniforms, chunks, self._block,
                      total_weight(table) if covered else None)
 

@@ -124,24 +124,43 @@ def _declared_uniforms(source: str) -> set[str]:
     return names
 
 
-def implicit_declarations(source: str) -> str:
-    """Declarations of the Shadertoy inputs `source` uses but does not declare."""
+def implicit_declarations(source: str, clock: str | None = None) -> str:
+    """Declarations of the Shadertoy inputs `source` uses but does not declare (but `clock`)."""
     declared = _declared_uniforms(source)
     lines = [i.declaration(name) for name, i in INPUTS.items()
-             if name not in declared and re.search(rf"\b{name}\b", source)]
+             if name not in declared and name != clock and re.search(rf"\b{name}\b", source)]
     return "\n".join(lines) + ("\n" if lines else "")
 
 
+def time_sampled(user: str, clock: str) -> tuple[str, str]:
+    """`user` with its uniform `clock` (a time uniform) turned into the private global
+    `blr_time`, which a time-sampling `main` sets per sample (`blr_t0 + offset`), and the
+    declarations that go before it. The declaration is blanked in place (line count kept)."""
+    pattern = re.compile(rf"^([ \t]*)uniform[ \t]+(?:(?:highp|mediump|lowp)[ \t]+)?float[ \t]+"
+                         rf"{clock}[ \t]*;", re.MULTILINE)
+    user = pattern.sub(r"\1", user)
+    if clock in _declared_uniforms(user):  # declared in a list with others: no simple edit
+        raise BandlimitError([Diagnostic(
+            f"cannot sample the time uniform '{clock}' over a shutter: it is declared together "
+            "with other uniforms", path="<render>",
+            hint=f"declare it on its own line: uniform float {clock};")])
+    return user, f"uniform float blr_t0;\nfloat blr_time;\n#define {clock} blr_time\n"
+
+
 def fragment_program(source: str, main: str, decls: str = "",
-                     geometry: GeometryName = "plane") -> str:
+                     geometry: GeometryName = "plane", clock: str | None = None) -> str:
     """The complete fragment shader: prelude, `decls`, the user's text, helpers, `main`; p
-    and its derivatives on `geometry` (`render/geometry.py`)."""
+    and its derivatives on `geometry` (`render/geometry.py`); `clock`, a time uniform that
+    `main` sets per sample (`time_sampled`)."""
     user = _VERSION_RE.sub("", source)  # the wrapper's own #version comes first; line count kept
     scale = f"{SCREEN_RESOLUTION:.1f} * " if screen_space(user) else ""
     user, inputs = _INPUT_DECLARATION.subn(r"\1\2", user)
     frag_color = _host_declarations(user) if inputs else ""
+    if clock is not None:
+        user, timed = time_sampled(user, clock)
+        decls += timed
     # Compiled output may keep the input's own `main()` beside shade_bl: renamed, it is unused.
-    return (_PRELUDE + decls + implicit_declarations(user) + frag_color
+    return (_PRELUDE + decls + implicit_declarations(user, clock) + frag_color
             + "#define main blr_user_main\n"
             + "#line 1 0\n" + user + "\n#undef main\n" + _POSTLUDE + surface_glsl(geometry)
             + eval_function(user, scale, geometry)
@@ -241,10 +260,11 @@ def samplers(quad: QuadProgram) -> dict[str, bool]:
 
 def wrap(source: str, main: str, decls: str = "", textures: Mapping[str, np.ndarray] | None = None,
          first_unit: int = 1, ctx: moderngl.Context | None = None,
-         geometry: GeometryName = "plane") -> WrappedProgram:
-    """Compile `source` wrapped around `main` (on `geometry`) and upload its textures; every
-    sampler the shader reads needs one (an unbound sampler would read whatever is bound)."""
-    quad = compile_quad(fragment_program(source, main, decls, geometry), ctx)
+         geometry: GeometryName = "plane", clock: str | None = None) -> WrappedProgram:
+    """Compile `source` wrapped around `main` (on `geometry`; `clock` sampled per sample) and
+    upload its textures; every sampler the shader reads needs one (an unbound sampler would
+    read whatever is bound)."""
+    quad = compile_quad(fragment_program(source, main, decls, geometry, clock), ctx)
     used = samplers(quad)
     unsupported = [name for name, is_2d in used.items() if not is_2d]
     if unsupported:

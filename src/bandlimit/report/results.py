@@ -97,7 +97,7 @@ def write_results(original: str, candidate: str | None, out_dir: str | os.PathLi
                   cache: GroundTruthCache | None = None, progress: bool = True,
                   meta: Mapping[str, Any] | None = None,
                   inputs: Sequence[str | os.PathLike[str]] = (),
-                  scene: Scene = SCENE) -> EvalResult:
+                  scene: Scene = SCENE, shutter: float = 0.0) -> EvalResult:
     """Evaluate `original` (shade form) and `candidate` (compiled, or None) with the
     supersampling `curve`, and write a result directory at `out_dir`; returns the evaluation.
 
@@ -107,7 +107,7 @@ def write_results(original: str, candidate: str | None, out_dir: str | os.PathLi
     result = evaluate(original, candidate, views=views, resolution=resolution, gt_spp=gt_spp,
                       uniforms=uniforms, textures=textures, frames=frames, cache=cache,
                       keep_images=True, progress=progress, timing_resolution=timing_resolution,
-                      supersampling=curve, scene=scene)
+                      supersampling=curve, scene=scene, shutter=shutter)
     out = Path(out_dir)
     shown = {k: v for k, v in result.images.items() if k in SHOWN}
     write_method_images(out / "images", shown, reference=GROUND_TRUTH, inputs=inputs)

@@ -33,6 +33,7 @@ from bandlimit.analysis.footprint import Footprint, NoiseCap, ScreenInputs, make
 from bandlimit.analysis.gabor import gabor_kernels
 from bandlimit.analysis.lattice import NoiseStats, calibrate, lattice_noises
 from bandlimit.analysis.ranges import value_ranges
+from bandlimit.analysis.time_kernel import time_kernel
 from bandlimit.analysis.value_structure import ValueStructure, value_structure
 from bandlimit.ir import Node
 from bandlimit.ir.program import InlinedCall
@@ -96,7 +97,8 @@ def analyse(root: Node, point: Node, options: RewriteOptions,
     cells = zero_slope(root, options, structure, dependence)
     fades = _fading(root, point, options, calls, dependence, hashed) if stats and calls else {}
     caps = tuple(NoiseCap(n, s.std, fades.get(n), s.frequency) for n, s in stats.items())
-    footprint = make_footprint(options.footprint, screen, options.sigma, cells, caps)
+    clock = time_kernel(root, options.shutter)
+    footprint = make_footprint(options.footprint, screen, options.sigma, cells, caps, clock)
     table = site_table(root, point, options, calls, dependence, footprint, structure, ranges)
     modelled = (options.moments and options.footprint == "jacobian" and not options.table1_only
                 and not options.adhoc)

@@ -34,7 +34,7 @@ from dataclasses import dataclass, field
 import bandlimit.ir as ir
 from bandlimit.analysis.candidates import Site
 from bandlimit.analysis.derivatives import Derivatives
-from bandlimit.analysis.footprint import Footprint, ScreenInputs
+from bandlimit.analysis.footprint import Footprint, JacobianFootprint, ScreenInputs
 from bandlimit.analysis.lattice import NoiseStats
 from bandlimit.ir import Node
 from bandlimit.ir.node import topological
@@ -88,6 +88,11 @@ class BandLimiter:
                                     helper_chain=self.chain.get)
         self.value_dy = Derivatives({analyses.point: screen.seed(screen.dpdy)}, envelope=False,
                                     helper_chain=self.chain.get)
+        fp = analyses.footprint  # motion blur: the clock is a third axis (jacobian only)
+        clock = fp.time if isinstance(fp, JacobianFootprint) else None
+        self.time_variance = clock.variance if clock is not None else 0.0
+        self.value_dt = (Derivatives({clock.uniform: ir.fconst(1.0)}, envelope=False,
+                                     helper_chain=self.chain.get) if clock is not None else None)
         self.moments = Moments(self, analyses.polynomials) if analyses.polynomials else None
 
     # -- the RewriteContext protocol (context.py) ----------------------------------------------
@@ -154,12 +159,22 @@ class BandLimiter:
                            self.width(matched.smoothed, site), matched.smoothed_of(args), site)
 
     def covariance(self, a: Node, b: Node) -> Node | None:
+        """Cov(a, b)/σ² to first order: the spatial terms, plus the time term ∂a/∂t·∂b/∂t
+        scaled by Var(t)/σ² with a shutter (time is independent of the pixel kernel)."""
         ax, ay = self.slopes(a)
         bx, by = self.slopes(b)
         terms = [ir.mul(p, q) for p, q in ((ax, bx), (ay, by)) if p is not None and q is not None]
+        if self.value_dt is not None:
+            at, bt = self.value_dt.of(a), self.value_dt.of(b)
+            if at is not None and bt is not None:
+                scale = self.time_variance / self.options.sigma**2
+                terms.append(ir.mul(ir.mul(at, bt), ir.fconst(scale)))
         if not terms:
             return None
-        return terms[0] if len(terms) == 1 else ir.add(terms[0], terms[1])
+        total = terms[0]
+        for t in terms[1:]:
+            total = ir.add(total, t)
+        return total
 
     def slopes(self, value: Node) -> tuple[Node | None, Node | None]:
         return self.value_dx.of(value), self.value_dy.of(value)
@@ -245,8 +260,9 @@ class BandLimiter:
         # First order: the covariance term itself is not differentiated again. (Doing so would
         # nest derivatives of derivatives, which grows exponentially with the depth of
         # products, e.g. in an unrolled iteration z = z*z + c.)
-        for derivatives in (self.value_dx, self.value_dy):
-            derivatives.memo[limited] = derivatives.of(product)
+        for derivatives in (self.value_dx, self.value_dy, self.value_dt):
+            if derivatives is not None:
+                derivatives.memo[limited] = derivatives.of(product)
         return limited
 
     def _select(self, site: Site, n: Node, args: tuple[Node, ...]) -> Node:

@@ -6,6 +6,7 @@ from dataclasses import dataclass
 from typing import Literal
 
 from bandlimit.analysis.footprint import FootprintModel
+from bandlimit.analysis.time_kernel import check_shutter
 from bandlimit.defaults import SIGMA
 from bandlimit.rewrite.sampled import DEFAULT_SAMPLES, check_samples
 
@@ -32,6 +33,13 @@ class RewriteOptions:
     adhoc: bool = False  # only step sites, as smoothstep over fwidth (the hand-written idiom)
     sampled: bool = False  # residues with no closed form are sites of the sampled rule
     samples: int = DEFAULT_SAMPLES  # a sampled site's default k (2-8; rewrite/sampled.py)
+    # motion blur: the time uniform averaged over [t0 − T/2, t0 + T/2] (0: held constant;
+    # jacobian footprint only; analysis/time_kernel.py)
+    shutter: float = 0.0
 
     def __post_init__(self) -> None:
         check_samples(self.samples)
+        check_shutter(self.shutter)
+        if self.shutter and self.footprint != "jacobian":
+            raise ValueError("--shutter needs the jacobian footprint (the time derivative is a "
+                             "forward-mode derivative)")

@@ -38,6 +38,7 @@ import numpy as np
 from bandlimit.back.glsl import EmitOptions, emit_program
 from bandlimit.compiler import CompileOptions, Result, analyses_of, compile_program
 from bandlimit.diagnostics import BandlimitError
+from bandlimit.inputs import TIME_UNIFORMS
 from bandlimit.ir.program import Program
 from bandlimit.render.context import device_name, gl_context
 from bandlimit.render.groundtruth import GroundTruthCache, ground_truth
@@ -92,7 +93,6 @@ WIDE_VIEWS: tuple[tuple[float, float, float], ...] = tuple(
 TIMES: tuple[float, ...] = (0.0, 2.37, 7.61)
 WIDE_TIMES: tuple[float, ...] = tuple(round(10.0 * ((k * 0.618034) % 1.0), 2)
                                       for k in range(len(WIDE_VIEWS)))
-TIME_UNIFORMS = frozenset({"iTime", "iGlobalTime", "u_time", "uTime", "time"})
 
 
 def verification_views(resolution: int, views: tuple[tuple[float, float, float], ...] = VERIFY_VIEWS
@@ -287,7 +287,7 @@ def _view_runs(options: VerifyOptions, timed: bool) -> list[tuple[int, float, tu
 def _bench(program: Program, compiled: Result, search: Result, options: VerifyOptions,
            sigma: float, context: ContextFactory, uniforms: Mapping[str, UniformValue] | None,
            textures: Mapping[str, np.ndarray], cache: GroundTruthCache | None,
-           timings: dict[str, float], analyses: Analyses) -> _Bench:
+           timings: dict[str, float], analyses: Analyses, shutter: float = 0.0) -> _Bench:
     start = time.perf_counter()
     ctx = context()
     original, variant = _renderers(program, search, options.resolution, options.views[0], ctx,
@@ -299,8 +299,10 @@ def _bench(program: Program, compiled: Result, search: Result, options: VerifyOp
     groups, bad = [], 0
     for size, t, views in _view_runs(options, bool(names)):
         shade = _at_time(original, size, names, t)
-        truth = [ground_truth(shade, v, options.gt_spp, options.gt_seed, sigma, cache)
-                 for v in views]
+        # with a shutter, the truth is motion-blurred (the output is measured against what
+        # it claims to be); the bar to clear stays the original's still frame at 1 spp
+        truth = [ground_truth(shade, v, options.gt_spp, options.gt_seed, sigma, cache,
+                              shutter=shutter) for v in views]
         bad += nonfinite_pixels(truth)
         # a NaN in the reference would make every candidate's L2 NaN: those pixels count as 0
         truth = [np.nan_to_num(im, nan=0.0, posinf=1.0, neginf=0.0) for im in truth]
@@ -355,7 +357,8 @@ def verified_compile(program: Program, options: CompileOptions = CompileOptions(
     timings["search_variant"] = time.perf_counter() - started
     try:
         bench = _bench(program, compiled, search, verify, options.rewrite.sigma, context, uniforms,
-                       stand_in_textures(program, textures), cache, timings, analyses)
+                       stand_in_textures(program, textures), cache, timings, analyses,
+                       options.rewrite.shutter)
     except (BandlimitError, ShaderCompileError, moderngl.Error) as exc:
         reason = _first_line(exc)
         return _skipped(compiled, verify, reason,
