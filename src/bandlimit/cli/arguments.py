@@ -103,7 +103,7 @@ seed = bounded(int, 0, MAX_SEED, "a non-negative seed")
 frames = bounded(int, 1, MAX_FRAMES, "a number of frames")
 jobs = bounded(int, 1, MAX_JOBS, "a number of worker processes")
 cost_ratio = bounded(float, 0, 1e6, "a cost ratio", low_open=True)
-shutter = bounded(float, 0, 1e4, "a shutter interval in the clock's units", low_open=True)
+shutter = bounded(float, 0, 1e4, "a shutter interval in the clock's units (0: none)")
 
 
 def ray_address(text: str) -> str:

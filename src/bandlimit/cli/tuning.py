@@ -22,6 +22,7 @@ from bandlimit.cli.arguments import (
     add_ground_truth_spp,
     add_render_inputs,
     add_resolution,
+    add_shutter,
     add_target,
     argument_error,
     nonnegative,
@@ -42,6 +43,7 @@ if TYPE_CHECKING:
 
 
 def tune_options(args: argparse.Namespace) -> TuneOptions:
+    from bandlimit.compiler import RewriteOptions
     from bandlimit.search.budget import CostBound
     from bandlimit.search.genetic import GeneticOptions
     from bandlimit.search.simplex import SimplexOptions
@@ -53,7 +55,8 @@ def tune_options(args: argparse.Namespace) -> TuneOptions:
                            restarts=args.restarts, seed=args.seed),
             SimplexOptions(restarts=args.simplex_restarts, seed=args.seed),
             budget_s=args.budget, resolution=args.res, gt_spp=args.gt_spp, target=args.target,
-            cost=CostBound(args.max_cost, args.max_cost_16spp, args.pareto))
+            cost=CostBound(args.max_cost, args.max_cost_16spp, args.pareto),
+            rewrite=RewriteOptions(shutter=getattr(args, "shutter", 0.0)))
     except ValueError as exc:
         raise argument_error(str(exc)) from exc
     return options
@@ -72,6 +75,9 @@ def run_tune(args: argparse.Namespace, out: Console) -> int:
         if args.geometry != "plane":
             raise argument_error("a directory is tuned on the plane",
                                  "tune its shaders one by one for --geometry")
+        if args.shutter:
+            raise argument_error("--shutter tunes one animated shader, not a directory",
+                                 "tune the animated shaders one by one with --shutter")
         return run_tune_directory(args, out)
     if args.jobs != 1 or args.ray:
         raise argument_error("--jobs and --ray tune a directory of shaders",
@@ -191,6 +197,7 @@ def add_tune(sub: Subparsers) -> None:
                    help=f"Nelder-Mead restarts (default {defaults.SIMPLEX_RESTARTS}; "
                    "0 keeps every coefficient 1)")
     add_geometry(p)
+    add_shutter(p, "the time uniform averaged (ground truth and baseline sample time)")
     add_resolution(p)
     add_ground_truth_spp(p)
     add_target(p, "GLSL dialect of the output")

@@ -210,7 +210,8 @@ def tune(program: Program, options: TuneOptions = TuneOptions(), *,
     clock.lap("cost")
     truth = _ground_truths(original, views, options, cache, report)
     clock.lap("ground_truth")
-    baseline = Sampling("gaussian", options.baseline_spp, BASELINE_SEED, options.rewrite.sigma)
+    baseline = Sampling("gaussian", options.baseline_spp, BASELINE_SEED, options.rewrite.sigma,
+                        options.rewrite.shutter)  # with a shutter: space × time samples
     base_errors = Errors(*(score([original.render(v, baseline) for v in views[k]], truth[k]).l2
                            for k in ("train", "validation")))
     clock.lap("baseline")
@@ -271,7 +272,8 @@ def _ground_truths(original: Renderer, views: Mapping[str, tuple[View, ...]], op
         done += samples
         report.update(done)
     return {name: tuple(ground_truth(original, v, options.gt_spp, options.gt_seed,
-                                     options.rewrite.sigma, cache, gt_step) for v in vs)
+                                     options.rewrite.sigma, cache, gt_step,
+                                     options.rewrite.shutter) for v in vs)
             for name, vs in views.items()}
 
 
