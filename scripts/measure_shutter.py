@@ -8,7 +8,7 @@ kernel × box over [t0 − T/2, t0 + T/2], t0 = 1.3), 1 spp is a still frame at 
 space × time samples (i.i.d. Gaussian in space, stratified in time; and 4×4 stratified in
 space), `shutter` is `compile --shutter T` (verified, as the CLI does) and `still` is plain
 `compile` (no shutter: band-limited in space only) — both at 1 spp. L2 over the scene's five
-training views. Prints a markdown table.
+training views (or one `--view`). Prints a markdown table.
 """
 
 from __future__ import annotations
@@ -22,6 +22,7 @@ from bandlimit.compiler import CompileOptions, RewriteOptions
 from bandlimit.front.glsl import parse_shader
 from bandlimit.render.evaluate import evaluate
 from bandlimit.render.sampling import time_uniform
+from bandlimit.render.scene import SCENE, Scene, View
 from bandlimit.search.verify import verified_compile
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -60,8 +61,15 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--res", type=int, default=128)
     parser.add_argument("--gt-spp", type=int, default=1024)
+    parser.add_argument("--view", metavar="YAW,HEIGHT,PITCH",
+                        help="one view instead of the scene's five training views")
     parser.add_argument("cases", nargs="*", help="NAME:T pairs (default: all)")
     args = parser.parse_args()
+    scene = SCENE
+    if args.view:
+        yaw, height, pitch = (float(x) for x in args.view.split(","))
+        view = View(yaw_deg=yaw, height=height, pitch_deg=pitch)
+        scene = Scene(train=(view,), validation=(view,))
     cases = ([(c.split(":")[0], float(c.split(":")[1])) for c in args.cases]
              if args.cases else list(CASES))
     print("| shader | T | 1 spp (still) | 16 spp | 16 strat | compile (no shutter) "
@@ -79,7 +87,8 @@ def main() -> int:
         for label, candidate in (("still", still), ("shutter", blurred)):
             result = evaluate(shade, candidate, views="train", resolution=args.res,
                               gt_spp=args.gt_spp, uniforms={clock: T0}, shutter=shutter,
-                              frames=3, timing_resolution=args.res, progress=False)
+                              frames=3, timing_resolution=args.res, progress=False,
+                              scene=scene)
             row[label] = result
         m = row["shutter"].methods
         print(f"| {name} | {shutter:g} | {m['1spp'].l2:.4f} | {m['16spp'].l2:.4f} "

@@ -221,3 +221,47 @@ def test_time_sampled_render_is_the_average_of_still_frames_and_the_shutter_outp
     still = l2(compile_program(scroll).glsl)
     supersampled = l2(shade, Sampling("gaussian", 16, seed=3, shutter=shutter))
     assert blurred < 0.5 * still and blurred < 0.5 * supersampled
+
+
+@pytest.mark.slow
+def test_eval_with_a_shutter_records_it(tmp_path: Path) -> None:
+    from bandlimit.render.evaluate import evaluate
+    from bandlimit.report.results import measurement_record
+
+    program = parse_shader(SCROLL, "scroll.glsl")
+    shade = emit_program(program, EmitOptions(as_kind="shade"))
+    result = evaluate(shade, compile_program(program, _shutter(0.3)).glsl, resolution=24,
+                      gt_spp=64, uniforms={"iTime": 1.3}, shutter=0.3, frames=1,
+                      timing_resolution=24, progress=False, cache=GroundTruthCache(tmp_path))
+    record = measurement_record(result, "scroll")
+    assert record["shutter"] == 0.3
+    assert record["methods"]["bandlimited"]["l2"] < record["methods"]["16spp"]["l2"]
+    assert "shutter" not in measurement_record(
+        evaluate(shade, None, resolution=8, gt_spp=4, frames=1, timing_resolution=8,
+                 progress=False, cache=GroundTruthCache(tmp_path)), "scroll")
+
+
+@pytest.mark.slow
+def test_shutter_steps_bring_a_fast_edge_nearer_the_box(tmp_path: Path) -> None:
+    """Close up, where motion dominates the footprint, one Gaussian of the box's variance
+    blurs a moving edge into an erf where the box makes a linear ramp; K Gaussians, one per
+    K-th of the shutter, keep the variance and near the ramp (measured at 64², 2048 spp: L2
+    0.046 for K = 1, 0.013 for K = 3, 0.028 for 16 space × time samples)."""
+    view, size, shutter, t0 = View(yaw_deg=30.0, height=1.5, pitch_deg=50.0), 32, 0.3, 1.3
+    program = parse_shader(SCROLL, "scroll.glsl")
+    shade = emit_program(program, EmitOptions(as_kind="shade"))
+    truth = ground_truth(Renderer(shade, size, uniforms={"iTime": t0}), view, 512, 7,
+                         cache=GroundTruthCache(tmp_path), shutter=shutter)
+
+    def l2(steps: int) -> float:
+        options = CompileOptions(rewrite=RewriteOptions(shutter=shutter, shutter_steps=steps))
+        glsl = compile_program(program, options).glsl
+        body = glsl[glsl.index("shade_bl(vec2 p, vec2 dpdx"):]
+        assert body.count("bl_pulsetrain(") == steps  # one helper per part of the shutter
+        image = Renderer(glsl, size, uniforms={"iTime": t0}).render(view, Sampling())
+        return score([image], [truth]).l2
+
+    one, three = l2(1), l2(3)
+    assert three < 0.6 * one
+    with pytest.raises(ValueError, match="shutter steps"):
+        RewriteOptions(shutter=0.1, shutter_steps=0)

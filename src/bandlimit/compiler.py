@@ -129,7 +129,7 @@ def _header(program: Program, options: CompileOptions, chosen: Sequence[int], to
     return (f"// Band-limited by bandlimit {__version__} from {Path(source).name}\n"
             f"// footprint={r.footprint} fract={r.fract or 'default'} sigma={r.sigma:g} "
             f"sites={len(chosen)}/{total}"
-            + (f" shutter={r.shutter:g}" if r.shutter else "") + "\n")
+            + (f" shutter={r.shutter:g} steps={r.shutter_steps}" if r.shutter else "") + "\n")
 
 
 def analyses_of(program: Program, options: RewriteOptions) -> Analyses:
@@ -174,9 +174,11 @@ def _shutter_line(bundle: Analyses) -> str | None:
     clock = bundle.footprint.time if isinstance(bundle.footprint, JacobianFootprint) else None
     if clock is None:
         return None
+    steps = bundle.options.shutter_steps
+    shape = (f"one Gaussian of the box's std {clock.std:.4g}" if steps == 1 else
+             f"{steps} Gaussians, one per {steps}th of it")
     return (f"time '{clock.uniform.attr}' averaged over a shutter of {clock.shutter:g} "
-            f"(Gaussian of the box's std {clock.std:.4g}); what varies with time alone is left "
-            "unchanged")
+            f"({shape}); what varies with time alone is left unchanged")
 
 
 def site_exactness(program: Program, rewritten: Rewritten, chosen: Sequence[int],

@@ -15,8 +15,12 @@ the Jacobian) and `δt` are independent, so
 The variance is exact for an affine argument whatever the shape of the kernels; the Gaussian
 stands in for the box only in the *shape* of the argument's distribution (a box convolved with
 a Gaussian: close to a Gaussian once the spatial part is not negligible, a flat-topped ramp
-when motion dominates — docs/compiler.md, "Motion blur", measures what that costs).
-`∂a/∂t` is the forward-mode derivative (`derivatives.py`) seeded with 1 at the time uniform.
+when motion dominates). So a helper of a moving argument is the mean of K helpers
+(`shutter_steps`, default `DEFAULT_SHUTTER_STEPS`), one per equal part of the shutter: its
+argument moved to the part's centre, its width keeping the part's `T²/(12K²)`; the centres'
+spread gives back the rest, so the variance stays exact while the shape nears the box
+(docs/compiler.md, "Motion blur", measures K). `∂a/∂t` is the forward-mode derivative
+(`derivatives.py`) seeded with 1 at the time uniform.
 """
 
 from __future__ import annotations
@@ -25,6 +29,7 @@ import math
 from collections.abc import Iterable
 from dataclasses import dataclass
 
+from bandlimit.defaults import MAX_SHUTTER_STEPS, SHUTTER_STEPS
 from bandlimit.diagnostics import BandlimitError, Diagnostic
 from bandlimit.inputs import TIME_UNIFORMS
 from bandlimit.ir import Node
@@ -32,6 +37,11 @@ from bandlimit.ir.node import topological
 from bandlimit.ir.ops import Op
 
 MAX_SHUTTER = 1e4  # seconds (or whatever the shader's clock counts); a float32 time still resolves
+# Helpers per moving site: the shutter cut into K equal parts, each part's Gaussian at its centre
+# (`BandLimiter._over_shutter`). Measured on a scrolling pulse train seen close up (motion
+# dominating the footprint, docs/compiler.md "Motion blur"): L2 0.046 (K = 1), 0.021 (2),
+# 0.013 (3), 0.009 (4) against 0.028 for 16 space × time samples.
+DEFAULT_SHUTTER_STEPS = SHUTTER_STEPS
 
 
 @dataclass(frozen=True)
@@ -51,10 +61,12 @@ class TimeKernel:
         return math.sqrt(self.variance)
 
 
-def check_shutter(shutter: float) -> None:
+def check_shutter(shutter: float, steps: int = DEFAULT_SHUTTER_STEPS) -> None:
     if not (math.isfinite(shutter) and 0.0 <= shutter <= MAX_SHUTTER):
         raise ValueError(f"the shutter interval must be a finite number in [0, {MAX_SHUTTER:g}], "
                          f"not {shutter!r}")
+    if not 1 <= steps <= MAX_SHUTTER_STEPS:
+        raise ValueError(f"the shutter steps must be 1 to {MAX_SHUTTER_STEPS}, not {steps!r}")
 
 
 def time_uniforms(root: Node) -> list[Node]:

@@ -104,6 +104,7 @@ frames = bounded(int, 1, MAX_FRAMES, "a number of frames")
 jobs = bounded(int, 1, MAX_JOBS, "a number of worker processes")
 cost_ratio = bounded(float, 0, 1e6, "a cost ratio", low_open=True)
 shutter = bounded(float, 0, 1e4, "a shutter interval in the clock's units (0: none)")
+shutter_steps = bounded(int, 1, defaults.MAX_SHUTTER_STEPS, "helpers per moving site")
 
 
 def ray_address(text: str) -> str:
@@ -180,14 +181,21 @@ def add_sigma(p: argparse.ArgumentParser) -> None:
                    help=f"pixel filter std. dev. in pixels (default {defaults.SIGMA:g})")
 
 
-def add_shutter(p: argparse.ArgumentParser, what: str) -> None:
+def add_shutter(p: argparse.ArgumentParser, what: str, steps: bool = False) -> None:
     """--shutter T: motion blur over [t0 − T/2, t0 + T/2] of the time uniform (docs/compiler.md,
-    "Motion blur"); t0 is the uniform's value (--uniform iTime=…, default 0)."""
+    "Motion blur"); t0 is the uniform's value (--uniform iTime=…, default 0). `steps` adds
+    --shutter-steps K (the compiler's helpers per moving site)."""
     from bandlimit.inputs import TIME_UNIFORMS
 
     p.add_argument("--shutter", type=shutter, default=0.0, metavar="T",
                    help=f"motion blur: {what} over a shutter of T (in the clock's units) about "
                    f"the time uniform's value ({', '.join(TIME_UNIFORMS)}; default: none)")
+    if steps:
+        p.add_argument("--shutter-steps", type=shutter_steps,
+                       default=defaults.SHUTTER_STEPS, metavar="K",
+                       help="with --shutter: helpers per moving site, one per K-th of the "
+                       f"shutter (1-{defaults.MAX_SHUTTER_STEPS}; 1: one Gaussian of the "
+                       f"shutter's variance; default {defaults.SHUTTER_STEPS})")
 
 
 def add_view(p: argparse.ArgumentParser, what: str) -> None:

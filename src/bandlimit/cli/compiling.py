@@ -99,7 +99,8 @@ def run_compile(args: argparse.Namespace, out: Console) -> int:
     options = CompileOptions(
         rewrite=RewriteOptions(footprint=args.footprint, fract=args.fract, sigma=args.sigma,
                                sampled=args.sampled is not None,
-                               samples=args.sampled or SAMPLES_DEFAULT, shutter=args.shutter),
+                               samples=args.sampled or SAMPLES_DEFAULT, shutter=args.shutter,
+                               shutter_steps=args.shutter_steps),
         sites=args.sites, target="glsl330" if translated else args.target, as_shade=translated)
     result = verified_compile(program, options, None if args.no_verify else VerifyOptions())
     data = translate(result.glsl, args.target).data if translated else result.glsl
@@ -139,7 +140,7 @@ def add_compile(sub: Subparsers) -> None:
                    help="which candidate sites to replace: all (default), none, or a "
                         "list like 0,2,5")
     add_sigma(p)
-    add_shutter(p, "the time uniform averaged")
+    add_shutter(p, "the time uniform averaged", steps=True)
     add_target(p, "output: a GLSL dialect, or SPIR-V, HLSL, MSL or WGSL (through SPIR-V; "
                "docs/targets in README)", TRANSLATED)
     p.add_argument("--no-verify", action="store_true",

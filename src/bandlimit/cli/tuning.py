@@ -56,7 +56,9 @@ def tune_options(args: argparse.Namespace) -> TuneOptions:
             SimplexOptions(restarts=args.simplex_restarts, seed=args.seed),
             budget_s=args.budget, resolution=args.res, gt_spp=args.gt_spp, target=args.target,
             cost=CostBound(args.max_cost, args.max_cost_16spp, args.pareto),
-            rewrite=RewriteOptions(shutter=getattr(args, "shutter", 0.0)))
+            rewrite=RewriteOptions(shutter=getattr(args, "shutter", 0.0),
+                                   shutter_steps=getattr(args, "shutter_steps",
+                                                         defaults.SHUTTER_STEPS)))
     except ValueError as exc:
         raise argument_error(str(exc)) from exc
     return options
@@ -197,7 +199,8 @@ def add_tune(sub: Subparsers) -> None:
                    help=f"Nelder-Mead restarts (default {defaults.SIMPLEX_RESTARTS}; "
                    "0 keeps every coefficient 1)")
     add_geometry(p)
-    add_shutter(p, "the time uniform averaged (ground truth and baseline sample time)")
+    add_shutter(p, "the time uniform averaged (ground truth and baseline sample time)",
+                steps=True)
     add_resolution(p)
     add_ground_truth_spp(p)
     add_target(p, "GLSL dialect of the output")

@@ -65,6 +65,7 @@ class EvalResult:
     images: Mapping[str, tuple[np.ndarray, ...]] = field(default_factory=dict, compare=False,
                                                          repr=False)
     geometry: str = "plane"  # the views' surface; on an object only covered pixels are scored
+    shutter: float = 0.0  # > 0: truth and supersampled baselines sampled space × time
 
     def time_ratio(self, method: str, baseline: str) -> float:
         return self.methods[method].ms / self.methods[baseline].ms
@@ -193,7 +194,7 @@ def evaluate(original: str, candidate: str | None = None, *, views: ViewSet = "t
     kept = {"ground_truth": truth[0], **images} if keep_images else {}
     return EvalResult(device_name(setup.ctx), resolution, gt_spp, noise_floor(truth[0], truth[1]),
                       views, tuple(v.key() for v in chosen), next(iter(timings.values())).clock,
-                      methods, harness_ms, timing_size, kept, chosen[0].geometry)
+                      methods, harness_ms, timing_size, kept, chosen[0].geometry, shutter)
 
 
 def _advancer(bars: Progress | None, description: str, total: int) -> Callable[..., None]:

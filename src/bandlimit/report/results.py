@@ -146,6 +146,8 @@ def measurement_record(result: EvalResult, name: str) -> dict[str, Any]:
     }
     if result.geometry != "plane":  # plane records stay as they were
         record["geometry"] = result.geometry
+    if result.shutter:  # a motion-blurred truth (records without one stay as they were)
+        record["shutter"] = result.shutter
     nulled: list[str] = []
     record = _null_nonfinite(record, "", nulled)
     if nulled:

@@ -93,6 +93,9 @@ class BandLimiter:
         self.time_variance = clock.variance if clock is not None else 0.0
         self.value_dt = (Derivatives({clock.uniform: ir.fconst(1.0)}, envelope=False,
                                      helper_chain=self.chain.get) if clock is not None else None)
+        self.clock = clock
+        # a width from the footprint of a moving argument -> (the original, the coefficient)
+        self.moving: dict[Node, tuple[Node, Node]] = {}
         self.moments = Moments(self, analyses.polynomials) if analyses.polynomials else None
 
     # -- the RewriteContext protocol (context.py) ----------------------------------------------
@@ -126,9 +129,13 @@ class BandLimiter:
         variance model's where it has one (`moments.py`), else the footprint — times the
         site's coefficient."""
         w = self.moments.spread(original) if self.moments is not None else None
+        modelled = w is not None
         w = self.footprint.width(original) if w is None else w
         coef = self.switches.coefficient(site)
-        return w if coef.op == Op.CONST and coef.attr == (1.0,) else ir.mul(w, coef)
+        out = w if coef.op == Op.CONST and coef.attr == (1.0,) else ir.mul(w, coef)
+        if self.clock is not None and not modelled:
+            self.moving[out] = (original, coef)
+        return out
 
     def helper(self, rule: str, ty: ir.Type, args: Sequence[Node], w: Node, smoothed: Node,
                site: Site | None = None) -> Node:
@@ -137,11 +144,53 @@ class BandLimiter:
         if site is not None and site.index in variants:
             variant = variants[site.index]
         name = helper_name(rule, variant)
+        moving = self.moving.get(w)
         w = _match_width(w, smoothed.type)
+        if moving is not None:
+            mixed = self._over_shutter(name, ty, args, w, smoothed, *moving)
+            if mixed is not None:
+                return mixed
+        return self._call(name, ty, args, w, smoothed)
+
+    def _call(self, name: str, ty: ir.Type, args: Sequence[Node], w: Node,
+              smoothed: Node) -> Node:
         call = ir.helper(name, ty, [*args, w])
         if self.options.covariance and self.options.footprint == "jacobian":
             self.chain_rule(call, ir.helper(name + "_dx", ty, [*args, w]), smoothed)
         return call
+
+    def _over_shutter(self, name: str, ty: ir.Type, args: Sequence[Node], w: Node,
+                      smoothed: Node, original: Node, coef: Node) -> Node | None:
+        """A helper of a moving argument as the mean of K = `shutter_steps` helpers, one per equal
+        part of the shutter: the argument shifted to the part's centre (by ∂a/∂t·τ_k), the
+        width keeping the part's own T²/(12K²) of the time variance. The parts' spread gives
+        back the rest (T²(K²−1)/(12K²)), so the variance is unchanged, and the mixture is
+        nearer the box than one Gaussian (what a moving edge shows: `time_kernel.py`)."""
+        k = self.options.shutter_steps
+        slope = (self.footprint.slope_in_time(original)
+                 if isinstance(self.footprint, JacobianFootprint) else None)
+        if k < 2 or slope is None or self.clock is None or slope.type != smoothed.type:
+            return None
+        at = next((i for i, a in enumerate(args) if a is smoothed), None)
+        if at is None and smoothed.op == Op.SUB:  # x − edge: shifting x shifts the difference
+            at = next((i for i, a in enumerate(args) if a is smoothed.args[0]), None)
+        if at is None or args[at].type != smoothed.type:
+            return None
+        shutter = self.clock.shutter
+        spread = ir.mul(ir.mul(slope, slope),
+                        ir.fconst(shutter * shutter * (k * k - 1) / (12.0 * k * k)))
+        if not (coef.op == Op.CONST and coef.attr == (1.0,)):
+            spread = ir.mul(spread, ir.mul(coef, coef))
+        part = ir.call("sqrt", [ir.call("max", [ir.sub(ir.mul(w, w), spread),
+                                               ir.const(0.0, w.type)])])
+        total: Node | None = None
+        for j in range(k):
+            shift = ir.mul(slope, ir.fconst(shutter * ((j + 0.5) / k - 0.5)))
+            moved = [ir.add(a, shift) if i == at else a for i, a in enumerate(args)]
+            call = self._call(name, ty, moved, part, ir.add(smoothed, shift))
+            total = call if total is None else ir.add(total, call)
+        assert total is not None
+        return ir.mul(total, ir.const(1.0 / k, ty))
 
     def chain_rule(self, call: Node, slope: Node, smoothed: Node) -> None:
         self.chain[call] = (slope, smoothed)

@@ -6,7 +6,7 @@ from dataclasses import dataclass
 from typing import Literal
 
 from bandlimit.analysis.footprint import FootprintModel
-from bandlimit.analysis.time_kernel import check_shutter
+from bandlimit.analysis.time_kernel import DEFAULT_SHUTTER_STEPS, check_shutter
 from bandlimit.defaults import SIGMA
 from bandlimit.rewrite.sampled import DEFAULT_SAMPLES, check_samples
 
@@ -36,10 +36,13 @@ class RewriteOptions:
     # motion blur: the time uniform averaged over [t0 − T/2, t0 + T/2] (0: held constant;
     # jacobian footprint only; analysis/time_kernel.py)
     shutter: float = 0.0
+    # helpers per moving site, one per equal part of the shutter (1: one Gaussian of the box's
+    # variance; more: a mixture nearer the box, at K times the helper's cost)
+    shutter_steps: int = DEFAULT_SHUTTER_STEPS
 
     def __post_init__(self) -> None:
         check_samples(self.samples)
-        check_shutter(self.shutter)
+        check_shutter(self.shutter, self.shutter_steps)
         if self.shutter and self.footprint != "jacobian":
             raise ValueError("--shutter needs the jacobian footprint (the time derivative is a "
                              "forward-mode derivative)")
