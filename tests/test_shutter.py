@@ -206,7 +206,7 @@ def test_time_sampled_render_is_the_average_of_still_frames_and_the_shutter_outp
     assert not np.array_equal(truth, ground_truth(renderer, view, 512, 7, cache=cache))
 
     # moving edges (a scrolling pulse train), a view magnified at the bottom and minified
-    # at the top: measured 0.027 for the shutter output, 0.105 still, 0.110 at 16 spp
+    # at the top: measured 0.020 for the shutter output, 0.105 still, 0.110 at 16 spp
     view, shutter = View(yaw_deg=30.0, height=4.0, pitch_deg=30.0), 0.3
     scroll = parse_shader(SCROLL, "scroll.glsl")
     shade = emit_program(scroll, EmitOptions(as_kind="shade"))
@@ -245,8 +245,8 @@ def test_eval_with_a_shutter_records_it(tmp_path: Path) -> None:
 def test_shutter_steps_bring_a_fast_edge_nearer_the_box(tmp_path: Path) -> None:
     """Close up, where motion dominates the footprint, one Gaussian of the box's variance
     blurs a moving edge into an erf where the box makes a linear ramp; K Gaussians, one per
-    K-th of the shutter, keep the variance and near the ramp (measured at 64², 2048 spp: L2
-    0.046 for K = 1, 0.013 for K = 3, 0.028 for 16 space × time samples)."""
+    K-th of the shutter, keep the variance and near the ramp (measured here: L2 0.044 for
+    K = 1, 0.012 for K = 3, 0.036 for 16 space × time samples)."""
     view, size, shutter, t0 = View(yaw_deg=30.0, height=1.5, pitch_deg=50.0), 32, 0.3, 1.3
     program = parse_shader(SCROLL, "scroll.glsl")
     shade = emit_program(program, EmitOptions(as_kind="shade"))
