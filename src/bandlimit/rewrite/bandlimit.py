@@ -144,13 +144,23 @@ class BandLimiter:
         if site is not None and site.index in variants:
             variant = variants[site.index]
         name = helper_name(rule, variant)
-        moving = self.moving.get(w)
+        moving = self._moving(w)
         w = _match_width(w, smoothed.type)
         if moving is not None:
             mixed = self._over_shutter(name, ty, args, w, smoothed, *moving)
             if mixed is not None:
                 return mixed
         return self._call(name, ty, args, w, smoothed)
+
+    def _moving(self, w: Node) -> tuple[Node, Node, float] | None:
+        """(original, coefficient, scale) of a width that `width` took from a moving argument's
+        footprint, or that times a constant (a pattern's `w·½` for its argument `a·½`)."""
+        if w in self.moving:
+            return (*self.moving[w], 1.0)
+        if (w.op == Op.MUL and w.args[0] in self.moving and w.args[1].op == Op.CONST
+                and w.args[1].type == ir.FLOAT):
+            return (*self.moving[w.args[0]], float(w.args[1].attr[0]))
+        return None
 
     def _call(self, name: str, ty: ir.Type, args: Sequence[Node], w: Node,
               smoothed: Node) -> Node:
@@ -160,7 +170,7 @@ class BandLimiter:
         return call
 
     def _over_shutter(self, name: str, ty: ir.Type, args: Sequence[Node], w: Node,
-                      smoothed: Node, original: Node, coef: Node) -> Node | None:
+                      smoothed: Node, original: Node, coef: Node, scale: float) -> Node | None:
         """A helper of a moving argument as the mean of K = `shutter_steps` helpers, one per equal
         part of the shutter: the argument shifted to the part's centre (by ∂a/∂t·τ_k), the
         width keeping the part's own T²/(12K²) of the time variance. The parts' spread gives
@@ -171,6 +181,7 @@ class BandLimiter:
                  if isinstance(self.footprint, JacobianFootprint) else None)
         if k < 2 or slope is None or self.clock is None or slope.type != smoothed.type:
             return None
+        slope = slope if scale == 1.0 else ir.mul(slope, ir.fconst(scale))
         at = next((i for i, a in enumerate(args) if a is smoothed), None)
         if at is None and smoothed.op == Op.SUB:  # x − edge: shifting x shifts the difference
             at = next((i for i, a in enumerate(args) if a is smoothed.args[0]), None)
@@ -187,7 +198,9 @@ class BandLimiter:
         for j in range(k):
             shift = ir.mul(slope, ir.fconst(shutter * ((j + 0.5) / k - 0.5)))
             moved = [ir.add(a, shift) if i == at else a for i, a in enumerate(args)]
-            call = self._call(name, ty, moved, part, ir.add(smoothed, shift))
+            # first order: each part's slope is the argument's own (the shift along the motion
+            # is not differentiated: that would be a second derivative)
+            call = self._call(name, ty, moved, part, smoothed)
             total = call if total is None else ir.add(total, call)
         assert total is not None
         return ir.mul(total, ir.const(1.0 / k, ty))
