@@ -96,6 +96,7 @@ class BandLimiter:
         self.clock = clock
         # a width from the footprint of a moving argument -> (the original, the coefficient)
         self.moving: dict[Node, tuple[Node, Node]] = {}
+        self.parts: dict[Node, tuple[Node, ...]] = {}  # a helper over the shutter -> its parts
         self.moments = Moments(self, analyses.polynomials) if analyses.polynomials else None
 
     # -- the RewriteContext protocol (context.py) ----------------------------------------------
@@ -194,16 +195,19 @@ class BandLimiter:
             spread = ir.mul(spread, ir.mul(coef, coef))
         part = ir.call("sqrt", [ir.call("max", [ir.sub(ir.mul(w, w), spread),
                                                ir.const(0.0, w.type)])])
-        total: Node | None = None
+        calls = []
         for j in range(k):
             shift = ir.mul(slope, ir.fconst(shutter * ((j + 0.5) / k - 0.5)))
             moved = [ir.add(a, shift) if i == at else a for i, a in enumerate(args)]
             # first order: each part's slope is the argument's own (the shift along the motion
             # is not differentiated: that would be a second derivative)
-            call = self._call(name, ty, moved, part, smoothed)
-            total = call if total is None else ir.add(total, call)
-        assert total is not None
-        return ir.mul(total, ir.const(1.0 / k, ty))
+            calls.append(self._call(name, ty, moved, part, smoothed))
+        total = calls[0]
+        for call in calls[1:]:
+            total = ir.add(total, call)
+        mean = ir.mul(total, ir.const(1.0 / k, ty))
+        self.parts[mean] = tuple(calls)
+        return mean
 
     def chain_rule(self, call: Node, slope: Node, smoothed: Node) -> None:
         self.chain[call] = (slope, smoothed)
@@ -220,16 +224,18 @@ class BandLimiter:
         return self.helper(matched.name, n.type, matched.helper_args(args),
                            self.width(matched.smoothed, site), matched.smoothed_of(args), site)
 
-    def covariance(self, a: Node, b: Node) -> Node | None:
+    def covariance(self, a: Node, b: Node, within: bool = False) -> Node | None:
         """Cov(a, b)/σ² to first order: the spatial terms, plus the time term ∂a/∂t·∂b/∂t
-        scaled by Var(t)/σ² with a shutter (time is independent of the pixel kernel)."""
+        scaled by Var(t)/σ² with a shutter (time is independent of the pixel kernel); `within`:
+        of one part of the shutter (`joint`), whose variance is Var(t)/K²."""
         ax, ay = self.slopes(a)
         bx, by = self.slopes(b)
         terms = [ir.mul(p, q) for p, q in ((ax, bx), (ay, by)) if p is not None and q is not None]
         if self.value_dt is not None:
             at, bt = self.value_dt.of(a), self.value_dt.of(b)
             if at is not None and bt is not None:
-                scale = self.time_variance / self.options.sigma**2
+                parts = self.options.shutter_steps if within else 1
+                scale = self.time_variance / (parts * parts * self.options.sigma**2)
                 terms.append(ir.mul(ir.mul(at, bt), ir.fconst(scale)))
         if not terms:
             return None
@@ -237,6 +243,26 @@ class BandLimiter:
         for t in terms[1:]:
             total = ir.add(total, t)
         return total
+
+    def joint(self, a: Node, b: Node) -> Node | None:
+        """E[a·b] over the shutter's parts when both factors are built on helpers over the
+        shutter (`_over_shutter`): the mean over parts k of a_k·b_k, each factor with its
+        helpers' part k — the same instant for both, so factors that move together (a rotation
+        moves both coordinates of a checker) keep their correlation in time, which a product of
+        the two time averages loses. None when either factor has no such helper."""
+        if not self.parts:
+            return None
+        if not (any(n in self.parts for n in topological(a))
+                and any(n in self.parts for n in topological(b))):
+            return None
+        total: Node | None = None
+        for k in range(self.options.shutter_steps):
+            def part(n: Node, _: tuple[Node, ...], k: int = k) -> Node | None:
+                return self.parts[n][k] if n in self.parts else None
+            term = ir.mul(ir.rebuild(a, part), ir.rebuild(b, part))
+            total = term if total is None else ir.add(total, term)
+        assert total is not None
+        return ir.mul(total, ir.const(1.0 / self.options.shutter_steps, total.type))
 
     def slopes(self, value: Node) -> tuple[Node | None, Node | None]:
         return self.value_dx.of(value), self.value_dy.of(value)
@@ -314,11 +340,13 @@ class BandLimiter:
                 if poly is not None:  # a polynomial of one fract: exact for an affine argument
                     self.record(site, MOMENT_RULES[poly.degree - 1], poly.source)
                 return modelled
-        cov = self.covariance(a, b)
+        joint = self.joint(a, b)  # with a shutter: factors at the same instant
+        cov = self.covariance(a, b, within=joint is not None)
+        mean = product if joint is None else joint
         if cov is None:
-            return product
+            return mean
         sigma2 = self.options.sigma**2
-        limited = ir.add(product, cov if sigma2 == 1.0 else ir.mul(cov, ir.fconst(sigma2)))
+        limited = ir.add(mean, cov if sigma2 == 1.0 else ir.mul(cov, ir.fconst(sigma2)))
         # First order: the covariance term itself is not differentiated again. (Doing so would
         # nest derivatives of derivatives, which grows exponentially with the depth of
         # products, e.g. in an unrolled iteration z = z*z + c.)

@@ -75,9 +75,13 @@ class RewriteContext(Protocol):
         """The general form of a call site: its own rule's helper over the rewritten arguments."""
         ...
 
-    def covariance(self, a: Node, b: Node) -> Node | None:
+    def covariance(self, a: Node, b: Node, within: bool = False) -> Node | None:
         """The first-order covariance of two rewritten values per unit σ², or None if either
-        has no slope."""
+        has no slope (`within`: with a shutter, of one part of it, beside `joint`)."""
+        ...
+
+    def joint(self, a: Node, b: Node) -> Node | None:
+        """With a shutter, E[a·b] over its parts (both factors at the same instant), or None."""
         ...
 
     def slopes(self, value: Node) -> tuple[Node | None, Node | None]: ...

@@ -128,9 +128,11 @@ def _build_checker(ctx: RewriteContext, site: Site, n: Node, m: PatternMatch) ->
     gets the covariance term of correlated factors."""
     a, b = m.parts
     sa, sb = _square_wave(ctx, site, a), _square_wave(ctx, site, b)
-    product = ir.mul(sa, sb)
+    joint = ctx.joint(sa, sb)  # with a shutter: the two waves at the same instant
+    product = ir.mul(sa, sb) if joint is None else joint
     options = ctx.options
-    cov = ctx.covariance(sa, sb) if options.covariance and options.footprint == "jacobian" else None
+    cov = (ctx.covariance(sa, sb, within=joint is not None)
+           if options.covariance and options.footprint == "jacobian" else None)
     if cov is not None:
         product = ir.add(product, cov)
     half = ir.fconst(0.5)
