@@ -265,3 +265,35 @@ def test_shutter_steps_bring_a_fast_edge_nearer_the_box(tmp_path: Path) -> None:
     assert three < 0.6 * one
     with pytest.raises(ValueError, match="shutter steps"):
         RewriteOptions(shutter=0.1, shutter_steps=0)
+
+
+ROTATE = """vec3 shade(vec2 p) {
+    float a = iTime * 0.5;
+    vec2 q = mat2(cos(a), sin(a), -sin(a), cos(a)) * p * 0.5;
+    return vec3(mod(floor(q.x) + floor(q.y), 2.0));
+}
+"""
+
+
+@pytest.mark.slow
+def test_a_rotating_checker_keeps_its_two_waves_at_the_same_instant(tmp_path: Path) -> None:
+    """A rotation moves both coordinates of the checker together: the pattern's product is
+    averaged per part of the shutter (`BandLimiter.joint`), not taken as the product of two
+    time averages (measured here: 0.031 with K = 3, 0.052 with K = 1, 0.154 at 16 spp; the
+    product of the K = 3 time averages, before `joint`, was worse than K = 1)."""
+    view, size, shutter, t0 = View(yaw_deg=10.0, height=16.0), 96, 0.25, 1.3
+    program = parse_shader(ROTATE, "rotate.glsl")
+    three = compile_program(program, _shutter(shutter))
+    body = three.glsl[three.glsl.index("shade_bl(vec2 p, vec2 dpdx"):]
+    assert body.count("bl_pulsetrain") == 6  # three parts of each wave
+    shade = emit_program(program, EmitOptions(as_kind="shade"))
+    truth = ground_truth(Renderer(shade, size, uniforms={"iTime": t0}), view, 512, 7,
+                         cache=GroundTruthCache(tmp_path), shutter=shutter)
+
+    def l2(glsl: str) -> float:
+        image = Renderer(glsl, size, uniforms={"iTime": t0}).render(view, Sampling())
+        return score([image], [truth]).l2
+
+    one = compile_program(program, CompileOptions(
+        rewrite=RewriteOptions(shutter=shutter, shutter_steps=1))).glsl
+    assert l2(three.glsl) < 0.75 * l2(one)
