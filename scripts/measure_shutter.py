@@ -8,7 +8,8 @@ kernel × box over [t0 − T/2, t0 + T/2], t0 = 1.3), 1 spp is a still frame at 
 space × time samples (i.i.d. Gaussian in space, stratified in time; and 4×4 stratified in
 space), `shutter` is `compile --shutter T` (verified, as the CLI does) and `still` is plain
 `compile` (no shutter: band-limited in space only) — both at 1 spp. L2 over the scene's five
-training views (or one `--view`). Prints a markdown table.
+training views (or one `--view`). Prints a markdown table; `--steps 1,2,3,4` prints instead the
+L2 of the unverified output at each `--shutter-steps K`.
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ import sys
 from pathlib import Path
 
 from bandlimit.back.glsl import EmitOptions, emit_program
-from bandlimit.compiler import CompileOptions, RewriteOptions
+from bandlimit.compiler import CompileOptions, RewriteOptions, compile_program
 from bandlimit.front.glsl import parse_shader
 from bandlimit.render.evaluate import evaluate
 from bandlimit.render.sampling import time_uniform
@@ -63,6 +64,8 @@ def main() -> int:
     parser.add_argument("--gt-spp", type=int, default=1024)
     parser.add_argument("--view", metavar="YAW,HEIGHT,PITCH",
                         help="one view instead of the scene's five training views")
+    parser.add_argument("--steps", metavar="K,K,...",
+                        help="instead: L2 of the unverified `--shutter-steps K` output for each K")
     parser.add_argument("cases", nargs="*", help="NAME:T pairs (default: all)")
     args = parser.parse_args()
     scene = SCENE
@@ -72,6 +75,8 @@ def main() -> int:
         scene = Scene(train=(view,), validation=(view,))
     cases = ([(c.split(":")[0], float(c.split(":")[1])) for c in args.cases]
              if args.cases else list(CASES))
+    if args.steps:
+        return sweep(cases, [int(k) for k in args.steps.split(",")], args.res, args.gt_spp, scene)
     print("| shader | T | 1 spp (still) | 16 spp | 16 strat | compile (no shutter) "
           "| compile --shutter | noise floor |")
     print("|---|---|---|---|---|---|---|---|")
@@ -96,6 +101,31 @@ def main() -> int:
               f"| {m['bandlimited'].l2:.4f} | {row['shutter'].noise_floor:.4f} |", flush=True)
     print(f"\n{args.res}², {args.gt_spp}-spp space×time ground truth, t0 = {T0}, "
           f"device: {row['shutter'].device}", file=sys.stderr)
+    return 0
+
+
+def sweep(cases: list[tuple[str, float]], steps: list[int], res: int, gt_spp: int,
+          scene: Scene) -> int:
+    """One row per case: 16 spp and the unverified output at each `--shutter-steps K`."""
+    print("| shader | T | 16 spp | " + " | ".join(f"K = {k}" for k in steps) + " | noise floor |")
+    print("|---|---|---|" + "---|" * len(steps) + "---|")
+    for name, shutter in cases:
+        program = parse_shader(SHADERS[name], f"{name}.glsl")
+        shade = emit_program(program, EmitOptions(as_kind="shade"))
+        clock = time_uniform(shade)
+        assert clock is not None, name
+        l2s, result = [], None
+        for k in steps:
+            glsl = compile_program(program, CompileOptions(
+                rewrite=RewriteOptions(shutter=shutter, shutter_steps=k))).glsl
+            result = evaluate(shade, glsl, views="train", resolution=res, gt_spp=gt_spp,
+                              uniforms={clock: T0}, shutter=shutter, frames=1,
+                              timing_resolution=res, progress=False, scene=scene)
+            l2s.append(result.methods["bandlimited"].l2)
+        assert result is not None
+        print(f"| {name} | {shutter:g} | {result.methods['16spp'].l2:.4f} | "
+              + " | ".join(f"{x:.4f}" for x in l2s) + f" | {result.noise_floor:.4f} |",
+              flush=True)
     return 0
 
 

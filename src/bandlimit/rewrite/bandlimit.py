@@ -13,6 +13,9 @@ times the site's coefficient. What each site does:
   *band-limited* factors (jacobian footprint). With the paper's footprint only squares are
   sites, and `a·a → a² + w²` (Table 1).
 - `select` sites: both branches blended by the band-limited step of the condition (paper §6).
+- With a shutter (`analysis/time_kernel.py`) a helper of a moving argument is the mean of K
+  helpers, one per part of the shutter (`_over_shutter`), and a product of such factors is
+  averaged per part, both factors at the same instant (`joint`).
 - `texture`, `gabor`, `noise` sites (`sites.py`): `textureGrad` with the coordinate's footprint
   (`texture.py`), the exact convolution of a Gabor kernel and the Gaussian attenuation of a
   lattice-noise call (`noise.py`); a `sampled` site is the average of its original
