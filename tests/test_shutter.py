@@ -206,7 +206,7 @@ def test_time_sampled_render_is_the_average_of_still_frames_and_the_shutter_outp
     assert not np.array_equal(truth, ground_truth(renderer, view, 512, 7, cache=cache))
 
     # moving edges (a scrolling pulse train), a view magnified at the bottom and minified
-    # at the top: measured 0.020 for the shutter output, 0.105 still, 0.110 at 16 spp
+    # at the top: measured 0.027 for the shutter output, 0.105 still, 0.110 at 16 spp
     view, shutter = View(yaw_deg=30.0, height=4.0, pitch_deg=30.0), 0.3
     scroll = parse_shader(SCROLL, "scroll.glsl")
     shade = emit_program(scroll, EmitOptions(as_kind="shade"))
@@ -283,7 +283,8 @@ def test_a_rotating_checker_keeps_its_two_waves_at_the_same_instant(tmp_path: Pa
     product of the K = 3 time averages, before `joint`, was worse than K = 1)."""
     view, size, shutter, t0 = View(yaw_deg=10.0, height=16.0), 96, 0.25, 1.3
     program = parse_shader(ROTATE, "rotate.glsl")
-    three = compile_program(program, _shutter(shutter))
+    three = compile_program(program, CompileOptions(
+        rewrite=RewriteOptions(shutter=shutter, shutter_steps=3)))
     body = three.glsl[three.glsl.index("shade_bl(vec2 p, vec2 dpdx"):]
     assert body.count("bl_pulsetrain") == 6  # three parts of each wave
     shade = emit_program(program, EmitOptions(as_kind="shade"))

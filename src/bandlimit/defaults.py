@@ -33,6 +33,8 @@ BENCH_TUNE_S: Final = 90.0  # `bench`: seconds per tune of a 16-site shader (sca
 SAMPLES_MIN: Final = 2  # offsets a sampled site may average: the search's per-site choice
 SAMPLES_MAX: Final = 8
 SAMPLES_DEFAULT: Final = 8  # 0.83-1.5x 16 spp's L2 at about half its instructions
-# --shutter: helpers per moving site, one per equal part of the shutter (analysis/time_kernel.py)
-SHUTTER_STEPS: Final = 3
+# --shutter: helpers per moving site, one per equal part of the shutter (analysis/time_kernel.py).
+# 1 by default: K parts cost K helpers, and K = 3 made a rotating checker's static cost 2.5× that
+# of 16-spp supersampling (docs/compiler.md, "Motion blur")
+SHUTTER_STEPS: Final = 1
 MAX_SHUTTER_STEPS: Final = 8

@@ -15,8 +15,8 @@ the Jacobian) and `δt` are independent, so
 The variance is exact for an affine argument whatever the shape of the kernels; the Gaussian
 stands in for the box only in the *shape* of the argument's distribution (a box convolved with
 a Gaussian: close to a Gaussian once the spatial part is not negligible, a flat-topped ramp
-when motion dominates). So a helper of a moving argument is the mean of K helpers
-(`shutter_steps`, default `DEFAULT_SHUTTER_STEPS`), one per equal part of the shutter: its
+when motion dominates). So a helper of a moving argument may be the mean of K helpers
+(`shutter_steps`, default `DEFAULT_SHUTTER_STEPS` = 1), one per equal part of the shutter: its
 argument moved to the part's centre, its width keeping the part's `T²/(12K²)`; the centres'
 spread gives back the rest, so the variance stays exact while the shape nears the box
 (docs/compiler.md, "Motion blur", measures K). `∂a/∂t` is the forward-mode derivative
@@ -40,7 +40,8 @@ MAX_SHUTTER = 1e4  # seconds (or whatever the shader's clock counts); a float32 
 # Helpers per moving site: the shutter cut into K equal parts, each part's Gaussian at its centre
 # (`BandLimiter._over_shutter`). Measured on a scrolling pulse train seen close up (motion
 # dominating the footprint, docs/compiler.md "Motion blur"): L2 0.046 (K = 1), 0.021 (2),
-# 0.013 (3), 0.009 (4) against 0.028 for 16 space × time samples.
+# 0.013 (3), 0.009 (4) against 0.028 for 16 space × time samples; but K helpers cost K times
+# one, so the default is 1 (`defaults.SHUTTER_STEPS`) and more parts are asked for.
 DEFAULT_SHUTTER_STEPS = SHUTTER_STEPS
 
 
