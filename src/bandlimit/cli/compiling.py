@@ -16,8 +16,10 @@ from bandlimit.cli.arguments import (
     add_entry,
     add_render_inputs,
     add_shader,
+    add_shutter,
     add_sigma,
     add_target,
+    argument_error,
     print_warnings,
     render_inputs,
     resolve_shader_path,
@@ -94,10 +96,14 @@ def run_compile(args: argparse.Namespace, out: Console) -> int:
     check_output_path(args.output, inputs=[path])
     program = load_shader(path, entry=args.entry)
     translated = args.target in TRANSLATED  # through SPIR-V from the `shade_bl` form
+    if args.shutter and args.footprint != "jacobian":
+        raise argument_error("--shutter needs --footprint jacobian: the time derivative is a "
+                             "forward-mode derivative, which the paper's widths do not take")
     options = CompileOptions(
         rewrite=RewriteOptions(footprint=args.footprint, fract=args.fract, sigma=args.sigma,
                                sampled=args.sampled is not None,
-                               samples=args.sampled or SAMPLES_DEFAULT),
+                               samples=args.sampled or SAMPLES_DEFAULT, shutter=args.shutter,
+                               shutter_steps=args.shutter_steps),
         sites=args.sites, target="glsl330" if translated else args.target, as_shade=translated)
     inputs = render_inputs(args, declared=frozenset(summarize(program).uniforms))
     result = verified_compile(program, options, None if args.no_verify else VerifyOptions(),
@@ -139,6 +145,7 @@ def add_compile(sub: Subparsers) -> None:
                    help="which candidate sites to replace: all (default), none, or a "
                         "list like 0,2,5")
     add_sigma(p)
+    add_shutter(p, "the time uniform averaged", steps=True)
     add_target(p, "output: a GLSL dialect, or SPIR-V, HLSL, MSL or WGSL (through SPIR-V; "
                "docs/targets in README)", TRANSLATED)
     p.add_argument("--no-verify", action="store_true",

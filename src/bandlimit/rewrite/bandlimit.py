@@ -13,6 +13,9 @@ times the site's coefficient. What each site does:
   *band-limited* factors (jacobian footprint). With the paper's footprint only squares are
   sites, and `a·a → a² + w²` (Table 1).
 - `select` sites: both branches blended by the band-limited step of the condition (paper §6).
+- With a shutter (`analysis/time_kernel.py`) a helper of a moving argument is the mean of K
+  helpers, one per part of the shutter (`_over_shutter`), and a product of such factors is
+  averaged per part, both factors at the same instant (`joint`).
 - `texture`, `gabor`, `noise` sites (`sites.py`): `textureGrad` with the coordinate's footprint
   (`texture.py`), the exact convolution of a Gabor kernel and the Gaussian attenuation of a
   lattice-noise call (`noise.py`), a lighting term's average over the normals of the pixel
@@ -35,7 +38,7 @@ from dataclasses import dataclass, field
 import bandlimit.ir as ir
 from bandlimit.analysis.candidates import Site
 from bandlimit.analysis.derivatives import Derivatives
-from bandlimit.analysis.footprint import Footprint, ScreenInputs
+from bandlimit.analysis.footprint import Footprint, JacobianFootprint, ScreenInputs
 from bandlimit.analysis.lattice import NoiseStats
 from bandlimit.ir import Node
 from bandlimit.ir.node import topological
@@ -90,6 +93,15 @@ class BandLimiter:
                                     helper_chain=self.chain.get)
         self.value_dy = Derivatives({analyses.point: screen.seed(screen.dpdy)}, envelope=False,
                                     helper_chain=self.chain.get)
+        fp = analyses.footprint  # motion blur: the clock is a third axis (jacobian only)
+        clock = fp.time if isinstance(fp, JacobianFootprint) else None
+        self.time_variance = clock.variance if clock is not None else 0.0
+        self.value_dt = (Derivatives({clock.uniform: ir.fconst(1.0)}, envelope=False,
+                                     helper_chain=self.chain.get) if clock is not None else None)
+        self.clock = clock
+        # a width from the footprint of a moving argument -> (the original, the coefficient)
+        self.moving: dict[Node, tuple[Node, Node]] = {}
+        self.parts: dict[Node, tuple[Node, ...]] = {}  # a helper over the shutter -> its parts
         self.moments = Moments(self, analyses.polynomials) if analyses.polynomials else None
 
     # -- the RewriteContext protocol (context.py) ----------------------------------------------
@@ -123,9 +135,13 @@ class BandLimiter:
         variance model's where it has one (`moments.py`), else the footprint — times the
         site's coefficient."""
         w = self.moments.spread(original) if self.moments is not None else None
+        modelled = w is not None
         w = self.footprint.width(original) if w is None else w
         coef = self.switches.coefficient(site)
-        return w if coef.op == Op.CONST and coef.attr == (1.0,) else ir.mul(w, coef)
+        out = w if coef.op == Op.CONST and coef.attr == (1.0,) else ir.mul(w, coef)
+        if self.clock is not None and not modelled:
+            self.moving[out] = (original, coef)
+        return out
 
     def helper(self, rule: str, ty: ir.Type, args: Sequence[Node], w: Node, smoothed: Node,
                site: Site | None = None) -> Node:
@@ -134,11 +150,69 @@ class BandLimiter:
         if site is not None and site.index in variants:
             variant = variants[site.index]
         name = helper_name(rule, variant)
+        moving = self._moving(w)
         w = _match_width(w, smoothed.type)
+        if moving is not None:
+            mixed = self._over_shutter(name, ty, args, w, smoothed, *moving)
+            if mixed is not None:
+                return mixed
+        return self._call(name, ty, args, w, smoothed)
+
+    def _moving(self, w: Node) -> tuple[Node, Node, float] | None:
+        """(original, coefficient, scale) of a width that `width` took from a moving argument's
+        footprint, or that times a constant (a pattern's `w·½` for its argument `a·½`)."""
+        if w in self.moving:
+            return (*self.moving[w], 1.0)
+        if (w.op == Op.MUL and w.args[0] in self.moving and w.args[1].op == Op.CONST
+                and w.args[1].type == ir.FLOAT):
+            return (*self.moving[w.args[0]], float(w.args[1].attr[0]))
+        return None
+
+    def _call(self, name: str, ty: ir.Type, args: Sequence[Node], w: Node,
+              smoothed: Node) -> Node:
         call = ir.helper(name, ty, [*args, w])
         if self.options.covariance and self.options.footprint == "jacobian":
             self.chain_rule(call, ir.helper(name + "_dx", ty, [*args, w]), smoothed)
         return call
+
+    def _over_shutter(self, name: str, ty: ir.Type, args: Sequence[Node], w: Node,
+                      smoothed: Node, original: Node, coef: Node, scale: float) -> Node | None:
+        """A helper of a moving argument as the mean of K = `shutter_steps` helpers, one per equal
+        part of the shutter: the argument shifted to the part's centre (by ∂a/∂t·τ_k), the
+        width keeping the part's own T²/(12K²) of the time variance. The parts' spread gives
+        back the rest (T²(K²−1)/(12K²)), so the variance is unchanged, and the mixture is
+        nearer the box than one Gaussian (what a moving edge shows: `time_kernel.py`)."""
+        k = self.options.shutter_steps
+        slope = (self.footprint.slope_in_time(original)
+                 if isinstance(self.footprint, JacobianFootprint) else None)
+        if k < 2 or slope is None or self.clock is None or slope.type != smoothed.type:
+            return None
+        slope = slope if scale == 1.0 else ir.mul(slope, ir.fconst(scale))
+        at = next((i for i, a in enumerate(args) if a is smoothed), None)
+        if at is None and smoothed.op == Op.SUB:  # x − edge: shifting x shifts the difference
+            at = next((i for i, a in enumerate(args) if a is smoothed.args[0]), None)
+        if at is None or args[at].type != smoothed.type:
+            return None
+        shutter = self.clock.shutter
+        spread = ir.mul(ir.mul(slope, slope),
+                        ir.fconst(shutter * shutter * (k * k - 1) / (12.0 * k * k)))
+        if not (coef.op == Op.CONST and coef.attr == (1.0,)):
+            spread = ir.mul(spread, ir.mul(coef, coef))
+        part = ir.call("sqrt", [ir.call("max", [ir.sub(ir.mul(w, w), spread),
+                                               ir.const(0.0, w.type)])])
+        calls = []
+        for j in range(k):
+            shift = ir.mul(slope, ir.fconst(shutter * ((j + 0.5) / k - 0.5)))
+            moved = [ir.add(a, shift) if i == at else a for i, a in enumerate(args)]
+            # first order: each part's slope is the argument's own (the shift along the motion
+            # is not differentiated: that would be a second derivative)
+            calls.append(self._call(name, ty, moved, part, smoothed))
+        total = calls[0]
+        for call in calls[1:]:
+            total = ir.add(total, call)
+        mean = ir.mul(total, ir.const(1.0 / k, ty))
+        self.parts[mean] = tuple(calls)
+        return mean
 
     def chain_rule(self, call: Node, slope: Node, smoothed: Node) -> None:
         self.chain[call] = (slope, smoothed)
@@ -155,13 +229,45 @@ class BandLimiter:
         return self.helper(matched.name, n.type, matched.helper_args(args),
                            self.width(matched.smoothed, site), matched.smoothed_of(args), site)
 
-    def covariance(self, a: Node, b: Node) -> Node | None:
+    def covariance(self, a: Node, b: Node, within: bool = False) -> Node | None:
+        """Cov(a, b)/σ² to first order: the spatial terms, plus the time term ∂a/∂t·∂b/∂t
+        scaled by Var(t)/σ² with a shutter (time is independent of the pixel kernel); `within`:
+        of one part of the shutter (`joint`), whose variance is Var(t)/K²."""
         ax, ay = self.slopes(a)
         bx, by = self.slopes(b)
         terms = [ir.mul(p, q) for p, q in ((ax, bx), (ay, by)) if p is not None and q is not None]
+        if self.value_dt is not None:
+            at, bt = self.value_dt.of(a), self.value_dt.of(b)
+            if at is not None and bt is not None:
+                parts = self.options.shutter_steps if within else 1
+                scale = self.time_variance / (parts * parts * self.options.sigma**2)
+                terms.append(ir.mul(ir.mul(at, bt), ir.fconst(scale)))
         if not terms:
             return None
-        return terms[0] if len(terms) == 1 else ir.add(terms[0], terms[1])
+        total = terms[0]
+        for t in terms[1:]:
+            total = ir.add(total, t)
+        return total
+
+    def joint(self, a: Node, b: Node) -> Node | None:
+        """E[a·b] over the shutter's parts when both factors are built on helpers over the
+        shutter (`_over_shutter`): the mean over parts k of a_k·b_k, each factor with its
+        helpers' part k — the same instant for both, so factors that move together (a rotation
+        moves both coordinates of a checker) keep their correlation in time, which a product of
+        the two time averages loses. None when either factor has no such helper."""
+        if not self.parts:
+            return None
+        if not (any(n in self.parts for n in topological(a))
+                and any(n in self.parts for n in topological(b))):
+            return None
+        total: Node | None = None
+        for k in range(self.options.shutter_steps):
+            def part(n: Node, _: tuple[Node, ...], k: int = k) -> Node | None:
+                return self.parts[n][k] if n in self.parts else None
+            term = ir.mul(ir.rebuild(a, part), ir.rebuild(b, part))
+            total = term if total is None else ir.add(total, term)
+        assert total is not None
+        return ir.mul(total, ir.const(1.0 / self.options.shutter_steps, total.type))
 
     def slopes(self, value: Node) -> tuple[Node | None, Node | None]:
         return self.value_dx.of(value), self.value_dy.of(value)
@@ -241,16 +347,19 @@ class BandLimiter:
                 if poly is not None:  # a polynomial of one fract: exact for an affine argument
                     self.record(site, MOMENT_RULES[poly.degree - 1], poly.source)
                 return modelled
-        cov = self.covariance(a, b)
+        joint = self.joint(a, b)  # with a shutter: factors at the same instant
+        cov = self.covariance(a, b, within=joint is not None)
+        mean = product if joint is None else joint
         if cov is None:
-            return product
+            return mean
         sigma2 = self.options.sigma**2
-        limited = ir.add(product, cov if sigma2 == 1.0 else ir.mul(cov, ir.fconst(sigma2)))
+        limited = ir.add(mean, cov if sigma2 == 1.0 else ir.mul(cov, ir.fconst(sigma2)))
         # First order: the covariance term itself is not differentiated again. (Doing so would
         # nest derivatives of derivatives, which grows exponentially with the depth of
         # products, e.g. in an unrolled iteration z = z*z + c.)
-        for derivatives in (self.value_dx, self.value_dy):
-            derivatives.memo[limited] = derivatives.of(product)
+        for derivatives in (self.value_dx, self.value_dy, self.value_dt):
+            if derivatives is not None:
+                derivatives.memo[limited] = derivatives.of(product)
         return limited
 
     def _select(self, site: Site, n: Node, args: tuple[Node, ...]) -> Node:

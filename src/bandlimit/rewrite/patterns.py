@@ -132,17 +132,18 @@ def _square_wave(ctx: RewriteContext, site: Site, a: Node) -> Node:
 def _build_checker(ctx: RewriteContext, site: Site, n: Node, m: PatternMatch) -> Node:
     """(1 − Π s(aᵢ)) / 2 with s the ±1 square wave (the parity of a sum of floors); the
     product gets the first-order covariance of its correlated factors: E[XY] = μxμy + cov,
-    and for three E[XYZ] ≈ μxμyμz + μz·cov(x, y) + μy·cov(x, z) + μx·cov(y, z)."""
+    and for three E[XYZ] ≈ μxμyμz + μz·cov(x, y) + μy·cov(x, z) + μx·cov(y, z). With a
+    shutter, two waves are averaged at the same instant (`joint`); three are not."""
     waves = [_square_wave(ctx, site, a) for a in m.parts]
-    options = ctx.options
-    with_cov = options.covariance and options.footprint == "jacobian"
-    product = waves[0]
-    for w in waves[1:]:
+    joint = ctx.joint(waves[0], waves[1]) if len(waves) == 2 else None
+    product = ir.mul(waves[0], waves[1]) if joint is None else joint
+    for w in waves[2:]:
         product = ir.mul(product, w)
-    if with_cov:
+    options = ctx.options
+    if options.covariance and options.footprint == "jacobian":
         for i in range(len(waves)):
             for j in range(i + 1, len(waves)):
-                cov = ctx.covariance(waves[i], waves[j])
+                cov = ctx.covariance(waves[i], waves[j], within=joint is not None)
                 if cov is None:
                     continue
                 for k in range(len(waves)):  # the other factors' means
