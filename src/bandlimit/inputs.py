@@ -93,7 +93,17 @@ PLANE: Mapping[Role, Binding] = {
     "normal": Binding("vec3(0.0, 0.0, 1.0)", "vec3(0.0)", "vec3(0.0)"),
 }
 
-SCENE_BINDINGS: Mapping[str, Mapping[Role, Binding]] = {"plane": PLANE}
+# A triangle mesh (`render/mesh.py`): its uv is p; the position and the interpolated normal
+# are the wrapper's `blr_surface(d)` of the sample's ray `d`, with analytic derivatives.
+MESH: Mapping[Role, Binding] = {
+    "uv": Binding("p", "dpdx", "dpdy"),
+    "position": Binding("blr_surface(d).position", "blr_surface(d).dpositiondx",
+                        "blr_surface(d).dpositiondy"),
+    "normal": Binding("blr_surface(d).normal", "blr_surface(d).dnormaldx",
+                      "blr_surface(d).dnormaldy"),
+}
+
+SCENE_BINDINGS: Mapping[str, Mapping[Role, Binding]] = {"plane": PLANE, "mesh": MESH}
 
 
 def binding(name: str, glsl_type: str, scene: str = "plane") -> Binding | None:

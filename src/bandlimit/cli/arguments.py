@@ -185,13 +185,27 @@ def add_view(p: argparse.ArgumentParser, what: str) -> None:
 
 
 def add_geometry(p: argparse.ArgumentParser, every: bool = False) -> None:
-    """--geometry: the scene's surface (`render.scene.GEOMETRIES`); `every` adds `all`."""
+    """--geometry: the scene's surface (`render.scene.GEOMETRIES`, or a FILE.obj mesh);
+    `every` adds `all`."""
     from bandlimit.render.scene import GEOMETRIES
 
     choices = (*GEOMETRIES, "all") if every else GEOMETRIES
-    p.add_argument("--geometry", choices=choices, default="plane",
+
+    def geometry(text: str) -> str:
+        if text in choices:
+            return text
+        if text.lower().endswith(".obj"):  # read (and its errors reported) where it is drawn
+            if not Path(text).is_file():
+                raise argparse.ArgumentTypeError(f"no mesh file {text!r}")
+            return text
+        raise argparse.ArgumentTypeError(
+            f"invalid choice: {text!r} (choose from {', '.join(choices)} or a FILE.obj)")
+
+    p.add_argument("--geometry", type=geometry, default="plane",
+                   metavar="{" + ",".join(choices) + ",FILE.obj}",
                    help="the surface the shader is drawn on: the plane (p = P.xy), or an "
-                   "object whose uv is p, seen from orbit views; only the pixels it covers "
+                   "object whose uv is p, seen from orbit views: an analytic one or a "
+                   "triangle mesh with UVs (OBJ); only the pixels it covers "
                    "fully are scored (default plane" + ("; all: each in turn)" if every else ")"))
 
 

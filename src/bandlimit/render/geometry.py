@@ -25,13 +25,16 @@ The objects (all centred at the origin, axis z; longitudes φ = atan(y, x)):
   around the tube. Its quartic is solved in closed form (Ferrari, from the ray's entry into
   the bounding sphere so the coefficients stay small) and polished by Newton steps.
 
+- a triangle mesh (`MESH`, for `render/mesh.py`'s rasterisation): each fragment's surface is
+  its triangle's plane, uv interpolated linearly on it, the normal from the corners'.
+
 A ray that misses sets the global `blr_hit` false; its attributes are finite but meaningless
 (the closest approach to the centre), and the sampling loops drop such samples (coverage).
 """
 
 from __future__ import annotations
 
-from bandlimit.render.scene import GEOMETRIES, GeometryName
+from bandlimit.render.scene import GEOMETRIES, GeometryName, is_mesh
 
 # The plane: today's functions, unchanged, so that plane programs render byte-identically.
 PLANE = """
@@ -270,13 +273,21 @@ void blr_plane_jacobian(vec2 s, out vec2 p, out vec2 dpdx, out vec2 dpdy) {
     blr_plane_jacobian_ray(blr_ray(s), p, dpdx, dpdy);
 }
 
-blr_Surface blr_surface(vec3 d) {
-    blr_Surface a;
+// position and uv with their derivatives (every object's; the normal is each kind's own)
+void blr_surface_uv(vec3 d, inout blr_Surface a) {
     blr_position_jacobian(d, a.position, a.dpositiondx, a.dpositiondy);
     mat3x2 J = blr_geo_uv_jacobian(a.position);
     a.uv = blr_geo_uv(a.position);
     a.duvdx = J * a.dpositiondx;
     a.duvdy = J * a.dpositiondy;
+}
+"""
+
+# The attributes of an implicit surface: the normal is its gradient's direction.
+_IMPLICIT_SURFACE = """
+blr_Surface blr_surface(vec3 d) {
+    blr_Surface a;
+    blr_surface_uv(d, a);
     vec3 g = blr_geo_gradient(a.position);
     float len = max(length(g), 1e-20);
     float side = dot(g, d) > 0.0 ? -1.0 : 1.0;  // face the eye
@@ -286,6 +297,59 @@ blr_Surface blr_surface(vec3 d) {
     a.normal = side * n;
     a.dnormaldx = side * (hx - n * dot(n, hx)) / len;
     a.dnormaldy = side * (hy - n * dot(n, hy)) / len;
+    return a;
+}
+"""
+
+# A mesh's fragment: the triangle it belongs to (`render/mesh.py`'s flat attributes) is the
+# surface. Its plane is F(P) = g·(P − a) with g = (b − a) × (c − a); the uv is affine in P on
+# it, through the barycentric weights (β, γ) of b and c, which are linear in P − a (so their
+# derivatives are the same function of dP). The shading normal interpolates the corners'
+# normals by those weights and is normalised; it faces the eye as the face does. Every
+# derivative is analytic at the sample's own ray (exact on the triangle's plane, as the
+# analytic surfaces' are), not a 2×2-quad difference: a jittered sample's derivatives are its
+# own, and a pixel at a triangle's edge gets no difference across two triangles.
+MESH = """
+flat in vec3 blr_va; flat in vec3 blr_vb; flat in vec3 blr_vc;
+flat in vec2 blr_ta; flat in vec2 blr_tb; flat in vec2 blr_tc;
+flat in vec3 blr_na; flat in vec3 blr_nb; flat in vec3 blr_nc;
+vec2 blr_bary(vec3 v) {  // the weights of b and c for the displacement v from a
+    vec3 e0 = blr_vb - blr_va, e1 = blr_vc - blr_va;
+    float d00 = dot(e0, e0), d01 = dot(e0, e1), d11 = dot(e1, e1);
+    float v0 = dot(v, e0), v1 = dot(v, e1);
+    return vec2(d11 * v0 - d01 * v1, d00 * v1 - d01 * v0) / (d00 * d11 - d01 * d01);
+}
+vec3 blr_geo_gradient(vec3 P) { return cross(blr_vb - blr_va, blr_vc - blr_va); }
+float blr_geo_distance(vec3 e, vec3 d) {
+    vec3 g = blr_geo_gradient(e);
+    float gd = dot(g, d);
+    return dot(g, blr_va - e) / (abs(gd) > 1e-30 ? gd : 1e-30);
+}
+vec2 blr_geo_uv(vec3 P) {
+    return blr_ta + mat2(blr_tb - blr_ta, blr_tc - blr_ta) * blr_bary(P - blr_va);
+}
+mat3x2 blr_geo_uv_jacobian(vec3 P) {
+    mat2 E = mat2(blr_tb - blr_ta, blr_tc - blr_ta);
+    return mat3x2(E * blr_bary(vec3(1.0, 0.0, 0.0)), E * blr_bary(vec3(0.0, 1.0, 0.0)),
+                  E * blr_bary(vec3(0.0, 0.0, 1.0)));
+}
+"""
+
+_MESH_SURFACE = """
+blr_Surface blr_surface(vec3 d) {
+    blr_Surface a;
+    blr_surface_uv(d, a);
+    mat2x3 E = mat2x3(blr_nb - blr_na, blr_nc - blr_na);
+    vec3 m = blr_na + E * blr_bary(a.position - blr_va);
+    float len = max(length(m), 1e-20);
+    vec3 n = m / len;
+    vec3 g = blr_geo_gradient(a.position);
+    vec3 face = dot(g, d) > 0.0 ? -g : g;  // the face's normal towards the eye
+    float side = dot(m, face) < 0.0 ? -1.0 : 1.0;
+    vec3 mx = E * blr_bary(a.dpositiondx), my = E * blr_bary(a.dpositiondy);
+    a.normal = side * n;
+    a.dnormaldx = side * (mx - n * dot(n, mx)) / len;
+    a.dnormaldy = side * (my - n * dot(n, my)) / len;
     return a;
 }
 """
@@ -301,9 +365,11 @@ def surface_glsl(geometry: GeometryName = "plane") -> str:
     derivatives) and the flag `blr_hit`. Needs `blr_eye`, `blr_dirdx/y` and `blr_ray`."""
     if geometry == "plane":
         return PLANE + SURFACE_STRUCT + PLANE_SURFACE
+    if is_mesh(geometry):
+        return SURFACE_STRUCT + MESH + _OBJECT + _MESH_SURFACE
     if geometry not in _OBJECTS:
         raise ValueError(f"unknown geometry {geometry!r} ({', '.join(GEOMETRIES)})")
-    return SURFACE_STRUCT + _LONGITUDE + _OBJECTS[geometry] + _OBJECT
+    return SURFACE_STRUCT + _LONGITUDE + _OBJECTS[geometry] + _OBJECT + _IMPLICIT_SURFACE
 
 
 # A sample's contribution where misses count: (colour, 1) on the surface, nothing off it, so
@@ -313,4 +379,12 @@ vec4 blr_sample(vec3 d) {
     vec3 c = blr_eval_ray(d);
     return blr_hit ? vec4(c, 1.0) : vec4(0.0);
 }
+"""
+
+# A mesh's sample (`render/mesh.py`): the fragment at pixel centre c of a draw jittered by
+# `blr_jitter` sees the ray through c - blr_jitter; `blr_weight` is the sample's weight.
+MESH_MAIN = COVERED_SAMPLE + """
+uniform vec2 blr_jitter;
+uniform float blr_weight;
+void main() { blr_color = blr_weight * blr_sample(blr_ray(gl_FragCoord.xy - blr_jitter)); }
 """

@@ -29,7 +29,7 @@ from __future__ import annotations
 import copy
 import math
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Literal, cast
 
 import moderngl
@@ -38,9 +38,10 @@ from scipy.special import ndtri
 
 from bandlimit.defaults import RESOLUTION, SIGMA
 from bandlimit.render.context import gl_context
-from bandlimit.render.geometry import COVERED_SAMPLE
+from bandlimit.render.geometry import COVERED_SAMPLE, MESH_MAIN
+from bandlimit.render.mesh import MeshTargets, draw_sample, mesh_targets, set_projection
 from bandlimit.render.quad import FloatTarget, UniformValue, draw, float_target
-from bandlimit.render.scene import GeometryName, View
+from bandlimit.render.scene import GeometryName, View, is_mesh
 from bandlimit.render.wrapper import WrappedProgram, wrap
 
 SamplingKind = Literal["center", "gaussian", "stratified"]
@@ -166,6 +167,8 @@ def main_text(kind: str, geometry: GeometryName) -> str:
     """The `main` of a centre-sampled (`kind` "center") or sample-set program on `geometry`."""
     if geometry == "plane":
         return CENTER_MAIN if kind == "center" else SAMPLES_MAIN
+    if is_mesh(geometry):  # one sample per draw, whatever the kind (`MeshFrame`)
+        return MESH_MAIN
     return COVERED_CENTER_MAIN if kind == "center" else COVERED_SAMPLES_MAIN
 
 
@@ -201,6 +204,29 @@ class Frame:
         if self.total_weight is not None:
             return (acc / np.float32(self.total_weight)).astype(np.float32)
         return (acc[..., :3] / acc[..., 3:4]).astype(np.float32)
+
+
+@dataclass
+class MeshFrame(Frame):
+    """A mesh's frame: one draw per sample, the whole projection jittered by its offset (the
+    same offset for every pixel: rasterisation cannot give pixels their own), each drawn
+    depth-tested into a scratch target and added to the accumulation target (`render/mesh.py`).
+    `offsets` is (samples, 3): x, y in pixels and the weight."""
+
+    offsets: np.ndarray = field(default_factory=lambda: np.zeros((1, 3), np.float32))
+    scratch: MeshTargets | None = None
+
+    def run(self, on_chunk: Callable[[int], None] | None = None) -> None:
+        assert self.scratch is not None
+        quad, width, height = self.program.quad, self.target.width, self.target.height
+        self.program.bind(self.view, width, height, self.uniforms)
+        self.target.fbo.clear(0.0, 0.0, 0.0, 0.0)
+        for ox, oy, weight in self.offsets.tolist():
+            set_projection(quad, self.view, width, height, (ox, oy))
+            quad.set_uniforms({"blr_jitter": (ox, oy), "blr_weight": weight})
+            draw_sample(quad, self.scratch, self.target)
+            if on_chunk:
+                on_chunk(1)
 
 
 def active_arrays(program: WrappedProgram, uniforms: Mapping[str, UniformValue]
@@ -247,6 +273,7 @@ class Renderer:
         self._tables: dict[Sampling, np.ndarray] = {}
         self._target: FloatTarget | None = None
         self._block: moderngl.Buffer | None = None
+        self._scratch: MeshTargets | None = None  # a mesh's per-sample target
 
     def resized(self, resolution: int | tuple[int, int]) -> Renderer:
         """The same shader at another size, sharing the compiled programs (already compiled or
@@ -254,7 +281,7 @@ class Renderer:
         other = copy.copy(self)
         other.width, other.height = ((resolution, resolution) if isinstance(resolution, int)
                                      else resolution)
-        other._target, other._block = None, None
+        other._target, other._block, other._scratch = None, None, None
         return other
 
     def _program(self, kind: str, geometry: GeometryName = "plane") -> WrappedProgram:
@@ -278,6 +305,8 @@ class Renderer:
             self._target = float_target(self.width, self.height, self._ctx)
         user = active_arrays(program, self.uniforms)
         covered = view.geometry != "plane"
+        if is_mesh(view.geometry):
+            return self._mesh_frame(program, view, sampling, user)
         if sampling.kind == "center":
             return Frame(program, self._target, view, user, [(1, b"")], None,
                          1.0 if covered else None)
@@ -293,6 +322,22 @@ class Renderer:
         uniforms = {**user, "blr_sets": sampling.sets, "blr_salt": hash_salt(sampling)}
         return Frame(program, self._target, view, uniforms, chunks, self._block,
                      total_weight(table) if covered else None)
+
+    def _mesh_frame(self, program: WrappedProgram, view: View, sampling: Sampling,
+                    user: dict[str, UniformValue]) -> MeshFrame:
+        """The sampling's first offset set, one draw per offset (a mesh has no per-quad sets)."""
+        assert self._target is not None
+        if self._scratch is None:
+            self._scratch = mesh_targets(self.width, self.height, self._ctx)
+        if sampling.kind == "center":
+            offsets = np.array([[0.0, 0.0, 1.0]], np.float32)
+        else:
+            table = self._tables.get(sampling)
+            if table is None:
+                table = self._tables[sampling] = sample_table(sampling)
+            offsets = np.ascontiguousarray(table[0, :, :3])
+        return MeshFrame(program, self._target, view, user, [(1, b"")] * len(offsets), None,
+                         float(offsets[:, 2].astype(np.float64).sum()), offsets, self._scratch)
 
     def render(self, view: View, sampling: Sampling = Sampling(),
                on_chunk: Callable[[int], None] | None = None) -> np.ndarray:

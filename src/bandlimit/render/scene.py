@@ -21,13 +21,21 @@ object's centre (the origin), `pitch_deg` its elevation above the z = 0 plane an
 its azimuth; the camera looks at the centre (`origin` is unused). `scene_for(geometry)` gives
 each geometry's ten views. A plane view's key is what it was before geometries existed, so
 the plane's cached ground truths stay valid.
+
+A triangle mesh is a geometry named by its OBJ file's path (`is_mesh`: the name ends in
+`.obj`; `render/mesh.py` reads and rasterises it). It is drawn centred at the origin and
+scaled to a unit bounding sphere, so it gets the orbit views of the unit sphere; its view key
+holds the SHA-256 of the file's bytes instead of the path (an edited file is another
+geometry, a moved one is not).
 """
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import math
+import os
 from dataclasses import asdict, dataclass
 from typing import Literal
 
@@ -38,8 +46,26 @@ from bandlimit.defaults import RESOLUTION
 SCENE_VERSION = 1  # bump when the meaning of any field changes: it is part of every cache key
 
 ViewSet = Literal["train", "validation", "all"]
-GeometryName = Literal["plane", "sphere", "hyperboloid", "torus"]
+# A geometry: one of the analytic GEOMETRIES, or the path of an OBJ mesh (`is_mesh`).
+GeometryName = str
 GEOMETRIES: tuple[GeometryName, ...] = ("plane", "sphere", "hyperboloid", "torus")
+
+
+def is_mesh(geometry: str) -> bool:
+    """Whether `geometry` names a triangle mesh (an OBJ file) rather than an analytic surface."""
+    return geometry.lower().endswith(".obj")
+
+
+@functools.lru_cache(maxsize=64)
+def _file_digest(path: str, mtime_ns: int, size: int) -> str:
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
+
+
+def mesh_digest(path: str) -> str:
+    """SHA-256 of a mesh file's bytes (read again only when its time or size changes)."""
+    st = os.stat(path)
+    return _file_digest(os.path.realpath(path), st.st_mtime_ns, st.st_size)
 
 
 @dataclass(frozen=True)
@@ -62,8 +88,9 @@ class View:
     geometry: GeometryName = "plane"
 
     def __post_init__(self) -> None:
-        if self.geometry not in GEOMETRIES:
-            raise ValueError(f"unknown geometry {self.geometry!r} ({', '.join(GEOMETRIES)})")
+        if self.geometry not in GEOMETRIES and not is_mesh(self.geometry):
+            raise ValueError(f"unknown geometry {self.geometry!r} "
+                             f"({', '.join(GEOMETRIES)} or a FILE.obj)")
 
     def key(self) -> str:
         """A stable text key: every field, the scene version; part of every cache key. The
@@ -71,6 +98,8 @@ class View:
         fields = {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(self).items()}
         if self.geometry == "plane":
             del fields["geometry"]
+        elif is_mesh(self.geometry):  # the mesh's content, not where it lies
+            fields["geometry"] = "mesh:" + mesh_digest(self.geometry)
         return json.dumps({"scene_version": SCENE_VERSION, **fields}, sort_keys=True)
 
     def camera(self, width: int, height: int) -> Camera:
@@ -192,12 +221,13 @@ _ORBITS: dict[GeometryName, tuple[tuple[float, float], tuple[float, float]]] = {
 
 
 def scene_for(geometry: GeometryName = "plane") -> Scene:
-    """The ten views of `geometry`: `SCENE` for the plane, orbit views for the objects."""
+    """The ten views of `geometry`: `SCENE` for the plane, orbit views for the objects (a
+    mesh, scaled to a unit bounding sphere, gets the sphere's)."""
     if geometry == "plane":
         return SCENE
-    if geometry not in _ORBITS:
-        raise ValueError(f"unknown geometry {geometry!r} ({', '.join(GEOMETRIES)})")
-    (train_d, train_e), (val_d, val_e) = _ORBITS[geometry]
+    if geometry not in _ORBITS and not is_mesh(geometry):
+        raise ValueError(f"unknown geometry {geometry!r} ({', '.join(GEOMETRIES)} or a FILE.obj)")
+    (train_d, train_e), (val_d, val_e) = _ORBITS["sphere" if is_mesh(geometry) else geometry]
     return Scene(
         train=tuple(View(yaw_deg=10.0 + 72.0 * k, height=train_d, pitch_deg=train_e,
                          geometry=geometry) for k in range(5)),

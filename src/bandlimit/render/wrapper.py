@@ -30,8 +30,9 @@ import numpy as np
 from bandlimit.diagnostics import BandlimitError, Diagnostic
 from bandlimit.inputs import THREE_FRAGMENT_UNIFORMS, binding, unbound_hint
 from bandlimit.render.geometry import surface_glsl
+from bandlimit.render.mesh import compile_mesh, load_mesh
 from bandlimit.render.quad import QuadProgram, UniformValue, compile_quad
-from bandlimit.render.scene import GeometryName, View
+from bandlimit.render.scene import GeometryName, View, is_mesh
 from bandlimit.shadertoy import CHANNELS, INPUTS, still_frame
 from bandlimit.sources import CLASSIC, SCREEN_RESOLUTION, entry_inputs, entry_kind, screen_space
 
@@ -144,7 +145,7 @@ def fragment_program(source: str, main: str, decls: str = "",
     return (_PRELUDE + decls + implicit_declarations(user) + frag_color
             + "#define main blr_user_main\n"
             + "#line 1 0\n" + user + "\n#undef main\n" + _POSTLUDE + surface_glsl(geometry)
-            + eval_function(user, scale, geometry)
+            + eval_function(user, scale, "mesh" if is_mesh(geometry) else geometry)
             + "vec3 blr_eval(vec2 s) { return blr_eval_ray(blr_ray(s)); }\n" + main)
 
 
@@ -244,7 +245,9 @@ def wrap(source: str, main: str, decls: str = "", textures: Mapping[str, np.ndar
          geometry: GeometryName = "plane") -> WrappedProgram:
     """Compile `source` wrapped around `main` (on `geometry`) and upload its textures; every
     sampler the shader reads needs one (an unbound sampler would read whatever is bound)."""
-    quad = compile_quad(fragment_program(source, main, decls, geometry), ctx)
+    fragment = fragment_program(source, main, decls, geometry)
+    quad = (compile_mesh(fragment, load_mesh(geometry), ctx) if is_mesh(geometry)
+            else compile_quad(fragment, ctx))
     used = samplers(quad)
     unsupported = [name for name, is_2d in used.items() if not is_2d]
     if unsupported:

@@ -34,7 +34,7 @@ from bandlimit.diagnostics import BandlimitError, Diagnostic, SourceFile, Span
 from bandlimit.files import write_atomic
 from bandlimit.glslang import errors
 from bandlimit.render.quad import UniformValue
-from bandlimit.render.scene import SCENE, GeometryName, scene_for
+from bandlimit.render.scene import SCENE, GeometryName, is_mesh, scene_for
 
 # the renderer's own programs and sample tables, so the page draws exactly what the renderer draws
 from bandlimit.render.webgl import (
@@ -114,6 +114,11 @@ def viewer_page(original: str, candidate: str, *, title: str,
         raise BandlimitError([Diagnostic("--spp must be one of "
                                          f"{', '.join(map(str, SPP_CHOICES))}, "
                                          f"not {options.spp}", path="<arguments>")])
+    if is_mesh(options.geometry):  # the page draws full-screen rays: no vertex buffers yet
+        raise BandlimitError([Diagnostic(
+            f"the viewer cannot draw a mesh ({options.geometry}) yet", path="<arguments>",
+            hint="render, eval, tune and bench take --geometry FILE.obj; the viewer takes "
+                 "plane, sphere, hyperboloid or torus")])
     scene = scene_for(options.geometry)
     views = scene.views("all")
     if not 0 <= options.view < len(views):
