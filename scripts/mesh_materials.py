@@ -12,11 +12,13 @@ says `entry: vec3 shade(vec2 p)` — no choosing among them — and rewrites eac
 
 (`--scale`: 128 × 16 puts about 16 units of p on each world unit of the torus knot's length
 and of its girth, so features of period 1 are a few pixels wide at 96²). Each material is
-compiled (the drop-in, every site replaced: `compile_program`'s defaults), the output is
-validated with glslangValidator as three.js compiles it (`THREE_FRAGMENT_PRELUDE`), and it
-is scored on the mesh: L2 against the jittered ground truth over covered pixels, beside 1 spp
-and 16 spp (`render.evaluate.evaluate`, no timing). Prints a table and the pass count (a
-pass: validates and L2 below 1 spp's); `--json` writes the rows, `--out` the materials.
+compiled as `bandlimit compile` does (the drop-in, verified on the plane: `verified_compile`;
+`--no-verify` skips that), both outputs (verified and every site replaced) are validated with
+glslangValidator as three.js compiles them (`THREE_FRAGMENT_PRELUDE`), and both are scored on
+the mesh: L2 against the jittered ground truth over covered pixels, beside 1 spp and 16 spp
+(`render.evaluate.evaluate`, no timing); "ours" is the verified one. Prints a table and the
+pass count (a pass: validates and L2 below 1 spp's); `--json` writes the rows, `--out` the
+materials.
 Exit 0 when every material passes, 1 when not.
 """
 
@@ -30,13 +32,13 @@ import time
 from pathlib import Path
 
 from bandlimit.back.glsl import EmitOptions, emit_program
-from bandlimit.compiler import compile_program
 from bandlimit.front.glsl import parse_shader
 from bandlimit.glslang import errors
 from bandlimit.inputs import THREE_FRAGMENT_PRELUDE
 from bandlimit.render.evaluate import evaluate
 from bandlimit.render.groundtruth import GroundTruthCache
 from bandlimit.render.scene import scene_for
+from bandlimit.search.verify import VerifyOptions, verified_compile
 
 ROOT = Path(__file__).resolve().parent.parent
 CORPUS = ROOT / "tests/corpus/realworld"
@@ -69,6 +71,8 @@ def main() -> int:
     parser.add_argument("--views", default="train", choices=("train", "validation", "all"))
     parser.add_argument("--scale", default="128,16")
     parser.add_argument("--mesh", default=str(MESH))
+    parser.add_argument("--no-verify", dest="verify", action="store_false",
+                        help="score the unverified output as ours (`compile --no-verify`)")
     parser.add_argument("--out", type=Path)
     parser.add_argument("--json", type=Path)
     args = parser.parse_args()
@@ -77,7 +81,7 @@ def main() -> int:
     cache = GroundTruthCache()
     rows = []
     print(f"{'shader':<28} {'valid':>5} {'L2 1spp':>8} {'L2 16spp':>8} {'L2 ours':>8} "
-          f"{'ours/1spp':>9} {'pixels':>6} {'s':>5}")
+          f"{'all sites':>8} {'ours/1spp':>9} {'s':>5}")
     for path in corpus_shaders(args.count):
         name = path.stem
         text = material(path.read_text(), name, (sx, sy))
@@ -86,22 +90,28 @@ def main() -> int:
             (args.out / f"{name}.glsl").write_text(text)
         start = time.monotonic()
         program = parse_shader(text, f"{name}.glsl")
-        compiled = compile_program(program).glsl
-        found = errors(THREE_FRAGMENT_PRELUDE + compiled)
+        verified = verified_compile(program, verify=VerifyOptions() if args.verify else None)
+        every_site = verified.unverified.glsl
+        found = errors(THREE_FRAGMENT_PRELUDE + verified.glsl)
+        found += errors(THREE_FRAGMENT_PRELUDE + every_site)
         original = emit_program(program, EmitOptions(as_kind="shade"))
-        result = evaluate(original, compiled, views=args.views, resolution=args.res,
-                          gt_spp=args.gt_spp, scene=scene, cache=cache, progress=False,
-                          timing_resolution=None, frames=1)
+        scores = {}
+        for label, candidate in (("ours", verified.glsl), ("all_sites", every_site)):
+            result = evaluate(original, candidate, views=args.views, resolution=args.res,
+                              gt_spp=args.gt_spp, scene=scene, cache=cache, progress=False,
+                              timing_resolution=None, frames=1)
+            scores[label] = result.methods["bandlimited"].l2
         m = result.methods
         row = {"shader": name, "valid": not found, "l2_1spp": m["1spp"].l2,
-               "l2_16spp": m["16spp"].l2, "l2_ours": m["bandlimited"].l2,
-               "noise_floor": result.noise_floor, "seconds": time.monotonic() - start,
+               "l2_16spp": m["16spp"].l2, "l2_ours": scores["ours"],
+               "l2_all_sites": scores["all_sites"], "noise_floor": result.noise_floor,
+               "verification": verified.skipped or "ran", "seconds": time.monotonic() - start,
                "errors": [e.text for e in found[:3]]}
         row["pass"] = bool(row["valid"]) and row["l2_ours"] < row["l2_1spp"]
         rows.append(row)
         print(f"{name:<28} {'yes' if row['valid'] else 'NO':>5} {row['l2_1spp']:8.4f} "
-              f"{row['l2_16spp']:8.4f} {row['l2_ours']:8.4f} "
-              f"{row['l2_ours'] / row['l2_1spp']:9.2f} {'':>6} {row['seconds']:5.0f}", flush=True)
+              f"{row['l2_16spp']:8.4f} {row['l2_ours']:8.4f} {row['l2_all_sites']:8.4f} "
+              f"{row['l2_ours'] / row['l2_1spp']:9.2f} {row['seconds']:5.0f}", flush=True)
     passed = sum(r["pass"] for r in rows)
     print(f"{passed}/{len(rows)} validate and beat 1 spp on {Path(args.mesh).name} "
           f"({args.res}², ground truth {args.gt_spp} jittered samples, {args.views} views)")
