@@ -223,3 +223,33 @@ def test_a_three_material_on_the_knot_beats_one_sample(tmp_path: Path) -> None:
     methods = result.methods
     assert result.geometry == str(KNOT)
     assert methods["bandlimited"].l2 < 0.7 * methods["1spp"].l2
+
+
+def test_the_projection_puts_a_ray_point_at_its_window_position_plus_the_jitter() -> None:
+    from bandlimit.render.mesh import projection
+
+    view = scene_for(str(KNOT)).validation[2]
+    camera = view.camera(40, 30)
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        s, jitter = rng.uniform(0, 40, 2), tuple(rng.normal(size=2))
+        d = np.asarray(camera.dir0) + s[0] * np.asarray(camera.dirdx) + s[1] * np.asarray(
+            camera.dirdy)
+        depth = rng.uniform(-0.9, 0.9) + np.linalg.norm(camera.eye)  # inside the unit ball's slab
+        clip = projection(camera, 40, 30, jitter) @ np.append(np.asarray(camera.eye) + depth * d, 1)
+        ndc = clip[:3] / clip[3]
+        window = ((ndc[0] + 1) * 20, (ndc[1] + 1) * 15)
+        assert np.allclose(window, s + np.asarray(jitter), atol=1e-9)
+        assert -1 < ndc[2] < 1 and clip[3] == pytest.approx(depth)  # w: depth along the axis
+
+
+def test_the_shipped_mesh_is_found_by_name(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    import argparse
+
+    from bandlimit.cli.arguments import add_geometry
+
+    parser = argparse.ArgumentParser()
+    add_geometry(parser)
+    monkeypatch.chdir(tmp_path)  # no torusknot.obj here
+    assert Path(parser.parse_args(["--geometry", "torusknot.obj"]).geometry) == KNOT
+    assert parser.parse_args(["--geometry", "torus"]).geometry == "torus"

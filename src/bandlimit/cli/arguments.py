@@ -195,9 +195,14 @@ def add_geometry(p: argparse.ArgumentParser, every: bool = False) -> None:
         if text in choices:
             return text
         if text.lower().endswith(".obj"):  # read (and its errors reported) where it is drawn
-            if not Path(text).is_file():
+            from bandlimit.render.mesh import shipped_mesh
+
+            if Path(text).is_file():
+                return text
+            shipped = shipped_mesh(text)  # a shipped mesh by name: torusknot.obj
+            if shipped is None:
                 raise argparse.ArgumentTypeError(f"no mesh file {text!r}")
-            return text
+            return shipped
         raise argparse.ArgumentTypeError(
             f"invalid choice: {text!r} (choose from {', '.join(choices)} or a FILE.obj)")
 
@@ -205,7 +210,8 @@ def add_geometry(p: argparse.ArgumentParser, every: bool = False) -> None:
                    metavar="{" + ",".join(choices) + ",FILE.obj}",
                    help="the surface the shader is drawn on: the plane (p = P.xy), or an "
                    "object whose uv is p, seen from orbit views: an analytic one or a "
-                   "triangle mesh with UVs (OBJ); only the pixels it covers "
+                   "triangle mesh with UVs (an OBJ file, or torusknot.obj: the shipped "
+                   "one); only the pixels it covers "
                    "fully are scored (default plane" + ("; all: each in turn)" if every else ")"))
 
 

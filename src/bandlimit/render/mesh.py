@@ -31,6 +31,8 @@ import functools
 import math
 import os
 from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
 
 import moderngl
 import numpy as np
@@ -206,6 +208,12 @@ def _assemble(verts: list[tuple[float, float, float]], texcoords: list[tuple[flo
     radius = float(np.linalg.norm(used - centre, axis=1).max())
     P = (P - centre) / radius
     return Mesh(P.astype(np.float32), T.astype(np.float32), N.astype(np.float32))
+
+
+def shipped_mesh(name: str) -> str | None:
+    """The path of a mesh shipped in `bandlimit/shaders/meshes/` by file name, or None."""
+    path = Path(str(resources.files("bandlimit.shaders").joinpath("meshes", name)))
+    return str(path) if path.name == name and path.is_file() else None
 
 
 @functools.lru_cache(maxsize=8)

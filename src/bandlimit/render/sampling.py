@@ -286,6 +286,8 @@ class Renderer:
 
     def _program(self, kind: str, geometry: GeometryName = "plane") -> WrappedProgram:
         """The program of one sampling kind on one geometry (compiled on first use)."""
+        if is_mesh(geometry):  # one program: a mesh samples by draws, not in a loop (`MeshFrame`)
+            kind = "center"
         if (kind, geometry) not in self._programs:
             decls = ("" if kind == "center"
                      else SAMPLES_DECLS.replace("BLR_CAPACITY", str(self.capacity)))
