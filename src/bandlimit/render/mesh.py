@@ -42,6 +42,7 @@ from bandlimit.render.context import gl_context
 from bandlimit.render.quad import FloatTarget, QuadProgram, ShaderCompileError, compile_quad
 from bandlimit.render.scene import Camera, View
 
+MAX_MESH_BYTES = 64 << 20  # an OBJ file larger than this is refused (about 1M triangles)
 _IGNORED = frozenset({"o", "g", "s", "mtllib", "usemtl", "l", "p", "vp"})
 _HINT = ("give `v x y z`, `vt u v`, optional `vn x y z` and faces `f v/vt v/vt v/vt` or "
          "`f v/vt/vn ...` (indices from 1; negative ones count from the end)")
@@ -87,11 +88,9 @@ def read_obj(text: str, path: str = "<mesh>") -> Mesh:
                 what: str) -> list[float]:
         values = fields[1:]
         if not least <= len(values) <= most:
-            col = fields[0][0]
-            raise _error(file, lineno, col, len(fields[0][1]),
-                         f"'{what}' takes {least} to {most} numbers, not {len(values)}"
-                         if least != most else f"'{what}' takes {least} numbers, not "
-                         f"{len(values)}")
+            count = f"{least} to {most}" if least != most else str(least)
+            raise _error(file, lineno, fields[0][0], len(fields[0][1]),
+                         f"'{what}' takes {count} numbers, not {len(values)}")
         out = []
         for col, word in values:
             try:
@@ -109,14 +108,12 @@ def read_obj(text: str, path: str = "<mesh>") -> Mesh:
         fields = _fields(line)
         if not fields:
             continue
-        (col0, key) = fields[0]
+        col0, key = fields[0]
         if key == "v":
-            x, y, z, *_ = numbers(fields, lineno, 3, 4, "v") + [0.0]
+            x, y, z, *_ = numbers(fields, lineno, 3, 4, "v")
             verts.append((x, y, z))
         elif key == "vt":
-            u, v, *_ = numbers(fields, lineno, 2, 3, "vt") + [0.0, 0.0]
-            if len(fields) < 3:
-                raise _error(file, lineno, col0, 2, "'vt' takes 2 or 3 numbers (u v [w])")
+            u, v, *_ = numbers(fields, lineno, 2, 3, "vt")
             texcoords.append((u, v))
         elif key == "vn":
             x, y, z = numbers(fields, lineno, 3, 3, "vn")
@@ -234,6 +231,10 @@ def load_mesh(path: str) -> Mesh:
     except OSError as exc:
         raise BandlimitError([Diagnostic(f"cannot read the mesh: {exc.strerror}",
                                          path=path)]) from exc
+    if st.st_size > MAX_MESH_BYTES:
+        raise BandlimitError([Diagnostic(
+            f"the mesh file is {st.st_size >> 20} MiB, more than {MAX_MESH_BYTES >> 20} MiB",
+            path=path, hint="decimate it: the renderer draws every triangle per sample")])
     return _load(path, st.st_mtime_ns, st.st_size)
 
 
@@ -297,9 +298,8 @@ def compile_mesh(fragment_source: str, mesh: Mesh, ctx: moderngl.Context | None 
 
 def projection(camera: Camera, width: int, height: int, jitter: tuple[float, float] = (0.0, 0.0)
                ) -> np.ndarray:
-    """The clip-space matrix of `camera` (column-major float32 bytes order: returned as the
-    (4, 4) array to be written transposed), shifting window positions by `jitter` pixels.
-    The mesh lies in the unit ball: near and far planes bracket it."""
+    """The (4, 4) clip-space matrix of `camera` (float64, row-major) that shifts every window
+    position by `jitter` pixels; its near and far planes bracket the unit ball (the mesh)."""
     eye = np.asarray(camera.eye, np.float64)
     M = np.column_stack([camera.dirdx, camera.dirdy, camera.dir0]).astype(np.float64)
     Minv = np.linalg.inv(M)
