@@ -253,3 +253,18 @@ def test_the_shipped_mesh_is_found_by_name(tmp_path: Path, monkeypatch: pytest.M
     monkeypatch.chdir(tmp_path)  # no torusknot.obj here
     assert Path(parser.parse_args(["--geometry", "torusknot.obj"]).geometry) == KNOT
     assert parser.parse_args(["--geometry", "torus"]).geometry == "torus"
+
+
+def test_varyings_bind_to_the_mesh_attributes(quad: str) -> None:
+    from bandlimit.back.glsl import EmitOptions, emit_program
+    from bandlimit.front.glsl import parse_shader
+
+    text = ("varying vec2 vUv;\nvarying vec3 vPosition;\nvarying vec3 vNormal;\n"
+            "void main() {\n    gl_FragColor = vec4(vPosition.xy - vUv + 0.5,"
+            " 0.5 + 0.5 * normalize(vNormal).z, 1.0);\n}\n")
+    shade = emit_program(parse_shader(text, "m.glsl"), EmitOptions(as_kind="shade"))
+    image = Renderer(shade, 48).render(scene_for(quad).train[2])
+    inside = image[..., 3] == 1.0
+    assert inside.sum() > 100
+    # on the quad the position is (x, y, 0) = (uv, 0) and the normal +z, towards the eye
+    assert np.allclose(image[inside][:, :3], (0.5, 0.5, 1.0), atol=1e-4)
