@@ -268,3 +268,10 @@ def test_varyings_bind_to_the_mesh_attributes(quad: str) -> None:
     assert inside.sum() > 100
     # on the quad the position is (x, y, 0) = (uv, 0) and the normal +z, towards the eye
     assert np.allclose(image[inside][:, :3], (0.5, 0.5, 1.0), atol=1e-4)
+
+
+def test_the_viewer_refuses_a_mesh_with_exit_2(tmp_path: Path,
+                                               capsys: pytest.CaptureFixture[str]) -> None:
+    code = main(["view", "checker2", "--geometry", str(KNOT), "-o", str(tmp_path / "v.html")])
+    assert code == 2 and "the viewer cannot draw a mesh" in capsys.readouterr().err
+    assert not (tmp_path / "v.html").exists()
