@@ -25,8 +25,8 @@ the plane's cached ground truths stay valid.
 A triangle mesh is a geometry named by its OBJ file's path (`is_mesh`: the name ends in
 `.obj`; `render/mesh.py` reads and rasterises it). It is drawn centred at the origin and
 scaled to a unit bounding sphere, so it gets the orbit views of the unit sphere; its view key
-holds the SHA-256 of the file's bytes instead of the path (an edited file is another
-geometry, a moved one is not).
+holds the SHA-256 of the file's bytes (and `MESH_VERSION`) instead of the path: an edited
+file is another geometry, a moved one is not.
 """
 
 from __future__ import annotations
@@ -44,6 +44,7 @@ import numpy as np
 from bandlimit.defaults import RESOLUTION
 
 SCENE_VERSION = 1  # bump when the meaning of any field changes: it is part of every cache key
+MESH_VERSION = 1  # bump when reading or normalising a mesh (`render/mesh.py`) changes its pixels
 
 ViewSet = Literal["train", "validation", "all"]
 # A geometry: one of the analytic GEOMETRIES, or the path of an OBJ mesh (`is_mesh`).
@@ -99,7 +100,7 @@ class View:
         if self.geometry == "plane":
             del fields["geometry"]
         elif is_mesh(self.geometry):  # the mesh's content, not where it lies
-            fields["geometry"] = "mesh:" + mesh_digest(self.geometry)
+            fields["geometry"] = f"mesh:{MESH_VERSION}:{mesh_digest(self.geometry)}"
         return json.dumps({"scene_version": SCENE_VERSION, **fields}, sort_keys=True)
 
     def camera(self, width: int, height: int) -> Camera:
