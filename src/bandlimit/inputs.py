@@ -107,7 +107,8 @@ OBJECT: Mapping[Role, Binding] = {
     "uv": Binding(f"{SURFACE_RECORD}.uv", f"{SURFACE_RECORD}.duvdx", f"{SURFACE_RECORD}.duvdy")}
 
 SCENE_BINDINGS: Mapping[str, Mapping[Role, Binding]] = {
-    "plane": PLANE, "sphere": OBJECT, "hyperboloid": OBJECT, "torus": OBJECT}
+    "plane": PLANE, "sphere": OBJECT, "hyperboloid": OBJECT, "torus": OBJECT,
+    "mesh": OBJECT}  # a triangle mesh (`render/mesh.py`) fills the same record per fragment
 
 # The names animated shaders give their clock, a float uniform: Shadertoy (`iTime`, the older
 # `iGlobalTime`), glslCanvas / the Book of Shaders (`u_time`), three.js examples (`uTime`,
