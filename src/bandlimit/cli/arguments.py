@@ -203,9 +203,10 @@ def add_view(p: argparse.ArgumentParser, what: str) -> None:
                    help=f"{what}: 0-4 training or 5-9 validation (default 0)")
 
 
-def add_geometry(p: argparse.ArgumentParser, every: bool = False) -> None:
+def add_geometry(p: argparse.ArgumentParser, every: bool = False,
+                 help_text: str | None = None) -> None:
     """--geometry: the scene's surface (`render.scene.GEOMETRIES`, or a FILE.obj mesh);
-    `every` adds `all`."""
+    `every` adds `all`; `help_text` replaces the help's first clause."""
     from bandlimit.render.scene import GEOMETRIES
 
     choices = (*GEOMETRIES, "all") if every else GEOMETRIES
@@ -227,7 +228,8 @@ def add_geometry(p: argparse.ArgumentParser, every: bool = False) -> None:
 
     p.add_argument("--geometry", type=geometry, default="plane",
                    metavar="{" + ",".join(choices) + ",FILE.obj}",
-                   help="the surface the shader is drawn on: the plane (p = P.xy), or an "
+                   help=(help_text or "the surface the shader is drawn on")
+                   + ": the plane (p = P.xy), or an "
                    "object whose uv is p, seen from orbit views: an analytic one or a "
                    "triangle mesh with UVs (an OBJ file, or torusknot.obj: the shipped "
                    "one); only the pixels it covers "

@@ -14,6 +14,7 @@ from bandlimit.back.targets import TRANSLATED
 from bandlimit.cli.arguments import (
     Subparsers,
     add_entry,
+    add_geometry,
     add_render_inputs,
     add_shader,
     add_shutter,
@@ -106,8 +107,8 @@ def run_compile(args: argparse.Namespace, out: Console) -> int:
                                shutter_steps=args.shutter_steps),
         sites=args.sites, target="glsl330" if translated else args.target, as_shade=translated)
     inputs = render_inputs(args, declared=frozenset(summarize(program).uniforms))
-    result = verified_compile(program, options, None if args.no_verify else VerifyOptions(),
-                              **inputs)  # type: ignore[arg-type]
+    verify = None if args.no_verify else VerifyOptions(geometry=args.geometry)
+    result = verified_compile(program, options, verify, **inputs)  # type: ignore[arg-type]
     data = translate(result.glsl, args.target).data if translated else result.glsl
     write_atomic(args.output, data, inputs=[path])
     print_warnings(result.warnings)
@@ -152,6 +153,7 @@ def add_compile(sub: Subparsers) -> None:
                    help="skip verification (a quick render that switches off sites "
                         "that make it worse)")
     add_render_inputs(p)  # the values verification draws with (the host's)
+    add_geometry(p, help_text="the surface verification draws the shader on (a material's mesh)")
     p.add_argument("--json", action="store_true", help="print the report as one JSON object")
     p.add_argument("--dump", choices=STAGES, default=None,
                    help="print a pipeline stage (candidate sites, their footprints, the input IR, "

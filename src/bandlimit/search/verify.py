@@ -45,7 +45,7 @@ from bandlimit.render.groundtruth import GroundTruthCache, ground_truth
 from bandlimit.render.metrics import nonfinite_pixels
 from bandlimit.render.quad import ShaderCompileError, UniformValue
 from bandlimit.render.sampling import Renderer
-from bandlimit.render.scene import GeometryName, View, scene_for
+from bandlimit.render.scene import GeometryName, View, training_scene
 from bandlimit.rewrite.analyses import Analyses
 from bandlimit.rewrite.sites import past_hard_selects
 from bandlimit.search.objective import Objective, view_error
@@ -116,8 +116,10 @@ class VerifyOptions:
     wide_times: tuple[float, ...] = WIDE_TIMES
     margin: float = 1.0  # the output must have L2 < margin × the original's 1-spp L2 ...
     view_slack: float = 0.02  # ... and no view's L2 above the original's by 2% of that L2
-    # an object instead of the plane's views: its first validation views at `resolution`, all
-    # ten at `wide_resolution` (`verification_geometry` picks the sphere for a lit normal)
+    # an object or a mesh instead of the plane's views: the first validation views of its
+    # `training_scene` at `resolution`, all ten at `wide_resolution` (never the views `eval`
+    # and `bench` score on); `verification_geometry` picks the sphere for a lit normal,
+    # `compile --geometry` any surface
     geometry: GeometryName = "plane"
 
     def __post_init__(self) -> None:
@@ -132,14 +134,14 @@ class VerifyOptions:
     def views(self) -> tuple[View, ...]:
         """The views at `resolution` (footprints as at 256²)."""
         if self.geometry != "plane":
-            return scene_for(self.geometry).validation[:len(self.view_set)]
+            return training_scene(self.geometry).validation[:len(self.view_set)]
         return verification_views(self.resolution, self.view_set)
 
     @property
     def wide_views(self) -> tuple[View, ...]:
         """The views at `wide_resolution`, heights as given (footprints 256/size times wider)."""
         if self.geometry != "plane":
-            return scene_for(self.geometry).views("all")
+            return training_scene(self.geometry).views("all")
         return tuple(View(yaw_deg=y, pitch_deg=pitch, height=h)
                      for y, pitch, h in self.wide_view_set)
 
