@@ -123,3 +123,17 @@ def sqrt(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
 
 def sqrt_dx(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
     return powp_dx(x, 0.5, w)
+
+
+# --- mix with a varying weight (polar.py builds it: the covariance needs the rewrite's slopes) ----
+def mix_weight(a: npt.ArrayLike, b: npt.ArrayLike, t: npt.ArrayLike, w: npt.ArrayLike) -> Array:
+    """E[mix(a, b, T)], T ~ N(t, w²), for constant a, b: mix(a, b, t) (linear in t). Where a or b
+    varies with t the rewrite adds their first-order covariance (docs/builtins.md)."""
+    a, b, t = f64(a), f64(b), f64(t)
+    return a + (b - a) * t + 0.0 * f64(w)
+
+
+def mix_weight_dx(a: npt.ArrayLike, b: npt.ArrayLike, t: npt.ArrayLike,
+                  w: npt.ArrayLike) -> Array:
+    """d/dt: b − a."""
+    return f64(b) - f64(a) + 0.0 * (f64(t) + f64(w))

@@ -97,6 +97,21 @@ class NotADistance(CallMatch):
         return 0, (0,)
 
 
+@dataclass(frozen=True, slots=True)
+class VaryingWeight(CallMatch):
+    """`mix(a, b, t)` whose weight `t` varies and whose `a` or `b` varies too: a product, whose
+    mean needs the covariance of `t` and `b − a` (`polar.py` builds it). With uniform `a`, `b` the
+    mix is linear in `t` and composes exactly (no site). `example` is a call this match accepts."""
+
+    example: str = ""
+
+    def positions(self, args: Sequence[Node], varies: Varies) -> tuple[int, tuple[int, ...]] | None:
+        if len(args) != 3 or args[2].type.scalar != "float" or not varies(args[2]) \
+                or not (varies(args[0]) or varies(args[1])):
+            return None
+        return 2, (0, 1, 2)
+
+
 _SCREEN_DERIVATIVES = frozenset({"dFdx", "dFdy", "fwidth", "dFdxFine", "dFdyFine", "dFdxCoarse",
                                  "dFdyCoarse", "fwidthFine", "fwidthCoarse"})
 
@@ -144,13 +159,14 @@ class ScreenEdges(CallMatch):
 def idiom_rule(name: str, params: str, doc: str, original: NumpyFn, *, cost: float,
                breaks: Callable[..., Breaks], call: CallMatch, pattern: str,
                ref: str | None = None, smooth_arg: int = 0, exact: bool = True,
-               bounded: bool = False, tolerance: float = 1e-4,
+               bounded: bool = False, tolerance: float = 1e-4, helper: bool = True,
                samples: tuple[tuple[float, ...], ...] = ((),)) -> Rule:
     """A rule of this module's idioms: its reference and derivative are `NAME`, `NAME_dx` of
-    `idiom_forms` (or of `closed_forms`, where `ref` names a function there)."""
+    `idiom_forms` (or of `closed_forms`, where `ref` names a function there). `helper=False`:
+    no GLSL helper, the rewrite builds the form (`polar.py`'s mix)."""
     key = ref or name
     module = idiom_forms if hasattr(idiom_forms, key) else closed_forms
-    return Rule(name=name, helper=f"bl_{name}", params=tuple(p.strip() for p in params.split(",")),
+    return Rule(name=name, helper=f"bl_{name}" if helper else None, params=tuple(p.strip() for p in params.split(",")),
                 smooth_arg=smooth_arg, original=original, reference=getattr(module, key),
                 derivative=getattr(module, f"{key}_dx"), exact=exact, cost=cost,
                 self_bounded=bounded, breaks=breaks, doc=doc, call=call, pattern=pattern,

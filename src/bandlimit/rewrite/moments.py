@@ -24,6 +24,8 @@ This model tracks the actual distribution where it can, exactly or by a stated a
   capped at `m` (Var √a ≤ E[a]).
 - **Distances and SDF combinators** of modelled nodes — `length`, `distance`, `dot(q, q)`,
   `abs`, two-argument `min`/`max`: `distance_moments.py`.
+- **`cos`, `sin` of a function of an angle** (`atan(y, x)`): the exact Gaussian variance,
+  bounded by ½ however wide the footprint (`polar.py`).
 
 Nodes with no `fract` polynomial under them have no model here (`variance` returns None) and
 keep the footprint: nothing changes for affine arguments. The model describes the original
@@ -41,6 +43,7 @@ from bandlimit.ir.node import demanded
 from bandlimit.ir.ops import Op
 from bandlimit.rewrite.context import RewriteContext
 from bandlimit.rewrite.distance_moments import DISTANCE_CALLS, distance_variance
+from bandlimit.rewrite.polar import ANGLE_CALLS, angle_variance
 from bandlimit.rewrite.polynomials import MAX_DEGREE, FractPolynomials, Poly
 
 __all__ = ["MAX_DEGREE", "MOMENTS_HELPER", "MOMENT_RULES", "Moments", "Poly"]
@@ -115,7 +118,7 @@ class Moments:
             return ()
         if n.op == Op.NEG or (n.op == Op.CALL and n.attr == "sqrt"):
             return n.args[:1]
-        if n.op == Op.CALL and n.attr in DISTANCE_CALLS:
+        if n.op == Op.CALL and n.attr in DISTANCE_CALLS | ANGLE_CALLS:
             return n.args
         if n.op in (Op.ADD, Op.SUB):
             return n.args if len(n.args) == 2 else ()
@@ -154,7 +157,8 @@ class Moments:
             return self._scaled_or_square(n)
         if n.op == Op.CALL and n.attr == "sqrt":
             return self._sqrt(n.args[0])
-        return distance_variance(self, n)  # length, dot, abs, min, max (distance_moments.py)
+        found = distance_variance(self, n)  # length, dot, abs, min, max (distance_moments.py)
+        return found if found is not None else angle_variance(self, n)  # cos, sin (polar.py)
 
     def _sqrt(self, a: Node) -> Node | None:
         """Var √a ≈ v / 4m (first order about the mean m of a ≥ 0), and never above m itself,

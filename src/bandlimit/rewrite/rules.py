@@ -292,6 +292,14 @@ RULES: tuple[Rule, ...] = (
         "sqrt", "x", "powp̂(x, ½, w); not for sums of squares (distances)",
         original=idioms.idiom_forms.sqrt_original, pattern="sqrt(x)", exact=False,
         tolerance=3e-2, call=idioms.NotADistance("sqrt"), cost=18.0, breaks=_at_zero),
+    # --- polar coordinates and mixes (polar.py; docs/builtins.md, "Polar coordinates and mixes")
+    # after `mix` (linear, no call): a varying weight on varying colours is a product
+    idioms.idiom_rule(
+        "mix_weight", "a, b, t", "mix(â, b̂, t̂) + Cov(t, b − a): a + t(b − a) is a product where "
+        "t and a or b vary; the covariance to first order from the band-limited slopes",
+        helper=False, smooth_arg=2, original=og.mix, pattern="mix(a, b, t)", exact=False,
+        call=idioms.VaryingWeight("mix", smooth=2, example="mix(p.y, p.y * 2.0, p.x * 3.0)"),
+        samples=((1.0, 0.25), (-2.0, 0.7)), cost=1.0, breaks=lambda a, b: SMOOTH),
 )
 
 RULES_BY_NAME: Mapping[str, Rule] = MappingProxyType({r.name: r for r in RULES})

@@ -54,6 +54,7 @@ from bandlimit.rewrite.discrete import affine_over_range, constant_per_cell, fro
 from bandlimit.rewrite.distance_sites import match_distance
 from bandlimit.rewrite.options import RewriteOptions
 from bandlimit.rewrite.patterns import match_pattern
+from bandlimit.rewrite.polar import match_polar
 from bandlimit.rewrite.rules import Matched, match_call
 from bandlimit.rewrite.sampled import sampled_roots
 
@@ -169,6 +170,7 @@ def site_table(root: Node, point: Node, options: RewriteOptions,
     numbered = [Site(i, s.node, s.kind, s.rule, s.matched) for i, s in enumerate(merged)]
     if options.patterns:
         numbered = _with_patterns(numbered, lambda n: bool(dependence[n]))
+    numbered = _with_polar(numbered)
     if structure is not None:
         numbered = _with_forms(numbered, structure)
     if options.sampled:  # numbered last: the other sites keep their indices
@@ -237,6 +239,19 @@ def _with_patterns(sites: list[Site], varies: Varies) -> list[Site]:
         if isinstance(s.matched, Matched):
             found = (match_pattern(s.rule, s.node, varies, site_at)
                      or match_distance(s.rule, s.node, varies, site_at))
+            if found is not None:
+                s = replace(s, matched=replace(s.matched, pattern=found))
+        out.append(s)
+    return out
+
+
+def _with_polar(sites: list[Site]) -> list[Site]:
+    """Each call site without a composite pattern, with `polar.py`'s form (a varying-weight mix,
+    a function of an angle across its seam) if it has one."""
+    out = []
+    for s in sites:
+        if isinstance(s.matched, Matched) and s.matched.pattern is None:
+            found = match_polar(s.rule, s.node, s.matched)
             if found is not None:
                 s = replace(s, matched=replace(s.matched, pattern=found))
         out.append(s)
