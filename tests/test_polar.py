@@ -17,6 +17,7 @@ from bandlimit.front.glsl import parse_shader
 from bandlimit.render.quad import render_fragment
 from bandlimit.rewrite.options import RewriteOptions
 from bandlimit.rewrite.polar import angle_variance
+from bandlimit.rewrite.rule import Matched
 from bandlimit.rewrite.sites import find_sites
 
 RNG = np.random.default_rng(1414)
@@ -114,7 +115,8 @@ def test_a_function_of_the_angle_that_jumps_at_the_seam_is_smoothed_across_it() 
     assert np.abs(got - truth).max() < 0.01, (got, truth)
     program = parse_shader(SEAM, "t.glsl")
     (site,) = find_sites(program.result, program.input, RewriteOptions(), program.calls)
-    assert getattr(site.matched, "pattern").pattern.name == "seam"
+    assert isinstance(site.matched, Matched) and site.matched.pattern is not None
+    assert site.matched.pattern.pattern.name == "seam"
 
 
 def test_an_integer_number_of_periods_has_no_seam() -> None:

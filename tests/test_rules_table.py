@@ -36,7 +36,8 @@ def test_record_is_consistent(r: Rule) -> None:
     # exact rules convolve with the Gaussian to the reference tests' 1e-4; an approximation may
     # be as close (tanh's fit) but says so
     assert not r.exact or (r.kernel == "gaussian" and r.tolerance <= 1e-4)
-    assert r.exact or r.kernel != "gaussian" or r.name in ("fract_fourier", "tanh", "powp", "sqrt")
+    assert r.exact or r.kernel != "gaussian" or r.name in ("fract_fourier", "tanh", "powp", "sqrt",
+                                                           "mix_weight")
     if r.call is not None:
         positions = [r.call.smooth, *r.call.uniform, *(i for i, _ in r.call.consts)]
         assert len(set(positions)) == len(positions), "an argument is smoothed and fixed at once"

@@ -166,7 +166,8 @@ def idiom_rule(name: str, params: str, doc: str, original: NumpyFn, *, cost: flo
     no GLSL helper, the rewrite builds the form (`polar.py`'s mix)."""
     key = ref or name
     module = idiom_forms if hasattr(idiom_forms, key) else closed_forms
-    return Rule(name=name, helper=f"bl_{name}" if helper else None, params=tuple(p.strip() for p in params.split(",")),
+    return Rule(name=name, helper=f"bl_{name}" if helper else None,
+                params=tuple(p.strip() for p in params.split(",")),
                 smooth_arg=smooth_arg, original=original, reference=getattr(module, key),
                 derivative=getattr(module, f"{key}_dx"), exact=exact, cost=cost,
                 self_bounded=bounded, breaks=breaks, doc=doc, call=call, pattern=pattern,
