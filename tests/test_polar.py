@@ -60,6 +60,8 @@ def test_variance_of_cos_and_sin_is_the_gaussian_variance(name: str) -> None:
         sampled = float(fn(ui + wi * z).var())
         assert abs(g - sampled) < 2e-3, (ui, wi, g, sampled)
     assert got.max() <= 1.0 + 1e-6
+    huge = evaluate(v, {u: us[:2, None], w: np.array([[1e30], [np.inf]], np.float32)})
+    np.testing.assert_allclose(huge[:, 0], 0.5, atol=1e-6)  # the uniform angle's ½, never NaN
     tiny = np.full(4, 1e-3, dtype=np.float32)
     small = evaluate(v, {u: us[:4, None], w: tiny[:, None]})[:, 0].astype(np.float64)
     other = np.sin if name == "cos" else np.cos

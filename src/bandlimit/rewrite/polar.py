@@ -82,10 +82,11 @@ def angle_variance(model: Moments, n: Node) -> Node | None:
         w = model.lim.footprint.width(u)
         v = ir.mul(w, w)
         v = v if v.type == u.type else ir.construct(u.type, [v])
-    one = ir.const(1.0, u.type)
+    one, bound = ir.const(1.0, u.type), ir.const(_SERIES_BELOW, u.type)
     a = ir.call("exp", [ir.neg(v)])
-    series = ir.mul(v, ir.sub(one, ir.mul(ir.const(0.5, u.type), v)))
-    small = ir.call("step", [v, ir.const(_SERIES_BELOW, u.type)])  # 1 where v <= the bound
+    low = ir.call("min", [v, bound])  # the series taken at v <= the bound only: finite for v = inf
+    series = ir.mul(low, ir.sub(one, ir.mul(ir.const(0.5, u.type), low)))
+    small = ir.call("step", [v, bound])  # 1 where v <= the bound
     gap = ir.call("mix", [ir.sub(one, a), series, small])  # 1 − e^{−w²}
     c2 = ir.call("cos", [ir.mul(ir.const(2.0, u.type), model.lim.rebuilt(u))])
     ac2 = ir.mul(a, c2)
