@@ -174,3 +174,15 @@ def test_a_mix_of_correlated_weight_and_colours_has_the_covariance() -> None:
     got = _probe_shader(_compiled(MIX), points, w)
     x = points[:, 0]
     np.testing.assert_allclose(got, x - 2.0 * (x * x + w * w), atol=1e-5)
+
+
+def test_the_seam_is_left_to_a_nonlinear_function_that_undoes_it() -> None:
+    """|cos(2.5θ)| is continuous across the seam where cos(2.5θ) is not: no seam at the cos
+    (smoothing its jump would blur |cos| to 0 along the ray); a linear use keeps it."""
+    def patterns(body: str) -> list[str]:
+        program = parse_shader(f"float shade(vec2 p) {{\n{body}\n}}\n", "t.glsl")
+        return [s.matched.pattern.pattern.name
+                for s in find_sites(program.result, program.input, RewriteOptions(), program.calls)
+                if isinstance(s.matched, Matched) and s.matched.pattern is not None]
+    assert "seam" not in patterns("    return abs(cos(2.5 * atan(p.y, p.x)));")
+    assert "seam" in patterns("    return 0.5 + 0.5 * cos(2.5 * atan(p.y, p.x));")

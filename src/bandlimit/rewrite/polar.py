@@ -17,8 +17,10 @@ Three things the plain composition gets wrong, and what is done here
   angle with an integer number of periods over 2π (`cos(3θ)`, `fract(8θ/2π)`) is continuous
   there and needs nothing. Any other (`fract(θ/2π · 2.5)`, `floor`, `θ` itself) has a jump
   `J = f(−π) − f(π)` that the pixel's samples straddle; its band-limited value gains
-  `J·(step(0, y) − Φ(y/w_y))·Φ(−x/w_x)` (the seam as a step across the ray: `seam_form`),
-  with `J` taken from the band-limited `f` on both sides, so that it fades with `f` itself.
+  `J·(step(0, y) − Φ(y/w_y))·Φ(−x/w_x)` (the seam as a step across the ray: `match_seam`),
+  with `J` taken from the band-limited `f` on both sides, so that it fades with `f` itself —
+  where the output depends on `f` linearly (a nonlinear function after it may undo the jump:
+  `|cos(2.5θ)|` is continuous).
 - **Mixes.** `mix(a, b, t) = a + t(b − a)` with `t` and `a` or `b` varying is a product:
   `E = â + t̂(b̂ − â) + Cov(t, b − a)`, the covariance to first order from the slopes of the
   band-limited values (as the product sites'; the variance model has no covariances). With
@@ -131,9 +133,43 @@ def _jumps(matched: Matched, k: float, m: float, args: tuple[Node, ...]) -> bool
     return bool(np.abs(np.asarray(f_lo) - np.asarray(f_hi)).max() > 1e-4)
 
 
-def match_seam(matched: Matched, n: Node) -> PatternMatch | None:
-    """A call site of a function of `k·θ + m` whose value jumps across θ's seam; None for one
-    that is continuous there (an integer number of periods over 2π) or not of that shape."""
+def _linear_use(user: Node, arg: int) -> bool:
+    """Whether `user` is linear in its argument at position `arg` (sums, scales by uniform
+    factors, vectors built of it and their components, mixes with a uniform weight)."""
+    if user.op in (Op.ADD, Op.SUB, Op.NEG, Op.CONSTRUCT, Op.SWIZZLE):
+        return True
+    if user.op in (Op.MUL, Op.DIV):
+        other = user.args[1 - arg] if len(user.args) == 2 else None
+        return other is not None and is_uniform(other) and (user.op == Op.MUL or arg == 0)
+    if user.op == Op.CALL and user.attr == "mix" and len(user.args) == 3:
+        return arg < 2 and is_uniform(user.args[2])
+    return False
+
+
+def linear_to_output(root: Node) -> frozenset[Node]:
+    """The nodes the output depends on only linearly: every use of each is linear and in the
+    set, up to the root. The seam's step is added only there: a nonlinear function downstream
+    may undo the jump (|cos(2.5θ)| is continuous where cos(2.5θ) is not; so is floor(8θ/2π)
+    taken mod 2), and smoothing it would then blur what is continuous."""
+    order = topological(root)
+    users: dict[Node, list[tuple[Node, int]]] = {}
+    for m in order:
+        for i, a in enumerate(m.args):
+            users.setdefault(a, []).append((m, i))
+    linear = {root}
+    for m in reversed(order):
+        uses = users.get(m, [])
+        if uses and all(u in linear and _linear_use(u, i) for u, i in uses):
+            linear.add(m)
+    return frozenset(linear)
+
+
+def match_seam(matched: Matched, n: Node, linear: frozenset[Node]) -> PatternMatch | None:
+    """A call site of a function of `k·θ + m` whose value jumps across θ's seam and reaches the
+    output linearly (`linear_to_output`); None for one that is continuous there (an integer
+    number of periods over 2π), used nonlinearly, or not of that shape."""
+    if n not in linear:
+        return None
     call = matched.rule.call
     if matched.rule.helper is None or call is None or call.edge is not None \
             or matched.order != tuple(range(len(n.args))) or n.type != ir.FLOAT:
@@ -195,9 +231,11 @@ def _build_mix(ctx: RewriteContext, site: Site, n: Node, m: PatternMatch) -> Nod
 MIX = Pattern("mix_weight", "mix_weight", lambda n, v, s: None, _build_mix)
 
 
-def match_polar(rule: str, n: Node, matched: Matched) -> PatternMatch | None:
+def match_polar(rule: str, n: Node, matched: Matched,
+                linear: frozenset[Node]) -> PatternMatch | None:
     """The form of this module at a call site without a composite pattern: a varying-weight
-    mix, or a function of the angle across its seam; None otherwise."""
+    mix, or a function of the angle across its seam (`linear`: `linear_to_output`'s nodes);
+    None otherwise."""
     if rule == "mix_weight":
         return PatternMatch(MIX, (), matched.smoothed, ())
-    return match_seam(matched, n)
+    return match_seam(matched, n, linear)

@@ -54,7 +54,7 @@ from bandlimit.rewrite.discrete import affine_over_range, constant_per_cell, fro
 from bandlimit.rewrite.distance_sites import match_distance
 from bandlimit.rewrite.options import RewriteOptions
 from bandlimit.rewrite.patterns import match_pattern
-from bandlimit.rewrite.polar import match_polar
+from bandlimit.rewrite.polar import linear_to_output, match_polar, of_angle
 from bandlimit.rewrite.rules import Matched, match_call
 from bandlimit.rewrite.sampled import sampled_roots
 
@@ -170,7 +170,7 @@ def site_table(root: Node, point: Node, options: RewriteOptions,
     numbered = [Site(i, s.node, s.kind, s.rule, s.matched) for i, s in enumerate(merged)]
     if options.patterns:
         numbered = _with_patterns(numbered, lambda n: bool(dependence[n]))
-    numbered = _with_polar(numbered)
+    numbered = _with_polar(numbered, root)
     if structure is not None:
         numbered = _with_forms(numbered, structure)
     if options.sampled:  # numbered last: the other sites keep their indices
@@ -245,13 +245,14 @@ def _with_patterns(sites: list[Site], varies: Varies) -> list[Site]:
     return out
 
 
-def _with_polar(sites: list[Site]) -> list[Site]:
+def _with_polar(sites: list[Site], root: Node) -> list[Site]:
     """Each call site without a composite pattern, with `polar.py`'s form (a varying-weight mix,
     a function of an angle across its seam) if it has one."""
     out = []
+    linear = linear_to_output(root) if any(of_angle(s.node) for s in sites) else frozenset()
     for s in sites:
         if isinstance(s.matched, Matched) and s.matched.pattern is None:
-            found = match_polar(s.rule, s.node, s.matched)
+            found = match_polar(s.rule, s.node, s.matched, linear)
             if found is not None:
                 s = replace(s, matched=replace(s.matched, pattern=found))
         out.append(s)
