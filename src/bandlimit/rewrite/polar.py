@@ -12,7 +12,8 @@ Three things the plain composition gets wrong, and what is done here
   (`smoothstep(f, f + 0.02, r)`, `f = cos(3θ)`) then averages to ½ instead of the shape's area.
   The variance model gets the exact Gaussian variance of `cos U`, `sin U`:
   `Var cos U = ½(1 − e^{−w²})(1 − e^{−w²} cos 2u)` (`angle_variance`), for arguments that
-  are functions of an angle (elsewhere the model is left as it was measured).
+  are functions of an angle (elsewhere the model is left as it was measured), and other calls
+  of an angle with a finite range their footprint's variance capped at `(hi − lo)²/4`.
 - **The seam.** GLSL's `atan(y, x)` jumps by 2π across the ray `y = 0, x < 0`. A function of the
   angle with an integer number of periods over 2π (`cos(3θ)`, `fract(8θ/2π)`) is continuous
   there and needs nothing. Any other (`fract(θ/2π · 2.5)`, `floor`, `θ` itself) has a jump
@@ -38,6 +39,7 @@ import numpy as np
 
 import bandlimit.ir as ir
 from bandlimit.analysis.candidates import Site
+from bandlimit.analysis.ranges import FULL, value_ranges
 from bandlimit.ir import Node
 from bandlimit.ir.node import topological
 from bandlimit.ir.ops import Op
@@ -74,6 +76,11 @@ def angle_variance(model: Moments, n: Node) -> Node | None:
     """Var cos U = ½(1 − A)(1 − A cos 2u), Var sin U = ½(1 − A)(1 + A cos 2u), A = e^{−w²},
     for `U ~ N(u, w²)`, u the argument's mean and w its width (the model's, else the
     footprint); None for calls that are no `cos`/`sin` of a function of an angle."""
+    # not the angle itself: its periodic functions want the unbounded (wrapped) width, and its
+    # 2π jump is no spread of the value
+    if n.op == Op.CALL and n.attr not in ANGLE_CALLS and n.type.scalar == "float" \
+            and not is_angle(n) and of_angle(n) and model.lim.varies(n):
+        return _bounded_variance(model, n)
     if n.op != Op.CALL or n.attr not in ANGLE_CALLS or len(n.args) != 1:
         return None
     (u,) = n.args
@@ -94,6 +101,20 @@ def angle_variance(model: Moments, n: Node) -> Node | None:
     ac2 = ir.mul(a, c2)
     spread = ir.sub(one, ac2) if n.attr == "cos" else ir.add(one, ac2)
     return ir.mul(ir.mul(ir.const(0.5, u.type), gap), spread)
+
+
+def _bounded_variance(model: Moments, n: Node) -> Node | None:
+    """Any other call of a function of an angle with a finite range [lo, hi]
+    (`smoothstep(−0.5, 1.0, cos 10θ)`, `pow(|cos 2.5θ|, 6)`): its footprint's variance, capped
+    by Popoviciu's bound (hi − lo)²/4, which every distribution on [lo, hi] meets; None where the
+    range is unbounded."""
+    lo, hi = value_ranges(n).get(n, FULL)
+    if not (math.isfinite(lo) and math.isfinite(hi)):
+        return None
+    w = model.lim.footprint.width(n)
+    v = ir.mul(w, w)
+    v = v if v.type == n.type else ir.construct(n.type, [v])
+    return ir.call("min", [v, ir.const(0.25 * (hi - lo) ** 2, n.type)])
 
 
 # -- the seam ------------------------------------------------------------------------------------
