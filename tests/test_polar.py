@@ -186,3 +186,29 @@ def test_the_seam_is_left_to_a_nonlinear_function_that_undoes_it() -> None:
                 if isinstance(s.matched, Matched) and s.matched.pattern is not None]
     assert "seam" not in patterns("    return abs(cos(2.5 * atan(p.y, p.x)));")
     assert "seam" in patterns("    return 0.5 + 0.5 * cos(2.5 * atan(p.y, p.x));")
+
+
+GEAR = """float shade(vec2 p) {
+    vec2 pos = fract(p) - vec2(0.5);
+    float r = length(pos) * 2.0;
+    float f = smoothstep(-0.5, 1.0, cos(atan(pos.y, pos.x) * 10.0)) * 0.2 + 0.5;
+    return 1.0 - smoothstep(f, f + 0.02, r);
+}
+"""
+
+
+def test_a_bounded_function_of_the_angle_keeps_a_bounded_width() -> None:
+    """smoothstep of cos(10θ) has no Gaussian variance in the model; capped at (hi − lo)²/4 its
+    width stays finite, and the gear per cell averages near its area far away: 0.24 and 0.22
+    against 0.28 (uncapped: 0.50 at the first point, where the threshold's width has grown with
+    the footprint)."""
+    def gear(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        px, py = x - np.floor(x) - 0.5, y - np.floor(y) - 0.5
+        c = np.clip((np.cos(10.0 * np.arctan2(py, px)) + 0.5) / 1.5, 0.0, 1.0)
+        f = c * c * (3.0 - 2.0 * c) * 0.2 + 0.5
+        t = np.clip((2.0 * np.hypot(px, py) - f) / 0.02, 0.0, 1.0)
+        return 1.0 - t * t * (3.0 - 2.0 * t)
+    points = np.array([[0.3, 0.1], [3.7, -2.2]])
+    truth = _sampled(gear, points, 6.0)
+    got = _probe_shader(_compiled(GEAR), points, 6.0)
+    assert np.abs(got - truth).max() < 0.07, (got, truth)
