@@ -165,9 +165,7 @@ def site_table(root: Node, point: Node, options: RewriteOptions,
             and s.node not in hashed]
     if options.footprint == "jacobian":
         kept = [s for s in kept if _has_footprint(s, footprint)]
-    kept += [Site(0, n, "gabor", "gabor") for n in gabor if n not in inside]
-    kept += [Site(0, n, "noise", "noise") for n in noise if n not in inside]
-    kept += [Site(0, n, "lighting", t.kind) for n, t in lights.items() if n not in inside]
+    kept += [s for s in _structural_sites(gabor, noise, lights) if s.node not in inside]
     merged = sorted(kept, key=_order(root))
     cells: dict[Node, CellFunction] = {}
     if structure is not None:
@@ -183,6 +181,15 @@ def site_table(root: Node, point: Node, options: RewriteOptions,
         numbered += _sampled_sites(root, len(numbered), dependence, structure,
                                    special | inside, cells)
     return _table(numbered, gabor, noise, cells, lights)
+
+
+def _structural_sites(gabor: Mapping[Node, GaborKernel], noise: Mapping[Node, LatticeNoise],
+                      lights: Mapping[Node, LightTerm]) -> list[Site]:
+    """The sites matched by structure, not by a call's rule: Gabor kernels, lattice noises,
+    lighting terms (numbered later)."""
+    return ([Site(0, n, "gabor", "gabor") for n in gabor]
+            + [Site(0, n, "noise", "noise") for n in noise]
+            + [Site(0, n, "lighting", t.kind) for n, t in lights.items()])
 
 
 def _table(sites: list[Site], gabor: Mapping[Node, GaborKernel],
