@@ -34,11 +34,19 @@ def full_args(r: Rule, sample: tuple[float, ...], x: np.ndarray) -> list[np.ndar
     return [x if i == r.smooth_arg else next(it) for i in range(r.arity)]
 
 
-def _kernel(kind: str, w: float) -> tuple[float, Callable[[np.ndarray], np.ndarray], tuple[float, ...]]:
-    """(half-support, density of the offset, the density's own kinks) of a kernel of std w."""
-    if kind == "box":
+def _kernel(kind: str, w: float, period: float | None = None
+            ) -> tuple[float, Callable[[np.ndarray], np.ndarray], tuple[float, ...]]:
+    """(half-support, density of the offset, the density's own kinks) of a kernel of std w
+    (the periodic box: of std w up to half-width period/2, the cheap forms')."""
+    if kind in ("box", "periodic_box"):
         h = np.sqrt(3.0) * w
+        if kind == "periodic_box":
+            assert period is not None
+            h = min(h, 0.5 * period)
         return h, lambda t: np.full_like(t, 1.0 / (2.0 * h)), ()
+    if kind == "epanechnikov":
+        a = np.sqrt(5.0) * w
+        return a, lambda t: np.maximum(0.75 * (1.0 - (t / a) ** 2) / a, 0.0), ()
     if kind == "tent":
         h = np.sqrt(6.0) * w
         return h, lambda t: np.maximum(1.0 - np.abs(t) / h, 0.0) / h, (0.0,)
@@ -51,7 +59,7 @@ def convolve(r: Rule, sample: tuple[float, ...], x: float, w: float) -> float:
     f = lambda y: r.original(*full_args(r, sample, y))  # noqa: E731
     if breaks.smooth and r.kernel == "gaussian":
         return float(np.sum(GH_WEIGHTS * f(x + w * GH_NODES)))
-    half, density, own = _kernel(r.kernel, w)
+    half, density, own = _kernel(r.kernel, w, breaks.period)
     lo, hi = x - half, x + half
     step = min(w, 1.0)
     pts = np.unique(np.concatenate([[lo, hi], np.arange(lo, hi, step), breaks.within(lo, hi),
@@ -112,7 +120,7 @@ def test_derivative_matches_finite_differences(case: tuple[Rule, tuple[float, ..
         if r.kernel != "gaussian":
             # a compact kernel's own kinks (box edges; tent edges and centre) crossing a jump
             # make f̂' kink or jump there, where differences do not converge: skip those x
-            half = _kernel(r.kernel, w)[0]
+            half = _kernel(r.kernel, w, breaks.period)[0]
             kinks = np.concatenate([breaks.within(-25.0, 25.0) + o for o in (-half, 0.0, half)])
             ok |= np.min(np.abs(X_GRID[:, None] - kinks[None, :]), axis=1) < 3.0 * h
         assert ok.all(), f"{_id(case)} at w={w:g}: {err[~ok].max():.3g}"
@@ -124,7 +132,10 @@ def test_limits(case: tuple[Rule, tuple[float, ...]]) -> None:
     r, sample = case
     x = np.linspace(-7.3, 7.3, 2001)
     breaks = r.breaks(*sample).within(-10.0, 10.0)
-    away = np.min(np.abs(x[:, None] - breaks[None, :]), axis=1) > 1e-6 if breaks.size else np.ones_like(x, bool)
+    # the cheap pulse train holds its box at half-width ≥ BOX_MIN_H (float32 cancellation): an
+    # edge ramps over that, so its w → 0 limit is the original beyond it (docs/builtins.md)
+    margin = pf.BOX_MIN_H if r.name == "pulsetrain_cheap" else 1e-6
+    away = np.min(np.abs(x[:, None] - breaks[None, :]), axis=1) > margin if breaks.size else np.ones_like(x, bool)
     for w in (0.0, 1e-9):
         value = r.reference(*full_args(r, sample, x), w)
         assert np.isfinite(value).all() and np.isfinite(r.derivative(*full_args(r, sample, x), w)).all()
@@ -133,7 +144,7 @@ def test_limits(case: tuple[Rule, tuple[float, ...]]) -> None:
         tol = r.tolerance if not r.exact and r.kernel == "gaussian" and r.variant_of is None else 1e-9
         assert np.abs(value - orig)[away].max() <= tol * max(1.0, np.abs(orig).max())
     breaks_row = r.breaks(*sample)
-    if breaks_row.period is not None and r.name not in ("floor", "ceil", "trunc", "round"):
+    if breaks_row.period is not None and (r.variant_of or r.name) not in ("floor", "ceil", "trunc", "round"):
         p = breaks_row.period
         y = (np.arange(2_000_000) + 0.5) * (p / 2_000_000)  # midpoints: exact at the jumps
         mean = float(np.mean(r.original(*full_args(r, sample, y))))

@@ -31,7 +31,7 @@ def test_table1_is_complete() -> None:
 def test_record_is_consistent(r: Rule) -> None:
     assert 0 <= r.smooth_arg < r.arity
     assert all(len(s) == r.arity - 1 for s in r.samples)
-    assert r.kernel in ("gaussian", "box", "tent")
+    assert r.kernel in ("gaussian", "box", "tent", "periodic_box", "epanechnikov")
     assert r.cost > 0.0
     # exact rules convolve with the Gaussian to the reference tests' 1e-4; an approximation may
     # be as close (tanh's fit) but says so
@@ -41,7 +41,11 @@ def test_record_is_consistent(r: Rule) -> None:
         positions = [r.call.smooth, *r.call.uniform, *(i for i, _ in r.call.consts)]
         assert len(set(positions)) == len(positions), "an argument is smoothed and fixed at once"
         assert r.call.keep is None or len(r.call.keep) == r.arity
-    assert (r.variant_of == "fract") == (r.name in ("fract_fourier", "fract_box", "fract_tent"))
+    assert (r.variant_of == "fract") == (r.name in ("fract_fourier", "fract_box", "fract_tent",
+                                                    "fract_cheap"))
+    # the cheap forms (the error–cost search's genes) are variants of the rule they replace
+    assert (r.name.endswith("_cheap")) == (r.variant_of is not None
+                                           and r.name == f"{r.variant_of}_cheap")
     x = np.linspace(-2.0, 2.0, 9)
     args = [x if i == r.smooth_arg else v for i, v in zip(range(r.arity), _fill(r))]
     assert r.reference(*args, 0.3).shape == x.shape and r.derivative(*args, 0.3).shape == x.shape

@@ -170,8 +170,11 @@ def site_exactness(program: Program, rewritten: Rewritten, chosen: Sequence[int]
     chosen_sites = {s.node: s for s in rewritten.sites if s.index in picked}
     applied = rewritten.applied
 
+    forms = dict(options.site_fract)
+
     def exact_rule(site: Site) -> bool:
-        return site.node in applied and is_exact(applied[site.node][0], options.fract)
+        form = forms.get(site.index, options.fract)
+        return site.node in applied and is_exact(applied[site.node][0], form)
 
     def smoothed(site: Site) -> Node:
         return applied[site.node][1] if site.node in applied else site.node

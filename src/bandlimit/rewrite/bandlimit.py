@@ -120,14 +120,17 @@ class BandLimiter:
         """The standard deviation of an original sub-expression under the pixel kernel — the
         variance model's where it has one (`moments.py`), else the footprint — times the
         site's coefficient."""
-        w = self.moments.spread(original) if self.moments is not None else None
+        # a cheap form (the error–cost search's) takes the footprint: the variance model's
+        # moments cost more than the whole form (circles1: 244 of its 270 ops)
+        cheap = dict(self.options.site_fract).get(site.index) == "cheap"
+        w = self.moments.spread(original) if self.moments is not None and not cheap else None
         w = self.footprint.width(original) if w is None else w
         coef = self.switches.coefficient(site)
         return w if coef.op == Op.CONST and coef.attr == (1.0,) else ir.mul(w, coef)
 
     def helper(self, rule: str, ty: ir.Type, args: Sequence[Node], w: Node, smoothed: Node,
                site: Site | None = None) -> Node:
-        variant = self.options.fract
+        variant: str | None = self.options.fract
         variants = dict(self.options.site_fract)  # the search's per-site choice wins
         if site is not None and site.index in variants:
             variant = variants[site.index]
@@ -283,7 +286,7 @@ class BandLimiter:
         lo, hi = cond.args if cond.op in (Op.LT, Op.LE) else reversed(cond.args)
         lo_new, hi_new = self.new[lo], self.new[hi]  # P(lo < hi) = step(lo, hi)
         return self.helper("step", ir.FLOAT, [lo_new, hi_new], self.width(ir.sub(hi, lo), site),
-                           ir.sub(hi_new, lo_new))
+                           ir.sub(hi_new, lo_new), site)
 
 
 def _matched(site: Site) -> Matched:

@@ -344,3 +344,44 @@ def tanh_dx(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
         k = c / np.sqrt(1.0 + 2.0 * (c * w) ** 2)  # the erf's slope factor
         total = total + a * k * (2.0 / np.sqrt(np.pi)) * np.exp(-((k * x) ** 2))
     return total
+
+
+# --- the cheap step: smoothstep, the exact step of an Epanechnikov kernel ---------------------
+# smoothstep(−a, a, d) is the CDF of the density 3/(4a)·(1 − (t/a)²) on [−a, a] (its slope),
+# whose variance is a²/5: with a = √5·w it is the step convolved with that kernel of standard
+# deviation w, at most 0.032 from Φ(d/w), and one GLSL built-in with no exp (the error–cost
+# search's `cheap` form of step, sign and the φ-merges).
+
+SMOOTH_HALF_WIDTH = np.sqrt(5.0)
+
+
+def _smooth_cdf(d: Array, w: npt.ArrayLike) -> Array:
+    a = np.maximum(SMOOTH_HALF_WIDTH * f64(w), TINY)
+    with np.errstate(over="ignore", invalid="ignore"):
+        t = np.clip((d + a) / (2.0 * a), 0.0, 1.0)
+    return t * t * (3.0 - 2.0 * t)
+
+
+def _smooth_density(d: Array, w: npt.ArrayLike) -> Array:
+    a = np.maximum(SMOOTH_HALF_WIDTH * f64(w), TINY)
+    with np.errstate(over="ignore", invalid="ignore"):
+        s = np.clip(d / a, -1.0, 1.0)
+    return 0.75 * (1.0 - s * s) / a
+
+
+def step_cheap(edge: npt.ArrayLike, x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
+    """smoothstep(−√5·w, √5·w, x − edge): step under the Epanechnikov kernel of std w."""
+    return _smooth_cdf(f64(x) - f64(edge), w)
+
+
+def step_cheap_dx(edge: npt.ArrayLike, x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
+    return _smooth_density(f64(x) - f64(edge), w)
+
+
+def sign_cheap(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
+    """2·step_cheap(0, x, w) − 1."""
+    return 2.0 * _smooth_cdf(f64(x), w) - 1.0
+
+
+def sign_cheap_dx(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
+    return 2.0 * _smooth_density(f64(x), w)

@@ -57,9 +57,11 @@ class RewriteContext(Protocol):
 
     def width(self, original: Node, site: Site) -> Node: ...
 
-    def helper(self, rule: str, ty: ir.Type, args: Sequence[Node], w: Node, smoothed: Node) -> Node:
-        """`bl_RULE(args..., w)` (the fract variant chosen by the options), with its `_dx` twin
-        recorded for covariance terms; `smoothed` is the rewritten smoothed argument."""
+    def helper(self, rule: str, ty: ir.Type, args: Sequence[Node], w: Node, smoothed: Node,
+               site: Site | None = None) -> Node:
+        """`bl_RULE(args..., w)` (the fract variant chosen by the options, or `site`'s own form
+        where the error–cost search picked one), with its `_dx` twin recorded for covariance
+        terms; `smoothed` is the rewritten smoothed argument."""
         ...
 
     def chain_rule(self, call: Node, slope: Node, smoothed: Node) -> None:

@@ -58,7 +58,8 @@ def _step(ctx: RewriteContext, site: Site, edge: Node, x: Node) -> Node:
     x_new = ctx.rewritten(x)
     if edge.type != x.type:
         edge = ir.construct(x.type, [edge])
-    return ctx.helper("step", x.type, [edge, x_new], ctx.width(x, site), ir.sub(x_new, edge))
+    return ctx.helper("step", x.type, [edge, x_new], ctx.width(x, site), ir.sub(x_new, edge),
+                      site)
 
 
 def _build_step_rounded(ctx: RewriteContext, site: Site, n: Node, m: PatternMatch) -> Node:

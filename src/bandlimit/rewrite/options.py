@@ -10,15 +10,19 @@ from bandlimit.defaults import SIGMA
 from bandlimit.rewrite.sampled import DEFAULT_SAMPLES, check_samples
 
 FractVariant = Literal["fourier", "box", "tent"]
+# a site's own form (the error–cost search's genes 2…): a fract variant, or "cheap", the no-exp
+# box or smoothstep form of any rule that has one (`fract_cheap`, `floor_cheap`, ...; rules.py)
+SiteForm = Literal["fourier", "box", "tent", "cheap"]
 
 
 @dataclass(frozen=True)
 class RewriteOptions:
     footprint: FootprintModel = "jacobian"
     fract: FractVariant | None = None  # None: the rule table's default variant
-    # (site index, variant) overriding `fract` at single call sites (the error–cost search's
-    # per-site choices; None there: the default variant)
-    site_fract: tuple[tuple[int, FractVariant | None], ...] = ()
+    # (site index, form) overriding `fract` at single sites (the error–cost search's per-site
+    # choices; None there: the default variant); "cheap" picks the cheap record of whatever
+    # rule the site's helper is (fract, floor, step, sign, the pulse train)
+    site_fract: tuple[tuple[int, SiteForm | None], ...] = ()
     sigma: float = SIGMA
     covariance: bool = True  # product sites (jacobian footprint only)
     moments: bool = True  # the variance model of fract polynomials (jacobian footprint only)

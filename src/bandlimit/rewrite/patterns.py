@@ -78,7 +78,7 @@ def _match_pulse(n: Node, varies: Varies, site_at: SiteAt) -> PatternMatch | Non
 def _build_pulse(ctx: RewriteContext, site: Site, n: Node, m: PatternMatch) -> Node:
     u, c = m.parts
     u_new, c_new = ctx.rewritten(u), ctx.rewritten(c)
-    return ctx.helper("pulsetrain", n.type, [u_new, c_new], ctx.width(u, site), u_new)
+    return ctx.helper("pulsetrain", n.type, [u_new, c_new], ctx.width(u, site), u_new, site)
 
 
 def _build_upper(ctx: RewriteContext, site: Site, n: Node, m: PatternMatch) -> Node:
@@ -119,7 +119,8 @@ def _square_wave(ctx: RewriteContext, site: Site, a: Node) -> Node:
     """(−1)^floor(a) band-limited: 2·pulsetrain(a/2, 1/2) − 1 (floor(a) even ⟺ fract(a/2) < 1/2)."""
     half = ir.fconst(0.5)
     u = ir.mul(ctx.rewritten(a), half)
-    train = ctx.helper("pulsetrain", ir.FLOAT, [u, half], ir.mul(ctx.width(a, site), half), u)
+    train = ctx.helper("pulsetrain", ir.FLOAT, [u, half], ir.mul(ctx.width(a, site), half), u,
+                       site)
     return ir.sub(ir.mul(ir.fconst(2.0), train), ir.fconst(1.0))
 
 

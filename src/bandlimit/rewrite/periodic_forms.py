@@ -358,3 +358,76 @@ def fract_pow4(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
 
 def fract_pow4_dx(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
     return 4.0 * fract_cube(x, w) - comb(x, w)
+
+
+# --- cheap forms: the error–cost search's alternatives (no exp, one regime) -----------------
+# The box of the moment-matched half-width √3·w, capped at half a period: a box one period wide
+# averages every harmonic away, so for w ≥ 0.29 these return the mean (where the Gaussian's
+# first harmonic is ≤ e^{−2π²/12} ≈ 0.19 and falling) instead of the uncapped box's sinc
+# sidelobes (its fract rings by up to 0.07 at w ≈ 0.4). `fract_cheap` needs no guard (the jump
+# count J makes it exact in float32 at any width); the pulse train divides a difference of its
+# integral by the box width, so below half-width BOX_MIN_H the box is widened to it (an edge
+# then ramps over ±1e-3 of its argument), which keeps float32 rounding under 1e-4.
+
+BOX_HALF_WIDTH = 0.5 * BOX_WIDTH  # √3
+BOX_MIN_H = 1e-3
+PERIOD_HALF = 0.5
+
+
+def _cheap_h(w: npt.ArrayLike, floor_h: float = TINY) -> Array:
+    return np.clip(BOX_HALF_WIDTH * f64(w), floor_h, PERIOD_HALF)
+
+
+def fract_cheap(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
+    """fract averaged over a box of half-width h = min(√3·w, ½): of u = fract(x) (float32 then
+    holds u ± h), with n = floor(u + h) and J = n − floor(u − h) the jumps inside the box,
+    a + J·(½ + (1 − J − 2a)/(4h)), a = u − n; no cancellation at any h."""
+    u, w = np.broadcast_arrays(_reduce(x), f64(w))
+    h = _cheap_h(w)
+    n = np.floor(u + h)
+    j = n - np.floor(u - h)
+    a = u - n
+    return a + j * (0.5 + (1.0 - j - 2.0 * a) / (4.0 * h))
+
+
+def fract_cheap_dx(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
+    """1 − J/(2h): slope 1 less the jumps inside the box over its width."""
+    u, w = np.broadcast_arrays(_reduce(x), f64(w))
+    h = _cheap_h(w)
+    return 1.0 - (np.floor(u + h) - np.floor(u - h)) / (2.0 * h)
+
+
+def floor_cheap(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
+    """x − fract_cheap(x, w)."""
+    return f64(x) - fract_cheap(x, w)
+
+
+def floor_cheap_dx(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
+    return 1.0 - fract_cheap_dx(x, w)
+
+
+def _pulse_ramp(y: Array, c: Array) -> Array:
+    """S(y) = ∫_0^y (step(fract, c) − c) = min(f, c) − c·f, f = fract(y): periodic, bounded."""
+    f = y - np.floor(y)
+    return np.minimum(f, c) - c * f
+
+
+def pulsetrain_cheap(x: npt.ArrayLike, c: npt.ArrayLike, w: npt.ArrayLike) -> Array:
+    """step(fract(x), c) averaged over a box of half-width h = clamp(√3·w, 1e-3, ½):
+    c + (S(u + h) − S(u − h))/(2h), u = fract(x), S the integral of the pulse less its mean."""
+    x, c, w = np.broadcast_arrays(f64(x), np.clip(f64(c), 0.0, 1.0), f64(w))
+    u = _reduce(x)
+    h = _cheap_h(w, BOX_MIN_H)
+    return c + (_pulse_ramp(u + h, c) - _pulse_ramp(u - h, c)) / (2.0 * h)
+
+
+def pulsetrain_cheap_dx(x: npt.ArrayLike, c: npt.ArrayLike, w: npt.ArrayLike) -> Array:
+    """(P(u + h) − P(u − h))/(2h): the pulse's values at the box's ends over its width."""
+    x, c, w = np.broadcast_arrays(f64(x), np.clip(f64(c), 0.0, 1.0), f64(w))
+    u = _reduce(x)
+    h = _cheap_h(w, BOX_MIN_H)
+
+    def pulse(y: Array) -> Array:
+        return np.where(y - np.floor(y) < c, 1.0, 0.0)
+
+    return (pulse(u + h) - pulse(u - h)) / (2.0 * h)

@@ -23,7 +23,9 @@ from bandlimit.ir.ops import Op
 if TYPE_CHECKING:
     from bandlimit.rewrite.patterns import PatternMatch
 
-Kernel = Literal["gaussian", "box", "tent"]
+# periodic_box: the box of half-width min(√3·w, period/2); epanechnikov: 3/(4a)·(1 − (t/a)²) on
+# [−a, a], a = √5·w (the cheap forms, rules.py)
+Kernel = Literal["gaussian", "box", "tent", "periodic_box", "epanechnikov"]
 NumpyFn = Callable[..., np.ndarray]
 Varies = Callable[[Node], bool]
 

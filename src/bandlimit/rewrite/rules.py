@@ -57,7 +57,7 @@ from bandlimit.rewrite.rule import (
 
 __all__ = ["DEFAULT_FRACT", "RULES", "RULES_BY_NAME", "Breaks", "CallMatch", "Matched", "Rule",
            "helper_name", "helpers", "in_table1", "is_exact", "match_call", "rule",
-           "rules_for_builtin", "table_rule"]
+           "rules_for_builtin", "table_rule", "variants_of"]
 
 _PERIODIC = frozenset(n for n, v in vars(pf).items()
                       if callable(v) and getattr(v, "__module__", None) == pf.__name__)
@@ -258,6 +258,32 @@ RULES: tuple[Rule, ...] = (
           "the jumps at 0 and −1; 1/5 + Σ_{n≤3} e^{−2π²n²w²}(A_n cos 2πnx + B_n sin 2πnx), (A_n, "
           "B_n) = 2(Re, −Im) ∫_0^1 t⁴e^{−2πint} dt, above", original=og.fract_pow4,
           pattern="fract(x) * fract(x) * fract(x) * fract(x)", cost=21.0, breaks=_unit),
+    # --- cheap forms: genes of the error–cost search only (search/budget.py), no exp --------
+    # Picked per site by `RewriteOptions.site_fract` (variant "cheap"), never by matching and
+    # never by default; their `cost` is a first estimate (the search prices them by real
+    # SPIR-V counts).
+    _rule("fract_cheap", "x", "the box of half-width h = min(√3·w, ½): "
+          "a + J·(½ + (1 − J − 2a)/4h), u = fract(x), n = floor(u + h), J = n − floor(u − h) "
+          "(the jumps inside), a = u − n; within 0.06 of the Gaussian's", original=og.fract,
+          call=_FRACT, pattern="fract(x)",
+          exact=False, kernel="periodic_box", variant_of="fract", cost=1.5, bounded=True,
+          breaks=_unit),
+    _rule("floor_cheap", "x", "x − fract_cheap(x, w)", original=np.floor, call=CallMatch("floor"),
+          pattern="floor(x)", exact=False, kernel="periodic_box", variant_of="floor", cost=1.6,
+          breaks=_unit),
+    _rule("pulsetrain_cheap", "x, c", "the box of half-width h = clamp(√3·w, 10⁻³, ½): "
+          "c + (S(u + h) − S(u − h))/2h, S(y) = min(f, c) − c·f, f = fract(y), u = fract(x); "
+          "within 0.12 of the Gaussian's", original=og.pulsetrain, pattern="step(fract(x), c)",
+          samples=((0.0,), (0.25,), (0.5,), (0.9,), (1.0,)), exact=False,
+          kernel="periodic_box", variant_of="pulsetrain", cost=2.0, breaks=_pulses),
+    _rule("step_cheap", "edge, x", "smoothstep(−√5·w, √5·w, x − edge): the Epanechnikov kernel "
+          "of std w; within 0.032 of Φ", smooth_arg=1, original=og.step,
+          call=CallMatch("step", smooth=1, edge=0), pattern="step(edge, x)",
+          samples=((-1.3,), (0.0,), (0.5,), (2.5,)), exact=False, kernel="epanechnikov",
+          variant_of="step", cost=1.2, bounded=True, breaks=_at),
+    _rule("sign_cheap", "x", "2·smoothstep(−√5·w, √5·w, x) − 1; within 0.063 of erf",
+          original=np.sign, call=CallMatch("sign"), pattern="sign(x)", exact=False,
+          kernel="epanechnikov", variant_of="sign", cost=1.2, bounded=True, breaks=_at_zero),
     # --- idioms of real shaders (idioms.py; docs/builtins.md, "Idioms of real shaders") -------
     idioms.idiom_rule(
         "smoothstep_edge", "e0, e1, x", "smoothstep(f + c0, f + c1, x) = S((x − e0)/(c1 − c0)) "
@@ -335,10 +361,20 @@ def match_call(node: Node, varies: Varies, table1_only: bool = False) -> Matched
 
 
 def table_rule(name: str, fract_variant: str | None = None) -> Rule:
-    """The record for a site's rule name; `fract` picks the chosen variant."""
+    """The record for a site's rule name; `fract` picks the chosen variant, and so does any
+    rule with a record of that variant (`floor_cheap`: the search's per-site forms)."""
     if name == "fract" and fract_variant:
         name = f"fract_{fract_variant}"
+    elif fract_variant:
+        variant = RULES_BY_NAME.get(f"{name}_{fract_variant}")
+        if variant is not None and variant.variant_of == name:
+            return variant
     return RULES_BY_NAME[name]
+
+
+def variants_of(name: str) -> tuple[str, ...]:
+    """The variant names of rule `name` (`("fourier", "box", "tent", "cheap")` for fract)."""
+    return tuple(r.name[len(name) + 1:] for r in RULES if r.variant_of == name)
 
 
 def helper_name(name: str, fract_variant: str | None = None) -> str:

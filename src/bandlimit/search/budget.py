@@ -2,9 +2,14 @@
 search").
 
 With a cost bound or `--pareto`, each site chooses among approximations, not just on or off:
-gene 0 keeps the original, 1 is the configured band-limited form and, at a plain `fract` call
-site, 2… are the rule table's other `fract` variants (the exact theta series, box, tent, the
-adaptive Fourier series; `rules.py`), passed to the rewrite as `RewriteOptions.site_fract`.
+gene 0 keeps the original, 1 is the configured band-limited form and 2… the site's other forms,
+passed to the rewrite as `RewriteOptions.site_fract`: at a plain `fract` call site the rule
+table's other `fract` variants (the exact theta series, box, tent, the adaptive Fourier series;
+`rules.py`), and at any site whose helper has one, the `cheap` form (no exp, one regime: the
+box capped at a period for fract, floor and the pulse trains, smoothstep for step, sign and the
+φ-merges), which the unbounded compile never emits. The genomes with every such site cheap
+(the others replaced, or kept) are evaluated first (`cheap_genomes`): under a tight bound they
+are often the only band-limited outputs that fit.
 
 Cost is the static cost model's (`render.cost`): SPIR-V instructions on the heaviest path of
 the `shade_bl` form. Counting every candidate by compiling SPIR-V takes a third of a second or
@@ -28,6 +33,7 @@ from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, replace
 from typing import TypeVar
 
+from bandlimit.analysis.candidates import Site
 from bandlimit.compiler import CompileOptions, Result, analyses_of, compile_program
 from bandlimit.defaults import BASELINE_SPP
 from bandlimit.diagnostics import BandlimitError, Diagnostic
@@ -36,15 +42,19 @@ from bandlimit.ir.ops import Op
 from bandlimit.ir.program import Program
 from bandlimit.render.cost import shader_cost
 from bandlimit.rewrite.analyses import Analyses
-from bandlimit.rewrite.options import FractVariant, RewriteOptions
+from bandlimit.rewrite.options import RewriteOptions, SiteForm
+from bandlimit.rewrite.rules import variants_of
 from bandlimit.search.genetic import Genome, genome_text
 
-FRACT_VARIANTS: tuple[FractVariant | None, ...] = (None, "box", "tent", "fourier")  # None: exact
+FRACT_VARIANTS: tuple[SiteForm | None, ...] = (None, "box", "tent", "fourier")  # None: exact
+CHEAP: SiteForm = "cheap"
+# the rule whose helper a site's pattern calls, where it is not the pattern's own name
+_PATTERN_HELPER = {"checker": "pulsetrain"}
 INFEASIBLE = 1e6  # the fitness of a genome over the bound: above any L2, ordered by its excess
 REAL_TRIES = 8  # genomes whose real count is taken before falling back to the original
 
 K = TypeVar("K")
-Alternatives = tuple[tuple[FractVariant | None, ...], ...]  # per site, the forms of genes 2…
+Alternatives = tuple[tuple[SiteForm | None, ...], ...]  # per site, the forms of genes 2…
 Counter = Callable[[str], int]  # shade_bl text → heaviest-path ops
 
 
@@ -79,14 +89,42 @@ class CostBound:
         return min(limits) if limits else None
 
 
+def _helper_rules(site: Site) -> tuple[str, ...]:
+    """The rules whose helpers a site's band-limited form calls: its own, its pattern's, and
+    step for a φ-merge (the band-limited step of its condition)."""
+    if site.kind == "select":
+        return ("step",)
+    if site.kind != "call":
+        return ()
+    pattern = getattr(site.matched, "pattern", None)
+    name = pattern.pattern.name if pattern is not None else site.rule
+    return (site.rule, _PATTERN_HELPER.get(name, name))
+
+
 def site_alternatives(search: Result, rewrite: RewriteOptions) -> Alternatives:
     """Per site the forms its genes 2… select: the `fract` variants other than the configured
-    one at plain `fract` call sites, none elsewhere."""
+    one at plain `fract` call sites, then `cheap` where a rule the site calls has that form."""
+    if rewrite.adhoc:
+        return ((),) * len(search.rewritten.sites)
     configured = rewrite.fract
     others = tuple(v for v in FRACT_VARIANTS if v != configured)
-    usable = not rewrite.adhoc
-    return tuple(others if usable and s.kind == "call" and s.rule == "fract" else ()
-                 for s in search.sites)
+    out: list[tuple[SiteForm | None, ...]] = []
+    for s in search.rewritten.sites:
+        forms = others if s.kind == "call" and s.rule == "fract" else ()
+        if any(CHEAP in variants_of(r) for r in _helper_rules(s)):
+            forms = (*forms, CHEAP)
+        out.append(forms)
+    return tuple(out)
+
+
+def cheap_genomes(alternatives: Alternatives) -> tuple[Genome, ...]:
+    """Every site with a cheap form at it, the others replaced; and the others kept."""
+    cheap = [2 + a.index(CHEAP) if CHEAP in a else None for a in alternatives]
+    if all(g is None for g in cheap):
+        return ()
+    genomes = (tuple(1 if g is None else g for g in cheap),
+               tuple(0 if g is None else g for g in cheap))
+    return tuple(dict.fromkeys(genomes))
 
 
 def choice_counts(alternatives: Alternatives) -> tuple[int, ...]:
@@ -94,7 +132,7 @@ def choice_counts(alternatives: Alternatives) -> tuple[int, ...]:
 
 
 def assignment(genome: Sequence[int], alternatives: Alternatives
-               ) -> tuple[tuple[int, FractVariant | None], ...]:
+               ) -> tuple[tuple[int, SiteForm | None], ...]:
     """The per-site variants a genome selects (`RewriteOptions.site_fract`)."""
     return tuple((i, alternatives[i][g - 2]) for i, g in enumerate(genome) if g >= 2)
 

@@ -210,11 +210,12 @@ def genetic_search(n_sites: int, fitness: Callable[[Genome], float],
                    max_exhaustive: int | None = None,
                    on_step: StepHook | None = None, *,
                    choices: Sequence[int] | None = None,
-                   cost: CostFn | None = None) -> GeneticResult:
+                   cost: CostFn | None = None,
+                   seeds: Sequence[Genome] = ()) -> GeneticResult:
     """Minimize `fitness` over genomes of `n_sites` genes, gene i taking `choices[i]` values
-    (default 2: bits); `cost` breaks ties. `on_step(done, total)` reports progress: once with
-    done = 0 when the plan (exhaustive or not) is known, then per genome enumerated or
-    generation evolved."""
+    (default 2: bits); `cost` breaks ties; `seeds` are evaluated first, beside the none- and
+    all-replaced genomes. `on_step(done, total)` reports progress: once with done = 0 when the
+    plan (exhaustive or not) is known, then per genome enumerated or generation evolved."""
     start = time.monotonic()
     log = SearchLog()
     deadline = start + options.budget_s if options.budget_s is not None else None
@@ -227,7 +228,7 @@ def genetic_search(n_sites: int, fitness: Callable[[Genome], float],
     limit = budget_evals if max_exhaustive is None else max_exhaustive
     report = on_step or (lambda done, total: None)
     try:
-        for genome in baselines:
+        for genome in (*baselines, *(_genome(g, values) for g in seeds)):
             fit(genome)
         if _exhaustive_fits(values, limit, fit, start):
             log.exhaustive = True

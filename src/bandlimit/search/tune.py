@@ -54,6 +54,7 @@ from bandlimit.search.budget import (
     CostBound,
     CostModel,
     ParetoPoint,
+    cheap_genomes,
     choice_counts,
     choose_within,
     genome_rewrite,
@@ -309,7 +310,8 @@ def _search(n: int, train: ChoiceObjective, liveness: SiteLiveness, options: Tun
         ga = genetic_search(n, space.budgeted or train, genetic,
                             on_step=lambda d, t: report.update(d, t),
                             choices=choice_counts(space.alternatives) if model else None,
-                            cost=model.estimate if model else None)
+                            cost=model.estimate if model else None,
+                            seeds=cheap_genomes(space.alternatives) if model else ())
         stopped = ga.log.stopped_early
         clock.lap("genetic")
         best = ga.best

@@ -1,0 +1,6 @@
+// bl_floor_cheap_dx(x, w): d/dx of bl_floor_cheap: (jumps inside the box) / (box width).
+T bl_floor_cheap_dx(T x, T w) {
+    T u = fract(x);
+    T h = clamp(1.73205080757 * w, 1e-30, 0.5);
+    return (floor(u + h) - floor(u - h)) * (0.5 / h);
+}
