@@ -8,6 +8,7 @@ import json
 import sys
 import time
 
+from bandlimit.back.glsl import EmitOptions, emit_program
 from bandlimit.front.glsl import load_shader
 from bandlimit.render.cost import shader_cost
 from bandlimit.search.budget import CostBound
@@ -22,12 +23,13 @@ for name in names:
     start = time.monotonic()
     path = builtin_path(name)
     assert path is not None
-    r = tune(load_shader(path), TuneOptions(
+    r = tune(program, TuneOptions(
         GeneticOptions(population=20, generations=4, restarts=1), SimplexOptions(restarts=4),
         budget_s=30, resolution=64, gt_spp=256, cost=CostBound(max_cost_16spp=0.25)),
         textures=textures_for(name))
     cost = shader_cost(r.glsl)  # the written output, counted on its own
-    supersampled = shader_cost(path.read_text(), 16).ops
+    program = load_shader(path)
+    supersampled = shader_cost(emit_program(program, EmitOptions(as_kind="shade")), 16).ops
     l2 = r.errors["tuned" if any(r.genome) else "none"].train  # the original where it fell back
     print(json.dumps({"shader": name, "genome": "".join(str(int(g)) for g in r.genome),
                       "l2": l2, "l2_16spp": r.errors["16spp"].train, "ops": cost.ops,

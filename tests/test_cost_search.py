@@ -108,9 +108,9 @@ def test_alternatives_compile_to_the_variant_helpers() -> None:
     search = compile_program(program, CompileOptions(search_variant=True, as_shade=True))
     alternatives = site_alternatives(search, RewriteOptions())
     rules = [s.rule for s in search.sites]
-    assert alternatives[rules.index("fract")] == ("box", "tent", "fourier")
-    assert alternatives[rules.index("step")] == ()
-    assert choice_counts(alternatives) == tuple(5 if r == "fract" else 2 for r in rules)
+    assert alternatives[rules.index("fract")] == ("box", "tent", "fourier", "cheap")
+    assert alternatives[rules.index("step")] == ("cheap",)
+    assert choice_counts(alternatives) == tuple(6 if r == "fract" else 3 for r in rules)
     model = _model(program)
     genome = tuple(2 if r == "fract" else 0 for r in rules)  # fract as its box variant
     text = compile_program(program, model.compile_options(genome)).glsl

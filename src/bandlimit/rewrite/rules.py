@@ -264,7 +264,7 @@ RULES: tuple[Rule, ...] = (
     # SPIR-V counts).
     _rule("fract_cheap", "x", "the box of half-width h = min(√3·w, ½): "
           "a + J·(½ + (1 − J − 2a)/4h), u = fract(x), n = floor(u + h), J = n − floor(u − h) "
-          "(the jumps inside), a = u − n; within 0.06 of the Gaussian's", original=og.fract,
+          "(the jumps inside), a = u − n; within 0.061 of the Gaussian's", original=og.fract,
           call=_FRACT, pattern="fract(x)",
           exact=False, kernel="periodic_box", variant_of="fract", cost=1.5, bounded=True,
           breaks=_unit),
@@ -273,7 +273,7 @@ RULES: tuple[Rule, ...] = (
           breaks=_unit),
     _rule("pulsetrain_cheap", "x, c", "the box of half-width h = clamp(√3·w, 10⁻³, ½): "
           "c + (S(u + h) − S(u − h))/2h, S(y) = min(f, c) − c·f, f = fract(y), u = fract(x); "
-          "within 0.12 of the Gaussian's", original=og.pulsetrain, pattern="step(fract(x), c)",
+          "within 0.122 of the Gaussian's", original=og.pulsetrain, pattern="step(fract(x), c)",
           samples=((0.0,), (0.25,), (0.5,), (0.9,), (1.0,)), exact=False,
           kernel="periodic_box", variant_of="pulsetrain", cost=2.0, breaks=_pulses),
     _rule("step_cheap", "edge, x", "smoothstep(−√5·w, √5·w, x − edge): the Epanechnikov kernel "

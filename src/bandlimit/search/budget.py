@@ -118,13 +118,17 @@ def site_alternatives(search: Result, rewrite: RewriteOptions) -> Alternatives:
 
 
 def cheap_genomes(alternatives: Alternatives) -> tuple[Genome, ...]:
-    """Every site with a cheap form at it, the others replaced; and the others kept."""
+    """Every site with a cheap form at it, the others replaced; the others kept; and only the
+    sites whose one alternative is the cheap form (steps, signs, pulse trains: no fract) cheap,
+    the rest kept (circles: the disc's edge smoothed, its cell coordinates not)."""
     cheap = [2 + a.index(CHEAP) if CHEAP in a else None for a in alternatives]
     if all(g is None for g in cheap):
         return ()
+    outer = [g if a == (CHEAP,) else None for g, a in zip(cheap, alternatives)]
     genomes = (tuple(1 if g is None else g for g in cheap),
-               tuple(0 if g is None else g for g in cheap))
-    return tuple(dict.fromkeys(genomes))
+               tuple(0 if g is None else g for g in cheap),
+               tuple(0 if g is None else g for g in outer))
+    return tuple(g for g in dict.fromkeys(genomes) if any(g))
 
 
 def choice_counts(alternatives: Alternatives) -> tuple[int, ...]:
@@ -193,10 +197,13 @@ class CostModel:
         n = len(self.alternatives)
         self.none = self.real((0,) * n)
         # Each alternative priced alone first: learnt beside other new helpers, the 512-term
-        # Fourier loop would be shared out as if it cost what they do.
+        # Fourier loop would be shared out as if it cost what they do. (Not the cheap forms:
+        # a few dozen ops each, learnt where they first appear; a real count per site would
+        # take seconds of a short budget.)
         for i, alts in enumerate(self.alternatives):
             for gene in range(2, 2 + len(alts)):
-                self.estimate(tuple(gene if j == i else 0 for j in range(n)))
+                if alts[gene - 2] != CHEAP:
+                    self.estimate(tuple(gene if j == i else 0 for j in range(n)))
 
     @staticmethod
     def of(program: Program, original_text: str, rewrite: RewriteOptions,

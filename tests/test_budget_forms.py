@@ -1,0 +1,145 @@
+"""The cheap forms of the error–cost search (issue 15's `--max-cost-16spp 0.25` acceptance):
+their distance from the exact Gaussian forms, float32 behaviour, that only the search's genes
+reach them, and that they fit the bound where the exact forms did not.
+
+Their convolution against numerical quadrature with their own kernels (the periodic box,
+Epanechnikov), the GLSL helpers against the numpy references on the grid and the float32
+corners are the table-driven tests' (`test_rules_reference.py`, `test_helpers_glsl.py`)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from bandlimit.back.glsl import EmitOptions, emit_program
+from bandlimit.back.glsl.validate import emitted_errors
+from bandlimit.compiler import CompileOptions, compile_program
+from bandlimit.front.glsl import load_shader
+from bandlimit.render.cost import shader_cost
+from bandlimit.rewrite import closed_forms as cf
+from bandlimit.rewrite import periodic_forms as pf
+from bandlimit.rewrite.options import RewriteOptions
+from bandlimit.rewrite.rules import RULES, table_rule, variants_of
+from bandlimit.search.budget import cheap_genomes, genome_rewrite, site_alternatives
+from bandlimit.shaders import SUITE_A, SUITE_B, builtin_path
+
+X = np.linspace(-1.5, 1.5, 6001)  # two periods and a half, 5e-4 apart
+W = np.geomspace(1e-3, 10.0, 40)
+# the stated max |error| against the exact Gaussian form (docs/builtins.md, "Cheap forms"), and
+# what the measurement gave: each bound holds, with a few percent to spare
+STATED = {"fract_cheap": 0.062, "floor_cheap": 0.062, "pulsetrain_cheap": 0.123,
+          "step_cheap": 0.032, "sign_cheap": 0.063}
+
+
+def _worst(cheap, exact) -> float:  # type: ignore[no-untyped-def]
+    return max(float(np.abs(cheap(w) - exact(w)).max()) for w in W)
+
+
+def test_every_cheap_rule_states_its_error() -> None:
+    assert {r.name for r in RULES if r.name.endswith("_cheap")} == set(STATED)
+
+
+@pytest.mark.parametrize("name", ["fract_cheap", "floor_cheap"])
+def test_box_fract_and_floor_error_against_the_gaussian(name: str) -> None:
+    base = name.removesuffix("_cheap")
+    cheap, exact = table_rule(base, "cheap").reference, table_rule(base).reference
+    worst = _worst(lambda w: cheap(X, w), lambda w: exact(X, w))
+    assert 0.05 < worst <= STATED[name]
+    # the uncapped box (the paper's fract2) is further off: its sinc sidelobes ring
+    assert _worst(lambda w: pf.fract_box(X, w), lambda w: pf.fract(X, w)) > 0.09
+
+
+@pytest.mark.parametrize("c", [0.1, 0.25, 0.5, 0.9])
+def test_box_pulse_train_error_against_the_gaussian(c: float) -> None:
+    worst = _worst(lambda w: pf.pulsetrain_cheap(X, c, w), lambda w: pf.pulsetrain(X, c, w))
+    assert 0.1 < worst <= STATED["pulsetrain_cheap"]
+
+
+def test_smoothstep_error_against_the_gaussian() -> None:
+    z = np.linspace(-8.0, 8.0, 160001)
+    assert 0.03 < np.abs(cf.step_cheap(0.0, z, 1.0) - cf.normcdf(z)).max() <= STATED["step_cheap"]
+    assert np.abs(cf.sign_cheap(z, 1.0) - cf.sign(z, 1.0)).max() <= STATED["sign_cheap"]
+    # its kernel has the Gaussian's variance: the slope integrates to 1 with second moment w²
+    w = 0.7
+    d = np.linspace(-3.0, 3.0, 600001)
+    k = cf.step_cheap_dx(0.0, d, w)
+    step = d[1] - d[0]
+    assert abs(np.sum(k) * step - 1.0) < 1e-5 and abs(np.sum(k * d * d) * step - w * w) < 1e-5
+
+
+def _fract_cheap_f32(x: np.ndarray, w: float) -> np.ndarray:
+    """bl_fract_cheap's arithmetic in float32, operation by operation."""
+    f = np.float32
+    x = x.astype(f)
+    u = x - np.floor(x)
+    h = np.clip(f(1.73205080757) * f(w), f(1e-30), f(0.5))
+    n = np.floor(u + h)
+    j = n - np.floor(u - h)
+    a = u - n
+    return a + j * (f(0.5) + (f(1.0) - j - f(2.0) * a) * (f(0.25) / h))
+
+
+@pytest.mark.parametrize("w", [0.0, 1e-7, 1e-5, 1e-3, 0.1, 0.4, 1e3])
+def test_box_fract_has_no_cancellation_in_float32(w: float) -> None:
+    """The J-form needs no narrow-width branch: at every width, and |x| up to 1e4, float32
+    holds it to 1e-7 (the difference-of-integrals form loses all digits as h → 0)."""
+    x = np.random.default_rng(0).uniform(-1e4, 1e4, 100000).astype(np.float32)
+    x[:4] = (0.0, 1.0, -1e4, 1e4)  # jumps: the value there is ½ at any width > 0
+    got = _fract_cheap_f32(x, w)
+    assert np.isfinite(got).all()
+    assert np.abs(got - pf.fract_cheap(x.astype(np.float64), w)).max() < 1e-7
+
+
+def test_only_the_search_reaches_the_cheap_forms() -> None:
+    """Default outputs never call a cheap helper; the global fract option does not either."""
+    for name in (*SUITE_A, "checker1", *SUITE_B):
+        path = builtin_path(name)
+        assert path is not None
+        program = load_shader(path)
+        for rewrite in (RewriteOptions(), RewriteOptions(fract="box")):
+            text = compile_program(program, CompileOptions(rewrite=rewrite, as_shade=True)).glsl
+            assert "_cheap" not in text, name
+
+
+def test_alternatives_offer_cheap_where_a_helper_has_it() -> None:
+    assert variants_of("fract") == ("fourier", "box", "tent", "cheap")
+    assert variants_of("step") == ("cheap",) and variants_of("abs") == ()
+    program = load_shader(builtin_path("checker2"))  # type: ignore[arg-type]
+    search = compile_program(program, CompileOptions(search_variant=True, as_shade=True))
+    alternatives = site_alternatives(search, RewriteOptions())
+    rules = [s.rule for s in search.sites]
+    assert rules == ["fract", "step", "fract", "step", "product", "product"]
+    assert alternatives[1] == ("cheap",) and alternatives[4] == ()
+    assert alternatives[0][-1] == "cheap"
+    assert cheap_genomes(alternatives) == ((5, 2, 5, 2, 1, 1), (5, 2, 5, 2, 0, 0),
+                                           (0, 2, 0, 2, 0, 0))
+    assert site_alternatives(search, RewriteOptions(adhoc=True)) == ((),) * 6
+
+
+# (shader, its cheap genome with the other sites kept: fits 1/4 of 16 spp; the exact form's
+# count as a bar it must beat)
+FITS = [("ridges", (5,), "bl_fract_cheap"), ("pulse", (5, 2), "bl_pulsetrain_cheap"),
+        ("checker2", (5, 2, 5, 2, 0, 0), "bl_pulsetrain_cheap"),
+        ("checker1", (2, 2, 2, 2, 0, 0), "bl_floor_cheap"),
+        ("circles1", (0, 0, 0, 0, 2), "bl_step_cheap")]
+
+
+@pytest.mark.parametrize(("name", "genome", "helper"), FITS, ids=[f[0] for f in FITS])
+def test_cheap_genomes_fit_a_quarter_of_16spp_and_validate(name: str, genome: tuple[int, ...],
+                                                            helper: str) -> None:
+    program = load_shader(builtin_path(name))  # type: ignore[arg-type]
+    rewrite = RewriteOptions()
+    search = compile_program(program, CompileOptions(rewrite=rewrite, search_variant=True,
+                                                     as_shade=True))
+    alternatives = site_alternatives(search, rewrite)
+    options = CompileOptions(rewrite=genome_rewrite(rewrite, genome, alternatives),
+                             sites=tuple(i for i, g in enumerate(genome) if g), as_shade=True)
+    result = compile_program(program, options)
+    assert f"{helper}(" in result.glsl and "exp(" not in result.glsl
+    assert emitted_errors(result.glsl, program, EmitOptions(as_kind="shade")) == []
+    original = emit_program(program, EmitOptions(as_kind="shade"))
+    bound = 0.25 * shader_cost(original, 16).ops
+    exact = compile_program(program, CompileOptions(as_shade=True)).glsl
+    assert shader_cost(result.glsl).ops <= bound < shader_cost(exact).ops
+    # the report says what the cheap form is: an approximation
+    assert not any(s.exact for s in result.sites if genome[s.index] >= 2)
