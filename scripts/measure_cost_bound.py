@@ -23,12 +23,12 @@ for name in names:
     start = time.monotonic()
     path = builtin_path(name)
     assert path is not None
+    program = load_shader(path)
     r = tune(program, TuneOptions(
         GeneticOptions(population=20, generations=4, restarts=1), SimplexOptions(restarts=4),
         budget_s=30, resolution=64, gt_spp=256, cost=CostBound(max_cost_16spp=0.25)),
         textures=textures_for(name))
     cost = shader_cost(r.glsl)  # the written output, counted on its own
-    program = load_shader(path)
     supersampled = shader_cost(emit_program(program, EmitOptions(as_kind="shade")), 16).ops
     l2 = r.errors["tuned" if any(r.genome) else "none"].train  # the original where it fell back
     print(json.dumps({"shader": name, "genome": "".join(str(int(g)) for g in r.genome),

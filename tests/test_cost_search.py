@@ -117,7 +117,7 @@ def test_alternatives_compile_to_the_variant_helpers() -> None:
     assert "bl_fract_box(" in text and "bl_fract(" not in text
     assert model.real(genome) == shader_cost(text).ops
     # each alternative alone was counted for real when the model was made: its estimate is exact
-    assert model.counted >= 1 + 3 and model.estimate(genome) == model.real(genome)
+    assert model.counted >= 1 + 4 and model.estimate(genome) == model.real(genome)
     fourier = tuple(4 if r == "fract" else 0 for r in rules)
     assert model.estimate(fourier) == model.real(fourier) > 10 * model.real(genome)
 

@@ -197,13 +197,12 @@ class CostModel:
         n = len(self.alternatives)
         self.none = self.real((0,) * n)
         # Each alternative priced alone first: learnt beside other new helpers, the 512-term
-        # Fourier loop would be shared out as if it cost what they do. (Not the cheap forms:
-        # a few dozen ops each, learnt where they first appear; a real count per site would
-        # take seconds of a short budget.)
+        # Fourier loop would be shared out as if it cost what they do, and a cheap step learnt
+        # beside bl_fract_moments as if it cost half of that (circles1: its 35-op genome was
+        # estimated over the bound and never rendered).
         for i, alts in enumerate(self.alternatives):
             for gene in range(2, 2 + len(alts)):
-                if alts[gene - 2] != CHEAP:
-                    self.estimate(tuple(gene if j == i else 0 for j in range(n)))
+                self.estimate(tuple(gene if j == i else 0 for j in range(n)))
 
     @staticmethod
     def of(program: Program, original_text: str, rewrite: RewriteOptions,
