@@ -8,13 +8,15 @@ corners are the table-driven tests' (`test_rules_reference.py`, `test_helpers_gl
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
 from bandlimit.back.glsl import EmitOptions, emit_program
-from bandlimit.back.glsl.validate import emitted_errors
 from bandlimit.compiler import CompileOptions, compile_program
 from bandlimit.front.glsl import load_shader
+from bandlimit.glslang import errors
 from bandlimit.render.cost import shader_cost
 from bandlimit.rewrite import closed_forms as cf
 from bandlimit.rewrite import periodic_forms as pf
@@ -90,6 +92,7 @@ def test_box_fract_has_no_cancellation_in_float32(w: float) -> None:
     assert np.abs(got - pf.fract_cheap(x.astype(np.float64), w)).max() < 1e-7
 
 
+@pytest.mark.slow
 def test_only_the_search_reaches_the_cheap_forms() -> None:
     """Default outputs never call a cheap helper; the global fract option does not either."""
     for name in (*SUITE_A, "checker1", *SUITE_B):
@@ -136,7 +139,10 @@ def test_cheap_genomes_fit_a_quarter_of_16spp_and_validate(name: str, genome: tu
                              sites=tuple(i for i, g in enumerate(genome) if g), as_shade=True)
     result = compile_program(program, options)
     assert f"{helper}(" in result.glsl and "exp(" not in result.glsl
-    assert emitted_errors(result.glsl, program, EmitOptions(as_kind="shade")) == []
+    # the output passes the validator (as the goldens are checked: shade_bl(p) in a main)
+    wrapped = ("#version 330\n" + compile_program(program, replace(options, as_shade=False)).glsl
+               + "out vec4 o;\nvoid main() { o = vec4(shade_bl(gl_FragCoord.xy), 1.0); }\n")
+    assert errors(wrapped) == []
     original = emit_program(program, EmitOptions(as_kind="shade"))
     bound = 0.25 * shader_cost(original, 16).ops
     exact = compile_program(program, CompileOptions(as_shade=True)).glsl

@@ -16,7 +16,8 @@ def test_names_are_unique_and_looked_up() -> None:
     assert rule("floor").helper == "bl_floor" and rule("floor").derivative_helper == "bl_floor_dx"
     with pytest.raises(KeyError, match="nonesuch"):
         rule("nonesuch")
-    assert {r.name for r in rules_for_builtin("fract")} == {"fract", "fract_fourier", "fract_box", "fract_tent"}
+    assert {r.name for r in rules_for_builtin("fract")} == {"fract", "fract_fourier", "fract_box", "fract_tent",
+                                                          "fract_cheap"}
     assert rule(DEFAULT_FRACT).helper == "bl_fract"
     assert [r.name for r in rules_for_builtin("clamp")] == ["saturate", "clamp"]  # first match wins
 
