@@ -17,7 +17,8 @@ Conventions every rule follows:
   the smooth argument is affine in the spatial input; `step(edge, x)` is the exception, exact
   for any affine `x − edge` with w its footprint.
 - `kernel` is the kernel the reference convolves with: `"gaussian"` (exact rules and the
-  truncated Fourier `fract`), `"box"` or `"tent"` (the paper's fract2, fract3). `tolerance` is
+  truncated Fourier `fract`), `"box"` or `"tent"` (the paper's fract2, fract3),
+  `"periodic_box"` or `"epanechnikov"` (the error–cost search's cheap forms). `tolerance` is
   the reference's max abs error against numerical convolution with that kernel.
 - `cost` is the helper's GPU time relative to the plain built-in (or the original pattern),
   measured by `scripts/bench_helpers.py` on llvmpipe (256×256, 64 calls per pixel, w
@@ -26,7 +27,8 @@ Conventions every rule follows:
 - `helper is None` marks a linear rule: the band-limited value is the original applied to
   the band-limited arguments (identity, mix with constant t).
 - The first record whose `call` matches a call wins (`saturate` before `clamp`); the fract
-  variants are picked by the `fract` option, never by matching.
+  variants are picked by the `fract` option, and the `_cheap` variants of fract, floor, the
+  pulse train, step and sign by the error–cost search per site, never by matching.
 """
 
 from __future__ import annotations
