@@ -108,16 +108,16 @@ def test_alternatives_compile_to_the_variant_helpers() -> None:
     search = compile_program(program, CompileOptions(search_variant=True, as_shade=True))
     alternatives = site_alternatives(search, RewriteOptions())
     rules = [s.rule for s in search.sites]
-    assert alternatives[rules.index("fract")] == ("box", "tent", "fourier")
-    assert alternatives[rules.index("step")] == ()
-    assert choice_counts(alternatives) == tuple(5 if r == "fract" else 2 for r in rules)
+    assert alternatives[rules.index("fract")] == ("box", "tent", "fourier", "cheap")
+    assert alternatives[rules.index("step")] == ("cheap",)
+    assert choice_counts(alternatives) == tuple(6 if r == "fract" else 3 for r in rules)
     model = _model(program)
     genome = tuple(2 if r == "fract" else 0 for r in rules)  # fract as its box variant
     text = compile_program(program, model.compile_options(genome)).glsl
     assert "bl_fract_box(" in text and "bl_fract(" not in text
     assert model.real(genome) == shader_cost(text).ops
     # each alternative alone was counted for real when the model was made: its estimate is exact
-    assert model.counted >= 1 + 3 and model.estimate(genome) == model.real(genome)
+    assert model.counted >= 1 + 4 and model.estimate(genome) == model.real(genome)
     fourier = tuple(4 if r == "fract" else 0 for r in rules)
     assert model.estimate(fourier) == model.real(fourier) > 10 * model.real(genome)
 
