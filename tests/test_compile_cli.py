@@ -101,3 +101,19 @@ def test_verification_draws_with_the_uniforms_given(tmp_path: Path,
     assert "not given" not in captured.err and "gl_FragColor = shade_bl(vUv, dFdx(vUv)" in \
         out.read_text()
     assert main(["compile", str(src), "-o", str(out), "--uniform", "nosuch=1"]) == 2
+
+
+def test_verification_draws_on_the_geometry_given(tmp_path: Path,
+                                                  capsys: pytest.CaptureFixture[str]) -> None:
+    # a UV material verified on the shipped mesh: its wide views are large enough to cover
+    # the knot's tube (at 20² none is covered fully)
+    src, out = tmp_path / "m.frag", tmp_path / "m_bl.frag"
+    src.write_text(SCALED_MATERIAL)
+    assert main(["compile", str(src), "-o", str(out), "--uniform", "scale=96,12",
+                 "--geometry", "torusknot.obj"]) == 0
+    captured = capsys.readouterr()
+    assert "verified on 3 views of the torusknot.obj at 128² and 10 at 48²" in captured.out
+    assert "cannot verify" not in captured.err and "shade_bl(vUv" in out.read_text()
+    with pytest.raises(SystemExit) as exited:  # argparse's refusal: usage and exit 2
+        main(["compile", str(src), "-o", str(out), "--geometry", "nosuch.obj"])
+    assert exited.value.code == 2 and "no mesh file 'nosuch.obj'" in capsys.readouterr().err

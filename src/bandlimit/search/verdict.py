@@ -6,6 +6,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -121,7 +122,9 @@ def verification_report(v: VerifiedResult) -> str:
     if v.verdict is None:
         return f"not verified ({v.skipped})"
     d, o = v.verdict, v.options
-    lines = [(f"verified on {len(o.views)} views at {o.resolution}² and {len(o.wide_views)} at "
+    where = "" if o.geometry == "plane" else f" of the {Path(o.geometry).name}"
+    lines = [(f"verified on {len(o.views)} views{where} at {o.resolution}² and "
+              f"{len(o.wide_views)} at "
               f"{o.wide_resolution}², {o.gt_spp}-spp ground truth "
               f"({d.device}): {d.renders} renders, {v.timings.get('verify', 0.0):.2f} s"),
              (f"  L2 original 1 spp {_l2(d.original)}, every chosen site {_l2(d.compiled)}, "

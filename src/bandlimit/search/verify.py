@@ -103,6 +103,9 @@ def verification_views(resolution: int, views: tuple[tuple[float, float, float],
     return tuple(View(yaw_deg=y, pitch_deg=pitch, height=h * scale) for y, pitch, h in views)
 
 
+OBJECT_WIDE_RESOLUTION = 48  # the wide views' size on an object or a mesh
+
+
 @dataclass(frozen=True)
 class VerifyOptions:
     resolution: int = 128
@@ -368,6 +371,10 @@ def verified_compile(program: Program, options: CompileOptions = CompileOptions(
         return _skipped(compiled, VerifyOptions(), "--no-verify", None, timings)
     if verify.geometry == "plane":
         verify = replace(verify, geometry=verification_geometry(program))
+    if verify.geometry != "plane" and verify.wide_resolution < OBJECT_WIDE_RESOLUTION:
+        # an object's wide views frame the whole object: at 20² a thin one (the torus knot's
+        # tube) covers no pixel fully, and there is nothing to score
+        verify = replace(verify, wide_resolution=OBJECT_WIDE_RESOLUTION)
     chosen = sorted(s.index for s in compiled.sites if s.chosen)
     if options.search_variant:
         return _skipped(compiled, verify, "search variant", None, timings)
@@ -381,7 +388,8 @@ def verified_compile(program: Program, options: CompileOptions = CompileOptions(
         bench = _bench(program, compiled, search, verify, options.rewrite.sigma, context, uniforms,
                        stand_in_textures(program, textures), cache, timings, analyses,
                        options.rewrite.shutter)
-    except (BandlimitError, ShaderCompileError, moderngl.Error) as exc:
+    except (BandlimitError, ShaderCompileError, moderngl.Error, ValueError) as exc:
+        # ValueError: a view's ground truth covers no pixel fully (an object out of frame)
         reason = _first_line(exc)
         return _skipped(compiled, verify, reason,
                         f"cannot verify the output ({reason}); wrote it unverified", timings)
