@@ -13,7 +13,7 @@ says `entry: vec3 shade(vec2 p)` — no choosing among them — and rewrites eac
 (`--scale`: 128 × 16 puts about 16 units of p on each world unit of the torus knot's length
 and of its girth, so features of period 1 are a few pixels wide at 96²). Each material is
 compiled as `bandlimit compile` does (the drop-in, verified on the plane: `verified_compile`;
-`--no-verify` skips that), both outputs (verified and every site replaced) are validated with
+`--no-verify` skips that; `--verify-on-mesh` verifies on the mesh, as `compile --geometry MESH`), both outputs (verified and every site replaced) are validated with
 glslangValidator as three.js compiles them (`THREE_FRAGMENT_PRELUDE`), and both are scored on
 the mesh: L2 against the jittered ground truth over covered pixels, beside 1 spp and 16 spp
 (`render.evaluate.evaluate`, no timing); "ours" is the verified one. Prints a table and the
@@ -73,6 +73,9 @@ def main() -> int:
     parser.add_argument("--mesh", default=str(MESH))
     parser.add_argument("--no-verify", dest="verify", action="store_false",
                         help="score the unverified output as ours (`compile --no-verify`)")
+    parser.add_argument("--verify-on-mesh", action="store_true",
+                        help="verify on the mesh (`compile --geometry MESH`), not the plane")
+    parser.add_argument("--only", default="", help="only these shaders (names, comma-separated)")
     parser.add_argument("--out", type=Path)
     parser.add_argument("--json", type=Path)
     args = parser.parse_args()
@@ -82,15 +85,19 @@ def main() -> int:
     rows = []
     print(f"{'shader':<28} {'valid':>5} {'L2 1spp':>8} {'L2 16spp':>8} {'L2 ours':>8} "
           f"{'all sites':>8} {'ours/1spp':>9} {'s':>5}")
+    only = {n for n in args.only.split(",") if n}
     for path in corpus_shaders(args.count):
         name = path.stem
+        if only and name not in only:
+            continue
         text = material(path.read_text(), name, (sx, sy))
         if args.out:
             args.out.mkdir(parents=True, exist_ok=True)
             (args.out / f"{name}.glsl").write_text(text)
         start = time.monotonic()
         program = parse_shader(text, f"{name}.glsl")
-        verified = verified_compile(program, verify=VerifyOptions() if args.verify else None)
+        verify = VerifyOptions(geometry=args.mesh if args.verify_on_mesh else "plane")
+        verified = verified_compile(program, verify=verify if args.verify else None)
         every_site = verified.unverified.glsl
         found = errors(THREE_FRAGMENT_PRELUDE + verified.glsl)
         found += errors(THREE_FRAGMENT_PRELUDE + every_site)
