@@ -13,7 +13,8 @@ says `entry: vec3 shade(vec2 p)` — no choosing among them — and rewrites eac
 (`--scale`: 128 × 16 puts about 16 units of p on each world unit of the torus knot's length
 and of its girth, so features of period 1 are a few pixels wide at 96²). Each material is
 compiled as `bandlimit compile` does (the drop-in, verified on the plane: `verified_compile`;
-`--no-verify` skips that; `--verify-on-mesh` verifies on the mesh, as `compile --geometry MESH`), both outputs (verified and every site replaced) are validated with
+`--no-verify` skips that; `--verify-on-mesh` verifies on the mesh, as `compile --geometry
+MESH`), both outputs (verified and every site replaced) are validated with
 glslangValidator as three.js compiles them (`THREE_FRAGMENT_PRELUDE`), and both are scored on
 the mesh: L2 against the jittered ground truth over covered pixels, beside 1 spp and 16 spp
 (`render.evaluate.evaluate`, no timing); "ours" is the verified one. Prints a table and the
