@@ -69,18 +69,45 @@ def fade_live(gain: Node) -> Node:
     return ir.binary("gt", gain, ir.fconst(FADE_THRESHOLD))
 
 
+def gabor_live(alpha: Node, jx: Node, jy: Node) -> Node:
+    """Whether a Gabor kernel `exp(−α|d|²)·cos(k·d + φ)` under the footprint `S = jx jxᵀ +
+    jy jyᵀ` of `d` still shows: its filtered amplitude is at most `det(I + 2αS)^(−½)`
+    (`bl_gabor`; the other factors are ≤ 1), so it is below `FADE_THRESHOLD` once
+    `det(I + 2αS) = 1 + 2α tr S + 4α² det[jx jy]²` exceeds `FADE_THRESHOLD⁻²`."""
+    x, y = (lambda v: ir.swizzle(v, (0,))), (lambda v: ir.swizzle(v, (1,)))
+    trace = ir.add(ir.call("dot", [jx, jx]), ir.call("dot", [jy, jy]))
+    cross = ir.sub(ir.mul(x(jx), y(jy)), ir.mul(y(jx), x(jy)))
+    two_alpha = ir.mul(ir.fconst(2.0), alpha)
+    det = ir.add(ir.add(ir.fconst(1.0), ir.mul(two_alpha, trace)),
+                 ir.mul(ir.mul(two_alpha, two_alpha), ir.mul(cross, cross)))
+    return ir.binary("lt", det, ir.fconst(FADE_THRESHOLD ** -2))
+
+
 @dataclass(frozen=True)
 class NoiseCap:
     """A noise value, its standard deviation (inf: unknown) and, for a lattice noise that
-    fades, its lattice coordinate and frequency (`rewrite/noise.py`)."""
+    fades, its lattice coordinate and frequency (`rewrite/noise.py`); for a Gabor noise, the
+    envelope `α` and offset `d` of each of its kernels (it fades where they all have)."""
 
     node: Node
     std: float
     lattice: Node | None = None
     frequency: float = 0.0
+    kernels: tuple[tuple[Node, Node], ...] = ()
+
+
+def _unsigned(dx: Node | None, dy: Node | None) -> tuple[Node | None, Node | None]:
+    """Slopes `sign(x)·a`, `sign(x)·b` (an `abs`, `derivatives.py`) without the common sign:
+    it squares away in the width (except where x is exactly 0), and computing it costs x."""
+    if (dx is None or dy is None or dx.op != Op.MUL or dy.op != Op.MUL
+            or dx.args[0] is not dy.args[0] or dx.args[0].op != Op.CALL
+            or dx.args[0].attr != "sign"):
+        return dx, dy
+    return _unsigned(dx.args[1], dy.args[1])
 
 
 def _hypot(dx: Node | None, dy: Node | None, like: Node) -> Node:
+    dx, dy = _unsigned(dx, dy)
     terms = [ir.mul(d, d) for d in (dx, dy) if d is not None]
     if not terms:
         return ir.const(0.0, like.type)
@@ -124,7 +151,7 @@ class JacobianFootprint:
         if dx is None and dy is None:
             return
         live = (fade_live(fade_gain(self.width(cap.lattice), cap.frequency))
-                if cap.lattice is not None else None)  # before this node's slopes change
+                if cap.lattice is not None else self._gabor_live(cap))  # before slopes change
         if math.isfinite(cap.std):
             width = _hypot(dx, dy, node)
             width = width if self.sigma == 1.0 else ir.mul(width, ir.fconst(self.sigma))
@@ -137,6 +164,21 @@ class JacobianFootprint:
             dx = branch(live, dx, ir.const(0.0, dx.type)) if dx is not None else None
             dy = branch(live, dy, ir.const(0.0, dy.type)) if dy is not None else None
         self.dx.memo[node], self.dy.memo[node] = dx, dy
+
+    def _gabor_live(self, cap: NoiseCap) -> Node | None:
+        """Whether any kernel of a Gabor noise still shows (`gabor_live` on each distinct
+        envelope and footprint: the kernels of one layer share one)."""
+        conds: dict[Node, None] = {}
+        for alpha, d in cap.kernels:
+            jx, jy = (ir.const(0.0, d.type) if s is None else s
+                      for s in (self.dx.of(d), self.dy.of(d)))
+            if self.sigma != 1.0:
+                jx, jy = ir.mul(jx, ir.fconst(self.sigma)), ir.mul(jy, ir.fconst(self.sigma))
+            conds[gabor_live(alpha, jx, jy)] = None
+        live: Node | None = None
+        for c in conds:
+            live = c if live is None else ir.binary("or", live, c)
+        return live
 
     def gradient(self, node: Node) -> tuple[Node | None, Node | None]:
         return self.dx.of(node), self.dy.of(node)

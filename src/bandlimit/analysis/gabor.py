@@ -15,6 +15,7 @@ Write the kernel so that these factors form one product (e.g. `w * exp(...) * co
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import bandlimit.ir as ir
@@ -190,3 +191,26 @@ def gabor_kernels(root: Node, point: Node) -> list[GaborKernel]:
                 found[n] = kernel
     inner = {a for n in found for a in n.args if a in found}
     return [k for n, k in found.items() if n not in inner]
+
+
+def kernel_sum(root: Node, point: Node, varies: Callable[[Node], bool]) -> list[GaborKernel]:
+    """The kernels of `root` when it is a sum of them: every varying node on the way down is a
+    kernel, a sum or difference, or a product or quotient by something constant over a cell
+    (so where every kernel is 0 the value is constant). Empty otherwise."""
+    cell = _Cell(point)
+    kernels = {k.node: k for k in gabor_kernels(root, point)}
+    stack, seen = [root], set()
+    while stack:
+        n = stack.pop()
+        if n in seen or n in kernels or not varies(n):
+            continue
+        seen.add(n)
+        if n.op in (Op.ADD, Op.SUB, Op.NEG):
+            stack.extend(n.args)
+        elif n.op in (Op.MUL, Op.DIV) and cell.constant(n.args[-1]):
+            stack.append(n.args[0])
+        elif n.op == Op.MUL and cell.constant(n.args[0]):
+            stack.append(n.args[1])
+        else:
+            return []
+    return list(kernels.values())

@@ -30,7 +30,7 @@ from types import MappingProxyType
 from bandlimit.analysis.candidates import Site
 from bandlimit.analysis.dependence import input_dependence
 from bandlimit.analysis.footprint import Footprint, NoiseCap, ScreenInputs, make_footprint
-from bandlimit.analysis.gabor import gabor_kernels
+from bandlimit.analysis.gabor import gabor_kernels, kernel_sum
 from bandlimit.analysis.lattice import NoiseStats, calibrate, lattice_noises
 from bandlimit.analysis.ranges import value_ranges
 from bandlimit.analysis.value_structure import ValueStructure, value_structure
@@ -95,7 +95,9 @@ def analyse(root: Node, point: Node, options: RewriteOptions,
              else {})
     cells = zero_slope(root, options, structure, dependence)
     fades = _fading(root, point, options, calls, dependence, hashed) if stats and calls else {}
-    caps = tuple(NoiseCap(n, s.std, fades.get(n), s.frequency) for n, s in stats.items())
+    kernels = _gabor_layers(root, point, options, stats, fades, dependence)
+    caps = tuple(NoiseCap(n, s.std, fades.get(n), s.frequency, kernels.get(n, ()))
+                 for n, s in stats.items())
     footprint = make_footprint(options.footprint, screen, options.sigma, cells, caps)
     table = site_table(root, point, options, calls, dependence, footprint, structure, ranges)
     modelled = (options.moments and options.footprint == "jacobian" and not options.table1_only
@@ -125,6 +127,24 @@ def _fading(root: Node, point: Node, options: RewriteOptions,
     found = lattice_noises(root, point, calls, lambda n: bool(dependence[n]), exclude=gabor,
                            hashed=hashed)
     return {f.node: f.lattice for f in found}
+
+
+def _gabor_layers(root: Node, point: Node, options: RewriteOptions,
+                  stats: Mapping[Node, NoiseStats], fades: Mapping[Node, Node],
+                  dependence: Mapping[Node, frozenset[int]]
+                  ) -> dict[Node, tuple[tuple[Node, Node], ...]]:
+    """The (α, d) of the kernels of each Gabor noise whose value is a sum of kernels and so
+    fades with them (`gabor.kernel_sum`)."""
+    if not options.gabor:
+        return {}
+    out: dict[Node, tuple[tuple[Node, Node], ...]] = {}
+    for n in stats:
+        if n in fades:
+            continue
+        kernels = kernel_sum(n, point, lambda m: bool(dependence.get(m, True)))
+        if kernels:
+            out[n] = tuple((k.alpha, k.d) for k in kernels)
+    return out
 
 
 def _midpoint(ranges: Mapping[Node, Interval], n: Node) -> float:

@@ -24,17 +24,25 @@ filter their kernels the same way). `S = σ²(JₓJₓᵀ + J_yJ_yᵀ)` from the
 the screen axes (derivatives almost everywhere: the impulse positions are constant over a
 cell), times the site's coefficient squared; under the paper's footprint `S` is diagonal,
 `diag(w_s², w_t²)`. `bl_gabor(μ, α, k, φ, jx, jy)` takes the two scaled slope vectors.
+Its value is at most `det(I + 2αS)^(−½)` in magnitude (the other factors are ≤ 1), so a kernel
+whose `det(I + 2αS)` exceeds `FADE_THRESHOLD⁻²` is 0 and costs nothing: a real branch
+(`analysis/footprint.gabor_live`) around `K · bl_gabor(...)`, its hashes and offsets. The
+kernels of one layer of Gabor noise share `α` and the slopes of `d` (those of the layer's
+coordinate), so they share one condition and one `if`; the layer's own footprint slopes
+(what a palette lookup of the noise is smoothed by) are zero where it has faded and sit in the
+same `if` (`NoiseCap.kernels`), as a lattice octave's do.
 """
 
 from __future__ import annotations
 
 import bandlimit.ir as ir
 from bandlimit.analysis.candidates import Site
-from bandlimit.analysis.footprint import fade_gain, fade_live
+from bandlimit.analysis.footprint import fade_gain, fade_live, gabor_live
 from bandlimit.analysis.gabor import GaborKernel
 from bandlimit.analysis.lattice import LatticeNoise, calibrate
 from bandlimit.ir import Node
 from bandlimit.ir.build import branch
+from bandlimit.ir.ops import Op
 from bandlimit.rewrite.context import RewriteContext
 
 
@@ -58,15 +66,19 @@ def _slopes(lim: RewriteContext, site: Site, d: Node) -> tuple[Node, Node]:
     scale = ir.mul(lim.switches.coefficient(site), ir.fconst(lim.options.sigma))
     zero = ir.const(0.0, ir.VEC2)
     dx, dy = lim.slopes(d)
+    if scale.op == Op.CONST and scale.attr == (1.0,):
+        # the footprint's own slope nodes: the fade of the noise's slopes (`NoiseCap.kernels`)
+        # then tests the very condition the kernels do, and shares their `if`
+        return (dx if dx is not None else zero, dy if dy is not None else zero)
     return (ir.mul(dx, scale) if dx is not None else zero,
             ir.mul(dy, scale) if dy is not None else zero)
 
 
 def gabor_kernel(lim: RewriteContext, site: Site, kernel: GaborKernel) -> Node:
-    """K · bl_gabor(d, α, k, φ, jx, jy)."""
+    """K · bl_gabor(d, α, k, φ, jx, jy); exactly 0 where the kernel has faded."""
     jx, jy = _slopes(lim, site, kernel.d)
     value = ir.helper("bl_gabor", ir.FLOAT,
                       [kernel.d, kernel.alpha, kernel.k, kernel.phase, jx, jy])
     for factor in kernel.factors:
         value = ir.mul(factor, value)
-    return value
+    return branch(gabor_live(kernel.alpha, jx, jy), value, ir.fconst(0.0))
