@@ -122,5 +122,5 @@ def test_faded_layers_cost_less_at_the_far_views() -> None:
     glsl = _compiled("noise1")
     far = dynamic_cost(glsl)
     assert far.paths > 1
-    # measured 492 of 573: at 1/1024 a layer has faded in a tenth to a fifth of the far half
+    # measured 482 of 561: at 1/1024 a layer has faded in a tenth to a fifth of the far half
     assert far.ops < 0.95 * shader_cost(glsl).ops

@@ -73,13 +73,17 @@ def gabor_live(alpha: Node, jx: Node, jy: Node) -> Node:
     """Whether a Gabor kernel `exp(−α|d|²)·cos(k·d + φ)` under the footprint `S = jx jxᵀ +
     jy jyᵀ` of `d` still shows: its filtered amplitude is at most `det(I + 2αS)^(−½)`
     (`bl_gabor`; the other factors are ≤ 1), so it is below `FADE_THRESHOLD` once
-    `det(I + 2αS) = 1 + 2α tr S + 4α² det[jx jy]²` exceeds `FADE_THRESHOLD⁻²`."""
+    `det(I + 2αS) = 1 + 2α tr S + 4α² det[jx jy]²` exceeds `FADE_THRESHOLD⁻²`. Spelled
+    term for term as `bl_gabor.glsl` computes it, so that the optimiser reuses the test's
+    values inside the kernels (an `if` the pixel takes then costs little more than before)."""
     x, y = (lambda v: ir.swizzle(v, (0,))), (lambda v: ir.swizzle(v, (1,)))
-    trace = ir.add(ir.call("dot", [jx, jx]), ir.call("dot", [jy, jy]))
+    s11 = ir.add(ir.mul(x(jx), x(jx)), ir.mul(x(jy), x(jy)))
+    s22 = ir.add(ir.mul(y(jx), y(jx)), ir.mul(y(jy), y(jy)))
     cross = ir.sub(ir.mul(x(jx), y(jy)), ir.mul(y(jx), x(jy)))
     two_alpha = ir.mul(ir.fconst(2.0), alpha)
-    det = ir.add(ir.add(ir.fconst(1.0), ir.mul(two_alpha, trace)),
-                 ir.mul(ir.mul(two_alpha, two_alpha), ir.mul(cross, cross)))
+    four_alpha2 = ir.mul(ir.mul(ir.fconst(4.0), alpha), alpha)
+    det = ir.add(ir.add(ir.fconst(1.0), ir.mul(two_alpha, ir.add(s11, s22))),
+                 ir.mul(ir.mul(four_alpha2, cross), cross))
     return ir.binary("lt", det, ir.fconst(FADE_THRESHOLD ** -2))
 
 
