@@ -124,3 +124,17 @@ def test_faded_layers_cost_less_at_the_far_views() -> None:
     assert far.paths > 1
     # measured 482 of 561: at 1/1024 a layer has faded in a tenth to a fifth of the far half
     assert far.ops < 0.95 * shader_cost(glsl).ops
+
+
+def test_a_width_drops_the_common_sign_of_an_abs() -> None:
+    # noise2's coast line: the slopes of |t| are sign(t)·∇t, and t is the unfiltered noise
+    from bandlimit.analysis.footprint import JacobianFootprint, ScreenInputs
+
+    p = ir.input_("p", ir.VEC2)
+    screen = ScreenInputs.for_input(p)
+    fp = JacobianFootprint(screen)
+    t = ir.call("sin", [ir.mul(ir.component(p, 0), ir.component(p, 1))])
+    w_abs, w = fp.width(ir.call("abs", [t])), fp.width(t)
+    assert w_abs is w  # the same node: no sign, no second copy of t
+    dx, _ = fp.gradient(ir.call("abs", [t]))
+    assert dx is not None and dx.op == "mul" and dx.args[0].attr == "sign"  # slopes keep it
