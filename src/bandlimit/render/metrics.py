@@ -44,6 +44,11 @@ def pixel_error(image: np.ndarray, reference: np.ndarray) -> np.ndarray:
     return np.sqrt(np.sum((a - b) ** 2, axis=-1))
 
 
+class NoCoverage(ValueError):
+    """A reference that covers no pixel fully: an object out of frame, or too thin to fill a
+    pixel at this resolution; there is nothing to measure."""
+
+
 def coverage_mask(reference: np.ndarray) -> np.ndarray | None:
     """The pixels that count, (height, width) bool: those `reference` covers fully (all its
     samples hit the surface), or None for a reference without coverage (every pixel)."""
@@ -52,7 +57,7 @@ def coverage_mask(reference: np.ndarray) -> np.ndarray | None:
         return None
     mask = reference[..., 3] >= np.float32(1.0 - 1e-6)
     if not mask.any():
-        raise ValueError("the reference covers no pixel fully: nothing to measure")
+        raise NoCoverage("the reference covers no pixel fully: nothing to measure")
     return np.asarray(mask)
 
 

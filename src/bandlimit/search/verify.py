@@ -42,7 +42,7 @@ from bandlimit.inputs import TIME_UNIFORMS, role_of
 from bandlimit.ir.program import Program
 from bandlimit.render.context import device_name, gl_context
 from bandlimit.render.groundtruth import GroundTruthCache, ground_truth
-from bandlimit.render.metrics import nonfinite_pixels
+from bandlimit.render.metrics import NoCoverage, nonfinite_pixels
 from bandlimit.render.quad import ShaderCompileError, UniformValue
 from bandlimit.render.sampling import Renderer
 from bandlimit.render.scene import GeometryName, View, training_scene
@@ -388,8 +388,7 @@ def verified_compile(program: Program, options: CompileOptions = CompileOptions(
         bench = _bench(program, compiled, search, verify, options.rewrite.sigma, context, uniforms,
                        stand_in_textures(program, textures), cache, timings, analyses,
                        options.rewrite.shutter)
-    except (BandlimitError, ShaderCompileError, moderngl.Error, ValueError) as exc:
-        # ValueError: a view's ground truth covers no pixel fully (an object out of frame)
+    except (BandlimitError, ShaderCompileError, moderngl.Error, NoCoverage) as exc:
         reason = _first_line(exc)
         return _skipped(compiled, verify, reason,
                         f"cannot verify the output ({reason}); wrote it unverified", timings)
@@ -401,7 +400,7 @@ def verified_compile(program: Program, options: CompileOptions = CompileOptions(
         names = ", ".join(f"'{n}'" for n in unset)
         return replace(decided, warnings=decided.warnings + (
             f"verified with uniform {names} at 0 (not given): give the values the host sets "
-            "with --uniform NAME=V",))
+            "with --uniform NAME=V (the API: `uniforms=`)",))
     return decided
 
 
