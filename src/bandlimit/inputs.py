@@ -1,7 +1,7 @@
 """Per-pixel inputs a host gives a fragment shader, and how our scenes bind them.
 
 Two tables, in one place so that every scene (the plane, the sphere, hyperboloid and torus of
-`render/scene.py`; a mesh later) extends them rather than re-deciding:
+`render/scene.py`, a triangle mesh) extends them rather than re-deciding:
 
 - `THREE_FRAGMENT_UNIFORMS`: what three.js injects before a `ShaderMaterial` fragment shader
   (`WebGLProgram`'s fragment prefix). Such a shader uses them undeclared; the front end
@@ -9,7 +9,7 @@ Two tables, in one place so that every scene (the plane, the sphere, hyperboloid
 - `role_of` and `PLANE`: a varying's *role* (uv, position, normal) from its name and type,
   and, per role, the GLSL expressions of its value and screen derivatives on the plane, in
   the plane's coordinate `p` and its derivatives `dpdx`, `dpdy` (vec2; `render/wrapper.py`);
-  `OBJECT`, the same on the analytic objects, read from the wrapper's surface record (so a
+  `OBJECT`, the same on the objects and meshes, read from the wrapper's surface record (so a
   solid texture `shade(vec3 p)` draws on a sphere at its hit points, `vNormal` is its normal).
 
 A varying with no role, or a role the scene does not bind, has no value to render with: the
@@ -103,8 +103,7 @@ SURFACE_RECORD = "blr_a"
 OBJECT: Mapping[Role, Binding] = {
     role: Binding(f"{SURFACE_RECORD}.{role}", f"{SURFACE_RECORD}.d{role}dx",
                   f"{SURFACE_RECORD}.d{role}dy")
-    for role in ("position", "normal")} | {
-    "uv": Binding(f"{SURFACE_RECORD}.uv", f"{SURFACE_RECORD}.duvdx", f"{SURFACE_RECORD}.duvdy")}
+    for role in ("uv", "position", "normal")}
 
 SCENE_BINDINGS: Mapping[str, Mapping[Role, Binding]] = {
     "plane": PLANE, "sphere": OBJECT, "hyperboloid": OBJECT, "torus": OBJECT,

@@ -59,6 +59,7 @@ from bandlimit.search.verdict import (
     verification_report,
     warnings_of,
 )
+from bandlimit.shadertoy import INPUTS
 from bandlimit.textures import generated_texture
 
 ContextFactory = Callable[[], moderngl.Context]
@@ -407,7 +408,6 @@ def verified_compile(program: Program, options: CompileOptions = CompileOptions(
 def _unset_uniforms(program: Program, uniforms: Mapping[str, UniformValue] | None) -> list[str]:
     """The numeric uniforms verification draws at 0: neither given, nor time-like (drawn at
     several times), nor Shadertoy's inputs (given still-frame values), nor samplers."""
-    from bandlimit.shadertoy import INPUTS
     given = set(uniforms or ()) | set(TIME_UNIFORMS) | set(INPUTS)
     return [u.name for u in program.uniforms
             if u.name not in given and u.type.scalar in ("float", "int", "uint")]
