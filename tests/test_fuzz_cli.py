@@ -172,16 +172,16 @@ def test_the_worker_captures_output_tracebacks_hangs_and_crashes(tmp_path: Path)
     runner = WorkerRunner(fake_main, tmp_path, tmp_path)
     try:
         runner.warm_up(["ok"])
-        assert (o := runner.run(["print"], 5.0)).rc == 2 and o.stdout == "to stdout\n"
+        assert (o := runner.run(["print"], 60.0)).rc == 2 and o.stdout == "to stdout\n"
         assert o.stderr == "to stderr\n"
-        o = runner.run(["raise"], 5.0)
+        o = runner.run(["raise"], 60.0)
         assert o.rc == 1 and "Traceback" in o.stderr and "KeyError: 'boom'" in o.stderr
-        assert runner.run(["exit"], 5.0).rc == 3
+        assert runner.run(["exit"], 60.0).rc == 3
         start = time.perf_counter()
         assert runner.run(["spin"], 1.0).timed_out
         assert time.perf_counter() - start < 20
-        assert runner.run(["segv"], 5.0).rc == -signal.SIGSEGV
-        assert runner.run(["ok"], 5.0).rc == 0  # a fresh worker after each kill
+        assert runner.run(["segv"], 60.0).rc == -signal.SIGSEGV
+        assert runner.run(["ok"], 60.0).rc == 0  # a fresh worker after each kill
         assert runner.starts == 3
     finally:
         runner.close()

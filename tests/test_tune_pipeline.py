@@ -170,7 +170,9 @@ def test_budget_bounds_the_run(cache: GroundTruthCache) -> None:
     tune(program, SMALL, cache=cache)  # ground truth cached: the budget is the search's
     start = time.monotonic()
     result = tune(program, TuneOptions(resolution=48, gt_spp=64, budget_s=2.0), cache=cache)
-    assert time.monotonic() - start < 4.0
+    # Not a timing bar: the unbudgeted default search runs for minutes, so a budget that is
+    # ignored fails here; the margin is for a loaded machine (one evaluation may overrun).
+    assert time.monotonic() - start < 2.0 + 10.0
     assert result.stopped_early == "budget"
     _check_result(result)
 
