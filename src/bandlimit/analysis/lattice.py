@@ -158,20 +158,59 @@ def _cover(node: Node, covered: set[Node]) -> None:
             stack.extend(n.args)
 
 
-def _lattice_of(node: Node, point: Node, floors: list[Node],
-                varies: Callable[[Node], bool]) -> Node | None:
-    """The one lattice coordinate of a candidate's cell floors, if its value depends on the input
-    only through it and interpolates inside the cell (not a function of the cell alone)."""
-    bases = {_base(f.args[0], varies) for f in floors}
-    if len(bases) != 1:
+def _affine_in(n: Node, x: Node, varies: Callable[[Node], bool]) -> bool:
+    """Whether `n` is an affine function of `x` (sums, constant multiples and quotients,
+    dots with constants, picks and constructions of `x` and of constants)."""
+    if n is x or not varies(n):
+        return True
+    if n.op in (Op.ADD, Op.SUB, Op.NEG, Op.SWIZZLE, Op.CONSTRUCT):
+        return all(_affine_in(a, x, varies) for a in n.args)
+    if n.op == Op.MUL or n.op == Op.CALL and n.attr == "dot" and len(n.args) == 2:
+        a, b = n.args
+        return (not varies(a) and _affine_in(b, x, varies)
+                or not varies(b) and _affine_in(a, x, varies))
+    if n.op == Op.DIV:
+        return not varies(n.args[1]) and _affine_in(n.args[0], x, varies)
+    return False
+
+
+def _skewed_lattice(floors: list[Node], argument: Node | None,
+                    varies: Callable[[Node], bool]) -> Node | None:
+    """The call's argument when every cell floor is of an affine map of it: simplex noise's
+    skewed cells `floor(v + dot(v, vec2(K1)))` (no one coordinate is floored, but the noise is
+    stationary in `v`, which is what its fade is measured in)."""
+    if argument is None or not floors:
         return None
-    lattice = bases.pop()
-    if lattice.type.scalar != "float" or _reaches(node, point, lambda n: n is lattice):
-        return None  # depends on the input other than through the lattice coordinate
+    return argument if all(_affine_in(f.args[0], argument, varies) for f in floors) else None
+
+
+def _interpolates(node: Node, point: Node, lattice: Node, floors: list[Node]) -> bool:
+    """Whether `node` depends on the input only through `lattice` and on `lattice` other than
+    through the cell floors (an interpolation inside the cell, not a function of the cell)."""
+    if lattice.type.scalar != "float":
+        return False
+    if lattice is not point and _reaches(node, point, lambda n: n is lattice):
+        return False  # depends on the input other than through the lattice coordinate
     floor_set = set(floors)
-    if not _reaches(node, lattice, lambda n: n in floor_set):
-        return None  # a function of the cell alone (a hash), not an interpolation inside it
-    return lattice
+    return _reaches(node, lattice, lambda n: n in floor_set)
+
+
+def _lattice_of(node: Node, point: Node, floors: list[Node], varies: Callable[[Node], bool],
+                argument: Node | None = None) -> Node | None:
+    """The one lattice coordinate of a candidate's cell floors — the one floored coordinate, else
+    (`_skewed_lattice`) the call's `argument` — if the value interpolates over it."""
+    bases = {_base(f.args[0], varies) for f in floors}
+    candidates = [bases.pop()] if len(bases) == 1 else []
+    skewed = _skewed_lattice(floors, argument, varies)
+    if skewed is not None and skewed not in candidates:
+        candidates.append(skewed)
+    return next((c for c in candidates if _interpolates(node, point, c, floors)), None)
+
+
+def _argument(call: InlinedCall, varies: Callable[[Node], bool]) -> Node | None:
+    """The call's one varying argument (None: none or several)."""
+    varying = [a for a in call.args if a is not None and varies(a)]
+    return varying[0] if len(varying) == 1 else None
 
 
 def lattice_noises(root: Node, point: Node, calls: Mapping[Node, InlinedCall],
@@ -203,7 +242,7 @@ def lattice_noises(root: Node, point: Node, calls: Mapping[Node, InlinedCall],
         if node in covered or node in tainted:
             continue
         floors = _cell_floors(node, hashed, varies, toward_floors)
-        lattice = _lattice_of(node, point, floors, varies)
+        lattice = _lattice_of(node, point, floors, varies, _argument(call, varies))
         if lattice is None:
             continue
         found.append(LatticeNoise(node, lattice, call.name))
