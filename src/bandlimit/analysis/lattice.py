@@ -174,14 +174,15 @@ def _affine_in(n: Node, x: Node, varies: Callable[[Node], bool]) -> bool:
     return False
 
 
-def _skewed_lattice(floors: list[Node], argument: Node | None,
+def _skewed_lattice(cell: Node, argument: Node | None,
                     varies: Callable[[Node], bool]) -> Node | None:
-    """The call's argument when every cell floor is of an affine map of it: simplex noise's
-    skewed cells `floor(v + dot(v, vec2(K1)))` (no one coordinate is floored, but the noise is
-    stationary in `v`, which is what its fade is measured in)."""
-    if argument is None or not floors:
+    """The call's argument when the one floored coordinate is an affine map of it: simplex
+    noise's skewed cells `floor(v + dot(v, vec2(K1)))` (the floored coordinate is not the one
+    the noise is stationary in, `v`, which is what its fade is measured in). One floored
+    coordinate, not several: an fBm's octaves are each affine in the fBm's argument too."""
+    if argument is None or not _affine_in(cell, argument, varies):
         return None
-    return argument if all(_affine_in(f.args[0], argument, varies) for f in floors) else None
+    return argument
 
 
 def _interpolates(node: Node, point: Node, lattice: Node, floors: list[Node]) -> bool:
@@ -200,16 +201,19 @@ def _lattice_of(node: Node, point: Node, floors: list[Node], varies: Callable[[N
     """The one lattice coordinate of a candidate's cell floors — the one floored coordinate, else
     (`_skewed_lattice`) the call's `argument` — if the value interpolates over it."""
     bases = {_base(f.args[0], varies) for f in floors}
-    candidates = [bases.pop()] if len(bases) == 1 else []
-    skewed = _skewed_lattice(floors, argument, varies)
-    if skewed is not None and skewed not in candidates:
-        candidates.append(skewed)
+    if len(bases) != 1:
+        return None
+    cell = bases.pop()
+    skewed = _skewed_lattice(cell, argument, varies)
+    candidates = [cell] if skewed is None or skewed is cell else [cell, skewed]
     return next((c for c in candidates if _interpolates(node, point, c, floors)), None)
 
 
-def _argument(call: InlinedCall, varies: Callable[[Node], bool]) -> Node | None:
-    """The call's one varying argument (None: none or several)."""
-    varying = [a for a in call.args if a is not None and varies(a)]
+def _argument(call: InlinedCall, varies: Callable[[Node], bool],
+              present: Collection[Node]) -> Node | None:
+    """The call's one varying argument among the `present` nodes (None: none or several; an
+    argument the function never reads is not in the DAG)."""
+    varying = [a for a in call.args if a is not None and a in present and varies(a)]
     return varying[0] if len(varying) == 1 else None
 
 
@@ -242,7 +246,7 @@ def lattice_noises(root: Node, point: Node, calls: Mapping[Node, InlinedCall],
         if node in covered or node in tainted:
             continue
         floors = _cell_floors(node, hashed, varies, toward_floors)
-        lattice = _lattice_of(node, point, floors, varies, _argument(call, varies))
+        lattice = _lattice_of(node, point, floors, varies, _argument(call, varies, position))
         if lattice is None:
             continue
         found.append(LatticeNoise(node, lattice, call.name))

@@ -19,7 +19,8 @@ discrete distribution, or it is left alone (`rewrite/sites.py`, `rewrite/discret
 Hashes are data (the structural recogniser here, whatever the constants): a *hash output* is a
 varying, piecewise-constant value made by scrambling piecewise-constant inputs — a rounding or
 `fract`/`mod` of a non-integer piecewise value (`fract(cell * 0.1031)`, `mod289`'s
-`floor(x / 289)`, `fract(sin(dot(c, k)) * 43758.5453)`) — plus the
+`floor(x / 289)`, `fract(sin(dot(c, k)) * 43758.5453)`), or `mod` of a nonlinear integer
+polynomial by a large constant (`permute`'s `mod((34x + 1)·x, 289)`) — plus the
 hashes `lattice.py` knows (big multipliers, integer casts, table lookups). Whatever feeds a hash
 (`hashed`) is never smoothed, and the cell ids (`cells`: the roundings of a non-piecewise value
 that feed a hash) have slope 0 in the footprint.
@@ -168,14 +169,49 @@ def _keeps_integers(n: Node) -> bool:
     return n.op == Op.CALL and n.attr == "mod" and _integer_constant(n.args[1])
 
 
-def _is_hash(n: Node, kinds: Mapping[Node, Structure]) -> bool:
+HASH_MODULUS = 16.0  # |M| from which `mod(P(i), M)` of a nonlinear integer polynomial scrambles
+
+
+def _degree(n: Node, kinds: Mapping[Node, Structure], memo: dict[Node, int]) -> int:
+    """The polynomial degree of a node in its varying leaves (any non-polynomial op is one)."""
+    known = memo.get(n)
+    if known is not None:
+        return known
+    if kinds[n] == Structure.UNIFORM:
+        degree = 0
+    elif n.op == Op.MUL:
+        degree = sum(_degree(a, kinds, memo) for a in n.args)
+    elif n.op in (Op.ADD, Op.SUB, Op.NEG, Op.SWIZZLE, Op.CONSTRUCT):
+        degree = max(_degree(a, kinds, memo) for a in n.args)
+    else:
+        degree = 1
+    memo[n] = degree
+    return degree
+
+
+def _polynomial_hash(n: Node, kinds: Mapping[Node, Structure], memo: dict[Node, int]) -> bool:
+    """`mod(P(i), M)`: simplex and Perlin noise's `permute`, `mod((34i + 1)·i, 289)`. An integer
+    polynomial mod M is periodic in each argument with a period dividing M, so a linear one
+    (`mod(i + j, 2)`, a checker) or a small M (`mod(i², 2) = mod(i, 2)`, a parity) is a pattern
+    the discrete rules do exactly; a nonlinear one mod a large M is a per-cell random value."""
+    if n.attr != "mod" or len(n.args) != 2 or kinds[n.args[0]] != Structure.INTEGER:
+        return False
+    modulus = n.args[1]
+    return (modulus.op == Op.CONST and not modulus.type.is_array
+            and all(abs(float(v)) >= HASH_MODULUS for v in modulus.attr)
+            and _degree(n.args[0], kinds, memo) >= 2)
+
+
+def _is_hash(n: Node, kinds: Mapping[Node, Structure], memo: dict[Node, int]) -> bool:
     """A scrambling of piecewise-constant values: a rounding or fract/mod of a non-integer
-    piecewise value. (`sin`/`cos` of a cell id alone is not one: `0.5 + 0.5·cos(id + c)`, a
-    colour per cell, is smooth in the id, and the envelope smooths it well.)"""
+    piecewise value, or a nonlinear integer polynomial mod a large constant (`memo`: the
+    polynomial degrees seen). (`sin`/`cos` of a cell id alone is not one:
+    `0.5 + 0.5·cos(id + c)`, a colour per cell, is smooth in the id, and the envelope smooths
+    it well.)"""
     if n.op != Op.CALL or not n.args or kinds[n] == Structure.UNIFORM:
         return False
     return ((n.attr in ROUNDINGS or n.attr in ("fract", "mod"))
-            and kinds[n.args[0]] == Structure.PIECEWISE)
+            and kinds[n.args[0]] == Structure.PIECEWISE or _polynomial_hash(n, kinds, memo))
 
 
 def _closure_below(order: list[Node], roots: set[Node]) -> set[Node]:
@@ -193,7 +229,8 @@ def value_structure(root: Node, dependence: Dependence) -> ValueStructure:
     kinds: dict[Node, Structure] = {}
     for n in order:
         kinds[n] = _kind(n, kinds, bool(dependence.get(n, frozenset({0}))))
-    hashes = {n for n in order if _is_hash(n, kinds)} | set(hash_nodes(root))
+    degrees: dict[Node, int] = {}
+    hashes = {n for n in order if _is_hash(n, kinds, degrees)} | set(hash_nodes(root))
     hashed = (_closure_below(order, hashes) | set(hashed_nodes(root))) - {
         n for n in order if kinds[n] == Structure.UNIFORM}
     cells = {n for n in hashed if n.op == Op.CALL and n.attr in ROUNDINGS
