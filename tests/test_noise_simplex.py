@@ -191,8 +191,8 @@ def test_the_fade_against_sampling_under_the_gaussian_kernel(source: str) -> Non
     for w in WIDTHS:
         model = math.exp(-2.0 * math.pi**2 * stats.frequency**2 * w * w)
         gain, err, best, unfiltered, flat = _sampled_gain(noise, stats.mean[0], w, rng)
-        # measured (2D | 3D): the sampled gain is 0.95, 0.81, 0.46, 0.17, 0.03 | 0.96, 0.86,
-        # 0.58, 0.29, 0.09 at these widths; the Gaussian model's is within 0.09 of it
+        # measured (2D | 3D): the sampled gain is 0.95, 0.81, 0.45, 0.15, 0.03 | 0.96, 0.85,
+        # 0.55, 0.24, 0.08 at these widths; the Gaussian model's is within 0.093 of it
         assert abs(model - gain) < 0.1, (w, model, gain)
         # close to the best scalar fade, and better than either the plain noise or its mean
         assert err <= 1.15 * best + 1e-3, (w, err, best)
