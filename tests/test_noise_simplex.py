@@ -71,8 +71,8 @@ def test_linear_short_period_and_continuous_mods_are_not_hashes(body: str) -> No
 
 def _simplex2(spelling: str, m: float = 289.0, a: float = 34.0, b: float = 1.0) -> str:
     """2D simplex noise (skewed cells, three corners, (0.5 − r²)⁴ kernels), four octaves."""
-    return _hash_prelude(spelling, m, a, b, "vec3") + f"""
-float simplex(vec2 v) {{
+    return _hash_prelude(spelling, m, a, b, "vec3") + """
+float simplex(vec2 v) {
     vec2 i = floor(v + dot(v, vec2(0.366025404)));
     vec2 x0 = v - i + dot(i, vec2(0.211324865));
     vec2 o = x0.x > x0.y ? vec2(1.0, 0.0) : vec2(0.0, 1.0);
@@ -88,18 +88,18 @@ float simplex(vec2 v) {{
     w = w * w;
     return 130.0 * dot(w, vec3(gx.x * x0.x + gy.x * x0.y, gx.y * x1.x + gy.y * x1.y,
                                gx.z * x2.x + gy.z * x2.y));
-}}
-vec3 shade(vec2 p) {{
+}
+vec3 shade(vec2 p) {
     float f = 0.0;
     float amp = 0.5;
     vec2 q = p * 1.5;
-    for (int k = 0; k < 4; k++) {{
+    for (int k = 0; k < 4; k++) {
         f += amp * simplex(q);
         q = q * 2.03 + 1.7;
         amp *= 0.5;
-    }}
+    }
     return mix(vec3(0.1, 0.2, 0.4), vec3(0.9, 0.9, 1.0), 0.5 + 0.5 * f);
-}}
+}
 """
 
 
