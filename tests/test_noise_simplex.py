@@ -153,6 +153,16 @@ def test_simplex_noise_is_one_noise_site_per_octave(source: str, octaves: int) -
     assert all(f.lattice.type.n in (2, 3) and f.lattice.op != Op.CALL for f in found)
 
 
+def test_a_shape_that_reads_its_argument_beside_a_simplex_noise_is_not_the_noise() -> None:
+    # a ring with a noisy border: `shape` hashes the floor of an affine map of its argument
+    # too, but reads the argument itself (`length`), so only the inner call is noise
+    source = _simplex2("builtin").split("vec3 shade(vec2 p)")[0] + """
+float shape(vec2 v) { return smoothstep(0.3, 0.31, length(v) + 0.1 * simplex(v * 4.0)); }
+vec3 shade(vec2 p) { return vec3(shape(p - 0.5)); }
+"""
+    assert [f.function for f in _noises(source)] == ["simplex"]
+
+
 WIDTHS = (0.05, 0.1, 0.2, 0.35, 0.6)
 
 

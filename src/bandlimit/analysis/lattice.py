@@ -158,30 +158,48 @@ def _cover(node: Node, covered: set[Node]) -> None:
             stack.extend(n.args)
 
 
-def _affine_in(n: Node, x: Node, varies: Callable[[Node], bool]) -> bool:
-    """Whether `n` is an affine function of `x` (sums, constant multiples and quotients,
-    dots with constants, picks and constructions of `x` and of constants)."""
-    if n is x or not varies(n):
-        return True
+def _affine_step(n: Node, affine: Callable[[Node], bool],
+                 varies: Callable[[Node], bool]) -> bool:
+    """Whether `n` is an affine op of affine arguments (sums, constant multiples and quotients,
+    dots with constants, picks and constructions)."""
     if n.op in (Op.ADD, Op.SUB, Op.NEG, Op.SWIZZLE, Op.CONSTRUCT):
-        return all(_affine_in(a, x, varies) for a in n.args)
+        return all(affine(a) for a in n.args)
     if n.op == Op.MUL or n.op == Op.CALL and n.attr == "dot" and len(n.args) == 2:
         a, b = n.args
-        return (not varies(a) and _affine_in(b, x, varies)
-                or not varies(b) and _affine_in(a, x, varies))
+        return not varies(a) and affine(b) or not varies(b) and affine(a)
     if n.op == Op.DIV:
-        return not varies(n.args[1]) and _affine_in(n.args[0], x, varies)
+        return not varies(n.args[1]) and affine(n.args[0])
     return False
 
 
-def _skewed_lattice(cell: Node, argument: Node | None,
+def _affine_nodes(order: list[Node], x: Node, varies: Callable[[Node], bool]) -> set[Node]:
+    """The varying nodes of `order` (arguments first) that are affine functions of `x`."""
+    affine: set[Node] = {x}
+    for n in order:
+        if varies(n) and _affine_step(n, lambda a: a in affine or not varies(a), varies):
+            affine.add(n)
+    return affine
+
+
+def _skewed_lattice(node: Node, cell: Node, argument: Node | None,
                     varies: Callable[[Node], bool]) -> Node | None:
-    """The call's argument when the one floored coordinate is an affine map of it: simplex
-    noise's skewed cells `floor(v + dot(v, vec2(K1)))` (the floored coordinate is not the one
-    the noise is stationary in, `v`, which is what its fade is measured in). One floored
-    coordinate, not several: an fBm's octaves are each affine in the fBm's argument too."""
-    if argument is None or not _affine_in(cell, argument, varies):
+    """The call's argument `v` when the one floored coordinate is an affine map of it and the
+    value reads `v` only through such maps that are floored or offset by the cell: simplex
+    noise's skewed cells `floor(v + dot(v, vec2(K1)))` and corner offsets `v − i + …` (the
+    floored coordinate is not the one the noise is stationary in, `v`, which is what its fade
+    is measured in). Not a function that draws a noise of `v` and also reads `v` itself
+    (`length(v)`, `atan(v.y, v.x)`: a shape with a noisy border), nor one of several floored
+    coordinates (an fBm's octaves are each affine in the fBm's argument too)."""
+    if argument is None:
         return None
+    affine = _affine_nodes(topological(node), argument, varies)
+    if cell not in affine:
+        return None
+    for n in topological(node):
+        if n in affine or n.op == Op.CALL and n.attr == "floor":
+            continue
+        if any(a in affine for a in n.args) and not _affine_step(n, lambda a: True, varies):
+            return None  # reads an affine map of `v` other than as a cell or an offset
     return argument
 
 
@@ -204,7 +222,7 @@ def _lattice_of(node: Node, point: Node, floors: list[Node], varies: Callable[[N
     if len(bases) != 1:
         return None
     cell = bases.pop()
-    skewed = _skewed_lattice(cell, argument, varies)
+    skewed = _skewed_lattice(node, cell, argument, varies)
     candidates = [cell] if skewed is None or skewed is cell else [cell, skewed]
     return next((c for c in candidates if _interpolates(node, point, c, floors)), None)
 
