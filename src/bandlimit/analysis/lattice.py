@@ -158,20 +158,81 @@ def _cover(node: Node, covered: set[Node]) -> None:
             stack.extend(n.args)
 
 
-def _lattice_of(node: Node, point: Node, floors: list[Node],
-                varies: Callable[[Node], bool]) -> Node | None:
-    """The one lattice coordinate of a candidate's cell floors, if its value depends on the input
-    only through it and interpolates inside the cell (not a function of the cell alone)."""
+def _affine_step(n: Node, affine: Callable[[Node], bool],
+                 varies: Callable[[Node], bool]) -> bool:
+    """Whether `n` is an affine op of affine arguments (sums, constant multiples and quotients,
+    dots with constants, picks and constructions)."""
+    if n.op in (Op.ADD, Op.SUB, Op.NEG, Op.SWIZZLE, Op.CONSTRUCT):
+        return all(affine(a) for a in n.args)
+    if n.op == Op.MUL or n.op == Op.CALL and n.attr == "dot" and len(n.args) == 2:
+        a, b = n.args
+        return not varies(a) and affine(b) or not varies(b) and affine(a)
+    if n.op == Op.DIV:
+        return not varies(n.args[1]) and affine(n.args[0])
+    return False
+
+
+def _affine_nodes(order: list[Node], x: Node, varies: Callable[[Node], bool]) -> set[Node]:
+    """The varying nodes of `order` (arguments first) that are affine functions of `x`."""
+    affine: set[Node] = {x}
+    for n in order:
+        if varies(n) and _affine_step(n, lambda a: a in affine or not varies(a), varies):
+            affine.add(n)
+    return affine
+
+
+def _skewed_lattice(node: Node, cell: Node, argument: Node | None,
+                    varies: Callable[[Node], bool]) -> Node | None:
+    """The call's argument `v` when the one floored coordinate is an affine map of it and the
+    value reads `v` only through such maps that are floored or offset by the cell: simplex
+    noise's skewed cells `floor(v + dot(v, vec2(K1)))` and corner offsets `v − i + …` (the
+    floored coordinate is not the one the noise is stationary in, `v`, which is what its fade
+    is measured in). Not a function that draws a noise of `v` and also reads `v` itself
+    (`length(v)`, `atan(v.y, v.x)`: a shape with a noisy border), nor one of several floored
+    coordinates (an fBm's octaves are each affine in the fBm's argument too)."""
+    if argument is None:
+        return None
+    affine = _affine_nodes(topological(node), argument, varies)
+    if cell not in affine:
+        return None
+    for n in topological(node):
+        if n in affine or n.op == Op.CALL and n.attr == "floor":
+            continue
+        if any(a in affine for a in n.args) and not _affine_step(n, lambda a: True, varies):
+            return None  # reads an affine map of `v` other than as a cell or an offset
+    return argument
+
+
+def _interpolates(node: Node, point: Node, lattice: Node, floors: list[Node]) -> bool:
+    """Whether `node` depends on the input only through `lattice` and on `lattice` other than
+    through the cell floors (an interpolation inside the cell, not a function of the cell)."""
+    if lattice.type.scalar != "float":
+        return False
+    if lattice is not point and _reaches(node, point, lambda n: n is lattice):
+        return False  # depends on the input other than through the lattice coordinate
+    floor_set = set(floors)
+    return _reaches(node, lattice, lambda n: n in floor_set)
+
+
+def _lattice_of(node: Node, point: Node, floors: list[Node], varies: Callable[[Node], bool],
+                argument: Node | None = None) -> Node | None:
+    """The one lattice coordinate of a candidate's cell floors — the one floored coordinate, else
+    (`_skewed_lattice`) the call's `argument` — if the value interpolates over it."""
     bases = {_base(f.args[0], varies) for f in floors}
     if len(bases) != 1:
         return None
-    lattice = bases.pop()
-    if lattice.type.scalar != "float" or _reaches(node, point, lambda n: n is lattice):
-        return None  # depends on the input other than through the lattice coordinate
-    floor_set = set(floors)
-    if not _reaches(node, lattice, lambda n: n in floor_set):
-        return None  # a function of the cell alone (a hash), not an interpolation inside it
-    return lattice
+    cell = bases.pop()
+    skewed = _skewed_lattice(node, cell, argument, varies)
+    candidates = [cell] if skewed is None or skewed is cell else [cell, skewed]
+    return next((c for c in candidates if _interpolates(node, point, c, floors)), None)
+
+
+def _argument(call: InlinedCall, varies: Callable[[Node], bool],
+              present: Collection[Node]) -> Node | None:
+    """The call's one varying argument among the `present` nodes (None: none or several; an
+    argument the function never reads is not in the DAG)."""
+    varying = [a for a in call.args if a is not None and a in present and varies(a)]
+    return varying[0] if len(varying) == 1 else None
 
 
 def lattice_noises(root: Node, point: Node, calls: Mapping[Node, InlinedCall],
@@ -203,7 +264,7 @@ def lattice_noises(root: Node, point: Node, calls: Mapping[Node, InlinedCall],
         if node in covered or node in tainted:
             continue
         floors = _cell_floors(node, hashed, varies, toward_floors)
-        lattice = _lattice_of(node, point, floors, varies)
+        lattice = _lattice_of(node, point, floors, varies, _argument(call, varies, position))
         if lattice is None:
             continue
         found.append(LatticeNoise(node, lattice, call.name))
