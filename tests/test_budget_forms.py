@@ -30,7 +30,7 @@ W = np.geomspace(1e-3, 10.0, 40)
 # the stated max |error| against the exact Gaussian form (docs/builtins.md, "Cheap forms"), and
 # what the measurement gave: each bound holds, with a few percent to spare
 STATED = {"fract_cheap": 0.062, "floor_cheap": 0.062, "pulsetrain_cheap": 0.123,
-          "step_cheap": 0.032, "sign_cheap": 0.063}
+          "step_cheap": 0.032, "sign_cheap": 0.063, "smoothstep_cheap": 0.058}
 
 
 def _worst(cheap, exact) -> float:  # type: ignore[no-untyped-def]
@@ -67,6 +67,43 @@ def test_smoothstep_error_against_the_gaussian() -> None:
     k = cf.step_cheap_dx(0.0, d, w)
     step = d[1] - d[0]
     assert abs(np.sum(k) * step - 1.0) < 1e-5 and abs(np.sum(k * d * d) * step - w * w) < 1e-5
+
+
+@pytest.mark.parametrize(("e0", "e1"), [(0.0, 1.0), (0.3, 0.31), (2.0, -1.0)])
+def test_box_smoothstep_error_against_the_gaussian(e0: float, e1: float) -> None:
+    worst = _worst(lambda w: cf.smoothstep_cheap(e0, e1, X, w), lambda w: cf.smoothstep(e0, e1, X, w))
+    assert 0.045 < worst <= STATED["smoothstep_cheap"]
+
+
+def _smoothstep_cheap_f32(e0: float, e1: float, x: np.ndarray, w: float) -> np.ndarray:
+    """bl_smoothstep_cheap's arithmetic in float32, operation by operation."""
+    f = np.float32
+    x, e0_, e1_ = x.astype(f), f(e0), f(e1)
+    d = e1_ - e0_
+    ad = np.maximum(np.abs(d), f(1e-30))
+    sd = (f(2.0) * f(d >= 0) - f(1.0)) * ad
+    t = (x - e0_) / sd
+    r = np.maximum(f(1.73205080757) * f(w) / ad, f(1e-30))
+    lo = np.clip(r - t, f(0.0), f(2.0) * r)
+    hi = np.clip(t + r - f(1.0), f(0.0), f(2.0) * r)
+    length = np.maximum(f(2.0) * r - lo - hi, f(0.0))
+    c = t + f(0.5) * (lo - hi)
+    q = f(0.5) * length
+    mean = c * c * (f(3.0) - f(2.0) * c) + q * q * (f(1.0) - f(2.0) * c)
+    return (length * mean + hi) * (f(0.5) / r)
+
+
+@pytest.mark.parametrize("w", [0.0, 1e-9, 1e-6, 1e-4, 0.05, 2.0, 1e4])
+def test_box_smoothstep_has_no_cancellation_in_float32(w: float) -> None:
+    """As the box narrows the value tends to smoothstep itself in float32 too (a difference of
+    the integral t³ − t⁴/2 over 2r would be off by ~1e-7/r: 0.1 at r = 1e-6)."""
+    x = np.random.default_rng(1).uniform(-3.0, 4.0, 100000).astype(np.float32)
+    x[:4] = (0.0, 1.0, 0.5, -1e4)
+    for e0, e1 in ((0.0, 1.0), (0.3, 0.31), (2.0, -1.0)):
+        got = _smoothstep_cheap_f32(e0, e1, x, w)
+        assert np.isfinite(got).all() and (got >= 0.0).all() and (got <= 1.0 + 1e-6).all()
+        want = cf.smoothstep_cheap(e0, e1, x.astype(np.float64), w)
+        assert np.abs(got - want).max() < 2e-6, (e0, e1)
 
 
 def _fract_cheap_f32(x: np.ndarray, w: float) -> np.ndarray:

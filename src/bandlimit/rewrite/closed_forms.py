@@ -385,3 +385,45 @@ def sign_cheap(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
 
 def sign_cheap_dx(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
     return 2.0 * _smooth_density(f64(x), w)
+
+
+# --- the cheap smoothstep: smoothstep averaged over a box of std w -----------------------------
+# In t = (x − e0)/(e1 − e0) the box has half-width r = √3·w/|e1 − e0|. Of [t − r, t + r] the
+# parts below 0 and above 1 are cut off, lo = clamp(r − t, 0, 2r) and hi = clamp(t + r − 1, 0,
+# 2r); the rest, of length L = 2r − lo − hi (exactly 2r where nothing is cut) and centre
+# c = t + (lo − hi)/2, holds the cubic 3τ² − 2τ³, whose mean over a uniform of half-width
+# q = L/2 is 3c² + q² − 2c³ − 2cq². So (L·S(c, q) + hi)/2r: a mean of a polynomial, never a
+# difference of its integral (which would lose ~1e-7/r to float32 as the box narrows). No exp,
+# no branch: the error–cost search's cheap form of smoothstep.
+
+BOX_HALF = np.sqrt(3.0)
+
+
+def _smoothstep_box(e0: npt.ArrayLike, e1: npt.ArrayLike, x: npt.ArrayLike, w: npt.ArrayLike
+                    ) -> tuple[Array, Array, Array, Array, Array, Array]:
+    """(L, c, q, hi, r, d) of the box in t (above)."""
+    e0, e1, x, w = np.broadcast_arrays(f64(e0), f64(e1), f64(x), f64(w))
+    d = e1 - e0
+    ad = np.maximum(np.abs(d), TINY)
+    t = (x - e0) / np.where(d < 0.0, -ad, ad)
+    r = np.maximum(BOX_HALF * w / ad, TINY)
+    lo = np.clip(r - t, 0.0, 2.0 * r)
+    hi = np.clip(t + r - 1.0, 0.0, 2.0 * r)
+    length = np.maximum(2.0 * r - lo - hi, 0.0)
+    return length, t + 0.5 * (lo - hi), 0.5 * length, hi, r, np.where(d < 0.0, -ad, ad)
+
+
+def smoothstep_cheap(e0: npt.ArrayLike, e1: npt.ArrayLike, x: npt.ArrayLike,
+                     w: npt.ArrayLike) -> Array:
+    """smoothstep(e0, e1, x) averaged over a box of std w: (L·S(c, q) + hi)/2r (above)."""
+    length, c, q, hi, r, _ = _smoothstep_box(e0, e1, x, w)
+    mean = c * c * (3.0 - 2.0 * c) + q * q * (1.0 - 2.0 * c)
+    return (length * mean + hi) / (2.0 * r)
+
+
+def smoothstep_cheap_dx(e0: npt.ArrayLike, e1: npt.ArrayLike, x: npt.ArrayLike,
+                        w: npt.ArrayLike) -> Array:
+    """d/dx: the mean of the slope 6τ(1 − τ) over the uncut part, 6(c − c² − q²/3)·L/2r, over
+    e1 − e0 (again a polynomial mean, not a difference of values)."""
+    length, c, q, _, r, d = _smoothstep_box(e0, e1, x, w)
+    return 6.0 * (c * (1.0 - c) - q * q / 3.0) * length / (2.0 * r * d)

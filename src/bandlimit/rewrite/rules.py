@@ -286,6 +286,13 @@ RULES: tuple[Rule, ...] = (
     _rule("sign_cheap", "x", "2·smoothstep(−√5·w, √5·w, x) − 1; within 0.063 of erf",
           original=np.sign, call=CallMatch("sign"), pattern="sign(x)", exact=False,
           kernel="epanechnikov", variant_of="sign", cost=1.2, bounded=True, breaks=_at_zero),
+    _rule("smoothstep_cheap", "e0, e1, x", "smoothstep averaged over a box of half-width "
+          "r = √3·w/|e1 − e0| in t = (x − e0)/(e1 − e0): (L·(c²(3 − 2c) + q²(1 − 2c)) + hi)/2r, "
+          "hi and lo the box's parts above 1 and below 0, L = 2r − lo − hi, c = t + (lo − hi)/2, "
+          "q = L/2; within 0.058 of the Gaussian's", smooth_arg=2, original=og.smoothstep,
+          call=CallMatch("smoothstep", smooth=2, uniform=(0, 1)), pattern="smoothstep(e0, e1, x)",
+          samples=((0.0, 1.0), (-0.5, 1.5), (2.0, -1.0), (0.3, 0.31)), exact=False, kernel="box",
+          variant_of="smoothstep", cost=1.5, bounded=True, breaks=_at),
     # --- idioms of real shaders (idioms.py; docs/builtins.md, "Idioms of real shaders") -------
     idioms.idiom_rule(
         "smoothstep_edge", "e0, e1, x", "smoothstep(f + c0, f + c1, x) = S((x − e0)/(c1 − c0)) "
