@@ -75,6 +75,8 @@ class Rewritten:
     names: dict[Node, str] = field(default_factory=dict)  # user names carried to the new nodes
     # each replaced call site's node -> (the rule or pattern used, its original smoothed argument)
     applied: dict[Node, tuple[str, Node]] = field(default_factory=dict)
+    # the sites whose width (or, at a product, mean) the variance model gave (`moments.py`)
+    modelled: frozenset[int] = frozenset()
 
 
 class BandLimiter:
@@ -103,6 +105,10 @@ class BandLimiter:
         self.moving: dict[Node, tuple[Node, Node]] = {}
         self.parts: dict[Node, tuple[Node, ...]] = {}  # a helper over the shutter -> its parts
         self.moments = Moments(self, analyses.polynomials) if analyses.polynomials else None
+        # the cheap forms' own model (moments under their box), for `cheap_model` sites
+        self.cheap_moments = (Moments(self, analyses.polynomials, cheap=True)
+                              if analyses.polynomials else None)
+        self.modelled: set[int] = set()  # sites whose width or mean the variance model gives
 
     # -- the RewriteContext protocol (context.py) ----------------------------------------------
     @property
@@ -135,16 +141,27 @@ class BandLimiter:
         variance model's where it has one (`moments.py`), else the footprint — times the
         site's coefficient."""
         # a cheap form (the error–cost search's) takes the footprint: the variance model's
-        # moments cost more than the whole form (circles1: 244 of its 270 ops)
-        cheap = dict(self.options.site_fract).get(site.index) == "cheap"
-        w = self.moments.spread(original) if self.moments is not None and not cheap else None
+        # moments cost more than the whole form (circles1: 244 of its 270 ops); `cheap_model`
+        # the cheap model's width (the moments under the cheap forms' box)
+        moments = self._moments_for(site)
+        w = moments.spread(original) if moments is not None else None
         modelled = w is not None
+        if modelled:
+            self.modelled.add(site.index)
         w = self.footprint.width(original) if w is None else w
         coef = self.switches.coefficient(site)
         out = w if coef.op == Op.CONST and coef.attr == (1.0,) else ir.mul(w, coef)
         if self.clock is not None and not modelled:
             self.moving[out] = (original, coef)
         return out
+
+    def _moments_for(self, site: Site) -> Moments | None:
+        """The variance model a site takes its width or mean from under its form: the cheap
+        one for `cheap_model`, none for `cheap` (the footprint), else the exact one."""
+        form = dict(self.options.site_fract).get(site.index)
+        if form == "cheap_model":
+            return self.cheap_moments
+        return None if form == "cheap" else self.moments
 
     def helper(self, rule: str, ty: ir.Type, args: Sequence[Node], w: Node, smoothed: Node,
                site: Site | None = None) -> Node:
@@ -343,12 +360,16 @@ class BandLimiter:
         if self.options.footprint == "paper":  # Table 1: a² + w²
             w = self.width(n.args[0], site)
             return ir.add(product, ir.mul(w, w))
-        if self.moments is not None:
-            modelled = self.moments.square_mean(*n.args)
+        moments = self._moments_for(site)
+        if moments is not None:
+            modelled = moments.square_mean(*n.args)
             if modelled is not None:
-                poly = self.moments.poly(n)
+                self.modelled.add(site.index)
+                poly = moments.poly(n)
                 if poly is not None:  # a polynomial of one fract: exact for an affine argument
-                    self.record(site, MOMENT_RULES[poly.degree - 1], poly.source)
+                    # (the cheap model's box moments: recorded as the box fract, inexact)
+                    self.record(site, "fract_cheap" if moments.cheap
+                                else MOMENT_RULES[poly.degree - 1], poly.source)
                 return modelled
         joint = self.joint(a, b)  # with a shutter: factors at the same instant
         cov = self.covariance(a, b, within=joint is not None)
@@ -443,4 +464,4 @@ def band_limit(root: Node, point: Node, options: RewriteOptions, switches: Switc
         if new is not None and new in live_nodes and new.op not in (Op.CONST, Op.INPUT, Op.UNIFORM):
             new_names.setdefault(new, name)
     return Rewritten(result, analyses.screen, analyses.sites, used, live, uniforms, new_names,
-                     limiter.applied)
+                     limiter.applied, frozenset(limiter.modelled))

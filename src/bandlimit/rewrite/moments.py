@@ -46,22 +46,28 @@ from bandlimit.rewrite.distance_moments import DISTANCE_CALLS, distance_variance
 from bandlimit.rewrite.polar import ANGLE_CALLS, angle_variance
 from bandlimit.rewrite.polynomials import MAX_DEGREE, FractPolynomials, Poly
 
-__all__ = ["MAX_DEGREE", "MOMENTS_HELPER", "MOMENT_RULES", "Moments", "Poly"]
+__all__ = ["CHEAP_MOMENTS_HELPER", "MAX_DEGREE", "MOMENTS_HELPER", "MOMENT_RULES", "Moments",
+           "Poly"]
 
 # The rules of E[fract(X)^k] by power k (what the exactness table records), and the helper that
 # computes all four at once.
 MOMENT_RULES: tuple[str, ...] = ("fract", "fract_sq", "fract_cube", "fract_pow4")
 MOMENTS_HELPER = "bl_fract_moments"
+# the same four under the capped box of the cheap forms (the error–cost search's cheap model)
+CHEAP_MOMENTS_HELPER = "bl_fract_moments_cheap"
 assert len(MOMENT_RULES) == MAX_DEGREE
 
 
 class Moments:
     """Kernel means and variances of original nodes, built as IR over the rewrite; `polys` is
-    the polynomial side table of the analyses (`polynomials.py`)."""
+    the polynomial side table of the analyses (`polynomials.py`). `cheap`: the moments of
+    fract under the cheap forms' capped box (`bl_fract_moments_cheap`, no exp, no branch)
+    instead of the Gaussian's, for the error–cost search's `cheap_model` sites."""
 
-    def __init__(self, ctx: RewriteContext, polys: FractPolynomials):
+    def __init__(self, ctx: RewriteContext, polys: FractPolynomials, cheap: bool = False):
         self.lim = ctx
         self.polys = polys
+        self.cheap = cheap
         self._variance: dict[Node, Node | None] = {}
         self._powers: dict[tuple[Node, Node], Node] = {}
 
@@ -80,14 +86,20 @@ class Moments:
     def powers(self, source: Node, w: Node) -> Node:
         """`bl_fract_moments(u, w)`: the vec4 of E[fract(X)^k], k = 1..4, of a float source, with
         its slope d/du E[f^k] = k·E[f^(k−1)] − comb(u, w) (each unit jump drops f^k by 1) for
-        the derivatives that covariance terms take of it."""
+        the derivatives that covariance terms take of it. Cheap: the box's moments, whose comb
+        (jumps inside the box over its width) is 1 − bl_fract_cheap_dx."""
         key = (source, w)
         if key not in self._powers:
             u = self.lim.rebuilt(source)
-            moments = ir.helper(MOMENTS_HELPER, ir.VEC4, [u, w])
+            if self.cheap:
+                moments = ir.helper(CHEAP_MOMENTS_HELPER, ir.VEC4, [u, w])
+                comb = ir.sub(ir.fconst(1.0), ir.helper("bl_fract_cheap_dx", ir.FLOAT, [u, w]))
+            else:
+                moments = ir.helper(MOMENTS_HELPER, ir.VEC4, [u, w])
+                comb = ir.helper("bl_comb", ir.FLOAT, [u, w])
             lower = ir.construct(ir.VEC4, [ir.fconst(1.0), ir.swizzle(moments, (0, 1, 2))])
             slope = ir.sub(ir.mul(ir.const((1.0, 2.0, 3.0, 4.0), ir.VEC4), lower),
-                           ir.construct(ir.VEC4, [ir.helper("bl_comb", ir.FLOAT, [u, w])]))
+                           ir.construct(ir.VEC4, [comb]))
             self.lim.chain_rule(moments, slope, u)
             self._powers[key] = moments
         return self._powers[key]

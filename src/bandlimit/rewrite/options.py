@@ -13,7 +13,16 @@ from bandlimit.rewrite.sampled import DEFAULT_SAMPLES, check_samples
 FractVariant = Literal["fourier", "box", "tent"]
 # a site's own form (the error–cost search's genes 2…): a fract variant, or "cheap", the no-exp
 # box or smoothstep form of any rule that has one (`fract_cheap`, `floor_cheap`, ...; rules.py)
-SiteForm = Literal["fourier", "box", "tent", "cheap"]
+# over the footprint, or "cheap_model", that form over the width of the cheap variance model
+# (moments of fract under the same box, `bl_fract_moments_cheap`), and at a product site the
+# variance model models, its mean from those cheap moments
+SiteForm = Literal["fourier", "box", "tent", "cheap", "cheap_model"]
+CHEAP_FORMS = ("cheap", "cheap_model")
+
+
+def helper_form(form: str | None) -> str | None:
+    """The rule variant whose helper a site form calls (`cheap_model` calls the cheap one)."""
+    return "cheap" if form in CHEAP_FORMS else form
 
 
 @dataclass(frozen=True)

@@ -406,6 +406,34 @@ def floor_cheap_dx(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
     return 1.0 - fract_cheap_dx(x, w)
 
 
+# The variance model's moments E[fract^k], k = 1..4, under the same capped box (the error–cost
+# search's cheap variance model, `bl_fract_moments_cheap`). With u = x − round(x) the box
+# [u − h, u + h] lies in [−1, 1), where fract(X)^k = X^k + [X < 0]·D_k(X), D_k(y) = (y + 1)^k − y^k.
+# E[X^k] is the uniform's (variance e = h²/3): u, u² + e, u³ + 3ue, u⁴ + 6u²e + 9e²/5; the part
+# of the box below 0 has length L = clamp(h − u, 0, 2h), centre c = u − h + L/2 and half-width
+# q = L/2, and adds L/2h times the uniform's mean of D_k there (E[y] = c, E[y²] = c² + q²/3,
+# E[y³] = c³ + cq²). Means of polynomials only: no difference of integrals, so float32 keeps
+# them at any h (L is exactly 0 or 2h away from the jump).
+
+D_ROWS = np.array([[1.0, 0.0, 0.0, 0.0], [1.0, 2.0, 0.0, 0.0], [1.0, 3.0, 3.0, 0.0],
+                   [1.0, 4.0, 6.0, 4.0]])  # D_k(y) = Σ_j D_ROWS[k−1, j]·y^j
+
+
+def fract_moments_cheap(x: npt.ArrayLike, w: npt.ArrayLike) -> Array:
+    """(E[f], E[f²], E[f³], E[f⁴]) of f = fract(X), X uniform on the capped box of std w around
+    x, along a last axis of 4 (above)."""
+    u, w = np.broadcast_arrays(_centred(x), f64(w))
+    h = _cheap_h(w)
+    e = h * h / 3.0
+    u2 = u * u
+    m = np.stack([u, u2 + e, u * (u2 + 3.0 * e), u2 * u2 + e * (6.0 * u2 + 1.8 * e)], -1)
+    length = np.clip(h - u, 0.0, 2.0 * h)
+    q = 0.5 * length
+    c = u - h + q
+    y = np.stack([np.ones_like(c), c, c * c + q * q / 3.0, c * (c * c + q * q)], -1)
+    return m + (length / (2.0 * h))[..., None] * (y @ D_ROWS.T)
+
+
 def _pulse_ramp(y: Array, c: Array) -> Array:
     """S(y) = ∫_0^y (step(fract, c) − c) = min(f, c) − c·f, f = fract(y): periodic, bounded."""
     f = y - np.floor(y)

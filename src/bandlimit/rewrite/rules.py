@@ -45,6 +45,7 @@ from bandlimit.rewrite import distance_forms as df
 from bandlimit.rewrite import idioms
 from bandlimit.rewrite import originals as og
 from bandlimit.rewrite import periodic_forms as pf
+from bandlimit.rewrite.options import helper_form
 from bandlimit.rewrite.rule import (
     SMOOTH,
     UNIT,
@@ -286,6 +287,14 @@ RULES: tuple[Rule, ...] = (
     _rule("sign_cheap", "x", "2·smoothstep(−√5·w, √5·w, x) − 1; within 0.063 of erf",
           original=np.sign, call=CallMatch("sign"), pattern="sign(x)", exact=False,
           kernel="epanechnikov", variant_of="sign", cost=1.2, bounded=True, breaks=_at_zero),
+    # the same exact convolutions as sin and cos, less bl_reduce2pi (7 of bl_sin's 10 ops): the
+    # argument reaches the GPU's sin as the original's does (docs/builtins.md, "Cheap forms")
+    _rule("sin_cheap", "x", "sin(x)·e^{−w²/2} with sin(x) unreduced, as the original's",
+          ref="sin", original=np.sin, call=CallMatch("sin"), pattern="sin(x)", variant_of="sin",
+          cost=1.2, bounded=True, breaks=_smooth),
+    _rule("cos_cheap", "x", "cos(x)·e^{−w²/2} with cos(x) unreduced, as the original's",
+          ref="cos", original=np.cos, call=CallMatch("cos"), pattern="cos(x)", variant_of="cos",
+          cost=1.2, bounded=True, breaks=_smooth),
     _rule("smoothstep_cheap", "e0, e1, x", "smoothstep averaged over a box of half-width "
           "r = √3·w/|e1 − e0| in t = (x − e0)/(e1 − e0): (L·(c²(3 − 2c) + q²(1 − 2c)) + hi)/2r, "
           "hi and lo the box's parts above 1 and below 0, L = 2r − lo − hi, c = t + (lo − hi)/2, "
@@ -380,6 +389,7 @@ def match_call(node: Node, varies: Varies, table1_only: bool = False) -> Matched
 def table_rule(name: str, fract_variant: str | None = None) -> Rule:
     """The record for a site's rule name; `fract` picks the chosen variant, and so does any
     rule with a record of that variant (`floor_cheap`: the search's per-site forms)."""
+    fract_variant = helper_form(fract_variant)
     if name == "fract" and fract_variant:
         name = f"fract_{fract_variant}"
     elif fract_variant:

@@ -42,16 +42,24 @@ from bandlimit.ir.ops import Op
 from bandlimit.ir.program import Program
 from bandlimit.render.cost import shader_cost
 from bandlimit.rewrite.analyses import Analyses
-from bandlimit.rewrite.options import RewriteOptions, SiteForm
+from bandlimit.rewrite.options import CHEAP_FORMS, RewriteOptions, SiteForm
 from bandlimit.rewrite.rules import variants_of
 from bandlimit.search.genetic import Genome, genome_text
 
 FRACT_VARIANTS: tuple[SiteForm | None, ...] = (None, "box", "tent", "fourier")  # None: exact
 CHEAP: SiteForm = "cheap"
+CHEAP_MODEL: SiteForm = "cheap_model"  # the cheap form over the cheap variance model's width
 # the rule whose helper a site's pattern calls, where it is not the pattern's own name
 _PATTERN_HELPER = {"checker": "pulsetrain"}
 INFEASIBLE = 1e6  # the fitness of a genome over the bound: above any L2, ordered by its excess
 REAL_TRIES = 8  # genomes whose real count is taken before falling back to the original
+# A genome estimated from NEAR_BOUND/2 below the bound to NEAR_BOUND above it is counted for
+# real before it is rendered or refused (at most NEAR_COUNTS per search): the estimate is ±15%
+# on most genomes, so near the bound it cannot tell (color_circles: 11020200200 estimated 233
+# ops counts 202 ≤ 208; 20025200300 estimated 196 counts 221), and the search should spend its
+# renders on genomes that can be returned.
+NEAR_BOUND = 0.2
+NEAR_COUNTS = 12
 
 K = TypeVar("K")
 Alternatives = tuple[tuple[SiteForm | None, ...], ...]  # per site, the forms of genes 2…
@@ -109,25 +117,41 @@ def site_alternatives(search: Result, rewrite: RewriteOptions) -> Alternatives:
     configured = rewrite.fract
     others = tuple(v for v in FRACT_VARIANTS if v != configured)
     out: list[tuple[SiteForm | None, ...]] = []
+    modelled = search.rewritten.modelled
     for s in search.rewritten.sites:
         forms = others if s.kind == "call" and s.rule == "fract" else ()
         if any(CHEAP in variants_of(r) for r in _helper_rules(s)):
             forms = (*forms, CHEAP)
+        # the cheap model where the variance model gives the site its width (or its mean):
+        # the cheap form over it where there is one, else the site's own (a sin's attenuation)
+        if s.index in modelled:
+            forms = (*forms, CHEAP_MODEL)
         out.append(forms)
     return tuple(out)
 
 
-def cheap_genomes(alternatives: Alternatives) -> tuple[Genome, ...]:
-    """Every site with a cheap form at it, the others replaced; the others kept; and only the
-    sites whose one alternative is the cheap form (steps, signs, pulse trains: no fract) cheap,
-    the rest kept (circles: the disc's edge smoothed, its cell coordinates not)."""
-    cheap = [2 + a.index(CHEAP) if CHEAP in a else None for a in alternatives]
-    if all(g is None for g in cheap):
+def cheap_genomes(alternatives: Alternatives, kinds: Sequence[str] = ()) -> tuple[Genome, ...]:
+    """The seeds of the error–cost search: every site with a cheap form at it, the others
+    replaced; the others kept; only the sites whose alternatives are cheap forms alone (steps,
+    signs, pulse trains, sines: no fract) cheap, the rest kept (circles: the disc's edge
+    smoothed, its cell coordinates not); the same with the product sites' means from the cheap
+    model (`kinds`: each site's kind; color_circles: the squares of its cell coordinates); and
+    the cheap model at every site that has it, the rest kept."""
+    def gene(form: SiteForm, a: tuple[SiteForm | None, ...]) -> int | None:
+        return 2 + a.index(form) if form in a else None
+
+    def kept(genes: Sequence[int | None]) -> Genome:
+        return tuple(0 if g is None else g for g in genes)
+
+    cheap = [gene(CHEAP, a) for a in alternatives]
+    model = [gene(CHEAP_MODEL, a) for a in alternatives]
+    if all(g is None for g in cheap + model):
         return ()
-    outer = [g if a == (CHEAP,) else None for g, a in zip(cheap, alternatives)]
-    genomes = (tuple(1 if g is None else g for g in cheap),
-               tuple(0 if g is None else g for g in cheap),
-               tuple(0 if g is None else g for g in outer))
+    outer = [g if set(a) <= set(CHEAP_FORMS) else None for g, a in zip(cheap, alternatives)]
+    products = [m if k == "product" else o for o, m, k in
+                zip(outer, model, (*kinds, *[""] * (len(outer) - len(kinds))))]
+    genomes = (tuple(1 if g is None else g for g in cheap), kept(cheap), kept(outer),
+               kept(products), kept(model))
     return tuple(g for g in dict.fromkeys(genomes) if any(g))
 
 
@@ -231,6 +255,10 @@ class CostModel:
             self._real[key] = self.count(self._compile(genome, coefficients).glsl)
         return self._real[key]
 
+    def known(self, genome: Sequence[int]) -> int | None:
+        """The real count of a genome's output (coefficients 1) if it was taken, else None."""
+        return self._real.get((tuple(int(g) for g in genome), ()))
+
     def estimate(self, genome: Sequence[int]) -> float:
         key = tuple(int(g) for g in genome)
         if key not in self._estimates:
@@ -259,14 +287,32 @@ class BudgetedFitness:
                  limit: float | None) -> None:
         self.error, self.model, self.limit = error, model, limit
         self.errors: dict[Genome, float] = {}
+        self.near_counts = 0  # genomes near the bound counted for real
+        self._scores: dict[Genome, float] = {}
 
     def __call__(self, genome: Genome) -> float:
+        if genome not in self._scores:
+            self._scores[genome] = self._score(genome)
+        return self._scores[genome]
+
+    def _score(self, genome: Genome) -> float:
         estimate = self.model.estimate(genome)
-        if self.limit is not None and estimate > self.limit:
-            return INFEASIBLE + estimate / self.limit
+        if self.limit is not None and not self._fits(genome, estimate):
+            return INFEASIBLE + max(estimate, self.model.known(genome) or 0) / self.limit
         value = self.error(genome)
         self.errors[genome] = value
         return value
+
+    def _fits(self, genome: Genome, estimate: float) -> bool:
+        """Whether a genome is within the bound: by its real count where that is known or the
+        estimate is near the bound (while counts are left), else by the estimate."""
+        assert self.limit is not None
+        known = self.model.known(genome)
+        near = -0.5 * NEAR_BOUND <= estimate / self.limit - 1.0 <= NEAR_BOUND
+        if known is None and near and self.near_counts < NEAR_COUNTS:
+            self.near_counts += 1
+            known = self.model.real(genome)
+        return (known if known is not None else estimate) <= self.limit
 
 
 @dataclass(frozen=True)
@@ -290,8 +336,11 @@ def choose_within(errors: Mapping[Genome, float], model: CostModel, limit: float
     for genome in ranked:
         if counted == tries:
             break
+        known = model.known(genome)
+        if known is not None and known <= limit:  # counted already (near the bound)
+            return Choice(genome, known, tuple(notes))
         estimate = model.estimate(genome)
-        if model.none + (estimate - model.none) * scale > limit:
+        if known is not None or model.none + (estimate - model.none) * scale > limit:
             continue
         ops = model.real(genome)
         counted += 1

@@ -185,6 +185,7 @@ class _Space:
     model: CostModel | None = None
     limit: float | None = None
     budgeted: BudgetedFitness | None = None
+    kinds: tuple[str, ...] = ()  # each site's kind (the seeds tell products apart)
 
     def fits(self, genome: Genome) -> bool:
         return self.model is None or self.limit is None or self.model.real(genome) <= self.limit
@@ -261,7 +262,7 @@ def _space(program: Program, original_text: str, search: Result, options: TuneOp
         raise BandlimitError([Diagnostic(
             f"the cost bound ({limit:.0f} ops) is below the original's own cost "
             f"({model.none} ops)", path="<tune>", hint="raise --max-cost / --max-cost-16spp")])
-    return _Space(alternatives, model, limit)
+    return _Space(alternatives, model, limit, kinds=tuple(s.kind for s in search.rewritten.sites))
 
 
 def _ground_truths(original: Renderer, views: Mapping[str, tuple[View, ...]], options: TuneOptions,
@@ -316,7 +317,7 @@ def _search(n: int, train: ChoiceObjective, liveness: SiteLiveness, options: Tun
                             on_step=lambda d, t: report.update(d, t),
                             choices=choice_counts(space.alternatives) if model else None,
                             cost=model.estimate if model else None,
-                            seeds=cheap_genomes(space.alternatives) if model else ())
+                            seeds=cheap_genomes(space.alternatives, space.kinds) if model else ())
         stopped = ga.log.stopped_early
         clock.lap("genetic")
         best = ga.best
