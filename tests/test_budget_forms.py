@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 
 from bandlimit.back.glsl import EmitOptions, emit_program
+from bandlimit.back.glsl.helper_library import helper_source
 from bandlimit.compiler import CompileOptions, compile_program
 from bandlimit.front.glsl import load_shader
 from bandlimit.glslang import errors
@@ -30,7 +31,8 @@ W = np.geomspace(1e-3, 10.0, 40)
 # the stated max |error| against the exact Gaussian form (docs/builtins.md, "Cheap forms"), and
 # what the measurement gave: each bound holds, with a few percent to spare
 STATED = {"fract_cheap": 0.062, "floor_cheap": 0.062, "pulsetrain_cheap": 0.123,
-          "step_cheap": 0.032, "sign_cheap": 0.063, "smoothstep_cheap": 0.058}
+          "step_cheap": 0.032, "sign_cheap": 0.063, "smoothstep_cheap": 0.058,
+          "sin_cheap": 0.0, "cos_cheap": 0.0}  # sin, cos: the same convolution, unreduced
 
 
 def _worst(cheap, exact) -> float:  # type: ignore[no-untyped-def]
@@ -71,7 +73,8 @@ def test_smoothstep_error_against_the_gaussian() -> None:
 
 @pytest.mark.parametrize(("e0", "e1"), [(0.0, 1.0), (0.3, 0.31), (2.0, -1.0)])
 def test_box_smoothstep_error_against_the_gaussian(e0: float, e1: float) -> None:
-    worst = _worst(lambda w: cf.smoothstep_cheap(e0, e1, X, w), lambda w: cf.smoothstep(e0, e1, X, w))
+    worst = _worst(lambda w: cf.smoothstep_cheap(e0, e1, X, w),
+                   lambda w: cf.smoothstep(e0, e1, X, w))
     assert 0.045 < worst <= STATED["smoothstep_cheap"]
 
 
@@ -104,6 +107,52 @@ def test_box_smoothstep_has_no_cancellation_in_float32(w: float) -> None:
         assert np.isfinite(got).all() and (got >= 0.0).all() and (got <= 1.0 + 1e-6).all()
         want = cf.smoothstep_cheap(e0, e1, x.astype(np.float64), w)
         assert np.abs(got - want).max() < 2e-6, (e0, e1)
+
+
+def test_box_moments_match_numerical_convolution() -> None:
+    """E[fract^k], k = 1..4, under the capped box (the cheap variance model), against midpoint
+    quadrature of fract(y)^k over the box (split at the jumps), from w = 0 to far above the
+    cap; the first moment is fract_cheap's, and a box one period wide gives 1/(k + 1)."""
+    x = np.linspace(-2.0, 2.0, 1601)
+    for w in (1e-6, 1e-3, 0.02, 0.1, 0.2, 0.2886, 0.3, 1.0, 1e3):
+        got = pf.fract_moments_cheap(x, w)
+        h = min(np.sqrt(3.0) * w, 0.5)
+        t = (np.arange(20000) + 0.5) / 20000 * 2.0 - 1.0  # midpoints of [−1, 1]
+        y = x[:, None] + h * t[None, :]
+        f = y - np.floor(y)
+        want = np.stack([np.mean(f**k, axis=1) for k in range(1, 5)], -1)
+        # midpoint error: ~1/20000 of the box where a jump is inside it, else far smaller
+        np.testing.assert_allclose(got, want, atol=2e-4 if h > 1e-3 else 1e-5, err_msg=f"w={w}")
+        np.testing.assert_allclose(got[:, 0], pf.fract_cheap(x, w), atol=1e-12)
+    np.testing.assert_allclose(pf.fract_moments_cheap(x, 10.0), np.broadcast_to(
+        [1 / 2, 1 / 3, 1 / 4, 1 / 5], (x.size, 4)), atol=1e-12)
+    # w = 0: fract's powers themselves away from the jumps
+    away = np.abs(x - np.round(x)) > 1e-9
+    np.testing.assert_allclose(pf.fract_moments_cheap(x, 0.0)[away],
+                               np.stack([(x - np.floor(x)) ** k for k in range(1, 5)], -1)[away],
+                               atol=1e-12)
+
+
+def test_box_moments_helper_matches_numpy_in_float32() -> None:
+    """bl_fract_moments_cheap(x, w) against the numpy reference, from w = 0 to 1e3 and |x| up
+    to 1e4 (the grid of bl_fract_moments' test): polynomial means only, no cancellation."""
+    from bandlimit.render.quad import render_fragment
+
+    n = 64
+    i, j = np.meshgrid(np.arange(n), np.arange(n), indexing="xy")
+    x = (i - 32) * 313.0 + i * (5.0 / 128.0) + j * (95.0 / 256.0)
+    w = np.where(j == 0, 0.0, 10.0 ** (-4.0 + 7.0 * j / (n - 1))).astype(np.float32)
+    source = "#version 330\nout vec4 o;\n" + helper_source(["bl_fract_moments_cheap"]) + """
+void main() {
+    vec2 ij = floor(gl_FragCoord.xy);
+    float x = (ij.x - 32.0) * 313.0 + ij.x * (5.0 / 128.0) + ij.y * (95.0 / 256.0);
+    float w = ij.y == 0.0 ? 0.0 : pow(10.0, -4.0 + 7.0 * ij.y / 63.0);
+    o = bl_fract_moments_cheap(x, w);
+}
+"""
+    got = render_fragment(source, n, n)
+    np.testing.assert_allclose(got, pf.fract_moments_cheap(x.astype(np.float64),
+                                                           w.astype(np.float64)), atol=2e-6)
 
 
 def _fract_cheap_f32(x: np.ndarray, w: float) -> np.ndarray:
@@ -149,10 +198,12 @@ def test_alternatives_offer_cheap_where_a_helper_has_it() -> None:
     alternatives = site_alternatives(search, RewriteOptions())
     rules = [s.rule for s in search.sites]
     assert rules == ["fract", "step", "fract", "step", "product", "product"]
-    assert alternatives[1] == ("cheap",) and alternatives[4] == ()
+    # the steps of fract take their width from the variance model: the cheap model is a gene
+    assert alternatives[1] == ("cheap", "cheap_model") and alternatives[4] == ()
     assert alternatives[0][-1] == "cheap"
-    assert cheap_genomes(alternatives) == ((5, 2, 5, 2, 1, 1), (5, 2, 5, 2, 0, 0),
-                                           (0, 2, 0, 2, 0, 0))
+    kinds = [s.kind for s in search.sites]
+    assert cheap_genomes(alternatives, kinds) == ((5, 2, 5, 2, 1, 1), (5, 2, 5, 2, 0, 0),
+                                                  (0, 2, 0, 2, 0, 0), (0, 3, 0, 3, 0, 0))
     assert site_alternatives(search, RewriteOptions(adhoc=True)) == ((),) * 6
 
 
@@ -161,7 +212,10 @@ def test_alternatives_offer_cheap_where_a_helper_has_it() -> None:
 FITS = [("ridges", (5,), "bl_fract_cheap"), ("pulse", (5, 2), "bl_pulsetrain_cheap"),
         ("checker2", (5, 2, 5, 2, 0, 0), "bl_pulsetrain_cheap"),
         ("checker1", (2, 2, 2, 2, 0, 0), "bl_floor_cheap"),
-        ("circles1", (0, 0, 0, 0, 2), "bl_step_cheap")]
+        ("circles1", (0, 0, 0, 0, 2), "bl_step_cheap"),
+        ("wood", (0, 0, 0, 0, 2, 2, 0, 0, 0), "bl_smoothstep_cheap"),
+        # the cheap model: the squares' means and the disc's width from the box moments
+        ("color_circles", (0, 0, 0, 2, 0, 2, 0, 0, 3, 0, 0), "bl_fract_moments_cheap")]
 
 
 @pytest.mark.parametrize(("name", "genome", "helper"), FITS, ids=[f[0] for f in FITS])
@@ -175,7 +229,9 @@ def test_cheap_genomes_fit_a_quarter_of_16spp_and_validate(name: str, genome: tu
     options = CompileOptions(rewrite=genome_rewrite(rewrite, genome, alternatives),
                              sites=tuple(i for i, g in enumerate(genome) if g), as_shade=True)
     result = compile_program(program, options)
-    assert f"{helper}(" in result.glsl and "exp(" not in result.glsl
+    # no exp in the cheap helper (wood's noise fades have theirs, outside the cheap sites)
+    assert f"{helper}(" in result.glsl and ("exp(" not in result.glsl or name == "wood")
+    assert "exp(" not in helper_source([helper])
     # the output passes the validator (as the goldens are checked: shade_bl(p) in a main)
     wrapped = ("#version 330\n" + compile_program(program, replace(options, as_shade=False)).glsl
                + "out vec4 o;\nvoid main() { o = vec4(shade_bl(gl_FragCoord.xy), 1.0); }\n")

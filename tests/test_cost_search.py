@@ -218,3 +218,44 @@ def test_cheapest_within_ten_percent_of_the_best_error() -> None:
                 {"1spp": 0.5, "16spp": 0.1, "ours_tune": 0.2})
     assert cheapest_near_best(r) == ("16spp", 1.0)  # ours 2× the best error: not near it
     assert cheapest_near_best(_result({}, {"16spp": 0.1})) is None
+
+
+class _Counts:
+    """A cost model whose estimate and real count are given per genome (what BudgetedFitness
+    reads of CostModel: estimate, known, real)."""
+
+    def __init__(self, estimates: dict[tuple[int, ...], float], real: dict[tuple[int, ...], int]):
+        self.estimates, self.counts, self.taken = estimates, real, set()
+
+    def estimate(self, genome):  # type: ignore[no-untyped-def]
+        return self.estimates[genome]
+
+    def known(self, genome):  # type: ignore[no-untyped-def]
+        return self.counts[genome] if genome in self.taken else None
+
+    def real(self, genome):  # type: ignore[no-untyped-def]
+        self.taken.add(genome)
+        return self.counts[genome]
+
+
+def test_a_genome_estimated_near_the_bound_is_decided_by_its_real_count() -> None:
+    """Within NEAR_BOUND of the bound the estimate cannot tell (±15%): such a genome is counted
+    for real before it is rendered or refused; far from it, the estimate decides alone."""
+    from bandlimit.search.budget import NEAR_BOUND, NEAR_SECONDS
+
+    over_fits, under_breaks, far_over, far_under = (1, 0), (0, 1), (1, 1), (0, 0)
+    model = _Counts({over_fits: 110.0, under_breaks: 95.0, far_over: 1000.0, far_under: 20.0},
+                    {over_fits: 90, under_breaks: 104, far_over: 50, far_under: 500})
+    rendered: list[tuple[int, ...]] = []
+    fit = BudgetedFitness(lambda g: rendered.append(g) or 0.1, model, 100.0)  # type: ignore[arg-type]
+    assert 110.0 <= 100.0 * (1.0 + NEAR_BOUND) and 95.0 >= 100.0 * (1.0 - 0.5 * NEAR_BOUND)
+    assert fit(over_fits) == 0.1 and rendered == [over_fits]  # estimated over, counts within
+    assert fit(under_breaks) >= INFEASIBLE and rendered == [over_fits]  # the converse
+    # far from the bound the estimate decides (even where, as here, it is wrong): no count
+    assert fit(far_over) >= INFEASIBLE and fit(far_under) == 0.1
+    assert fit.near_counts == 2 and model.taken == {over_fits, under_breaks}
+    # the counting time is capped: past NEAR_SECONDS the estimate decides again
+    fit.near_seconds = NEAR_SECONDS
+    model.taken.clear()
+    fit._scores.clear()  # noqa: SLF001
+    assert fit(over_fits) >= INFEASIBLE and not model.taken

@@ -29,6 +29,7 @@ per point).
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, replace
 from typing import TypeVar
@@ -54,12 +55,13 @@ _PATTERN_HELPER = {"checker": "pulsetrain"}
 INFEASIBLE = 1e6  # the fitness of a genome over the bound: above any L2, ordered by its excess
 REAL_TRIES = 8  # genomes whose real count is taken before falling back to the original
 # A genome estimated from NEAR_BOUND/2 below the bound to NEAR_BOUND above it is counted for
-# real before it is rendered or refused (at most NEAR_COUNTS per search): the estimate is ±15%
-# on most genomes, so near the bound it cannot tell (color_circles: 11020200200 estimated 233
-# ops counts 202 ≤ 208; 20025200300 estimated 196 counts 221), and the search should spend its
-# renders on genomes that can be returned.
+# real before it is rendered or refused, for at most NEAR_SECONDS of counting per search (a
+# count takes 0.3 s on color_circles, 3 s on noise2, whose genetic search more would starve):
+# the estimate is ±15% on most genomes, so near the bound it cannot tell (color_circles:
+# 11020200200 estimated 233 ops counts 202 ≤ 208; 20025200300 estimated 196 counts 221), and
+# the search should spend its renders on genomes that can be returned.
 NEAR_BOUND = 0.2
-NEAR_COUNTS = 12
+NEAR_SECONDS = 4.0
 
 K = TypeVar("K")
 Alternatives = tuple[tuple[SiteForm | None, ...], ...]  # per site, the forms of genes 2…
@@ -287,7 +289,8 @@ class BudgetedFitness:
                  limit: float | None) -> None:
         self.error, self.model, self.limit = error, model, limit
         self.errors: dict[Genome, float] = {}
-        self.near_counts = 0  # genomes near the bound counted for real
+        self.near_counts = 0  # genomes near the bound counted for real, and the time it took
+        self.near_seconds = 0.0
         self._scores: dict[Genome, float] = {}
 
     def __call__(self, genome: Genome) -> float:
@@ -309,9 +312,11 @@ class BudgetedFitness:
         assert self.limit is not None
         known = self.model.known(genome)
         near = -0.5 * NEAR_BOUND <= estimate / self.limit - 1.0 <= NEAR_BOUND
-        if known is None and near and self.near_counts < NEAR_COUNTS:
-            self.near_counts += 1
+        if known is None and near and self.near_seconds < NEAR_SECONDS:
+            start = time.monotonic()
             known = self.model.real(genome)
+            self.near_counts += 1
+            self.near_seconds += time.monotonic() - start
         return (known if known is not None else estimate) <= self.limit
 
 
