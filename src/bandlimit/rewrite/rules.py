@@ -28,7 +28,8 @@ Conventions every rule follows:
   the band-limited arguments (identity, mix with constant t).
 - The first record whose `call` matches a call wins (`saturate` before `clamp`); the fract
   variants are picked by the `fract` option, and the `_cheap` variants of fract, floor, the
-  pulse train, step and sign by the error–cost search per site, never by matching.
+  pulse train, step, sign, smoothstep, sin and cos by the error–cost search per site, never by
+  matching.
 """
 
 from __future__ import annotations
