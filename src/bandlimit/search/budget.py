@@ -57,9 +57,9 @@ REAL_TRIES = 8  # genomes whose real count is taken before falling back to the o
 # A genome estimated from NEAR_BOUND/2 below the bound to NEAR_BOUND above it is counted for
 # real before it is rendered or refused, for at most NEAR_SECONDS of counting per search (a
 # count takes 0.3 s on color_circles, 3 s on noise2, whose genetic search more would starve):
-# the estimate is ±15% on most genomes, so near the bound it cannot tell (color_circles:
-# 11020200200 estimated 233 ops counts 202 ≤ 208; 20025200300 estimated 196 counts 221), and
-# the search should spend its renders on genomes that can be returned.
+# the estimate is ±15% on most genomes, so near the bound it cannot tell (color_circles: one
+# genome estimated at 233 ops counts 202 ≤ 208, another estimated at 196 counts 221), and the
+# search should spend its renders on genomes that can be returned.
 NEAR_BOUND = 0.2
 NEAR_SECONDS = 4.0
 
