@@ -17,6 +17,7 @@ zero, the edges of a step, where the original's value is itself a matter of roun
 | `mod(c.x ± c.y [± c.z], 2.0)`, `c = floor(v)`    | `mod(floor(v.x) + floor(v.y) …, 2.0)`  |
 | `max(P, Q)`, `min(P, Q)`, `abs(P − Q)` of pulses | `P + Q − PQ`, `PQ`, `P + Q − 2PQ`      |
 | `K > 0.5`, `K == 1.0`, `step(0.5, K)`, K 0/1     | `K` (checkers and pulses, strictness kept) |
+| `step(v, f(y))`, f monotone or a sinusoid       | `step(f⁻¹(v), y)`, pulses (`level_sets.py`) |
 
 (`mod(x, c) = c·fract(x/c)`, `x − floor(x) = fract(x)`, one component of a vector `fract`,
 `floor`, `mod` or `step` is that call on the component; constant scales and offsets fold.)
@@ -40,6 +41,7 @@ from bandlimit.ir import Node
 from bandlimit.ir.node import topological, unvisited
 from bandlimit.ir.ops import Op
 from bandlimit.ir.program import InlinedCall, Program
+from bandlimit.rewrite.level_sets import level_set
 from bandlimit.rewrite.options import RewriteOptions
 from bandlimit.rewrite.spelling import (
     Pulse,
@@ -80,13 +82,24 @@ def threshold(x: Node, e: Node, above: bool) -> Node | None:
     """The indicator of `x ≥ e` (`above`) or `x ≤ e` as a canonical pulse train, where `x` is
     a scaled and offset sawtooth and `e` uniform; else None."""
     saw = linear_saw(x)
-    if saw is None or saw.scale == 0.0 or not is_uniform(e):
+    if saw is None:
+        return level_set(x, e, above, _threshold_or_step)
+    if saw.scale == 0.0 or not is_uniform(e):
         return None
     if e.type != x.type and not e.type.is_scalar:
         return None
     edge = _typed_edge(_solve(e, saw.scale, saw.offset), saw.fract)
     upper = above == (saw.scale > 0.0)
     return step_of(Pulse(saw.fract, edge, upper))
+
+
+def _threshold_or_step(y: Node, e: Node, above: bool) -> Node:
+    """What a level set leaves on its innermost argument: a pulse train of a sawtooth, else the
+    plain step (`level_sets.py`)."""
+    out = threshold(y, e, above)
+    if out is not None:
+        return out
+    return ir.call("step", [e, y] if above else [y, e])
 
 
 def _is_checker(n: Node) -> bool:
