@@ -32,7 +32,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from enum import IntEnum
 
-from bandlimit.analysis.lattice import cell_indices, hash_nodes, hashed_nodes
+from bandlimit.analysis.lattice import cell_indices, hash_input, hash_nodes, hashed_nodes
 from bandlimit.ir import Node
 from bandlimit.ir.node import topological
 from bandlimit.ir.ops import Op
@@ -68,6 +68,8 @@ class ValueStructure:
     hashes: frozenset[Node]  # structural hash outputs
     hashed: frozenset[Node]  # every varying node whose value flows into a hash
     cells: frozenset[Node]  # cell ids: roundings of a non-piecewise value that feed a hash
+    # white noise: hash outputs of a continuous argument (no cell id), feeding no other hash
+    white: frozenset[Node] = frozenset()
 
     def of(self, n: Node) -> Structure:
         """A node's structure; one built over the table's nodes (a site's `x − edge`) is
@@ -194,8 +196,27 @@ def value_structure(root: Node, dependence: Dependence) -> ValueStructure:
     for n in order:
         kinds[n] = _kind(n, kinds, bool(dependence.get(n, frozenset({0}))))
     hashes = {n for n in order if _is_hash(n, kinds)} | set(hash_nodes(root))
+    white = _white_noises(hashes, kinds, hashed_nodes(root))
+    hashes -= white
     hashed = (_closure_below(order, hashes) | set(hashed_nodes(root))) - {
         n for n in order if kinds[n] == Structure.UNIFORM}
     cells = {n for n in hashed if n.op == Op.CALL and n.attr in ROUNDINGS
              and kinds[n.args[0]] > Structure.PIECEWISE} | set(cell_indices(root))
-    return ValueStructure(kinds, frozenset(hashes), frozenset(hashed), frozenset(cells))
+    return ValueStructure(kinds, frozenset(hashes), frozenset(hashed), frozenset(cells),
+                          frozenset(white))
+
+
+def _white_noises(hashes: set[Node], kinds: Mapping[Node, Structure],
+                  hashed: frozenset[Node]) -> set[Node]:
+    """The hash outputs `fract(x·c)` whose `x` is continuous (`fract(sin(dot(p, k)) ·
+    43758.5453)` of the position itself) and that feed no other hash: white noise, not a
+    per-cell value. Its Gaussian average is the general `fract` rule's over `x·c`, whose
+    footprint spans thousands of periods at any ordinary scale: the noise's mean, ½
+    (docs/builtins.md, "White noise"); smoothing nothing leaves it aliased at every pixel."""
+    out = set()
+    for n in hashes:
+        x = hash_input(n)
+        if (x is not None and n.attr == "fract" and n not in hashed
+                and kinds.get(x, Structure.UNIFORM) >= Structure.PLATEAU):
+            out.add(n)
+    return out

@@ -160,7 +160,7 @@ def site_table(root: Node, point: Node, options: RewriteOptions,
     inside = (interior(root, set(gabor) | set(noise)) if gabor or noise else frozenset()) | ramps
     hashed = hashed_nodes(root) | hash_nodes(root) if options.hashes else frozenset()
     if structure is not None:
-        hashed = hashed | structure.hashed | structure.hashes
+        hashed = (hashed | structure.hashed | structure.hashes) - structure.white
     kept = [s for s in sites if s.node not in special and s.node not in inside
             and s.node not in hashed]
     if options.footprint == "jacobian":
