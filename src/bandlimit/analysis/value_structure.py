@@ -208,15 +208,19 @@ def value_structure(root: Node, dependence: Dependence) -> ValueStructure:
 
 def _white_noises(hashes: set[Node], kinds: Mapping[Node, Structure],
                   hashed: frozenset[Node]) -> set[Node]:
-    """The hash outputs `fract(x·c)` whose `x` is continuous (`fract(sin(dot(p, k)) ·
-    43758.5453)` of the position itself) and that feed no other hash: white noise, not a
-    per-cell value. Its Gaussian average is the general `fract` rule's over `x·c`, whose
-    footprint spans thousands of periods at any ordinary scale: the noise's mean, ½
-    (docs/builtins.md, "White noise"); smoothing nothing leaves it aliased at every pixel."""
+    """The hash outputs `fract(x·c)` whose varying `x` is a continuous function of the input
+    (`fract(sin(dot(p, k)) · 43758.5453)` of the position itself: no rounding, `fract`, `mod`
+    or `step` under it, so no cell id, however spelled — `uv − mod(uv, r)` is one) and that feed
+    no other hash: white noise, not a per-cell value. Its Gaussian average is the general
+    `fract` rule's over `x·c`, whose footprint spans thousands of periods at any ordinary
+    scale: the noise's mean, ½ (docs/builtins.md, "White noise"); left alone it is aliased at
+    every pixel."""
     out = set()
     for n in hashes:
         x = hash_input(n)
         if (x is not None and n.attr == "fract" and n not in hashed
-                and kinds.get(x, Structure.UNIFORM) >= Structure.PLATEAU):
+                and kinds.get(x, Structure.UNIFORM) != Structure.UNIFORM
+                and not any(m.op == Op.CALL and m.attr in DISCONTINUOUS
+                            for m in topological(x))):
             out.add(n)
     return out
