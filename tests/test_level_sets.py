@@ -45,6 +45,7 @@ SPELLINGS = [
     "step(1.5, smoothstep(0.2, 0.9, p.x))",  # above the plateau: 0
     "step(-0.1, 1.0 - smoothstep(0.2, 0.9, p.x))",  # below: 1
     "step(0.3, smoothstep(0.2, 0.9, fract(p.x * 2.0)))",  # a pulse train after the preimage
+    "smoothstep(0.4, 0.41, fract(fract(p.x * 3.0) + 1.0))",  # a tile of a tile: one fract
 ]
 
 
@@ -82,6 +83,11 @@ def test_a_threshold_of_a_sinusoid_is_a_pulse_train(value: str) -> None:
     calls = _calls(after)
     assert {"step", "fract"} <= calls and not calls & {"smoothstep", "abs", "sin"}, calls
     assert "cos" not in calls or "cos(p.x * 3.0))" in value  # the wave's displacement stays
+
+
+def test_a_fract_of_a_fract_is_one_fract() -> None:
+    _, _, after = _differing(shade(SPELLINGS[-1]))
+    assert sum(n.op == Op.CALL and n.attr == "fract" for n in topological(after)) == 1
 
 
 def test_saturated_thresholds_are_constants() -> None:

@@ -17,6 +17,7 @@ zero, the edges of a step, where the original's value is itself a matter of roun
 | `mod(c.x ± c.y [± c.z], 2.0)`, `c = floor(v)`    | `mod(floor(v.x) + floor(v.y) …, 2.0)`  |
 | `max(P, Q)`, `min(P, Q)`, `abs(P − Q)` of pulses | `P + Q − PQ`, `PQ`, `P + Q − 2PQ`      |
 | `K > 0.5`, `K == 1.0`, `step(0.5, K)`, K 0/1     | `K` (checkers and pulses, strictness kept) |
+| `fract(fract(u) + m)`, m an integer            | `fract(u)`                             |
 | `step(v, f(y))`, f monotone or a sinusoid       | `step(f⁻¹(v), y)`, pulses (`level_sets.py`) |
 
 (`mod(x, c) = c·fract(x/c)`, `x − floor(x) = fract(x)`, one component of a vector `fract`,
@@ -376,8 +377,19 @@ def _union(n: Node) -> Node | None:
     return _combine(Op.OR if n.attr == "max" else Op.AND, p, q)
 
 
+def _fract_of_fract(n: Node) -> Node | None:
+    """`fract(fract(u) + m)`, m an integer (the Book of Shaders' `tile` of a tile): `fract(u)`,
+    which is in [0, 1) already; smoothed twice, the inner jump would be blurred by both."""
+    if not is_call(n, "fract"):
+        return None
+    saw = linear_saw(n.args[0])
+    if saw is None or saw.scale != 1.0 or saw.offset != round(saw.offset):
+        return None
+    return saw.fract if saw.fract.type == n.type else None
+
+
 RULES: tuple[Rule, ...] = (_step, _difference, _product, _select, _to_float, _triangle,
-                           _fold_min, _checker, _union)
+                           _fold_min, _checker, _union, _fract_of_fract)
 
 
 # -- the pass -------------------------------------------------------------------------------------
