@@ -48,6 +48,16 @@ SPELLINGS = [
     "smoothstep(0.4, 0.41, fract(fract(p.x * 3.0) + 1.0))",  # a tile of a tile: one fract
 ]
 
+# the Book of Shaders' box in a tile: narrow smoothstep edges (a step at the ramp's middle,
+# which the value check allows: they differ on 0.1% of each period at most)
+BOX = """vec2 f = fract(p * 3.0); vec2 s = vec2(0.5) - vec2(0.5, 0.3) * 0.5;
+         vec2 uv = smoothstep(s, s + vec2(0.001), f) * smoothstep(s, s + vec2(0.001), 1.0 - f);"""
+BOXES = [
+    (shade("uv.x * uv.y", BOX), 1),
+    (shade("b.x * b.y", "vec2 f = fract(p * 3.0); vec2 m = vec2(0.2, 0.05);"
+           " vec2 b = step(m, f) * step(m, 1.0 - f);"), 1),
+]
+
 
 def _bindings(root: Node, point: Node) -> dict[Node, np.ndarray]:
     rng = np.random.default_rng(1)
@@ -83,6 +93,24 @@ def test_a_threshold_of_a_sinusoid_is_a_pulse_train(value: str) -> None:
     calls = _calls(after)
     assert {"step", "fract"} <= calls and not calls & {"smoothstep", "abs", "sin"}, calls
     assert "cos" not in calls or "cos(p.x * 3.0))" in value  # the wave's displacement stays
+
+
+@pytest.mark.parametrize(("source", "trains"), BOXES)
+def test_a_box_in_a_tile_is_one_vector_pulse_train(source: str, trains: int) -> None:
+    fraction, _, after = _differing(source)
+    assert fraction < 0.002, fraction
+    calls = [n for n in topological(after) if n.op == Op.CALL]
+    assert sum(n.attr == "step" for n in calls) == trains and not any(
+        n.attr == "smoothstep" for n in calls)
+
+
+def test_the_box_beats_one_sample_per_pixel() -> None:
+    """Composed over the smoothed `fract`, the box was 1 wherever the footprint spans many
+    tiles (its area is 15% of a tile); as one pulse train of each component it is exact (32²,
+    64 spp: 0.062 against 1 spp's 0.436 and 16 spp's 0.137 when written)."""
+    l2, one_spp, rules = _errors(BOXES[0][0])
+    assert "step" in rules and "smoothstep" not in rules
+    assert l2 < 0.3 * one_spp, (l2, one_spp)
 
 
 def test_a_fract_of_a_fract_is_one_fract() -> None:

@@ -18,6 +18,7 @@ zero, the edges of a step, where the original's value is itself a matter of roun
 | `max(P, Q)`, `min(P, Q)`, `abs(P − Q)` of pulses | `P + Q − PQ`, `PQ`, `P + Q − 2PQ`      |
 | `K > 0.5`, `K == 1.0`, `step(0.5, K)`, K 0/1     | `K` (checkers and pulses, strictness kept) |
 | `fract(fract(u) + m)`, m an integer            | `fract(u)`                             |
+| `smoothstep(a, b, k·fract(u) + m)`, b − a ≤ 10⁻³·|k| | `step((a + b)/2, …)` (not exact: below) |
 | `step(v, f(y))`, f monotone or a sinusoid       | `step(f⁻¹(v), y)`, pulses (`level_sets.py`) |
 
 (`mod(x, c) = c·fract(x/c)`, `x − floor(x) = fract(x)`, one component of a vector `fract`,
@@ -236,7 +237,23 @@ def _meet(p_node: Node, q_node: Node) -> Node | None:
         return None
     lo, hi = (p, q) if p.upper else (q, p)
     a, b = scalar_const(lo.edge), scalar_const(hi.edge)
-    return _box(p.fract, a, b) if a is not None and b is not None else None
+    if a is None or b is None:
+        return _vector_box(p.fract, lo.edge, hi.edge)
+    return _box(p.fract, a, b)
+
+
+def _vector_box(f: Node, lo: Node, hi: Node) -> Node | None:
+    """`[a ≤ f]·[f ≤ b]` of a vector `f = fract(u)` with constant edges of different
+    components (the boxes of `smoothstep(size, size + ε, st)·smoothstep(…, 1 − st)`): the box
+    `fract(u − a) ≤ b − a` per component, for 0 < aᵢ < bᵢ < 1; else None."""
+    if lo.op != Op.CONST or hi.op != Op.CONST or lo.type != f.type or hi.type != f.type:
+        return None
+    a, b = [float(v) for v in lo.attr], [float(v) for v in hi.attr]
+    if not all(0.0 < x < y < 1.0 for x, y in zip(a, b)):
+        return None
+    shifted_fract = ir.call("fract", [ir.sub(f.args[0], lo)])
+    width = ir.const(tuple(y - x for x, y in zip(a, b)), f.type)
+    return step_of(Pulse(shifted_fract, width, False))
 
 
 def _product(n: Node) -> Node | None:
@@ -377,6 +394,31 @@ def _union(n: Node) -> Node | None:
     return _combine(Op.OR if n.attr == "max" else Op.AND, p, q)
 
 
+NARROW_RAMP = 1e-3  # a smoothstep ramp this narrow against its sawtooth's period is a step
+
+
+def _narrow_smoothstep(n: Node) -> Node | None:
+    """`smoothstep(a, b, k·fract(u) + m)`, constant edges, whose ramp `b − a` is at most
+    NARROW_RAMP·|k| (the Book of Shaders' boxes: `smoothstep(s, s + 0.001, fract(p))`): the
+    threshold at the ramp's middle, a pulse train. Not an identity: they differ inside the ramp
+    only, by at most ½ on that fraction of each period; left a smoothstep of a sawtooth, the
+    rules compose it over the smoothed `fract` (a box where the footprint spans many tiles,
+    not its area)."""
+    if not is_call(n, "smoothstep") or n.type.scalar != "float":
+        return None
+    a, b, x = n.args
+    saw = linear_saw(x)
+    if (saw is None or a.op != Op.CONST or b.op != Op.CONST or a.type != b.type
+            or not (a.type == x.type or a.type.is_scalar)):
+        return None
+    ramps = [float(hi) - float(lo) for lo, hi in zip(a.attr, b.attr)]
+    if not all(0.0 < r <= NARROW_RAMP * abs(saw.scale) for r in ramps):
+        return None
+    middle = ir.const(tuple(0.5 * (float(lo) + float(hi)) for lo, hi in zip(a.attr, b.attr)),
+                      a.type)
+    return threshold(x, middle, above=True)
+
+
 def _fract_of_fract(n: Node) -> Node | None:
     """`fract(fract(u) + m)`, m an integer (the Book of Shaders' `tile` of a tile): `fract(u)`,
     which is in [0, 1) already; smoothed twice, the inner jump would be blurred by both."""
@@ -389,7 +431,7 @@ def _fract_of_fract(n: Node) -> Node | None:
 
 
 RULES: tuple[Rule, ...] = (_step, _difference, _product, _select, _to_float, _triangle,
-                           _fold_min, _checker, _union, _fract_of_fract)
+                           _fold_min, _checker, _union, _fract_of_fract, _narrow_smoothstep)
 
 
 # -- the pass -------------------------------------------------------------------------------------
