@@ -21,6 +21,9 @@ zero, the edges of a step, where the original's value is itself a matter of roun
 | `smoothstep(a, b, k·fract(u) + m)`, b − a ≤ 10⁻³·|k| | `step((a + b)/2, …)` (not exact: below) |
 | `step(v, f(y))`, f monotone or a sinusoid       | `step(f⁻¹(v), y)`, pulses (`level_sets.py`) |
 
+The narrow smoothstep is the one rewrite that is not an identity: it differs inside its ramp,
+at most 10⁻³ of each period (`_narrow_smoothstep`; docs/builtins.md, "Boxes in a tile").
+
 (`mod(x, c) = c·fract(x/c)`, `x − floor(x) = fract(x)`, one component of a vector `fract`,
 `floor`, `mod` or `step` is that call on the component; constant scales and offsets fold.)
 User functions are inlined and `const` parameters folded by the front end, so the same
