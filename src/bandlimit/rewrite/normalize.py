@@ -17,6 +17,8 @@ zero, the edges of a step, where the original's value is itself a matter of roun
 | `mod(c.x ± c.y [± c.z], 2.0)`, `c = floor(v)`    | `mod(floor(v.x) + floor(v.y) …, 2.0)`  |
 | `max(P, Q)`, `min(P, Q)`, `abs(P − Q)` of pulses | `P + Q − PQ`, `PQ`, `P + Q − 2PQ`      |
 | `K > 0.5`, `K == 1.0`, `step(0.5, K)`, K 0/1     | `K` (checkers and pulses, strictness kept) |
+| `x·sign(x)`, `sign(x)·x`                         | `abs(x)`                               |
+| `abs(fract(u))`, `abs(mod(x, c))`, constant c > 0 | `fract(u)`, `mod(x, c)` (never negative) |
 
 (`mod(x, c) = c·fract(x/c)`, `x − floor(x) = fract(x)`, one component of a vector `fract`,
 `floor`, `mod` or `step` is that call on the component; constant scales and offsets fold.)
@@ -363,8 +365,35 @@ def _union(n: Node) -> Node | None:
     return _combine(Op.OR if n.attr == "max" else Op.AND, p, q)
 
 
+# -- abs spelled as a product with its sign ------------------------------------------------------
+def _abs_product(n: Node) -> Node | None:
+    """`x·sign(x)` (either order) is `abs(x)`. Kept as a product, its footprint is wrong: the
+    envelope slope of `sign` is its argument's, so the product rule gives `(sign(x) + x)·dx`,
+    `|x| + 1` times too wide (Suite B bricks' mortar, `xm * sign(xm)` with xm up to 20, blurred
+    into every brick)."""
+    if n.op != Op.MUL or n.args[0].type != n.args[1].type:
+        return None
+    for x, s in (n.args, reversed(n.args)):
+        if is_call(s, "sign") and s.args[0] is x:
+            return ir.call("abs", [x])
+    return None
+
+
+def _abs_of_sawtooth(n: Node) -> Node | None:
+    """`abs` of a value that is never negative, a fract or a `mod` by a positive constant, is
+    that value: the sawtooth stays visible to the pulse trains of its comparisons."""
+    if not is_call(n, "abs"):
+        return None
+    (x,) = n.args
+    if is_call(x, "fract"):
+        return x
+    c = scalar_const(x.args[1]) if is_call(x, "mod") else None
+    return x if c is not None and c > 0.0 else None
+
+
 RULES: tuple[Rule, ...] = (_step, _difference, _product, _select, _to_float, _triangle,
-                           _fold_min, _checker, _union)
+                           _fold_min, _checker, _union, _abs_product,
+                           _abs_of_sawtooth)
 
 
 # -- the pass -------------------------------------------------------------------------------------
