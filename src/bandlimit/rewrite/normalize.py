@@ -19,6 +19,7 @@ zero, the edges of a step, where the original's value is itself a matter of roun
 | `K > 0.5`, `K == 1.0`, `step(0.5, K)`, K 0/1     | `K` (checkers and pulses, strictness kept) |
 | `x·sign(x)`, `sign(x)·x`                         | `abs(x)`                               |
 | `abs(fract(u))`, `abs(mod(x, c))`, constant c > 0 | `fract(u)`, `mod(x, c)` (never negative) |
+| `sign(k·fract(u) + m)`                           | `2·step(…) − 1` of its pulse train     |
 
 (`mod(x, c) = c·fract(x/c)`, `x − floor(x) = fract(x)`, one component of a vector `fract`,
 `floor`, `mod` or `step` is that call on the component; constant scales and offsets fold.)
@@ -391,9 +392,24 @@ def _abs_of_sawtooth(n: Node) -> Node | None:
     return x if c is not None and c > 0.0 else None
 
 
+def _sign_of_sawtooth(n: Node) -> Node | None:
+    """`sign` of a sawtooth is `2·[x ≥ 0] − 1` (but on the edge, where it is 0): a pulse train
+    (Suite B bricks' `row = 0.5 − 0.5·sign(5.0 − mod(X.y, 10.0))`, compared with 1)."""
+    if not is_call(n, "sign") or n.type != ir.FLOAT:
+        return None
+    above = threshold(n.args[0], ir.fconst(0.0), above=True)
+    found = pulse(above) if above is not None else None
+    if above is None or found is None:
+        return None
+    edge = scalar_const(found.edge)
+    if edge is not None and (edge <= 0.0 or edge >= 1.0):  # never negative (`sign(mod(x, c))`)
+        return ir.fconst(1.0 if (edge <= 0.0) == found.upper else -1.0)
+    return ir.sub(ir.mul(ir.fconst(2.0), above), ir.fconst(1.0))
+
+
 RULES: tuple[Rule, ...] = (_step, _difference, _product, _select, _to_float, _triangle,
                            _fold_min, _checker, _union, _abs_product,
-                           _abs_of_sawtooth)
+                           _abs_of_sawtooth, _sign_of_sawtooth)
 
 
 # -- the pass -------------------------------------------------------------------------------------

@@ -135,18 +135,32 @@ def sawtooth(n: Node) -> Saw | None:
     """`n` as `s·fract(u)`, or None."""
     f = _swizzled_call(n, "fract")
     if f is not None:
-        return Saw(f, 1.0)
+        u = _unwrapped(f.args[0])
+        return Saw(f if u is f.args[0] else ir.call("fract", [u]), 1.0)
     m = _swizzled_call(n, "mod")
     if m is not None:
         c = scalar_const(m.args[1])
         if c is None or c <= 0.0 or m.args[0].type.scalar != "float":
             return None
         x = m.args[0]
-        u = x if c == 1.0 else shifted_scale(x, 1.0 / c)
+        u = _unwrapped(x if c == 1.0 else shifted_scale(x, 1.0 / c))
         return Saw(ir.call("fract", [u]), c)
     if n.op == Op.SUB and is_call(n.args[1], "floor") and n.args[1].args[0] is n.args[0]:
         return Saw(ir.call("fract", [n.args[0]]), 1.0)
     return None
+
+
+def _unwrapped(u: Node) -> Node:
+    """The argument of a fract with an inner sawtooth of integer scale unwrapped:
+    `fract(k·fract(v) + m)` is `fract(k·v + m)` (they differ by an integer). Running bond's
+    `mod(mod(x, 20.0) + 10.0, 20.0)` is then the sawtooth of `x/20 + 0.5` its pulses need."""
+    inner = linear_saw(u)
+    whole = round(inner.scale) if inner is not None else 0
+    # the scale folds float32 constants (20 · 0.05 is 1 + 1.5e-8): integer to a relative 1e-6
+    if inner is None or whole == 0 or abs(inner.scale - whole) > 1e-6 * abs(whole):
+        return u
+    base, k, m = affine(inner.u)
+    return scaled(base, k * whole, m * whole + inner.offset)
 
 
 def shifted_scale(u: Node, k: float) -> Node:
