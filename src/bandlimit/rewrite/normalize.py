@@ -20,6 +20,7 @@ zero, the edges of a step, where the original's value is itself a matter of roun
 | `x·sign(x)`, `sign(x)·x`                         | `abs(x)`                               |
 | `abs(fract(u))`, `abs(mod(x, c))`, constant c > 0 | `fract(u)`, `mod(x, c)` (never negative) |
 | `sign(k·fract(u) + m)`                           | `2·step(…) − 1` of its pulse train     |
+| `S(a, b, f)·(1 − S(c, d, f))`, S smoothstep, b ≤ c | `S(a, b, f) − S(c, d, f)` (a plateau) |
 
 (`mod(x, c) = c·fract(x/c)`, `x − floor(x) = fract(x)`, one component of a vector `fract`,
 `floor`, `mod` or `step` is that call on the component; constant scales and offsets fold.)
@@ -407,9 +408,34 @@ def _sign_of_sawtooth(n: Node) -> Node | None:
     return ir.sub(ir.mul(ir.fconst(2.0), above), ir.fconst(1.0))
 
 
+def _rising(n: Node) -> tuple[float, float, Node] | None:
+    """(a, b, f) of `smoothstep(a, b, f)` with constant edges a < b."""
+    if not is_call(n, "smoothstep"):
+        return None
+    a, b = scalar_const(n.args[0]), scalar_const(n.args[1])
+    return (a, b, n.args[2]) if a is not None and b is not None and a < b else None
+
+
+def _plateau(n: Node) -> Node | None:
+    """A rise times a later fall of one value, `S(a, b, f)·(1 − S(c, d, f))` with b ≤ c (either
+    order), is their difference: below c the fall is 1, above b the rise is. As a difference
+    each smoothstep keeps its own exact form (a product of their means is not the mean of the
+    product: `solid_wood`'s ring profile)."""
+    if n.op != Op.MUL or n.type.scalar != "float":
+        return None
+    for rise, fall in (n.args, reversed(n.args)):
+        if fall.op != Op.SUB or scalar_const(fall.args[0]) != 1.0:
+            continue
+        up, down = _rising(rise), _rising(fall.args[1])
+        if up is not None and down is not None and up[2] is down[2] and up[1] <= down[0]:
+            if rise.type == fall.args[1].type == n.type:
+                return ir.sub(rise, fall.args[1])
+    return None
+
+
 RULES: tuple[Rule, ...] = (_step, _difference, _product, _select, _to_float, _triangle,
                            _fold_min, _checker, _union, _abs_product,
-                           _abs_of_sawtooth, _sign_of_sawtooth)
+                           _abs_of_sawtooth, _sign_of_sawtooth, _plateau)
 
 
 # -- the pass -------------------------------------------------------------------------------------

@@ -92,6 +92,11 @@ def pulsetrain_upper(x: npt.ArrayLike, c: npt.ArrayLike) -> Array:
     return step(c, fract(x))
 
 
+def smoothstep_fract(x: npt.ArrayLike, a: npt.ArrayLike, b: npt.ArrayLike) -> Array:
+    """smoothstep(a, b, fract(x)), 0 ≤ a < b ≤ 1: a smooth rise once per period."""
+    return smoothstep(a, b, fract(x))
+
+
 def triangle(x: npt.ArrayLike) -> Array:
     """abs(fract(x) − 0.5)."""
     return np.abs(fract(x) - 0.5)

@@ -11,6 +11,7 @@ rule composes over whatever the inner site became):
 | `step(fract(u), c)`           | 1 where `fract(u) <= c`: pulses   | `bl_pulsetrain(u, c, w)`     |
 | `step(c, fract(u))`           | 1 where `fract(u) >= c`           | `1 − bl_pulsetrain(u, c, w)` |
 | `abs(fract(u) − 0.5)`         | triangle wave                     | `bl_triangle(u, w)`          |
+| `smoothstep(a, b, fract(u))`  | a rise a period, 0 ≤ a < b ≤ 1 | `bl_smoothstep_fract(u,a,b,w)` |
 | `mod(Σ floor(aᵢ), 2)`, 2 or 3 terms | checker (2-D; solid, 3-D)  | `(1 − Π s(aᵢ))/2` (below)  |
 
 (the checker's s = 2·pulsetrain(·/2, ½) − 1, plus the covariance term Cov)
@@ -103,6 +104,27 @@ def _build_triangle(ctx: RewriteContext, site: Site, n: Node, m: PatternMatch) -
     return ctx.helper("triangle", n.type, [u_new], ctx.width(u, site), u_new)
 
 
+# -- smoothstep(a, b, fract(u)) ----------------------------------------------------------------
+def _match_smooth_rise(n: Node, varies: Varies, site_at: SiteAt) -> PatternMatch | None:
+    """Constant edges within one period only: the form's sum assumes the rise ends before the
+    drop at the period's end (`solid_wood`'s rings, `smoothstep(0.0, 0.12, fract(r))`)."""
+    a, b, f = n.args
+    u = _fract_arg(f)
+    inner = site_at(f, "fract") if u is not None else None
+    ea, eb = ir.splat_value(a), ir.splat_value(b)
+    if u is None or inner is None or ea is None or eb is None or u.type != n.type:
+        return None
+    if not 0.0 <= ea < eb <= 1.0:
+        return None
+    return PatternMatch(SMOOTH_RISE, (inner,), u, (u, a, b))
+
+
+def _build_smooth_rise(ctx: RewriteContext, site: Site, n: Node, m: PatternMatch) -> Node:
+    u, a, b = m.parts
+    u_new = ctx.rewritten(u)
+    return ctx.helper("smoothstep_fract", n.type, [u_new, a, b], ctx.width(u, site), u_new, site)
+
+
 # -- mod(floor(a) + floor(b) [+ floor(c) ...], 2) -------------------------------------------------
 def _summands(x: Node) -> list[Node]:
     """The terms of a tree of additions, left to right."""
@@ -159,9 +181,10 @@ PULSETRAIN = Pattern("pulsetrain", "step", _match_pulse, _build_pulse)
 # the upper train is built from the lower one, and recorded as it (both are exact)
 PULSETRAIN_UPPER = Pattern("pulsetrain", "step", _match_pulse, _build_upper)
 TRIANGLE = Pattern("triangle", "abs", _match_triangle, _build_triangle)
+SMOOTH_RISE = Pattern("smoothstep_fract", "smoothstep", _match_smooth_rise, _build_smooth_rise)
 CHECKER = Pattern("checker", "mod", _match_checker, _build_checker)  # correlated waves: approximate
 
-PATTERNS: tuple[Pattern, ...] = (PULSETRAIN, TRIANGLE, CHECKER)
+PATTERNS: tuple[Pattern, ...] = (PULSETRAIN, TRIANGLE, SMOOTH_RISE, CHECKER)
 _BY_BUILTIN: Mapping[str, Pattern] = {p.builtin: p for p in PATTERNS}
 
 

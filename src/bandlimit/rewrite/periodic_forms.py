@@ -26,6 +26,8 @@ from bandlimit.rewrite.closed_forms import (
     f64,
     normcdf,
     normpdf,
+    smoothstep,
+    smoothstep_dx,
     step,
     step_dx,
     zscore,
@@ -264,6 +266,41 @@ def pulsetrain_upper(x: npt.ArrayLike, c: npt.ArrayLike, w: npt.ArrayLike) -> Ar
 
 def pulsetrain_upper_dx(x: npt.ArrayLike, c: npt.ArrayLike, w: npt.ArrayLike) -> Array:
     return -pulsetrain_dx(x, c, w)
+
+
+_RISE_WIDE_W = 1.0  # from here on the first harmonic is under e^{−2π²}/π < 1e-9: the mean
+
+
+def _rises(x: npt.ArrayLike, w: npt.ArrayLike) -> tuple[Array, Array, Array]:
+    """(t, w, j): t = fract(x), w capped at `_RISE_WIDE_W` and the period offsets j, −K..K,
+    whose terms reach t ∈ [0, 1) (K = 8·w + 2: every other term is below 1e-15), on a
+    trailing axis."""
+    t, w = np.broadcast_arrays(_reduce(x), np.minimum(f64(w), _RISE_WIDE_W))
+    reach = int(np.ceil(8.0 * float(np.max(w, initial=0.0)))) + 2
+    j = np.arange(-reach, reach + 1, dtype=np.float64)
+    return t[..., None], w[..., None], j
+
+
+def smoothstep_fract(x: npt.ArrayLike, a: npt.ArrayLike, b: npt.ArrayLike,
+                     w: npt.ArrayLike) -> Array:
+    """smoothstep(a, b, fract(x)), 0 ≤ a < b ≤ 1: per period a rise at [j + a, j + b] and a
+    drop back at j + 1, so with t = fract(x) it is Σ_j [S(a + j, b + j, t) − H(t − j − 1)]
+    (the terms vanish away from t: both are 1 below, 0 above), each term smoothed exactly."""
+    wide = np.broadcast_arrays(f64(x), f64(w))[1] >= _RISE_WIDE_W
+    t, w, j = _rises(x, w)
+    a, b = (np.broadcast_to(f64(e), t.shape[:-1])[..., None] for e in (a, b))
+    terms = smoothstep(a + j, b + j, t, w) - normcdf(zscore(t - j - 1.0, w))
+    mean = 1.0 - 0.5 * (a[..., 0] + b[..., 0])
+    return np.where(wide, mean, np.sum(terms, axis=-1))
+
+
+def smoothstep_fract_dx(x: npt.ArrayLike, a: npt.ArrayLike, b: npt.ArrayLike,
+                        w: npt.ArrayLike) -> Array:
+    wide = np.broadcast_arrays(f64(x), f64(w))[1] >= _RISE_WIDE_W
+    t, w, j = _rises(x, w)
+    a, b = (np.broadcast_to(f64(e), t.shape[:-1])[..., None] for e in (a, b))
+    terms = smoothstep_dx(a + j, b + j, t, w) - density(t - j - 1.0, w)
+    return np.where(wide, 0.0, np.sum(terms, axis=-1))
 
 
 _TRI_KINKS = np.arange(-6, 7, dtype=np.float64)  # m: kinks at t = m/2, sign (−1)^m

@@ -241,6 +241,12 @@ RULES: tuple[Rule, ...] = (
     _rule("pulsetrain_upper", "x, c", "step(c, fract(x)) = 1 − step(fract(x), c) a.e.: "
           "1 − pulsetrain̂(x, c, w)", original=og.pulsetrain_upper, pattern="step(c, fract(x))",
           samples=((0.25,), (0.5,), (0.75,)), cost=24.0, breaks=_pulses),
+    _rule("smoothstep_fract", "x, a, b", "smoothstep(a, b, fract(x)), 0 ≤ a < b ≤ 1: with "
+          "t = fract(x), Σ_j smoothstep̂(a + j, b + j, t, w) − Φ((t − j − 1)/w) over the periods "
+          "within 6w + 1 of t; above w = 0.75 the mean 1 − (a + b)/2 (first harmonic < 5e-6)",
+          original=og.smoothstep_fract, pattern="smoothstep(a, b, fract(x))",
+          samples=((0.0, 0.12), (0.55, 0.7), (0.2, 1.0), (0.0, 1.0)), cost=120.0,
+          breaks=lambda a, b: Breaks((0.0, a, b), 1.0)),
     _rule("triangle", "x", "abs(fract(x) − ½): three smoothed kinks of |t|, t = fract(x) − ½, for "
           "small w; ¼ − Σ_{n odd} 2e^{−2π²n²w²} cos(2πnt)/(π²n²) above", original=og.triangle,
           pattern="abs(fract(x) - 0.5)", cost=20.0, breaks=lambda: Breaks((0.0,), 0.5)),
