@@ -439,9 +439,11 @@ class BandLimiter:
         found = pulse(s)
         if found is not None and found.fract.op == Op.CALL and s.type == ir.FLOAT:
             (u,) = found.fract.args
+            w = self.width(u, site)
+            if w.op == Op.CONST and not any(w.attr):  # a hash's fract: the plain step's path
+                return None
             u_new, c_new = self.rebuilt(u), self.rebuilt(found.edge)
-            lower = self.helper("pulsetrain", ir.FLOAT, [u_new, c_new], self.width(u, site),
-                                u_new, site)
+            lower = self.helper("pulsetrain", ir.FLOAT, [u_new, c_new], w, u_new, site)
             return ir.sub(ir.fconst(1.0), lower) if found.upper else lower
         if s.op == Op.CONST:
             return s
