@@ -69,6 +69,12 @@ def test_normalisation_keeps_the_values(body: str) -> None:
     assert _differs(shade(body)) < 0.002  # the edges of steps only
 
 
+@pytest.mark.parametrize("body", SPELLINGS)
+def test_normalisation_is_idempotent(body: str) -> None:
+    once = normalize_program(parse_shader(shade(body), "x.glsl"), RewriteOptions())
+    assert normalize_program(once, RewriteOptions()).result is once.result
+
+
 def test_the_spellings_become_their_canonical_forms() -> None:
     assert "sign" not in _normalised(shade(SPELLINGS[0]))
     assert "abs" in _normalised(shade(SPELLINGS[1]))
