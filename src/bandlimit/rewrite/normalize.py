@@ -20,6 +20,10 @@ zero, the edges of a step, where the original's value is itself a matter of roun
 | `fract(fract(u) + m)`, m an integer            | `fract(u)`                             |
 | `smoothstep(a, b, k·fract(u) + m)`, b − a ≤ 10⁻³·|k| | `step((a + b)/2, …)` (not exact: below) |
 | `step(v, f(y))`, f monotone or a sinusoid       | `step(f⁻¹(v), y)`, pulses (`level_sets.py`) |
+| `x·sign(x)`, `sign(x)·x`                         | `abs(x)`                               |
+| `abs(fract(u))`, `abs(mod(x, c))`, constant c > 0 | `fract(u)`, `mod(x, c)` (never negative) |
+| `sign(k·fract(u) + m)`                           | `2·step(…) − 1` of its pulse train     |
+| `S(a, b, f)·(1 − S(c, d, f))`, S smoothstep, b ≤ c | `S(a, b, f) − S(c, d, f)` (a plateau) |
 
 The narrow smoothstep is the one rewrite that is not an identity: it differs inside its ramp,
 at most 10⁻³ of each period (`_narrow_smoothstep`; docs/builtins.md, "Boxes in a tile").
@@ -433,8 +437,75 @@ def _fract_of_fract(n: Node) -> Node | None:
     return saw.fract if saw.fract.type == n.type else None
 
 
+# -- abs spelled as a product with its sign ------------------------------------------------------
+def _abs_product(n: Node) -> Node | None:
+    """`x·sign(x)` (either order) is `abs(x)`. Kept as a product, its footprint is wrong: the
+    envelope slope of `sign` is its argument's, so the product rule gives `(sign(x) + x)·dx`,
+    `|x| + 1` times too wide (Suite B bricks' mortar, `xm * sign(xm)` with xm up to 20, blurred
+    into every brick)."""
+    if n.op != Op.MUL or n.args[0].type != n.args[1].type:
+        return None
+    for x, s in (n.args, reversed(n.args)):
+        if is_call(s, "sign") and s.args[0] is x:
+            return ir.call("abs", [x])
+    return None
+
+
+def _abs_of_sawtooth(n: Node) -> Node | None:
+    """`abs` of a value that is never negative, a fract or a `mod` by a positive constant, is
+    that value: the sawtooth stays visible to the pulse trains of its comparisons."""
+    if not is_call(n, "abs"):
+        return None
+    (x,) = n.args
+    if is_call(x, "fract"):
+        return x
+    c = scalar_const(x.args[1]) if is_call(x, "mod") else None
+    return x if c is not None and c > 0.0 else None
+
+
+def _sign_of_sawtooth(n: Node) -> Node | None:
+    """`sign` of a sawtooth is `2·[x ≥ 0] − 1` (but on the edge, where it is 0): a pulse train
+    (Suite B bricks' `row = 0.5 − 0.5·sign(5.0 − mod(X.y, 10.0))`, compared with 1)."""
+    if not is_call(n, "sign") or n.type != ir.FLOAT:
+        return None
+    above = threshold(n.args[0], ir.fconst(0.0), above=True)
+    found = pulse(above) if above is not None else None
+    if above is None or found is None:
+        return None
+    edge = scalar_const(found.edge)
+    if edge is not None and (edge <= 0.0 or edge >= 1.0):  # never negative (`sign(mod(x, c))`)
+        return ir.fconst(1.0 if (edge <= 0.0) == found.upper else -1.0)
+    return ir.sub(ir.mul(ir.fconst(2.0), above), ir.fconst(1.0))
+
+
+def _rising(n: Node) -> tuple[float, float, Node] | None:
+    """(a, b, f) of `smoothstep(a, b, f)` with constant edges a < b."""
+    if not is_call(n, "smoothstep"):
+        return None
+    a, b = scalar_const(n.args[0]), scalar_const(n.args[1])
+    return (a, b, n.args[2]) if a is not None and b is not None and a < b else None
+
+
+def _plateau(n: Node) -> Node | None:
+    """A rise times a later fall of one value, `S(a, b, f)·(1 − S(c, d, f))` with b ≤ c (either
+    order), is their difference: below c the fall is 1, above b the rise is. As a difference
+    each smoothstep keeps its own exact form (a product of their means is not the mean of the
+    product: `solid_wood`'s ring profile)."""
+    if n.op != Op.MUL or n.type.scalar != "float":
+        return None
+    for rise, fall in (n.args, reversed(n.args)):
+        if fall.op != Op.SUB or scalar_const(fall.args[0]) != 1.0:
+            continue
+        up, down = _rising(rise), _rising(fall.args[1])
+        if up is not None and down is not None and up[2] is down[2] and up[1] <= down[0]:
+            if rise.type == fall.args[1].type == n.type:
+                return ir.sub(rise, fall.args[1])
+    return None
+
+
 RULES: tuple[Rule, ...] = (_step, _difference, _product, _select, _to_float, _triangle,
-                           _fold_min, _checker, _union, _fract_of_fract, _narrow_smoothstep)
+                           _fold_min, _checker, _union, _fract_of_fract, _narrow_smoothstep,
+                           _abs_product, _abs_of_sawtooth, _sign_of_sawtooth, _plateau)
 
 
 # -- the pass -------------------------------------------------------------------------------------
