@@ -66,6 +66,7 @@ class Analyses:
     structure: ValueStructure | None
     table: SiteTable
     polynomials: FractPolynomials  # empty without the variance model
+    variance_model: bool = False  # whether the variance model is on (noise residuals, fracts)
     site_at: Mapping[Node, Site] = field(init=False)
 
     def __post_init__(self) -> None:
@@ -108,7 +109,7 @@ def analyse(root: Node, point: Node, options: RewriteOptions,
     polys = FractPolynomials(fracts if modelled else ())
     return Analyses(root, point, options, screen, MappingProxyType(dependence),
                     MappingProxyType(ranges), MappingProxyType(stats), footprint, structure,
-                    table, polys)
+                    table, polys, modelled)
 
 
 def _noise_stats(root: Node, point: Node, calls: Mapping[Node, InlinedCall],

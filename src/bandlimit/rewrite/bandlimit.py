@@ -49,7 +49,7 @@ from bandlimit.rewrite.cells import cell_average
 from bandlimit.rewrite.fusion import fuse_helpers
 from bandlimit.rewrite.lighting import light_form
 from bandlimit.rewrite.moments import MOMENT_RULES, Moments
-from bandlimit.rewrite.noise import gabor_kernel, lattice_noise
+from bandlimit.rewrite.noise import gabor_kernel, lattice_noise, residual_variance
 from bandlimit.rewrite.options import FractVariant, RewriteOptions
 from bandlimit.rewrite.patterns import build_pattern
 from bandlimit.rewrite.rules import Matched, helper_name
@@ -104,10 +104,11 @@ class BandLimiter:
         # a width from the footprint of a moving argument -> (the original, the coefficient)
         self.moving: dict[Node, tuple[Node, Node]] = {}
         self.parts: dict[Node, tuple[Node, ...]] = {}  # a helper over the shutter -> its parts
-        self.moments = Moments(self, analyses.polynomials) if analyses.polynomials else None
+        # the model is wanted for fract polynomials and for the residual variance of noise sites
+        model = bool(analyses.polynomials) or analyses.variance_model and bool(analyses.table.noise)
+        self.moments = Moments(self, analyses.polynomials) if model else None
         # the cheap forms' own model (moments under their box), for `cheap_model` sites
-        self.cheap_moments = (Moments(self, analyses.polynomials, cheap=True)
-                              if analyses.polynomials else None)
+        self.cheap_moments = Moments(self, analyses.polynomials, cheap=True) if model else None
         self.modelled: set[int] = set()  # sites whose width or mean the variance model gives
 
     # -- the RewriteContext protocol (context.py) ----------------------------------------------
@@ -154,6 +155,12 @@ class BandLimiter:
         if self.clock is not None and not modelled:
             self.moving[out] = (original, coef)
         return out
+
+    def noise_variance(self, original: Node) -> Node | None:
+        site = self.analyses.site_at.get(original)
+        if site is None or site.kind != "noise":
+            return None
+        return residual_variance(self, site, self.analyses.table.noise[original])
 
     def _moments_for(self, site: Site) -> Moments | None:
         """The variance model a site takes its width or mean from under its form: the cheap

@@ -57,6 +57,11 @@ class RewriteContext(Protocol):
 
     def width(self, original: Node, site: Site) -> Node: ...
 
+    def noise_variance(self, original: Node) -> Node | None:
+        """The residual variance of a lattice-noise site's node under the pixel kernel (the
+        variance its fade removes, `noise.residual_variance`), or None for any other node."""
+        ...
+
     def helper(self, rule: str, ty: ir.Type, args: Sequence[Node], w: Node, smoothed: Node,
                site: Site | None = None) -> Node:
         """`bl_RULE(args..., w)` (the fract variant chosen by the options, or `site`'s own form

@@ -155,6 +155,9 @@ class Moments:
                                    ir.const(0.0, n.type)])
         if n.type.scalar != "float" or n.type.is_array or n.type.is_matrix:
             return None
+        noise = self.lim.noise_variance(n)
+        if noise is not None:
+            return noise
         if n.op == Op.NEG:
             return self.variance(n.args[0])
         if n.op in (Op.ADD, Op.SUB) and len(n.args) == 2:

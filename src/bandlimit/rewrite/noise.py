@@ -35,26 +35,45 @@ same `if` (`NoiseCap.kernels`), as a lattice octave's do.
 
 from __future__ import annotations
 
+import math
+
 import bandlimit.ir as ir
 from bandlimit.analysis.candidates import Site
 from bandlimit.analysis.footprint import fade_gain, fade_live, gabor_live
 from bandlimit.analysis.gabor import GaborKernel
-from bandlimit.analysis.lattice import LatticeNoise, calibrate
+from bandlimit.analysis.lattice import LatticeNoise, NoiseStats, calibrate
 from bandlimit.ir import Node
 from bandlimit.ir.build import branch
 from bandlimit.ir.ops import Op
 from bandlimit.rewrite.context import RewriteContext
 
 
+def _gain(lim: RewriteContext, site: Site, noise: LatticeNoise) -> tuple[NoiseStats, Node]:
+    """The noise's statistics and its attenuation `a` under the site's footprint (one node for
+    the site's value and its residual variance: nodes are interned)."""
+    stats = lim.noise_stats.get(noise.node) or calibrate(noise, 0.0)
+    return stats, fade_gain(lim.width(noise.lattice, site), stats.frequency)
+
+
 def lattice_noise(lim: RewriteContext, site: Site, plain: Node, noise: LatticeNoise) -> Node:
     """`m + a·(n − m)`, `a = exp(−π² f0² |w|²)` with `w` the lattice coordinate's footprint;
     exactly `m` where `a` is negligible."""
-    stats = lim.noise_stats.get(noise.node) or calibrate(noise, 0.0)
-    gain = fade_gain(lim.width(noise.lattice, site), stats.frequency)
+    stats, gain = _gain(lim, site, noise)
     mean = ir.const(stats.mean if len(stats.mean) > 1 else stats.mean[0], noise.node.type)
     gain_t = gain if plain.type.is_scalar else ir.construct(plain.type, [gain])
     faded = ir.add(mean, ir.mul(gain_t, ir.sub(plain, mean)))
     return branch(fade_live(gain), faded, mean)
+
+
+def residual_variance(lim: RewriteContext, site: Site, noise: LatticeNoise) -> Node | None:
+    """The variance the fade removes, `σ²(1 − a²)`: what the noise still varies by under the
+    pixel kernel about its filtered value `m + a(n − m)` (whose variance is `a²σ²`), for the
+    variance model (`moments.py`: `abs` of it is then the folded normal mean, a square `μ² + v`).
+    None for a vector noise or one whose spread was not measured."""
+    stats, gain = _gain(lim, site, noise)
+    if not (noise.node.type == ir.FLOAT and stats.measured and math.isfinite(stats.std)):
+        return None
+    return ir.mul(ir.fconst(stats.std**2), ir.sub(ir.fconst(1.0), ir.mul(gain, gain)))
 
 
 def _slopes(lim: RewriteContext, site: Site, d: Node) -> tuple[Node, Node]:
