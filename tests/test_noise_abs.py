@@ -131,12 +131,13 @@ def test_float32_corners_of_the_residual_width() -> None:
     np.testing.assert_allclose(got[2], cf.abs_(-0.3, math.sqrt(0.05)), rtol=1e-6)
 
 
-def _far(glsl: str, scale: float) -> np.ndarray:
+def _far(glsl: str, scale: float, footprint: float | None = None) -> np.ndarray:
     from bandlimit.render.quad import render_fragment
 
+    d = scale if footprint is None else footprint
     fragment = ("#version 330\nout vec4 o;\n" + glsl.split("vec3 shade_bl(vec2 p) {")[0]
                 + f"void main() {{\n    vec2 p = gl_FragCoord.xy * {scale};\n"
-                f"    o = vec4(shade_bl(p, vec2({scale}, 0.0), vec2(0.0, {scale})), 1.0);\n}}\n")
+                f"    o = vec4(shade_bl(p, vec2({d}, 0.0), vec2(0.0, {d})), 1.0);\n}}\n")
     if TOOLS:
         from bandlimit.glslang import errors
 
@@ -167,3 +168,5 @@ def test_the_emitted_shader_validates_and_keeps_the_far_mean(source: str) -> Non
     np.testing.assert_allclose(far, want, atol=0.01)
     near = _far(glsl, 0.01)  # no octave faded: |n| itself, finite
     assert float(near.max()) > 0.0
+    # float32 corner: no footprint at all, a = 1 and the width √(σ²(1 − a²)) is exactly 0
+    _far(glsl, 0.37, 0.0)
