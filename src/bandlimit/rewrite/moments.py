@@ -24,13 +24,17 @@ This model tracks the actual distribution where it can, exactly or by a stated a
   capped at `m` (Var √a ≤ E[a]).
 - **Distances and SDF combinators** of modelled nodes — `length`, `distance`, `dot(q, q)`,
   `abs`, two-argument `min`/`max`: `distance_moments.py`.
+- **Lattice-noise sites**: the variance their fade removes, `σ²(1 − a²)` about the faded
+  value (`noise.residual_variance`), so that `abs` and squares of a faded octave (ridged and
+  turbulence fBm) keep its spread: `E|n| ≈ σ√(2/π)`, not `|m|`.
 - **`cos`, `sin` of a function of an angle** (`atan(y, x)`): the exact Gaussian variance,
   bounded by ½ however wide the footprint (`polar.py`).
 
-Nodes with no `fract` polynomial under them have no model here (`variance` returns None) and
-keep the footprint: nothing changes for affine arguments. The model describes the original
-function's distribution, so it does not depend on which sites are switched on; a site's own
-coefficient scales the width it takes from it (`RewriteContext.width`).
+Nodes with no `fract` polynomial or noise site under them have no model here (`variance`
+returns None) and keep the footprint: nothing changes for affine arguments. The model
+describes the original function's distribution, so it does not depend on which sites are
+switched on; a site's own coefficient scales the width it takes from it
+(`RewriteContext.width`).
 """
 
 from __future__ import annotations

@@ -16,6 +16,9 @@ its mean, and it costs nothing: the fade is a real branch (`ir.build.branch`; th
 writes an `if` holding the octave's own work), so a pixel runs its octaves up to the first
 faded one and skips the rest. The footprint slopes of a faded octave are zero and sit in the
 same `if` (`analysis/footprint.py`, `NoiseCap`), so they are not differentiated either.
+What the fade removes, `σ²(1 − a²)` (`residual_variance`), is the octave's spread about its
+faded value under the pixel kernel; the variance model (`moments.py`) reads it, so that `abs`
+of a faded octave is the folded-normal mean `σ√(2/π)` rather than `|m|` (docs/builtins.md).
 
 **Gabor kernels** (a `gabor` site, `analysis/gabor.py`). For `d ~ N(μ, S)`,
 `E[exp(−α|d|²)·cos(kᵀd + φ)] = det(I + 2αS)^(−½) · exp(−α μᵀMμ − ½ kᵀMSk) · cos(kᵀMμ + φ)`
