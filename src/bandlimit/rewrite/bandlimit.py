@@ -50,13 +50,12 @@ from bandlimit.rewrite.fusion import fuse_helpers
 from bandlimit.rewrite.lighting import light_form
 from bandlimit.rewrite.moments import MOMENT_RULES, Moments
 from bandlimit.rewrite.noise import gabor_kernel, lattice_noise, residual_variance
-from bandlimit.rewrite.normalize import indicator
 from bandlimit.rewrite.options import FractVariant, RewriteOptions
 from bandlimit.rewrite.patterns import build_pattern
 from bandlimit.rewrite.rules import Matched, helper_name
 from bandlimit.rewrite.sampled import sampled_mean
+from bandlimit.rewrite.select_pulses import pulse_probability
 from bandlimit.rewrite.sites import find_sites
-from bandlimit.rewrite.spelling import is_uniform, pulse
 from bandlimit.rewrite.switches import SITE_COEF, SITE_ON, Switches, UniformSwitches
 from bandlimit.rewrite.texture import adhoc_step, texture_lookup
 
@@ -427,60 +426,12 @@ class BandLimiter:
 
     def _step_probability(self, site: Site, cond: Node) -> Node:
         lo, hi = cond.args if cond.op in (Op.LT, Op.LE) else reversed(cond.args)
-        train = self._pulse_probability(site, cond)
+        train = pulse_probability(self, site, cond, self._probability)
         if train is not None:
             return train
         lo_new, hi_new = self.new[lo], self.new[hi]  # P(lo < hi) = step(lo, hi)
         return self.helper("step", ir.FLOAT, [lo_new, hi_new], self.width(ir.sub(hi, lo), site),
                            ir.sub(hi_new, lo_new), site)
-
-    def _pulse_probability(self, site: Site, cond: Node) -> Node | None:
-        """The probability of a comparison that is a pulse train — a sawtooth `k·fract(u) + m`
-        (`mod(x, c)` too) against a uniform edge, or a 0/1 pulse value against a constant
-        (`normalize.indicator`) — in the pulses' exact forms over u's footprint; of a uniform
-        edge against a select of such values, the select's blend of theirs. Through the step
-        of the sawtooth's band-limited mean instead, a pulse vanishes wherever the footprint
-        reaches the sawtooth's jump (the mean there is the period's middle): Suite B bricks'
-        mortar, `0.5 >= mod(X.y, 5.0) ? mortar : col`, on the hyperboloid and the plane's far
-        views."""
-        if not self.options.patterns or cond.args[0].type != ir.FLOAT:
-            return None
-        found = indicator(cond)
-        if found is not None:
-            return self._indicator_mean(site, found)
-        for i, side in enumerate(cond.args):
-            other = cond.args[1 - i]
-            if side.op != Op.SELECT or not is_uniform(other) or side.args[0].type != ir.BOOL:
-                continue
-            arms = [ir.binary(cond.op, *((a, other) if i == 0 else (other, a)))
-                    for a in side.args[1:]]
-            arm_p = [self._pulse_probability(site, a) for a in arms]
-            if arm_p[0] is None or arm_p[1] is None:
-                return None
-            weight = self._probability(site, side.args[0])
-            return ir.add(arm_p[1], ir.mul(ir.sub(arm_p[0], arm_p[1]), weight))
-        return None
-
-    def _indicator_mean(self, site: Site, s: Node) -> Node | None:
-        """The band-limited mean of an indicator `normalize.indicator` built: pulse trains,
-        their complements, sums and products (factors' means multiplied), constants."""
-        found = pulse(s)
-        if found is not None and found.fract.op == Op.CALL and s.type == ir.FLOAT:
-            (u,) = found.fract.args
-            w = self.width(u, site)
-            if w.op == Op.CONST and not any(w.attr):  # a hash's fract: the plain step's path
-                return None
-            u_new, c_new = self.rebuilt(u), self.rebuilt(found.edge)
-            lower = self.helper("pulsetrain", ir.FLOAT, [u_new, c_new], w, u_new, site)
-            return ir.sub(ir.fconst(1.0), lower) if found.upper else lower
-        if s.op == Op.CONST:
-            return s
-        if s.op in (Op.ADD, Op.SUB, Op.MUL) and s.type == ir.FLOAT:
-            parts = [self._indicator_mean(site, a) for a in s.args]
-            if parts[0] is None or parts[1] is None:
-                return None
-            return ir.binary(s.op, parts[0], parts[1])
-        return None
 
 
 def _matched(site: Site) -> Matched:

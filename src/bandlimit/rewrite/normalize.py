@@ -50,6 +50,7 @@ from bandlimit.ir import Node
 from bandlimit.ir.node import topological, unvisited
 from bandlimit.ir.ops import Op
 from bandlimit.ir.program import InlinedCall, Program
+from bandlimit.rewrite.identities import IDENTITIES, vector_box
 from bandlimit.rewrite.level_sets import level_set
 from bandlimit.rewrite.options import RewriteOptions
 from bandlimit.rewrite.spelling import (
@@ -245,22 +246,8 @@ def _meet(p_node: Node, q_node: Node) -> Node | None:
     lo, hi = (p, q) if p.upper else (q, p)
     a, b = scalar_const(lo.edge), scalar_const(hi.edge)
     if a is None or b is None:
-        return _vector_box(p.fract, lo.edge, hi.edge)
+        return vector_box(p.fract, lo.edge, hi.edge)
     return _box(p.fract, a, b)
-
-
-def _vector_box(f: Node, lo: Node, hi: Node) -> Node | None:
-    """`[a ≤ f]·[f ≤ b]` of a vector `f = fract(u)` with constant edges of different
-    components (the boxes of `smoothstep(size, size + ε, st)·smoothstep(…, 1 − st)`): the box
-    `fract(u − a) ≤ b − a` per component, for 0 < aᵢ < bᵢ < 1; else None."""
-    if lo.op != Op.CONST or hi.op != Op.CONST or lo.type != f.type or hi.type != f.type:
-        return None
-    a, b = [float(v) for v in lo.attr], [float(v) for v in hi.attr]
-    if not all(0.0 < x < y < 1.0 for x, y in zip(a, b)):
-        return None
-    shifted_fract = ir.call("fract", [ir.sub(f.args[0], lo)])
-    width = ir.const(tuple(y - x for x, y in zip(a, b)), f.type)
-    return step_of(Pulse(shifted_fract, width, False))
 
 
 def _product(n: Node) -> Node | None:
@@ -426,43 +413,6 @@ def _narrow_smoothstep(n: Node) -> Node | None:
     return threshold(x, middle, above=True)
 
 
-def _fract_of_fract(n: Node) -> Node | None:
-    """`fract(fract(u) + m)`, m an integer (the Book of Shaders' `tile` of a tile): `fract(u)`,
-    which is in [0, 1) already; smoothed twice, the inner jump would be blurred by both."""
-    if not is_call(n, "fract"):
-        return None
-    saw = linear_saw(n.args[0])
-    if saw is None or saw.scale != 1.0 or saw.offset != round(saw.offset):
-        return None
-    return saw.fract if saw.fract.type == n.type else None
-
-
-# -- abs spelled as a product with its sign ------------------------------------------------------
-def _abs_product(n: Node) -> Node | None:
-    """`x·sign(x)` (either order) is `abs(x)`. Kept as a product, its footprint is wrong: the
-    envelope slope of `sign` is its argument's, so the product rule gives `(sign(x) + x)·dx`,
-    `|x| + 1` times too wide (Suite B bricks' mortar, `xm * sign(xm)` with xm up to 20, blurred
-    into every brick)."""
-    if n.op != Op.MUL or n.args[0].type != n.args[1].type:
-        return None
-    for x, s in (n.args, reversed(n.args)):
-        if is_call(s, "sign") and s.args[0] is x:
-            return ir.call("abs", [x])
-    return None
-
-
-def _abs_of_sawtooth(n: Node) -> Node | None:
-    """`abs` of a value that is never negative, a fract or a `mod` by a positive constant, is
-    that value: the sawtooth stays visible to the pulse trains of its comparisons."""
-    if not is_call(n, "abs"):
-        return None
-    (x,) = n.args
-    if is_call(x, "fract"):
-        return x
-    c = scalar_const(x.args[1]) if is_call(x, "mod") else None
-    return x if c is not None and c > 0.0 else None
-
-
 def _sign_of_sawtooth(n: Node) -> Node | None:
     """`sign` of a sawtooth is `2·[x ≥ 0] − 1` (but on the edge, where it is 0): a pulse train
     (Suite B bricks' `row = 0.5 − 0.5·sign(5.0 − mod(X.y, 10.0))`, compared with 1)."""
@@ -478,34 +428,9 @@ def _sign_of_sawtooth(n: Node) -> Node | None:
     return ir.sub(ir.mul(ir.fconst(2.0), above), ir.fconst(1.0))
 
 
-def _rising(n: Node) -> tuple[float, float, Node] | None:
-    """(a, b, f) of `smoothstep(a, b, f)` with constant edges a < b."""
-    if not is_call(n, "smoothstep"):
-        return None
-    a, b = scalar_const(n.args[0]), scalar_const(n.args[1])
-    return (a, b, n.args[2]) if a is not None and b is not None and a < b else None
-
-
-def _plateau(n: Node) -> Node | None:
-    """A rise times a later fall of one value, `S(a, b, f)·(1 − S(c, d, f))` with b ≤ c (either
-    order), is their difference: below c the fall is 1, above b the rise is. As a difference
-    each smoothstep keeps its own exact form (a product of their means is not the mean of the
-    product: `solid_wood`'s ring profile)."""
-    if n.op != Op.MUL or n.type.scalar != "float":
-        return None
-    for rise, fall in (n.args, reversed(n.args)):
-        if fall.op != Op.SUB or scalar_const(fall.args[0]) != 1.0:
-            continue
-        up, down = _rising(rise), _rising(fall.args[1])
-        if up is not None and down is not None and up[2] is down[2] and up[1] <= down[0]:
-            if rise.type == fall.args[1].type == n.type:
-                return ir.sub(rise, fall.args[1])
-    return None
-
-
 RULES: tuple[Rule, ...] = (_step, _difference, _product, _select, _to_float, _triangle,
-                           _fold_min, _checker, _union, _fract_of_fract, _narrow_smoothstep,
-                           _abs_product, _abs_of_sawtooth, _sign_of_sawtooth, _plateau)
+                           _fold_min, _checker, _union, *IDENTITIES, _narrow_smoothstep,
+                           _sign_of_sawtooth)
 
 
 # -- the pass -------------------------------------------------------------------------------------
