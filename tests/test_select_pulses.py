@@ -61,6 +61,9 @@ SPELLINGS = [
     "return vec3(smoothstep(0.0, 0.12, f) * (1.0 - smoothstep(0.55, 0.7, f)));",
     "float f = fract(p.x * 2.0); "
     "return vec3((1.0 - smoothstep(0.55, 0.7, f)) * smoothstep(0.1, 0.3, f));",
+    # sawtooths that sit on 0 over a region, where sign is 0, not 1 (fuzz seed 5093)
+    "return vec3(sign(mod(min(10.0, p.x), 5.0)), sign(mod(0.0, 5.0)), 0.0);",
+    "return vec3(sign(mod(floor(p.x) * 5.0, 5.0)));",
 ]
 
 

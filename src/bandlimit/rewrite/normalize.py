@@ -56,6 +56,7 @@ from bandlimit.rewrite.options import RewriteOptions
 from bandlimit.rewrite.spelling import (
     Pulse,
     affine,
+    analytic,
     fconst_like,
     floored,
     is_call,
@@ -420,8 +421,8 @@ def _sign_of_sawtooth(n: Node) -> Node | None:
         return None
     above = threshold(n.args[0], ir.fconst(0.0), above=True)
     found = pulse(above) if above is not None else None
-    if above is None or found is None:
-        return None
+    if above is None or found is None or not analytic(found.fract.args[0]):
+        return None  # a sawtooth with a plateau can sit on 0, where sign is 0 (fuzz 5093)
     edge = scalar_const(found.edge)
     if edge is not None and (edge <= 0.0 or edge >= 1.0):  # never negative (`sign(mod(x, c))`)
         return ir.fconst(1.0 if (edge <= 0.0) == found.upper else -1.0)

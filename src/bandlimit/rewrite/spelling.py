@@ -43,6 +43,20 @@ def is_uniform(n: Node) -> bool:
     return all(m.op != Op.INPUT for m in topological(n))
 
 
+_ANALYTIC_OPS = frozenset({Op.ADD, Op.SUB, Op.MUL, Op.DIV, Op.NEG, Op.SWIZZLE, Op.CONSTRUCT,
+                           Op.CONST, Op.UNIFORM, Op.INPUT})
+_ANALYTIC_CALLS = frozenset({"sin", "cos", "exp", "exp2", "sqrt", "length", "dot"})
+
+
+def analytic(u: Node) -> bool:
+    """`u` reads the input through arithmetic and analytic calls only, so it is constant on no
+    region (no `min`/`clamp` plateau, no rounding): `fract(u)` is 0 on a set of measure zero."""
+    nodes = topological(u)
+    return (any(m.op == Op.INPUT for m in nodes)
+            and all(m.op in _ANALYTIC_OPS or m.op == Op.CALL and m.attr in _ANALYTIC_CALLS
+                    for m in nodes))
+
+
 def fconst_like(value: float, like: Node) -> Node:
     """A float constant with the scalar or vector type of `like`."""
     return ir.const(value, like.type)
