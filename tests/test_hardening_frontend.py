@@ -100,8 +100,8 @@ def test_900_parentheses_and_2000_nested_calls_check() -> None:
     parens = parse_shader(_shade("    float s = " + "(" * 900 + "p.x" + ")" * 900 + ";\n",
                                  "vec3(s)"))
     assert parens.result.args[0].op == "swizzle"  # vec3(p.x): the parentheses are gone
-    calls = parse_shader(_shade("    float s = " + "fract(1.5 * " * 2000 + "p.x" + ")" * 2000
-                                + ";\n", "vec3(s)"))
+    calls = parse_shader(_shade("    float s = " + "sin(" * 2000 + "p.x" + ")" * 2000 + ";\n",
+                                "vec3(s)"))
     assert summarize(calls).candidate_sites == 2000
     # fract(fract(u)) is fract(u): the normalisation folds a plain nest to one site
     tiles = parse_shader(_shade("    float s = " + "fract(" * 2000 + "p.x" + ")" * 2000 + ";\n",
