@@ -13,7 +13,14 @@ from collections.abc import Callable
 import bandlimit.ir as ir
 from bandlimit.ir import Node
 from bandlimit.ir.ops import Op
-from bandlimit.rewrite.spelling import Pulse, is_call, linear_saw, scalar_const, step_of
+from bandlimit.rewrite.spelling import (
+    Pulse,
+    is_call,
+    linear_saw,
+    scalar_const,
+    smoothstep_edges,
+    step_of,
+)
 
 
 def _fract_of_fract(n: Node) -> Node | None:
@@ -52,14 +59,6 @@ def _abs_of_sawtooth(n: Node) -> Node | None:
     return x if c is not None and c > 0.0 else None
 
 
-def _rising(n: Node) -> tuple[float, float, Node] | None:
-    """(a, b, f) of `smoothstep(a, b, f)` with constant edges a < b."""
-    if not is_call(n, "smoothstep"):
-        return None
-    a, b = scalar_const(n.args[0]), scalar_const(n.args[1])
-    return (a, b, n.args[2]) if a is not None and b is not None and a < b else None
-
-
 def _plateau(n: Node) -> Node | None:
     """A rise times a later fall of one value, `S(a, b, f)·(1 − S(c, d, f))` with b ≤ c (either
     order), is their difference: below c the fall is 1, above b the rise is. As a difference
@@ -70,7 +69,7 @@ def _plateau(n: Node) -> Node | None:
     for rise, fall in (n.args, reversed(n.args)):
         if fall.op != Op.SUB or scalar_const(fall.args[0]) != 1.0:
             continue
-        up, down = _rising(rise), _rising(fall.args[1])
+        up, down = smoothstep_edges(rise), smoothstep_edges(fall.args[1])
         if up is not None and down is not None and up[2] is down[2] and up[1] <= down[0]:
             if rise.type == fall.args[1].type == n.type:
                 return ir.sub(rise, fall.args[1])

@@ -28,7 +28,14 @@ from collections.abc import Callable
 import bandlimit.ir as ir
 from bandlimit.ir import Node
 from bandlimit.ir.ops import Op
-from bandlimit.rewrite.spelling import affine, is_call, is_uniform, scalar_const, shifted
+from bandlimit.rewrite.spelling import (
+    affine,
+    is_call,
+    is_uniform,
+    scalar_const,
+    shifted,
+    smoothstep_edges,
+)
 
 # the threshold left on the innermost argument, canonicalised by the caller: (y, v, above)
 Inner = Callable[[Node, Node, bool], Node]
@@ -112,10 +119,11 @@ def _monotone(n: Node) -> tuple[Node, float, float, Callable[[float], float]] | 
     if n.type != ir.FLOAT or n.op != Op.CALL or len(n.args) != 3:
         return None
     if n.attr == "smoothstep":
-        a, b = scalar_const(n.args[0]), scalar_const(n.args[1])
-        if a is None or b is None or not a < b:
+        edges = smoothstep_edges(n)
+        if edges is None:
             return None
-        return n.args[2], 0.0, 1.0, lambda v: a + (b - a) * smoothstep_inverse(v)
+        a, b, y = edges
+        return y, 0.0, 1.0, lambda v: a + (b - a) * smoothstep_inverse(v)
     if n.attr == "clamp":
         lo, hi = scalar_const(n.args[1]), scalar_const(n.args[2])
         if lo is None or hi is None or not lo < hi:

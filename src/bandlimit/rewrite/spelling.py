@@ -43,6 +43,14 @@ def is_uniform(n: Node) -> bool:
     return all(m.op != Op.INPUT for m in topological(n))
 
 
+def smoothstep_edges(n: Node) -> tuple[float, float, Node] | None:
+    """(a, b, f) of `smoothstep(a, b, f)` with constant edges a < b, else None."""
+    if not is_call(n, "smoothstep"):
+        return None
+    a, b = scalar_const(n.args[0]), scalar_const(n.args[1])
+    return (a, b, n.args[2]) if a is not None and b is not None and a < b else None
+
+
 _ANALYTIC_OPS = frozenset({Op.ADD, Op.SUB, Op.MUL, Op.DIV, Op.NEG, Op.SWIZZLE, Op.CONSTRUCT,
                            Op.CONST, Op.UNIFORM, Op.INPUT})
 _ANALYTIC_CALLS = frozenset({"sin", "cos", "exp", "exp2", "sqrt", "length", "dot"})
