@@ -11,11 +11,11 @@ ground truth than the aliased original.
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 import pytest
-from test_compile_corpus import standalone
 
 import bandlimit.ir as ir
 from bandlimit.analysis.numeric import evaluate
@@ -33,6 +33,9 @@ from bandlimit.render.sampling import Renderer, Sampling
 from bandlimit.render.scene import SCENE
 from bandlimit.rewrite.options import RewriteOptions
 from bandlimit.rewrite.sampled import MAX_SAMPLES, MIN_SAMPLES, check_samples, offsets, sampled_mean
+from bandlimit.search.residue import GAIN, better_pass, sampled_options
+from bandlimit.search.verify import VerifyOptions, verified_compile
+from test_compile_corpus import standalone
 
 HASH = """
 vec2 h2(vec2 c) {
@@ -329,3 +332,33 @@ def test_compile_cli_takes_a_sample_count(tmp_path: Path,
     with pytest.raises(SystemExit) as exc:
         main(["compile", str(shader), "-o", str(out), "--sampled", "9"])
     assert exc.value.code == 2
+
+
+def test_verification_samples_the_residue_where_it_pays_and_only_there() -> None:
+    """The default verified compile offers the sampled rule in a second pass (search/residue.py)
+    and keeps it where it lowers the verified L2 by more than 10 % at no more than 16 spp's
+    cost; a tie keeps the first pass."""
+    program = _program(VORONOI)
+    offered = sampled_options(program, CompileOptions())
+    assert offered is not None and offered.rewrite.sampled
+    first = verified_compile(program, verify=VerifyOptions(sampled_pass=False))
+    both = verified_compile(program)
+    assert first.verdict is not None and both.verdict is not None
+    assert not any(s.rule == "sampled" for s in first.sites)
+    assert any(s.rule == "sampled" and s.kept for s in both.sites)
+    before = first.verdict.original.l2 if first.verdict.fell_back else first.verdict.output.l2
+    assert both.verdict.output.l2 < GAIN * before
+    assert any("sampled the residue" in w for w in both.warnings)
+    original = emit_program(program, EmitOptions(as_kind="shade"))
+    ours = compile_program(program, replace(offered, sites=tuple(
+        s.index for s in both.sites if s.kept), as_shade=True)).glsl
+    ratio = cost_report(original, ours).ratio()
+    assert ratio is not None and ratio <= 1.0
+    assert better_pass(program, offered, both, both) is both  # no gain over itself: the first
+
+
+def test_no_second_pass_where_the_caller_chose_sites_or_the_rule_or_there_is_no_residue() -> None:
+    program = _program(VORONOI)
+    assert sampled_options(program, CompileOptions(rewrite=ON)) is None
+    assert sampled_options(program, CompileOptions(sites=(0,))) is None
+    assert sampled_options(_program(SDF_UNION), CompileOptions()) is None

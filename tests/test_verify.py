@@ -27,6 +27,7 @@ from bandlimit.render.scene import SCENE, Scene, View
 from bandlimit.search.genetic import GeneticOptions
 from bandlimit.search.objective import Objective, clamped
 from bandlimit.search.prune import Score, select, units_of
+from bandlimit.search.residue import sampled_options
 from bandlimit.search.simplex import SimplexOptions
 from bandlimit.search.tune import TuneOptions, tune
 from bandlimit.search.verify import VerifyOptions, guard_validation, verified_compile
@@ -237,8 +238,14 @@ def test_one_gl_compile_of_the_search_variant(monkeypatch: pytest.MonkeyPatch) -
     monkeypatch.setattr(ctx, "program", program)
     path = builtin_path("circles2")
     assert path is not None
-    verified = verified_compile(load_shader(path))
+    program = load_shader(path)
+    verified = verified_compile(program)
     assert verified.verdict is not None and verified.verdict.renders > 10
+    # one per pass: circles2's Voronoi minimum is a residue, so the sampled pass runs too
+    assert sampled_options(program, CompileOptions()) is not None
+    assert sum("bl_site_on" in f for f in fragments) == 2
+    fragments.clear()
+    verified_compile(program, verify=VerifyOptions(sampled_pass=False))
     assert sum("bl_site_on" in f for f in fragments) == 1
 
 

@@ -50,6 +50,7 @@ from bandlimit.rewrite.analyses import Analyses
 from bandlimit.rewrite.sites import past_hard_selects
 from bandlimit.search.objective import Objective, view_error
 from bandlimit.search.prune import Score, Unit, select, units_of
+from bandlimit.search.residue import better_pass, sampled_options
 from bandlimit.search.verdict import (
     SiteDecision,
     Verdict,
@@ -125,6 +126,9 @@ class VerifyOptions:
     # and `bench` score on); `verification_geometry` picks the sphere for a lit normal,
     # `compile --geometry` any surface
     geometry: GeometryName = "plane"
+    # a second pass with the sampled rule where the shader has a residue for it, kept where
+    # clearly better (`search/residue.py`)
+    sampled_pass: bool = True
 
     def __post_init__(self) -> None:
         if min(self.resolution, self.wide_resolution, self.gt_spp, self.max_units,
@@ -363,7 +367,22 @@ def verified_compile(program: Program, options: CompileOptions = CompileOptions(
     """Compile `program` and verify the output (`verify=None`: compile only, as `--no-verify`).
 
     `context` makes the OpenGL context (an injectable factory: a test can make it fail); a
-    failure to make it or to draw the shader gives the unverified output and a warning."""
+    failure to make it or to draw the shader gives the unverified output and a warning. Where
+    the shader has a residue for the sampled rule, a second pass offers it and is kept where
+    clearly better (`search/residue.py`)."""
+    def once(opts: CompileOptions) -> VerifiedResult:
+        return _verified_once(program, opts, verify, uniforms=uniforms, textures=textures,
+                              cache=cache, context=context)
+    first = once(options)
+    offered = (sampled_options(program, options)
+               if verify is not None and verify.sampled_pass else None)
+    return first if offered is None else better_pass(program, offered, first, once(offered))
+
+
+def _verified_once(program: Program, options: CompileOptions, verify: VerifyOptions | None, *,
+                   uniforms: Mapping[str, UniformValue] | None,
+                   textures: Mapping[str, np.ndarray] | None, cache: GroundTruthCache | None,
+                   context: ContextFactory) -> VerifiedResult:
     start = time.perf_counter()
     analyses = analyses_of(program, options.rewrite)  # one bundle serves all three compiles
     compiled = compile_program(program, options, analyses)

@@ -1,0 +1,80 @@
+"""The sampled rule as verification's second pass: the residue sampled where it pays.
+
+The sampled rule (`rewrite/sampled.py`, issue 14 item 5) averages a sub-expression with no
+closed form — a Voronoi reduction, a per-cell value — at k offsets of its footprint. Offered to
+every compile it costs: verification keeps ties at k times the instructions, and on a few
+shaders it settles on another subset of the other sites, slightly worse (docs/builtins.md,
+"Sampled sites"). So `verified_compile` runs without it first and, where the shader has such a
+residue, verifies a second compile with it and keeps that one only where it is clearly better:
+
+- its own verification passed it: it replaces a sampled site, and no view is worse than the
+  original's;
+- its verified L2 on the same views and ground truth is below `GAIN` × the first pass's output
+  (a tie, or a few percent, is not worth k copies of a sub-expression);
+- its static cost (`render/cost.py`) is at most the original's under 16-sample supersampling:
+  the output is never dearer than the baseline it replaces (DESIGN §9). Where the cost tools
+  cannot run, the first pass stands.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from typing import TYPE_CHECKING
+
+from bandlimit.back.glsl import EmitOptions, emit_program
+from bandlimit.compiler import CompileOptions, analyses_of, compile_program
+from bandlimit.defaults import BASELINE_SPP
+from bandlimit.diagnostics import BandlimitError
+from bandlimit.ir.program import Program
+from bandlimit.render.cost import shader_cost
+
+if TYPE_CHECKING:
+    from bandlimit.search.verify import VerifiedResult
+
+GAIN = 0.9  # the second pass must lower the verified L2 by more than 10 %
+SAMPLED = "sampled"  # a sampled site's kind (`rewrite/sites.py`)
+
+
+def sampled_options(program: Program, options: CompileOptions) -> CompileOptions | None:
+    """`options` with the sampled rule offered, where that makes a sampled site (one rewrite,
+    no render); None where it makes none or the caller chose the sites or the rule itself."""
+    if options.rewrite.sampled or options.search_variant or options.sites != "all":
+        return None
+    offered = replace(options, rewrite=replace(options.rewrite, sampled=True))
+    compiled = compile_program(program, offered, analyses_of(program, offered.rewrite))
+    return offered if any(s.kind == SAMPLED for s in compiled.sites) else None
+
+
+def _within_baseline(program: Program, options: CompileOptions, kept: tuple[int, ...]) -> bool:
+    """The output with `kept` sites, counted as `bandlimit cost` counts it, costs at most the
+    original at 16 samples per pixel (False where the cost tools cannot run)."""
+    ours = compile_program(program, replace(options, sites=kept, as_shade=True,
+                                            target="glsl330"))
+    try:
+        baseline = shader_cost(emit_program(program, EmitOptions(as_kind="shade")),
+                               BASELINE_SPP).ops
+        return shader_cost(ours.glsl).ops <= baseline
+    except BandlimitError:
+        return False
+
+
+def better_pass(program: Program, offered: CompileOptions, first: VerifiedResult,
+                second: VerifiedResult) -> VerifiedResult:
+    """The second pass's result where it is clearly better than the first (module docstring),
+    with a warning that says so; else the first."""
+    if second.verdict is None or second.verdict.fell_back:
+        return first
+    if first.verdict is None and first.skipped != "no site replaced":
+        return first  # the first pass could not verify (a GL error): neither can the second
+    kept = tuple(s.index for s in second.sites if s.kept)
+    if not any(s.kept and s.rule == SAMPLED for s in second.sites):
+        return first
+    before = first.verdict.output.l2 if first.verdict else second.verdict.original.l2
+    after = second.verdict.output.l2
+    if not after < GAIN * before or not _within_baseline(program, offered, kept):
+        return first
+    note = (f"sampled the residue with no closed form (the sampled rule, "
+            f"k = {offered.rewrite.samples}): verified L2 {after:.4f} against {before:.4f} "
+            f"without it")
+    timings = {**second.timings, "first_pass": first.timings.get("total", 0.0)}
+    return replace(second, warnings=second.warnings + (note,), timings=timings)
