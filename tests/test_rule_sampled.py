@@ -339,8 +339,9 @@ def test_verification_samples_the_residue_where_it_pays_and_only_there() -> None
     and keeps it where it lowers the verified L2 by more than 10 % at no more than 16 spp's
     cost; a tie keeps the first pass."""
     program = _program(VORONOI)
-    offered = sampled_options(program, CompileOptions())
-    assert offered is not None and offered.rewrite.sampled
+    offer = sampled_options(program, CompileOptions())
+    assert offer is not None and offer[0].rewrite.sampled
+    offered, analyses = offer
     first = verified_compile(program, verify=VerifyOptions(sampled_pass=False))
     both = verified_compile(program)
     assert first.verdict is not None and both.verdict is not None
@@ -354,7 +355,8 @@ def test_verification_samples_the_residue_where_it_pays_and_only_there() -> None
         s.index for s in both.sites if s.kept), as_shade=True)).glsl
     ratio = cost_report(original, ours).ratio()
     assert ratio is not None and ratio <= 1.0
-    assert better_pass(program, offered, both, both) is both  # no gain over itself: the first
+    # no gain over itself: the first pass stands
+    assert better_pass(program, offered, analyses, both, both) is both
 
 
 def test_no_second_pass_where_the_caller_chose_sites_or_the_rule_or_there_is_no_residue() -> None:

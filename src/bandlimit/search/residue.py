@@ -27,6 +27,7 @@ from bandlimit.defaults import BASELINE_SPP
 from bandlimit.diagnostics import BandlimitError
 from bandlimit.ir.program import Program
 from bandlimit.render.cost import shader_cost
+from bandlimit.rewrite.analyses import Analyses
 
 if TYPE_CHECKING:
     from bandlimit.search.verify import VerifiedResult
@@ -35,21 +36,24 @@ GAIN = 0.9  # the second pass must lower the verified L2 by more than 10 %
 SAMPLED = "sampled"  # a sampled site's kind (`rewrite/sites.py`)
 
 
-def sampled_options(program: Program, options: CompileOptions) -> CompileOptions | None:
-    """`options` with the sampled rule offered, where that makes a sampled site (one rewrite,
-    no render); None where it makes none or the caller chose the sites or the rule itself."""
+def sampled_options(program: Program, options: CompileOptions
+                    ) -> tuple[CompileOptions, Analyses] | None:
+    """`options` with the sampled rule offered and the analyses under them, where that makes a
+    sampled site (no rewrite, no render); None where it makes none or the caller chose the
+    sites or the rule itself."""
     if options.rewrite.sampled or options.search_variant or options.sites != "all":
         return None
     offered = replace(options, rewrite=replace(options.rewrite, sampled=True))
-    compiled = compile_program(program, offered, analyses_of(program, offered.rewrite))
-    return offered if any(s.kind == SAMPLED for s in compiled.sites) else None
+    analyses = analyses_of(program, offered.rewrite)
+    return (offered, analyses) if any(s.kind == SAMPLED for s in analyses.sites) else None
 
 
-def _within_baseline(program: Program, options: CompileOptions, kept: tuple[int, ...]) -> bool:
+def _within_baseline(program: Program, options: CompileOptions, analyses: Analyses,
+                     kept: tuple[int, ...]) -> bool:
     """The output with `kept` sites, counted as `bandlimit cost` counts it, costs at most the
     original at 16 samples per pixel (False where the cost tools cannot run)."""
     ours = compile_program(program, replace(options, sites=kept, as_shade=True,
-                                            target="glsl330"))
+                                            target="glsl330"), analyses)
     try:
         baseline = shader_cost(emit_program(program, EmitOptions(as_kind="shade")),
                                BASELINE_SPP).ops
@@ -58,8 +62,8 @@ def _within_baseline(program: Program, options: CompileOptions, kept: tuple[int,
         return False
 
 
-def better_pass(program: Program, offered: CompileOptions, first: VerifiedResult,
-                second: VerifiedResult) -> VerifiedResult:
+def better_pass(program: Program, offered: CompileOptions, analyses: Analyses,
+                first: VerifiedResult, second: VerifiedResult) -> VerifiedResult:
     """The second pass's result where it is clearly better than the first (module docstring),
     with a warning that says so; else the first."""
     if second.verdict is None or second.verdict.fell_back:
@@ -71,7 +75,7 @@ def better_pass(program: Program, offered: CompileOptions, first: VerifiedResult
         return first
     before = first.verdict.output.l2 if first.verdict else second.verdict.original.l2
     after = second.verdict.output.l2
-    if not after < GAIN * before or not _within_baseline(program, offered, kept):
+    if not after < GAIN * before or not _within_baseline(program, offered, analyses, kept):
         return first
     note = (f"sampled the residue with no closed form (the sampled rule, "
             f"k = {offered.rewrite.samples}): verified L2 {after:.4f} against {before:.4f} "

@@ -370,21 +370,24 @@ def verified_compile(program: Program, options: CompileOptions = CompileOptions(
     failure to make it or to draw the shader gives the unverified output and a warning. Where
     the shader has a residue for the sampled rule, a second pass offers it and is kept where
     clearly better (`search/residue.py`)."""
-    def once(opts: CompileOptions) -> VerifiedResult:
-        return _verified_once(program, opts, verify, uniforms=uniforms, textures=textures,
-                              cache=cache, context=context)
-    first = once(options)
-    offered = (sampled_options(program, options)
-               if verify is not None and verify.sampled_pass else None)
-    return first if offered is None else better_pass(program, offered, first, once(offered))
+    def once(opts: CompileOptions, analyses: Analyses) -> VerifiedResult:
+        return _verified_once(program, opts, analyses, verify, uniforms=uniforms,
+                              textures=textures, cache=cache, context=context)
+    first = once(options, analyses_of(program, options.rewrite))
+    offer = None if verify is None or not verify.sampled_pass else sampled_options(program, options)
+    if offer is None:
+        return first
+    offered, analyses = offer
+    return better_pass(program, offered, analyses, first, once(offered, analyses))
 
 
-def _verified_once(program: Program, options: CompileOptions, verify: VerifyOptions | None, *,
-                   uniforms: Mapping[str, UniformValue] | None,
+def _verified_once(program: Program, options: CompileOptions, analyses: Analyses,
+                   verify: VerifyOptions | None, *, uniforms: Mapping[str, UniformValue] | None,
                    textures: Mapping[str, np.ndarray] | None, cache: GroundTruthCache | None,
                    context: ContextFactory) -> VerifiedResult:
+    """One verification of the compile under `options` (`analyses` of it serve all three
+    compiles: the output, the search variant and the kept sites')."""
     start = time.perf_counter()
-    analyses = analyses_of(program, options.rewrite)  # one bundle serves all three compiles
     compiled = compile_program(program, options, analyses)
     timings = {"compile": time.perf_counter() - start}
     if verify is None:
