@@ -336,8 +336,8 @@ def test_compile_cli_takes_a_sample_count(tmp_path: Path,
 
 def test_verification_samples_the_residue_where_it_pays_and_only_there() -> None:
     """The default verified compile offers the sampled rule in a second pass (search/residue.py)
-    and keeps it where it lowers the verified L2 by more than 10 % at no more than 16 spp's
-    cost; a tie keeps the first pass."""
+    and keeps it where it lowers the verified L2 on the main views by more than 10 % at no more
+    than 16 spp's cost; a tie keeps the first pass."""
     program = _program(VORONOI)
     offer = sampled_options(program, CompileOptions())
     assert offer is not None and offer[0].rewrite.sampled
@@ -347,8 +347,10 @@ def test_verification_samples_the_residue_where_it_pays_and_only_there() -> None
     assert first.verdict is not None and both.verdict is not None
     assert not any(s.rule == "sampled" for s in first.sites)
     assert any(s.rule == "sampled" and s.kept for s in both.sites)
-    before = first.verdict.original.l2 if first.verdict.fell_back else first.verdict.output.l2
-    assert both.verdict.output.l2 < GAIN * before
+    before = first.verdict.original if first.verdict.fell_back else first.verdict.output
+    main = len(both.options.views)  # the main views decide, and the mean over all falls too
+    assert np.mean(both.verdict.output.per_view[:main]) < GAIN * np.mean(before.per_view[:main])
+    assert both.verdict.output.l2 < before.l2
     assert any("sampled the residue" in w for w in both.warnings)
     original = emit_program(program, EmitOptions(as_kind="shade"))
     ours = compile_program(program, replace(offered, sites=tuple(

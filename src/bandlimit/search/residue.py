@@ -9,8 +9,12 @@ residue, verifies a second compile with it and keeps that one only where it is c
 
 - its own verification passed it: it replaces a sampled site, and no view is worse than the
   original's;
-- its verified L2 on the same views and ground truth is below `GAIN` × the first pass's output
-  (a tie, or a few percent, is not worth k copies of a sub-expression);
+- its verified L2 on the same main views and ground truth is below `GAIN` × the first pass's
+  output (a tie, or a few percent, is not worth k copies of a sub-expression), and lower over
+  all the views. The main views (128², footprints as at 256²) decide: the 24 small wide views'
+  large footprints are where k samples beat closed forms most, so their mean alone kept the
+  sampled pass on shaders it made worse at 256² (Book of Shaders ikeda-simple-grid, 0.025 →
+  0.059 on the bench's views);
 - its static cost (`render/cost.py`) is at most the original's under 16-sample supersampling:
   the output is never dearer than the baseline it replaces (DESIGN §9). Where the cost tools
   cannot run, the first pass stands.
@@ -20,6 +24,8 @@ from __future__ import annotations
 
 from dataclasses import replace
 from typing import TYPE_CHECKING
+
+import numpy as np
 
 from bandlimit.back.glsl import EmitOptions, emit_program
 from bandlimit.compiler import CompileOptions, analyses_of, compile_program
@@ -73,12 +79,15 @@ def better_pass(program: Program, offered: CompileOptions, analyses: Analyses,
     kept = tuple(s.index for s in second.sites if s.kept)
     if not any(s.kept and s.rule == SAMPLED for s in second.sites):
         return first
-    before = first.verdict.output.l2 if first.verdict else second.verdict.original.l2
-    after = second.verdict.output.l2
-    if not after < GAIN * before or not _within_baseline(program, offered, analyses, kept):
+    before = first.verdict.output if first.verdict else second.verdict.original
+    after = second.verdict.output
+    main = len(second.options.views)  # per_view lists the main views first, then the wide
+    gained = (np.mean(after.per_view[:main]) < GAIN * np.mean(before.per_view[:main])
+              and after.l2 < before.l2)
+    if not gained or not _within_baseline(program, offered, analyses, kept):
         return first
     note = (f"sampled the residue with no closed form (the sampled rule, "
-            f"k = {offered.rewrite.samples}): verified L2 {after:.4f} against {before:.4f} "
+            f"k = {offered.rewrite.samples}): verified L2 {after.l2:.4f} against {before.l2:.4f} "
             f"without it")
     timings = {**second.timings, "first_pass": first.timings.get("total", 0.0)}
     return replace(second, warnings=second.warnings + (note,), timings=timings)
