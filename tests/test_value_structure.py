@@ -15,6 +15,7 @@ import pytest
 
 from bandlimit.analysis.dependence import input_dependence
 from bandlimit.analysis.lattice import hash_nodes, hashed_nodes
+from bandlimit.analysis.numeric import evaluate as numeric
 from bandlimit.analysis.value_structure import Structure, ValueStructure, value_structure
 from bandlimit.back.glsl import EmitOptions, emit_program
 from bandlimit.compiler import CompileOptions, compile_program
@@ -24,6 +25,7 @@ from bandlimit.ir.node import topological
 from bandlimit.ir.ops import Op
 from bandlimit.render.evaluate import evaluate
 from bandlimit.rewrite import closed_forms as cf
+from bandlimit.rewrite.normalize import normalize
 from bandlimit.rewrite.sites import find_sites
 
 U, I, P, PL, G = (Structure.UNIFORM, Structure.INTEGER, Structure.PIECEWISE, Structure.PLATEAU,
@@ -222,3 +224,40 @@ def test_a_hash_of_cell_ids_keeps_its_cells_sharp() -> None:
     body = HASHES["sin_dot_small"]
     one, _, compiled = _l2s(body)
     assert compiled <= 1.02 * one + 1e-4
+
+
+# `mod(Σ steps + c, 2.0)`: the shapes' exclusive or (`identities._parity`). Before it the mod of
+# an integer-valued sum had no form and froze everything under it: the aliased original.
+PARITIES = {
+    "edges": ("mod(step(0.3, p.x) + step(0.6, p.y), 2.0)", False),
+    "signed_odd": ("mod(step(0.3, p.x) - step(0.6, p.y) + 3.0, 2.0)", False),
+    "discs": ("mod(step(length(fract(p) - vec2(0.3)), 0.2) + step(length(fract(p) - vec2(0.7)), "
+              "0.2) + step(length(fract(p) - vec2(0.5)), 0.3), 2.0)", True),
+    "pulses": ("mod(step(0.5, fract(p.x)) + step(0.5, fract(p.y)), 2.0)", True),
+}
+
+
+@pytest.mark.parametrize("name", sorted(PARITIES))
+def test_the_parity_of_a_sum_of_steps_is_their_exclusive_or(name: str) -> None:
+    body, periodic = PARITIES[name]
+    compiled = compile_program(_shader(body))
+    assert sum(s.rule == "step" for s in compiled.sites) >= 2
+    one, sixteen, ours = _l2s(body)
+    assert ours < 0.5 * one, (one, ours)
+    # periodic shapes: well under 16 spp; two isolated edges: the footprint's own error
+    assert ours < (0.5 if periodic else 1.2) * sixteen, (sixteen, ours)
+
+
+def test_the_parity_is_the_mod_pointwise() -> None:
+    """The exclusive or equals the mod at every point (the rewrite is an identity, not an
+    approximation: the odd constant complements it, a subtraction is a sum mod 2)."""
+    rng = np.random.default_rng(3)
+    pts = rng.uniform(-2.0, 2.0, size=(4000, 2))
+    for name in ("signed_odd", "discs"):
+        program = _shader(PARITIES[name][0])
+        value = _value(program)
+        normal, _ = normalize(value)
+        assert not any(n.op == Op.CALL and n.attr == "mod" for n in topological(normal))
+        a = numeric(value, {program.input: pts})
+        b = numeric(normal, {program.input: pts})
+        assert np.allclose(a, b), name

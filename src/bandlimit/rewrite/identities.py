@@ -2,7 +2,8 @@
 
 Each rule returns an equal expression the pattern matchers and rules can read, or None: `fract`
 of a tile, `abs` spelled with `sign` or of a never-negative sawtooth, a rise times a later fall
-of one value (a plateau); `vector_box` is the box of a vector `fract` with per-component edges.
+of one value (a plateau), the parity of a sum of steps; `vector_box` is the box of a vector
+`fract` with per-component edges.
 They need none of the normalisation's canonical forms, so they live apart from it.
 """
 
@@ -90,5 +91,46 @@ def vector_box(f: Node, lo: Node, hi: Node) -> Node | None:
     return step_of(Pulse(shifted_fract, width, False))
 
 
+def parity_terms(x: Node) -> list[Node]:
+    """The terms of a tree of additions and subtractions (the sign does not change a sum's
+    parity)."""
+    if x.op in (Op.ADD, Op.SUB):
+        return [t for a in x.args for t in parity_terms(a)]
+    return [x]
+
+
+def xor(p: Node, q: Node) -> Node:
+    """The exclusive or of two 0/1 values, `p + q − 2pq`: band-limited term by term, the
+    product's mean is the means' product where the two are independent, and then
+    `1 − 2·E[p ⊕ q] = (1 − 2·E[p])·(1 − 2·E[q])`, the parity of independent indicators."""
+    return ir.sub(ir.add(p, q), ir.mul(ir.fconst(2.0), ir.mul(p, q)))
+
+
+def _parity(n: Node) -> Node | None:
+    """`mod(b₁ ± b₂ ± … + c, 2.0)` of 0/1 steps `bᵢ` and an integer `c` (overlapping shapes
+    drawn as an exclusive or, `v += step(d, r)` in a loop): the exclusive or of the steps,
+    complemented for an odd `c`. Left a `mod` of an integer-valued sum it has no form for, and
+    everything under it stays sharp (`discrete.frozen`); as an exclusive or each step is a site.
+    Exact where at most one step is uncertain in the footprint (the others 0 or 1), the usual
+    case away from where shapes cross."""
+    if not is_call(n, "mod") or n.type != ir.FLOAT or scalar_const(n.args[1]) != 2.0:
+        return None
+    steps, odd = [], False
+    for t in parity_terms(n.args[0]):
+        c = scalar_const(t)
+        if c is not None and c == round(c):
+            odd ^= int(c) % 2 == 1
+        elif is_call(t, "step") and t.type == ir.FLOAT:
+            steps.append(t)
+        else:
+            return None
+    if not steps:
+        return None
+    out = steps[0]
+    for b in steps[1:]:
+        out = xor(out, b)
+    return ir.sub(ir.fconst(1.0), out) if odd else out
+
+
 IDENTITIES: tuple[Callable[[Node], Node | None], ...] = (
-    _fract_of_fract, _abs_product, _abs_of_sawtooth, _plateau)
+    _fract_of_fract, _abs_product, _abs_of_sawtooth, _plateau, _parity)

@@ -50,7 +50,7 @@ from bandlimit.ir import Node
 from bandlimit.ir.node import topological, unvisited
 from bandlimit.ir.ops import Op
 from bandlimit.ir.program import InlinedCall, Program
-from bandlimit.rewrite.identities import IDENTITIES, vector_box
+from bandlimit.rewrite.identities import IDENTITIES, parity_terms, vector_box, xor
 from bandlimit.rewrite.level_sets import level_set
 from bandlimit.rewrite.options import RewriteOptions
 from bandlimit.rewrite.spelling import (
@@ -116,7 +116,7 @@ def _threshold_or_step(y: Node, e: Node, above: bool) -> Node:
 def _is_checker(n: Node) -> bool:
     return (is_call(n, "mod") and n.type == ir.FLOAT and scalar_const(n.args[1]) == 2.0
             and n.args[0].op == Op.ADD and all(is_call(a, "floor")
-                                               for a in _parity_terms(n.args[0])))
+                                               for a in parity_terms(n.args[0])))
 
 
 def two_valued(x: Node, e: Node, above: bool, strict: bool) -> Node | None:
@@ -265,8 +265,7 @@ def _combine(op: str, p: Node, q: Node) -> Node:
         return box if box is not None else pq
     if op == Op.OR:
         return ir.sub(ir.add(p, q), pq)
-    xor = ir.sub(ir.add(p, q), ir.mul(ir.fconst(2.0), pq))
-    return complement(xor) if op == Op.EQ else xor
+    return complement(xor(p, q)) if op == Op.EQ else xor(p, q)
 
 
 # what may be infinite or NaN where a select does not take it (`mix` would multiply it by 0)
@@ -342,21 +341,13 @@ def _fold_min(n: Node) -> Node | None:
 
 
 # -- checkers and unions of pulses ----------------------------------------------------------------
-def _parity_terms(x: Node) -> list[Node]:
-    """The terms of a tree of additions and subtractions (the sign does not change a sum's
-    parity)."""
-    if x.op in (Op.ADD, Op.SUB):
-        return [t for a in x.args for t in _parity_terms(a)]
-    return [x]
-
-
 def _checker(n: Node) -> Node | None:
     if not is_call(n, "mod") or n.type != ir.FLOAT or scalar_const(n.args[1]) != 2.0:
         return None
     x = n.args[0]
     if x.op not in (Op.ADD, Op.SUB):
         return None
-    terms = [floored(t) for t in _parity_terms(x)]
+    terms = [floored(t) for t in parity_terms(x)]
     if len(terms) > 3 or any(t is None or t.type != ir.FLOAT for t in terms):
         return None
     total = ir.call("floor", [terms[0]])  # type: ignore[list-item]
