@@ -106,6 +106,7 @@ def compile_source(source: str, name: str = "fuzz.glsl", verify: bool = True
     from bandlimit.compiler import CompileOptions, compile_program
     from bandlimit.diagnostics import BandlimitError
     from bandlimit.front.glsl import parse_shader
+    from bandlimit.rewrite.options import RewriteOptions
     from bandlimit.search.verify import VerifyOptions, verified_compile
 
     try:
@@ -114,9 +115,12 @@ def compile_source(source: str, name: str = "fuzz.glsl", verify: bool = True
         return ProgramCheck("rejected", str(exc).splitlines()[0])
     try:
         # what `bandlimit compile` writes (with or without --no-verify)
-        default = verified_compile(program, verify=VerifyOptions() if verify else None).result
+        verified = verified_compile(program, verify=VerifyOptions() if verify else None)
+        default = verified.result
         kept = tuple(s.index for s in default.sites if s.chosen)
-        shade = compile_program(program, CompileOptions(sites=kept, as_shade=True))
+        rewrite = RewriteOptions(sampled=verified.sampled_pass)  # the options it was made with
+        shade = compile_program(program, CompileOptions(sites=kept, as_shade=True,
+                                                        rewrite=rewrite))
         original = emit_program(program, EmitOptions(as_kind="shade"))
     except Exception as exc:  # noqa: BLE001 - any exception is the bug being looked for
         return ProgramCheck("crash", f"{type(exc).__name__}: {exc}")

@@ -90,4 +90,5 @@ def better_pass(program: Program, offered: CompileOptions, analyses: Analyses,
             f"k = {offered.rewrite.samples}): verified L2 {after.l2:.4f} against {before.l2:.4f} "
             f"without it")
     timings = {**second.timings, "first_pass": first.timings.get("total", 0.0)}
-    return replace(second, warnings=second.warnings + (note,), timings=timings)
+    return replace(second, warnings=second.warnings + (note,), timings=timings,
+                   sampled_pass=True)

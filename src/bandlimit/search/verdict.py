@@ -53,6 +53,24 @@ def nonfinite_text(n: int) -> str:
     return f"{n} non-finite pixel" + ("" if n == 1 else "s")
 
 
+@dataclass(frozen=True)
+class Guard:
+    """The tuned candidate against the original on a set of views (tune's validation views)."""
+
+    tuned: Score
+    original: Score
+    fall_back: bool
+
+    @property
+    def warnings(self) -> tuple[str, ...]:
+        if not self.fall_back:
+            return ()
+        what = (nonfinite_text(self.tuned.nonfinite) if self.tuned.nonfinite else
+                f"L2 {self.tuned.l2:.4f} against {self.original.l2:.4f}")
+        return ((f"the tuned shader is worse than the original on the validation views ({what}): "
+                 f"wrote the original (no site replaced)"),)
+
+
 def warnings_of(verdict: Verdict, verify: VerifyOptions) -> tuple[str, ...]:
     if not verdict.fell_back:
         return ()
@@ -153,7 +171,8 @@ def verification_json(v: VerifiedResult, extra: Mapping[str, object]) -> dict[st
     return {
         **extra, "verified": d is not None, "skipped": v.skipped,
         "fell_back": d.fell_back if d else False, "warnings": list(v.warnings),
-        "replaced": [s.index for s in v.sites if s.kept], "sites": sites,
+        "replaced": [s.index for s in v.sites if s.kept], "sampled_pass": v.sampled_pass,
+        "sites": sites,
         "l2": None if d is None else {"original_1spp": _score_json(d.original),
                                       "compiled": _score_json(d.compiled),
                                       "output": _score_json(d.output)},

@@ -52,9 +52,9 @@ from bandlimit.search.objective import Objective, view_error
 from bandlimit.search.prune import Score, Unit, select, units_of
 from bandlimit.search.residue import better_pass, sampled_options
 from bandlimit.search.verdict import (
+    Guard,
     SiteDecision,
     Verdict,
-    nonfinite_text,
     site_decisions,
     verification_json,
     verification_report,
@@ -178,6 +178,8 @@ class VerifiedResult:
     skipped: str | None  # why verification did not run ("--no-verify", a GL error)
     options: VerifyOptions
     timings: Mapping[str, float]
+    # the output is the sampled pass's: `--sites` of `replaced` reproduce it with `--sampled`
+    sampled_pass: bool = False
 
     @property
     def glsl(self) -> str:
@@ -433,24 +435,6 @@ def _unset_uniforms(program: Program, uniforms: Mapping[str, UniformValue] | Non
     given = set(uniforms or ()) | set(TIME_UNIFORMS) | set(INPUTS)
     return [u.name for u in program.uniforms
             if u.name not in given and u.type.scalar in ("float", "int", "uint")]
-
-
-@dataclass(frozen=True)
-class Guard:
-    """The tuned candidate against the original on a set of views (tune's validation views)."""
-
-    tuned: Score
-    original: Score
-    fall_back: bool
-
-    @property
-    def warnings(self) -> tuple[str, ...]:
-        if not self.fall_back:
-            return ()
-        what = (nonfinite_text(self.tuned.nonfinite) if self.tuned.nonfinite else
-                f"L2 {self.tuned.l2:.4f} against {self.original.l2:.4f}")
-        return ((f"the tuned shader is worse than the original on the validation views ({what}): "
-                 f"wrote the original (no site replaced)"),)
 
 
 def guard_validation(objective: Objective, genome: tuple[bool, ...],
