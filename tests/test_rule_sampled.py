@@ -33,7 +33,7 @@ from bandlimit.render.sampling import Renderer, Sampling
 from bandlimit.render.scene import SCENE
 from bandlimit.rewrite.options import RewriteOptions
 from bandlimit.rewrite.sampled import MAX_SAMPLES, MIN_SAMPLES, check_samples, offsets, sampled_mean
-from bandlimit.search.residue import GAIN, better_pass, sampled_options
+from bandlimit.search.residue import GAIN, MIN_GAIN, better_pass, sampled_options
 from bandlimit.search.verify import VerifyOptions, verified_compile
 from test_compile_corpus import standalone
 
@@ -349,7 +349,8 @@ def test_verification_samples_the_residue_where_it_pays_and_only_there() -> None
     assert any(s.rule == "sampled" and s.kept for s in both.sites)
     before = first.verdict.original if first.verdict.fell_back else first.verdict.output
     main = len(both.options.views)  # the main views decide, and the mean over all falls too
-    assert np.mean(both.verdict.output.per_view[:main]) < GAIN * np.mean(before.per_view[:main])
+    was, now = np.mean(before.per_view[:main]), np.mean(both.verdict.output.per_view[:main])
+    assert now < GAIN * was and was - now > MIN_GAIN
     assert both.verdict.output.l2 < before.l2
     assert any("sampled the residue" in w for w in both.warnings)
     original = emit_program(program, EmitOptions(as_kind="shade"))

@@ -10,7 +10,8 @@ residue, verifies a second compile with it and keeps that one only where it is c
 - its own verification passed it: it replaces a sampled site, and no view is worse than the
   original's;
 - its verified L2 on the same main views and ground truth is below `GAIN` × the first pass's
-  output (a tie, or a few percent, is not worth k copies of a sub-expression), and lower over
+  output and by more than 0.001 (a tie, a few percent, or an invisible gain on an image
+  already right is not worth k copies of a sub-expression), and lower over
   all the views. The main views (128², footprints as at 256²) decide: the 24 small wide views'
   large footprints are where k samples beat closed forms most, so their mean alone kept the
   sampled pass on shaders it made worse at 256² (Book of Shaders ikeda-simple-grid, 0.025 →
@@ -38,7 +39,8 @@ from bandlimit.rewrite.analyses import Analyses
 if TYPE_CHECKING:
     from bandlimit.search.verify import VerifiedResult
 
-GAIN = 0.9  # the second pass must lower the verified L2 by more than 10 %
+GAIN = 0.9  # the second pass must lower the verified L2 by more than 10 % ...
+MIN_GAIN = 1e-3  # ... and by more than this: an L2 below it is what the bench calls trivial
 SAMPLED = "sampled"  # a sampled site's kind (`rewrite/sites.py`)
 
 
@@ -82,8 +84,8 @@ def better_pass(program: Program, offered: CompileOptions, analyses: Analyses,
     before = first.verdict.output if first.verdict else second.verdict.original
     after = second.verdict.output
     main = len(second.options.views)  # per_view lists the main views first, then the wide
-    gained = (np.mean(after.per_view[:main]) < GAIN * np.mean(before.per_view[:main])
-              and after.l2 < before.l2)
+    was, now = np.mean(before.per_view[:main]), np.mean(after.per_view[:main])
+    gained = now < GAIN * was and was - now > MIN_GAIN and after.l2 < before.l2
     if not gained or not _within_baseline(program, offered, analyses, kept):
         return first
     note = (f"sampled the residue with no closed form (the sampled rule, "
