@@ -20,6 +20,8 @@ from bandlimit.front.glsl import load_shader
 from bandlimit.glslang import errors
 from bandlimit.render.cost import shader_cost
 from bandlimit.rewrite import closed_forms as cf
+from bandlimit.rewrite import originals as og
+from bandlimit.rewrite import periodic_cheap as pc
 from bandlimit.rewrite import periodic_forms as pf
 from bandlimit.rewrite.options import RewriteOptions
 from bandlimit.rewrite.rules import RULES, table_rule, variants_of
@@ -32,6 +34,7 @@ W = np.geomspace(1e-3, 10.0, 40)
 # what the measurement gave: each bound holds, with a few percent to spare
 STATED = {"fract_cheap": 0.062, "floor_cheap": 0.062, "pulsetrain_cheap": 0.123,
           "step_cheap": 0.032, "sign_cheap": 0.063, "smoothstep_cheap": 0.058,
+          "smoothstep_fract_cheap": 0.123,
           "sin_cheap": 0.0, "cos_cheap": 0.0}  # sin, cos: the same convolution, unreduced
 
 
@@ -55,7 +58,7 @@ def test_box_fract_and_floor_error_against_the_gaussian(name: str) -> None:
 
 @pytest.mark.parametrize("c", [0.1, 0.25, 0.5, 0.9])
 def test_box_pulse_train_error_against_the_gaussian(c: float) -> None:
-    worst = _worst(lambda w: pf.pulsetrain_cheap(X, c, w), lambda w: pf.pulsetrain(X, c, w))
+    worst = _worst(lambda w: pc.pulsetrain_cheap(X, c, w), lambda w: pf.pulsetrain(X, c, w))
     assert 0.1 < worst <= STATED["pulsetrain_cheap"]
 
 
@@ -76,6 +79,72 @@ def test_box_smoothstep_error_against_the_gaussian(e0: float, e1: float) -> None
     worst = _worst(lambda w: cf.smoothstep_cheap(e0, e1, X, w),
                    lambda w: cf.smoothstep(e0, e1, X, w))
     assert 0.045 < worst <= STATED["smoothstep_cheap"]
+
+
+# the rule's samples, wood's two ring edges, and a rise narrow enough to be nearly the upper
+# pulse train (where the bound is reached: the pulse train's)
+RISES = [(0.0, 0.12), (0.55, 0.7), (0.2, 1.0), (0.0, 1.0), (0.55, 0.75), (0.85, 1.0),
+         (0.5, 0.5001)]
+
+
+def test_box_rise_error_against_the_gaussian() -> None:
+    worst = {(a, b): max(float(np.abs(pc.smoothstep_fract_cheap(X, a, b, w)
+                                      - pf.smoothstep_fract(X, a, b, w)).max()) for w in W)
+             for a, b in RISES}
+    assert all(0.075 < e <= STATED["smoothstep_fract_cheap"] for e in worst.values()), worst
+    assert worst[(0.5, 0.5001)] > 0.12  # a step: the box pulse train's own distance
+
+
+def test_box_rise_matches_numerical_convolution_with_the_capped_box() -> None:
+    """Midpoint quadrature of smoothstep(a, b, fract(y)) over [x − h, x + h], h = clamp(√3·w,
+    1e-3, ½), from the floor (w = 0) to far above the cap; the derivative is the difference
+    of the ends over the width."""
+    x = np.linspace(-2.0, 2.0, 801)
+    t = (np.arange(40000) + 0.5) / 40000 * 2.0 - 1.0  # midpoints of [−1, 1]
+    for a, b in RISES[:6]:
+        for w in (0.0, 1e-4, 1e-3, 0.02, 0.1, 0.2886, 0.5, 1e3):
+            h = min(max(np.sqrt(3.0) * w, pc.BOX_MIN_H), 0.5)
+            y = x[:, None] + h * t[None, :]
+            want = np.mean(og.smoothstep(a, b, y - np.floor(y)), axis=1)
+            # midpoint error: ≤ 1/40000 where the drop is inside the box, far less elsewhere
+            np.testing.assert_allclose(pc.smoothstep_fract_cheap(x, a, b, w), want, atol=3e-5,
+                                       err_msg=f"{(a, b, w)}")
+        h = np.sqrt(3.0) * 0.07
+        ends = og.smoothstep(a, b, np.array([x + h, x - h]) % 1.0)
+        np.testing.assert_allclose(pc.smoothstep_fract_cheap_dx(x, a, b, 0.07),
+                                   (ends[0] - ends[1]) / (2.0 * h), atol=1e-9)
+
+
+def _smoothstep_fract_cheap_f32(x: np.ndarray, a: float, b: float, w: float) -> np.ndarray:
+    """bl_smoothstep_fract_cheap's arithmetic in float32, operation by operation."""
+    f = np.float32
+    x, ta, tb = x.astype(f), f(a), f(b)
+    d = np.maximum(tb - ta, f(1e-30))
+    k = f(1.0) / d
+    u = x - np.floor(x)
+    h = np.clip(f(1.73205080757) * f(w), f(1e-3), f(0.5))
+    nh, nl = np.floor(u + h), np.floor(u - h)
+    fh, fl = u + h - nh, u - h - nl
+    sh, sl = (np.clip((e - ta) * k, f(0.0), f(1.0)) for e in (fh, fl))
+    rh = d * sh * sh * sh * (f(1.0) - f(0.5) * sh) + np.maximum(fh - tb, f(0.0))
+    rl = d * sl * sl * sl * (f(1.0) - f(0.5) * sl) + np.maximum(fl - tb, f(0.0))
+    return (rh - rl + (f(1.0) - f(0.5) * (ta + tb)) * (nh - nl)) * (f(0.5) / h)
+
+
+@pytest.mark.parametrize("w", [0.0, 1e-9, 1e-4, 1e-3, 0.05, 0.2886, 2.0, 1e4])
+def test_box_rise_in_float32(w: float) -> None:
+    """|x| up to 1e4 (fract(x) is exact there), zero width (the box held at 1e-3), a width far
+    above the period (the mean): float32 holds the difference of the integral to 1e-4."""
+    x = np.random.default_rng(2).uniform(-1e4, 1e4, 100000).astype(np.float32)
+    x[:6] = (0.0, 1.0, -1e4, 1e4, 0.55, 9999.75)  # the drop, the rise's foot and top
+    for a, b in RISES:
+        got = _smoothstep_fract_cheap_f32(x, a, b, w)
+        # (the value may leave [0, 1] by that rounding: the rule does not claim its range)
+        assert np.isfinite(got).all() and (got >= -1e-4).all() and (got <= 1.0 + 1e-4).all()
+        want = pc.smoothstep_fract_cheap(x.astype(np.float64), a, b, w)
+        assert np.abs(got - want).max() < 1e-4, (a, b)
+        if w >= 1.0:  # the box one period wide: the period's mean
+            assert np.abs(got - (1.0 - 0.5 * (a + b))).max() < 1e-6
 
 
 def _smoothstep_cheap_f32(e0: float, e1: float, x: np.ndarray, w: float) -> np.ndarray:
@@ -115,7 +184,7 @@ def test_box_moments_match_numerical_convolution() -> None:
     cap; the first moment is fract_cheap's, and a box one period wide gives 1/(k + 1)."""
     x = np.linspace(-2.0, 2.0, 1601)
     for w in (1e-6, 1e-3, 0.02, 0.1, 0.2, 0.2886, 0.3, 1.0, 1e3):
-        got = pf.fract_moments_cheap(x, w)
+        got = pc.fract_moments_cheap(x, w)
         h = min(np.sqrt(3.0) * w, 0.5)
         t = (np.arange(20000) + 0.5) / 20000 * 2.0 - 1.0  # midpoints of [−1, 1]
         y = x[:, None] + h * t[None, :]
@@ -123,12 +192,12 @@ def test_box_moments_match_numerical_convolution() -> None:
         want = np.stack([np.mean(f**k, axis=1) for k in range(1, 5)], -1)
         # midpoint error: ~1/20000 of the box where a jump is inside it, else far smaller
         np.testing.assert_allclose(got, want, atol=2e-4 if h > 1e-3 else 1e-5, err_msg=f"w={w}")
-        np.testing.assert_allclose(got[:, 0], pf.fract_cheap(x, w), atol=1e-12)
-    np.testing.assert_allclose(pf.fract_moments_cheap(x, 10.0), np.broadcast_to(
+        np.testing.assert_allclose(got[:, 0], pc.fract_cheap(x, w), atol=1e-12)
+    np.testing.assert_allclose(pc.fract_moments_cheap(x, 10.0), np.broadcast_to(
         [1 / 2, 1 / 3, 1 / 4, 1 / 5], (x.size, 4)), atol=1e-12)
     # w = 0: fract's powers themselves away from the jumps
     away = np.abs(x - np.round(x)) > 1e-9
-    np.testing.assert_allclose(pf.fract_moments_cheap(x, 0.0)[away],
+    np.testing.assert_allclose(pc.fract_moments_cheap(x, 0.0)[away],
                                np.stack([(x - np.floor(x)) ** k for k in range(1, 5)], -1)[away],
                                atol=1e-12)
 
@@ -151,7 +220,7 @@ void main() {
 }
 """
     got = render_fragment(source, n, n)
-    np.testing.assert_allclose(got, pf.fract_moments_cheap(x.astype(np.float64),
+    np.testing.assert_allclose(got, pc.fract_moments_cheap(x.astype(np.float64),
                                                            w.astype(np.float64)), atol=2e-6)
 
 
@@ -175,7 +244,7 @@ def test_box_fract_has_no_cancellation_in_float32(w: float) -> None:
     x[:4] = (0.0, 1.0, -1e4, 1e4)  # jumps: the value there is ½ at any width > 0
     got = _fract_cheap_f32(x, w)
     assert np.isfinite(got).all()
-    assert np.abs(got - pf.fract_cheap(x.astype(np.float64), w)).max() < 1e-7
+    assert np.abs(got - pc.fract_cheap(x.astype(np.float64), w)).max() < 1e-7
 
 
 @pytest.mark.slow
@@ -213,12 +282,14 @@ FITS = [("ridges", (5,), "bl_fract_cheap"), ("pulse", (5, 2), "bl_pulsetrain_che
         ("checker2", (5, 2, 5, 2, 0, 0), "bl_pulsetrain_cheap"),
         ("checker1", (2, 2, 2, 2, 0, 0), "bl_floor_cheap"),
         ("circles1", (0, 0, 0, 0, 2), "bl_step_cheap"),
-        ("wood", (0, 0, 0, 0, 2, 2, 0, 0, 0), "bl_smoothstep_cheap"),
+        ("wood", (0, 0, 0, 0, 2, 2, 0, 0), "bl_smoothstep_cheap"),
+        # the fract band-limited too: its ring profile is the periodic rise's site
+        ("wood", (0, 0, 0, 1, 2, 2, 0, 0), "bl_smoothstep_fract_cheap"),
         # the cheap model: the squares' means and the disc's width from the box moments
         ("color_circles", (0, 0, 0, 2, 0, 2, 0, 0, 3, 0, 0), "bl_fract_moments_cheap")]
 
 
-@pytest.mark.parametrize(("name", "genome", "helper"), FITS, ids=[f[0] for f in FITS])
+@pytest.mark.parametrize(("name", "genome", "helper"), FITS, ids=[f"{f[0]}-{f[2]}" for f in FITS])
 def test_cheap_genomes_fit_a_quarter_of_16spp_and_validate(name: str, genome: tuple[int, ...],
                                                             helper: str) -> None:
     program = load_shader(builtin_path(name))  # type: ignore[arg-type]

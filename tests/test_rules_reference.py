@@ -17,6 +17,7 @@ from collections.abc import Callable
 import numpy as np
 import pytest
 
+from bandlimit.rewrite import periodic_cheap as pc
 from bandlimit.rewrite import periodic_forms as pf
 from bandlimit.rewrite.rules import DEFAULT_FRACT, RULES, Rule, rule
 
@@ -132,9 +133,11 @@ def test_limits(case: tuple[Rule, tuple[float, ...]]) -> None:
     r, sample = case
     x = np.linspace(-7.3, 7.3, 2001)
     breaks = r.breaks(*sample).within(-10.0, 10.0)
-    # the cheap pulse train holds its box at half-width ≥ BOX_MIN_H (float32 cancellation): an
-    # edge ramps over that, so its w → 0 limit is the original beyond it (docs/builtins.md)
-    margin = pf.BOX_MIN_H if r.name == "pulsetrain_cheap" else 1e-6
+    # the cheap pulse train and rise hold their box at half-width ≥ BOX_MIN_H (float32
+    # cancellation): an edge ramps over that, so their w → 0 limit is the original beyond it
+    # (docs/builtins.md)
+    floored = r.name in ("pulsetrain_cheap", "smoothstep_fract_cheap")
+    margin = pc.BOX_MIN_H if floored else 1e-6
     away = np.min(np.abs(x[:, None] - breaks[None, :]), axis=1) > margin if breaks.size else np.ones_like(x, bool)
     for w in (0.0, 1e-9):
         value = r.reference(*full_args(r, sample, x), w)
@@ -142,6 +145,8 @@ def test_limits(case: tuple[Rule, tuple[float, ...]]) -> None:
         orig = r.original(*full_args(r, sample, x))
         # an approximation of the original itself (tanh's fit), not of the kernel, keeps its error
         tol = r.tolerance if not r.exact and r.kernel == "gaussian" and r.variant_of is None else 1e-9
+        if r.name == "smoothstep_fract_cheap":  # and on the rise the held box's mean is off its
+            tol = (pc.BOX_MIN_H / (sample[1] - sample[0])) ** 2  # value by h²·max|g''|/6
         assert np.abs(value - orig)[away].max() <= tol * max(1.0, np.abs(orig).max())
     breaks_row = r.breaks(*sample)
     if breaks_row.period is not None and (r.variant_of or r.name) not in ("floor", "ceil", "trunc", "round"):

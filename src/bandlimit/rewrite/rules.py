@@ -3,10 +3,10 @@
 A record (`rule.Rule`) is everything about one rule: the calls it replaces (`CallMatch`: the
 GLSL built-in, which argument is smoothed, which must be uniform or constant), its GLSL helper
 `bl_NAME(params…, w)` (and the `bl_NAME_dx` twin the covariance terms use), its numpy original,
-reference (`closed_forms`, `periodic_forms`) and derivative, whether it is an exact Gaussian
-convolution, its measured cost, whether its value stays within the original's range, and the
-original's breakpoints (the reference tests' quadrature). Adding a built-in = one record here
-and its `.glsl` helper files (docs/compiler.md, "Adding a built-in");
+reference (`closed_forms`, `periodic_forms`, `periodic_cheap`) and derivative, whether it is an
+exact Gaussian convolution, its measured cost, whether its value stays within the original's
+range, and the original's breakpoints (the reference tests' quadrature). Adding a built-in =
+one record here and its `.glsl` helper files (docs/compiler.md, "Adding a built-in");
 `tests/test_rules_complete.py` fails while any part is missing.
 
 Conventions every rule follows:
@@ -28,14 +28,14 @@ Conventions every rule follows:
   the band-limited arguments (identity, mix with constant t).
 - The first record whose `call` matches a call wins (`saturate` before `clamp`); the fract
   variants are picked by the `fract` option, and the `_cheap` variants of fract, floor, the
-  pulse train, step, sign, smoothstep, sin and cos by the error–cost search per site, never by
-  matching.
+  pulse train, step, sign, smoothstep, the periodic rise smoothstep(a, b, fract(x)), sin and
+  cos by the error–cost search per site, never by matching.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
-from types import MappingProxyType
+from types import MappingProxyType, ModuleType
 
 import numpy as np
 
@@ -45,6 +45,7 @@ from bandlimit.rewrite import closed_forms as cf
 from bandlimit.rewrite import distance_forms as df
 from bandlimit.rewrite import idioms
 from bandlimit.rewrite import originals as og
+from bandlimit.rewrite import periodic_cheap as pc
 from bandlimit.rewrite import periodic_forms as pf
 from bandlimit.rewrite.options import helper_form
 from bandlimit.rewrite.rule import (
@@ -63,8 +64,11 @@ __all__ = ["DEFAULT_FRACT", "RULES", "RULES_BY_NAME", "Breaks", "CallMatch", "Ma
            "helper_name", "helpers", "in_table1", "is_exact", "match_call", "rule",
            "rules_for_builtin", "table_rule", "variants_of"]
 
-_PERIODIC = frozenset(n for n, v in vars(pf).items()
-                      if callable(v) and getattr(v, "__module__", None) == pf.__name__)
+
+def _home(key: str) -> ModuleType:
+    """The module that defines the numpy function `key` (not one that imports it)."""
+    return next((m for m in (pf, pc) if getattr(getattr(m, key, None), "__module__", None)
+                 == m.__name__), cf)
 
 
 def _rule(name: str, params: str, doc: str, original: NumpyFn, *, cost: float,
@@ -73,11 +77,11 @@ def _rule(name: str, params: str, doc: str, original: NumpyFn, *, cost: float,
           call: CallMatch | None = None, pattern: str = "", kernel: Kernel = "gaussian",
           tolerance: float = 1e-4, table1: bool = False, variant_of: str | None = None,
           samples: tuple[tuple[float, ...], ...] = ((),)) -> Rule:
-    """A rule whose numpy functions are `NAME` and `NAME_dx` of `periodic_forms` or
-    `closed_forms` (`ref` names them otherwise). `cost` and `breaks` have no default: a rule
-    without them is incomplete."""
+    """A rule whose numpy functions are `NAME` and `NAME_dx` of `periodic_forms`,
+    `periodic_cheap` or `closed_forms` (`ref` names them otherwise). `cost` and `breaks` have
+    no default: a rule without them is incomplete."""
     key = ref or name
-    module = pf if key in _PERIODIC else cf
+    module = _home(key)
     return Rule(
         name=name, helper=f"bl_{name}" if helper else None,
         params=tuple(p.strip() for p in params.split(",")), smooth_arg=smooth_arg,
@@ -309,6 +313,15 @@ RULES: tuple[Rule, ...] = (
           call=CallMatch("smoothstep", smooth=2, uniform=(0, 1)), pattern="smoothstep(e0, e1, x)",
           samples=((0.0, 1.0), (-0.5, 1.5), (2.0, -1.0), (0.3, 0.31)), exact=False, kernel="box",
           variant_of="smoothstep", cost=1.5, bounded=True, breaks=_at),
+    _rule("smoothstep_fract_cheap", "x, a, b", "smoothstep(a, b, fract(x)) averaged over a box "
+          "of half-width h = clamp(√3·w, 10⁻³, ½): (R(f₊) − R(f₋) + m·(n₊ − n₋))/2h, "
+          "n± = ⌊u ± h⌋, f± = u ± h − n±, u = fract(x), m = 1 − (a + b)/2, "
+          "R(f) = d·s³(1 − s/2) + max(f − b, 0), d = b − a, s = clamp((f − a)/d, 0, 1); "
+          "within 0.122 of the Gaussian's (the pulse train's bound, as b − a → 0)",
+          original=og.smoothstep_fract, pattern="smoothstep(a, b, fract(x))",
+          samples=((0.0, 0.12), (0.55, 0.7), (0.2, 1.0), (0.0, 1.0)), exact=False,
+          kernel="periodic_box", variant_of="smoothstep_fract", cost=3.0,
+          breaks=lambda a, b: Breaks((0.0, a, b), 1.0)),
     # --- idioms of real shaders (idioms.py; docs/builtins.md, "Idioms of real shaders") -------
     idioms.idiom_rule(
         "smoothstep_edge", "e0, e1, x", "smoothstep(f + c0, f + c1, x) = S((x − e0)/(c1 − c0)) "
