@@ -1,12 +1,14 @@
 """The error–cost search under `--max-cost-16spp 0.25` on the 19 shaders of issue 15's
 acceptance (Suite A with checker1, Suite B): docs/search.md's measurement, one JSON line per
-shader. Usage: python scripts/measure_cost_bound.py [NAME ...] > out.jsonl"""
+shader; a NAME that is no built-in is read as a GLSL file (the corpus: tests/corpus/...).
+Usage: python scripts/measure_cost_bound.py [NAME | FILE ...] > out.jsonl"""
 
 from __future__ import annotations
 
 import json
 import sys
 import time
+from pathlib import Path
 
 from bandlimit.back.glsl import EmitOptions, emit_program
 from bandlimit.front.glsl import load_shader
@@ -21,8 +23,8 @@ from bandlimit.textures import textures_for
 names = sys.argv[1:] or [*SUITE_A, "checker1", *SUITE_B]
 for name in names:
     start = time.monotonic()
-    path = builtin_path(name)
-    assert path is not None
+    path = builtin_path(name) or Path(name)
+    assert path.is_file(), name
     program = load_shader(path)
     r = tune(program, TuneOptions(
         GeneticOptions(population=20, generations=4, restarts=1), SimplexOptions(restarts=4),
