@@ -6,7 +6,8 @@ that converges fast one way or the other: for small w as a sum over the jumps ne
 (`x + 2 − Σ_k Φ((x−k)/w)` around x), for large w as the Fourier series of Table 1 (the
 factor `e^{−2π²n²w²}` kills the terms). The reference switches at w = 0.25, where both
 are exact to double precision. `fract_fourier`, `fract_box` and `fract_tent` are the paper's
-three approximations (Table 1's fract1–fract3), with the kernels moment-matched to w.
+three approximations (Table 1's fract1–fract3), with the kernels moment-matched to w. The
+error–cost search's cheap periodic forms are `periodic_cheap.py`'s.
 """
 
 from __future__ import annotations
