@@ -160,9 +160,11 @@ def add_compile(sub: Subparsers) -> None:
                    "the band-limited IR) instead of the report")
     p.add_argument("--sampled", type=_sample_count, nargs="?", const=SAMPLES_DEFAULT,
                    default=None, metavar="K",
-                   help="also offer the sampled rule: a residue with no closed form (a Voronoi "
-                   f"min-distance loop, a per-cell hash value) averaged at K offsets ({SAMPLES_MIN}"
-                   f"-{SAMPLES_MAX}, default {SAMPLES_DEFAULT}) inside its footprint")
+                   help="offer the sampled rule with every other site: a residue with no closed "
+                   "form (a Voronoi min-distance loop, a per-cell hash value) averaged at K "
+                   f"offsets ({SAMPLES_MIN}-{SAMPLES_MAX}, default {SAMPLES_DEFAULT}) inside its "
+                   "footprint (without it, verification tries the rule in a second pass of its "
+                   "own and keeps it where clearly better)")
     p.set_defaults(func=run_compile)
 
 
