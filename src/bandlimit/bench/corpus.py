@@ -43,6 +43,7 @@ from bandlimit.render.metrics import noise_floor, nonfinite_pixels, score
 from bandlimit.render.quad import ShaderCompileError
 from bandlimit.render.sampling import Renderer, Sampling
 from bandlimit.render.scene import SCENE, ViewSet
+from bandlimit.rewrite.options import RewriteOptions
 from bandlimit.search.tune import TuneOptions, tune
 from bandlimit.search.verify import (
     VerifiedResult,
@@ -142,8 +143,11 @@ def _sources(program: Program, options: CorpusOptions, textures: Mapping[str, np
                                 textures=textures, cache=cache)
     sources = {"verified": verified.result.glsl, "unverified": verified.unverified.glsl}
     if options.tune_s is not None:
+        # the tune searches the rules the verified compile chose from: with the sampled rule
+        # where verification's second pass kept it (search/residue.py)
         tuned = tune(program, TuneOptions(budget_s=options.tune_s, resolution=options.resolution,
-                                          gt_spp=options.gt_spp, gt_seed=GROUND_TRUTH_SEED),
+                                          gt_spp=options.gt_spp, gt_seed=GROUND_TRUTH_SEED,
+                                          rewrite=RewriteOptions(sampled=verified.sampled_pass)),
                      textures=textures, cache=cache)
         sources["tuned"] = tuned.glsl
     return sources, verified
