@@ -46,6 +46,7 @@ from bandlimit.ir.ops import Op
 from bandlimit.ir.program import InlinedCall
 from bandlimit.rewrite.analyses import Analyses, analyse
 from bandlimit.rewrite.cells import cell_average
+from bandlimit.rewrite.distance_sites import distance_threshold
 from bandlimit.rewrite.fusion import fuse_helpers
 from bandlimit.rewrite.lighting import light_form
 from bandlimit.rewrite.moments import MOMENT_RULES, Moments
@@ -254,6 +255,11 @@ class BandLimiter:
         matched = _matched(site)
         args = tuple(self.new[a] for a in n.args)
         self.record(site, matched.name, matched.smoothed)
+        moments = self._moments_for(site)
+        if moments is not None and not moments.cheap:
+            of_distance = distance_threshold(self, moments, site, matched, n)
+            if of_distance is not None:
+                return of_distance
         return self.helper(matched.name, n.type, matched.helper_args(args),
                            self.width(matched.smoothed, site), matched.smoothed_of(args), site)
 

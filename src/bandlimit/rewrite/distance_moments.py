@@ -80,13 +80,24 @@ def squared_distance(model: Moments, q: Node) -> tuple[Node, Node] | None:
         return None
     m = mean_of(model, q)
     ed = ir.add(_total(ir.mul(m, m)), _total(v))
-    # exact for a fract polynomial; the model's square of any other node takes it from the
-    # rewrite, which a built `a − b` (distance) is not part of: Gaussian components here
+    if model.poly(q) is not None:
+        square = _square_variance(model, q, m, v)
+    else:  # componentwise: `fract(p) + vec2(0.0, 0.05)` is a polynomial in each component
+        square = ir.construct(q.type, [_square_variance(model, ir.component(q, c),
+                                                        ir.component(m, c), ir.component(v, c))
+                                       for c in range(q.type.n)]) if q.type.is_vector \
+            else _square_variance(model, q, m, v)
+    return ed, _total(square)
+
+
+def _square_variance(model: Moments, q: Node, m: Node, v: Node) -> Node:
+    """Var(q²): exact for a fract polynomial; the model's square of any other node takes it
+    from the rewrite, which a built `a − b` (distance) is not part of: Gaussian, 4m²v + 2v²."""
     square = model.variance(ir.mul(q, q)) if model.poly(q) is not None else None
-    if square is None:  # Var(q²) = 4m²v + 2v²
+    if square is None:
         square = ir.add(ir.mul(ir.fconst(4.0), ir.mul(ir.mul(m, m), v)),
                         ir.mul(ir.fconst(2.0), ir.mul(v, v)))
-    return ed, _total(square)
+    return square
 
 
 def _length_variance(model: Moments, q: Node) -> Node | None:

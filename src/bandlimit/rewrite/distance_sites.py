@@ -19,15 +19,22 @@ distance's footprint is `2|q̂·∇q|σ`, and E[L] → |q̂| wherever the pixel 
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
+from typing import TYPE_CHECKING
 
 import bandlimit.ir as ir
 from bandlimit.analysis.candidates import Site
 from bandlimit.ir import Node
 from bandlimit.ir.ops import Op
 from bandlimit.rewrite.context import RewriteContext
-from bandlimit.rewrite.distance_moments import SQRT_MEAN_HELPER
+from bandlimit.rewrite.distance_moments import SQRT_MEAN_HELPER, SQRT_VAR_HELPER, squared_distance
 from bandlimit.rewrite.patterns import Pattern, PatternMatch
+from bandlimit.rewrite.rule import Matched
+from bandlimit.rewrite.spelling import affine
+
+if TYPE_CHECKING:
+    from bandlimit.rewrite.moments import Moments
 
 Varies = Callable[[Node], bool]
 SiteAt = Callable[[Node, str], "Site | None"]
@@ -83,3 +90,49 @@ LENGTH = Pattern("length_moments", "length", lambda n, v, s: None, _build_length
 DISTANCE = Pattern("distance_moments", "distance", lambda n, v, s: None, _build_length)
 DOT_SELF = Pattern("dot_self", "dot", lambda n, v, s: None, _build_dot)
 _BY_RULE = {"length": LENGTH, "distance": DISTANCE, "dot_self": DOT_SELF}
+
+
+# smoothstep(e0, e1, D) of a squared distance is taken as smoothstep(√e0, √e1, L) of the distance
+# only where that changes the ramp's shape little: by at most 0.19·(1 − ρ), ρ = √(e0/e1)
+# (0.020 at ρ = 0.9, measured on a grid of the ramp); a step has no ramp and is exact in L
+NARROW_RAMP = 0.9
+
+
+def distance_threshold(ctx: RewriteContext, model: Moments, site: Site, matched: Matched,
+                       n: Node) -> Node | None:
+    """`step` or `smoothstep` with constant edges of a scaled squared distance
+    `k·dot(q, q) + m` (k > 0), as the same threshold of the distance `L = √D` at the edges'
+    preimages `√((e − m)/k)`, with L's gamma-matched mean and spread (`bl_sqrt_mean`,
+    `bl_sqrt_var`), or None. A Gaussian of D's own mean and variance puts mass below 0 that
+    D ≥ 0 never has: for dots of radius r over many cells (D's mean ≈ 1/6) it gives P(D < r²)
+    ≈ Φ(−1.6) = 0.055 for the dot's true area fraction πr² = 0.005 (docs/builtins.md,
+    "Thresholds of a squared distance")."""
+    if matched.name not in ("step", "smoothstep") or n.type != ir.FLOAT:
+        return None
+    varying = [i for i, a in enumerate(n.args) if ir.splat_value(a) is None]
+    if len(varying) != 1:
+        return None
+    at = varying[0]
+    base, k, m = affine(n.args[at])
+    if k <= 0.0 or base.op != Op.CALL or base.attr != "dot" or base.args[0] != base.args[1] \
+            or not base.args[0].type.is_vector:
+        return None
+    edges = [((ir.splat_value(a) or 0.0) - m) / k for i, a in enumerate(n.args) if i != at]
+    if min(edges) < 0.0:
+        return None
+    if matched.name == "smoothstep" and math.sqrt(min(edges) / max(edges)) < NARROW_RAMP:
+        return None
+    found = squared_distance(model, base.args[0])
+    if found is None:
+        return None
+    q = base.args[0]
+    distance = ir.helper(SQRT_MEAN_HELPER, ir.FLOAT, list(found))
+    ctx.chain_rule(distance, ir.fconst(1.0), ir.call("length", [ctx.rebuilt(q)]))
+    spread = ir.call("sqrt", [ir.helper(SQRT_VAR_HELPER, ir.FLOAT, list(found))])
+    coef = ctx.switches.coefficient(site)
+    if not (coef.op == Op.CONST and coef.attr == (1.0,)):
+        spread = ir.mul(spread, coef)
+    preimages = iter(math.sqrt(e) for e in edges)
+    args = tuple(distance if i == at else ir.fconst(next(preimages)) for i in range(len(n.args)))
+    return ctx.helper(matched.name, n.type, matched.helper_args(args), spread,
+                      matched.smoothed_of(args), site)

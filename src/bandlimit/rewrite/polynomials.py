@@ -86,13 +86,26 @@ class FractPolynomials:
             return Poly(n.args[0], (0.0, 1.0)) if n in self.fract_sites else None
         if n.op == Op.SWIZZLE:
             inner = self.poly(n.args[0])
-            return None if inner is None else Poly(ir.swizzle(inner.source, n.attr), inner.coeffs)
+            if inner is None:
+                return self._picked(n)
+            return Poly(ir.swizzle(inner.source, n.attr), inner.coeffs)
         if n.op == Op.NEG:
             inner = self.poly(n.args[0])
             return None if inner is None else inner.scaled(-1.0)
         if n.op in (Op.ADD, Op.SUB, Op.MUL, Op.DIV) and len(n.args) == 2:
             return self._binary(n)
         return None
+
+    def _picked(self, n: Node) -> Poly | None:
+        """A swizzle of a componentwise sum, product or negation, as that operation of the
+        swizzled arguments: a component of `fract(p) + vec2(0.0, 0.05)` is a polynomial of
+        `fract(p.y)` although the vector (a non-splat constant) is none."""
+        a = n.args[0]
+        if a.op not in (Op.ADD, Op.SUB, Op.MUL, Op.DIV, Op.NEG) or not a.type.is_vector \
+                or any(x.type != a.type and x.type != ir.FLOAT for x in a.args):
+            return None
+        parts = tuple(x if x.type == ir.FLOAT else ir.swizzle(x, n.attr) for x in a.args)
+        return self.poly(Node(a.op, n.type, parts, a.attr))
 
     def _binary(self, n: Node) -> Poly | None:
         found = self._combined(n)
