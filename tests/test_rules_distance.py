@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 from scipy import special
 
+import bandlimit.ir as ir
 from bandlimit.back.glsl.helper_library import helper_source
 from bandlimit.compiler import CompileOptions, compile_program
 from bandlimit.front.glsl import parse_shader
@@ -18,7 +19,10 @@ from bandlimit.render.evaluate import evaluate
 from bandlimit.render.quad import FloatTarget, compile_quad, draw
 from bandlimit.rewrite import closed_forms as cf
 from bandlimit.rewrite import distance_forms as df
+from bandlimit.rewrite import periodic_forms as pf
+from bandlimit.rewrite.distance_sites import NARROW_RAMP
 from bandlimit.rewrite.options import RewriteOptions
+from bandlimit.rewrite.polynomials import FractPolynomials
 from bandlimit.rewrite.sites import find_sites
 
 RNG = np.random.default_rng(14)
@@ -127,6 +131,73 @@ def test_helpers_float32_corners() -> None:
         assert abs(value - want) <= tol + 1e-6 * abs(want), f"{call} = {value}, want {want}"
 
 
+# -- thresholds of a squared distance (docs/builtins.md, "Thresholds of a squared distance") -----
+def _shifted_fract_moments(mu: float, w: float, c: float) -> tuple[float, float]:
+    """(E[q²], Var q²) of q = c − fract(X), X ~ N(mu, w²), from the exact fract moments."""
+    f1, f2, f3, f4 = (float(g(mu, w)) for g in (pf.fract, pf.fract_sq, pf.fract_cube,
+                                                  pf.fract_pow4))
+    q2 = c * c - 2.0 * c * f1 + f2
+    q4 = c**4 - 4.0 * c**3 * f1 + 6.0 * c * c * f2 - 4.0 * c * f3 + f4
+    return q2, q4 - q2 * q2
+
+
+THRESHOLD_CASES = [(w, mu, e) for w in (0.01, 0.03, 0.1, 0.3, 1.0, 3.0)
+                   for mu in ((0.5, 0.5), (0.52, 0.47), (0.6, 0.4), (0.3, 0.8))
+                   for e in (0.00167, 0.01, 0.04, 0.1)]
+
+
+def test_threshold_of_a_squared_distance_matches_sampling() -> None:
+    """P(D < e) for D = |c − fract(P)|², P ~ N(mu, w²I) (dots off the cell centre, from one
+    pixel per dot to many dots per pixel): the step of the distance L = √D at √e, with L's
+    gamma-matched mean and spread, against sampling; and against the Gaussian of D itself,
+    which puts mass below D = 0 (far from the dots: 0.063 for a dot of area fraction 0.005)."""
+    c = np.array([0.5, 0.45])
+    errors, gaussian_d = [], []
+    for w, mu, e in THRESHOLD_CASES:
+        p = np.asarray(mu) + w * RNG.standard_normal((200_000, 2))
+        d = np.sum((c - (p - np.floor(p))) ** 2, axis=1)
+        truth = float((d < e).mean())
+        parts = [_shifted_fract_moments(mu[i], w, c[i]) for i in range(2)]
+        ed, vd = sum(m for m, _ in parts), sum(v for _, v in parts)
+        ours = 1.0 - float(cf.step(np.sqrt(e), df.sqrt_mean(ed, vd), np.sqrt(df.sqrt_var(ed, vd))))
+        errors.append(abs(ours - truth))
+        gaussian_d.append(abs(1.0 - float(cf.step(e, ed, np.sqrt(vd))) - truth))
+    # measured: worst 0.063 (a disc of area 0.13 under a wide footprint), mean 0.018; the
+    # Gaussian of D: worst 0.108, mean 0.028
+    assert max(errors) < 0.07, max(errors)
+    assert np.mean(errors) < 0.7 * np.mean(gaussian_d), (np.mean(errors), np.mean(gaussian_d))
+    # small dots, where the Gaussian of D fails most (measured: worst 0.044 against 0.107, at
+    # the dot's edge under a footprint of a dot's radius)
+    small = [i for i, (_, _, e) in enumerate(THRESHOLD_CASES) if e < 0.02]
+    ours_small, theirs_small = (max(x[i] for i in small) for x in (errors, gaussian_d))
+    assert ours_small < 0.05 and ours_small < 0.5 * theirs_small, (ours_small, theirs_small)
+
+
+def test_narrow_ramp_in_the_distance_changes_the_shape_by_its_bound() -> None:
+    """smoothstep(a², b², L²) against smoothstep(a, b, L) over the ramp: at most 0.02 at
+    ρ = a/b = NARROW_RAMP (the rule's condition), about 0.2·(1 − ρ) for ρ near 1."""
+    t = np.linspace(0.0, 1.0, 20001)
+    for rho in (NARROW_RAMP, 0.95, 0.99):
+        dist = rho + t * (1.0 - rho)  # b = 1
+        gap = np.abs(cf.smoothstep(rho * rho, 1.0, dist * dist, 0.0)
+                     - cf.smoothstep(rho, 1.0, dist, 0.0))
+        assert gap.max() <= 0.02 and gap.max() <= 0.2 * (1.0 - rho), (rho, gap.max())
+
+
+def test_poly_of_a_component_through_a_vector_offset() -> None:
+    """A component of `fract(p) + vec2(0.0, 0.05)` is a polynomial of that component's fract
+    (the vector is none: its constant is no splat), so Var(q²) of a dot is exact."""
+    p = ir.input_("p", ir.VEC2)
+    f = ir.call("fract", [ir.mul(p, ir.fconst(5.0))])
+    q = ir.sub(ir.const(0.5, ir.VEC2), ir.add(f, ir.const((0.0, 0.05), ir.VEC2)))
+    polys = FractPolynomials([f])
+    assert polys.poly(q) is None
+    found = polys.poly(ir.component(q, 1))
+    assert found is not None
+    assert found.source == ir.component(ir.mul(p, ir.fconst(5.0)), 1)
+    assert found.coeffs == pytest.approx((0.45, -1.0))
+
+
 # -- sites and the compiled shaders ---------------------------------------------------------------
 def _rules(body: str) -> list[str]:
     program = parse_shader(f"float shade(vec2 p) {{\n{body}\n}}\n", "t.glsl")
@@ -153,6 +224,13 @@ DOTS_DOT = """float shade(vec2 p) {
     return step(dot(q, q), 0.09);
 }
 """
+# a narrow smoothstep of a scaled squared distance, the dots off the tile's centre by a vector
+# constant (the Book of Shaders' brick-tile dots spell it so)
+DOTS_NARROW = """float shade(vec2 p) {
+    vec2 pos = vec2(0.5) - (fract(p * 2.0) + vec2(0.05, -0.1));
+    return 1.0 - smoothstep(0.0297, 0.0303, dot(pos, pos) * 3.0);
+}
+"""
 RING = """float shade(vec2 p) {
     float d = abs(length(fract(p * 1.5) - vec2(0.5)) - 0.3);
     return 1.0 - step(0.05, d);
@@ -160,7 +238,8 @@ RING = """float shade(vec2 p) {
 """
 
 
-@pytest.mark.parametrize("source", [DOTS, DOTS_DOT, RING], ids=["dots", "dot", "ring"])
+@pytest.mark.parametrize("source", [DOTS, DOTS_DOT, DOTS_NARROW, RING],
+                         ids=["dots", "dot", "dots_narrow", "ring"])
 def test_compiled_dots_and_rings_beat_16_spp(source: str) -> None:
     """The whole chain (fract → distance → threshold), every site on: below 16 spp's error.
     Without the distance sites the fract site alone (length(fract̂ − ½) → 0 far away) left the

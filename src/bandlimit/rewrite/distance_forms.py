@@ -39,6 +39,18 @@ def sqrt_mean(ed: npt.ArrayLike, vd: npt.ArrayLike) -> Array:
     return np.sqrt(m * r2)
 
 
+def sqrt_var(ed: npt.ArrayLike, vd: npt.ArrayLike) -> Array:
+    """Var √D = E[D](1 − r²) of the same match, written without the cancellation
+    (`bl_sqrt_var`): E[D](s/4 + (a/π)s²)/(1 + (a + ¼)s + (a/π)s²)."""
+    m = np.maximum(np.asarray(ed, dtype=np.float64), 0.0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s = np.where(m > 0.0, np.maximum(np.asarray(vd, dtype=np.float64), 0.0)
+                     / np.maximum(m * m, 1e-300), 0.0)
+    s = np.minimum(s, 1e15)
+    c = RATIO_A / np.pi
+    return m * (s * (0.25 + c * s)) / (1.0 + (RATIO_A + 0.25) * s + c * s * s)
+
+
 def distance(a: npt.ArrayLike, b: npt.ArrayLike, w: npt.ArrayLike) -> Array:
     """E|A − b| for A ~ N(a, w²): the folded normal of a − b."""
     return cf.abs_(np.asarray(a, dtype=np.float64) - np.asarray(b, dtype=np.float64), w)

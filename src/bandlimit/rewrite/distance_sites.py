@@ -93,8 +93,9 @@ _BY_RULE = {"length": LENGTH, "distance": DISTANCE, "dot_self": DOT_SELF}
 
 
 # smoothstep(e0, e1, D) of a squared distance is taken as smoothstep(√e0, √e1, L) of the distance
-# only where that changes the ramp's shape little: by at most 0.19·(1 − ρ), ρ = √(e0/e1)
-# (0.020 at ρ = 0.9, measured on a grid of the ramp); a step has no ramp and is exact in L
+# only where that changes the ramp's shape little, ρ = √(e0/e1) near 1: by at most 0.020 at
+# ρ = 0.9 (about 0.2·(1 − ρ) there; 0.124 at ρ = 0.5), measured on a grid of the ramp; a step
+# has no ramp and is exact in L
 NARROW_RAMP = 0.9
 
 
