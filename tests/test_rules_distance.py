@@ -20,7 +20,7 @@ from bandlimit.render.quad import FloatTarget, compile_quad, draw
 from bandlimit.rewrite import closed_forms as cf
 from bandlimit.rewrite import distance_forms as df
 from bandlimit.rewrite import periodic_forms as pf
-from bandlimit.rewrite.distance_sites import NARROW_RAMP
+from bandlimit.rewrite.distance_sites import NARROW_RAMP, SMALL_DISC
 from bandlimit.rewrite.options import RewriteOptions
 from bandlimit.rewrite.polynomials import FractPolynomials
 from bandlimit.rewrite.sites import find_sites
@@ -141,36 +141,43 @@ def _shifted_fract_moments(mu: float, w: float, c: float) -> tuple[float, float]
     return q2, q4 - q2 * q2
 
 
-THRESHOLD_CASES = [(w, mu, e) for w in (0.01, 0.03, 0.1, 0.3, 1.0, 3.0)
-                   for mu in ((0.5, 0.5), (0.52, 0.47), (0.6, 0.4), (0.3, 0.8))
-                   for e in (0.00167, 0.01, 0.04, 0.1)]
+def _disc_errors(ratios: tuple[float, ...]) -> tuple[np.ndarray, np.ndarray]:
+    """|error| of P(D < e), D = |c − fract(P)|², P ~ N(mu, w²I), for the step of the distance
+    L = √D at √e (L's gamma-matched mean and spread) and for the Gaussian of D itself, against
+    sampling; e = ratio × D's far-field mean, dots on and off the cell's centre and edge, from
+    one pixel per dot (w = 0.01) to many dots per pixel (w = 3)."""
+    ours, gaussian_d = [], []
+    for c in ((0.5, 0.5), (0.5, 0.45), (0.0, 0.5)):
+        far = sum(1.0 / 3.0 - ci + ci * ci for ci in c)  # E[(c − f)²], f uniform
+        for w in (0.01, 0.03, 0.1, 0.3, 3.0):
+            for mu in ((0.5, 0.5), (0.52, 0.47), (0.05, 0.95)):
+                p = np.asarray(mu) + w * RNG.standard_normal((40_000, 2))
+                d = np.sum((np.asarray(c) - (p - np.floor(p))) ** 2, axis=1)
+                parts = [_shifted_fract_moments(mu[i], w, c[i]) for i in range(2)]
+                ed, vd = sum(m for m, _ in parts), sum(v for _, v in parts)
+                el, sl = df.sqrt_mean(ed, vd), np.sqrt(df.sqrt_var(ed, vd))
+                for ratio in ratios:
+                    e = ratio * far
+                    truth = float((d < e).mean())
+                    ours.append(abs(1.0 - float(cf.step(np.sqrt(e), el, sl)) - truth))
+                    gaussian_d.append(abs(1.0 - float(cf.step(e, ed, np.sqrt(vd))) - truth))
+    return np.asarray(ours), np.asarray(gaussian_d)
 
 
-def test_threshold_of_a_squared_distance_matches_sampling() -> None:
-    """P(D < e) for D = |c − fract(P)|², P ~ N(mu, w²I) (dots off the cell centre, from one
-    pixel per dot to many dots per pixel): the step of the distance L = √D at √e, with L's
-    gamma-matched mean and spread, against sampling; and against the Gaussian of D itself,
-    which puts mass below D = 0 (far from the dots: 0.063 for a dot of area fraction 0.005)."""
-    c = np.array([0.5, 0.45])
-    errors, gaussian_d = [], []
-    for w, mu, e in THRESHOLD_CASES:
-        p = np.asarray(mu) + w * RNG.standard_normal((200_000, 2))
-        d = np.sum((c - (p - np.floor(p))) ** 2, axis=1)
-        truth = float((d < e).mean())
-        parts = [_shifted_fract_moments(mu[i], w, c[i]) for i in range(2)]
-        ed, vd = sum(m for m, _ in parts), sum(v for _, v in parts)
-        ours = 1.0 - float(cf.step(np.sqrt(e), df.sqrt_mean(ed, vd), np.sqrt(df.sqrt_var(ed, vd))))
-        errors.append(abs(ours - truth))
-        gaussian_d.append(abs(1.0 - float(cf.step(e, ed, np.sqrt(vd))) - truth))
-    # measured: worst 0.063 (a disc of area 0.13 under a wide footprint), mean 0.018; the
-    # Gaussian of D: worst 0.108, mean 0.028
-    assert max(errors) < 0.07, max(errors)
-    assert np.mean(errors) < 0.7 * np.mean(gaussian_d), (np.mean(errors), np.mean(gaussian_d))
-    # small dots, where the Gaussian of D fails most (measured: worst 0.044 against 0.107, at
-    # the dot's edge under a footprint of a dot's radius)
-    small = [i for i, (_, _, e) in enumerate(THRESHOLD_CASES) if e < 0.02]
-    ours_small, theirs_small = (max(x[i] for i in small) for x in (errors, gaussian_d))
-    assert ours_small < 0.05 and ours_small < 0.5 * theirs_small, (ours_small, theirs_small)
+def test_threshold_of_a_small_disc_matches_sampling() -> None:
+    """Discs up to SMALL_DISC of D's far-field mean (where the rule applies): the distance's
+    Gaussian beats the Gaussian of D, whose mass below D = 0 swamps a small dot's area far away
+    (measured with more samples: mean error 0.004–0.022 against 0.026–0.047)."""
+    ours, gaussian_d = _disc_errors((0.01, 0.03, 0.06, SMALL_DISC))
+    assert ours.mean() < 0.03 and ours.max() < 0.11, (ours.mean(), ours.max())
+    assert ours.mean() < 0.6 * gaussian_d.mean() and ours.max() < gaussian_d.max()
+
+
+def test_larger_discs_keep_the_gaussian_of_d() -> None:
+    """Above SMALL_DISC the Gaussian of D is the better one (why the rule stops there): two
+    moments cannot give the distance the density that starts linearly at L = 0."""
+    ours, gaussian_d = _disc_errors((0.15, 0.3))
+    assert gaussian_d.mean() < ours.mean(), (gaussian_d.mean(), ours.mean())
 
 
 def test_narrow_ramp_in_the_distance_changes_the_shape_by_its_bound() -> None:
@@ -236,6 +243,17 @@ RING = """float shade(vec2 p) {
     return 1.0 - step(0.05, d);
 }
 """
+
+
+def test_the_distance_threshold_only_for_small_discs() -> None:
+    """DOTS_NARROW's disc (D-edge 0.01, far-field mean 0.179) is thresholded on the distance; the
+    same dots five times larger keep the Gaussian of D (and its exact moments)."""
+    options = CompileOptions(as_shade=True)
+    small = compile_program(parse_shader(DOTS_NARROW, "t.glsl"), options).glsl
+    large = compile_program(parse_shader(DOTS_NARROW.replace("0.0297, 0.0303", "0.1485, 0.1515"),
+                                         "t.glsl"), options).glsl
+    assert "bl_sqrt_mean(" in small and "bl_sqrt_mean(" not in large
+    assert "bl_fract_moments(" in large
 
 
 @pytest.mark.parametrize("source", [DOTS, DOTS_DOT, DOTS_NARROW, RING],

@@ -30,6 +30,7 @@ from bandlimit.ir.ops import Op
 from bandlimit.rewrite.context import RewriteContext
 from bandlimit.rewrite.distance_moments import SQRT_MEAN_HELPER, SQRT_VAR_HELPER, squared_distance
 from bandlimit.rewrite.patterns import Pattern, PatternMatch
+from bandlimit.rewrite.polynomials import MAX_DEGREE
 from bandlimit.rewrite.rule import Matched
 from bandlimit.rewrite.spelling import affine
 
@@ -97,6 +98,11 @@ _BY_RULE = {"length": LENGTH, "distance": DISTANCE, "dot_self": DOT_SELF}
 # ρ = 0.9 (about 0.2·(1 − ρ) there; 0.124 at ρ = 0.5), measured on a grid of the ramp; a step
 # has no ramp and is exact in L
 NARROW_RAMP = 0.9
+# the distance's Gaussian is the better one for discs of D-edge at most SMALL_DISC times D's
+# far-field mean (mean error of P(D < e) against sampling 0.004–0.022 against the Gaussian of D's
+# 0.026–0.047 for ratios 0.01–0.1); from 0.15 on the Gaussian of D is (0.020 against 0.027),
+# its mass below 0 then a small part of the disc's: docs/builtins.md
+SMALL_DISC = 0.1
 
 
 def distance_threshold(ctx: RewriteContext, model: Moments, site: Site, matched: Matched,
@@ -106,8 +112,9 @@ def distance_threshold(ctx: RewriteContext, model: Moments, site: Site, matched:
     preimages `√((e − m)/k)`, with L's gamma-matched mean and spread (`bl_sqrt_mean`,
     `bl_sqrt_var`), or None. A Gaussian of D's own mean and variance puts mass below 0 that
     D ≥ 0 never has: for dots of radius r over many cells (D's mean ≈ 1/6) it gives P(D < r²)
-    ≈ Φ(−1.6) = 0.055 for the dot's true area fraction πr² = 0.005 (docs/builtins.md,
-    "Thresholds of a squared distance")."""
+    ≈ Φ(−1.6) = 0.055 for the dot's true area fraction πr² = 0.005. Only for small discs
+    (`SMALL_DISC`) of fract polynomials and narrow ramps (`NARROW_RAMP`): elsewhere the
+    Gaussian of D is as good or better (docs/builtins.md, "Thresholds of a squared distance")."""
     if matched.name not in ("step", "smoothstep") or n.type != ir.FLOAT:
         return None
     varying = [i for i, a in enumerate(n.args) if ir.splat_value(a) is None]
@@ -123,10 +130,13 @@ def distance_threshold(ctx: RewriteContext, model: Moments, site: Site, matched:
         return None
     if matched.name == "smoothstep" and math.sqrt(min(edges) / max(edges)) < NARROW_RAMP:
         return None
-    found = squared_distance(model, base.args[0])
+    q = base.args[0]
+    far = far_field_mean(model, q)
+    if far is None or max(edges) > SMALL_DISC * far:
+        return None
+    found = squared_distance(model, q)
     if found is None:
         return None
-    q = base.args[0]
     distance = ir.helper(SQRT_MEAN_HELPER, ir.FLOAT, list(found))
     ctx.chain_rule(distance, ir.fconst(1.0), ir.call("length", [ctx.rebuilt(q)]))
     spread = ir.call("sqrt", [ir.helper(SQRT_VAR_HELPER, ir.FLOAT, list(found))])
@@ -137,3 +147,15 @@ def distance_threshold(ctx: RewriteContext, model: Moments, site: Site, matched:
     args = tuple(distance if i == at else ir.fconst(next(preimages)) for i in range(len(n.args)))
     return ctx.helper(matched.name, n.type, matched.helper_args(args), spread,
                       matched.smoothed_of(args), site)
+
+
+def far_field_mean(model: Moments, q: Node) -> float | None:
+    """E[dot(q, q)] where the footprint spans many cells (each fract uniform: E[f^k] = 1/(k + 1)),
+    when every component of `q` is a polynomial of one fract; else None."""
+    total = 0.0
+    for c in range(q.type.n):
+        poly = model.poly(ir.component(q, c))
+        if poly is None or 2 * poly.degree > MAX_DEGREE:
+            return None
+        total += sum(a / (k + 1) for k, a in enumerate(poly.times(poly).coeffs))
+    return total
