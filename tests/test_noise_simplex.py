@@ -7,6 +7,7 @@ octaves."""
 from __future__ import annotations
 
 import math
+import re
 import shutil
 
 import numpy as np
@@ -22,6 +23,7 @@ from bandlimit.front.glsl import parse_shader
 from bandlimit.ir import Program
 from bandlimit.ir.node import topological
 from bandlimit.ir.ops import Op
+from bandlimit.rewrite import closed_forms as cf
 from bandlimit.rewrite.sites import feeding_hashes, find_sites
 
 TOOLS = all(shutil.which(t) for t in ("glslangValidator", "spirv-opt", "spirv-dis"))
@@ -250,3 +252,47 @@ def test_faded_octaves_cost_less_at_the_far_views() -> None:
     far = dynamic_cost(glsl)
     # measured on the corpus's simplex_noise_fbm: 407 on the heaviest path, 74 at the far views
     assert far.paths > 1 and far.ops < 0.5 * shader_cost(glsl).ops
+
+
+@pytest.mark.parametrize("source", [_simplex2("builtin"), SIMPLEX3], ids=["2d", "3d"])
+def test_abs_of_a_fading_octave_takes_the_noise_own_mean_deviation(source: str) -> None:
+    """`abs` of a faded octave is the folded normal `bl_abs(μ, κs)`, s² = σ²(1 − a²), widened by
+    κ = E|n|/(σ√(2/π)) (`noise.folded_scale`) so that where the octave fades it is the noise's
+    own E|n|: 2D simplex noise is nearly uniform in shape (κ = 1.081; turbulence was 7.6% too
+    dark there), the 3D slice nearly Gaussian (κ = 1.004). Against stratified sampling of E|n|
+    under the Gaussian kernel (measured, 2D: RMS 0.0173 → 0.0164 at w = 0.05, 0.0384 → 0.0340
+    at 0.2, 0.0219 → 0.0130 at 0.6, 0.0202 → 0.0093 at 3; the far mean 0.229 → 0.248 for
+    the sampled 0.247)."""
+    noise = _noises(source)[0]
+    stats = calibrate(noise, 0.0)
+    kappa = stats.deviation / (stats.std * math.sqrt(2.0 / math.pi))
+    assert (1.05 < kappa < 1.11) if source is not SIMPLEX3 else (0.98 < kappa < 1.03), kappa
+    rng = np.random.default_rng(20261226)
+    dims = noise.lattice.type.n
+    q = norm.ppf((np.arange(16) + 0.5) / 16)
+    for w in (0.05, 0.2, 0.6, 3.0):
+        stencil = np.stack(np.meshgrid(q, q), -1).reshape(-1, 2) * w
+        centres = rng.uniform(-300.0, 300.0, (500, dims))
+        points = np.repeat(centres, len(stencil), 0)
+        points[:, :2] += np.tile(stencil, (len(centres), 1))
+        values = np.asarray(evaluate(noise.node, {noise.lattice: points.astype(np.float32)}),
+                            np.float64).reshape(len(centres), -1)
+        plain = np.asarray(evaluate(noise.node, {noise.lattice: centres.astype(np.float32)}),
+                           np.float64)[:, 0]
+        truth = np.abs(values).mean(1)
+        a = math.exp(-2.0 * math.pi**2 * stats.frequency**2 * w * w)
+        mu = stats.mean[0] + a * (plain - stats.mean[0])
+        s = math.sqrt(stats.std**2 * (1.0 - a * a))
+        ours, gaussian = cf.abs_(mu, kappa * s), cf.abs_(mu, s)
+        rms = [float(np.sqrt(np.mean((x - truth) ** 2))) for x in (ours, gaussian)]
+        assert rms[0] <= rms[1] + 2e-4, (w, rms)
+        if w >= 0.6:  # faded: the mean is the noise's E|n|
+            assert abs(float(ours.mean() - truth.mean())) < 0.02 * stats.std, w
+    if source is SIMPLEX3:
+        return
+    # the emitted abs of the octave: its residual width times κ
+    glsl = _compiled(source.split("vec3 shade(vec2 p)")[0]
+                     + "vec3 shade(vec2 p) { return vec3(abs(simplex(p * 4.0))); }\n")
+    body = glsl.split("shade_bl(vec2 p, vec2 dpdx")[1]
+    widened = re.findall(r"bl_abs\([^;]*\* (\d\.\d+)\)", body)
+    assert widened and abs(float(widened[0]) - kappa) < 1e-5, widened

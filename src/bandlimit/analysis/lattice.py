@@ -299,6 +299,9 @@ class NoiseStats:
     frequency: float
     std: float  # the largest component's standard deviation over the lattice (inf: unknown)
     measured: bool  # False: the static fallback (range midpoint, DEFAULT_FREQUENCY)
+    # that component's mean absolute deviation E|n − m| (nan: unknown); 2D simplex noise is
+    # nearly uniform in shape (kurtosis 1.85): 0.863σ, not the Gaussian's 0.798σ
+    deviation: float = math.nan
 
 
 DEFAULT_FREQUENCY = 0.5
@@ -368,7 +371,10 @@ def measure(noise: LatticeNoise) -> NoiseStats | None:
         return None
     spread = np.asarray(scattered, dtype=np.float64)
     mean = spread.mean(axis=0)  # many independent cells
-    std = float(np.max(spread.std(axis=0)))
+    columns = spread.reshape(len(spread), -1)
+    widest = int(np.argmax(columns.std(axis=0)))
+    std = float(columns[:, widest].std())
+    deviation = float(np.abs(columns[:, widest] - columns[:, widest].mean()).mean())
     centred = stack - mean
     sigma_px = CALIBRATION_WIDTH / _STEP
     filtered = np.stack([gaussian_filter(c, (sigma_px, sigma_px if dims > 1 else 0.0, 0.0))
@@ -377,8 +383,9 @@ def measure(noise: LatticeNoise) -> NoiseStats | None:
     inner = (slice(None), slice(cut, -cut), slice(cut, -cut) if dims > 1 else slice(None))
     power = float(np.sum(centred[inner] ** 2))
     if power <= 1e-12:
-        return NoiseStats(tuple(float(m) for m in mean), DEFAULT_FREQUENCY, std, True)
+        return NoiseStats(tuple(float(m) for m in mean), DEFAULT_FREQUENCY, std, True, deviation)
     gain = float(np.sum(filtered[inner] * centred[inner])) / power
     gain = min(max(gain, 1e-6), 1.0 - 1e-6)
     frequency = math.sqrt(-math.log(gain) / (2.0 * math.pi**2 * CALIBRATION_WIDTH**2))
-    return NoiseStats(tuple(float(m) for m in mean), min(max(frequency, 0.05), 4.0), std, True)
+    return NoiseStats(tuple(float(m) for m in mean), min(max(frequency, 0.05), 4.0), std, True,
+                      deviation)

@@ -50,13 +50,14 @@ from bandlimit.rewrite.distance_sites import distance_threshold
 from bandlimit.rewrite.fusion import fuse_helpers
 from bandlimit.rewrite.lighting import light_form
 from bandlimit.rewrite.moments import MOMENT_RULES, Moments
-from bandlimit.rewrite.noise import gabor_kernel, lattice_noise, residual_variance
+from bandlimit.rewrite.noise import folded_scale, gabor_kernel, lattice_noise, residual_variance
 from bandlimit.rewrite.options import FractVariant, RewriteOptions
 from bandlimit.rewrite.patterns import build_pattern
 from bandlimit.rewrite.rules import Matched, helper_name
 from bandlimit.rewrite.sampled import sampled_mean
 from bandlimit.rewrite.select_pulses import pulse_probability
 from bandlimit.rewrite.sites import find_sites
+from bandlimit.rewrite.spelling import affine
 from bandlimit.rewrite.switches import SITE_COEF, SITE_ON, Switches, UniformSwitches
 from bandlimit.rewrite.texture import adhoc_step, texture_lookup
 
@@ -260,8 +261,24 @@ class BandLimiter:
             of_distance = distance_threshold(self, moments, site, matched, n)
             if of_distance is not None:
                 return of_distance
-        return self.helper(matched.name, n.type, matched.helper_args(args),
-                           self.width(matched.smoothed, site), matched.smoothed_of(args), site)
+        width = self.width(matched.smoothed, site)
+        if matched.name == "abs" and moments is not None and not moments.cheap:
+            scale = self._folded_scale(matched.smoothed)
+            width = width if scale is None else ir.mul(width, ir.fconst(scale))
+        return self.helper(matched.name, n.type, matched.helper_args(args), width,
+                           matched.smoothed_of(args), site)
+
+    def _folded_scale(self, x: Node) -> float | None:
+        """`noise.folded_scale` where `x` is `k·n` of a lattice-noise site `n` whose faded
+        spread the variance model has (`abs(snoise(st))`: turbulence)."""
+        # the noise itself (its own `130.0 * dot(m, g)` would peel), else a scale of it
+        base, _, offset = (x, 1.0, 0.0) if x in self.analyses.table.noise else affine(x)
+        noise = self.analyses.table.noise.get(base)
+        site = self.analyses.site_at.get(base)
+        if noise is None or site is None or site.kind != "noise" or offset != 0.0 \
+                or self.noise_variance(base) is None:
+            return None
+        return folded_scale(self, noise)
 
     def covariance(self, a: Node, b: Node, within: bool = False) -> Node | None:
         """Cov(a, b)/σ² to first order: the spatial terms, plus the time term ∂a/∂t·∂b/∂t

@@ -79,6 +79,24 @@ def residual_variance(lim: RewriteContext, site: Site, noise: LatticeNoise) -> N
     return ir.mul(ir.fconst(stats.std**2), ir.sub(ir.fconst(1.0), ir.mul(gain, gain)))
 
 
+def folded_scale(lim: RewriteContext, noise: LatticeNoise) -> float | None:
+    """`κ = E|n| / (σ√(2/π))` for `abs` of a zero-mean scalar noise (turbulence), or None. The
+    folded normal of the faded octave, `bl_abs(μ, s)`, tends to `s√(2/π)` where the octave
+    fades (μ → 0, s → σ): the Gaussian's mean absolute value, where the noise's own is the
+    measured E|n|. Widening s by κ makes that limit exact and leaves `|μ|` at s = 0; 2D simplex
+    noise (nearly uniform in shape) has κ = 1.082. A noise of nonzero mean (value noise in
+    [0, 1]) has no such limit of its own (`bl_abs(m, κs)` is not E|n|), so None."""
+    stats = lim.noise_stats.get(noise.node) or calibrate(noise, 0.0)
+    if not (noise.node.type == ir.FLOAT and stats.measured and math.isfinite(stats.std)
+            and stats.std > 0.0 and math.isfinite(stats.deviation)
+            and abs(stats.mean[0]) <= ZERO_MEAN * stats.std):
+        return None
+    return stats.deviation / (stats.std * math.sqrt(2.0 / math.pi))
+
+
+ZERO_MEAN = 0.05  # |m| ≤ 0.05σ: a gradient or simplex noise (measured m = −0.0007, σ = 0.47)
+
+
 def _slopes(lim: RewriteContext, site: Site, d: Node) -> tuple[Node, Node]:
     """σ·c·∂d/∂x and σ·c·∂d/∂y (or the paper's axis-aligned widths as two axes)."""
     if lim.options.footprint == "paper":
