@@ -110,12 +110,22 @@ class Moments:
 
     def mean(self, poly: Poly) -> Node:
         """Σ c_k E[f^k] over the footprint of the fract's argument."""
-        w = self.lim.footprint.width(poly.source)
+        w = self._source_width(poly.source)
         terms = [(c, self.power_mean(poly.source, k, w))
                  for k, c in enumerate(poly.coeffs) if k and c]
         if poly.coeffs[0] or not terms:
             terms.append((poly.coeffs[0], ir.const(1.0, poly.source.type)))
         return _linear(terms)
+
+    def _source_width(self, source: Node) -> Node:
+        """The footprint of a fract's argument; of a component `u.x`, the component of u's
+        (the same value), so that the moments of one fract share one `bl_fract_moments` call
+        whether they were asked for through the vector or through one component."""
+        if source.op == Op.SWIZZLE:
+            whole = self.lim.footprint.width(source.args[0])
+            if whole.type == source.args[0].type:
+                return ir.swizzle(whole, source.attr)
+        return self.lim.footprint.width(source)
 
     def variance(self, n: Node) -> Node | None:
         """The modelled kernel variance of original node `n`, or None where there is no model."""
