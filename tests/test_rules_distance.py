@@ -253,7 +253,10 @@ def test_the_distance_threshold_only_for_small_discs() -> None:
     large = compile_program(parse_shader(DOTS_NARROW.replace("0.0297, 0.0303", "0.1485, 0.1515"),
                                          "t.glsl"), options).glsl
     assert "bl_sqrt_mean(" in small and "bl_sqrt_mean(" not in large
-    assert "bl_fract_moments(" in large
+    # one moments call per component of the fract, shared by q's variance and Var(q_i²)
+    # (the component's width is the component of the vector's: it was two calls each)
+    for glsl in (small, large):
+        assert glsl.split("shade_bl(vec2 p, vec2 dpdx")[1].count("bl_fract_moments(") == 2
 
 
 @pytest.mark.parametrize("source", [DOTS, DOTS_DOT, DOTS_NARROW, RING],
