@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 from scipy import special
 
+import bandlimit.ir as ir
 from bandlimit.back.glsl.helper_library import helper_source
 from bandlimit.compiler import CompileOptions, compile_program
 from bandlimit.front.glsl import parse_shader
@@ -18,7 +19,10 @@ from bandlimit.render.evaluate import evaluate
 from bandlimit.render.quad import FloatTarget, compile_quad, draw
 from bandlimit.rewrite import closed_forms as cf
 from bandlimit.rewrite import distance_forms as df
+from bandlimit.rewrite import periodic_forms as pf
+from bandlimit.rewrite.distance_sites import NARROW_RAMP, SMALL_DISC
 from bandlimit.rewrite.options import RewriteOptions
+from bandlimit.rewrite.polynomials import FractPolynomials
 from bandlimit.rewrite.sites import find_sites
 
 RNG = np.random.default_rng(14)
@@ -127,6 +131,80 @@ def test_helpers_float32_corners() -> None:
         assert abs(value - want) <= tol + 1e-6 * abs(want), f"{call} = {value}, want {want}"
 
 
+# -- thresholds of a squared distance (docs/builtins.md, "Thresholds of a squared distance") -----
+def _shifted_fract_moments(mu: float, w: float, c: float) -> tuple[float, float]:
+    """(E[q²], Var q²) of q = c − fract(X), X ~ N(mu, w²), from the exact fract moments."""
+    f1, f2, f3, f4 = (float(g(mu, w)) for g in (pf.fract, pf.fract_sq, pf.fract_cube,
+                                                  pf.fract_pow4))
+    q2 = c * c - 2.0 * c * f1 + f2
+    q4 = c**4 - 4.0 * c**3 * f1 + 6.0 * c * c * f2 - 4.0 * c * f3 + f4
+    return q2, q4 - q2 * q2
+
+
+def _disc_errors(ratios: tuple[float, ...]) -> tuple[np.ndarray, np.ndarray]:
+    """|error| of P(D < e), D = |c − fract(P)|², P ~ N(mu, w²I), for the step of the distance
+    L = √D at √e (L's gamma-matched mean and spread) and for the Gaussian of D itself, against
+    sampling; e = ratio × D's far-field mean, dots on and off the cell's centre and edge, from
+    one pixel per dot (w = 0.01) to many dots per pixel (w = 3)."""
+    ours, gaussian_d = [], []
+    for c in ((0.5, 0.5), (0.5, 0.45), (0.0, 0.5)):
+        far = sum(1.0 / 3.0 - ci + ci * ci for ci in c)  # E[(c − f)²], f uniform
+        for w in (0.01, 0.03, 0.1, 0.3, 3.0):
+            for mu in ((0.5, 0.5), (0.52, 0.47), (0.05, 0.95)):
+                p = np.asarray(mu) + w * RNG.standard_normal((40_000, 2))
+                d = np.sum((np.asarray(c) - (p - np.floor(p))) ** 2, axis=1)
+                parts = [_shifted_fract_moments(mu[i], w, c[i]) for i in range(2)]
+                ed, vd = sum(m for m, _ in parts), sum(v for _, v in parts)
+                el, sl = df.sqrt_mean(ed, vd), np.sqrt(df.sqrt_var(ed, vd))
+                for ratio in ratios:
+                    e = ratio * far
+                    truth = float((d < e).mean())
+                    ours.append(abs(1.0 - float(cf.step(np.sqrt(e), el, sl)) - truth))
+                    gaussian_d.append(abs(1.0 - float(cf.step(e, ed, np.sqrt(vd))) - truth))
+    return np.asarray(ours), np.asarray(gaussian_d)
+
+
+def test_threshold_of_a_small_disc_matches_sampling() -> None:
+    """Discs up to SMALL_DISC of D's far-field mean (where the rule applies): the distance's
+    Gaussian beats the Gaussian of D, whose mass below D = 0 swamps a small dot's area far away
+    (measured with more samples: mean error 0.004–0.022 against 0.026–0.047)."""
+    ours, gaussian_d = _disc_errors((0.01, 0.03, 0.06, SMALL_DISC))
+    assert ours.mean() < 0.03 and ours.max() < 0.11, (ours.mean(), ours.max())
+    assert ours.mean() < 0.6 * gaussian_d.mean() and ours.max() < gaussian_d.max()
+
+
+def test_larger_discs_keep_the_gaussian_of_d() -> None:
+    """Above SMALL_DISC the Gaussian of D is the better one (why the rule stops there): two
+    moments cannot give the distance the density that starts linearly at L = 0."""
+    ours, gaussian_d = _disc_errors((0.15, 0.3))
+    assert gaussian_d.mean() < ours.mean(), (gaussian_d.mean(), ours.mean())
+
+
+def test_narrow_ramp_in_the_distance_changes_the_shape_by_its_bound() -> None:
+    """smoothstep(a², b², L²) against smoothstep(a, b, L) over the ramp: at most 0.02 at
+    ρ = a/b = NARROW_RAMP (the rule's condition), about 0.2·(1 − ρ) for ρ near 1."""
+    t = np.linspace(0.0, 1.0, 20001)
+    for rho in (NARROW_RAMP, 0.95, 0.99):
+        dist = rho + t * (1.0 - rho)  # b = 1
+        gap = np.abs(cf.smoothstep(rho * rho, 1.0, dist * dist, 0.0)
+                     - cf.smoothstep(rho, 1.0, dist, 0.0))
+        assert gap.max() <= 0.02 and gap.max() <= 0.2 * (1.0 - rho), (rho, gap.max())
+
+
+def test_poly_of_a_component_through_a_vector_offset() -> None:
+    """A component of `fract(p) + vec2(0.0, 0.05)` is a polynomial of that component's fract
+    (the vector is none: its constant is no splat), so Var(q²) of a dot is exact."""
+    p = ir.input_("p", ir.VEC2)
+    f = ir.call("fract", [ir.mul(p, ir.fconst(5.0))])
+    q = ir.sub(ir.const(0.5, ir.VEC2), ir.add(f, ir.const((0.0, 0.05), ir.VEC2)))
+    polys = FractPolynomials([f])
+    assert polys.poly(q) is None
+    found = polys.poly(ir.component(q, 1))
+    assert found is not None
+    assert found.source == ir.component(ir.mul(p, ir.fconst(5.0)), 1)
+    assert found.coeffs == pytest.approx((0.45, -1.0))
+
+
 # -- sites and the compiled shaders ---------------------------------------------------------------
 def _rules(body: str) -> list[str]:
     program = parse_shader(f"float shade(vec2 p) {{\n{body}\n}}\n", "t.glsl")
@@ -153,6 +231,13 @@ DOTS_DOT = """float shade(vec2 p) {
     return step(dot(q, q), 0.09);
 }
 """
+# a narrow smoothstep of a scaled squared distance, the dots off the tile's centre by a vector
+# constant (the Book of Shaders' brick-tile dots spell it so)
+DOTS_NARROW = """float shade(vec2 p) {
+    vec2 pos = vec2(0.5) - (fract(p * 2.0) + vec2(0.05, -0.1));
+    return 1.0 - smoothstep(0.0297, 0.0303, dot(pos, pos) * 3.0);
+}
+"""
 RING = """float shade(vec2 p) {
     float d = abs(length(fract(p * 1.5) - vec2(0.5)) - 0.3);
     return 1.0 - step(0.05, d);
@@ -160,7 +245,22 @@ RING = """float shade(vec2 p) {
 """
 
 
-@pytest.mark.parametrize("source", [DOTS, DOTS_DOT, RING], ids=["dots", "dot", "ring"])
+def test_the_distance_threshold_only_for_small_discs() -> None:
+    """DOTS_NARROW's disc (D-edge 0.01, far-field mean 0.179) is thresholded on the distance; the
+    same dots five times larger keep the Gaussian of D (and its exact moments)."""
+    options = CompileOptions(as_shade=True)
+    small = compile_program(parse_shader(DOTS_NARROW, "t.glsl"), options).glsl
+    large = compile_program(parse_shader(DOTS_NARROW.replace("0.0297, 0.0303", "0.1485, 0.1515"),
+                                         "t.glsl"), options).glsl
+    assert "bl_sqrt_mean(" in small and "bl_sqrt_mean(" not in large
+    # one moments call per component of the fract, shared by q's variance and Var(q_i²)
+    # (the component's width is the component of the vector's: it was two calls each)
+    for glsl in (small, large):
+        assert glsl.split("shade_bl(vec2 p, vec2 dpdx")[1].count("bl_fract_moments(") == 2
+
+
+@pytest.mark.parametrize("source", [DOTS, DOTS_DOT, DOTS_NARROW, RING],
+                         ids=["dots", "dot", "dots_narrow", "ring"])
 def test_compiled_dots_and_rings_beat_16_spp(source: str) -> None:
     """The whole chain (fract → distance → threshold), every site on: below 16 spp's error.
     Without the distance sites the fract site alone (length(fract̂ − ½) → 0 far away) left the
