@@ -269,9 +269,8 @@ class BandLimiter:
                            matched.smoothed_of(args), site)
 
     def _folded_scale(self, x: Node) -> float | None:
-        """`noise.folded_scale` where `x` is `k·n` of a lattice-noise site `n` whose faded
-        spread the variance model has (`abs(snoise(st))`: turbulence)."""
-        # the noise itself (its own `130.0 * dot(m, g)` would peel), else a scale of it
+        """`noise.folded_scale` where `x` is `k·n` of a lattice-noise site `n` whose faded spread
+        the variance model has (`abs(snoise(st))`); `n` itself first (its `130·dot` peels)."""
         base, _, offset = (x, 1.0, 0.0) if x in self.analyses.table.noise else affine(x)
         noise = self.analyses.table.noise.get(base)
         site = self.analyses.site_at.get(base)
