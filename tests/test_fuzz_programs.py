@@ -11,17 +11,21 @@ found live in `tests/corpus/fuzz/` and are checked here too.
 
 from __future__ import annotations
 
+import multiprocessing
 import os
 import re
 import subprocess
 import sys
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import pytest
 
 from bandlimit.bench.fuzzing import (
     UNSEEN,
+    Compiled,
     FuzzSettings,
+    ProgramCheck,
     check_program,
     check_static,
     reduce_program,
@@ -39,6 +43,8 @@ ROOT = Path(__file__).resolve().parents[1]
 REGRESSIONS = sorted((ROOT / "tests" / "corpus" / "fuzz").glob("*.glsl"))
 SEEDS = range(200)
 UNSEEN_COUNT = 100  # the second configuration's programs (the script runs any number)
+# CI has 2 cores; each spawned worker makes its own GL context (a forked one would share ours)
+WORKERS = min(2, os.cpu_count() or 1)
 
 
 def test_generator_is_deterministic_across_processes() -> None:
@@ -109,6 +115,24 @@ def test_regression_case_compiles_and_validates(path: Path) -> None:
     assert check.stage == "ok", check.message
 
 
+Static = tuple[ProgramCheck, Compiled | None]
+# `check_static(source)` by source, for the session: the verified compile (most of a program's
+# check) depends on the source alone, so both rendered tests below share it
+_STATIC: dict[str, Static] = {}
+
+
+def _statics(sources: list[str]) -> list[Static]:
+    """`check_static` of each source, the ones not seen yet computed in `WORKERS` processes."""
+    todo = [s for s in dict.fromkeys(sources) if s not in _STATIC]
+    if WORKERS > 1 and len(todo) > 1:
+        context = multiprocessing.get_context("spawn")
+        with ProcessPoolExecutor(WORKERS, mp_context=context) as pool:
+            _STATIC.update(zip(todo, pool.map(check_static, todo)))
+    else:
+        _STATIC.update((s, check_static(s)) for s in todo)
+    return [_STATIC[s] for s in sources]
+
+
 def _rendered_failures(settings: FuzzSettings | None = None, count: int = len(SEEDS)
                        ) -> tuple[dict[str, str], list[int]]:
     """Failures of the verified compile (which validates, then renders) on `count` programs
@@ -116,10 +140,12 @@ def _rendered_failures(settings: FuzzSettings | None = None, count: int = len(SE
     settings = settings or FuzzSettings()
     failures: dict[str, str] = {}
     skipped: list[int] = []
+    regressions = [path.read_text(encoding="utf-8") for path in REGRESSIONS]
+    _statics([random_program(s) for s in range(count)] + regressions)  # the seeds most runs need
     checked, seed = 0, 0
     while checked < count:
         source = random_program(seed)
-        result = check_program(source, settings)
+        result = check_program(source, settings, _statics([source])[0])
         if result.stage == "original-nonfinite":
             skipped.append(seed)  # regenerated from the next seed, as the fuzz script does
         else:
@@ -127,8 +153,8 @@ def _rendered_failures(settings: FuzzSettings | None = None, count: int = len(SE
             if result.failed:
                 failures[f"seed {seed}"] = f"{result.stage} {result.message}"
         seed += 1
-    for path in REGRESSIONS:
-        result = check_program(path.read_text(encoding="utf-8"), settings)
+    for path, source in zip(REGRESSIONS, regressions):
+        result = check_program(source, settings, _statics([source])[0])
         if result.failed:
             failures[path.name] = f"{result.stage} {result.message}"
     return failures, skipped

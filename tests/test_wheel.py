@@ -84,7 +84,9 @@ def test_wheel_installs_and_compiles_in_a_fresh_venv(tmp_path: Path) -> None:
     env_dir = tmp_path / "fresh"
     venv.EnvBuilder(with_pip=True, clear=True).create(env_dir)
     bin_dir = env_dir / "bin"
-    proc = _run([str(bin_dir / "python"), "-m", "pip", "install", "-q", str(wheel)])
+    # --no-compile: no bytecode for the dependencies' thousands of modules (scipy, matplotlib),
+    # of which the runs below import a few; what is installed is the same
+    proc = _run([str(bin_dir / "python"), "-m", "pip", "install", "-q", "--no-compile", str(wheel)])
     if proc.returncode != 0 and _offline(proc.stderr):
         pytest.skip("PyPI not reachable for the pinned dependencies: " + proc.stderr[-200:])
     assert proc.returncode == 0, proc.stderr
