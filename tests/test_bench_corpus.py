@@ -5,14 +5,12 @@ from __future__ import annotations
 
 import json
 import math
-import os
 from pathlib import Path
 
 import pytest
 
 from bandlimit.bench.corpus import CORPUS_DIR, CorpusOptions, run_corpus, shader_files
 from bandlimit.bench.corpus_table import markdown, summary, to_json
-from bandlimit.bench.pool import Placement
 from bandlimit.cli import main
 from bandlimit.render.groundtruth import GroundTruthCache
 
@@ -85,10 +83,8 @@ def test_cli_rejects_a_missing_directory(tmp_path: Path) -> None:
 
 @pytest.mark.slow
 def test_whole_corpus_quick(tmp_path: Path) -> None:
-    """Every file of the corpus, quick form (about 2 minutes on 2 cores), in one worker process
-    per core (`--jobs`: the rows are the serial run's, in path order)."""
-    placement = Placement(workers=min(2, os.cpu_count() or 1))
-    result = run_corpus("corpus", CorpusOptions.quick(), placement=placement)
+    """Every file of the corpus, quick form (about 2 minutes on 2 cores)."""
+    result = run_corpus("corpus", CorpusOptions.quick())
     assert len(result.rows) == len(shader_files(CORPUS_DIR)) >= 110
     failed = [(r.name, r.error) for r in result.rows if not r.measured]
     assert not failed

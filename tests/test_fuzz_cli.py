@@ -17,13 +17,11 @@ import sys
 import time
 from collections import Counter
 from collections.abc import Sequence
-from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pytest
 
 from bandlimit.bench.cli_fuzz import (
-    CaseResult,
     Invocation,
     judge,
     judge_stderr,
@@ -38,7 +36,6 @@ from bandlimit.cli import main as cli_main
 
 ROOT = Path(__file__).resolve().parents[1]
 CASES = 500  # seeds 0..499; `scripts/fuzz_cli.py N` runs any number (the same seeds first)
-LANES = min(2, os.cpu_count() or 1)  # CI has 2 cores: one worker process per core
 
 
 # -- the generator -----------------------------------------------------------------------------
@@ -192,26 +189,15 @@ def test_the_worker_captures_output_tracebacks_hangs_and_crashes(tmp_path: Path)
 
 # -- the fuzz target ---------------------------------------------------------------------------
 
-def _lane(seeds: range, case: Path, cache: Path) -> list[CaseResult]:
-    """The cases `seeds` in one worker of their own, in their own case directory (its TMPDIR
-    too, so a stray file is seen where it was left); the ground-truth cache is shared."""
-    (case / "tmp").mkdir(parents=True)
-    runner = WorkerRunner(cli_main, case / "tmp", cache)
-    runner.warm_up(["check", "checker2"])
-    try:
-        return [run_case(seed, runner, case) for seed in seeds]
-    finally:
-        runner.close()
-
-
 @pytest.mark.slow
 def test_fuzz_cli_cases(tmp_path: Path) -> None:
-    # LANES workers side by side (the judge waits on each in its own thread), every seed once
-    with ThreadPoolExecutor(LANES) as pool:
-        lanes = pool.map(lambda i: _lane(range(i, CASES, LANES), tmp_path / f"case{i}",
-                                         tmp_path / "cache"), range(LANES))
-        results = [r for lane in lanes for r in lane]
-    assert sorted(r.mutant.seed for r in results) == list(range(CASES))
+    (tmp_path / "case" / "tmp").mkdir(parents=True)
+    runner = WorkerRunner(cli_main, tmp_path / "case" / "tmp", tmp_path / "cache")
+    runner.warm_up(["check", "checker2"])
+    try:
+        results = [run_case(seed, runner, tmp_path / "case") for seed in range(CASES)]
+    finally:
+        runner.close()
     failures = [f"seed {f.seed}: {f.describe()}\n{f.stderr[-400:]}"
                 for r in results for f in r.failures]
     assert failures == []

@@ -11,12 +11,11 @@ found live in `tests/corpus/fuzz/` and are checked here too.
 
 from __future__ import annotations
 
-import multiprocessing
 import os
 import re
 import subprocess
 import sys
-from concurrent.futures import ProcessPoolExecutor
+from functools import cache
 from pathlib import Path
 
 import pytest
@@ -43,8 +42,6 @@ ROOT = Path(__file__).resolve().parents[1]
 REGRESSIONS = sorted((ROOT / "tests" / "corpus" / "fuzz").glob("*.glsl"))
 SEEDS = range(200)
 UNSEEN_COUNT = 100  # the second configuration's programs (the script runs any number)
-# CI has 2 cores; each spawned worker makes its own GL context (a forked one would share ours)
-WORKERS = min(2, os.cpu_count() or 1)
 
 
 def test_generator_is_deterministic_across_processes() -> None:
@@ -115,22 +112,11 @@ def test_regression_case_compiles_and_validates(path: Path) -> None:
     assert check.stage == "ok", check.message
 
 
-Static = tuple[ProgramCheck, Compiled | None]
-# `check_static(source)` by source, for the session: the verified compile (most of a program's
-# check) depends on the source alone, so both rendered tests below share it
-_STATIC: dict[str, Static] = {}
-
-
-def _statics(sources: list[str]) -> list[Static]:
-    """`check_static` of each source, the ones not seen yet computed in `WORKERS` processes."""
-    todo = [s for s in dict.fromkeys(sources) if s not in _STATIC]
-    if WORKERS > 1 and len(todo) > 1:
-        context = multiprocessing.get_context("spawn")
-        with ProcessPoolExecutor(WORKERS, mp_context=context) as pool:
-            _STATIC.update(zip(todo, pool.map(check_static, todo)))
-    else:
-        _STATIC.update((s, check_static(s)) for s in todo)
-    return [_STATIC[s] for s in sources]
+@cache
+def _static(source: str) -> tuple[ProgramCheck, Compiled | None]:
+    """`check_static(source)` once per session: the verified compile, most of a program's
+    check, depends on the source alone, so the two rendered tests below share it."""
+    return check_static(source)
 
 
 def _rendered_failures(settings: FuzzSettings | None = None, count: int = len(SEEDS)
@@ -140,12 +126,10 @@ def _rendered_failures(settings: FuzzSettings | None = None, count: int = len(SE
     settings = settings or FuzzSettings()
     failures: dict[str, str] = {}
     skipped: list[int] = []
-    regressions = [path.read_text(encoding="utf-8") for path in REGRESSIONS]
-    _statics([random_program(s) for s in range(count)] + regressions)  # the seeds most runs need
     checked, seed = 0, 0
     while checked < count:
         source = random_program(seed)
-        result = check_program(source, settings, _statics([source])[0])
+        result = check_program(source, settings, _static(source))
         if result.stage == "original-nonfinite":
             skipped.append(seed)  # regenerated from the next seed, as the fuzz script does
         else:
@@ -153,8 +137,9 @@ def _rendered_failures(settings: FuzzSettings | None = None, count: int = len(SE
             if result.failed:
                 failures[f"seed {seed}"] = f"{result.stage} {result.message}"
         seed += 1
-    for path, source in zip(REGRESSIONS, regressions):
-        result = check_program(source, settings, _statics([source])[0])
+    for path in REGRESSIONS:
+        source = path.read_text(encoding="utf-8")
+        result = check_program(source, settings, _static(source))
         if result.failed:
             failures[path.name] = f"{result.stage} {result.message}"
     return failures, skipped
