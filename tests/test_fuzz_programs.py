@@ -15,13 +15,16 @@ import os
 import re
 import subprocess
 import sys
+from functools import cache
 from pathlib import Path
 
 import pytest
 
 from bandlimit.bench.fuzzing import (
     UNSEEN,
+    Compiled,
     FuzzSettings,
+    ProgramCheck,
     check_program,
     check_static,
     reduce_program,
@@ -109,6 +112,13 @@ def test_regression_case_compiles_and_validates(path: Path) -> None:
     assert check.stage == "ok", check.message
 
 
+@cache
+def _static(source: str) -> tuple[ProgramCheck, Compiled | None]:
+    """`check_static(source)` once per session: the verified compile, most of a program's
+    check, depends on the source alone, so the two rendered tests below share it."""
+    return check_static(source)
+
+
 def _rendered_failures(settings: FuzzSettings | None = None, count: int = len(SEEDS)
                        ) -> tuple[dict[str, str], list[int]]:
     """Failures of the verified compile (which validates, then renders) on `count` programs
@@ -119,7 +129,7 @@ def _rendered_failures(settings: FuzzSettings | None = None, count: int = len(SE
     checked, seed = 0, 0
     while checked < count:
         source = random_program(seed)
-        result = check_program(source, settings)
+        result = check_program(source, settings, _static(source))
         if result.stage == "original-nonfinite":
             skipped.append(seed)  # regenerated from the next seed, as the fuzz script does
         else:
@@ -128,7 +138,8 @@ def _rendered_failures(settings: FuzzSettings | None = None, count: int = len(SE
                 failures[f"seed {seed}"] = f"{result.stage} {result.message}"
         seed += 1
     for path in REGRESSIONS:
-        result = check_program(path.read_text(encoding="utf-8"), settings)
+        source = path.read_text(encoding="utf-8")
+        result = check_program(source, settings, _static(source))
         if result.failed:
             failures[path.name] = f"{result.stage} {result.message}"
     return failures, skipped
