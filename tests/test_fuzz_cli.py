@@ -243,3 +243,19 @@ def test_a_range_of_billions_of_periods_is_not_enumerated(tmp_path: Path) -> Non
     out = tmp_path / "huge_range_bl.glsl"
     assert cli_main(["compile", str(shader), "-o", str(out), "--no-verify"]) == 0
     assert validate_output(out.read_text()) == ""
+
+
+def test_a_worker_counts_its_own_memory_not_its_parents(tmp_path: Path) -> None:
+    """The worker's peak is its own: a parent that once held more than the limit does not make
+    every call restart it (`getrusage`'s maxrss keeps the parent's at the spawn's exec; under a
+    3-GB pytest process every call of the CLI fuzz cases restarted the worker)."""
+    held = bytearray(700 * 1024 * 1024)  # the parent's peak resident size passes 600 MiB
+    held[::4096] = b"\x01" * len(held[::4096])
+    runner = WorkerRunner(fake_main, tmp_path, tmp_path, memory_mib=600.0)
+    try:
+        outcomes = [runner.run(["ok"], 60.0) for _ in range(3)]
+        assert all(o.rc == 0 and 0.0 < o.peak_mib < 600.0 for o in outcomes), outcomes
+        assert runner.starts == 1
+    finally:
+        runner.close()
+        del held

@@ -107,6 +107,13 @@ def _exit_code(code: object, err: io.StringIO) -> int:
 
 
 def _peak_mib() -> float:
+    """The worker's own peak resident size: its address space's high-water mark (`VmHWM`).
+    `getrusage`'s maxrss also keeps the spawning parent's at the exec, so a worker of a 3-GB
+    pytest process read 3 GB on its first call and was restarted after every call."""
+    with contextlib.suppress(OSError):
+        for line in Path("/proc/self/status").read_text().splitlines():
+            if line.startswith("VmHWM:"):
+                return int(line.split()[1]) / 1024.0
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
 
