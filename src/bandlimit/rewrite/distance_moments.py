@@ -80,13 +80,13 @@ def squared_distance(model: Moments, q: Node) -> tuple[Node, Node] | None:
         return None
     m = mean_of(model, q)
     ed = ir.add(_total(ir.mul(m, m)), _total(v))
-    if model.poly(q) is not None:
-        square = _square_variance(model, q, m, v)
-    else:  # componentwise: `fract(p) + vec2(0.0, 0.05)` is a polynomial in each component
+    if q.type.is_vector and model.poly(q) is None:
+        # componentwise: `fract(p) + vec2(0.0, 0.05)` is a polynomial in each component
         square = ir.construct(q.type, [_square_variance(model, ir.component(q, c),
                                                         ir.component(m, c), ir.component(v, c))
-                                       for c in range(q.type.n)]) if q.type.is_vector \
-            else _square_variance(model, q, m, v)
+                                       for c in range(q.type.n)])
+    else:
+        square = _square_variance(model, q, m, v)
     return ed, _total(square)
 
 
