@@ -29,7 +29,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from bandlimit.back.glsl import EmitOptions, emit_program
-from bandlimit.compiler import CompileOptions, analyses_of, compile_program
+from bandlimit.compiler import CompileOptions, Result, analyses_of, compile_program
 from bandlimit.defaults import BASELINE_SPP
 from bandlimit.diagnostics import BandlimitError
 from bandlimit.ir.program import Program
@@ -57,11 +57,13 @@ def sampled_options(program: Program, options: CompileOptions
 
 
 def _within_baseline(program: Program, options: CompileOptions, analyses: Analyses,
-                     kept: tuple[int, ...]) -> bool:
-    """The output with `kept` sites, counted as `bandlimit cost` counts it, costs at most the
-    original at 16 samples per pixel (False where the cost tools cannot run)."""
-    ours = compile_program(program, replace(options, sites=kept, as_shade=True,
-                                            target="glsl330"), analyses)
+                     output: Result, kept: tuple[int, ...]) -> bool:
+    """`output` (the compile with `kept` sites), counted as `bandlimit cost` counts it, costs at
+    most the original at 16 samples per pixel (False where the cost tools cannot run). It is
+    compiled again in the shade form only where the caller asked for another (the CLI's
+    drop-in entry point, another target)."""
+    ours = output if options.as_shade and options.target == "glsl330" else compile_program(
+        program, replace(options, sites=kept, as_shade=True, target="glsl330"), analyses)
     try:
         baseline = shader_cost(emit_program(program, EmitOptions(as_kind="shade")),
                                BASELINE_SPP).ops
@@ -86,7 +88,7 @@ def better_pass(program: Program, offered: CompileOptions, analyses: Analyses,
     main = len(second.options.views)  # per_view lists the main views first, then the wide
     was, now = np.mean(before.per_view[:main]), np.mean(after.per_view[:main])
     gained = now < GAIN * was and was - now > MIN_GAIN and after.l2 < before.l2
-    if not gained or not _within_baseline(program, offered, analyses, kept):
+    if not gained or not _within_baseline(program, offered, analyses, second.result, kept):
         return first
     note = (f"sampled the residue with no closed form (the sampled rule, "
             f"k = {offered.rewrite.samples}): verified L2 {after.l2:.4f} against {before.l2:.4f} "
